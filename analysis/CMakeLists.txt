@@ -1,0 +1,1 @@
+smcv_library(analysis SOURCES dummy.cpp DEPS smcv::proofs_check)

@@ -1,0 +1,1 @@
+smcv_library(controllers SOURCES csmc.cpp DEPS smcv::core smcv::plants)

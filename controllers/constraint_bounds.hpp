@@ -1,0 +1,25 @@
+#pragma once
+// Bounds l_ci(t) of the velocity constraints and the auxiliary functions eta_ci built on them.
+#include <algorithm>
+
+namespace smcv::controllers {
+
+// Quadratic-in-error bound (5.151): l = min(a_c e^2 + b_c, c_c), e = w - q, 0 < b_c <= c_c.
+// A constant bound L is the special case a_c = 0, b_c = c_c = L.
+struct QuadraticBound {
+  double a_c = 0.6;                  // [1/(s rad)]
+  double b_c = 0.17453292519943295;  // 10 deg/s in rad/s
+  double c_c = 1.2217304763960306;   // 70 deg/s in rad/s
+
+  double phi(double e) const { return a_c * e * e + b_c; }
+  double value(double e) const { return std::min(phi(e), c_c); }
+  // d l / dt along q' (5.166)-(5.167): dphi/dq q' = -2 a_c (w - q) q' while phi <= c_c, else 0.
+  double rate(double e, double qdot) const { return phi(e) <= c_c ? -2.0 * a_c * e * qdot : 0.0; }
+  double max_value() const { return c_c; }
+  double min_value() const { return b_c; }
+};
+
+// eta_ci = l_ci - eps_ci (5.165); its derivative equals that of l_ci.
+inline double eta_from_bound(double l, double eps_c) { return l - eps_c; }
+
+}  // namespace smcv::controllers

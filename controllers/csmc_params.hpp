@@ -1,0 +1,34 @@
+#pragma once
+// Parameters of the constrained SMC of Section 5.1.3 (Algorithms 2 and 3), Table 5.3 names.
+#include <vector>
+
+#include "core/records.hpp"
+
+namespace smcv::controllers {
+
+struct CsmcParams {
+  double mu_r = 75;          // reaching rate of sigma_r, (5.44)
+  double mu_c = 75;          // reaching rate of sigma_ci (both constraints), (5.49)
+  double mu_alpha = 35;      // mu_alpha of alpha = eta_dot_M / eta_m + mu_alpha, (5.41)
+  double beta = 5;           // terminal manifold gain, (5.39)
+  double gamma = 0.8;        // terminal manifold exponent, 0 < gamma < 1, (5.39)
+  double eps_r = 0.007;      // boundary layer width around sigma_r = 0, (5.56)
+  double eps_c = 0.007;      // boundary layer width around sigma_ci = 0 (both), (5.57)
+  double eta_dot_M = 1.94;   // bound of |d eta_ci / dt|, (5.38)
+  double eta_m = 0.166;      // lower bound of eta_ci, (5.37)
+  double Psi_M = 10;         // uncertainty bound |Psi| <= Psi_M, (5.34)
+  double Gamma_m = 1;        // 0 < Gamma_m <= Gamma, (5.34)
+  double Gamma_M = 1;        // Gamma <= Gamma_M, (5.34)
+  // |er|^(gamma-1) in the gain of (5.46)-(5.57) is singular at er = 0; the gain is evaluated at
+  // max(|er|, er_floor). With gamma = 0.8 and er_floor = 1e-12 rad the factor is at most 251.
+  double er_floor = 1e-12;
+};
+
+// alpha of (5.41).
+inline double alpha(const CsmcParams& p) { return p.eta_dot_M / p.eta_m + p.mu_alpha; }
+
+// Every assumption on the parameters alone, with its equation: (5.34), (5.37), (5.38), (5.39),
+// (5.41), (5.44), (5.49), (5.56), (5.57), and mu_c >= mu_r of Theorem 12.
+std::vector<core::Hypothesis> check(const CsmcParams& p);
+
+}  // namespace smcv::controllers

@@ -1,0 +1,28 @@
+#include "core/records.hpp"
+
+#include "core/errors.hpp"
+
+namespace smcv::core {
+
+void require_all(const std::vector<Hypothesis>& hypotheses) {
+  for (const auto& h : hypotheses)
+    if (!h.holds) throw InvalidParameter(h.id + ": " + h.detail + " (" + h.equation + ")");
+}
+
+bool all_hold(const std::vector<Hypothesis>& hypotheses) {
+  for (const auto& h : hypotheses)
+    if (!h.holds) return false;
+  return true;
+}
+
+const char* to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kHolds: return "holds";
+    case Outcome::kViolated: return "violated";
+    case Outcome::kAssumptionViolated: return "assumption violated";
+    case Outcome::kNotApplicable: return "not applicable";
+  }
+  return "unknown";
+}
+
+}  // namespace smcv::core

@@ -1,0 +1,8 @@
+function(smcv_test name label)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE smcv::analysis GTest::gtest_main)
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${label}")
+endfunction()
+smcv_test(test_bounds regression)
