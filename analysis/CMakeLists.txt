@@ -1,1 +1,5 @@
-smcv_library(analysis SOURCES dummy.cpp DEPS smcv::proofs_check)
+smcv_library(analysis
+  SOURCES scenario.cpp robot_bounds.cpp robot_simulation.cpp campaign.cpp json_output.cpp report.cpp
+  DEPS smcv::proofs_check smcv::controllers yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+add_subdirectory(cli)
+target_compile_definitions(smcv_analysis PRIVATE SMCV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -1,0 +1,265 @@
+#include "analysis/report.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "analysis/campaign.hpp"
+#include "analysis/json_output.hpp"
+#include "core/math.hpp"
+
+namespace smcv::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// One comparison row: suite value, thesis value (converted to the suite's unit), difference.
+json row(const std::string& quantity, const std::string& unit, double suite, const core::Certified& c,
+         const json& thesis, const std::string& thesis_key, double thesis_scale, json worst = nullptr) {
+  json r = {{"quantity", quantity}, {"unit", unit}, {"suite", suite}, {"enclosure", {c.lo, c.hi}},
+            {"thesis", nullptr}, {"difference", nullptr}, {"worst_seen", worst}};
+  if (thesis.is_object() && thesis.contains(thesis_key)) {
+    const double t = thesis[thesis_key].get<double>() * thesis_scale;
+    r["thesis"] = t;
+    r["difference"] = suite - t;
+  }
+  return r;
+}
+
+// gnuplot -> SVG; returns the SVG text (inlined into the HTML).
+std::string plot(const fs::path& dir, const std::string& name, const std::string& script) {
+  const fs::path gp = dir / (name + ".gp"), svg = dir / (name + ".svg");
+  std::ofstream(gp) << "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\n"
+                    << "set output '" << svg.string() << "'\nset grid\nset key outside right\n"
+                    << script;
+  const std::string cmd = fmt::format("gnuplot '{}' 2>'{}'", gp.string(), (dir / (name + ".log")).string());
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed for " + name);
+  std::string text = read_file(svg);
+  const auto start = text.find("<svg");
+  return start == std::string::npos ? text : text.substr(start);
+}
+
+json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r, const fs::path& dir) {
+  const fs::path data = dir / (s.name + "_trace.dat");
+  {
+    std::ofstream f(data);
+    for (const auto& x : r.trace) {
+      // which segment: the reference w tells; guaranteed band = er_M of that segment
+      double erm[2] = {0, 0};
+      for (std::size_t k = 0; k < b.segments.size(); ++k)
+        if (x.t >= r.segments[k].start_s)
+          for (int j = 0; j < 2; ++j) erm[j] = b.segments[k].joints[j].er_M.value;
+      f << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", x.t,
+                       core::rad2deg(x.q(0)), core::rad2deg(x.q(1)), core::rad2deg(x.qd(0)),
+                       core::rad2deg(x.qd(1)), core::rad2deg(x.w(0)), core::rad2deg(x.w(1)),
+                       x.tau(0), x.tau(1), x.sigma_r(0), x.sigma_r(1), core::rad2deg(x.l(0)),
+                       core::rad2deg(x.l(1)), std::abs(x.psi(0)), std::abs(x.psi(1)),
+                       core::rad2deg(erm[0]), core::rad2deg(erm[1]));
+    }
+  }
+  const std::string d = "'" + data.string() + "'";
+  json figs = json::object();
+  for (int j = 1; j <= 2; ++j) {
+    const int q = 1 + j, qd = 3 + j, w = 5 + j, l = 11 + j, band = 15 + j;
+    figs[fmt::format("joint{}_angle", j)] = plot(dir, fmt::format("{}_joint{}_angle", s.name, j), fmt::format(
+        "set title 'Joint {} angle and guaranteed error band (like Figs. 5.6-5.7)'\nset xlabel 't [s]'\n"
+        "set ylabel 'deg'\nplot {} u 1:{} w l lw 2 t 'q{}', {} u 1:{} w l dt 2 t 'w{}', "
+        "{} u 1:(${}+${}) w l lc rgb '#888888' t 'w +/- er_M', {} u 1:(${}-${}) w l lc rgb '#888888' notitle\n",
+        j, d, q, j, d, w, j, d, w, band, d, w, band));
+    figs[fmt::format("joint{}_velocity", j)] = plot(dir, fmt::format("{}_joint{}_velocity", s.name, j), fmt::format(
+        "set title 'Joint {} velocity and constraint bounds (5.151)'\nset xlabel 't [s]'\nset ylabel 'deg/s'\n"
+        "plot {} u 1:{} w l lw 2 t 'dq{}/dt', {} u 1:{} w l lc rgb 'red' t '+l_c1', {} u 1:(-${}) w l lc rgb 'red' t '-l_c2'\n",
+        j, d, qd, j, d, l, d, l));
+  }
+  figs["sliding"] = plot(dir, s.name + "_sigma", fmt::format(
+      "set title 'Sliding variables sigma_r,j (5.162)'\nset xlabel 't [s]'\nset yrange [-2:2]\n"
+      "plot {} u 1:10 w l t 'sigma_r,1', {} u 1:11 w l t 'sigma_r,2'\n", d, d));
+  figs["torque"] = plot(dir, s.name + "_torque", fmt::format(
+      "set title 'Input torques (like Fig. 5.8a)'\nset xlabel 't [s]'\nset ylabel 'N m'\n"
+      "plot {} u 1:8 w l t 'tau_1', {} u 1:9 w l t 'tau_2'\n", d, d));
+  figs["psi"] = plot(dir, s.name + "_psi", fmt::format(
+      "set title '|Psi_j| against the assumed Psi_M and the certified sup (like Fig. 5.8b)'\n"
+      "set xlabel 't [s]'\nplot {} u 1:14 w l t '|Psi_1|', {} u 1:15 w l t '|Psi_2|', "
+      "{} w l dt 2 lw 2 t 'Psi_M', {} w l dt 3 t 'certified sup |Psi_1|', {} w l dt 3 t 'certified sup |Psi_2|'\n",
+      d, d, s.joints[0].Psi_M, b.psi.upper[0], b.psi.upper[1]));
+  return figs;
+}
+
+json scenario_section(const Scenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code) {
+  const ScenarioBounds b = compute_bounds(s);
+  json sec = {{"scenario", s.name}, {"description", s.description}, {"bounds", bounds_json(s, b)}};
+  if (!core::all_hold(b.hypotheses)) {
+    sec["error"] = "hypotheses violated: see bounds.hypotheses";
+    exit_code = std::max(exit_code, 2);
+    return sec;
+  }
+  const RunResult nominal = simulate(s, b, nominal_setup(s), 50);
+  sec["nominal_run"] = run_json(nominal);
+  CampaignOptions o;
+  o.runs = runs;
+  o.threads = 2;
+  o.seed = s.seed;
+  o.progress = progress;
+  const json campaign = run_campaign(s, o);
+  sec["campaign"] = campaign;
+  if (campaign["bound_violations"].get<int>() > 0 || !nominal.passed()) exit_code = std::max(exit_code, 1);
+
+  json rows = json::array();
+  for (std::size_t k = 0; k < b.segments.size(); ++k) {
+    const auto& seg = b.segments[k];
+    const json& tsegs = s.thesis.contains("segments") ? s.thesis["segments"] : json::array();
+    for (int j = 0; j < 2; ++j) {
+      json th = nullptr;
+      for (const auto& ts : tsegs)
+        if (ts.value("from", "") == seg.from && ts.value("to", "") == seg.to) th = ts["joints"][j];
+      const auto& r = seg.joints[j];
+      const double deg = core::rad2deg(1.0);
+      const std::string who = fmt::format("{}->{} joint {}", seg.from, seg.to, j + 1);
+      const double reached = nominal.segments.size() > k ? nominal.segments[k].reached_at_s - nominal.segments[k].start_s : -1;
+      rows.push_back(row(who + ": sigma_r,M (5.116)", "1", r.sigma_r_M.value, r.sigma_r_M, th, "sigma_r_M", 1));
+      rows.push_back(row(who + ": tau1 (5.122)", "s", r.tau1.value, r.tau1, th, "tau1_s", 1));
+      rows.push_back(row(who + ": er_M (5.119)", "deg", r.er_M.value * deg, {r.er_M.value * deg, r.er_M.lo * deg, r.er_M.hi * deg}, th, "er_M_deg", 1));
+      rows.push_back(row(who + ": er_M* (5.126)", "deg", r.er_M_star.value * deg, {r.er_M_star.value * deg, r.er_M_star.lo * deg, r.er_M_star.hi * deg}, th, "er_M_star_deg", 1));
+      rows.push_back(row(who + ": tau2 (5.123)", "s", r.tau2.value, r.tau2, th, "tau2_s", 1));
+      rows.push_back(row(who + ": tf - t0 (5.121)", "s", r.tf.value, r.tf, th, "tf_s", 1,
+                         reached >= 0 ? json(reached) : json(nullptr)));
+      rows.push_back(row(who + ": |q'| bound after tf (5.127)", "deg/s", r.ydot_bound.value * deg,
+                         {r.ydot_bound.value * deg, r.ydot_bound.lo * deg, r.ydot_bound.hi * deg}, th, "ydot_bound_deg_s", 1));
+    }
+  }
+  const auto& ed = b.segments[0].joints[0].eta_dot_sup;
+  rows.push_back(row("sup |eta_dot_ci| (5.169)", "rad/s^2", ed.value, ed, s.thesis, "eta_dot_sup_rad_s2", 1));
+  sec["comparison"] = rows;
+  sec["figures"] = figures_for(s, b, nominal, fig_dir);
+  return sec;
+}
+
+std::string fmt_num(const json& v) {
+  if (v.is_null()) return "-";
+  return fmt::format("{:.6g}", v.get<double>());
+}
+
+std::string markdown(const json& rep) {
+  std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n";
+  for (const auto& sec : rep["scenarios"]) {
+    md += fmt::format("## {}\n\n{}\n\n", sec["scenario"].get<std::string>(), sec["description"].get<std::string>());
+    if (sec.contains("error")) {
+      md += "**" + sec["error"].get<std::string>() + "**\n\n";
+      continue;
+    }
+    md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | seen in nominal run |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& r : sec["comparison"])
+      md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", r["quantity"].get<std::string>(),
+                        r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
+                        fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
+                        fmt_num(r["worst_seen"]));
+    const auto& psi = sec["bounds"]["psi_bound"];
+    md += "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M |\n|---|---|---|---|\n";
+    for (int j = 0; j < 2; ++j)
+      md += fmt::format("| {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]), fmt_num(psi[j]["assumed"]));
+    md += sec["bounds"]["psi_certified"].get<bool>() ? "\nPsi_M is certified to bound |Psi_j|.\n"
+                                                     : "\n**Psi_M lies inside the bracket: the theorem's applicability is not certified.**\n";
+    const auto& c = sec["campaign"];
+    md += fmt::format("\nCampaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.\n\n",
+                      c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["passed"].get<int>(),
+                      c["bound_violations"].get<int>(), c["assumption_violations"].get<int>());
+    md += "| property | worst margin | tolerance (from dt) | run |\n|---|---|---|---|\n";
+    for (const auto& [k, v] : c["worst"].items())
+      md += fmt::format("| {} | {} | {} | {} |\n", k, fmt_num(v["margin"]), fmt_num(v["tolerance"]), v["run"].get<int>());
+    md += "\nNominal run verdicts:\n\n| property | outcome | margin | tolerance |\n|---|---|---|---|\n";
+    for (const auto& v : sec["nominal_run"]["verdicts"])
+      md += fmt::format("| {} | {} | {} | {} |\n", v["property"].get<std::string>(), v["outcome"].get<std::string>(),
+                        fmt_num(v["margin"]), fmt_num(v["tolerance"]));
+    md += "\nFigures: see figures/ and index.html.\n\n";
+  }
+  return md;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+// Markdown tables and headings to HTML, figures inlined as SVG: no external references.
+std::string html(const json& rep, const std::string& md) {
+  std::string body;
+  std::istringstream in(md);
+  bool table = false;
+  std::size_t sec_index = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("|", 0) == 0) {
+      if (line.rfind("|---", 0) == 0) continue;
+      if (!table) body += "<table>";
+      table = true;
+      body += "<tr>";
+      std::stringstream cells(line.substr(1));
+      for (std::string cell; std::getline(cells, cell, '|');) body += "<td>" + html_escape(cell) + "</td>";
+      body += "</tr>\n";
+      continue;
+    }
+    if (table) body += "</table>\n", table = false;
+    if (line.rfind("# ", 0) == 0) body += "<h1>" + html_escape(line.substr(2)) + "</h1>\n";
+    else if (line.rfind("## ", 0) == 0) body += "<h2>" + html_escape(line.substr(3)) + "</h2>\n";
+    else if (line.rfind("Figures:", 0) == 0) {
+      const auto& sec = rep["scenarios"][sec_index++];
+      if (sec.contains("figures"))
+        for (const auto& [k, svg] : sec["figures"].items()) body += "<div class='fig'>" + svg.get<std::string>() + "</div>\n";
+    } else if (!line.empty()) body += "<p>" + html_escape(line) + "</p>\n";
+  }
+  if (table) body += "</table>\n";
+  return "<!DOCTYPE html><html><head><meta charset='utf-8'><title>smcverify bound report</title>"
+         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
+         "td{border:1px solid #ccc;padding:2px 6px;font-size:90%}tr:first-child td{font-weight:bold}"
+         ".fig svg{max-width:100%;height:auto}</style></head><body>" + body + "</body></html>\n";
+}
+
+}  // namespace
+
+int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress) {
+  if (scenarios.empty())
+    for (const char* name : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"})
+      scenarios.push_back(std::string(SMCV_SCENARIO_DIR) + "/" + name);
+  const fs::path dir(out_dir), fig_dir = dir / "figures";
+  fs::create_directories(fig_dir);
+  json rep = {{"notes",
+               "Every bound is computed by the suite from the scenario's parameters (Ipopt roots, "
+               "Boost.Interval enclosures); the thesis column is the value printed in the thesis, "
+               "read from the scenario file. Units: SI in report.json, degrees where the thesis uses "
+               "them. sigma_r,M is the exact supremum over the initial set, the thesis rounds it up "
+               "(127, 11, 47, 67). Time unit: seconds."},
+              {"scenarios", json::array()}};
+  int exit_code = 0;
+  for (const auto& path : scenarios) {
+    const Scenario s = load_scenario(path);
+    if (progress) std::cerr << "report: " << s.name << "\n";
+    rep["scenarios"].push_back(scenario_section(s, runs, progress, fig_dir, exit_code));
+  }
+  const std::string md = markdown(rep);
+  std::ofstream(dir / "report.json") << rep.dump(2) << "\n";
+  std::ofstream(dir / "report.md") << md;
+  std::ofstream(dir / "index.html") << html(rep, md);
+  if (progress) std::cerr << "report: wrote " << (dir / "index.html").string() << "\n";
+  return exit_code;
+}
+
+}  // namespace smcv::analysis

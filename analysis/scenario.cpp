@@ -1,0 +1,275 @@
+#include "analysis/scenario.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "core/errors.hpp"
+#include "core/math.hpp"
+
+namespace smcv::analysis {
+
+using core::InvalidParameter;
+
+namespace {
+
+// Walks one YAML map, checks its keys against an allowed list, and reads typed values by path.
+class Node {
+ public:
+  Node(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
+
+  void allow(const std::set<std::string>& keys) const {
+    if (!node_.IsMap()) throw InvalidParameter(fmt::format("{}: must be a map", path_));
+    for (const auto& kv : node_) {
+      const auto key = kv.first.as<std::string>();
+      if (!keys.count(key))
+        throw InvalidParameter(fmt::format("{}{}: unknown key (allowed: {})", prefix(), key,
+                                           fmt::join(keys, ", ")));
+    }
+  }
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  Node child(const std::string& key) const {
+    if (!has(key)) throw InvalidParameter(fmt::format("{}{}: missing key", prefix(), key));
+    return {node_[key], prefix() + key};
+  }
+  double number(const std::string& key) const {
+    const Node c = child(key);
+    double v = 0;
+    try {
+      v = c.node_.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InvalidParameter(fmt::format("{}: '{}' is not a number", c.path_, c.node_.Scalar()));
+    }
+    core::require_finite(c.path_, v, "scenario format");
+    return v;
+  }
+  double number_or(const std::string& key, double fallback) const {
+    return has(key) ? number(key) : fallback;
+  }
+  std::string text(const std::string& key) const { return child(key).node_.as<std::string>(); }
+  Range range(const std::string& key) const {
+    const Node c = child(key);
+    if (!c.node_.IsSequence() || c.node_.size() != 2)
+      throw InvalidParameter(fmt::format("{}: must be a [low, high] list", c.path_));
+    Range r{c.at(0), c.at(1)};
+    if (!(r[0] <= r[1]))
+      throw InvalidParameter(c.path_ + "[0]", r[0], fmt::format("low must be <= high = {}", r[1]),
+                             "scenario format");
+    return r;
+  }
+  std::array<double, 2> pair(const std::string& key) const {
+    const Node c = child(key);
+    if (!c.node_.IsSequence() || c.node_.size() != 2)
+      throw InvalidParameter(fmt::format("{}: must be a list of two values (joint 1, joint 2)", c.path_));
+    return {c.at(0), c.at(1)};
+  }
+  const YAML::Node& raw() const { return node_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string prefix() const { return path_.empty() ? "" : path_ + "."; }
+  double at(std::size_t i) const {
+    const std::string p = fmt::format("{}[{}]", path_, i);
+    double v = 0;
+    try {
+      v = node_[i].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InvalidParameter(fmt::format("{}: not a number", p));
+    }
+    core::require_finite(p, v, "scenario format");
+    return v;
+  }
+  YAML::Node node_;
+  std::string path_;
+};
+
+nlohmann::json to_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : n) j[kv.first.as<std::string>()] = to_json(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& v : n) j.push_back(to_json(v));
+    return j;
+  }
+  if (n.IsNull()) return nullptr;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return n.as<std::string>();
+  }
+}
+
+const std::set<std::string> kControllerKeys = {
+    "mu_r", "mu_c", "mu_alpha", "beta", "gamma", "eps_r", "eps_c", "eta_dot_M", "eta_m",
+    "Psi_M", "Gamma_m", "Gamma_M", "mu_e_fraction"};
+
+std::pair<controllers::CsmcParams, double> read_controller(const Node& n) {
+  n.allow(kControllerKeys);
+  controllers::CsmcParams p;
+  p.mu_r = n.number("mu_r");
+  p.mu_c = n.number("mu_c");
+  p.mu_alpha = n.number("mu_alpha");
+  p.beta = n.number("beta");
+  p.gamma = n.number("gamma");
+  p.eps_r = n.number("eps_r");
+  p.eps_c = n.number("eps_c");
+  p.eta_dot_M = n.number("eta_dot_M");
+  p.eta_m = n.number("eta_m");
+  p.Psi_M = n.number("Psi_M");
+  p.Gamma_m = n.number("Gamma_m");
+  p.Gamma_M = n.number("Gamma_M");
+  // Structural rules are checked here so that the message names the scenario field.
+  for (const auto& h : controllers::check(p))
+    if (!h.holds) throw InvalidParameter(fmt::format("{}: {} ({})", n.path(), h.detail, h.equation));
+  const double fraction = n.number("mu_e_fraction");
+  if (!(fraction > 0 && fraction <= 1))
+    throw InvalidParameter(n.path() + ".mu_e_fraction", fraction,
+                           "must lie in (0, 1] so that 0 < mu_e <= eta_m sqrt2", "(5.102)");
+  return {p, fraction};
+}
+
+void non_negative(const std::string& field, double v) {
+  if (!(v >= 0)) throw InvalidParameter(field, v, "must be >= 0", "scenario format");
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
+  }
+  const Node top(root, "");
+  top.allow({"name", "description", "robot", "waypoints", "payload", "constraints", "controller",
+             "initial", "simulation", "campaign", "thesis"});
+  Scenario s;
+  s.name = top.text("name");
+  if (top.has("description")) s.description = top.text("description");
+
+  if (top.has("robot")) {
+    const Node r = top.child("robot");
+    r.allow({"fv", "fs"});
+    s.robot.fv = r.number_or("fv", s.robot.fv);
+    s.robot.fs = r.number_or("fs", s.robot.fs);
+    non_negative("robot.fv", s.robot.fv);
+    non_negative("robot.fs", s.robot.fs);
+  }
+  s.fv_range = {s.robot.fv, s.robot.fv};
+  s.fs_range = {s.robot.fs, s.robot.fs};
+
+  const Node wps = top.child("waypoints");
+  if (!wps.raw().IsSequence() || wps.raw().size() < 2)
+    throw InvalidParameter("waypoints: must list at least two waypoints");
+  for (std::size_t i = 0; i < wps.raw().size(); ++i) {
+    const Node w(wps.raw()[i], fmt::format("waypoints[{}]", i));
+    w.allow({"name", "x_m", "y_m"});
+    Waypoint wp{w.text("name"), {w.number("x_m"), w.number("y_m")}, {}};
+    const auto q = plants::inverse_kinematics(s.robot, wp.xy);
+    if (!q)
+      throw InvalidParameter(fmt::format(
+          "waypoints[{}] ({}): ({}, {}) m is out of the arm's reach: |p| = {:.4f} m must lie in "
+          "[|d1 - d2|, d1 + d2] = [{}, {}] m (5.149)",
+          i, wp.name, wp.xy(0), wp.xy(1), wp.xy.norm(), std::abs(s.robot.d1 - s.robot.d2),
+          s.robot.d1 + s.robot.d2));
+    wp.q = *q;
+    s.waypoints.push_back(wp);
+  }
+
+  if (top.has("payload")) {
+    const Node p = top.child("payload");
+    p.allow({"mass_kg", "pick_at"});
+    s.payload_kg = p.number("mass_kg");
+    non_negative("payload.mass_kg", s.payload_kg);
+    s.pick_at = p.text("pick_at");
+    bool found = false;
+    for (const auto& w : s.waypoints) found |= w.name == s.pick_at;
+    if (!found) throw InvalidParameter(fmt::format("payload.pick_at: '{}' names no waypoint", s.pick_at));
+  }
+  s.payload_range = {s.payload_kg, s.payload_kg};
+
+  const Node c = top.child("constraints");
+  c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
+  s.bound.a_c = c.number("a_c");
+  s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
+  s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
+  non_negative("constraints.a_c", s.bound.a_c);
+  if (!(s.bound.b_c > 0))
+    throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
+  if (!(s.bound.b_c <= s.bound.c_c))
+    throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
+
+  const Node ctrl = top.child("controller");
+  if (ctrl.raw().IsSequence()) {
+    if (ctrl.raw().size() != 2) throw InvalidParameter("controller: a list needs one block per joint (2)");
+    for (int j = 0; j < 2; ++j)
+      std::tie(s.joints[j], s.mu_e_fraction[j]) =
+          read_controller(Node(ctrl.raw()[j], fmt::format("controller[{}]", j)));
+  } else {
+    const auto [p, f] = read_controller(ctrl);
+    s.joints = {p, p};
+    s.mu_e_fraction = {f, f};
+  }
+
+  if (top.has("initial")) {
+    const Node i = top.child("initial");
+    i.allow({"q_halfwidth_deg", "qdot_halfwidth_deg_s"});
+    const auto qh = i.pair("q_halfwidth_deg");
+    const auto vh = i.pair("qdot_halfwidth_deg_s");
+    for (int j = 0; j < 2; ++j) {
+      non_negative(fmt::format("initial.q_halfwidth_deg[{}]", j), qh[j]);
+      non_negative(fmt::format("initial.qdot_halfwidth_deg_s[{}]", j), vh[j]);
+      s.q_halfwidth(j) = core::deg2rad(qh[j]);
+      s.qdot_halfwidth(j) = core::deg2rad(vh[j]);
+    }
+  }
+
+  const Node sim = top.child("simulation");
+  sim.allow({"dt_s", "integrator", "hold_s", "run_to_tf", "max_segment_s"});
+  s.dt = sim.number("dt_s");
+  if (!(s.dt > 0)) throw InvalidParameter("simulation.dt_s", s.dt, "must be > 0", "sampled-data loop");
+  if (sim.has("integrator")) {
+    const auto integ = sim.text("integrator");
+    if (integ != "euler" && integ != "rk4")
+      throw InvalidParameter(fmt::format("simulation.integrator: '{}' must be euler or rk4", integ));
+    s.rk4 = integ == "rk4";
+  }
+  s.hold_s = sim.number_or("hold_s", s.hold_s);
+  non_negative("simulation.hold_s", s.hold_s);
+  if (sim.has("run_to_tf")) s.run_to_tf = sim.child("run_to_tf").raw().as<bool>();
+  s.max_segment_s = sim.number_or("max_segment_s", s.max_segment_s);
+  if (!(s.max_segment_s > 0))
+    throw InvalidParameter("simulation.max_segment_s", s.max_segment_s, "must be > 0", "simulation");
+
+  if (top.has("campaign")) {
+    const Node m = top.child("campaign");
+    m.allow({"payload_kg", "fv", "fs", "q0_perturb_deg", "seed"});
+    if (m.has("payload_kg")) s.payload_range = m.range("payload_kg");
+    if (m.has("fv")) s.fv_range = m.range("fv");
+    if (m.has("fs")) s.fs_range = m.range("fs");
+    non_negative("campaign.payload_kg[0]", s.payload_range[0]);
+    non_negative("campaign.fv[0]", s.fv_range[0]);
+    non_negative("campaign.fs[0]", s.fs_range[0]);
+    s.q0_perturb = core::deg2rad(m.number_or("q0_perturb_deg", 0));
+    non_negative("campaign.q0_perturb_deg", s.q0_perturb);
+    s.seed = static_cast<unsigned long long>(m.number_or("seed", 1));
+  }
+  if (top.has("thesis")) s.thesis = to_json(root["thesis"]);
+  return s;
+}
+
+Scenario campaign_view(const Scenario& s) {
+  Scenario c = s;
+  c.q_halfwidth.array() += s.q0_perturb;
+  return c;
+}
+
+}  // namespace smcv::analysis
