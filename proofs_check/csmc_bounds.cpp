@@ -64,7 +64,8 @@ Certified sigma_r_sup(const CsmcParams& p, const InitialSet& s) {
   const Interval e(s.er_lo, s.er_hi);
   const Interval sigma =
       Interval(s.ydot_lo, s.ydot_hi) - alpha_enc * e - Interval(p.beta) * signed_pow(e, p.gamma);
-  return from(value, Interval(0.0, std::max(-sigma.lower(), sigma.upper())));
+  // The corner value is attained (sigma_r is monotone in er and y'), so it bounds the sup below.
+  return from(value, Interval(down(value), std::max(-sigma.lower(), sigma.upper())));
 }
 
 bool in_domain_of_attraction(const QuadraticBound& b, const InitialSet& s) {
@@ -117,8 +118,10 @@ JointBounds theorem14(const JointProblem& pr) {
   r.tau1 = from(std::max(0.0, (r.sigma_r_M.value - r.sigma_r_domain) / r.rho.value),
                 Interval(std::max(0.0, tau1.lower()), std::max(0.0, tau1.upper())));
 
-  r.er_M = solve_terminal_equation(alpha_enc, p.beta, p.gamma, domain + Interval(pr.mu_e) / sqrt2);
-  r.er_M_star = solve_terminal_equation(alpha_enc, p.beta, p.gamma, domain + Interval(b.max_value()));
+  r.er_M = solve_terminal_equation(alpha_enc, p.beta, p.gamma, domain + Interval(pr.mu_e) / sqrt2,
+                                   pr.certify);
+  r.er_M_star = solve_terminal_equation(alpha_enc, p.beta, p.gamma, domain + Interval(b.max_value()),
+                                        pr.certify);
   const Interval tau2 = (Interval(r.er_M_star.lo, r.er_M_star.hi) - Interval(r.er_M.lo, r.er_M.hi)) *
                         sqrt2 / Interval(pr.mu_e);
   r.tau2 = from((r.er_M_star.value - r.er_M.value) * std::numbers::sqrt2 / pr.mu_e, tau2);

@@ -23,6 +23,7 @@ struct JointProblem {
   controllers::QuadraticBound bound;  // l_c1 = l_c2 = (5.151), eta_ci = l_ci - eps_c (5.165)
   InitialSet initial;
   double mu_e = 0;                    // rate of |er| outside er_M, 0 < mu_e <= eta_m sqrt2 (5.102)
+  bool certify = true;                // false: Ipopt roots only, enclosures collapse to the value
 };
 
 struct JointBounds {

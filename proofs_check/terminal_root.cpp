@@ -10,7 +10,7 @@
 namespace smcv::proofs_check {
 
 core::Certified solve_terminal_equation(const Interval& alpha_enc, double beta, double gamma,
-                                        const Interval& c) {
+                                        const Interval& c, bool certify) {
   const double rhs = boost::numeric::median(c);
   const double alpha = boost::numeric::median(alpha_enc);
   if (!(c.lower() > 0)) throw std::runtime_error(fmt::format("bound equation: c = {} must be > 0", rhs));
@@ -34,6 +34,7 @@ core::Certified solve_terminal_equation(const Interval& alpha_enc, double beta, 
     throw std::runtime_error(fmt::format("bound equation {} e + {} e^{} = {}: {}", alpha, beta,
                                          gamma, rhs, s.message));
   const double root = s.x[0];
+  if (!certify) return {root, root, root};
   // Certification: step outward from the Ipopt root until the interval signs are proven.
   auto below = [&](double e) { return terminal_lhs(alpha_enc, beta, gamma, Interval(e)).upper() < c.lower(); };
   auto above = [&](double e) { return terminal_lhs(alpha_enc, beta, gamma, Interval(e)).lower() > c.upper(); };

@@ -16,6 +16,6 @@ inline Interval terminal_lhs(const Interval& alpha, double beta, double gamma, c
 // cannot be certified.
 // `alpha` is an enclosure of the exact alpha of (5.41); Ipopt works with its midpoint.
 core::Certified solve_terminal_equation(const Interval& alpha, double beta, double gamma,
-                                        const Interval& c);
+                                        const Interval& c, bool certify = true);
 
 }  // namespace smcv::proofs_check

@@ -1,19 +1,109 @@
+// Theorem 14 on Propositions 16 and 17, recomputed from Table 5.3; differences from the thesis's
+// printed values are pinned and named (the report shows them).
 #include <gtest/gtest.h>
-#include <cstdio>
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/robot_bounds.hpp"
 #include "core/math.hpp"
 #include "proofs_check/csmc_bounds.hpp"
 #include "proofs_check/psi_bound.hpp"
+#include "proofs_check/terminal_root.hpp"
+
 using namespace smcv;
-TEST(Bounds, Prop16) {
-  proofs_check::JointProblem pr;
-  pr.mu_e = pr.params.eta_m * std::sqrt(2.0) / 100;
-  pr.initial = {core::deg2rad(168.873-26.511), core::deg2rad(168.873-26.511), 0, 0};
-  auto r = proofs_check::theorem14(pr);
-  for (auto& h : r.hypotheses) if(!h.holds) printf("%s %s\n", h.id.c_str(), h.detail.c_str());
-  printf("sigmaM %g tau1 %g erM %g deg erM* %g deg tau2 %g tf %g ydot %g deg/s eta %g [%g]\n", r.sigma_r_M.value, r.tau1.value,
-    core::rad2deg(r.er_M.value), core::rad2deg(r.er_M_star.value), r.tau2.value, r.tf.value, core::rad2deg(r.ydot_bound.value), r.eta_dot_sup.value, r.eta_dot_sup.hi);
-  printf("erM [%.17g %.17g]\n", r.er_M.lo, r.er_M.hi);
-  proofs_check::OperatingBox box; box.mass_kg = {0, 100}; box.fv = {0, 0.4}; box.fs = {0, 0.8};
-  auto b = proofs_check::psi_bracket(plants::TwoLinkParams{}, box);
-  printf("psi %g %g | %g %g boxes %d %d\n", b.lower[0], b.upper[0], b.lower[1], b.upper[1], b.boxes[0], b.boxes[1]);
+
+namespace {
+proofs_check::JointProblem prop16_joint(double er0) {
+  proofs_check::JointProblem pr;   // Table 5.3 defaults
+  pr.mu_e = pr.params.eta_m * std::numbers::sqrt2 / 100;   // Proposition 16
+  pr.initial = {er0, er0, 0, 0};
+  return pr;
+}
+const double kEr1 = core::deg2rad(168.873 - 26.511);   // Table 5.2
+}  // namespace
+
+TEST(Theorem14, RootsSolveTheirEquationsAndAreCertified) {
+  const auto r = proofs_check::theorem14(prop16_joint(kEr1));
+  ASSERT_TRUE(core::all_hold(r.hypotheses));
+  const double alpha = controllers::alpha(controllers::CsmcParams{});
+  auto lhs = [&](double e) { return alpha * e + 5 * std::pow(e, 0.8); };
+  EXPECT_NEAR(lhs(r.er_M.value), 0.014 + 0.166 / 100, 1e-13);           // (5.119)
+  EXPECT_NEAR(lhs(r.er_M_star.value), 0.014 + core::deg2rad(70), 1e-12);  // (5.126)
+  EXPECT_LE(r.er_M.lo, r.er_M.value);
+  EXPECT_GE(r.er_M.hi, r.er_M.value);
+  EXPECT_LT(r.er_M.hi - r.er_M.lo, 1e-15);
+  EXPECT_LT(lhs(r.er_M.lo), 0.014 + 0.166 / 100);
+  EXPECT_GT(lhs(r.er_M.hi), 0.014 + 0.166 / 100);
+}
+
+TEST(Theorem14, Proposition16RecomputedAgainstThesis) {
+  const auto j1 = proofs_check::theorem14(prop16_joint(kEr1));
+  // Thesis: er_M = 0.0122 deg, er_M* = 1.2321 deg (rounded to the digits printed).
+  EXPECT_NEAR(core::rad2deg(j1.er_M.value), 0.0122, 5e-5);
+  EXPECT_NEAR(core::rad2deg(j1.er_M_star.value), 1.2321, 5e-5);
+  // sigma_r,M: exact sup 126.36; the thesis rounds up to 127 (5.171).
+  EXPECT_NEAR(j1.sigma_r_M.value, 126.358, 1e-3);
+  // rho = mu_alpha eta_m = 5.81, tau1 = (sigma_r,M - 0.014)/rho (5.175).
+  EXPECT_NEAR(j1.tau1.value, (j1.sigma_r_M.value - 0.014) / 5.81, 1e-9);
+  // tau2 (5.176): (er_M* - er_M) sqrt2 / mu_e = 12.827 s; the thesis prints 12.31 s. Pinned:
+  EXPECT_NEAR(j1.tau2.value, 12.827, 1e-3);
+  EXPECT_GT(std::abs(j1.tau2.value - 12.31), 0.5);   // the difference the report names
+  // (5.179): the thesis prints 1.7034 deg/s; the faithful value is 1.6994 deg/s.
+  EXPECT_NEAR(core::rad2deg(j1.ydot_bound.value), 1.69939, 1e-5);
+  // (5.169): 2 a_c c_c sqrt((c_c - b_c)/a_c) = 1.9368.
+  EXPECT_NEAR(j1.eta_dot_sup.value, 1.9368, 1e-4);
+  EXPECT_GE(j1.eta_dot_sup.hi, j1.eta_dot_sup.value);
+  EXPECT_LT(j1.eta_dot_sup.hi, 1.94);
+}
+
+TEST(Theorem14, HypothesesRejectUndersizedEtaDotAndMuE) {
+  auto pr = prop16_joint(kEr1);
+  pr.params.eta_dot_M = 1.9;   // below sup |eta_dot| = 1.9368 (5.38)
+  EXPECT_FALSE(core::all_hold(proofs_check::theorem14(pr).hypotheses));
+  pr = prop16_joint(kEr1);
+  pr.mu_e = 0.3;               // > eta_m sqrt2 (5.102)
+  EXPECT_FALSE(core::all_hold(proofs_check::theorem14(pr).hypotheses));
+  pr = prop16_joint(kEr1);
+  pr.initial.ydot_hi = 0.5;    // y'(t0) above l(t0): outside Corollary 15's domain
+  EXPECT_FALSE(core::all_hold(proofs_check::theorem14(pr).hypotheses));
+}
+
+TEST(Theorem14, Proposition17BoxGivesTheCornerSupremum) {
+  auto pr = prop16_joint(0);
+  const double e = core::deg2rad(117.562 - 168.873), h = core::deg2rad(0.0122), v = core::deg2rad(1.71);
+  pr.initial = {e - h, e + h, -v, v};
+  const auto r = proofs_check::theorem14(pr);
+  ASSERT_TRUE(core::all_hold(r.hypotheses));
+  const double a = controllers::alpha(pr.params);
+  const double corner = v + a * (h - e) + 5 * std::pow(h - e, 0.8);   // (5.184)
+  EXPECT_NEAR(r.sigma_r_M.value, corner, 1e-9);
+  EXPECT_GE(r.sigma_r_M.hi, corner);
+  EXPECT_LT(r.sigma_r_M.value, 47);   // the thesis rounds up to 47
+}
+
+TEST(PsiBound, BracketContainsAGridMaximumAndIsTight) {
+  proofs_check::OperatingBox box;
+  box.mass_kg = {0, 100};
+  box.fv = {0, 0.4};
+  box.fs = {0, 0.8};
+  const plants::TwoLinkParams p;
+  const auto b = proofs_check::psi_bracket(p, box);
+  for (int j = 0; j < 2; ++j) {
+    double grid = 0;
+    for (int a = 0; a < 120; ++a)
+      for (int c = 0; c < 120; ++c)
+        for (int v = 0; v < 32; ++v) {
+          const std::array<double, 7> x{-M_PI + a * M_PI / 60, -M_PI + c * M_PI / 60,
+                                        (v & 1) ? box.qdot_max : -box.qdot_max,
+                                        (v & 2) ? box.qdot_max : -box.qdot_max,
+                                        box.mass_kg[(v >> 2) & 1], box.fv[(v >> 3) & 1], box.fs[(v >> 4) & 1]};
+          grid = std::max(grid, std::abs(proofs_check::psi(p, j, x)));
+        }
+    EXPECT_LE(grid, b.upper[j]) << "joint " << j + 1;
+    EXPECT_GE(b.lower[j], grid * (1 - 1e-3)) << "joint " << j + 1;
+    EXPECT_LE(b.upper[j], b.lower[j] * (1 + 1.1e-3));
+    EXPECT_NEAR(std::abs(proofs_check::psi(p, j, b.maximizer[j])), b.lower[j], 1e-12);
+  }
+  EXPECT_LT(b.upper[0], 10.0);   // Table 5.3's Psi_M = 10 is certified for payloads up to 100 kg
 }

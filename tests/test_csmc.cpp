@@ -1,0 +1,97 @@
+// Algorithms 2 and 3 and their laws (5.39)-(5.57).
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/csmc.hpp"
+#include "controllers/csmc_laws.hpp"
+#include "controllers/robot_csmc.hpp"
+#include "core/errors.hpp"
+
+using namespace smcv;
+using namespace smcv::controllers;
+
+namespace {
+const CsmcParams kP;   // Table 5.3
+CsmcInput input(double er, double ydot, double eta) { return {er, ydot, {eta, eta}, {0.3, 0.3}}; }
+}  // namespace
+
+TEST(CsmcLaws, SmoothedConstraintLawTendsToTrackingLawAsSigmaCGoesToZero) {   // Section 5.1.3
+  const double gain = terminal_gain(kP, 0.4), ydot = 0.2;
+  const double u_r = reaching_r(kP, core::sat(0.01 / kP.eps_r), 0.01, ydot, gain);
+  EXPECT_NEAR(reaching_c_smoothed(kP, +1, 1e-12, 0.5, ydot, gain, u_r), u_r, 1e-8);
+  EXPECT_GT(std::abs(reaching_c_smoothed(kP, +1, kP.eps_c, 0.5, ydot, gain, u_r) - u_r), 1.0);
+}
+
+TEST(CsmcLaws, SmoothedConstraintLawEqualsIdealOutsideTheBoundaryLayer) {   // (5.52) = (5.54)
+  const double gain = terminal_gain(kP, -0.2);
+  for (double s : {+1.0, -1.0})
+    for (double ydot : {0.3, -0.3}) {
+      const double sigma_c = 2 * kP.eps_c;
+      const double u_r = reaching_r(kP, core::sgn(0.5), 0.5, ydot, gain);
+      EXPECT_NEAR(reaching_c_smoothed(kP, s, sigma_c, 0.7, ydot, gain, u_r),
+                  reaching_c_ideal(kP, s, sigma_c, 0.7, ydot, gain), 1e-9);
+    }
+}
+
+TEST(CsmcLaws, ReachingLawSatisfiesReachabilityForWorstCaseUncertainty) {   // (5.44)
+  // sigma_r' = Psi + Gamma u + gain y' <= -mu_r/sqrt2 for sigma_r > 0, all |Psi| <= Psi_M.
+  for (double ydot : {-0.5, -0.01, 0.0, 0.01, 0.5})
+    for (double er : {-1.0, -0.01, 0.01, 1.0}) {
+      const double gain = terminal_gain(kP, er);
+      const double u = reaching_r(kP, 1.0, 1.0, ydot, gain);
+      const double worst = kP.Psi_M + kP.Gamma_m * u + gain * ydot;
+      EXPECT_LE(worst, -kP.mu_r / std::sqrt(2.0) + 1e-9) << "er " << er << " ydot " << ydot;
+    }
+}
+
+TEST(CsmcLaws, TerminalGainIsFiniteAtZeroError) {
+  EXPECT_TRUE(std::isfinite(terminal_gain(kP, 0.0)));
+  EXPECT_DOUBLE_EQ(terminal_gain(kP, 0.0), terminal_gain(kP, kP.er_floor));
+  EXPECT_GT(terminal_gain(kP, 1e-9), terminal_gain(kP, 1e-3));   // grows towards the floor
+  Csmc c(kP);
+  EXPECT_TRUE(std::isfinite(c.step(input(0.0, 0.05, 0.5))));
+  EXPECT_TRUE(std::isfinite(c.step(input(0.0, 0.0, 0.5))));
+}
+
+TEST(Csmc, Algorithm3SelectsBranchBySigmaC) {
+  Csmc c(kP);
+  c.step(input(0.5, 0.1, 0.5));
+  EXPECT_EQ(c.state().branch, CsmcBranch::kTracking);
+  c.step(input(0.5, 0.6, 0.5));
+  EXPECT_EQ(c.state().branch, CsmcBranch::kConstraint1);
+  EXPECT_LT(c.state().u, 0.0);   // pushes y' down
+  c.step(input(-0.5, -0.6, 0.5));
+  EXPECT_EQ(c.state().branch, CsmcBranch::kConstraint2);
+  EXPECT_GT(c.state().u, 0.0);
+}
+
+TEST(Csmc, IdealAndPracticalAgreeOutsideAllBoundaryLayers) {   // Algorithm 2 vs Algorithm 3
+  Csmc ideal(kP, CsmcVariant::kIdeal), practical(kP);
+  for (const auto& in : {input(0.5, 0.1, 0.5), input(-0.5, -0.1, 0.5), input(0.5, 0.6, 0.5)})
+    EXPECT_NEAR(ideal.step(in), practical.step(in), 1e-9);
+}
+
+TEST(Csmc, ConstructorRejectsViolatedHypotheses) {
+  CsmcParams p = kP;
+  p.gamma = 1.0;
+  EXPECT_THROW(Csmc{p}, core::InvalidParameter);
+  p = kP;
+  p.mu_c = 10;   // mu_c < mu_r (Theorem 12)
+  EXPECT_THROW(Csmc{p}, core::InvalidParameter);
+  p = kP;
+  p.eps_r = 0;
+  EXPECT_THROW(Csmc{p}, core::InvalidParameter);
+}
+
+TEST(Csmc, RobotStepDoesNotAllocate) {
+  RobotCsmc robot({kP, kP}, QuadraticBound{}, plants::TwoLinkParams{});
+  const core::Vec2 q(0.4, -0.9), qd(0.1, -0.2), w(2.9, -1.1);
+  Eigen::internal::set_is_malloc_allowed(false);
+  const core::Vec2 tau = robot.step(q, qd, w);
+  const core::Vec2 qdd = plants::acceleration(plants::TwoLinkParams{}, q, qd, tau, 500.0);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_TRUE(tau.allFinite());
+  EXPECT_TRUE(qdd.allFinite());
+}

@@ -1,0 +1,165 @@
+// Property tests of Theorems 8, 12, 14 and Lemma 11 on the SISO family y'' = Psi + Gamma u of
+// Section 5.1.2, with random admissible Psi(t), Gamma(t) (smooth, and adversarial bang-bang at the
+// bounds), random parameters satisfying every hypothesis, random initial states in the domain of
+// Corollary 15 (5.146), and the error-dependent bound (5.151) with random a_c, b_c, c_c.
+// Discrete-time tolerances: one sampling interval of the largest rate seen (DESIGN.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "controllers/csmc.hpp"
+#include "controllers/csmc_laws.hpp"
+#include "core/math.hpp"
+#include "core/random.hpp"
+#include "plants/siso_rd2.hpp"
+#include "proofs_check/csmc_bounds.hpp"
+
+using namespace smcv;
+
+namespace {
+
+constexpr unsigned long long kSeed = 20261213;
+
+enum class Broken { kNone, kNoConstraintBranch, kWideBoundaryLayer, kWeakReaching };
+
+struct Margins {
+  double constraint = 1e300, sigma_domain = 1e300, er_domain = 1e300, rate = 1e300;
+  double tol_constraint = 0, tol_sigma = 0, tol_er = 0;
+};
+
+struct Case {
+  proofs_check::JointProblem problem;
+  double e0, yd0, dt;
+  plants::SisoRd2 plant;
+};
+
+Case draw(core::Rng& rng) {
+  using core::uniform;
+  Case c;
+  auto& b = c.problem.bound;
+  b.a_c = uniform(rng, 0.2, 1.0);
+  b.b_c = uniform(rng, 0.2, 0.5);
+  b.c_c = b.b_c + uniform(rng, 0.3, 1.0);
+  auto& p = c.problem.params;
+  p.eps_c = uniform(rng, 0.02, 0.05);
+  p.eps_r = uniform(rng, 0.02, 0.05);
+  p.eta_m = (b.b_c - p.eps_c) * uniform(rng, 0.5, 0.99);            // (5.37)
+  p.eta_dot_M = proofs_check::eta_dot_sup(b).hi * uniform(rng, 1.01, 1.5);   // (5.38)
+  p.Psi_M = uniform(rng, 0.5, 2.0);
+  p.Gamma_m = uniform(rng, 0.5, 1.0);
+  p.Gamma_M = uniform(rng, 1.0, 2.0);
+  p.mu_r = uniform(rng, 2.0, 10.0);
+  p.mu_c = p.mu_r * uniform(rng, 1.0, 2.0);                          // Theorem 12
+  p.mu_alpha = uniform(rng, 5.0, 20.0);
+  p.beta = uniform(rng, 0.5, 3.0);
+  p.gamma = uniform(rng, 0.5, 0.9);
+  c.problem.mu_e = uniform(rng, 0.3, 1.0) * p.eta_m * std::numbers::sqrt2;   // (5.102)
+  c.e0 = (uniform(rng, 0, 1) < 0.5 ? -1 : 1) * uniform(rng, 0.1, 1.5);
+  c.yd0 = uniform(rng, -1, 1) * b.value(c.e0);                       // (5.146)
+  c.problem.initial = {c.e0, c.e0, c.yd0, c.yd0};
+  // dt: the boundary-layer gain (reaching constant / eps) times Gamma_M times dt stays <= 0.25.
+  const double k = (p.mu_c + p.Psi_M * std::numbers::sqrt2) / (p.Gamma_m * std::numbers::sqrt2) + 2.0;
+  c.dt = 0.25 * std::min(p.eps_r, p.eps_c) / (k * p.Gamma_M);
+  const bool adversarial = uniform(rng, 0, 1) < 0.5;
+  const double period = uniform(rng, 0.05, 1.0), phase = uniform(rng, 0, 6.28);
+  const double psi_m = p.Psi_M, g_m = p.Gamma_m, g_M = p.Gamma_M;
+  if (adversarial) {   // switches between the bounds: |Psi| = Psi_M, Gamma in {Gamma_m, Gamma_M}
+    c.plant.psi = [=](double t, double, double) { return std::fmod(t + phase, period) < period / 2 ? psi_m : -psi_m; };
+    c.plant.gamma = [=](double t, double, double) { return std::fmod(t + phase, 1.3 * period) < 0.65 * period ? g_m : g_M; };
+  } else {
+    c.plant.psi = [=](double t, double y, double) { return psi_m * 0.5 * (std::sin(t / period + phase) + std::cos(y)); };
+    c.plant.gamma = [=](double t, double, double) { return g_m + (g_M - g_m) * 0.5 * (1 + std::sin(t + phase)); };
+  }
+  return c;
+}
+
+Margins run(const Case& c, const proofs_check::JointBounds& jb, Broken broken) {
+  controllers::CsmcParams cp = c.problem.params;
+  if (broken == Broken::kWideBoundaryLayer) cp.eps_r *= 50;
+  if (broken == Broken::kWeakReaching) cp.Psi_M *= 0.02, cp.mu_r *= 0.02, cp.mu_c = cp.mu_r;
+  controllers::Csmc ctrl(cp);
+  const auto& b = c.problem.bound;
+  double y = -c.e0, yd = c.yd0, t = 0;   // w = 0
+  const double horizon = jb.tf.hi + 1.0;
+  Margins m;
+  double max_ydd = 0, max_dsigma = 0, max_yd = 0, prev_sigma = std::nan("");
+  while (t < horizon) {
+    const double e = -y;
+    const double l = b.value(e), eta = l - c.problem.params.eps_c, eta_dot = b.rate(e, yd);
+    double u = ctrl.step({e, yd, {eta, eta}, {eta_dot, eta_dot}});
+    if (broken == Broken::kNoConstraintBranch && ctrl.state().branch != controllers::CsmcBranch::kTracking) {
+      const double g = controllers::terminal_gain(cp, e);
+      u = controllers::reaching_r(cp, core::sat(ctrl.state().sigma_r / cp.eps_r), ctrl.state().sigma_r, yd, g);
+    }
+    const double sigma = std::abs(ctrl.state().sigma_r);
+    m.constraint = std::min(m.constraint, l - std::abs(yd));
+    if (t >= jb.tau1.hi) m.sigma_domain = std::min(m.sigma_domain, jb.sigma_r_domain - sigma);
+    if (sigma > jb.sigma_r_domain) m.rate = std::min(m.rate, jb.sigma_r_M.hi - jb.rho.lo * t - sigma);
+    if (t >= jb.tf.hi) m.er_domain = std::min(m.er_domain, jb.er_M.hi - std::abs(e));
+    if (!std::isnan(prev_sigma)) max_dsigma = std::max(max_dsigma, std::abs(sigma - prev_sigma));
+    prev_sigma = sigma;
+    const double ydd = c.plant.acceleration(t, y, yd, u);
+    max_ydd = std::max(max_ydd, std::abs(ydd));
+    max_yd = std::max(max_yd, std::abs(yd));
+    y += c.dt * yd;
+    yd += c.dt * ydd;
+    t += c.dt;
+  }
+  m.tol_constraint = c.dt * (max_ydd + jb.eta_dot_sup.hi);
+  m.tol_sigma = max_dsigma;
+  m.tol_er = c.dt * max_yd;
+  return m;
+}
+
+struct Tally {
+  int runs = 0, constraint = 0, sigma = 0, er = 0, rate = 0;
+};
+
+Tally campaign(Broken broken, int runs) {
+  Tally tally;
+  for (int i = 0; i < runs; ++i) {
+    core::Rng rng = core::make_rng(kSeed, i);
+    const Case c = draw(rng);
+    const auto jb = proofs_check::theorem14(c.problem);
+    EXPECT_TRUE(core::all_hold(jb.hypotheses)) << "seed " << kSeed << " run " << i;
+    if (!core::all_hold(jb.hypotheses)) continue;
+    const Margins m = run(c, jb, broken);
+    ++tally.runs;
+    tally.constraint += m.constraint < -m.tol_constraint;
+    tally.sigma += m.sigma_domain < -m.tol_sigma;
+    tally.er += m.er_domain < -m.tol_er;
+    tally.rate += m.rate < -m.tol_sigma;
+    if (broken == Broken::kNone && (m.constraint < -m.tol_constraint || m.sigma_domain < -m.tol_sigma ||
+                                    m.er_domain < -m.tol_er || m.rate < -m.tol_sigma))
+      ADD_FAILURE() << "seed " << kSeed << " run " << i << ": constraint " << m.constraint << " (tol "
+                    << m.tol_constraint << "), sigma " << m.sigma_domain << ", er " << m.er_domain
+                    << " (tol " << m.tol_er << "), rate " << m.rate << " (tol " << m.tol_sigma << ")";
+  }
+  std::printf("seed %llu: %d runs, violations: constraint %d, sigma domain %d, er domain %d, rate %d\n",
+              kSeed, tally.runs, tally.constraint, tally.sigma, tally.er, tally.rate);
+  return tally;
+}
+
+}  // namespace
+
+TEST(SisoProperty, Theorems8_12_14AndLemma11HoldOnRandomAdmissibleSystems) {
+  const Tally t = campaign(Broken::kNone, 40);
+  EXPECT_EQ(t.runs, 40);
+}
+
+// Teeth: each assertion above is broken by a deliberately wrong controller.
+TEST(SisoProperty, ConstraintCheckCatchesAControllerWithoutTheConstraintBranch) {
+  EXPECT_GT(campaign(Broken::kNoConstraintBranch, 40).constraint, 0);
+}
+
+TEST(SisoProperty, SigmaAndErrorChecksCatchAWiderBoundaryLayerThanAssumed) {
+  const Tally t = campaign(Broken::kWideBoundaryLayer, 40);
+  EXPECT_GT(t.sigma, 0);
+  EXPECT_GT(t.er, 0);
+}
+
+TEST(SisoProperty, RateCheckCatchesUndersizedReachingGains) {
+  EXPECT_GT(campaign(Broken::kWeakReaching, 40).rate, 0);
+}
