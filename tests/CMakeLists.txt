@@ -18,5 +18,6 @@ smcv_test(test_cli_bad_input unit)
 smcv_test(test_campaign regression)
 smcv_test(test_report regression)
 add_dependencies(test_cli_bad_input smcverify)
-add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_dry_run --benchmark_min_time=0.001)
+# Benchmark 1.7 has no --benchmark_dry_run: one minimal pass over every benchmark instead.
+add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)

@@ -65,7 +65,7 @@ TEST(Theorem14, HypothesesRejectUndersizedEtaDotAndMuE) {
   pr.mu_e = 0.3;               // > eta_m sqrt2 (5.102)
   EXPECT_FALSE(core::all_hold(proofs_check::theorem14(pr).hypotheses));
   pr = prop16_joint(kEr1);
-  pr.initial.ydot_hi = 0.5;    // y'(t0) above l(t0): outside Corollary 15's domain
+  pr.initial.ydot_hi = 1.3;    // y'(t0) above l(t0) = c_c = 1.2217: outside Corollary 15's domain
   EXPECT_FALSE(core::all_hold(proofs_check::theorem14(pr).hypotheses));
 }
 

@@ -1,1 +1,89 @@
+// Bad input exits 2 with a message naming the field, the value, the rule and the equation.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+std::string base_scenario() {
+  std::ifstream f(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run_bounds(const std::string& yaml, const std::string& name) {
+  const std::string path = std::string(::testing::TempDir()) + name + ".yaml";
+  std::ofstream(path) << yaml;
+  const std::string cmd = std::string(SMCV_BINARY) + " bounds " + path + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+void expect_rejected(const std::string& yaml, const std::string& name,
+                     const std::vector<std::string>& words) {
+  const Result r = run_bounds(yaml, name);
+  EXPECT_EQ(r.code, 2) << name << ": " << r.output;
+  for (const auto& w : words) EXPECT_NE(r.output.find(w), std::string::npos) << name << " lacks '" << w << "': " << r.output;
+}
+
+}  // namespace
+
+TEST(CliBadInput, BaseScenarioIsAccepted) { EXPECT_EQ(run_bounds(base_scenario(), "ok").code, 0); }
+
+TEST(CliBadInput, GammaOutsideUnitInterval) {
+  expect_rejected(replace(base_scenario(), "gamma: 0.8", "gamma: 1.2"), "gamma", {"controller", "gamma = 1.2", "(0, 1)", "(5.39)"});
+}
+TEST(CliBadInput, MuCBelowMuR) {
+  expect_rejected(replace(base_scenario(), "mu_c: 75", "mu_c: 50"), "muc", {"mu_c = 50", "mu_r = 75", "Theorem 12"});
+}
+TEST(CliBadInput, NonPositiveWidth) {
+  expect_rejected(replace(base_scenario(), "eps_r: 0.007", "eps_r: -0.007"), "eps", {"eps_r = -0.007", "> 0", "(5.56)"});
+  expect_rejected(replace(base_scenario(), "eps_c: 0.007", "eps_c: 0"), "epsc", {"eps_c = 0", "(5.57)"});
+}
+TEST(CliBadInput, EtaMNotBelowMinEta) {
+  expect_rejected(replace(base_scenario(), "eta_m: 0.166", "eta_m: 0.17"), "etam", {"eta_m = 0.17", "b_c - eps_c", "(5.37)"});
+}
+TEST(CliBadInput, EtaDotMBelowComputedSup) {
+  expect_rejected(replace(base_scenario(), "eta_dot_M: 1.94", "eta_dot_M: 1.9"), "etadot", {"eta_dot_M = 1.9", "1.936", "(5.38)"});
+}
+TEST(CliBadInput, NotFiniteValue) {
+  expect_rejected(replace(base_scenario(), "beta: 5", "beta: .nan"), "nan", {"controller.beta", "finite"});
+  expect_rejected(replace(base_scenario(), "beta: 5", "beta: .inf"), "inf", {"controller.beta", "finite"});
+}
+TEST(CliBadInput, UnknownAndMissingKeys) {
+  expect_rejected(replace(base_scenario(), "mu_r: 75", "mu_rr: 75"), "unknown", {"controller.mu_rr", "unknown key"});
+  expect_rejected(replace(base_scenario(), "  mu_alpha: 35\n", ""), "missing", {"controller.mu_alpha", "missing key"});
+}
+TEST(CliBadInput, WaypointOutOfReach) {
+  expect_rejected(replace(base_scenario(), "x_m: -0.700", "x_m: -1.700"), "reach", {"waypoints[1]", "out of the arm's reach", "(5.149)"});
+}
+TEST(CliBadInput, PsiMBelowCertifiedLowerBound) {
+  expect_rejected(replace(base_scenario(), "Psi_M: 10", "Psi_M: 5"), "psi", {"Psi_M = 5", "6.85", "(5.156)"});
+}
+TEST(CliBadInput, PsiMInsideBracketRunsButIsNotCertified) {
+  const Result r = run_bounds(replace(base_scenario(), "Psi_M: 10", "Psi_M: 6.853"), "bracket");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("NOT certified"), std::string::npos) << r.output;
+}

@@ -20,8 +20,11 @@ CsmcInput input(double er, double ydot, double eta) { return {er, ydot, {eta, et
 TEST(CsmcLaws, SmoothedConstraintLawTendsToTrackingLawAsSigmaCGoesToZero) {   // Section 5.1.3
   const double gain = terminal_gain(kP, 0.4), ydot = 0.2;
   const double u_r = reaching_r(kP, core::sat(0.01 / kP.eps_r), 0.01, ydot, gain);
-  EXPECT_NEAR(reaching_c_smoothed(kP, +1, 1e-12, 0.5, ydot, gain, u_r), u_r, 1e-8);
-  EXPECT_GT(std::abs(reaching_c_smoothed(kP, +1, kP.eps_c, 0.5, ydot, gain, u_r) - u_r), 1.0);
+  // The jump is proportional to sigma_c / eps_c: at 1e-14 it is below 1e-9.
+  EXPECT_NEAR(reaching_c_smoothed(kP, +1, 1e-14, 0.5, ydot, gain, u_r), u_r, 1e-9);
+  // At the layer's edge u*_c = u*_r - k*_c with k*_c = (mu_c - mu_r)/(Gamma_m sqrt2) + |eta_dot|/Gamma_m
+  // (5.70) = 0.5 here (mu_c = mu_r, eta_dot = 0.5).
+  EXPECT_NEAR(u_r - reaching_c_smoothed(kP, +1, kP.eps_c, 0.5, ydot, gain, u_r), 0.5, 1e-9);
 }
 
 TEST(CsmcLaws, SmoothedConstraintLawEqualsIdealOutsideTheBoundaryLayer) {   // (5.52) = (5.54)
