@@ -65,6 +65,10 @@ nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& o) {
   const Scenario c = campaign_view(s);
   const ScenarioBounds bounds = compute_bounds(c);
   core::require_all(bounds.hypotheses);
+  return run_campaign(c, bounds, o);
+}
+
+nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, const CampaignOptions& o) {
 
   std::map<int, nlohmann::json> done;
   fs::path file;
@@ -136,7 +140,7 @@ nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& o) {
   }
   int counted = 0;
   for (const auto& [index, j] : done) counted += (o.shard_count == 1 || index % o.shard_count == o.shard_index);
-  return {{"scenario", s.name},
+  return {{"scenario", c.name},
           {"runs", counted},
           {"passed", passed},
           {"bound_violations", bound_violations},

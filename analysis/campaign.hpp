@@ -31,4 +31,8 @@ RunSetup draw_run(const Scenario& campaign, unsigned long long seed, int index);
 // assumption_violations, worst (per property), seed.
 nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& options);
 
+// The same on a campaign view (campaign_view(s)) whose bounds are already computed and hold.
+nlohmann::json run_campaign(const Scenario& campaign, const ScenarioBounds& bounds,
+                            const CampaignOptions& options);
+
 }  // namespace smcv::analysis

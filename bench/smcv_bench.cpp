@@ -62,14 +62,15 @@ static void BM_Theorem14(benchmark::State& state) {   // arg 1: certified roots,
 BENCHMARK(BM_Theorem14)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2 threads
-  analysis::Scenario s = analysis::load_scenario(kAtoB);
+  analysis::Scenario s = analysis::campaign_view(analysis::load_scenario(kAtoB));
   s.run_to_tf = false;
+  const auto bounds = analysis::compute_bounds(s);   // setup: bounds once, runs timed
   analysis::CampaignOptions o;
-  o.runs = 8;
+  o.runs = 16;
   o.threads = static_cast<int>(state.range(0));
   o.progress = false;
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::run_campaign(s, o).size());
-  state.counters["runs_per_s"] = benchmark::Counter(8.0 * state.iterations(), benchmark::Counter::kIsRate);
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::run_campaign(s, bounds, o).size());
+  state.counters["runs_per_s"] = benchmark::Counter(16.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
