@@ -141,6 +141,19 @@ json scenario_section(const Scenario& s, int runs, bool progress, const fs::path
                          {r.ydot_bound.value * deg, r.ydot_bound.lo * deg, r.ydot_bound.hi * deg}, th, "ydot_bound_deg_s", 1));
     }
   }
+  // The whole task: the moves run one after the other, each taking at most its slowest joint's tf.
+  core::Certified total{0, 0, 0};
+  double seen = 0;
+  for (std::size_t k = 0; k < b.segments.size(); ++k) {
+    const auto& j = b.segments[k].joints;
+    total.value += std::max(j[0].tf.value, j[1].tf.value);
+    total.lo += std::max(j[0].tf.lo, j[1].tf.lo);
+    total.hi += std::max(j[0].tf.hi, j[1].tf.hi);
+    if (k < nominal.segments.size()) seen += nominal.segments[k].reached_at_s - nominal.segments[k].start_s;
+  }
+  if (b.segments.size() > 1)
+    rows.push_back(row("whole task: sum of max_j tf over the moves", "s", total.value, total, s.thesis,
+                       "total_time_s", 1, seen));
   const auto& ed = b.segments[0].joints[0].eta_dot_sup;
   rows.push_back(row("sup |eta_dot_ci| (5.169)", "rad/s^2", ed.value, ed, s.thesis, "eta_dot_sup_rad_s2", 1));
   sec["comparison"] = rows;
