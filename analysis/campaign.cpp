@@ -122,8 +122,10 @@ nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, con
 
   nlohmann::json worst = nlohmann::json::object();
   int passed = 0, bound_violations = 0, assumption_violations = 0;
+  int counted = 0;
   for (const auto& [index, j] : done) {
-    if (index % o.shard_count != o.shard_index && o.shard_count > 1) continue;
+    if (index % o.shard_count != o.shard_index) continue;   // another shard's line (merged file)
+    ++counted;
     passed += j["passed"].get<bool>();
     assumption_violations += !j["assumptions_hold"].get<bool>();
     bool violated = false;
@@ -138,8 +140,6 @@ nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, con
     }
     bound_violations += violated;
   }
-  int counted = 0;
-  for (const auto& [index, j] : done) counted += (o.shard_count == 1 || index % o.shard_count == o.shard_index);
   return {{"scenario", c.name},
           {"runs", counted},
           {"passed", passed},

@@ -106,25 +106,12 @@ nlohmann::json to_json(const YAML::Node& n) {
   }
 }
 
-const std::set<std::string> kControllerKeys = {
-    "mu_r", "mu_c", "mu_alpha", "beta", "gamma", "eps_r", "eps_c", "eta_dot_M", "eta_m",
-    "Psi_M", "Gamma_m", "Gamma_M", "mu_e_fraction"};
-
 std::pair<controllers::CsmcParams, double> read_controller(const Node& n) {
-  n.allow(kControllerKeys);
+  std::set<std::string> keys = {"mu_e_fraction"};
+  for (const auto& field : controllers::kCsmcFields) keys.insert(field.first);
+  n.allow(keys);
   controllers::CsmcParams p;
-  p.mu_r = n.number("mu_r");
-  p.mu_c = n.number("mu_c");
-  p.mu_alpha = n.number("mu_alpha");
-  p.beta = n.number("beta");
-  p.gamma = n.number("gamma");
-  p.eps_r = n.number("eps_r");
-  p.eps_c = n.number("eps_c");
-  p.eta_dot_M = n.number("eta_dot_M");
-  p.eta_m = n.number("eta_m");
-  p.Psi_M = n.number("Psi_M");
-  p.Gamma_m = n.number("Gamma_m");
-  p.Gamma_M = n.number("Gamma_M");
+  for (const auto& [name, member] : controllers::kCsmcFields) p.*member = n.number(name);
   // Structural rules are checked here so that the message names the scenario field.
   for (const auto& h : controllers::check(p))
     if (!h.holds) throw InvalidParameter(fmt::format("{}: {} ({})", n.path(), h.detail, h.equation));

@@ -19,15 +19,11 @@ core::Hypothesis rule(const std::string& id, const std::string& eq, bool holds,
 
 std::vector<core::Hypothesis> check(const CsmcParams& p) {
   std::vector<core::Hypothesis> h;
-  const std::pair<const char*, double> fields[] = {
-      {"mu_r", p.mu_r},       {"mu_c", p.mu_c},           {"mu_alpha", p.mu_alpha},
-      {"beta", p.beta},       {"gamma", p.gamma},         {"eps_r", p.eps_r},
-      {"eps_c", p.eps_c},     {"eta_dot_M", p.eta_dot_M}, {"eta_m", p.eta_m},
-      {"Psi_M", p.Psi_M},     {"Gamma_m", p.Gamma_m},     {"Gamma_M", p.Gamma_M},
-      {"er_floor", p.er_floor}};
-  for (const auto& [name, v] : fields)
-    h.push_back(rule(std::string(name) + " finite", "(5.34)-(5.57)", std::isfinite(v),
-                     fmt::format("{} = {}, must be finite", name, v)));
+  for (const auto& [name, member] : kCsmcFields)
+    h.push_back(rule(std::string(name) + " finite", "(5.34)-(5.57)", std::isfinite(p.*member),
+                     fmt::format("{} = {}, must be finite", name, p.*member)));
+  h.push_back(rule("er_floor finite", "singular |er|^(gamma-1)", std::isfinite(p.er_floor),
+                   fmt::format("er_floor = {}, must be finite", p.er_floor)));
   auto positive = [&](const char* name, double v, const char* eq) {
     h.push_back(rule(std::string(name) + " > 0", eq, v > 0, fmt::format("{} = {}, must be > 0", name, v)));
   };

@@ -1,5 +1,7 @@
 #pragma once
 // Parameters of the constrained SMC of Section 5.1.3 (Algorithms 2 and 3), Table 5.3 names.
+#include <array>
+#include <utility>
 #include <vector>
 
 #include "core/records.hpp"
@@ -23,6 +25,16 @@ struct CsmcParams {
   // max(|er|, er_floor). With gamma = 0.8 and er_floor = 1e-12 rad the factor is at most 251.
   double er_floor = 1e-12;
 };
+
+// The user-set fields by their Table 5.3 names: scenario keys, finiteness checks and messages
+// all read this one list.
+inline constexpr std::array<std::pair<const char*, double CsmcParams::*>, 12> kCsmcFields{{
+    {"mu_r", &CsmcParams::mu_r},           {"mu_c", &CsmcParams::mu_c},
+    {"mu_alpha", &CsmcParams::mu_alpha},   {"beta", &CsmcParams::beta},
+    {"gamma", &CsmcParams::gamma},         {"eps_r", &CsmcParams::eps_r},
+    {"eps_c", &CsmcParams::eps_c},         {"eta_dot_M", &CsmcParams::eta_dot_M},
+    {"eta_m", &CsmcParams::eta_m},         {"Psi_M", &CsmcParams::Psi_M},
+    {"Gamma_m", &CsmcParams::Gamma_m},     {"Gamma_M", &CsmcParams::Gamma_M}}};
 
 // alpha of (5.41).
 inline double alpha(const CsmcParams& p) { return p.eta_dot_M / p.eta_m + p.mu_alpha; }
