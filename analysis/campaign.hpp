@@ -9,6 +9,7 @@
 
 #include "analysis/robot_bounds.hpp"
 #include "analysis/robot_simulation.hpp"
+#include "analysis/safety_simulation.hpp"
 #include "analysis/scenario.hpp"
 
 namespace smcv::analysis {
@@ -34,5 +35,12 @@ nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& options);
 // The same on a campaign view (campaign_view(s)) whose bounds are already computed and hold.
 nlohmann::json run_campaign(const Scenario& campaign, const ScenarioBounds& bounds,
                             const CampaignOptions& options);
+
+// Safety scenarios: run k draws payload and friction as above, and an obstacle plan whose kind
+// cycles through safety.campaign_paths. The summary adds collisions (runs with a contact),
+// collisions_above_bound, worst_collision_speed_m_s and a per-obstacle-kind table.
+SafetyRunSetup draw_safety_run(const Scenario& campaign, unsigned long long seed, int index);
+nlohmann::json run_safety_campaign(const Scenario& campaign, const SafetyScenarioBounds& bounds,
+                                   const CampaignOptions& options);
 
 }  // namespace smcv::analysis

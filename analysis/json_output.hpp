@@ -4,6 +4,7 @@
 
 #include "analysis/robot_bounds.hpp"
 #include "analysis/robot_simulation.hpp"
+#include "analysis/safety_simulation.hpp"
 #include "analysis/scenario.hpp"
 
 namespace smcv::analysis {
@@ -14,5 +15,10 @@ nlohmann::json certified_json(const core::Certified& c);
 nlohmann::json bounds_json(const Scenario& s, const ScenarioBounds& b);
 // `simulate` output: segments, worst_constraint_margin_rad_s, verdicts.
 nlohmann::json run_json(const RunResult& r);
+nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts);
+nlohmann::json psi_json(const Scenario& s, const proofs_check::PsiBracket& psi);
+// Safety scenarios (issue 3): `bounds` output with the `safety` object, and one run.
+nlohmann::json safety_bounds_json(const Scenario& s, const SafetyScenarioBounds& b);
+nlohmann::json safety_run_json(const SafetyRunResult& r);
 
 }  // namespace smcv::analysis

@@ -35,6 +35,16 @@ ScenarioBounds compute_bounds(const Scenario& s) {
     }
   }
 
+  PsiCheck psi = psi_check(s, s.bound.max_value());
+  out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
+  out.psi = psi.bracket;
+  out.psi_box = psi.box;
+  out.psi_certified = psi.certified;
+  return out;
+}
+
+PsiCheck psi_check(const Scenario& s, double qdot_max) {
+  PsiCheck out;
   for (int j = 0; j < 2; ++j) {
     const double g_m = s.joints[j].Gamma_m, g_M = s.joints[j].Gamma_M;
     out.hypotheses.push_back({fmt::format("joint {}: Gamma_m <= Gamma_j = 1 <= Gamma_M", j + 1),
@@ -43,21 +53,21 @@ ScenarioBounds compute_bounds(const Scenario& s) {
   }
   // Operating box of sup |Psi_j|: any configuration, |q'_j| within the largest bound (Theorem 8),
   // the payload and friction ranges of the scenario and its campaign.
-  out.psi_box.qdot_max = s.bound.max_value();
-  out.psi_box.mass_kg = {std::min(0.0, s.payload_range[0]), std::max(s.payload_kg, s.payload_range[1])};
-  out.psi_box.fv = {std::min(s.robot.fv, s.fv_range[0]), std::max(s.robot.fv, s.fv_range[1])};
-  out.psi_box.fs = {std::min(s.robot.fs, s.fs_range[0]), std::max(s.robot.fs, s.fs_range[1])};
-  out.psi = proofs_check::psi_bracket(s.robot, out.psi_box);
-  out.psi_certified = true;
+  out.box.qdot_max = qdot_max;
+  out.box.mass_kg = {std::min(0.0, s.payload_range[0]), std::max(s.payload_kg, s.payload_range[1])};
+  out.box.fv = {std::min(s.robot.fv, s.fv_range[0]), std::max(s.robot.fv, s.fv_range[1])};
+  out.box.fs = {std::min(s.robot.fs, s.fs_range[0]), std::max(s.robot.fs, s.fs_range[1])};
+  out.bracket = proofs_check::psi_bracket(s.robot, out.box);
+  out.certified = true;
   for (int j = 0; j < 2; ++j) {
     const double assumed = s.joints[j].Psi_M;
-    out.psi_certified &= assumed >= out.psi.upper[j];
+    out.certified &= assumed >= out.bracket.upper[j];
     out.hypotheses.push_back(
         {fmt::format("joint {}: Psi_M >= sup |Psi_j| (lower end of the bracket)", j + 1),
-         "(5.34), (5.156)", assumed >= out.psi.lower[j],
+         "(5.34), (5.156)", assumed >= out.bracket.lower[j],
          fmt::format("Psi_M = {} must be >= {:.6g} = |Psi_{}| attained at the Ipopt maximizer; "
                      "certified sup <= {:.6g}",
-                     assumed, out.psi.lower[j], j + 1, out.psi.upper[j])});
+                     assumed, out.bracket.lower[j], j + 1, out.bracket.upper[j])});
   }
   return out;
 }

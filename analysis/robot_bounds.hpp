@@ -28,4 +28,14 @@ struct ScenarioBounds {
 
 ScenarioBounds compute_bounds(const Scenario& s);
 
+// The applicability of Psi_M (5.34), (5.156) and Gamma (5.157) for the scenario's payload and
+// friction ranges with |q_j'| <= qdot_max (the largest constraint bound).
+struct PsiCheck {
+  std::vector<core::Hypothesis> hypotheses;
+  proofs_check::PsiBracket bracket;
+  proofs_check::OperatingBox box;
+  bool certified = false;
+};
+PsiCheck psi_check(const Scenario& s, double qdot_max);
+
 }  // namespace smcv::analysis

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "controllers/csmc_laws.hpp"
+#include "analysis/monitor.hpp"
 #include "controllers/robot_csmc.hpp"
 
 namespace smcv::analysis {
@@ -19,18 +20,6 @@ using core::Verdict;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Worst margins of one property over a run; margin = bound - value (>= 0 holds).
-struct Worst {
-  double margin = kInf;
-  double time = 0;
-  double tolerance = 0;
-  bool seen = false;
-  void update(double m, double t) {
-    seen = true;
-    if (m < margin) margin = m, time = t;
-  }
-};
 
 struct Plant {
   Vec2 q, qd;
@@ -167,17 +156,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   out.worst_constraint_margin = constraint.margin;
 
   auto verdict = [&](const char* name, const Worst& w) {
-    Verdict v{name, Outcome::kNotApplicable, w.margin, w.tolerance, w.time, ""};
-    if (!w.seen) {
-      v.margin = 0;
-      v.detail = "not reached in the simulated horizon";
-    } else if (!out.assumptions_hold) {
-      v.outcome = Outcome::kAssumptionViolated;
-      v.detail = assumption_detail;
-    } else {
-      v.outcome = w.margin >= -w.tolerance ? Outcome::kHolds : Outcome::kViolated;
-    }
-    return v;
+    return analysis::verdict(name, w, out.assumptions_hold, assumption_detail);
   };
   out.verdicts = {verdict("constraints -l_c2 <= q' <= l_c1 (5.62)", constraint),
                   verdict("|sigma_r| <= eps_r + eps_c,M after t0 + tau1 (5.95)", sigma_domain),

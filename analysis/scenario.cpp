@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "controllers/safety_geometry.hpp"
 #include "core/errors.hpp"
 #include "core/math.hpp"
 
@@ -126,6 +127,81 @@ void non_negative(const std::string& field, double v) {
   if (!(v >= 0)) throw InvalidParameter(field, v, "must be >= 0", "scenario format");
 }
 
+void read_constraints(const Node& c, Scenario& s) {
+  c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
+  s.bound.a_c = c.number("a_c");
+  s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
+  s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
+  non_negative("constraints.a_c", s.bound.a_c);
+  if (!(s.bound.b_c > 0))
+    throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
+  if (!(s.bound.b_c <= s.bound.c_c))
+    throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
+}
+
+void positive(const std::string& field, double v, const char* eq) {
+  if (!(v > 0)) throw InvalidParameter(field, v, "must be > 0", eq);
+}
+
+SafetySpec read_safety(const Node& n, const Scenario& s) {
+  n.allow({"contour_graph", "b_m", "obstacle", "campaign_paths", "max_time_s"});
+  SafetySpec f;
+  const Node g = n.child("contour_graph");
+  g.allow({"l_high_deg_s", "l_low_deg_s", "m"});
+  f.graph.l_high = core::deg2rad(g.number("l_high_deg_s"));
+  f.graph.l_low = core::deg2rad(g.number("l_low_deg_s"));
+  f.graph.m = g.number("m");
+  positive("safety.contour_graph.l_high_deg_s", g.number("l_high_deg_s"), "(5.198)");
+  positive("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"), "(5.198)");
+  positive("safety.contour_graph.m", f.graph.m, "(5.198)");
+  if (!(f.graph.l_low <= f.graph.l_high))
+    throw InvalidParameter("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"),
+                           "must be <= l_high_deg_s", "(5.198)");
+  f.b = n.number("b_m");
+  positive("safety.b_m", f.b, "(5.197)");
+  f.graph.disk_radius = s.robot.d1 + s.robot.d2 + f.b;
+  f.max_time_s = n.number_or("max_time_s", f.max_time_s);
+  positive("safety.max_time_s", f.max_time_s, "simulation");
+
+  const Node o = n.child("obstacle");
+  o.allow({"radius_m", "v_max_m_s", "start_m", "path"});
+  f.ro = o.number("radius_m");
+  positive("safety.obstacle.radius_m", f.ro, "(5.194)");
+  f.v_max = o.number("v_max_m_s");
+  positive("safety.obstacle.v_max_m_s", f.v_max, "(5.196)");
+  const auto start = o.pair("start_m");
+  f.obstacle_start = core::Vec2(start[0], start[1]);
+  const Node path = o.child("path");
+  if (!path.raw().IsSequence() || path.raw().size() < 1)
+    throw InvalidParameter("safety.obstacle.path: must list at least one leg");
+  for (std::size_t i = 0; i < path.raw().size(); ++i) {
+    const std::string at = fmt::format("safety.obstacle.path[{}]", i);
+    const Node leg(path.raw()[i], at);
+    leg.allow({"x_m", "y_m", "speed_m_s", "dwell_s"});
+    ObstacleLeg l{{leg.number("x_m"), leg.number("y_m")}, leg.number("speed_m_s"), leg.number_or("dwell_s", 0)};
+    if (!(l.speed > 0 && l.speed <= f.v_max))
+      throw InvalidParameter(at + ".speed_m_s", l.speed,
+                             fmt::format("must lie in (0, v_max_m_s = {}]", f.v_max), "(5.196)");
+    non_negative(at + ".dwell_s", l.dwell_s);
+    f.path.push_back(l);
+  }
+  f.campaign_paths = {"pursuit", "random_waypoints", "along_link", "scripted"};
+  if (n.has("campaign_paths")) {
+    f.campaign_paths.clear();
+    const Node kinds = n.child("campaign_paths");
+    if (!kinds.raw().IsSequence() || kinds.raw().size() < 1)
+      throw InvalidParameter("safety.campaign_paths: must list at least one path kind");
+    for (const auto& k : kinds.raw()) {
+      const auto kind = k.as<std::string>();
+      if (kind != "pursuit" && kind != "random_waypoints" && kind != "along_link" && kind != "scripted")
+        throw InvalidParameter(fmt::format(
+            "safety.campaign_paths: '{}' must be one of pursuit, random_waypoints, along_link, scripted", kind));
+      f.campaign_paths.push_back(kind);
+    }
+  }
+  return f;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -137,7 +213,7 @@ Scenario load_scenario(const std::string& path) {
   }
   const Node top(root, "");
   top.allow({"name", "description", "robot", "waypoints", "payload", "constraints", "controller",
-             "initial", "simulation", "campaign", "thesis"});
+             "initial", "simulation", "campaign", "thesis", "safety"});
   Scenario s;
   s.name = top.text("name");
   if (top.has("description")) s.description = top.text("description");
@@ -158,9 +234,12 @@ Scenario load_scenario(const std::string& path) {
     throw InvalidParameter("waypoints: must list at least two waypoints");
   for (std::size_t i = 0; i < wps.raw().size(); ++i) {
     const Node w(wps.raw()[i], fmt::format("waypoints[{}]", i));
-    w.allow({"name", "x_m", "y_m"});
+    w.allow({"name", "x_m", "y_m", "q2_branch"});
     Waypoint wp{w.text("name"), {w.number("x_m"), w.number("y_m")}, {}};
-    const auto q = plants::inverse_kinematics(s.robot, wp.xy);
+    const std::string branch = w.has("q2_branch") ? w.text("q2_branch") : "negative";
+    if (branch != "negative" && branch != "positive")
+      throw InvalidParameter(fmt::format("waypoints[{}].q2_branch: '{}' must be negative or positive", i, branch));
+    const auto q = plants::inverse_kinematics(s.robot, wp.xy, branch == "positive");
     if (!q)
       throw InvalidParameter(fmt::format(
           "waypoints[{}] ({}): ({}, {}) m is out of the arm's reach: |p| = {:.4f} m must lie in "
@@ -183,17 +262,13 @@ Scenario load_scenario(const std::string& path) {
   }
   s.payload_range = {s.payload_kg, s.payload_kg};
 
-  const Node c = top.child("constraints");
-  c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
-  s.bound.a_c = c.number("a_c");
-  s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
-  s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
-  non_negative("constraints.a_c", s.bound.a_c);
-  if (!(s.bound.b_c > 0))
-    throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
-  if (!(s.bound.b_c <= s.bound.c_c))
-    throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
-
+  if (top.has("safety")) {
+    if (top.has("constraints"))
+      throw InvalidParameter("constraints: a safety scenario takes its bounds from safety.contour_graph (5.198)");
+    s.safety = read_safety(top.child("safety"), s);
+  } else {
+    read_constraints(top.child("constraints"), s);
+  }
   const Node ctrl = top.child("controller");
   if (ctrl.raw().IsSequence()) {
     if (ctrl.raw().size() != 2) throw InvalidParameter("controller: a list needs one block per joint (2)");
@@ -250,6 +325,15 @@ Scenario load_scenario(const std::string& path) {
     s.seed = static_cast<unsigned long long>(m.number_or("seed", 1));
   }
   if (top.has("thesis")) s.thesis = to_json(root["thesis"]);
+  if (s.safety) {
+    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, s.waypoints[0].q);
+    const double d = controllers::distance_to_robot(links, s.safety->obstacle_start);
+    if (!(d > s.safety->b))
+      throw InvalidParameter("safety.obstacle.start_m", d,
+                             fmt::format("distance to the robot at {} must exceed b = {} m: p_oc(t0) "
+                                         "must lie outside the stop zone", s.waypoints[0].name, s.safety->b),
+                             "Algorithm 4");
+  }
   return s;
 }
 

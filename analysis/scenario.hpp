@@ -4,12 +4,14 @@
 // campaign settings, and the thesis's values for comparison. Unknown or missing keys, NaN,
 // non-positive widths and unreachable waypoints throw core::InvalidParameter.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "controllers/constraint_bounds.hpp"
+#include "controllers/contour_graph.hpp"
 #include "controllers/csmc_params.hpp"
 #include "core/types.hpp"
 #include "plants/two_link_robot.hpp"
@@ -23,6 +25,26 @@ struct Waypoint {
 };
 
 using Range = std::array<double, 2>;
+
+// One leg of a scripted obstacle path: straight to `to` at `speed`, then `dwell_s` at rest.
+struct ObstacleLeg {
+  core::Vec2 to;
+  double speed = 0;     // [m/s], <= v_oc,M (5.196)
+  double dwell_s = 0;
+};
+
+// The safety concept of Section 5.2 (the `safety:` block): it replaces the quadratic bound
+// (5.151) by the contour graph (5.198).
+struct SafetySpec {
+  controllers::ContourGraph graph;   // disk_radius = d1 + d2 + b (5.197)
+  double b = 0;                      // stop-zone size [m]
+  double ro = 0;                     // obstacle radius [m], (5.194)
+  double v_max = 0;                  // v_oc,M [m/s], (5.196)
+  core::Vec2 obstacle_start = core::Vec2::Zero();
+  std::vector<ObstacleLeg> path;     // the scripted path of the nominal run
+  std::vector<std::string> campaign_paths;   // kinds drawn by campaigns
+  double max_time_s = 60;            // a run ends at the latest here
+};
 
 struct Scenario {
   std::string name;
@@ -46,6 +68,7 @@ struct Scenario {
   double q0_perturb = 0;                        // [rad], added to the initial box
   unsigned long long seed = 1;
   nlohmann::json thesis;                        // the thesis's values, for the report only
+  std::optional<SafetySpec> safety;             // Section 5.2 scenarios
 };
 
 Scenario load_scenario(const std::string& path);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <numbers>
 
 #include "core/math.hpp"
 
@@ -54,13 +55,13 @@ Vec2 forward_kinematics(const TwoLinkParams& p, const Vec2& q) {
           p.d1 * std::sin(q(0)) + p.d2 * std::sin(q(0) + q(1))};
 }
 
-std::optional<Vec2> inverse_kinematics(const TwoLinkParams& p, const Vec2& xy) {
+std::optional<Vec2> inverse_kinematics(const TwoLinkParams& p, const Vec2& xy, bool q2_positive) {
   const double c2 = (xy.squaredNorm() - p.d1 * p.d1 - p.d2 * p.d2) / (2.0 * p.d1 * p.d2);
   if (!(c2 >= -1.0 && c2 <= 1.0)) return std::nullopt;
-  const double q2 = -std::acos(c2);
+  const double q2 = q2_positive ? std::acos(c2) : -std::acos(c2);
   const double q1 =
       std::atan2(xy(1), xy(0)) - std::atan2(p.d2 * std::sin(q2), p.d1 + p.d2 * std::cos(q2));
-  return Vec2(q1, q2);
+  return Vec2(std::remainder(q1, 2.0 * std::numbers::pi), q2);   // q1 in [-pi, pi] like Tables 5.2, 5.4
 }
 
 }  // namespace smcv::plants

@@ -49,7 +49,9 @@ double energy(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd)
 // End-effector position (5.149).
 core::Vec2 forward_kinematics(const TwoLinkParams& p, const core::Vec2& q);
 
-// Joint angles reaching `xy`, on the branch q2 <= 0 used by Table 5.2; empty when out of reach.
-std::optional<core::Vec2> inverse_kinematics(const TwoLinkParams& p, const core::Vec2& xy);
+// Joint angles reaching `xy`, on the branch q2 <= 0 used by Table 5.2 (or q2 >= 0, which Table 5.4
+// uses for WP-B); empty when out of reach.
+std::optional<core::Vec2> inverse_kinematics(const TwoLinkParams& p, const core::Vec2& xy,
+                                             bool q2_positive = false);
 
 }  // namespace smcv::plants

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/records.hpp"
+
 namespace smcv::proofs_check {
 
 namespace bi = boost::numeric::interval_lib;
@@ -45,5 +47,10 @@ inline Interval sin_enc(const Interval& x) {
 }
 
 inline Interval sqrt2_enc() { return boost::numeric::sqrt(Interval(2.0)); }
+
+// A double value with its enclosure, the enclosure widened to contain the value.
+inline core::Certified certified(double value, const Interval& enc) {
+  return {value, std::min(enc.lower(), value), std::max(enc.upper(), value)};
+}
 
 }  // namespace smcv::proofs_check

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -37,8 +38,45 @@ void require(const std::vector<core::Hypothesis>& hs) {
   core::require_all(hs);
 }
 
-int cmd_bounds(const std::string& path, const std::string& json) {
+// Safety scenarios: every hypothesis is required; with --allow-unsafe the stop-zone size
+// condition (5.228) may fail (the negative control), loudly.
+void require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) {
+  std::vector<core::Hypothesis> required;
+  for (const auto& h : hs) {
+    if (allow_unsafe && h.equation == std::string("(5.228)")) {
+      if (!h.holds)
+        std::cerr << fmt::format("smcverify: --allow-unsafe: {} {} does not hold ({}); Theorem 20 does "
+                                 "not apply, runs are reported as assumption violated\n", h.id, h.equation, h.detail);
+      continue;
+    }
+    required.push_back(h);
+  }
+  require(required);
+}
+
+int cmd_safety_bounds(const analysis::Scenario& s, const std::string& json, bool allow_unsafe) {
+  const auto b = analysis::compute_safety_bounds(s);
+  if (!json.empty()) write_json(analysis::safety_bounds_json(s, b), json);
+  require_safety(b.hypotheses, allow_unsafe);
+  if (json == "-") return 0;
+  const auto& t = b.theorem;
+  const double deg = 180 / std::numbers::pi;
+  std::cout << fmt::format(
+      "q'_M {:.6g} deg/s (5.230)  speed at collision <= {:.6g} m/s (5.229)\n"
+      "tau {:.6g} s (5.232), {:.6g} s (5.244)  b required {:.6g} m (5.228), b = {} m\n"
+      "er_M {:.6g} deg (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
+      t.qdot_M.value * deg, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
+      s.safety->b, t.er_M.value * deg, t.v_max_admissible, t.v_max_binding);
+  for (int j = 0; j < 2; ++j)
+    std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
+                             b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
+                             b.psi_certified ? "" : " (applicability NOT certified)");
+  return 0;
+}
+
+int cmd_bounds(const std::string& path, const std::string& json, bool allow_unsafe) {
   const auto s = analysis::load_scenario(path);
+  if (s.safety) return cmd_safety_bounds(s, json, allow_unsafe);
   const auto b = analysis::compute_bounds(s);
   if (!json.empty()) write_json(analysis::bounds_json(s, b), json);
   require(b.hypotheses);
@@ -60,8 +98,26 @@ int cmd_bounds(const std::string& path, const std::string& json) {
   return 0;
 }
 
-int cmd_simulate(const std::string& path, const std::string& json, const std::string& csv) {
+int cmd_safety_simulate(const analysis::Scenario& s, const std::string& json, const std::string& csv,
+                        bool allow_unsafe) {
+  const auto b = analysis::compute_safety_bounds(s);
+  require_safety(b.hypotheses, allow_unsafe);
+  const auto r = analysis::simulate_safety(s, b, analysis::nominal_safety_setup(s), csv.empty() ? 0 : 20);
+  if (!csv.empty()) analysis::write_safety_trace_csv(r, csv);
+  if (!json.empty()) write_json(analysis::safety_run_json(r), json);
+  if (json != "-") {
+    for (const auto& v : r.verdicts)
+      std::cout << fmt::format("{:<75} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
+                               core::to_string(v.outcome), v.margin, v.tolerance);
+    std::cout << fmt::format("collision: {}, worst speed {:.4g} m/s; longest stay in S {:.3f} s; end {:.3f} s\n",
+                             r.collided ? "yes" : "no", r.worst_collision_speed, r.longest_stay_s, r.end_s);
+  }
+  return r.passed() ? 0 : 1;
+}
+
+int cmd_simulate(const std::string& path, const std::string& json, const std::string& csv, bool allow_unsafe) {
   const auto s = analysis::load_scenario(path);
+  if (s.safety) return cmd_safety_simulate(s, json, csv, allow_unsafe);
   const auto b = analysis::compute_bounds(s);
   require(b.hypotheses);
   const auto r = analysis::simulate(s, b, analysis::nominal_setup(s), csv.empty() ? 0 : 10);
@@ -75,7 +131,7 @@ int cmd_simulate(const std::string& path, const std::string& json, const std::st
 }
 
 int cmd_verify(const std::string& path, analysis::CampaignOptions o, const std::string& json,
-               const std::string& shard) {
+               const std::string& shard, bool allow_unsafe) {
   if (!shard.empty()) {
     int k = 0, n = 0;
     if (std::sscanf(shard.c_str(), "%d/%d", &k, &n) != 2)
@@ -84,7 +140,15 @@ int cmd_verify(const std::string& path, analysis::CampaignOptions o, const std::
     o.shard_count = n;
   }
   const auto s = analysis::load_scenario(path);
-  const auto summary = analysis::run_campaign(s, o);
+  nlohmann::json summary;
+  if (s.safety) {
+    const auto c = analysis::campaign_view(s);
+    const auto b = analysis::compute_safety_bounds(c);
+    require_safety(b.hypotheses, allow_unsafe);
+    summary = analysis::run_safety_campaign(c, b, o);
+  } else {
+    summary = analysis::run_campaign(s, o);
+  }
   if (!json.empty()) write_json(summary, json);
   if (!o.out_dir.empty()) write_json(summary, o.out_dir + "/summary.json");
   if (json != "-")
@@ -92,7 +156,13 @@ int cmd_verify(const std::string& path, analysis::CampaignOptions o, const std::
                              summary["runs"].get<int>(), summary["passed"].get<int>(),
                              summary["bound_violations"].get<int>(),
                              summary["assumption_violations"].get<int>());
-  return summary["bound_violations"].get<int>() == 0 ? 0 : 1;
+  if (s.safety && json != "-")
+    std::cout << fmt::format("{} runs with a collision, {} above the bound {:.4g} m/s; worst collision speed {:.4g} m/s\n",
+                             summary["collisions"].get<int>(), summary["collisions_above_bound"].get<int>(),
+                             summary["v_collision_bound_m_s"].get<double>(),
+                             summary["worst_collision_speed_m_s"].get<double>());
+  const bool above = s.safety && summary["collisions_above_bound"].get<int>() > 0;
+  return summary["bound_violations"].get<int>() == 0 && !above ? 0 : 1;
 }
 
 }  // namespace
@@ -103,17 +173,20 @@ int main(int argc, char** argv) {
   std::string scenario, json, csv, out_dir = "out/report", shard;
   std::vector<std::string> scenarios;
   analysis::CampaignOptions campaign;
-  bool quiet = false;
+  bool quiet = false, allow_unsafe = false;
+  const char* unsafe_help = "safety scenarios: run although b violates (5.228) (negative control)";
   int report_runs = 32;
 
   auto* bounds = app.add_subcommand("bounds", "theorem bounds only, no simulation");
   bounds->add_option("scenario", scenario, "scenario YAML")->required();
   bounds->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
+  bounds->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
 
   auto* simulate = app.add_subcommand("simulate", "one run, its trace and its verdicts");
   simulate->add_option("scenario", scenario, "scenario YAML")->required();
   simulate->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
   simulate->add_option("--csv", csv, "write the trace as CSV");
+  simulate->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
 
   auto* verify = app.add_subcommand("verify", "Monte-Carlo campaign against the bounds");
   verify->add_option("scenario", scenario, "scenario YAML")->required();
@@ -125,6 +198,7 @@ int main(int argc, char** argv) {
   verify->add_flag("--resume", campaign.resume, "keep finished runs of DIR/runs.jsonl");
   verify->add_option("--json", json, "write the summary JSON to FILE ('-' for stdout)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
+  verify->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
@@ -134,11 +208,11 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*bounds) return cmd_bounds(scenario, json);
-    if (*simulate) return cmd_simulate(scenario, json, csv);
+    if (*bounds) return cmd_bounds(scenario, json, allow_unsafe);
+    if (*simulate) return cmd_simulate(scenario, json, csv, allow_unsafe);
     if (*verify) {
       campaign.progress = !quiet;
-      return cmd_verify(scenario, campaign, json, shard);
+      return cmd_verify(scenario, campaign, json, shard, allow_unsafe);
     }
     if (*report) return analysis::write_report(scenarios, out_dir, report_runs, !quiet);
   } catch (const core::InvalidParameter& e) {

@@ -1,0 +1,47 @@
+// Theorems 19-20 on Proposition 21 (Table 5.5), recomputed; the thesis's printed values beside them.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "core/math.hpp"
+#include "proofs_check/safety_bounds.hpp"
+
+using namespace smcv;
+
+namespace {
+// Table 5.5 and Section 5.2.2.
+proofs_check::SafetyProblem prop21() {
+  proofs_check::SafetyProblem pr;
+  controllers::CsmcParams p;
+  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
+  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17, p.Psi_M = 10, p.Gamma_m = 1, p.Gamma_M = 1;
+  pr.joints = {p, p};
+  pr.mu_e = {p.eta_m * std::numbers::sqrt2 / 50, p.eta_m * std::numbers::sqrt2 / 50};   // Prop. 21
+  pr.graph = {core::deg2rad(30), core::deg2rad(10), 0.15, 0.6 + 0.4 + 1.75};
+  return pr;
+}
+}  // namespace
+
+TEST(Theorem20, Proposition21Recomputed) {
+  const auto r = proofs_check::theorem20(prop21());
+  for (const auto& h : r.hypotheses) EXPECT_TRUE(h.holds) << h.id << ": " << h.detail;
+  // (5.268): q'_M = 2 eps_r + 2 eps_c + mu_e / sqrt2 = 0.004 + 0.0034 rad/s = 0.424 deg/s.
+  EXPECT_NEAR(r.qdot_M.value, 0.004 + 0.17 / 50, 1e-15);
+  EXPECT_NEAR(core::rad2deg(r.qdot_M.value), 0.424, 5e-4);
+  // (5.269): q'_M (d1 + 2 d2) = 0.0104 m/s.
+  EXPECT_NEAR(r.v_collision.value, 0.0074 * 1.4, 1e-15);
+  // (5.233): tau1 = (l_low - 0.002) / min(10 / sqrt2, 25 * 0.17).
+  EXPECT_NEAR(r.joints[0].tau1.value, (core::deg2rad(10) - 0.002) / 4.25, 1e-15);
+  // Root of (5.235) / (5.236) solve their equations.
+  const double alpha = 0.16 / 0.17 + 25;
+  auto lhs = [&](double e) { return alpha * e + 5 * std::pow(e, 0.7); };
+  EXPECT_NEAR(lhs(r.er_M.value), 0.002 + 0.0034, 1e-14);
+  EXPECT_NEAR(lhs(r.joints[0].er_M_star.value), 0.002 + core::deg2rad(10), 1e-14);
+  std::printf("q'_M %.6g deg/s, v %.6g m/s, tau %.6g s (proof %.6g), b_req %.6g m, er_M %.6g deg, "
+              "v_max(b) %.6g m/s by %s, (5.262) sup in [%.12g, %.12g] (%d boxes)\n",
+              core::rad2deg(r.qdot_M.value), r.v_collision.value, r.tau.value, r.tau_proof.value,
+              r.b_required.value, core::rad2deg(r.er_M.value), r.v_max_admissible, r.v_max_binding,
+              r.point_speed.lower, r.point_speed.upper, r.point_speed.boxes);
+}
