@@ -202,7 +202,27 @@ SafetySpec read_safety(const Node& n, const Scenario& s) {
   return f;
 }
 
+// Algorithm 4 assumes p_oc(t0) outside S.
+void check_obstacle_start(const Scenario& s) {
+  const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, s.waypoints[0].q);
+  const double d = controllers::distance_to_robot(links, s.safety->obstacle_start);
+  if (!(d > s.safety->b))
+    throw InvalidParameter("safety.obstacle.start_m", d,
+                           fmt::format("distance to the robot at {} must exceed b = {} m: p_oc(t0) "
+                                       "must lie outside the stop zone", s.waypoints[0].name, s.safety->b),
+                           "Algorithm 4");
+}
+
 }  // namespace
+
+Scenario with_stop_zone_size(Scenario s, double b) {
+  if (!s.safety) throw InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
+  positive("--b-m", b, "(5.197)");
+  s.safety->b = b;
+  s.safety->graph.disk_radius = s.robot.d1 + s.robot.d2 + b;
+  check_obstacle_start(s);
+  return s;
+}
 
 Scenario load_scenario(const std::string& path) {
   YAML::Node root;
@@ -325,15 +345,7 @@ Scenario load_scenario(const std::string& path) {
     s.seed = static_cast<unsigned long long>(m.number_or("seed", 1));
   }
   if (top.has("thesis")) s.thesis = to_json(root["thesis"]);
-  if (s.safety) {
-    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, s.waypoints[0].q);
-    const double d = controllers::distance_to_robot(links, s.safety->obstacle_start);
-    if (!(d > s.safety->b))
-      throw InvalidParameter("safety.obstacle.start_m", d,
-                             fmt::format("distance to the robot at {} must exceed b = {} m: p_oc(t0) "
-                                         "must lie outside the stop zone", s.waypoints[0].name, s.safety->b),
-                             "Algorithm 4");
-  }
+  if (s.safety) check_obstacle_start(s);
   return s;
 }
 

@@ -73,6 +73,9 @@ struct Scenario {
 
 Scenario load_scenario(const std::string& path);
 
+// A safety scenario with another stop-zone size b (the safety disk follows, (5.197)).
+Scenario with_stop_zone_size(Scenario s, double b);
+
 // The scenario as a campaign sees it: initial box widened by the perturbation.
 Scenario campaign_view(const Scenario& s);
 

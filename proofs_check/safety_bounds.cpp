@@ -160,7 +160,7 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
   r.b_required_proof = b_for(r.tau_proof);
   r.b_sufficient = pr.b >= r.b_required.hi;
   add("b >= (v_oc,M + l_low (d1 + 2 d2)) tau + r_o", "(5.228)", r.b_sufficient,
-      fmt::format("b = {} m, required {:.6g} m (certified <= {:.6g}) with tau = {:.6g} s of (5.232)",
+      fmt::format("safety.b_m = {} m must be >= {:.6g} m (certified <= {:.6g}) with tau = {:.6g} s of (5.232)",
                   pr.b, r.b_required.value, r.b_required.hi, r.tau.value));
   // The largest v_oc,M this b admits: (5.228) solved for v_oc,M, and (5.220) (strict).
   const double from_b = (pr.b - pr.ro) / r.tau.hi - g.l_low * reach;

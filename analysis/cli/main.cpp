@@ -74,8 +74,14 @@ int cmd_safety_bounds(const analysis::Scenario& s, const std::string& json, bool
   return 0;
 }
 
-int cmd_bounds(const std::string& path, const std::string& json, bool allow_unsafe) {
-  const auto s = analysis::load_scenario(path);
+// The scenario, with the stop-zone size overridden by --b-m when given (> 0).
+analysis::Scenario load(const std::string& path, double b_override) {
+  auto s = analysis::load_scenario(path);
+  return b_override != 0 ? analysis::with_stop_zone_size(s, b_override) : s;
+}
+
+int cmd_bounds(const std::string& path, double b_m, const std::string& json, bool allow_unsafe) {
+  const auto s = load(path, b_m);
   if (s.safety) return cmd_safety_bounds(s, json, allow_unsafe);
   const auto b = analysis::compute_bounds(s);
   if (!json.empty()) write_json(analysis::bounds_json(s, b), json);
@@ -115,8 +121,9 @@ int cmd_safety_simulate(const analysis::Scenario& s, const std::string& json, co
   return r.passed() ? 0 : 1;
 }
 
-int cmd_simulate(const std::string& path, const std::string& json, const std::string& csv, bool allow_unsafe) {
-  const auto s = analysis::load_scenario(path);
+int cmd_simulate(const std::string& path, double b_m, const std::string& json, const std::string& csv,
+                 bool allow_unsafe) {
+  const auto s = load(path, b_m);
   if (s.safety) return cmd_safety_simulate(s, json, csv, allow_unsafe);
   const auto b = analysis::compute_bounds(s);
   require(b.hypotheses);
@@ -130,7 +137,7 @@ int cmd_simulate(const std::string& path, const std::string& json, const std::st
   return r.passed() ? 0 : 1;
 }
 
-int cmd_verify(const std::string& path, analysis::CampaignOptions o, const std::string& json,
+int cmd_verify(const std::string& path, double b_m, analysis::CampaignOptions o, const std::string& json,
                const std::string& shard, bool allow_unsafe) {
   if (!shard.empty()) {
     int k = 0, n = 0;
@@ -139,7 +146,7 @@ int cmd_verify(const std::string& path, analysis::CampaignOptions o, const std::
     o.shard_index = k - 1;
     o.shard_count = n;
   }
-  const auto s = analysis::load_scenario(path);
+  const auto s = load(path, b_m);
   nlohmann::json summary;
   if (s.safety) {
     const auto c = analysis::campaign_view(s);
@@ -174,6 +181,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenarios;
   analysis::CampaignOptions campaign;
   bool quiet = false, allow_unsafe = false;
+  double b_override = 0;   // --b-m, 0: the scenario's
   const char* unsafe_help = "safety scenarios: run although b violates (5.228) (negative control)";
   int report_runs = 32;
 
@@ -181,12 +189,15 @@ int main(int argc, char** argv) {
   bounds->add_option("scenario", scenario, "scenario YAML")->required();
   bounds->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
   bounds->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
+  const char* b_help = "safety scenarios: stop-zone size b [m] instead of the scenario's safety.b_m";
+  bounds->add_option("--b-m", b_override, b_help);
 
   auto* simulate = app.add_subcommand("simulate", "one run, its trace and its verdicts");
   simulate->add_option("scenario", scenario, "scenario YAML")->required();
   simulate->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
   simulate->add_option("--csv", csv, "write the trace as CSV");
   simulate->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
+  simulate->add_option("--b-m", b_override, b_help);
 
   auto* verify = app.add_subcommand("verify", "Monte-Carlo campaign against the bounds");
   verify->add_option("scenario", scenario, "scenario YAML")->required();
@@ -199,6 +210,7 @@ int main(int argc, char** argv) {
   verify->add_option("--json", json, "write the summary JSON to FILE ('-' for stdout)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
   verify->add_flag("--allow-unsafe", allow_unsafe, unsafe_help);
+  verify->add_option("--b-m", b_override, b_help);
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
@@ -208,11 +220,11 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*bounds) return cmd_bounds(scenario, json, allow_unsafe);
-    if (*simulate) return cmd_simulate(scenario, json, csv, allow_unsafe);
+    if (*bounds) return cmd_bounds(scenario, b_override, json, allow_unsafe);
+    if (*simulate) return cmd_simulate(scenario, b_override, json, csv, allow_unsafe);
     if (*verify) {
       campaign.progress = !quiet;
-      return cmd_verify(scenario, campaign, json, shard, allow_unsafe);
+      return cmd_verify(scenario, b_override, campaign, json, shard, allow_unsafe);
     }
     if (*report) return analysis::write_report(scenarios, out_dir, report_runs, !quiet);
   } catch (const core::InvalidParameter& e) {
