@@ -11,8 +11,8 @@
 
 namespace {
 
-std::string base_scenario() {
-  std::ifstream f(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+std::string base_scenario(const std::string& file = "prop16_A_to_B.yaml") {
+  std::ifstream f(std::string(SMCV_SOURCE_DIR) + "/scenarios/" + file);
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
@@ -23,10 +23,10 @@ struct Result {
   std::string output;
 };
 
-Result run_bounds(const std::string& yaml, const std::string& name) {
+Result run_bounds(const std::string& yaml, const std::string& name, const std::string& args = "") {
   const std::string path = std::string(::testing::TempDir()) + name + ".yaml";
   std::ofstream(path) << yaml;
-  const std::string cmd = std::string(SMCV_BINARY) + " bounds " + path + " 2>&1";
+  const std::string cmd = std::string(SMCV_BINARY) + " bounds " + path + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
@@ -86,4 +86,40 @@ TEST(CliBadInput, PsiMInsideBracketRunsButIsNotCertified) {
   const Result r = run_bounds(replace(base_scenario(), "Psi_M: 10", "Psi_M: 6.853"), "bracket");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("NOT certified"), std::string::npos) << r.output;
+}
+
+// Safety scenarios (issue 3).
+TEST(CliBadInput, SafetyScenarioIsAcceptedAndReportsTheSafetyKeys) {
+  const Result r = run_bounds(base_scenario("prop21_safety.yaml"), "safety_ok", "--json -");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* key : {"\"safety\"", "\"qdot_M_rad_s\"", "\"v_collision_bound_m_s\"", "\"tau_s\"",
+                          "\"b_required_m\"", "\"b_m\"", "\"er_M_rad\"", "\"thesis\""})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key;
+}
+TEST(CliBadInput, StopZoneBelowTheorem20Condition) {
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "b_m: 1.75", "b_m: 1.7"), "b_small",
+                  {"safety.b_m = 1.7", "1.7374", "(5.228)"});
+  // Behind --allow-unsafe it runs, and says why the theorem does not apply.
+  const Result r = run_bounds(replace(base_scenario("prop21_safety.yaml"), "b_m: 1.75", "b_m: 1.7"), "b_unsafe",
+                              "--allow-unsafe");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("does not apply"), std::string::npos) << r.output;
+}
+TEST(CliBadInput, ObstacleFasterThanItsBound) {
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "y_m: 2.0, speed_m_s: 1.0", "y_m: 2.0, speed_m_s: 1.5"),
+                  "leg_speed", {"safety.obstacle.path[0].speed_m_s = 1.5", "v_max_m_s = 1", "(5.196)"});
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "v_max_m_s: 1.0", "v_max_m_s: 1.1"), "v_max",
+                  {"m v_oc,M", "eta_dot_M = 0.16", "(5.220)"});
+}
+TEST(CliBadInput, ObstacleStartingInsideTheStopZone) {
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "start_m: [-0.5, 5.0]", "start_m: [0.5, 1.0]"),
+                  "start", {"safety.obstacle.start_m", "outside the stop zone", "Algorithm 4"});
+}
+TEST(CliBadInput, EtaMAboveContourGraphFloor) {
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "eta_m: 0.17", "eta_m: 0.174"), "etam_safety",
+                  {"eta_m = 0.174", "l_low - eps_c", "(5.221)"});
+}
+TEST(CliBadInput, SafetyAndQuadraticBoundTogether) {
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "controller:", "constraints: {a_c: 0.6, b_c_deg_s: 10, c_c_deg_s: 70}\ncontroller:"),
+                  "both", {"constraints", "contour_graph", "(5.198)"});
 }

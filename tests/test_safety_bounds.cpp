@@ -45,3 +45,70 @@ TEST(Theorem20, Proposition21Recomputed) {
               r.b_required.value, core::rad2deg(r.er_M.value), r.v_max_admissible, r.v_max_binding,
               r.point_speed.lower, r.point_speed.upper, r.point_speed.boxes);
 }
+
+TEST(Theorem20, EachHypothesisIsChecked) {
+  auto fails = [](proofs_check::SafetyProblem pr, const std::string& eq) {
+    const auto r = proofs_check::theorem20(pr);
+    bool seen = false;
+    for (const auto& h : r.hypotheses) seen |= !h.holds && h.equation == eq;
+    return seen;
+  };
+  auto pr = prop21();
+  pr.v_max = 1.1;   // m v_oc,M = 0.165 > eta_dot_M = 0.16
+  EXPECT_TRUE(fails(pr, "(5.220)"));
+  pr = prop21();
+  pr.joints[1].eta_m = 0.18;   // > l_low - eps_c = 0.1735
+  EXPECT_TRUE(fails(pr, "(5.221)"));
+  pr = prop21();
+  pr.mu_e[0] = 0.25;   // > eta_m sqrt2
+  EXPECT_TRUE(fails(pr, "(5.230)"));
+  pr = prop21();
+  pr.b = 1.73;
+  EXPECT_TRUE(fails(pr, "(5.228)"));
+  pr.b = 1.74;
+  EXPECT_FALSE(fails(pr, "(5.228)"));
+  pr.qdot0_max = core::deg2rad(11);
+  EXPECT_TRUE(fails(pr, "(5.222), (5.227)"));
+}
+
+TEST(Theorem20, SizingBothWays) {
+  // The largest v_oc,M admitted by b = 1.75 m, put back into (5.228), needs exactly b.
+  auto pr = prop21();
+  const auto r = proofs_check::theorem20(pr);
+  EXPECT_STREQ(r.v_max_binding, "(5.228)");
+  EXPECT_GT(r.v_max_admissible, 1.0);
+  pr.v_max = r.v_max_admissible;
+  const auto back = proofs_check::theorem20(pr);
+  EXPECT_NEAR(back.b_required.value, 1.75, 1e-12);
+  // A large zone: (5.220) limits v_oc,M to eta_dot_M / m, strictly.
+  pr = prop21();
+  pr.b = 5;
+  const auto wide = proofs_check::theorem20(pr);
+  EXPECT_STREQ(wide.v_max_binding, "(5.220), strict");
+  EXPECT_LT(wide.v_max_admissible, 0.16 / 0.15);
+  EXPECT_GT(wide.v_max_admissible, 0.16 / 0.15 - 1e-12);
+}
+
+TEST(Theorem20, Tau232AndProof244DifferWhenTheJointsDiffer) {
+  // (5.232) adds the worst tau1 and the worst tau2 of possibly different joints; the proof's
+  // (5.244) takes the worst sum. Equal for Table 5.5 (identical joints), different otherwise.
+  auto pr = prop21();
+  pr.joints[1].mu_alpha = 10;   // slower reaching on joint 2 ...
+  pr.mu_e[0] = pr.joints[0].eta_m * std::numbers::sqrt2 / 100;   // ... slower convergence on joint 1
+  const auto r = proofs_check::theorem20(pr);
+  for (const auto& h : r.hypotheses)
+    if (h.equation != std::string("(5.228)")) ASSERT_TRUE(h.holds) << h.id << ": " << h.detail;
+  EXPECT_GT(r.tau.value, r.tau_proof.value + 1e-3);
+  EXPECT_GT(r.b_required.value, r.b_required_proof.value);
+  const auto same = proofs_check::theorem20(prop21());
+  EXPECT_DOUBLE_EQ(same.tau.value, same.tau_proof.value);
+}
+
+TEST(Theorem20, PointSpeedInequality262IsTight) {
+  // sup v_r / Omega = d1 + 2 d2 is attained (stretched arm, q1' = q2' = Omega), so a smaller factor
+  // such as d1 + d2 would be refuted by the bracket's lower end; the upper end certifies (5.262).
+  const auto b = proofs_check::point_speed_bracket(0.6, 0.4);
+  EXPECT_GE(b.lower, 1.4 * (1 - 1e-15));
+  EXPECT_LE(b.upper, 1.4 * (1 + 1e-9));
+  EXPECT_GT(b.lower, 0.6 + 0.4);
+}

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -74,13 +75,13 @@ int cmd_safety_bounds(const analysis::Scenario& s, const std::string& json, bool
   return 0;
 }
 
-// The scenario, with the stop-zone size overridden by --b-m when given (> 0).
-analysis::Scenario load(const std::string& path, double b_override) {
+// The scenario, with the stop-zone size overridden by --b-m when given.
+analysis::Scenario load(const std::string& path, std::optional<double> b_override) {
   auto s = analysis::load_scenario(path);
-  return b_override != 0 ? analysis::with_stop_zone_size(s, b_override) : s;
+  return b_override ? analysis::with_stop_zone_size(s, *b_override) : s;
 }
 
-int cmd_bounds(const std::string& path, double b_m, const std::string& json, bool allow_unsafe) {
+int cmd_bounds(const std::string& path, std::optional<double> b_m, const std::string& json, bool allow_unsafe) {
   const auto s = load(path, b_m);
   if (s.safety) return cmd_safety_bounds(s, json, allow_unsafe);
   const auto b = analysis::compute_bounds(s);
@@ -121,7 +122,7 @@ int cmd_safety_simulate(const analysis::Scenario& s, const std::string& json, co
   return r.passed() ? 0 : 1;
 }
 
-int cmd_simulate(const std::string& path, double b_m, const std::string& json, const std::string& csv,
+int cmd_simulate(const std::string& path, std::optional<double> b_m, const std::string& json, const std::string& csv,
                  bool allow_unsafe) {
   const auto s = load(path, b_m);
   if (s.safety) return cmd_safety_simulate(s, json, csv, allow_unsafe);
@@ -137,7 +138,7 @@ int cmd_simulate(const std::string& path, double b_m, const std::string& json, c
   return r.passed() ? 0 : 1;
 }
 
-int cmd_verify(const std::string& path, double b_m, analysis::CampaignOptions o, const std::string& json,
+int cmd_verify(const std::string& path, std::optional<double> b_m, analysis::CampaignOptions o, const std::string& json,
                const std::string& shard, bool allow_unsafe) {
   if (!shard.empty()) {
     int k = 0, n = 0;
@@ -181,7 +182,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenarios;
   analysis::CampaignOptions campaign;
   bool quiet = false, allow_unsafe = false;
-  double b_override = 0;   // --b-m, 0: the scenario's
+  std::optional<double> b_override;   // --b-m
   const char* unsafe_help = "safety scenarios: run although b violates (5.228) (negative control)";
   int report_runs = 32;
 

@@ -1,0 +1,132 @@
+// The safety controller of Section 5.2.1: contour graph (5.198) and its derivative (5.217)-(5.218),
+// Algorithm 4, the composed controller, and the exact robot-point speeds of (5.251)-(5.264).
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "controllers/safe_robot_csmc.hpp"
+#include "core/math.hpp"
+#include "core/random.hpp"
+
+using namespace smcv;
+using core::Vec2;
+
+namespace {
+constexpr unsigned long long kSeed = 20261213;
+const controllers::ContourGraph kGraph{core::deg2rad(30), core::deg2rad(10), 0.15, 2.75};
+}  // namespace
+
+TEST(ContourGraph, ValuesOfTheThreeZones) {
+  EXPECT_DOUBLE_EQ(kGraph.value(Vec2(1.0, 1.0)), core::deg2rad(10));     // inside D
+  EXPECT_DOUBLE_EQ(kGraph.value(Vec2(0, 2.75)), core::deg2rad(10));      // on its edge
+  EXPECT_NEAR(kGraph.value(Vec2(0, 3.75)), core::deg2rad(10) + 0.15, 1e-15);   // sloped part
+  EXPECT_DOUBLE_EQ(kGraph.value(Vec2(0, 30)), core::deg2rad(30));       // capped at l_high
+}
+
+TEST(ContourGraph, RateIsTheTimeDerivativeAndBoundedByMV) {
+  // (5.217)-(5.218) against central differences along random straight motions; |rate| <= m |p'|
+  // (5.219).
+  std::printf("seed %llu\n", kSeed);
+  core::Rng rng = core::make_rng(kSeed, 1);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p(core::uniform(rng, -6, 6), core::uniform(rng, -6, 6));
+    const Vec2 v(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    const double h = 1e-6;
+    const double fd = (kGraph.value(p + h * v) - kGraph.value(p - h * v)) / (2 * h);
+    const double r = p.norm(), edge = kGraph.disk_radius, cap = edge + (kGraph.l_high - kGraph.l_low) / kGraph.m;
+    if (std::abs(r - edge) > 1e-4 && std::abs(r - cap) > 1e-4) EXPECT_NEAR(kGraph.rate(p, v), fd, 1e-7) << p.transpose();
+    EXPECT_LE(std::abs(kGraph.rate(p, v)), kGraph.m * v.norm() * (1 + 1e-15));
+  }
+}
+
+TEST(StopSupervisor, Algorithm4HoldsThePoseInsideAndRestoresTheSetPoint) {
+  controllers::StopSupervisor s;
+  const Vec2 w(1, 2), q(0.3, -0.2), q_later(0.31, -0.21);
+  EXPECT_EQ(s.update(false, w, q), w);
+  EXPECT_EQ(s.update(true, w, q), q);            // entry: w <- q, w* <- w
+  EXPECT_EQ(s.stored_setpoint(), w);
+  EXPECT_EQ(s.update(true, w, q_later), q);      // inside: the pose at entry is kept
+  EXPECT_FALSE(s.is_outside());
+  EXPECT_EQ(s.update(false, w, q_later), w);     // exit: w <- w*
+  EXPECT_TRUE(s.is_outside());
+  EXPECT_EQ(s.update(true, w, q_later), q_later);   // a second entry holds the new pose
+}
+
+TEST(SafetyGeometry, FastestPointSpeedIsTheMaximumAlongTheLinks) {
+  // Exact (5.273) against dense sampling of (5.255) and (5.260); never above (5.264).
+  std::printf("seed %llu\n", kSeed);
+  core::Rng rng = core::make_rng(kSeed, 2);
+  const double d1 = 0.6, d2 = 0.4;
+  for (int k = 0; k < 500; ++k) {
+    const Vec2 q(core::uniform(rng, -4, 4), core::uniform(rng, -4, 4));
+    const Vec2 qd(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    double sampled = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double a = i / 400.0;
+      sampled = std::max({sampled, a * d1 * std::abs(qd(0)), controllers::link2_point_speed(d1, a * d2, q(1), qd)});
+      // Finite-difference speed of the link-2 point, from forward kinematics.
+      const double h = 1e-7;
+      auto point = [&](const Vec2& qq) {
+        return Vec2(d1 * std::cos(qq(0)) + a * d2 * std::cos(qq(0) + qq(1)),
+                    d1 * std::sin(qq(0)) + a * d2 * std::sin(qq(0) + qq(1)));
+      };
+      const double fd = ((point(q + h * qd) - point(q - h * qd)) / (2 * h)).norm();
+      ASSERT_NEAR(controllers::link2_point_speed(d1, a * d2, q(1), qd), fd, 1e-7);
+    }
+    const double exact = controllers::fastest_point_speed(d1, d2, q, qd);
+    EXPECT_NEAR(exact, sampled, 1e-15);
+    EXPECT_LE(exact, controllers::point_speed_bound(d1, d2, qd) * (1 + 1e-15));
+  }
+}
+
+TEST(SafetyGeometry, ContactSpeedIsTheFastestRobotPointInsideTheObstacle) {
+  std::printf("seed %llu\n", kSeed);
+  core::Rng rng = core::make_rng(kSeed, 3);
+  const double d1 = 0.6, d2 = 0.4, ro = 0.3;
+  int contacts = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 q(core::uniform(rng, -4, 4), core::uniform(rng, -4, 4));
+    const Vec2 qd(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    const Vec2 p(core::uniform(rng, -1.2, 1.2), core::uniform(rng, -1.2, 1.2));
+    const auto links = controllers::robot_links(d1, d2, q);
+    double sampled = -1;
+    for (int i = 0; i <= 2000; ++i) {
+      const double a = i / 2000.0;
+      if ((a * links.elbow - p).norm() <= ro) sampled = std::max(sampled, a * d1 * std::abs(qd(0)));
+      if ((links.elbow + a * (links.tip - links.elbow) - p).norm() <= ro)
+        sampled = std::max(sampled, controllers::link2_point_speed(d1, a * d2, q(1), qd));
+    }
+    const double exact = controllers::fastest_contact_speed(d1, d2, q, qd, p, ro);
+    EXPECT_EQ(exact >= 0, controllers::touches(links, p, ro));
+    if (sampled >= 0) {
+      ++contacts;
+      EXPECT_GE(exact, sampled - 1e-15);            // the sampled points are inside O
+      EXPECT_LE(exact, sampled + 2e-3);             // within one sampling step of them
+    }
+  }
+  EXPECT_GT(contacts, 200);
+}
+
+TEST(SafeRobotCsmc, StopsTrackingInsideTheStopZoneWithoutAllocating) {
+  controllers::CsmcParams p;   // Table 5.5
+  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
+  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
+  controllers::SafeRobotCsmc ctrl({p, p}, kGraph, 1.75, plants::TwoLinkParams{});
+  const Vec2 q(0.4, -0.9), qd(0.1, -0.1), w(2.7, 1.6);
+  Eigen::internal::set_is_malloc_allowed(false);
+  const Vec2 tau_far = ctrl.step(q, qd, w, Vec2(0, 8), Vec2(0, -1));
+  const bool far_in = ctrl.in_stop_zone();
+  const double l_far = ctrl.bound();
+  const Vec2 tau_near = ctrl.step(q, qd, w, Vec2(0.5, 1.2), Vec2(0, -1));
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_FALSE(far_in);
+  EXPECT_DOUBLE_EQ(l_far, kGraph.l_high);
+  EXPECT_TRUE(ctrl.in_stop_zone());
+  EXPECT_EQ(ctrl.setpoint(), q);                 // Algorithm 4: hold the pose
+  EXPECT_DOUBLE_EQ(ctrl.bound(), kGraph.l_low);  // S is inside D
+  EXPECT_TRUE(tau_far.allFinite() && tau_near.allFinite());
+  // Holding the pose, the channel now brakes: sigma_r = q' - alpha*0 - 0 = q'.
+  EXPECT_DOUBLE_EQ(ctrl.joint(0).state().sigma_r, qd(0));
+}
