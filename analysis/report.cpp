@@ -11,6 +11,8 @@
 
 #include "analysis/campaign.hpp"
 #include "analysis/json_output.hpp"
+#include "analysis/report_parts.hpp"
+#include "analysis/safety_report.hpp"
 #include "core/math.hpp"
 
 namespace smcv::analysis {
@@ -19,39 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// One comparison row: suite value, thesis value (converted to the suite's unit), difference.
-json row(const std::string& quantity, const std::string& unit, double suite, const core::Certified& c,
-         const json& thesis, const std::string& thesis_key, double thesis_scale, json worst = nullptr) {
-  json r = {{"quantity", quantity}, {"unit", unit}, {"suite", suite}, {"enclosure", {c.lo, c.hi}},
-            {"thesis", nullptr}, {"difference", nullptr}, {"worst_seen", worst}};
-  if (thesis.is_object() && thesis.contains(thesis_key)) {
-    const double t = thesis[thesis_key].get<double>() * thesis_scale;
-    r["thesis"] = t;
-    r["difference"] = suite - t;
-  }
-  return r;
-}
-
-// gnuplot -> SVG; returns the SVG text (inlined into the HTML).
-std::string plot(const fs::path& dir, const std::string& name, const std::string& script) {
-  const fs::path gp = dir / (name + ".gp"), svg = dir / (name + ".svg");
-  std::ofstream(gp) << "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\n"
-                    << "set output '" << svg.string() << "'\nset grid\nset key outside right\n"
-                    << script;
-  const std::string cmd = fmt::format("gnuplot '{}' 2>'{}'", gp.string(), (dir / (name + ".log")).string());
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed for " + name);
-  std::string text = read_file(svg);
-  const auto start = text.find("<svg");
-  return start == std::string::npos ? text : text.substr(start);
-}
 
 json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r, const fs::path& dir) {
   const fs::path data = dir / (s.name + "_trace.dat");
@@ -161,10 +130,6 @@ json scenario_section(const Scenario& s, int runs, bool progress, const fs::path
   return sec;
 }
 
-std::string fmt_num(const json& v) {
-  if (v.is_null()) return "-";
-  return fmt::format("{:.6g}", v.get<double>());
-}
 
 std::string markdown(const json& rep) {
   std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n";
@@ -174,9 +139,13 @@ std::string markdown(const json& rep) {
       md += "**" + sec["error"].get<std::string>() + "**\n\n";
       continue;
     }
+    if (sec.contains("safety_section")) {
+      md += safety_markdown(sec);
+      continue;
+    }
     md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | seen in nominal run |\n|---|---|---|---|---|---|---|\n";
     for (const auto& r : sec["comparison"])
-      md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", r["quantity"].get<std::string>(),
+      md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
                         r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
                         fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
                         fmt_num(r["worst_seen"]));
@@ -192,12 +161,12 @@ std::string markdown(const json& rep) {
                       c["bound_violations"].get<int>(), c["assumption_violations"].get<int>());
     md += "| property | worst margin | tolerance (from dt) | run |\n|---|---|---|---|\n";
     for (const auto& [k, v] : c["worst"].items())
-      md += fmt::format("| {} | {} | {} | {} |\n", k, fmt_num(v["margin"]), fmt_num(v["tolerance"]), v["run"].get<int>());
+      md += fmt::format("| {} | {} | {} | {} |\n", md_cell(k), fmt_num(v["margin"]), fmt_num(v["tolerance"]), v["run"].get<int>());
     md += "\nNominal run verdicts:\n\n| property | outcome | margin | tolerance |\n|---|---|---|---|\n";
     for (const auto& v : sec["nominal_run"]["verdicts"])
-      md += fmt::format("| {} | {} | {} | {} |\n", v["property"].get<std::string>(), v["outcome"].get<std::string>(),
+      md += fmt::format("| {} | {} | {} | {} |\n", md_cell(v["property"]), v["outcome"].get<std::string>(),
                         fmt_num(v["margin"]), fmt_num(v["tolerance"]));
-    md += "\nFigures: see figures/ and index.html.\n\n";
+    md += figures_line(sec);
   }
   return md;
 }
@@ -218,25 +187,35 @@ std::string html(const json& rep, const std::string& md) {
   std::string body;
   std::istringstream in(md);
   bool table = false;
-  std::size_t sec_index = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("|", 0) == 0) {
       if (line.rfind("|---", 0) == 0) continue;
       if (!table) body += "<table>";
       table = true;
       body += "<tr>";
-      std::stringstream cells(line.substr(1));
-      for (std::string cell; std::getline(cells, cell, '|');) body += "<td>" + html_escape(cell) + "</td>";
+      std::string cell;   // cells end at an unescaped '|'; "\|" is a literal bar (md_cell)
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+          cell += '|';
+          ++i;
+        } else if (line[i] == '|') {
+          body += "<td>" + html_escape(cell) + "</td>";
+          cell.clear();
+        } else {
+          cell += line[i];
+        }
+      }
       body += "</tr>\n";
       continue;
     }
     if (table) body += "</table>\n", table = false;
     if (line.rfind("# ", 0) == 0) body += "<h1>" + html_escape(line.substr(2)) + "</h1>\n";
     else if (line.rfind("## ", 0) == 0) body += "<h2>" + html_escape(line.substr(3)) + "</h2>\n";
-    else if (line.rfind("Figures:", 0) == 0) {
-      const auto& sec = rep["scenarios"][sec_index++];
-      if (sec.contains("figures"))
-        for (const auto& [k, svg] : sec["figures"].items()) body += "<div class='fig'>" + svg.get<std::string>() + "</div>\n";
+    else if (line.rfind("Figures of ", 0) == 0) {
+      const std::string name = line.substr(11, line.find(':') - 11);
+      for (const auto& sec : rep["scenarios"])
+        if (sec["scenario"] == name && sec.contains("figures"))
+          for (const auto& [k, svg] : sec["figures"].items()) body += "<div class='fig'>" + svg.get<std::string>() + "</div>\n";
     } else if (!line.empty()) body += "<p>" + html_escape(line) + "</p>\n";
   }
   if (table) body += "</table>\n";
@@ -250,7 +229,7 @@ std::string html(const json& rep, const std::string& md) {
 
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress) {
   if (scenarios.empty())
-    for (const char* name : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"})
+    for (const char* name : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml", "prop21_safety.yaml"})
       scenarios.push_back(std::string(SMCV_SCENARIO_DIR) + "/" + name);
   const fs::path dir(out_dir), fig_dir = dir / "figures";
   fs::create_directories(fig_dir);
@@ -265,7 +244,8 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
   for (const auto& path : scenarios) {
     const Scenario s = load_scenario(path);
     if (progress) std::cerr << "report: " << s.name << "\n";
-    rep["scenarios"].push_back(scenario_section(s, runs, progress, fig_dir, exit_code));
+    rep["scenarios"].push_back(s.safety ? safety_section(s, runs, progress, fig_dir, exit_code)
+                                        : scenario_section(s, runs, progress, fig_dir, exit_code));
   }
   const std::string md = markdown(rep);
   std::ofstream(dir / "report.json") << rep.dump(2) << "\n";

@@ -144,7 +144,7 @@ void positive(const std::string& field, double v, const char* eq) {
 }
 
 SafetySpec read_safety(const Node& n, const Scenario& s) {
-  n.allow({"contour_graph", "b_m", "obstacle", "campaign_paths", "max_time_s"});
+  n.allow({"contour_graph", "b_m", "obstacle", "campaign_paths", "max_time_s", "negative_control_b_m"});
   SafetySpec f;
   const Node g = n.child("contour_graph");
   g.allow({"l_high_deg_s", "l_low_deg_s", "m"});
@@ -161,6 +161,8 @@ SafetySpec read_safety(const Node& n, const Scenario& s) {
   positive("safety.b_m", f.b, "(5.197)");
   f.graph.disk_radius = s.robot.d1 + s.robot.d2 + f.b;
   f.max_time_s = n.number_or("max_time_s", f.max_time_s);
+  f.negative_control_b = n.number_or("negative_control_b_m", 0);
+  non_negative("safety.negative_control_b_m", f.negative_control_b);
   positive("safety.max_time_s", f.max_time_s, "simulation");
 
   const Node o = n.child("obstacle");

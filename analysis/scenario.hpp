@@ -44,6 +44,7 @@ struct SafetySpec {
   std::vector<ObstacleLeg> path;     // the scripted path of the nominal run
   std::vector<std::string> campaign_paths;   // kinds drawn by campaigns
   double max_time_s = 60;            // a run ends at the latest here
+  double negative_control_b = 0;     // the report's undersized stop zone [m] (0: none)
 };
 
 struct Scenario {

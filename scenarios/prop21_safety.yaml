@@ -25,6 +25,7 @@ safety:
   contour_graph: {l_high_deg_s: 30, l_low_deg_s: 10, m: 0.15}   # Section 5.2.2
   b_m: 1.75
   max_time_s: 60
+  negative_control_b_m: 0.4      # the report's undersized zone, below (5.228) and below r_o
   obstacle:
     radius_m: 0.5
     v_max_m_s: 1.0

@@ -1,0 +1,38 @@
+#pragma once
+// Pieces shared by the report's sections: comparison rows, gnuplot figures, number formatting.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/records.hpp"
+
+namespace smcv::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string read_file(const fs::path& p);
+
+// One comparison row: suite value, thesis value (converted to the suite's unit), difference.
+json row(const std::string& quantity, const std::string& unit, double suite, const core::Certified& c,
+         const json& thesis, const std::string& thesis_key, double thesis_scale, json worst = nullptr);
+
+// gnuplot -> SVG in `dir`; returns the SVG text (inlined into the HTML).
+std::string plot(const fs::path& dir, const std::string& name, const std::string& script);
+
+std::string fmt_num(const json& v);
+
+// A table cell: bars (as in |q'|) escaped so that they do not end the cell.
+inline std::string md_cell(const json& text) {
+  std::string out;
+  for (char c : text.get<std::string>()) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// The markdown line where the HTML inlines a section's figures.
+inline std::string figures_line(const json& sec) {
+  return "\nFigures of " + sec["scenario"].get<std::string>() + ": see figures/ and index.html.\n\n";
+}
+
+}  // namespace smcv::analysis
