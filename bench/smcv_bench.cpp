@@ -7,12 +7,30 @@
 #include "analysis/robot_simulation.hpp"
 #include "controllers/csmc.hpp"
 #include "controllers/robot_csmc.hpp"
+#include "analysis/safety_simulation.hpp"
+#include "controllers/safe_robot_csmc.hpp"
+#include "core/math.hpp"
+#include "core/random.hpp"
 #include "proofs_check/csmc_bounds.hpp"
+#include "proofs_check/stop_zone_exact.hpp"
 
 using namespace smcv;
 
 namespace {
 const std::string kAtoB = std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml";
+const std::string kProp21 = std::string(SMCV_SOURCE_DIR) + "/scenarios/prop21_safety.yaml";
+
+// 256 random configurations and points around the arm, cycled through by the geometry benchmarks.
+struct GeometryCases {
+  std::vector<core::Vec2> q, p;
+  GeometryCases() {
+    core::Rng rng = core::make_rng(20261213, 7);
+    for (int k = 0; k < 256; ++k) {
+      q.emplace_back(core::uniform(rng, -3, 3), core::uniform(rng, -3, 3));
+      p.emplace_back(core::uniform(rng, -2.5, 2.5), core::uniform(rng, -2.5, 2.5));
+    }
+  }
+};
 }
 
 static void BM_CsmcJointStep(benchmark::State& state) {   // Algorithm 3, one joint
@@ -73,5 +91,50 @@ static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2
   state.counters["runs_per_s"] = benchmark::Counter(16.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_StopZoneExact(benchmark::State& state) {   // CGAL union of S1..S5 + one membership query
+  const GeometryCases cases;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const proofs_check::ExactStopZone zone(0.6, 0.4, 1.75, cases.q[k % 256]);
+    benchmark::DoNotOptimize(zone.contains(cases.p[k % 256]));
+    ++k;
+  }
+}
+BENCHMARK(BM_StopZoneExact)->Unit(benchmark::kMicrosecond);
+
+static void BM_StopZoneFast(benchmark::State& state) {   // the control loop's test: links + 2 segment distances
+  const GeometryCases cases;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto links = controllers::robot_links(0.6, 0.4, cases.q[k % 256]);
+    benchmark::DoNotOptimize(controllers::in_stop_zone(links, cases.p[k % 256], 1.75));
+    ++k;
+  }
+}
+BENCHMARK(BM_StopZoneFast);
+
+static void BM_SafetySupervisorStep(benchmark::State& state) {   // Algorithm 4 + contour graph + Alg. 3 x2 + (5.152)
+  controllers::CsmcParams p;   // Table 5.5
+  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
+  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
+  const controllers::ContourGraph graph{core::deg2rad(30), core::deg2rad(10), 0.15, 2.75};
+  controllers::SafeRobotCsmc ctrl({p, p}, graph, 1.75, plants::TwoLinkParams{});
+  const core::Vec2 w(2.6828, 1.6125), qd(0.05, -0.04), v(0, -1);
+  core::Vec2 q(0.4627, -0.8957), obstacle(-0.5, 4.0);
+  for (auto _ : state) {
+    obstacle(1) = obstacle(1) > 1.0 ? obstacle(1) - 1e-4 : 4.0;   // in and out of D and S
+    benchmark::DoNotOptimize(ctrl.step(q, qd, w, obstacle, v).data());
+  }
+}
+BENCHMARK(BM_SafetySupervisorStep);
+
+static void BM_SimulateProp21(benchmark::State& state) {   // the scripted run of Fig. 5.11, dt = 0.05 ms
+  const analysis::Scenario s = analysis::load_scenario(kProp21);
+  const auto b = analysis::compute_safety_bounds(s);
+  const auto setup = analysis::nominal_safety_setup(s);
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::simulate_safety(s, b, setup).end_s);
+}
+BENCHMARK(BM_SimulateProp21)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
