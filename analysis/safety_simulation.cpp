@@ -72,7 +72,7 @@ SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& b
     return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
   };
 
-  Worst constraint, contact, dwell_qdot, dwell_speed, exact_speed, final_reach;
+  Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, final_reach;
   double max_v_oc = 0;
   std::string detail;
   bool was_in = false;
@@ -130,7 +130,10 @@ SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& b
       const double v = controllers::fastest_contact_speed(d1, d2, x.q, x.qd, p, f.ro);
       out.collided = true;
       out.worst_collision_speed = std::max(out.worst_collision_speed, v);
-      contact.update(th.v_collision.hi - v, t, tol_v);                // (5.229)
+      // (5.229) for the colliding points, and Proposition 21's stronger reading: while any point
+      // touches O, every robot point is below the bound and |q_j'| <= q'_M.
+      contact.update(th.v_collision.hi - v_fast, t, tol_v);
+      contact_qdot.update(th.qdot_M.hi - qd_max, t, tol_qd);
       if (out.contact_points.size() < 4000 && step % 20 == 0)
         out.contact_points.push_back(controllers::nearest_robot_point(links, p));
     }
@@ -197,7 +200,8 @@ SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& b
   auto v = [&](const char* name, const Worst& w) { return verdict(name, w, out.assumptions_hold, detail); };
   out.verdicts = {
       v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", constraint),
-      v("robot speed at collision <= q'_M (d1 + 2 d2) (5.229)", contact),
+      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", contact),
+      v("|q_j'| <= q'_M during contact (Proposition 21)", contact_qdot),
       v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", dwell_qdot),
       v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", dwell_speed),
       v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", exact_speed),

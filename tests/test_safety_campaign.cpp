@@ -32,7 +32,7 @@ TEST(Proposition21, NominalRunDoesWhatFig511Describes) {
   EXPECT_TRUE(r.events[0].entry);
   EXPECT_FALSE(r.events[1].entry);
   EXPECT_GE(r.longest_stay_s, 1.0);
-  EXPECT_EQ(count(r.verdicts, core::Outcome::kNotApplicable), 1);   // no collision in this path
+  EXPECT_EQ(count(r.verdicts, core::Outcome::kNotApplicable), 2);   // no collision in this path: two contact checks
   EXPECT_GT(r.reached_at_s, r.events[1].t);
   // The robot stood still while the obstacle was inside: the pose at exit is the pose at entry
   // up to what q'_M allows over the stay after tau.
