@@ -17,6 +17,13 @@ nlohmann::json certified_json(const core::Certified& c) {
 
 namespace {
 
+nlohmann::json waypoints_json(const Scenario& s) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& w : s.waypoints)
+    out.push_back({{"name", w.name}, {"x_m", w.xy(0)}, {"y_m", w.xy(1)}, {"q_rad", {w.q(0), w.q(1)}}});
+  return out;
+}
+
 // The thesis's values for a move, from the scenario's `thesis.segments` list (matched by from/to).
 nlohmann::json thesis_for(const Scenario& s, const std::string& from, const std::string& to, int j) {
   if (!s.thesis.contains("segments")) return nullptr;
@@ -57,15 +64,12 @@ nlohmann::json bounds_json(const Scenario& s, const ScenarioBounds& b) {
     }
     segs.push_back({{"from", seg.from}, {"to", seg.to}, {"joints", joints}});
   }
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const auto& w : s.waypoints)
-    waypoints.push_back({{"name", w.name}, {"x_m", w.xy(0)}, {"y_m", w.xy(1)}, {"q_rad", {w.q(0), w.q(1)}}});
   return {{"scenario", s.name},
           {"hypotheses", hypotheses_json(b.hypotheses)},
           {"segments", segs},
           {"psi_bound", psi_json(s, b.psi)},
           {"psi_certified", b.psi_certified},
-          {"waypoints", waypoints},
+          {"waypoints", waypoints_json(s)},
           {"thesis", s.thesis}};
 }
 
@@ -153,15 +157,12 @@ nlohmann::json safety_bounds_json(const Scenario& s, const SafetyScenarioBounds&
                      {"er_M_rad", certified_json(t.er_M)}}},
       {"joints", joints},
       {"thesis", thesis}};
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const auto& w : s.waypoints)
-    waypoints.push_back({{"name", w.name}, {"x_m", w.xy(0)}, {"y_m", w.xy(1)}, {"q_rad", {w.q(0), w.q(1)}}});
   return {{"scenario", s.name},
           {"hypotheses", hypotheses_json(b.hypotheses)},
           {"safety", safety},
           {"psi_bound", psi_json(s, b.psi)},
           {"psi_certified", b.psi_certified},
-          {"waypoints", waypoints},
+          {"waypoints", waypoints_json(s)},
           {"thesis", s.thesis}};
 }
 

@@ -9,6 +9,7 @@
 
 #include "controllers/csmc_laws.hpp"
 #include "analysis/monitor.hpp"
+#include "analysis/robot_state.hpp"
 #include "controllers/robot_csmc.hpp"
 
 namespace smcv::analysis {
@@ -21,9 +22,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Plant {
-  Vec2 q, qd;
-};
 
 }  // namespace
 
@@ -42,7 +40,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   RunResult out;
   plants::TwoLinkParams nominal = s.robot;   // computed torque uses B, C, g only (5.152)
   controllers::RobotCsmc ctrl(s.joints, s.bound, nominal);
-  Plant x{setup.q0, setup.qd0};
+  RobotState x{setup.q0, setup.qd0};
   double t = 0;
   double force_y = 0;
   const double dt = s.dt;
@@ -53,7 +51,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   std::string assumption_detail;
   long step = 0;
 
-  auto accel = [&](const Plant& p, const Vec2& tau) {
+  auto accel = [&](const RobotState& p, const Vec2& tau) {
     return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
   };
 
@@ -110,20 +108,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
                              Vec2(s.bound.value(w(0) - x.q(0)), s.bound.value(w(1) - x.q(1))), psi});
       }
       // Integrate one sampling interval with the torque held.
-      if (s.rk4) {
-        const Plant k1{x.qd, qdd};
-        const Plant x2{x.q + 0.5 * dt * k1.q, x.qd + 0.5 * dt * k1.qd};
-        const Plant k2{x2.qd, accel(x2, tau)};
-        const Plant x3{x.q + 0.5 * dt * k2.q, x.qd + 0.5 * dt * k2.qd};
-        const Plant k3{x3.qd, accel(x3, tau)};
-        const Plant x4{x.q + dt * k3.q, x.qd + dt * k3.qd};
-        const Plant k4{x4.qd, accel(x4, tau)};
-        x.q += dt / 6 * (k1.q + 2 * k2.q + 2 * k3.q + k4.q);
-        x.qd += dt / 6 * (k1.qd + 2 * k2.qd + 2 * k3.qd + k4.qd);
-      } else {
-        x.q += dt * x.qd;
-        x.qd += dt * qdd;
-      }
+      integrate_step(x, qdd, dt, s.rk4, [&](const RobotState& y) { return accel(y, tau); });
       t += dt;
       ++step;
       const double ts_after = t - seg.start_s;

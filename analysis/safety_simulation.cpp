@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis/monitor.hpp"
+#include "analysis/robot_state.hpp"
 #include "analysis/robot_bounds.hpp"
 #include "controllers/safe_robot_csmc.hpp"
 #include "core/errors.hpp"
@@ -52,12 +53,6 @@ bool SafetyRunResult::passed() const {
                      [](const core::Verdict& v) { return v.outcome != core::Outcome::kViolated; });
 }
 
-namespace {
-struct Plant {
-  Vec2 q, qd;
-};
-}  // namespace
-
 SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& bounds,
                                 const SafetyRunSetup& setup, int trace_every) {
   const SafetySpec& f = *s.safety;
@@ -66,9 +61,9 @@ SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& b
   SafetyRunResult out;
   controllers::SafeRobotCsmc ctrl(s.joints, f.graph, f.b, s.robot);   // nominal model: B, C, g
   ObstacleMotion obstacle(setup.obstacle);
-  Plant x{setup.q0, setup.qd0};
+  RobotState x{setup.q0, setup.qd0};
   double force_y = 0;
-  auto accel = [&](const Plant& p, const Vec2& tau) {
+  auto accel = [&](const RobotState& p, const Vec2& tau) {
     return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
   };
 
@@ -145,20 +140,7 @@ SafetyRunResult simulate_safety(const Scenario& s, const SafetyScenarioBounds& b
       out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
     if (step % std::max(1L, std::lround(0.05 / dt)) == 0) out.obstacle_path.push_back(p);
 
-    if (s.rk4) {
-      const Plant k1{x.qd, qdd};
-      const Plant x2{x.q + 0.5 * dt * k1.q, x.qd + 0.5 * dt * k1.qd};
-      const Plant k2{x2.qd, accel(x2, tau)};
-      const Plant x3{x.q + 0.5 * dt * k2.q, x.qd + 0.5 * dt * k2.qd};
-      const Plant k3{x3.qd, accel(x3, tau)};
-      const Plant x4{x.q + dt * k3.q, x.qd + dt * k3.qd};
-      const Plant k4{x4.qd, accel(x4, tau)};
-      x.q += dt / 6 * (k1.q + 2 * k2.q + 2 * k3.q + k4.q);
-      x.qd += dt / 6 * (k1.qd + 2 * k2.qd + 2 * k3.qd + k4.qd);
-    } else {
-      x.q += dt * x.qd;
-      x.qd += dt * qdd;
-    }
+    integrate_step(x, qdd, dt, s.rk4, [&](const RobotState& y) { return accel(y, tau); });
     obstacle.move(dt);
     t += dt;
 

@@ -11,6 +11,16 @@ using namespace smcv;
 namespace {
 const std::string kScenario = std::string(SMCV_SOURCE_DIR) + "/scenarios/prop21_safety.yaml";
 
+analysis::CampaignOptions options(int runs) {
+  analysis::CampaignOptions o;
+  o.runs = runs;
+  o.threads = 2;
+  o.seed = 21;
+  o.progress = false;
+  std::printf("seed %llu\n", o.seed);
+  return o;
+}
+
 int count(const std::vector<core::Verdict>& vs, core::Outcome o) {
   int n = 0;
   for (const auto& v : vs) n += v.outcome == o;
@@ -44,13 +54,7 @@ TEST(Proposition21, CampaignFindsNoViolationWithTheThesisStopZone) {
   const auto s = analysis::campaign_view(analysis::load_scenario(kScenario));
   const auto b = analysis::compute_safety_bounds(s);
   ASSERT_TRUE(core::all_hold(b.hypotheses));
-  analysis::CampaignOptions o;
-  o.runs = 16;
-  o.threads = 2;
-  o.seed = 21;
-  o.progress = false;
-  std::printf("seed %llu\n", o.seed);
-  const auto summary = analysis::run_safety_campaign(s, b, o);
+  const auto summary = analysis::run_safety_campaign(s, b, options(16));
   EXPECT_EQ(summary["runs"], 16);
   EXPECT_EQ(summary["passed"], 16) << summary.dump(1);
   EXPECT_EQ(summary["bound_violations"], 0);
@@ -67,13 +71,7 @@ TEST(Proposition21, NegativeControlUndersizedStopZoneCollidesFast) {
   const auto s = analysis::with_stop_zone_size(analysis::campaign_view(analysis::load_scenario(kScenario)), 0.4);
   const auto b = analysis::compute_safety_bounds(s);
   EXPECT_FALSE(b.theorem.b_sufficient);
-  analysis::CampaignOptions o;
-  o.runs = 8;
-  o.threads = 2;
-  o.seed = 21;
-  o.progress = false;
-  std::printf("seed %llu\n", o.seed);
-  const auto summary = analysis::run_safety_campaign(s, b, o);
+  const auto summary = analysis::run_safety_campaign(s, b, options(8));
   EXPECT_GT(summary["collisions_above_bound"].get<int>(), 0) << summary.dump(1);
   EXPECT_GT(summary["worst_collision_speed_m_s"].get<double>(), 10 * b.theorem.v_collision.hi);
   EXPECT_EQ(summary["passed"], 0);   // never a pass: the theorem's hypothesis fails
