@@ -1,0 +1,76 @@
+#pragma once
+// The extended Kalman filter of Section 3.5 with H = I and the parametrized process noise
+// Q = [[q11, q12], [q12, q22]] of (3.110)-(3.111); and the reformulated SVSF with the optimal
+// deterministic gain K_opt = R (P_{k+1|k} + R)^-1 of Theorem 2 (3.46), which by Theorem 3 is the same
+// filter written the SVSF way.
+#include <vector>
+
+#include "core/records.hpp"
+#include "estimators/filter_model.hpp"
+
+namespace smcv::estimators {
+
+struct EkfParams {
+  double q11 = 0, q12 = 0, q22 = 0;   // (3.111)
+  core::Mat2 Q() const { return (core::Mat2() << q11, q12, q12, q22).finished(); }
+};
+
+// Q positive semidefinite (3.111), each entry finite.
+std::vector<core::Hypothesis> check(const EkfParams& p);
+
+// Shared by both filters: P_{k+1|k} = F P F^T + Q, then the output error covariance
+// S = P_{k+1|k} + R (3.37); reports a non-positive-definite S instead of dividing by it.
+class CovariancePropagation {
+ public:
+  CovariancePropagation(const core::Mat2& Q, const core::Mat2& R, const core::Mat2& P0);
+  void reset(const core::Mat2& P0) { P_ = P0; }
+  // Returns false (and leaves P unchanged) when S is not positive definite or not finite.
+  bool predict(const core::Mat2& F, core::Mat2& S_inv);
+  const core::Mat2& P() const { return P_; }
+  const core::Mat2& P_prior() const { return P_prior_; }
+  void set_posterior(const core::Mat2& P) { P_ = P; }
+  const core::Mat2& R() const { return R_; }
+
+ private:
+  core::Mat2 Q_, R_, P_, P_prior_ = core::Mat2::Zero();
+};
+
+class Ekf {
+ public:
+  // Throws core::InvalidParameter for Q not PSD or R not PD.
+  Ekf(const FilterModel& model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0);
+  void reset(const core::Vec2& y0, const core::Mat2& P0);
+  const core::Vec2& step(double u, const core::Vec2& y_next);
+  const core::Vec2& estimate() const { return x_; }
+  const core::Mat2& P() const { return cov_.P(); }
+  const FilterHealth& health() const { return health_; }
+
+ private:
+  const FilterModel& model_;
+  CovariancePropagation cov_;
+  core::Vec2 x_ = core::Vec2::Zero();
+  long k_ = 0;
+  FilterHealth health_;
+};
+
+// (3.19)-(3.21) with Lambda~ replaced by K_opt (3.46); P_{k+1} = R - R S^-1 R (3.45 at K_opt).
+class OptimalGainSvsf {
+ public:
+  OptimalGainSvsf(const FilterModel& model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0);
+  void reset(const core::Vec2& y0, const core::Mat2& P0);
+  const core::Vec2& step(double u, const core::Vec2& y_next);
+  const core::Vec2& estimate() const { return x_; }
+  const core::Mat2& P() const { return cov_.P(); }
+  const core::Mat2& gain() const { return K_; }
+  const FilterHealth& health() const { return health_; }
+
+ private:
+  const FilterModel& model_;
+  CovariancePropagation cov_;
+  core::Vec2 x_ = core::Vec2::Zero();
+  core::Mat2 K_ = core::Mat2::Zero();
+  long k_ = 0;
+  FilterHealth health_;
+};
+
+}  // namespace smcv::estimators
