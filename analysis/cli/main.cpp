@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "analysis/campaign.hpp"
+#include "analysis/filter_tuning.hpp"
 #include "analysis/json_output.hpp"
 #include "analysis/report.hpp"
 #include "core/errors.hpp"
@@ -173,6 +174,30 @@ int cmd_verify(const std::string& path, std::optional<double> b_m, analysis::Cam
   return summary["bound_violations"].get<int>() == 0 && !above ? 0 : 1;
 }
 
+int cmd_tune(const std::string& path, int budget, int threads, const std::string& json, bool progress) {
+  if (budget < 0) throw core::InvalidParameter("--budget", budget, "must be >= 1 (0: the scenario's budgets)", "(3.96)");
+  if (threads < 1) throw core::InvalidParameter("--threads", threads, "must be >= 1", "training");
+  if (!analysis::is_cstr_study(path))
+    throw core::InvalidParameter(fmt::format("{}: not a filter study (needs `study: cstr_filters`)", path));
+  const auto study = analysis::load_cstr_study(path);
+  const auto r = analysis::run_study(study, budget, threads, progress);
+  const auto j = analysis::study_json(study, r);
+  if (!json.empty()) write_json(j, json);
+  if (json == "-") return 0;
+  std::cout << "training (J = mean ||x - x^||^2 over the 60 min training run):\n";
+  for (const auto& t : j["training"])
+    std::cout << fmt::format("  {:>4} {:<5} J {:<12.6g} {:>6} evaluations {:>8.2f} s  {}\n",
+                             t["training"].get<std::string>(), t["filter"].get<std::string>(), t["J"].get<double>(),
+                             t["evaluations"].get<int>(), t["seconds"].get<double>(), t["parameters"].dump());
+  std::cout << "test (c_error (3.115), mean / variance over the realizations):\n";
+  for (const auto& t : j["test"])
+    std::cout << fmt::format("  u = {:+} K {:>4} {:<5} {:.6g} / {:.3g}\n", t["input"].get<double>(),
+                             t["training"].is_null() ? "-" : t["training"].get<std::string>(),
+                             t["filter"].get<std::string>(), t["c_error_mean"].get<double>(),
+                             t["c_error_var"].get<double>());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,6 +244,14 @@ int main(int argc, char** argv) {
   report->add_option("--runs", report_runs, "campaign runs per scenario");
   report->add_flag("--quiet", quiet, "no progress on stderr");
 
+  int budget = 0, tune_threads = 2;
+  auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
+  tune->add_option("scenario", scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
+  tune->add_option("--budget", budget, "evaluations per filter and training model (default: the scenario's)");
+  tune->add_option("--threads", tune_threads, "worker threads");
+  tune->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
+  tune->add_flag("--quiet", quiet, "no progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*bounds) return cmd_bounds(scenario, b_override, json, allow_unsafe);
@@ -227,6 +260,7 @@ int main(int argc, char** argv) {
       campaign.progress = !quiet;
       return cmd_verify(scenario, b_override, campaign, json, shard, allow_unsafe);
     }
+    if (*tune) return cmd_tune(scenario, budget, tune_threads, json, !quiet);
     if (*report) return analysis::write_report(scenarios, out_dir, report_runs, !quiet);
   } catch (const core::InvalidParameter& e) {
     std::cerr << "smcverify: invalid input: " << e.what() << "\n";
