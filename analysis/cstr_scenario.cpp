@@ -1,10 +1,62 @@
 #include "analysis/cstr_scenario.hpp"
 
+#include <cmath>
+
 #include "analysis/yaml_node.hpp"
 
 namespace smcv::analysis {
 
 using core::InvalidParameter;
+
+namespace {
+
+// One fixed parameter set: `filter` names the kind, the other keys its parameters.
+CstrStudy::FixedSet read_fixed_set(const Node& n) {
+  const std::string filter = n.text("filter");
+  CstrStudy::FixedSet f{n.text("name"), {}};
+  FilterSetting& s = f.setting;
+  if (filter == "EKF") {
+    n.allow({"name", "filter", "q11", "q12", "q22"});
+    s.kind = FilterKind::kEkf;
+    s.ekf = {n.number("q11"), n.number("q12"), n.number("q22")};
+  } else if (filter == "SVSF") {
+    n.allow({"name", "filter", "phi1", "phi2", "psi1", "psi2"});
+    s.kind = FilterKind::kSvsf;
+    s.svsf.phi = {n.number("phi1"), n.number("phi2")};
+    s.svsf.psi = {n.number("psi1"), n.number("psi2")};
+  } else if (filter == "CA") {
+    n.allow({"name", "filter", "alpha_bar", "beta_bar", "iota_bar", "eta", "zeta", "psi1", "psi2", "N"});
+    s.kind = FilterKind::kCa;
+    s.ca = {n.number("alpha_bar"), n.number("beta_bar"), n.number("iota_bar"), n.number("eta"), n.number("zeta"),
+            {n.number("psi1"), n.number("psi2")}, static_cast<int>(n.number("N"))};
+    if (n.number("N") != std::floor(n.number("N")))
+      throw InvalidParameter(n.path() + ".N", n.number("N"), "must be an integer >= 1", "(3.53)");
+  } else {
+    throw InvalidParameter(fmt::format("{}.filter: '{}' must be EKF, SVSF or CA", n.path(), filter));
+  }
+  for (const auto& h : check(s))
+    if (!h.holds) throw InvalidParameter(fmt::format("{} ({}): {} ({})", n.path(), f.name, h.detail, h.equation));
+  return f;
+}
+
+std::vector<CstrStudy::FixedSet> read_fixed_sets(const Node& list) {
+  if (!list.raw().IsSequence()) throw InvalidParameter("evaluate: must be a list of parameter sets");
+  std::vector<CstrStudy::FixedSet> out;
+  for (std::size_t i = 0; i < list.raw().size(); ++i)
+    out.push_back(read_fixed_set(Node(list.raw()[i], fmt::format("evaluate[{}]", i))));
+  return out;
+}
+
+}  // namespace
+
+CstrStudy with_alt_reading(const CstrStudy& s) {
+  if (!(s.alt_sigma_CA > 0))
+    throw InvalidParameter("noise.alt_sigma_CA_mol_l: --noise-reading alt needs a positive alternative sigma_CA");
+  CstrStudy a = s;
+  a.sigma_CA = s.alt_sigma_CA;
+  a.alt_sigma_CA = 0;
+  return a;
+}
 
 bool is_cstr_study(const std::string& path) {
   try {
@@ -23,7 +75,7 @@ CstrStudy load_cstr_study(const std::string& path) {
     throw InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
   }
   const Node top(root, "");
-  top.allow({"study", "name", "description", "noise", "training", "budget", "test", "thesis"});
+  top.allow({"study", "name", "description", "noise", "training", "budget", "test", "evaluate", "thesis"});
   CstrStudy s;
   s.name = top.text("name");
   if (top.has("description")) s.description = top.text("description");
@@ -67,6 +119,7 @@ CstrStudy load_cstr_study(const std::string& path) {
   s.realizations = static_cast<int>(te.number("realizations"));
   if (s.realizations < 2) throw InvalidParameter("test.realizations", s.realizations, "must be >= 2", "Table 3.4");
   s.test_seed = static_cast<unsigned long long>(te.number("seed"));
+  if (top.has("evaluate")) s.evaluate = read_fixed_sets(top.child("evaluate"));
   if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"]);
   return s;
 }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/filter_setting.hpp"
 #include "core/types.hpp"
 
 namespace smcv::analysis {
@@ -27,11 +28,19 @@ struct CstrStudy {
   int realizations = 100;
   unsigned long long test_seed = 36;
   nlohmann::json thesis;
+  struct FixedSet {
+    std::string name;
+    FilterSetting setting;
+  };
+  std::vector<FixedSet> evaluate;   // fixed parameter sets also run through the test (e.g. the thesis's)
 
   core::Mat2 R() const { return core::Vec2(sigma_CA * sigma_CA, sigma_T * sigma_T).asDiagonal(); }
 };
 
 CstrStudy load_cstr_study(const std::string& path);
+
+// The same study under the alternative reading of sigma_CA (noise.alt_sigma_CA_mol_l).
+CstrStudy with_alt_reading(const CstrStudy& s);
 
 // Whether a scenario file is a filter study (top-level key `study: cstr_filters`).
 bool is_cstr_study(const std::string& path);

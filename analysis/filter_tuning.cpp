@@ -30,6 +30,20 @@ const char* to_string(FilterKind kind) {
   return "?";
 }
 
+std::vector<core::Hypothesis> check(const FilterSetting& f) {
+  switch (f.kind) {
+    case FilterKind::kEkf: return estimators::check(f.ekf);
+    case FilterKind::kSvsf: return estimators::check(f.svsf);
+    case FilterKind::kRf: {
+      estimators::SvsfParams p;
+      p.psi = f.svsf.psi;
+      return estimators::check(p);
+    }
+    case FilterKind::kCa: return estimators::check(f.ca);
+  }
+  return {};
+}
+
 nlohmann::json parameters_json(const FilterSetting& f) {
   switch (f.kind) {
     case FilterKind::kEkf: return {{"q11", f.ekf.q11}, {"q12", f.ekf.q12}, {"q22", f.ekf.q22}};
@@ -286,14 +300,16 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   const plants::CstrParams real = plants::cstr_real();
   const long test_steps = std::lround(st.test_span_min * 60 / 0.1);
   const FilterKind kinds[] = {FilterKind::kEkf, FilterKind::kSvsf, FilterKind::kCa};
-  for (double input : st.test_inputs_K) {
+  for (std::size_t input_index = 0; input_index < st.test_inputs_K.size(); ++input_index) {
+    const double input = st.test_inputs_K[input_index];
     const std::vector<double> u(static_cast<std::size_t>(test_steps) + 1, input);
     const int M = st.training_models, n = st.realizations;
-    std::vector<double> costs(static_cast<std::size_t>((3 * M + 1) * n));
-    std::vector<double> alt(static_cast<std::size_t>(n));
+    const int F = static_cast<int>(st.evaluate.size());
+    std::vector<double> costs(static_cast<std::size_t>((3 * M + 1 + F) * n));
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
     for (int r = 0; r < n; ++r) {
-      core::Rng rng = core::make_rng(st.test_seed, static_cast<std::uint64_t>(r));
+      // Realization r of this input: the same noise for every filter and parameter set.
+      core::Rng rng = core::make_rng(core::mix_seed(st.test_seed, input_index), static_cast<std::uint64_t>(r));
       const Dataset d = simulate_cstr(real, u, R, rng);
       costs[static_cast<std::size_t>(3 * M * n + r)] = measurement_cost(d, true);
       for (int j = 0; j < M; ++j)
@@ -303,12 +319,9 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
             if (t.training == j && t.kind == kinds[f]) tr = &t;
           costs[static_cast<std::size_t>((3 * j + f) * n + r)] = filter_cost(tr->best, d, nominal, R, true);
         }
-      if (st.alt_sigma_CA > 0) {
-        core::Rng arng = core::make_rng(st.test_seed, static_cast<std::uint64_t>(r));
-        CstrStudy other = st;
-        other.sigma_CA = st.alt_sigma_CA;
-        alt[static_cast<std::size_t>(r)] = measurement_cost(simulate_cstr(real, u, other.R(), arng), true);
-      }
+      for (int e = 0; e < F; ++e)
+        costs[static_cast<std::size_t>((3 * M + 1 + e) * n + r)] =
+            filter_cost(st.evaluate[static_cast<std::size_t>(e)].setting, d, nominal, R, true);
     }
     auto stats = [&](std::size_t offset) {
       double mean = 0, var = 0;
@@ -320,14 +333,14 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
     for (int j = 0; j < M; ++j)
       for (int f = 0; f < 3; ++f) {
         const auto [m, v] = stats(static_cast<std::size_t>((3 * j + f) * n));
-        out.test.push_back({input, j, to_string(kinds[f]), m, v});
+        out.test.push_back({input, j, "", to_string(kinds[f]), m, v});
       }
     const auto [m, v] = stats(static_cast<std::size_t>(3 * M * n));
-    out.test.push_back({input, -1, "Meas", m, v});
-    if (st.alt_sigma_CA > 0 && input == st.test_inputs_K.front()) {
-      double s = 0;
-      for (double a : alt) s += a;
-      out.alt_meas_mean = s / n;
+    out.test.push_back({input, -1, "", "Meas", m, v});
+    for (int e = 0; e < F; ++e) {
+      const auto [me, ve] = stats(static_cast<std::size_t>((3 * M + 1 + e) * n));
+      const auto& fixed = st.evaluate[static_cast<std::size_t>(e)];
+      out.test.push_back({input, -1, fixed.name, to_string(fixed.setting.kind), me, ve});
     }
   }
   return out;
@@ -349,7 +362,9 @@ nlohmann::json study_json(const CstrStudy& s, const StudyResult& r) {
     training.push_back(row);
   }
   for (const auto& t : r.test)
-    test.push_back({{"input", t.input_K}, {"training", t.training < 0 ? nlohmann::json(nullptr) : nlohmann::json(name(t.training))},
+    test.push_back({{"input", t.input_K},
+                    {"training", t.training >= 0 ? nlohmann::json(name(t.training))
+                                                 : (t.set.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.set))},
                     {"filter", t.filter}, {"c_error_mean", t.mean}, {"c_error_var", t.var}});
   nlohmann::json models = nlohmann::json::array();
   for (const auto& m : r.training_models) {
@@ -365,7 +380,6 @@ nlohmann::json study_json(const CstrStudy& s, const StudyResult& r) {
           {"training_models", models},
           {"total_training_s", r.total_training_s},
           {"rejected_training_draws", r.rejected_models},
-          {"alt_reading", {{"sigma_CA_mol_l", s.alt_sigma_CA}, {"meas_c_error_mean", r.alt_meas_mean}}},
           {"optimizer", "NLopt GN_ISRES"},
           {"thesis", s.thesis}};
 }

@@ -11,24 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/cstr_scenario.hpp"
-#include "estimators/combined_filter.hpp"
-#include "estimators/ekf.hpp"
-#include "estimators/svsf.hpp"
 #include "plants/cstr.hpp"
 
 namespace smcv::analysis {
-
-enum class FilterKind { kEkf, kSvsf, kRf, kCa };   // RF: reformulated SVSF (Theorem 1), for Theorem 5
-const char* to_string(FilterKind kind);
-
-// One filter with its parameters (only the block of its kind is used).
-struct FilterSetting {
-  FilterKind kind = FilterKind::kEkf;
-  estimators::EkfParams ekf;
-  estimators::SvsfParams svsf;    // RF uses psi only
-  estimators::CombinedParams ca;
-};
-nlohmann::json parameters_json(const FilterSetting& f);
 
 // Inputs u_k, true states x_k and measurements y_k, k = 0..n (u_n unused).
 struct Dataset {
@@ -63,7 +48,8 @@ struct TrainingResult {
 
 struct TestResult {
   double input_K = 0;
-  int training = -1;         // -1 for the measurement baseline
+  int training = -1;         // -1: the measurement baseline or a fixed set of `evaluate`
+  std::string set;           // the `evaluate` entry's name, else empty
   std::string filter;        // EKF, SVSF, CA, Meas
   double mean = 0, var = 0;  // over the realizations; var with 1/(n - 1)
 };
@@ -71,7 +57,6 @@ struct TestResult {
 struct StudyResult {
   std::vector<TrainingResult> training;
   std::vector<TestResult> test;
-  double alt_meas_mean = -1;   // Meas. c_error under the alternative sigma_CA reading
   std::vector<plants::CstrParams> training_models;
   int rejected_models = 0;     // draws of (3.95) whose Euler trajectory left the physical range
   double total_training_s = 0;

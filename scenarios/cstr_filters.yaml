@@ -21,6 +21,22 @@ test:                           # Section 3.5.2
   span_min: 6
   realizations: 100
   seed: 36
+evaluate:                       # the thesis's tuned parameters (Table A.1, Table 3.3), run through the same test
+  - {name: thesis I, filter: EKF, q11: 0.4857705, q12: -0.0001, q22: 0.0112983}
+  - {name: thesis I, filter: SVSF, phi1: 0.9999891, phi2: 0.9999389, psi1: 4.0112549, psi2: 6.4780212}
+  - {name: thesis I, filter: CA, alpha_bar: 0.19405, beta_bar: 0.000121, iota_bar: 0.999999, eta: 0.406164, zeta: 0.782612, psi1: 782730, psi2: 338831, N: 293}
+  - {name: thesis II, filter: EKF, q11: 0.489697, q12: 3.47e-05, q22: 777.6116}
+  - {name: thesis II, filter: SVSF, phi1: 0.9999695, phi2: 0.7109375, psi1: 4.0348145, psi2: 6.1078125}
+  - {name: thesis II, filter: CA, alpha_bar: 0.2678, beta_bar: 6.3e-05, iota_bar: 0.999996, eta: 0.070489, zeta: 0.99833, psi1: 344703, psi2: 564855, N: 356}
+  - {name: thesis III, filter: EKF, q11: 18.365799, q12: 3.6e-05, q22: 143.88359}
+  - {name: thesis III, filter: SVSF, phi1: 0, phi2: 0.0002407, psi1: 0.0635671, psi2: 1.2476379}
+  - {name: thesis III, filter: CA, alpha_bar: 0.008947, beta_bar: 4.6e-05, iota_bar: 0.999996, eta: 0.147509, zeta: 0.915384, psi1: 361599, psi2: 86378, N: 5}
+  - {name: thesis IV, filter: EKF, q11: 0.1054488, q12: 4.6e-05, q22: 369.08842}
+  - {name: thesis IV, filter: SVSF, phi1: 0.9999843, phi2: 0.9999542, psi1: 6.0151829, psi2: 3.2376635}
+  - {name: thesis IV, filter: CA, alpha_bar: 0.279587, beta_bar: 0.026638, iota_bar: 0.970876, eta: 0.047929, zeta: 0.603115, psi1: 528841, psi2: 370922, N: 353}
+  - {name: thesis V, filter: EKF, q11: 18.410656, q12: 4.72e-05, q22: 246.7596}
+  - {name: thesis V, filter: SVSF, phi1: 0, phi2: 0, psi1: 0.0635484, psi2: 1.2476431}
+  - {name: thesis V, filter: CA, alpha_bar: 0.008947, beta_bar: 4.6e-05, iota_bar: 0.999996, eta: 0.147509, zeta: 0.915384, psi1: 361599, psi2: 86378, N: 5}
 thesis:
   table_3_2:                    # J(P*), iterations, minutes, per training model
     EKF: {J: [0.3755, 0.5908, 0.8531, 0.4280, 0.8534], evaluations: [4189, 2873, 3907, 3296, 4001], minutes: [3.59, 2.59, 3.28, 2.87, 3.45]}

@@ -174,12 +174,16 @@ int cmd_verify(const std::string& path, std::optional<double> b_m, analysis::Cam
   return summary["bound_violations"].get<int>() == 0 && !above ? 0 : 1;
 }
 
-int cmd_tune(const std::string& path, int budget, int threads, const std::string& json, bool progress) {
+int cmd_tune(const std::string& path, int budget, int threads, const std::string& reading, const std::string& json,
+             bool progress) {
   if (budget < 0) throw core::InvalidParameter("--budget", budget, "must be >= 1 (0: the scenario's budgets)", "(3.96)");
   if (threads < 1) throw core::InvalidParameter("--threads", threads, "must be >= 1", "training");
   if (!analysis::is_cstr_study(path))
     throw core::InvalidParameter(fmt::format("{}: not a filter study (needs `study: cstr_filters`)", path));
-  const auto study = analysis::load_cstr_study(path);
+  if (reading != "stated" && reading != "alt")
+    throw core::InvalidParameter(fmt::format("--noise-reading '{}': must be stated or alt", reading));
+  const auto loaded = analysis::load_cstr_study(path);
+  const auto study = reading == "alt" ? analysis::with_alt_reading(loaded) : loaded;
   const auto r = analysis::run_study(study, budget, threads, progress);
   const auto j = analysis::study_json(study, r);
   if (!json.empty()) write_json(j, json);
@@ -245,10 +249,12 @@ int main(int argc, char** argv) {
   report->add_flag("--quiet", quiet, "no progress on stderr");
 
   int budget = 0, tune_threads = 2;
+  std::string reading = "stated";
   auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
   tune->add_option("scenario", scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
   tune->add_option("--budget", budget, "evaluations per filter and training model (default: the scenario's)");
   tune->add_option("--threads", tune_threads, "worker threads");
+  tune->add_option("--noise-reading", reading, "stated: sigma_CA of (3.104); alt: noise.alt_sigma_CA_mol_l");
   tune->add_option("--json", json, "write JSON to FILE ('-' for stdout)");
   tune->add_flag("--quiet", quiet, "no progress on stderr");
 
@@ -260,7 +266,7 @@ int main(int argc, char** argv) {
       campaign.progress = !quiet;
       return cmd_verify(scenario, b_override, campaign, json, shard, allow_unsafe);
     }
-    if (*tune) return cmd_tune(scenario, budget, tune_threads, json, !quiet);
+    if (*tune) return cmd_tune(scenario, budget, tune_threads, reading, json, !quiet);
     if (*report) return analysis::write_report(scenarios, out_dir, report_runs, !quiet);
   } catch (const core::InvalidParameter& e) {
     std::cerr << "smcverify: invalid input: " << e.what() << "\n";
