@@ -146,6 +146,9 @@ Scenario load_scenario(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
   }
+  if (root.IsMap() && root["study"])
+    throw InvalidParameter(fmt::format("{}: a filter study (study: {}): run it with `smcverify tune`", path,
+                                       root["study"].as<std::string>()));
   const Node top(root, "");
   top.allow({"name", "description", "robot", "waypoints", "payload", "constraints", "controller",
              "initial", "simulation", "campaign", "thesis", "safety"});

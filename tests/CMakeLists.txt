@@ -26,3 +26,4 @@ add_dependencies(test_cli_bad_input smcverify)
 # Benchmark 1.7 has no --benchmark_dry_run: one minimal pass over every benchmark instead.
 add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)
+smcv_test(test_filter_tuning regression)

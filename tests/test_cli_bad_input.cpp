@@ -23,10 +23,11 @@ struct Result {
   std::string output;
 };
 
-Result run_bounds(const std::string& yaml, const std::string& name, const std::string& args = "") {
+Result run_cli(const std::string& command, const std::string& yaml, const std::string& name,
+               const std::string& args = "") {
   const std::string path = std::string(::testing::TempDir()) + name + ".yaml";
   std::ofstream(path) << yaml;
-  const std::string cmd = std::string(SMCV_BINARY) + " bounds " + path + " " + args + " 2>&1";
+  const std::string cmd = std::string(SMCV_BINARY) + " " + command + " " + path + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
@@ -41,9 +42,13 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   return s.replace(at, from.size(), to);
 }
 
+Result run_bounds(const std::string& yaml, const std::string& name, const std::string& args = "") {
+  return run_cli("bounds", yaml, name, args);
+}
+
 void expect_rejected(const std::string& yaml, const std::string& name,
-                     const std::vector<std::string>& words) {
-  const Result r = run_bounds(yaml, name);
+                     const std::vector<std::string>& words, const std::string& command = "bounds") {
+  const Result r = run_cli(command, yaml, name, command == "tune" ? "--budget 1 --quiet" : "");
   EXPECT_EQ(r.code, 2) << name << ": " << r.output;
   for (const auto& w : words) EXPECT_NE(r.output.find(w), std::string::npos) << name << " lacks '" << w << "': " << r.output;
 }
@@ -122,4 +127,23 @@ TEST(CliBadInput, EtaMAboveContourGraphFloor) {
 TEST(CliBadInput, SafetyAndQuadraticBoundTogether) {
   expect_rejected(replace(base_scenario("prop21_safety.yaml"), "controller:", "constraints: {a_c: 0.6, b_c_deg_s: 10, c_c_deg_s: 70}\ncontroller:"),
                   "both", {"constraints", "contour_graph", "(5.198)"});
+}
+
+// Filter studies (issue 4): parameter sets outside their domains, checked before any training.
+TEST(CliBadInput, FilterParametersOutsideTheirDomains) {
+  const std::string base = base_scenario("cstr_filters.yaml");
+  expect_rejected(replace(base, "filter: SVSF, phi1: 0.9999891", "filter: SVSF, phi1: 1.0"), "phi",
+                  {"evaluate[1]", "svsf.phi1 = 1", "[0, 1)", "(3.9)"}, "tune");
+  expect_rejected(replace(base, "psi1: 4.0112549", "psi1: -4"), "psi", {"evaluate[1]", "svsf.psi1 = -4", "> 0", "(3.17)"}, "tune");
+  expect_rejected(replace(base, "alpha_bar: 0.19405, beta_bar: 0.000121", "alpha_bar: 0.9, beta_bar: 0.2"), "ab",
+                  {"evaluate[2]", "alpha_bar + beta_bar = 1.1", "(3.64)"}, "tune");
+  expect_rejected(replace(base, "N: 293", "N: 0"), "n", {"evaluate[2]", "ca.N = 0", "(3.53)"}, "tune");
+  expect_rejected(replace(base, "N: 293", "N: 2.5"), "n_int", {"evaluate[2].N", "integer", "(3.53)"}, "tune");
+  expect_rejected(replace(base, "q12: -0.0001,", "q12: 5,"), "q", {"evaluate[0]", "ekf.Q", "semidefinite", "(3.111)"}, "tune");
+  expect_rejected(replace(base, "sigma_T_K: 0.5", "sigma_T_K: 0"), "r", {"noise.sigma_T_K", "(3.104)", "positive definite"}, "tune");
+}
+TEST(CliBadInput, StudyGivenToTheRobotCommands) {
+  const Result r = run_bounds(base_scenario("cstr_filters.yaml"), "study_bounds");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("smcverify tune"), std::string::npos) << r.output;
 }

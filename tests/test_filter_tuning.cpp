@@ -1,0 +1,70 @@
+// The optimization scheme of Section 3.4 and the test protocol of Section 3.5.2 on a small budget:
+// Theorem 5 on the tuned costs, reproducibility across thread counts, and the measurement baseline
+// against its expected value under both readings of sigma_CA.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/filter_tuning.hpp"
+
+using namespace smcv;
+
+namespace {
+analysis::CstrStudy small_study() {
+  auto s = analysis::load_cstr_study(std::string(SMCV_SOURCE_DIR) + "/scenarios/cstr_filters.yaml");
+  s.training_models = 2;
+  s.realizations = 10;
+  s.evaluate.resize(3);   // thesis I: EKF, SVSF, CA
+  std::printf("training seed %llu, test seed %llu\n", s.training_seed, s.test_seed);
+  return s;
+}
+
+const analysis::TrainingResult& find(const analysis::StudyResult& r, int j, analysis::FilterKind k) {
+  for (const auto& t : r.training)
+    if (t.training == j && t.kind == k) return t;
+  throw std::runtime_error("missing training result");
+}
+}  // namespace
+
+TEST(FilterStudy, Theorem5TunedCombinedFilterIsNeverWorseThanTheReformulatedSvsf) {
+  const auto s = small_study();
+  const auto r = analysis::run_study(s, 60, 2, false);
+  for (int j = 0; j < s.training_models; ++j) {
+    const auto& rf = find(r, j, analysis::FilterKind::kRf);
+    const auto& ca = find(r, j, analysis::FilterKind::kCa);
+    // The CA search starts at (iota_bar = 0, psi = RF optimum), where CA is the RF filter (3.100).
+    EXPECT_NEAR(ca.start_J, rf.J, 1e-12 * rf.J) << "training " << j;
+    EXPECT_LE(ca.J, rf.J) << "training " << j;
+    for (const auto& t : r.training) EXPECT_TRUE(std::isfinite(t.J)) << analysis::to_string(t.kind);
+    EXPECT_EQ(ca.exceedings_possible, 2 * 36000);   // 60 min at Ts = 0.1 s
+  }
+  EXPECT_EQ(r.training.size(), 8u);
+}
+
+TEST(FilterStudy, ResultsDoNotDependOnTheThreadCount) {
+  const auto s = small_study();
+  const auto a = analysis::run_study(s, 40, 1, false);
+  const auto b = analysis::run_study(s, 40, 2, false);
+  ASSERT_EQ(a.training.size(), b.training.size());
+  for (std::size_t i = 0; i < a.training.size(); ++i) EXPECT_EQ(a.training[i].J, b.training[i].J) << i;
+  for (std::size_t i = 0; i < a.test.size(); ++i) EXPECT_EQ(a.test[i].mean, b.test[i].mean) << i;
+}
+
+TEST(FilterStudy, MeasurementBaselineMatchesTheNoiseUnderBothReadings) {
+  // x^ = y: c_error averages r^T r over Ns + 1 = 3601 samples, E = sigma_CA^2 + sigma_T^2 and
+  // Var = 2 (sigma_CA^4 + sigma_T^4) / 3601 per realization; tolerance 5 standard errors of the mean.
+  for (bool alt : {false, true}) {
+    auto s = small_study();
+    if (alt) s = analysis::with_alt_reading(s);
+    const auto r = analysis::run_study(s, 10, 2, false);
+    const double e = s.sigma_CA * s.sigma_CA + s.sigma_T * s.sigma_T;
+    const double se = std::sqrt(2 * (std::pow(s.sigma_CA, 4) + std::pow(s.sigma_T, 4)) / 3601 / s.realizations);
+    int seen = 0;
+    for (const auto& t : r.test)
+      if (t.filter == "Meas") {
+        EXPECT_NEAR(t.mean, e, 5 * se) << (alt ? "alt" : "stated");
+        ++seen;
+      }
+    EXPECT_EQ(seen, 2);
+  }
+}
