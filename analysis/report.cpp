@@ -12,6 +12,8 @@
 #include "analysis/campaign.hpp"
 #include "analysis/json_output.hpp"
 #include "analysis/report_parts.hpp"
+#include "analysis/cstr_report.hpp"
+#include "analysis/cstr_scenario.hpp"
 #include "analysis/safety_report.hpp"
 #include "core/math.hpp"
 
@@ -143,6 +145,10 @@ std::string markdown(const json& rep) {
       md += safety_markdown(sec);
       continue;
     }
+    if (sec.contains("cstr_section")) {
+      md += cstr_markdown(sec);
+      continue;
+    }
     md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | seen in nominal run |\n|---|---|---|---|---|---|---|\n";
     for (const auto& r : sec["comparison"])
       md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
@@ -229,7 +235,8 @@ std::string html(const json& rep, const std::string& md) {
 
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress) {
   if (scenarios.empty())
-    for (const char* name : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml", "prop21_safety.yaml"})
+    for (const char* name : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml", "prop21_safety.yaml",
+                             "cstr_filters.yaml"})
       scenarios.push_back(std::string(SMCV_SCENARIO_DIR) + "/" + name);
   const fs::path dir(out_dir), fig_dir = dir / "figures";
   fs::create_directories(fig_dir);
@@ -242,6 +249,10 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
               {"scenarios", json::array()}};
   int exit_code = 0;
   for (const auto& path : scenarios) {
+    if (is_cstr_study(path)) {
+      rep["scenarios"].push_back(cstr_section(path, progress, fig_dir));
+      continue;
+    }
     const Scenario s = load_scenario(path);
     if (progress) std::cerr << "report: " << s.name << "\n";
     rep["scenarios"].push_back(s.safety ? safety_section(s, runs, progress, fig_dir, exit_code)

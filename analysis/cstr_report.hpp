@@ -1,0 +1,15 @@
+#pragma once
+// The report's Chapter 3 section: the filter study under the stated and the alternative noise
+// reading, analogs of Tables 3.2, 3.3, 3.4 and A.1 beside the thesis's values, and figures like
+// Figs. 3.3-3.4.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace smcv::analysis {
+
+nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir);
+std::string cstr_markdown(const nlohmann::json& sec);
+
+}  // namespace smcv::analysis
