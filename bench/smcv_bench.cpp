@@ -7,6 +7,7 @@
 #include "analysis/robot_simulation.hpp"
 #include "controllers/csmc.hpp"
 #include "controllers/robot_csmc.hpp"
+#include "analysis/filter_tuning.hpp"
 #include "analysis/safety_simulation.hpp"
 #include "controllers/safe_robot_csmc.hpp"
 #include "core/math.hpp"
@@ -136,5 +137,86 @@ static void BM_SimulateProp21(benchmark::State& state) {   // the scripted run o
   for (auto _ : state) benchmark::DoNotOptimize(analysis::simulate_safety(s, b, setup).end_s);
 }
 BENCHMARK(BM_SimulateProp21)->Unit(benchmark::kMillisecond);
+
+// Chapter 3 filters on the nominal CSTR: one step at the training input, measurements of the real
+// plant precomputed (1024, cycled) so that only the filter is timed.
+namespace {
+struct CstrSteps {
+  std::vector<core::Vec2> y;
+  std::vector<double> u;
+  CstrSteps() {
+    core::Rng rng = core::make_rng(20261213, 8);
+    std::vector<double> input(1024);
+    for (int k = 0; k < 1024; ++k) input[static_cast<std::size_t>(k)] = plants::cstr_training_input(k);
+    const auto d = analysis::simulate_cstr(plants::cstr_real(), input, core::Vec2(6.4e-7, 0.25).asDiagonal(), rng);
+    y = d.y;
+    u = input;
+  }
+};
+const core::Mat2 kR = core::Vec2(6.4e-7, 0.25).asDiagonal();
+}  // namespace
+
+static void BM_SvsfStep(benchmark::State& state) {   // (3.12)-(3.16)
+  const CstrSteps data;
+  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  estimators::SvsfParams p;
+  p.phi = {0.5, 0.5};
+  p.psi = {4, 6};
+  estimators::Svsf f(model, p);
+  f.reset(data.y[0]);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.step(data.u[k & 1023], data.y[(k + 1) & 1023]).data());
+    ++k;
+  }
+}
+BENCHMARK(BM_SvsfStep);
+
+static void BM_EkfStep(benchmark::State& state) {   // (3.110)-(3.111), H = I
+  const CstrSteps data;
+  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  estimators::Ekf f(model, {0.49, -1e-4, 0.011}, kR, kR);
+  f.reset(data.y[0], kR);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.step(data.u[k & 1023], data.y[(k + 1) & 1023]).data());
+    ++k;
+  }
+}
+BENCHMARK(BM_EkfStep);
+
+static void BM_CombinedStep(benchmark::State& state) {   // (3.79)-(3.85); arg: window N, O(1) in N
+  const CstrSteps data;
+  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  estimators::CombinedParams p;
+  p.N = static_cast<int>(state.range(0));
+  p.psi = {3e5, 3e5};
+  estimators::CombinedFilter f(model, p, kR, kR);
+  f.reset(data.y[0], kR);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.step(data.u[k & 1023], data.y[(k + 1) & 1023]).data());
+    ++k;
+  }
+}
+BENCHMARK(BM_CombinedStep)->Arg(5)->Arg(350);
+
+static void BM_FilterCostEvaluation(benchmark::State& state) {   // one 60-min training run; 0 EKF, 1 SVSF, 2 CA
+  std::vector<double> u(36001);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = plants::cstr_training_input(static_cast<long>(k));
+  core::Rng rng = core::make_rng(20261213, 9);
+  const auto d = analysis::simulate_cstr(plants::cstr_real(), u, kR, rng);
+  analysis::FilterSetting f;
+  f.kind = state.range(0) == 0 ? analysis::FilterKind::kEkf
+                               : (state.range(0) == 1 ? analysis::FilterKind::kSvsf : analysis::FilterKind::kCa);
+  f.ekf = {0.49, -1e-4, 0.011};
+  f.svsf.phi = {0.5, 0.5};
+  f.svsf.psi = {4, 6};
+  f.ca.N = 293;
+  f.ca.psi = {3e5, 3e5};
+  for (auto _ : state)
+    benchmark::DoNotOptimize(analysis::filter_cost(f, d, plants::cstr_nominal(), kR, false));
+}
+BENCHMARK(BM_FilterCostEvaluation)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

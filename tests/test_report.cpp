@@ -38,3 +38,52 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
       tau2_named |= std::abs(r["difference"].get<double>()) > 0.5;
   EXPECT_TRUE(tau2_named);   // tau2 = 12.83 s computed vs 12.31 s printed
 }
+
+namespace {
+nlohmann::json report_of(const std::vector<std::string>& scenarios, const std::string& name, int runs, int& code) {
+  const std::string dir = std::string(::testing::TempDir()) + name;
+  std::filesystem::remove_all(dir);
+  code = smcv::analysis::write_report(scenarios, dir, runs, false);
+  std::ifstream j(dir + "/report.json");
+  return nlohmann::json::parse(j);
+}
+}  // namespace
+
+TEST(Report, SafetySectionComparesProposition21AndShowsTheNegativeControl) {
+  int code = -1;
+  const auto rep = report_of({std::string(SMCV_SOURCE_DIR) + "/scenarios/prop21_safety.yaml"}, "smcv_report21", 4, code);
+  EXPECT_EQ(code, 0);
+  const auto& sec = rep["scenarios"][0];
+  bool tau_row = false;
+  for (const auto& r : sec["comparison"])
+    if (r["quantity"].get<std::string>().rfind("tau = max", 0) == 0) {
+      tau_row = true;
+      EXPECT_NEAR(r["difference"].get<double>(), 0.994445 - 0.9944, 1e-5);   // suite vs (5.270)
+    }
+  EXPECT_TRUE(tau_row);
+  EXPECT_GT(sec["negative_control"]["collisions_above_bound"].get<int>(), 0);
+  EXPECT_EQ(sec["campaign"]["bound_violations"].get<int>(), 0);
+  for (const char* fig : {"geometry", "speed", "joint1", "joint2"})
+    EXPECT_NE(sec["figures"][fig].get<std::string>().find("<svg"), std::string::npos) << fig;
+}
+
+TEST(Report, FilterSectionRunsBothNoiseReadings) {
+  // A small copy of the study: two training models, 20 evaluations, 10 realizations.
+  std::ifstream in(std::string(SMCV_SOURCE_DIR) + "/scenarios/cstr_filters.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  for (auto [from, to] : {std::pair<std::string, std::string>{"models: 5", "models: 2"}, {"report: 300", "report: 20"},
+                          {"realizations: 100", "realizations: 10"}})
+    yaml.replace(yaml.find(from), from.size(), to);
+  const std::string path = std::string(::testing::TempDir()) + "small_study.yaml";
+  std::ofstream(path) << yaml;
+  int code = -1;
+  const auto rep = report_of({path}, "smcv_report_cstr", 2, code);
+  EXPECT_EQ(code, 0);
+  const auto& sec = rep["scenarios"][0];
+  ASSERT_TRUE(sec.contains("stated") && sec.contains("alt"));
+  for (const auto& t : sec["alt"]["test"])
+    if (t["filter"] == "Meas") EXPECT_NEAR(t["c_error_mean"].get<double>(), 0.89, 0.03);   // 0.64 + 0.25
+  EXPECT_NE(sec["figures"]["step0_T"].get<std::string>().find("<svg"), std::string::npos);
+}
