@@ -203,7 +203,8 @@ std::string cstr_markdown(const json& sec) {
                         thesis_params ? "the thesis's" : "tuned", ca_best, cases);
     }
   }
-  md += "\n" + figures_line(sec);
+  md += "\n";
+  md += figures_line(sec);
   return md;
 }
 

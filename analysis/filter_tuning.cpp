@@ -116,6 +116,7 @@ double filter_cost(const FilterSetting& f, const Dataset& d, const plants::CstrP
     case FilterKind::kCa: {
       estimators::CombinedFilter ca(model, f.ca, R, R);   // P†0 = R (3.107)
       J = run(ca, [&](auto& x, const Vec2& y0) { x.reset(y0, R); }, d, include_k0, est);
+      if (!ca.health().ok) return std::numeric_limits<double>::infinity();
       break;
     }
   }
@@ -324,7 +325,7 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
             filter_cost(st.evaluate[static_cast<std::size_t>(e)].setting, d, nominal, R, true);
     }
     auto stats = [&](std::size_t offset) {
-      double mean = 0, var = 0;
+      double mean = 0, var = 0;   // a realization whose filter lost definiteness makes both inf
       for (int r = 0; r < n; ++r) mean += costs[offset + static_cast<std::size_t>(r)];
       mean /= n;
       for (int r = 0; r < n; ++r) var += std::pow(costs[offset + static_cast<std::size_t>(r)] - mean, 2);

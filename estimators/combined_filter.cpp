@@ -46,11 +46,18 @@ void CombinedFilter::reset(const core::Vec2& y0, const core::Mat2& P0) {
   sum_.setZero();
   head_ = count_ = 0;
   k_ = exceedings_ = 0;
+  health_ = {};
 }
 
 const core::Vec2& CombinedFilter::step(double u, const core::Vec2& y_next) {
   ++k_;
   const core::Vec2 x_pred = model_.predict(x_, u);                         // (3.79)
+  if (!health_.ok || !x_pred.allFinite()) {
+    // Reported, not propagated: the filter falls back to the measurement from here on.
+    health_.fail(k_, "prediction not finite");
+    x_ = y_next;
+    return x_;
+  }
   const core::Vec2 e = y_next - x_pred;                                    // (3.80)
   // (3.53) as a running sum over the last N outer products; before N samples exist, their mean.
   if (count_ == window_.size()) {
@@ -68,6 +75,11 @@ const core::Vec2& CombinedFilter::step(double u, const core::Vec2& y_next) {
   P_dagger_ = psd_repair(p_star, R_, p_.eta);                              // (3.65)-(3.67)
   const core::Mat2 M = P_dagger_ + R_;
   const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+  if (!M.allFinite() || !(M(0, 0) > 0) || !(det > 0)) {
+    health_.fail(k_, "P†_{k+1|k} + R not positive definite");
+    x_ = y_next;
+    return x_;
+  }
   const core::Mat2 M_inv = (core::Mat2() << M(1, 1), -M(0, 1), -M(1, 0), M(0, 0)).finished() / det;
   const core::Vec2 svsf_gain(1 - std::abs(e(0)) / p_.psi[0], 1 - std::abs(e(1)) / p_.psi[1]);   // (3.70)
   Xi_ = p_.iota_bar * (R_ * M_inv);                                        // (3.68), (3.74)

@@ -36,6 +36,7 @@ class CombinedFilter {
   const core::Mat2& window_mean() const { return S_hat_; }      // S^_{k+1} (3.53)
   long exceedings() const { return exceedings_; }               // zeros of Theta so far (Table 3.3)
   long steps() const { return k_; }
+  const FilterHealth& health() const { return health_; }
 
  private:
   const FilterModel& model_;
@@ -46,6 +47,7 @@ class CombinedFilter {
   core::Mat2 sum_ = core::Mat2::Zero();
   std::size_t head_ = 0, count_ = 0;
   long k_ = 0, exceedings_ = 0;
+  FilterHealth health_;
 };
 
 }  // namespace smcv::estimators

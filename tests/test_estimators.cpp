@@ -325,3 +325,17 @@ TEST(Filters, LostDefinitenessIsReportedNotPropagated) {
   EXPECT_GE(ekf.health().step, 1);
   EXPECT_TRUE(ekf.estimate().allFinite());
 }
+
+TEST(Filters, CombinedFilterReportsANonFinitePrediction) {
+  class Exploding final : public estimators::FilterModel {
+   public:
+    Vec2 predict(const Vec2& x, double) const override { return x * 1e300 * 1e300; }
+    Mat2 jacobian(const Vec2&, double) const override { return Mat2::Identity(); }
+  } model;
+  estimators::CombinedFilter ca(model, estimators::CombinedParams{}, kR, kR);
+  ca.reset(Vec2(1, 1), kR);
+  for (int k = 0; k < 3; ++k) ca.step(0, Vec2(1, 2));
+  EXPECT_FALSE(ca.health().ok);
+  EXPECT_EQ(ca.health().step, 1);
+  EXPECT_TRUE(ca.estimate().allFinite());
+}
