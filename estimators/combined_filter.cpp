@@ -74,15 +74,14 @@ const core::Vec2& CombinedFilter::step(double u, const core::Vec2& y_next) {
                             (1 - p_.alpha_bar - p_.beta_bar) * P_dagger_;  // (3.85)
   P_dagger_ = psd_repair(p_star, R_, p_.eta);                              // (3.65)-(3.67)
   const core::Mat2 M = P_dagger_ + R_;
-  const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-  if (!M.allFinite() || !(M(0, 0) > 0) || !(det > 0)) {
+  const Ldlt2 ldlt(M);
+  if (!ldlt.ok) {
     health_.fail(k_, "P†_{k+1|k} + R not positive definite");
     x_ = y_next;
     return x_;
   }
-  const core::Mat2 M_inv = (core::Mat2() << M(1, 1), -M(0, 1), -M(1, 0), M(0, 0)).finished() / det;
   const core::Vec2 svsf_gain(1 - std::abs(e(0)) / p_.psi[0], 1 - std::abs(e(1)) / p_.psi[1]);   // (3.70)
-  Xi_ = p_.iota_bar * (R_ * M_inv);                                        // (3.68), (3.74)
+  Xi_ = p_.iota_bar * ldlt.solve(R_).transpose();                          // R (P† + R)^-1 (3.68), (3.74)
   Xi_.diagonal() += (1 - p_.iota_bar) * svsf_gain;
   const core::Vec2 theta((std::abs(e(0)) <= p_.psi[0]) ? 1.0 : 0.0,
                          (std::abs(e(1)) <= p_.psi[1]) ? 1.0 : 0.0);       // (3.77), (3.83)

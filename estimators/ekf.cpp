@@ -21,13 +21,12 @@ CovariancePropagation::CovariancePropagation(const core::Mat2& Q, const core::Ma
   core::require_all(h);
 }
 
-bool CovariancePropagation::predict(const core::Mat2& F, core::Mat2& S_inv) {
+bool CovariancePropagation::predict(const core::Mat2& F) {
   const core::Mat2 prior = F * P_ * F.transpose() + Q_;
   const core::Mat2 S = prior + R_;                                        // (3.37)
-  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
-  if (!S.allFinite() || !(S(0, 0) > 0) || !(det > 0)) return false;
+  ldlt_ = Ldlt2(S);
+  if (!ldlt_.ok) return false;
   P_prior_ = prior;
-  S_inv << S(1, 1) / det, -S(0, 1) / det, -S(1, 0) / det, S(0, 0) / det;
   return true;
 }
 
@@ -45,14 +44,13 @@ const core::Vec2& Ekf::step(double u, const core::Vec2& y_next) {
   ++k_;
   const core::Mat2 F = model_.jacobian(x_, u);
   const core::Vec2 x_pred = model_.predict(x_, u);
-  core::Mat2 S_inv;
-  if (!health_.ok || !x_pred.allFinite() || !cov_.predict(F, S_inv)) {
+  if (!health_.ok || !x_pred.allFinite() || !cov_.predict(F)) {
     // Reported, not propagated: the filter falls back to the measurement from here on.
     health_.fail(k_, "innovation covariance P_{k+1|k} + R not positive definite (or prediction not finite)");
     x_ = y_next;
     return x_;
   }
-  const core::Mat2 K = cov_.P_prior() * S_inv;                            // P- (P- + R)^-1 (3.51)
+  const core::Mat2 K = cov_.solve(cov_.P_prior()).transpose();           // P- (P- + R)^-1 (3.51), S symmetric
   x_ = x_pred + K * (y_next - x_pred);
   cov_.set_posterior((core::Mat2::Identity() - K) * cov_.P_prior());
   return x_;
@@ -73,15 +71,14 @@ const core::Vec2& OptimalGainSvsf::step(double u, const core::Vec2& y_next) {
   ++k_;
   const core::Mat2 F = model_.jacobian(x_, u);
   const core::Vec2 x_pred = model_.predict(x_, u);                        // (3.19)
-  core::Mat2 S_inv;
-  if (!health_.ok || !x_pred.allFinite() || !cov_.predict(F, S_inv)) {
+  if (!health_.ok || !x_pred.allFinite() || !cov_.predict(F)) {
     health_.fail(k_, "output error covariance P_{k+1|k} + R not positive definite (or prediction not finite)");
     x_ = y_next;
     return x_;
   }
-  K_ = cov_.R() * S_inv;                                                  // (3.46)
+  K_ = cov_.solve(cov_.R()).transpose();                                  // R S^-1 (3.46), S and R symmetric
   x_ = y_next - K_ * (y_next - x_pred);                                   // (3.20)-(3.21)
-  cov_.set_posterior(cov_.R() - cov_.R() * S_inv * cov_.R());             // (3.45) at K_opt
+  cov_.set_posterior(cov_.R() - K_ * cov_.R());                           // R - R S^-1 R, (3.45) at K_opt
   return x_;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/records.hpp"
+#include "estimators/covariance.hpp"
 #include "estimators/filter_model.hpp"
 
 namespace smcv::estimators {
@@ -24,8 +25,11 @@ class CovariancePropagation {
  public:
   CovariancePropagation(const core::Mat2& Q, const core::Mat2& R, const core::Mat2& P0);
   void reset(const core::Mat2& P0) { P_ = P0; }
-  // Returns false (and leaves P unchanged) when S is not positive definite or not finite.
-  bool predict(const core::Mat2& F, core::Mat2& S_inv);
+  // P_{k+1|k} and the Cholesky factor of S; false (P unchanged) when S is not positive definite
+  // or not finite.
+  bool predict(const core::Mat2& F);
+  // S^-1 B by the factor (never an explicit inverse).
+  core::Mat2 solve(const core::Mat2& B) const { return ldlt_.solve(B); }
   const core::Mat2& P() const { return P_; }
   const core::Mat2& P_prior() const { return P_prior_; }
   void set_posterior(const core::Mat2& P) { P_ = P; }
@@ -33,6 +37,7 @@ class CovariancePropagation {
 
  private:
   core::Mat2 Q_, R_, P_, P_prior_ = core::Mat2::Zero();
+  Ldlt2 ldlt_{core::Mat2::Zero()};
 };
 
 class Ekf {

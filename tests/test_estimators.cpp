@@ -6,6 +6,7 @@
 #include <cmath>
 #include <deque>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "core/errors.hpp"
@@ -338,4 +339,22 @@ TEST(Filters, CombinedFilterReportsANonFinitePrediction) {
   EXPECT_FALSE(ca.health().ok);
   EXPECT_EQ(ca.health().step, 1);
   EXPECT_TRUE(ca.estimate().allFinite());
+}
+
+TEST(Filters, ClosedFormLdltSolvesAndRejectsIndefiniteMatrices) {
+  std::printf("seed %llu\n", kSeed);
+  core::Rng rng = core::make_rng(kSeed, 10);
+  for (int t = 0; t < 1000; ++t) {
+    Mat2 a, B;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) a(i, j) = core::uniform(rng, -1, 1), B(i, j) = core::uniform(rng, -1, 1);
+    const Mat2 S = a * a.transpose() + 1e-3 * Mat2::Identity();
+    const estimators::Ldlt2 f(S);
+    ASSERT_TRUE(f.ok);
+    EXPECT_LT((S * f.solve(B) - B).cwiseAbs().maxCoeff(), 1e-9 * (1 + S.norm() * f.solve(B).norm()));
+    EXPECT_TRUE(f.solve(B).isApprox(S.ldlt().solve(B), 1e-8));
+  }
+  EXPECT_FALSE(estimators::Ldlt2((Mat2() << 1, 2, 2, 1).finished()).ok);    // indefinite
+  EXPECT_FALSE(estimators::Ldlt2((Mat2() << 0, 0, 0, 1).finished()).ok);    // singular
+  EXPECT_FALSE(estimators::Ldlt2((Mat2() << NAN, 0, 0, 1).finished()).ok);  // not finite
 }
