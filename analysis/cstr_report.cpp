@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/filter_theorems.hpp"
 #include "analysis/filter_tuning.hpp"
 #include "analysis/report_parts.hpp"
 #include "core/random.hpp"
@@ -78,6 +79,7 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
   if (progress) std::cerr << "report: " << stated.name << " (stated noise reading)\n";
   const StudyResult a = run_study(stated, stated.report_budget, 2, progress);
   sec["stated"] = study_json(stated, a);
+  sec["theorems"] = filter_theorem_checks(stated, a);
   if (stated.alt_sigma_CA > 0) {
     const CstrStudy alt = with_alt_reading(stated);
     if (progress) std::cerr << "report: " << stated.name << " (alternative noise reading)\n";
@@ -102,6 +104,12 @@ std::string cstr_markdown(const json& sec) {
   md += fmt::format("Training draws of (3.95) rejected because their Euler trajectory diverged: {}.\n\n",
                     sec["stated"]["rejected_training_draws"].get<int>());
 
+  md += "Theorems 1-4 on the CSTR (real plant, +5 K step, nominal model, the tuned parameters of training model I):\n\n"
+        "| theorem | check | measured | holds |\n|---|---|---|---|\n";
+  for (const auto& t : sec["theorems"])
+    md += fmt::format("| {} | {} | {} | {} |\n", t["theorem"].get<std::string>(), md_cell(t["check"]),
+                      md_cell(t["measured"]), t["holds"].get<bool>() ? "yes" : "NO");
+  md += "\n";
   // Table 3.2
   md += "Table 3.2 analog (training):\n\n| training | filter | J stated | J alternative | thesis J | evaluations | seconds | thesis evaluations | thesis minutes |\n|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < sec["stated"]["training"].size(); ++i) {

@@ -67,6 +67,7 @@ class OptimalGainSvsf {
   const core::Vec2& estimate() const { return x_; }
   const core::Mat2& P() const { return cov_.P(); }
   const core::Mat2& gain() const { return K_; }
+  const core::Mat2& prior() const { return cov_.P_prior(); }   // P_{k+1|k} of the last step
   const FilterHealth& health() const { return health_; }
 
  private:
