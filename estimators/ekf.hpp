@@ -32,7 +32,9 @@ class CovariancePropagation {
   core::Mat2 solve(const core::Mat2& B) const { return ldlt_.solve(B); }
   const core::Mat2& P() const { return P_; }
   const core::Mat2& P_prior() const { return P_prior_; }
-  void set_posterior(const core::Mat2& P) { P_ = P; }
+  // Kept symmetric: (I - K) P- is symmetric only in exact arithmetic, and the drift grows until
+  // the factorization of S fails.
+  void set_posterior(const core::Mat2& P) { P_ = 0.5 * (P + P.transpose()); }
   const core::Mat2& R() const { return R_; }
 
  private:

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <deque>
+#include <random>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -357,4 +358,28 @@ TEST(Filters, ClosedFormLdltSolvesAndRejectsIndefiniteMatrices) {
   EXPECT_FALSE(estimators::Ldlt2((Mat2() << 1, 2, 2, 1).finished()).ok);    // indefinite
   EXPECT_FALSE(estimators::Ldlt2((Mat2() << 0, 0, 0, 1).finished()).ok);    // singular
   EXPECT_FALSE(estimators::Ldlt2((Mat2() << NAN, 0, 0, 1).finished()).ok);  // not finite
+}
+
+TEST(Filters, EkfStaysHealthyOverALongMismatchedRun) {
+  // 36 000 steps of the 60-min training input on the real plant with the nominal model: without
+  // keeping P symmetric, (I - K) P- drifts until P + R is no longer positive definite (seen at
+  // step ~1 800 before the fix).
+  std::printf("seed %llu\n", kSeed);
+  core::Rng rng = core::make_rng(kSeed, 11);
+  std::normal_distribution<double> n01;
+  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  for (const estimators::EkfParams q : {estimators::EkfParams{1e-3, 0, 1e-2}, estimators::EkfParams{3.2e-7, -1.5e-5, 0.35}}) {
+    estimators::Ekf ekf(model, q, kR, kR);
+    Vec2 x = plants::cstr_x0();
+    auto measure = [&](const Vec2& s) { return Vec2(s(0) + 0.8e-3 * n01(rng), s(1) + 0.5 * n01(rng)); };
+    ekf.reset(measure(x), kR);
+    for (long k = 0; k < 36000; ++k) {
+      const double u = plants::cstr_training_input(k);
+      x = plants::cstr_step(plants::cstr_real(), x, u);
+      ekf.step(u, measure(x));
+    }
+    EXPECT_TRUE(ekf.health().ok) << ekf.health().step;
+    EXPECT_EQ(ekf.P()(0, 1), ekf.P()(1, 0));
+    EXPECT_LT((ekf.estimate() - x).norm(), 3.0);
+  }
 }
