@@ -15,8 +15,6 @@ namespace smcv::analysis {
 
 namespace {
 
-const char* kRoman[] = {"I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X"};
-
 // The thesis's value at table[filter][key][j], or null.
 json thesis_at(const json& table, const std::string& filter, const std::string& key, int j) {
   if (!table.is_object() || !table.contains(filter)) return nullptr;
@@ -45,7 +43,7 @@ json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
         if (t.training == best->training && t.kind == k) {
           est.emplace_back();
           filter_cost(t.best, d, plants::cstr_nominal(), R, true, &est.back());
-          names.push_back(fmt::format("{} (training {})", to_string(k), kRoman[t.training]));
+          names.push_back(fmt::format("{} (training {})", to_string(k), training_name(t.training)));
         }
     }
     const fs::path data = dir / fmt::format("cstr_step_{}.dat", i);
@@ -115,7 +113,8 @@ std::string cstr_markdown(const json& sec) {
   for (std::size_t i = 0; i < sec["stated"]["training"].size(); ++i) {
     const json& t = sec["stated"]["training"][i];
     const std::string filter = t["filter"];
-    const int j = static_cast<int>(std::find(std::begin(kRoman), std::end(kRoman), t["training"].get<std::string>()) - std::begin(kRoman));
+    int j = 0;
+    while (j < 10 && training_name(j) != t["training"].get<std::string>()) ++j;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} |\n", t["training"].get<std::string>(), filter,
                       fmt_num(t["J"]), has_alt ? fmt_num(sec["alt"]["training"][i]["J"]) : "-",
                       fmt_num(thesis_at(th["table_3_2"], filter, "J", j)), t["evaluations"].get<int>(),
@@ -138,7 +137,7 @@ std::string cstr_markdown(const json& sec) {
   auto param_table = [&](const std::string& filter, const std::vector<std::string>& keys, const json& thesis_table,
                          const std::string& title) {
     md += "\n" + title + "\n\n| parameter | reading |";
-    for (int j = 0; j < 5; ++j) md += fmt::format(" {} |", kRoman[j]);
+    for (int j = 0; j < 5; ++j) md += fmt::format(" {} |", training_name(j));
     md += "\n|---|---|---|---|---|---|---|\n";
     for (const auto& key : keys) {
       for (const char* reading : {"stated", "alt"}) {
@@ -181,8 +180,8 @@ std::string cstr_markdown(const json& sec) {
     const double input = std::stod(input_json.key());
     for (int j = 0; j < 5; ++j)
       for (const char* filter : {"EKF", "SVSF", "CA"}) {
-        const json tr = kRoman[j], thesis_set = std::string("thesis ") + kRoman[j];
-        md += fmt::format("| {:+} K | {} | {} | {} | {} | {} | {} | {} |\n", input, kRoman[j], filter,
+        const json tr = training_name(j), thesis_set = std::string("thesis ") + training_name(j);
+        md += fmt::format("| {:+} K | {} | {} | {} | {} | {} | {} | {} |\n", input, training_name(j), filter,
                           fmt_num(find_mean("stated", input, tr, filter)), fmt_num(find_mean("alt", input, tr, filter)),
                           fmt_num(find_mean("stated", input, thesis_set, filter)), fmt_num(find_mean("alt", input, thesis_set, filter)),
                           fmt_num(input_json.value()[filter][static_cast<std::size_t>(j)]));

@@ -309,9 +309,13 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   return out;
 }
 
-nlohmann::json study_json(const CstrStudy& s, const StudyResult& r) {
+std::string training_name(int j) {
   static const char* roman[] = {"I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X"};
-  auto name = [](int j) { return j >= 0 && j < 10 ? std::string(roman[j]) : std::to_string(j + 1); };
+  return j >= 0 && j < 10 ? std::string(roman[j]) : std::to_string(j + 1);
+}
+
+nlohmann::json study_json(const CstrStudy& s, const StudyResult& r) {
+  const auto name = training_name;
   nlohmann::json training = nlohmann::json::array(), test = nlohmann::json::array();
   for (const auto& t : r.training) {
     nlohmann::json row = {{"training", name(t.training)}, {"filter", to_string(t.kind)}, {"J", t.J},

@@ -68,4 +68,7 @@ StudyResult run_study(const CstrStudy& study, int budget, int threads, bool prog
 
 nlohmann::json study_json(const CstrStudy& s, const StudyResult& r);
 
+// The thesis's names of the training models: I, II, ... (0-based index).
+std::string training_name(int j);
+
 }  // namespace smcv::analysis

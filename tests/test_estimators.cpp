@@ -180,6 +180,8 @@ TEST(Theorem3, OptimalGainSvsfIsTheKalmanFilterStepByStep) {
 
 TEST(Theorem4, CombinedFilterErrorBoundsUnderBoundedNoise) {
   // |r_i| < b_i: ||x~|| <= ||Xi† y~|| + a (3.87); where |y~_i| > psi_i, |x~_i| <= b_i (3.88).
+  // (3.87) is the triangle inequality and holds for any estimate; what a wrong filter breaks is
+  // (3.88) through (3.90): outside the layer the estimate must be the measurement (Theta = 0).
   std::printf("seed %llu\n", kSeed);
   const auto truth = plants::cstr_real();
   const estimators::CstrFilterModel model(plants::cstr_nominal());
