@@ -71,7 +71,7 @@ json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
 
 }  // namespace
 
-json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir) {
+json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir, int& exit_code) {
   const CstrStudy stated = load_cstr_study(path);
   json sec = {{"scenario", stated.name}, {"description", stated.description}, {"cstr_section", true}};
   if (progress) std::cerr << "report: " << stated.name << " (stated noise reading)\n";
@@ -84,6 +84,13 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
     sec["alt"] = study_json(alt, run_study(alt, stated.report_budget, 2, progress));
   }
   sec["budget"] = stated.report_budget;
+  for (const auto& t : sec["theorems"])
+    if (!t["holds"].get<bool>()) exit_code = std::max(exit_code, 1);
+  for (const char* reading : {"stated", "alt"})
+    if (sec.contains(reading))
+      for (const auto& ca : sec[reading]["training"])
+        if (ca["filter"] == "CA" && ca["J"].get<double>() > ca["start_J"].get<double>())
+          exit_code = std::max(exit_code, 1);   // Theorem 5: the search never ends above its start
   sec["figures"] = figures(stated, a, fig_dir);
   return sec;
 }

@@ -9,7 +9,9 @@
 
 namespace smcv::analysis {
 
-nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir);
+// `exit_code` becomes 1 if a theorem check or Theorem 5 fails on the study.
+nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
+                            int& exit_code);
 std::string cstr_markdown(const nlohmann::json& sec);
 
 }  // namespace smcv::analysis

@@ -250,7 +250,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
   int exit_code = 0;
   for (const auto& path : scenarios) {
     if (is_cstr_study(path)) {
-      rep["scenarios"].push_back(cstr_section(path, progress, fig_dir));
+      rep["scenarios"].push_back(cstr_section(path, progress, fig_dir, exit_code));
       continue;
     }
     const Scenario s = load_scenario(path);
