@@ -77,3 +77,15 @@ TEST(Proposition21, NegativeControlUndersizedStopZoneCollidesFast) {
   EXPECT_EQ(summary["passed"], 0);   // never a pass: the theorem's hypothesis fails
   EXPECT_EQ(summary["assumption_violations"], 8);
 }
+
+TEST(Proposition21, SerialAndParallelCampaignsAgree) {
+  const auto s = analysis::campaign_view(analysis::load_scenario(kScenario));
+  const auto b = analysis::compute_safety_bounds(s);
+  auto one = options(6), two = options(6);
+  one.threads = 1;
+  const auto a = analysis::run_safety_campaign(s, b, one);
+  const auto c = analysis::run_safety_campaign(s, b, two);
+  EXPECT_EQ(a["worst"], c["worst"]);
+  EXPECT_EQ(a["worst_collision_speed_m_s"], c["worst_collision_speed_m_s"]);
+  EXPECT_EQ(a["by_obstacle"], c["by_obstacle"]);
+}
