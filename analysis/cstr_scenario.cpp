@@ -68,26 +68,18 @@ bool is_cstr_study(const std::string& path) {
 }
 
 CstrStudy load_cstr_study(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
-  }
+  const YAML::Node root = load_yaml_file(path);
   const Node top(root, "");
   top.allow({"study", "name", "description", "noise", "training", "budget", "test", "evaluate", "thesis"});
   CstrStudy s;
   s.name = top.text("name");
   if (top.has("description")) s.description = top.text("description");
-  auto positive = [](const std::string& field, double v, const char* eq) {
-    if (!(v > 0)) throw InvalidParameter(field, v, "must be > 0", eq);
-  };
   const Node noise = top.child("noise");
   noise.allow({"sigma_CA_mol_l", "sigma_T_K", "alt_sigma_CA_mol_l"});
   s.sigma_CA = noise.number("sigma_CA_mol_l");
   s.sigma_T = noise.number("sigma_T_K");
-  positive("noise.sigma_CA_mol_l", s.sigma_CA, "(3.104): R must be positive definite (3.30)");
-  positive("noise.sigma_T_K", s.sigma_T, "(3.104): R must be positive definite (3.30)");
+  require_positive("noise.sigma_CA_mol_l", s.sigma_CA, "(3.104): R must be positive definite (3.30)");
+  require_positive("noise.sigma_T_K", s.sigma_T, "(3.104): R must be positive definite (3.30)");
   s.alt_sigma_CA = noise.number_or("alt_sigma_CA_mol_l", 0);
 
   const Node t = top.child("training");
@@ -99,7 +91,7 @@ CstrStudy load_cstr_study(const std::string& path) {
   if (!(s.variation_percent >= 0 && s.variation_percent < 100))
     throw InvalidParameter("training.variation_percent", s.variation_percent, "must lie in [0, 100)", "(3.95)");
   s.training_span_min = t.number("span_min");
-  positive("training.span_min", s.training_span_min, "(3.112)");
+  require_positive("training.span_min", s.training_span_min, "(3.112)");
   s.training_seed = static_cast<unsigned long long>(t.number("seed"));
 
   const Node b = top.child("budget");
@@ -115,7 +107,7 @@ CstrStudy load_cstr_study(const std::string& path) {
   const auto inputs = te.pair("inputs_K");
   s.test_inputs_K = {inputs[0], inputs[1]};
   s.test_span_min = te.number("span_min");
-  positive("test.span_min", s.test_span_min, "Section 3.5.2");
+  require_positive("test.span_min", s.test_span_min, "Section 3.5.2");
   s.realizations = static_cast<int>(te.number("realizations"));
   if (s.realizations < 2) throw InvalidParameter("test.realizations", s.realizations, "must be >= 2", "Table 3.4");
   s.test_seed = static_cast<unsigned long long>(te.number("seed"));

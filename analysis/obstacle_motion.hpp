@@ -48,7 +48,6 @@ class ObstacleMotion {
   const core::Vec2& position() const { return p_; }
   const core::Vec2& velocity() const { return v_; }   // of the step last taken
   bool finished() const { return leg_ >= plan_.legs.size(); }
-  const ObstaclePlan& plan() const { return plan_; }
 
  private:
   ObstaclePlan plan_;

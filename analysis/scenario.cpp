@@ -36,24 +36,16 @@ std::pair<controllers::CsmcParams, double> read_controller(const Node& n) {
   return {p, fraction};
 }
 
-void non_negative(const std::string& field, double v) {
-  if (!(v >= 0)) throw InvalidParameter(field, v, "must be >= 0", "scenario format");
-}
-
 void read_constraints(const Node& c, Scenario& s) {
   c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
   s.bound.a_c = c.number("a_c");
   s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
   s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
-  non_negative("constraints.a_c", s.bound.a_c);
+  require_non_negative("constraints.a_c", s.bound.a_c);
   if (!(s.bound.b_c > 0))
     throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
   if (!(s.bound.b_c <= s.bound.c_c))
     throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
-}
-
-void positive(const std::string& field, double v, const char* eq) {
-  if (!(v > 0)) throw InvalidParameter(field, v, "must be > 0", eq);
 }
 
 SafetySpec read_safety(const Node& n, const Scenario& s) {
@@ -64,26 +56,26 @@ SafetySpec read_safety(const Node& n, const Scenario& s) {
   f.graph.l_high = core::deg2rad(g.number("l_high_deg_s"));
   f.graph.l_low = core::deg2rad(g.number("l_low_deg_s"));
   f.graph.m = g.number("m");
-  positive("safety.contour_graph.l_high_deg_s", g.number("l_high_deg_s"), "(5.198)");
-  positive("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"), "(5.198)");
-  positive("safety.contour_graph.m", f.graph.m, "(5.198)");
+  require_positive("safety.contour_graph.l_high_deg_s", g.number("l_high_deg_s"), "(5.198)");
+  require_positive("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"), "(5.198)");
+  require_positive("safety.contour_graph.m", f.graph.m, "(5.198)");
   if (!(f.graph.l_low <= f.graph.l_high))
     throw InvalidParameter("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"),
                            "must be <= l_high_deg_s", "(5.198)");
   f.b = n.number("b_m");
-  positive("safety.b_m", f.b, "(5.197)");
+  require_positive("safety.b_m", f.b, "(5.197)");
   f.graph.disk_radius = s.robot.d1 + s.robot.d2 + f.b;
   f.max_time_s = n.number_or("max_time_s", f.max_time_s);
   f.negative_control_b = n.number_or("negative_control_b_m", 0);
-  non_negative("safety.negative_control_b_m", f.negative_control_b);
-  positive("safety.max_time_s", f.max_time_s, "simulation");
+  require_non_negative("safety.negative_control_b_m", f.negative_control_b);
+  require_positive("safety.max_time_s", f.max_time_s, "simulation");
 
   const Node o = n.child("obstacle");
   o.allow({"radius_m", "v_max_m_s", "start_m", "path"});
   f.ro = o.number("radius_m");
-  positive("safety.obstacle.radius_m", f.ro, "(5.194)");
+  require_positive("safety.obstacle.radius_m", f.ro, "(5.194)");
   f.v_max = o.number("v_max_m_s");
-  positive("safety.obstacle.v_max_m_s", f.v_max, "(5.196)");
+  require_positive("safety.obstacle.v_max_m_s", f.v_max, "(5.196)");
   const auto start = o.pair("start_m");
   f.obstacle_start = core::Vec2(start[0], start[1]);
   const Node path = o.child("path");
@@ -97,7 +89,7 @@ SafetySpec read_safety(const Node& n, const Scenario& s) {
     if (!(l.speed > 0 && l.speed <= f.v_max))
       throw InvalidParameter(at + ".speed_m_s", l.speed,
                              fmt::format("must lie in (0, v_max_m_s = {}]", f.v_max), "(5.196)");
-    non_negative(at + ".dwell_s", l.dwell_s);
+    require_non_negative(at + ".dwell_s", l.dwell_s);
     f.path.push_back(l);
   }
   f.campaign_paths = {"pursuit", "random_waypoints", "along_link", "scripted"};
@@ -132,7 +124,7 @@ void check_obstacle_start(const Scenario& s) {
 
 Scenario with_stop_zone_size(Scenario s, double b) {
   if (!s.safety) throw InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
-  positive("--b-m", b, "(5.197)");
+  require_positive("--b-m", b, "(5.197)");
   s.safety->b = b;
   s.safety->graph.disk_radius = s.robot.d1 + s.robot.d2 + b;
   check_obstacle_start(s);
@@ -140,12 +132,7 @@ Scenario with_stop_zone_size(Scenario s, double b) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
-  }
+  const YAML::Node root = load_yaml_file(path);
   if (root.IsMap() && root["study"])
     throw InvalidParameter(fmt::format("{}: a filter study (study: {}): run it with `smcverify tune`", path,
                                        root["study"].as<std::string>()));
@@ -161,8 +148,8 @@ Scenario load_scenario(const std::string& path) {
     r.allow({"fv", "fs"});
     s.robot.fv = r.number_or("fv", s.robot.fv);
     s.robot.fs = r.number_or("fs", s.robot.fs);
-    non_negative("robot.fv", s.robot.fv);
-    non_negative("robot.fs", s.robot.fs);
+    require_non_negative("robot.fv", s.robot.fv);
+    require_non_negative("robot.fs", s.robot.fs);
   }
   s.fv_range = {s.robot.fv, s.robot.fv};
   s.fs_range = {s.robot.fs, s.robot.fs};
@@ -192,7 +179,7 @@ Scenario load_scenario(const std::string& path) {
     const Node p = top.child("payload");
     p.allow({"mass_kg", "pick_at"});
     s.payload_kg = p.number("mass_kg");
-    non_negative("payload.mass_kg", s.payload_kg);
+    require_non_negative("payload.mass_kg", s.payload_kg);
     s.pick_at = p.text("pick_at");
     bool found = false;
     for (const auto& w : s.waypoints) found |= w.name == s.pick_at;
@@ -225,8 +212,8 @@ Scenario load_scenario(const std::string& path) {
     const auto qh = i.pair("q_halfwidth_deg");
     const auto vh = i.pair("qdot_halfwidth_deg_s");
     for (int j = 0; j < 2; ++j) {
-      non_negative(fmt::format("initial.q_halfwidth_deg[{}]", j), qh[j]);
-      non_negative(fmt::format("initial.qdot_halfwidth_deg_s[{}]", j), vh[j]);
+      require_non_negative(fmt::format("initial.q_halfwidth_deg[{}]", j), qh[j]);
+      require_non_negative(fmt::format("initial.qdot_halfwidth_deg_s[{}]", j), vh[j]);
       s.q_halfwidth(j) = core::deg2rad(qh[j]);
       s.qdot_halfwidth(j) = core::deg2rad(vh[j]);
     }
@@ -243,7 +230,7 @@ Scenario load_scenario(const std::string& path) {
     s.rk4 = integ == "rk4";
   }
   s.hold_s = sim.number_or("hold_s", s.hold_s);
-  non_negative("simulation.hold_s", s.hold_s);
+  require_non_negative("simulation.hold_s", s.hold_s);
   if (sim.has("run_to_tf")) s.run_to_tf = sim.child("run_to_tf").raw().as<bool>();
   s.max_segment_s = sim.number_or("max_segment_s", s.max_segment_s);
   if (!(s.max_segment_s > 0))
@@ -255,11 +242,11 @@ Scenario load_scenario(const std::string& path) {
     if (m.has("payload_kg")) s.payload_range = m.range("payload_kg");
     if (m.has("fv")) s.fv_range = m.range("fv");
     if (m.has("fs")) s.fs_range = m.range("fs");
-    non_negative("campaign.payload_kg[0]", s.payload_range[0]);
-    non_negative("campaign.fv[0]", s.fv_range[0]);
-    non_negative("campaign.fs[0]", s.fs_range[0]);
+    require_non_negative("campaign.payload_kg[0]", s.payload_range[0]);
+    require_non_negative("campaign.fv[0]", s.fv_range[0]);
+    require_non_negative("campaign.fs[0]", s.fs_range[0]);
     s.q0_perturb = core::deg2rad(m.number_or("q0_perturb_deg", 0));
-    non_negative("campaign.q0_perturb_deg", s.q0_perturb);
+    require_non_negative("campaign.q0_perturb_deg", s.q0_perturb);
     s.seed = static_cast<unsigned long long>(m.number_or("seed", 1));
   }
   if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"]);

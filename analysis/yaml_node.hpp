@@ -86,6 +86,23 @@ class Node {
   std::string path_;
 };
 
+// The file's YAML; a parse error names the file.
+inline YAML::Node load_yaml_file(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
+  }
+}
+
+inline void require_positive(const std::string& field, double v, const char* eq) {
+  if (!(v > 0)) throw core::InvalidParameter(field, v, "must be > 0", eq);
+}
+
+inline void require_non_negative(const std::string& field, double v, const char* eq = "scenario format") {
+  if (!(v >= 0)) throw core::InvalidParameter(field, v, "must be >= 0", eq);
+}
+
 // A YAML subtree as JSON (the free-form `thesis:` blocks).
 inline nlohmann::json yaml_to_json(const YAML::Node& n) {
   if (n.IsMap()) {

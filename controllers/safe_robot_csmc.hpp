@@ -62,7 +62,6 @@ class SafeRobotCsmc {
   double bound() const { return l_; }                        // l_ci,j of this step
   bool in_stop_zone() const { return in_stop_zone_; }
   const core::Vec2& setpoint() const { return setpoint_; }          // after Algorithm 4
-  const ContourGraph& graph() const { return graph_; }
 
  private:
   std::array<Csmc, 2> joints_;
