@@ -6,6 +6,7 @@ find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -21,15 +22,30 @@ find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# One helper so every library target gets the same standard, warnings and include root.
+# Every target, libraries, tests and benchmarks alike, compiles with these warnings.
+set(SMCV_WARNINGS -Wall -Wextra -Wpedantic)
+
+# One helper so every library target gets the same standard, warnings, include root and install
+# export. A folder without sources is an INTERFACE (header-only) target. DEPS are public, PRIVATE_DEPS
+# are used only inside the target's sources (CGAL, Ipopt, NLopt).
 function(smcv_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_library(smcv_${name} ${ARG_SOURCES})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(include_root $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/smcverify>)
+  if(ARG_SOURCES)
+    add_library(smcv_${name} ${ARG_SOURCES})
+    target_compile_features(smcv_${name} PUBLIC cxx_std_20)
+    target_include_directories(smcv_${name} PUBLIC ${include_root})
+    target_compile_options(smcv_${name} PRIVATE ${SMCV_WARNINGS})
+    target_link_libraries(smcv_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  else()
+    add_library(smcv_${name} INTERFACE)
+    target_compile_features(smcv_${name} INTERFACE cxx_std_20)
+    target_include_directories(smcv_${name} INTERFACE ${include_root})
+    target_link_libraries(smcv_${name} INTERFACE ${ARG_DEPS})
+  endif()
   add_library(smcv::${name} ALIAS smcv_${name})
-  target_compile_features(smcv_${name} PUBLIC cxx_std_20)
-  target_include_directories(smcv_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_compile_options(smcv_${name} PRIVATE -Wall -Wextra -Wpedantic)
-  target_link_libraries(smcv_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(smcv_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS smcv_${name} EXPORT smcverifyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 add_subdirectory(core)
@@ -38,6 +54,29 @@ add_subdirectory(controllers)
 add_subdirectory(estimators)
 add_subdirectory(proofs_check)
 add_subdirectory(analysis)
+
+# The built-in scenarios sit beside the executable in the build tree as they do in an installed
+# tree (share/smcverify/scenarios), so `smcverify report` finds them without an absolute path.
+file(GLOB SMCV_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${SMCV_SCENARIOS})
+  get_filename_component(file ${scenario} NAME)
+  configure_file(${scenario} ${PROJECT_BINARY_DIR}/share/smcverify/scenarios/${file} COPYONLY)
+endforeach()
+
+# cmake --install: bin/smcverify, share/smcverify/scenarios, the headers and libraries, and a package
+# config so that find_package(smcverify) gives smcv::<target> to a downstream project.
+install(TARGETS smcverify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SMCV_SCENARIOS} scenarios/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/smcverify/scenarios)
+install(DIRECTORY core plants controllers estimators proofs_check analysis
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/smcverify FILES_MATCHING PATTERN "*.hpp")
+include(CMakePackageConfigHelpers)
+set(SMCV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/smcverify)
+install(EXPORT smcverifyTargets NAMESPACE smcv:: DESTINATION ${SMCV_CMAKE_DIR})
+configure_package_config_file(cmake/smcverifyConfig.cmake.in ${PROJECT_BINARY_DIR}/smcverifyConfig.cmake
+                              INSTALL_DESTINATION ${SMCV_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/smcverifyConfig.cmake ${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cmake
+        DESTINATION ${SMCV_CMAKE_DIR})
 
 enable_testing()
 add_subdirectory(tests)

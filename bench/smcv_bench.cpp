@@ -2,18 +2,18 @@
 // inputs vary per iteration and results go through DoNotOptimize.
 #include <benchmark/benchmark.h>
 
-#include "analysis/campaign.hpp"
-#include "analysis/robot_bounds.hpp"
-#include "analysis/robot_simulation.hpp"
-#include "controllers/csmc.hpp"
-#include "controllers/robot_csmc.hpp"
-#include "analysis/filter_tuning.hpp"
-#include "analysis/safety_simulation.hpp"
-#include "controllers/safe_robot_csmc.hpp"
+#include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/constrained_smc/robot_csmc.hpp"
+#include "analysis/studies/cstr_filters/filter_tuning.hpp"
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
-#include "proofs_check/csmc_bounds.hpp"
-#include "proofs_check/stop_zone_exact.hpp"
+#include "proofs_check/constrained_smc/csmc_bounds.hpp"
+#include "proofs_check/safety/stop_zone_exact.hpp"
 
 using namespace smcv;
 
@@ -131,7 +131,7 @@ static void BM_SafetySupervisorStep(benchmark::State& state) {   // Algorithm 4 
 BENCHMARK(BM_SafetySupervisorStep);
 
 static void BM_SimulateProp21(benchmark::State& state) {   // the scripted run of Fig. 5.11, dt = 0.05 ms
-  const analysis::Scenario s = analysis::load_scenario(kProp21);
+  const analysis::SafetyScenario s = analysis::load_safety_scenario(kProp21);
   const auto b = analysis::compute_safety_bounds(s);
   const auto setup = analysis::nominal_safety_setup(s);
   for (auto _ : state) benchmark::DoNotOptimize(analysis::simulate_safety(s, b, setup).end_s);
@@ -148,7 +148,7 @@ struct CstrSteps {
     core::Rng rng = core::make_rng(20261213, 8);
     std::vector<double> input(1024);
     for (int k = 0; k < 1024; ++k) input[static_cast<std::size_t>(k)] = plants::cstr_training_input(k);
-    const auto d = analysis::simulate_cstr(plants::cstr_real(), input, core::Vec2(6.4e-7, 0.25).asDiagonal(), rng);
+    const auto d = plants::simulate_cstr(plants::cstr_real(), input, core::Vec2(6.4e-7, 0.25).asDiagonal(), rng);
     y = d.y;
     u = input;
   }
@@ -205,7 +205,7 @@ static void BM_FilterCostEvaluation(benchmark::State& state) {   // one 60-min t
   std::vector<double> u(36001);
   for (std::size_t k = 0; k < u.size(); ++k) u[k] = plants::cstr_training_input(static_cast<long>(k));
   core::Rng rng = core::make_rng(20261213, 9);
-  const auto d = analysis::simulate_cstr(plants::cstr_real(), u, kR, rng);
+  const auto d = plants::simulate_cstr(plants::cstr_real(), u, kR, rng);
   analysis::FilterSetting f;
   f.kind = state.range(0) == 0 ? analysis::FilterKind::kEkf
                                : (state.range(0) == 1 ? analysis::FilterKind::kSvsf : analysis::FilterKind::kCa);

@@ -1,4 +1,5 @@
-study: cstr_filters
+kind: cstr_filters
+format_version: 1
 name: cstr_filters
 description: Section 3.5, CSTR state estimation, EKF / SVSF / combined filter (CA) tuned on five training models and tested on the real plant
 noise:                          # (3.104)

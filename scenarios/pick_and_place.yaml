@@ -1,3 +1,5 @@
+kind: constrained_smc
+format_version: 1
 name: pick_and_place
 description: WP-A to WP-B, 80 kg payload picked at WP-B, to WP-C (Section 5.1.5)
 waypoints:                       # Table 5.2, Cartesian; joint angles come from inverse kinematics

@@ -1,3 +1,5 @@
+kind: constrained_smc
+format_version: 1
 name: prop16_A_to_B
 description: Proposition 16, WP-A to WP-B from rest (Tables 5.1-5.3)
 waypoints:                       # Table 5.2, Cartesian; joint angles come from inverse kinematics

@@ -1,3 +1,5 @@
+kind: constrained_smc
+format_version: 1
 name: prop17_B_to_C
 description: Proposition 17, WP-B to WP-C from the box (5.180)-(5.181)
 waypoints:                       # Table 5.2, Cartesian; joint angles come from inverse kinematics

@@ -1,3 +1,5 @@
+kind: hrc_safety
+format_version: 1
 name: prop21_safety
 description: Proposition 21, WP-A to WP-B with an obstacle entering the safety disk and the stop zone (Tables 5.4-5.5, Fig. 5.11)
 waypoints:                       # Table 5.4; WP-B on the q2 >= 0 branch (w2 = +92.388 deg)

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "analysis/robot_bounds.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "core/math.hpp"
-#include "proofs_check/csmc_bounds.hpp"
-#include "proofs_check/psi_bound.hpp"
-#include "proofs_check/terminal_root.hpp"
+#include "proofs_check/constrained_smc/csmc_bounds.hpp"
+#include "proofs_check/constrained_smc/psi_bound.hpp"
+#include "proofs_check/common/terminal_root.hpp"
 
 using namespace smcv;
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/campaign.hpp"
+#include "analysis/studies/constrained_smc/campaign.hpp"
 
 using namespace smcv;
 

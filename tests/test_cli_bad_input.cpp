@@ -142,8 +142,34 @@ TEST(CliBadInput, FilterParametersOutsideTheirDomains) {
   expect_rejected(replace(base, "q12: -0.0001,", "q12: 5,"), "q", {"evaluate[0]", "ekf.Q", "semidefinite", "(3.111)"}, "tune");
   expect_rejected(replace(base, "sigma_T_K: 0.5", "sigma_T_K: 0"), "r", {"noise.sigma_T_K", "(3.104)", "positive definite"}, "tune");
 }
-TEST(CliBadInput, StudyGivenToTheRobotCommands) {
+// The study interface (issue 8): `kind:` picks the study, which says what it supports.
+TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
   const Result r = run_bounds(base_scenario("cstr_filters.yaml"), "study_bounds");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("smcverify tune"), std::string::npos) << r.output;
+  for (const char* w : {"cstr_filters", "does not support `smcverify bounds`", "supports: tune, report"})
+    EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
+  const Result t = run_cli("tune", base_scenario(), "robot_tune", "--budget 1 --quiet");
+  EXPECT_EQ(t.code, 2) << t.output;
+  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, report"), std::string::npos) << t.output;
+}
+TEST(CliBadInput, MissingOrUnknownKind) {
+  expect_rejected(replace(base_scenario(), "kind: constrained_smc\n", ""), "no_kind",
+                  {"kind: missing key", "allowed: constrained_smc, hrc_safety, cstr_filters"});
+  expect_rejected(replace(base_scenario(), "kind: constrained_smc", "kind: mpc"), "bad_kind",
+                  {"kind: 'mpc' is not a study", "allowed: constrained_smc, hrc_safety, cstr_filters"});
+  expect_rejected(replace(base_scenario(), "format_version: 1", "format_version: 2"), "version",
+                  {"format_version: '2' is not supported", "must be 1"});
+  expect_rejected(replace(base_scenario(), "format_version: 1\n", ""), "no_version", {"format_version: missing key"});
+}
+TEST(CliBadInput, KindAndBlocksDisagree) {
+  // A robot scenario that declares itself a safety study lacks the safety block, and vice versa.
+  expect_rejected(replace(base_scenario(), "kind: constrained_smc", "kind: hrc_safety"), "robot_as_safety",
+                  {"constraints", "contour_graph", "(5.198)"});
+  expect_rejected(replace(base_scenario("prop21_safety.yaml"), "kind: hrc_safety", "kind: constrained_smc"),
+                  "safety_as_robot", {"safety: unknown key"});
+}
+TEST(CliBadInput, SafetyOptionsOnARobotScenario) {
+  const Result r = run_bounds(base_scenario(), "b_m_robot", "--b-m 1.0");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--b-m: scenario prop16_A_to_B has no safety block"), std::string::npos) << r.output;
 }

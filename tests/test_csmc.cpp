@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "controllers/csmc.hpp"
-#include "controllers/csmc_laws.hpp"
-#include "controllers/robot_csmc.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/constrained_smc/csmc_laws.hpp"
+#include "controllers/constrained_smc/robot_csmc.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;

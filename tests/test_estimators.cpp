@@ -12,10 +12,10 @@
 
 #include "core/errors.hpp"
 #include "core/random.hpp"
-#include "estimators/combined_filter.hpp"
-#include "estimators/covariance.hpp"
-#include "estimators/ekf.hpp"
-#include "estimators/svsf.hpp"
+#include "estimators/combined/combined_filter.hpp"
+#include "estimators/common/covariance.hpp"
+#include "estimators/kalman/ekf.hpp"
+#include "estimators/svsf/svsf.hpp"
 
 using namespace smcv;
 using core::Mat2;

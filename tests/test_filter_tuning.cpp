@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "analysis/filter_tuning.hpp"
+#include "analysis/studies/cstr_filters/filter_tuning.hpp"
 
 using namespace smcv;
 

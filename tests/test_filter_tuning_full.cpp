@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "analysis/filter_tuning.hpp"
+#include "analysis/studies/cstr_filters/filter_tuning.hpp"
 
 using namespace smcv;
 
@@ -19,7 +19,9 @@ TEST(FilterStudyFull, FullBudgetTrainingAndTest) {
   for (const auto& ca : r.training) {
     if (ca.kind != analysis::FilterKind::kCa) continue;
     for (const auto& rf : r.training)
-      if (rf.kind == analysis::FilterKind::kRf && rf.training == ca.training) EXPECT_LE(ca.J, rf.J);   // Theorem 5
+      if (rf.kind == analysis::FilterKind::kRf && rf.training == ca.training) {
+        EXPECT_LE(ca.J, rf.J);   // Theorem 5
+      }
     EXPECT_EQ(ca.evaluations, s.budget.at("CA"));
   }
   for (const auto& t : r.training) EXPECT_TRUE(std::isfinite(t.J));

@@ -9,12 +9,12 @@
 #include <cstdio>
 #include <numbers>
 
-#include "controllers/csmc.hpp"
-#include "controllers/csmc_laws.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/constrained_smc/csmc_laws.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "plants/siso_rd2.hpp"
-#include "proofs_check/csmc_bounds.hpp"
+#include "proofs_check/constrained_smc/csmc_bounds.hpp"
 
 using namespace smcv;
 

@@ -8,13 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/report.hpp"
+#include "analysis/report/report.hpp"
 
 TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   const std::string dir = std::string(::testing::TempDir()) + "smcv_report";
   std::filesystem::remove_all(dir);
   const int code = smcv::analysis::write_report(
-      {std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml"}, dir, 2, false);
+      {std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml"}, dir, 2, false, "");
   EXPECT_EQ(code, 0);
   std::ifstream f(dir + "/index.html");
   std::stringstream ss;
@@ -43,7 +43,7 @@ namespace {
 nlohmann::json report_of(const std::vector<std::string>& scenarios, const std::string& name, int runs, int& code) {
   const std::string dir = std::string(::testing::TempDir()) + name;
   std::filesystem::remove_all(dir);
-  code = smcv::analysis::write_report(scenarios, dir, runs, false);
+  code = smcv::analysis::write_report(scenarios, dir, runs, false, "");
   std::ifstream j(dir + "/report.json");
   return nlohmann::json::parse(j);
 }
@@ -84,7 +84,9 @@ TEST(Report, FilterSectionRunsBothNoiseReadings) {
   const auto& sec = rep["scenarios"][0];
   ASSERT_TRUE(sec.contains("stated") && sec.contains("alt"));
   for (const auto& t : sec["alt"]["test"])
-    if (t["filter"] == "Meas") EXPECT_NEAR(t["c_error_mean"].get<double>(), 0.89, 0.03);   // 0.64 + 0.25
+    if (t["filter"] == "Meas") {
+      EXPECT_NEAR(t["c_error_mean"].get<double>(), 0.89, 0.03);   // 0.64 + 0.25
+    }
   EXPECT_NE(sec["figures"]["step0_T"].get<std::string>().find("<svg"), std::string::npos);
   ASSERT_EQ(sec["theorems"].size(), 5u);   // Theorems 1, 2, 3 and 4 (tuned and narrow-layer CA)
   for (const auto& t : sec["theorems"]) EXPECT_TRUE(t["holds"].get<bool>()) << t.dump();

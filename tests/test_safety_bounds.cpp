@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "core/math.hpp"
-#include "proofs_check/safety_bounds.hpp"
+#include "proofs_check/safety/safety_bounds.hpp"
 
 using namespace smcv;
 
@@ -97,7 +97,9 @@ TEST(Theorem20, Tau232AndProof244DifferWhenTheJointsDiffer) {
   pr.mu_e[0] = pr.joints[0].eta_m * std::numbers::sqrt2 / 100;   // ... slower convergence on joint 1
   const auto r = proofs_check::theorem20(pr);
   for (const auto& h : r.hypotheses)
-    if (h.equation != std::string("(5.228)")) ASSERT_TRUE(h.holds) << h.id << ": " << h.detail;
+    if (h.equation != std::string("(5.228)")) {
+      ASSERT_TRUE(h.holds) << h.id << ": " << h.detail;
+    }
   EXPECT_GT(r.tau.value, r.tau_proof.value + 1e-3);
   EXPECT_GT(r.b_required.value, r.b_required_proof.value);
   const auto same = proofs_check::theorem20(prop21());

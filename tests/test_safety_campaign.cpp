@@ -2,8 +2,8 @@
 // adversarial obstacle paths with b = 1.75 m, and the negative control with an undersized b.
 #include <gtest/gtest.h>
 
-#include "analysis/campaign.hpp"
-#include "analysis/safety_simulation.hpp"
+#include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "core/math.hpp"
 
 using namespace smcv;
@@ -29,7 +29,7 @@ int count(const std::vector<core::Verdict>& vs, core::Outcome o) {
 }  // namespace
 
 TEST(Proposition21, NominalRunDoesWhatFig511Describes) {
-  const auto s = analysis::load_scenario(kScenario);
+  const auto s = analysis::load_safety_scenario(kScenario);
   const auto b = analysis::compute_safety_bounds(s);
   ASSERT_TRUE(core::all_hold(b.hypotheses));
   const auto r = analysis::simulate_safety(s, b, analysis::nominal_safety_setup(s));
@@ -51,7 +51,7 @@ TEST(Proposition21, NominalRunDoesWhatFig511Describes) {
 }
 
 TEST(Proposition21, CampaignFindsNoViolationWithTheThesisStopZone) {
-  const auto s = analysis::campaign_view(analysis::load_scenario(kScenario));
+  const auto s = analysis::campaign_view(analysis::load_safety_scenario(kScenario));
   const auto b = analysis::compute_safety_bounds(s);
   ASSERT_TRUE(core::all_hold(b.hypotheses));
   const auto summary = analysis::run_safety_campaign(s, b, options(16));
@@ -68,7 +68,7 @@ TEST(Proposition21, CampaignFindsNoViolationWithTheThesisStopZone) {
 TEST(Proposition21, NegativeControlUndersizedStopZoneCollidesFast) {
   // b = 0.4 m violates (5.228) (1.737 m needed) and is even below r_o: the obstacle reaches the
   // robot before its centre enters S, so the robot is still moving at up to l_low (d1 + 2 d2).
-  const auto s = analysis::with_stop_zone_size(analysis::campaign_view(analysis::load_scenario(kScenario)), 0.4);
+  const auto s = analysis::with_stop_zone_size(analysis::campaign_view(analysis::load_safety_scenario(kScenario)), 0.4);
   const auto b = analysis::compute_safety_bounds(s);
   EXPECT_FALSE(b.theorem.b_sufficient);
   const auto summary = analysis::run_safety_campaign(s, b, options(8));
@@ -79,7 +79,7 @@ TEST(Proposition21, NegativeControlUndersizedStopZoneCollidesFast) {
 }
 
 TEST(Proposition21, SerialAndParallelCampaignsAgree) {
-  const auto s = analysis::campaign_view(analysis::load_scenario(kScenario));
+  const auto s = analysis::campaign_view(analysis::load_safety_scenario(kScenario));
   const auto b = analysis::compute_safety_bounds(s);
   auto one = options(6), two = options(6);
   one.threads = 1;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "controllers/safe_robot_csmc.hpp"
+#include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
 
@@ -36,7 +36,9 @@ TEST(ContourGraph, RateIsTheTimeDerivativeAndBoundedByMV) {
     const double h = 1e-6;
     const double fd = (kGraph.value(p + h * v) - kGraph.value(p - h * v)) / (2 * h);
     const double r = p.norm(), edge = kGraph.disk_radius, cap = edge + (kGraph.l_high - kGraph.l_low) / kGraph.m;
-    if (std::abs(r - edge) > 1e-4 && std::abs(r - cap) > 1e-4) EXPECT_NEAR(kGraph.rate(p, v), fd, 1e-7) << p.transpose();
+    if (std::abs(r - edge) > 1e-4 && std::abs(r - cap) > 1e-4) {
+      EXPECT_NEAR(kGraph.rate(p, v), fd, 1e-7) << p.transpose();
+    }
     EXPECT_LE(std::abs(kGraph.rate(p, v)), kGraph.m * v.norm() * (1 + 1e-15));
   }
 }

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "controllers/safety_geometry.hpp"
+#include "controllers/safety/safety_geometry.hpp"
 #include "core/random.hpp"
-#include "proofs_check/stop_zone_exact.hpp"
+#include "proofs_check/safety/stop_zone_exact.hpp"
 
 using namespace smcv;
 using controllers::RobotLinks;
@@ -125,7 +125,9 @@ TEST(StopZone, ExactDistanceAndContactAgreeWithTheFastPath) {
     const double d = controllers::distance_to_robot(r, p);
     const double exact2 = proofs_check::exact_squared_distance_to_robot(kD1, kD2, q, p);
     ASSERT_NEAR(std::sqrt(exact2), d, 1e-14);
-    if (std::abs(d - ro) > 1e-12) ASSERT_EQ(proofs_check::exact_touches(kD1, kD2, q, p, ro), d <= ro);
+    if (std::abs(d - ro) > 1e-12) {
+      ASSERT_EQ(proofs_check::exact_touches(kD1, kD2, q, p, ro), d <= ro);
+    }
     touching += d <= ro;
   }
   EXPECT_GT(touching, 1000);   // both outcomes are exercised

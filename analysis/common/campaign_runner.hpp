@@ -1,0 +1,40 @@
+#pragma once
+// The Monte-Carlo campaign machinery every study shares: options, the parallel runner that streams
+// one JSON line per finished run to DIR/runs.jsonl (so an interrupted campaign keeps its runs and
+// --resume continues it), shards (--shard K/N takes every N-th run), and the summary of the lines.
+// A study supplies run_one(index), which draws run `index` from core::make_rng(seed, index), so
+// results do not depend on threads or shards.
+#include <functional>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace smcv::analysis {
+
+struct CampaignOptions {
+  int runs = 32;
+  int threads = 1;
+  unsigned long long seed = 1;
+  int shard_index = 0;         // K - 1 of --shard K/N
+  int shard_count = 1;
+  std::string out_dir;         // empty: keep results in memory only
+  bool resume = false;
+  bool progress = true;        // runs done, rate, ETA on stderr
+};
+
+// Throws core::InvalidParameter for runs or threads < 1 and a shard outside 1 <= K <= N.
+void check_campaign_options(const CampaignOptions& o);
+
+// Runs this shard's runs not yet in DIR/runs.jsonl (in parallel, each appended as it finishes,
+// progress on stderr) and returns every finished line of this shard by index. Each line has
+// `index`, `passed`, `assumptions_hold` and `verdicts` [{property, outcome, margin, tolerance}].
+std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
+                                        const std::function<nlohmann::json(int)>& run_one);
+
+// The summary JSON of DESIGN.md / issue 2: scenario, runs, passed, bound_violations,
+// assumption_violations, worst (per property), seed.
+nlohmann::json summarize_campaign(const std::string& name, const std::map<int, nlohmann::json>& lines,
+                                  const CampaignOptions& o);
+
+}  // namespace smcv::analysis

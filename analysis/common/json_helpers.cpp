@@ -1,0 +1,25 @@
+#include "analysis/common/json_helpers.hpp"
+
+namespace smcv::analysis {
+
+nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& h : hs)
+    out.push_back({{"id", h.id}, {"equation", h.equation}, {"holds", h.holds}, {"detail", h.detail}});
+  return out;
+}
+
+nlohmann::json certified_json(const core::Certified& c) {
+  return {{"value", c.value}, {"lo", c.lo}, {"hi", c.hi}};
+}
+
+nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts) {
+  nlohmann::json v = nlohmann::json::array();
+  for (const auto& x : verdicts)
+    v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)},
+                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"time_of_worst_s", x.time_of_worst},
+                 {"detail", x.detail}});
+  return v;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,55 @@
+#pragma once
+// One study = one family of scenario files (`kind:`) with the subcommands it supports. The CLI and
+// the report dispatch through the registry (analysis/studies/registry.hpp); a study provides the
+// handlers it supports and leaves the others empty.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/common/campaign_runner.hpp"
+
+namespace smcv::analysis {
+
+// What the command line gave, for every subcommand; each study reads the fields it uses.
+struct CommandOptions {
+  std::string scenario;                 // the scenario file
+  std::string json;                     // --json FILE, "-" for stdout
+  std::string csv;                      // simulate --csv FILE
+  std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
+  bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
+  CampaignOptions campaign;             // verify --runs, --threads, --seed, --shard, --out, --resume
+  int budget = 0;                       // tune --budget (0: the scenario's)
+  int threads = 2;                      // tune --threads
+  std::string noise_reading = "stated"; // tune --noise-reading stated|alt
+  bool progress = true;                 // not --quiet
+};
+
+// What a report section needs besides its scenario file.
+struct ReportContext {
+  int runs = 32;                        // campaign runs per scenario
+  bool progress = true;
+  std::filesystem::path fig_dir;        // figures are written here
+};
+
+struct Study {
+  using Command = std::function<int(const CommandOptions&)>;   // returns the exit code
+  std::string kind;                     // the scenario files' `kind:`
+  std::string title;                    // thesis section, one line
+  std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
+  Command bounds, simulate, verify, tune;       // empty: not supported
+  // The report's section for one scenario file (its JSON carries `kind`); raises `exit_code`.
+  std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
+  // The section's Markdown body (after its heading), from its JSON alone.
+  std::function<std::string(const nlohmann::json& section)> report_markdown;
+
+  // The subcommands with a handler, in CLI order ("report" when it has a section).
+  std::vector<std::string> subcommands() const;
+  // The handler of a subcommand; throws core::InvalidParameter naming the ones it supports.
+  const Command& command(const std::string& name) const;
+};
+
+}  // namespace smcv::analysis

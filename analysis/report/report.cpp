@@ -1,0 +1,122 @@
+#include "analysis/report/report.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "analysis/report/report_parts.hpp"
+#include "analysis/studies/registry.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string markdown(const json& rep) {
+  std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n";
+  for (const auto& sec : rep["scenarios"]) {
+    md += fmt::format("## {}\n\n{}\n\n", sec["scenario"].get<std::string>(), sec["description"].get<std::string>());
+    if (sec.contains("error")) {
+      md += "**" + sec["error"].get<std::string>() + "**\n\n";
+      continue;
+    }
+    md += study_of_kind(sec["kind"].get<std::string>()).report_markdown(sec);
+  }
+  return md;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+// Markdown tables and headings to HTML, figures inlined as SVG: no external references.
+std::string html(const json& rep, const std::string& md) {
+  std::string body;
+  std::istringstream in(md);
+  bool table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("|", 0) == 0) {
+      if (line.rfind("|---", 0) == 0) continue;
+      if (!table) body += "<table>";
+      table = true;
+      body += "<tr>";
+      std::string cell;   // cells end at an unescaped '|'; "\|" is a literal bar (md_cell)
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+          cell += '|';
+          ++i;
+        } else if (line[i] == '|') {
+          body += "<td>" + html_escape(cell) + "</td>";
+          cell.clear();
+        } else {
+          cell += line[i];
+        }
+      }
+      body += "</tr>\n";
+      continue;
+    }
+    if (table) body += "</table>\n", table = false;
+    if (line.rfind("# ", 0) == 0) body += "<h1>" + html_escape(line.substr(2)) + "</h1>\n";
+    else if (line.rfind("## ", 0) == 0) body += "<h2>" + html_escape(line.substr(3)) + "</h2>\n";
+    else if (line.rfind("Figures of ", 0) == 0) {
+      const std::string name = line.substr(11, line.find(':') - 11);
+      for (const auto& sec : rep["scenarios"])
+        if (sec["scenario"] == name && sec.contains("figures"))
+          for (const auto& [k, svg] : sec["figures"].items()) body += "<div class='fig'>" + svg.get<std::string>() + "</div>\n";
+    } else if (!line.empty()) body += "<p>" + html_escape(line) + "</p>\n";
+  }
+  if (table) body += "</table>\n";
+  return "<!DOCTYPE html><html><head><meta charset='utf-8'><title>smcverify bound report</title>"
+         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
+         "td{border:1px solid #ccc;padding:2px 6px;font-size:90%}tr:first-child td{font-weight:bold}"
+         ".fig svg{max-width:100%;height:auto}</style></head><body>" + body + "</body></html>\n";
+}
+
+}  // namespace
+
+int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
+                 const std::string& scenario_dir) {
+  if (scenarios.empty())
+    for (const auto& study : studies())
+      for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
+  const fs::path dir(out_dir), fig_dir = dir / "figures";
+  fs::create_directories(fig_dir);
+  json rep = {{"notes",
+               "Every bound is computed by the suite from the scenario's parameters (Ipopt roots, "
+               "Boost.Interval enclosures); the thesis column is the value printed in the thesis, "
+               "read from the scenario file. Units: SI in report.json, degrees where the thesis uses "
+               "them. sigma_r,M is the exact supremum over the initial set, the thesis rounds it up "
+               "(127, 11, 47, 67). Time unit: seconds."},
+              {"scenarios", json::array()}};
+  int exit_code = 0;
+  const ReportContext context{runs, progress, fig_dir};
+  for (const auto& path : scenarios) {
+    const Study& study = study_of_file(path);
+    if (!study.report_section)
+      throw core::InvalidParameter(fmt::format("{}: kind: '{}' has no report section", path, study.kind));
+    rep["scenarios"].push_back(study.report_section(path, context, exit_code));
+  }
+  const std::string md = markdown(rep);
+  std::ofstream(dir / "report.json") << rep.dump(2) << "\n";
+  std::ofstream(dir / "report.md") << md;
+  std::ofstream(dir / "index.html") << html(rep, md);
+  if (progress) std::cerr << "report: wrote " << (dir / "index.html").string() << "\n";
+  return exit_code;
+}
+
+}  // namespace smcv::analysis

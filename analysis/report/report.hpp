@@ -1,0 +1,14 @@
+#pragma once
+// The bound report: report.json (source of truth), report.md and a self-contained index.html
+// with gnuplot SVG figures inlined. Each scenario's section comes from its study (by `kind:`).
+#include <string>
+#include <vector>
+
+namespace smcv::analysis {
+
+// Scenario paths; empty: every study's built-in scenarios (in `scenario_dir`), which reproduce the
+// thesis. Returns the exit code (0 all holds, 1 a bound was exceeded, 2 a hypothesis was violated).
+int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
+                 const std::string& scenario_dir);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,41 @@
+#pragma once
+// The theorem bounds of a robot scenario: per waypoint move and joint, Theorem 14 on the initial
+// box (the first move starts from the scenario's box, each later one from the previous move's
+// guaranteed domain |q - w| <= er_M, |q'| <= (5.127), as Proposition 17 does), and the bracket of
+// sup |Psi_j| against the assumed Psi_M.
+#include <string>
+#include <vector>
+
+#include "analysis/studies/constrained_smc/scenario.hpp"
+#include "proofs_check/constrained_smc/csmc_bounds.hpp"
+#include "proofs_check/constrained_smc/psi_bound.hpp"
+
+namespace smcv::analysis {
+
+struct SegmentBounds {
+  std::string from, to;
+  std::array<proofs_check::JointBounds, 2> joints;
+  double tf_max() const { return std::max(joints[0].tf.hi, joints[1].tf.hi); }
+};
+
+struct ScenarioBounds {
+  std::vector<core::Hypothesis> hypotheses;   // all segments, all joints, and Psi_M
+  std::vector<SegmentBounds> segments;
+  proofs_check::PsiBracket psi;
+  proofs_check::OperatingBox psi_box;
+  bool psi_certified = false;                 // Psi_M >= certified upper bound, both joints
+};
+
+ScenarioBounds compute_bounds(const Scenario& s);
+
+// The applicability of Psi_M (5.34), (5.156) and Gamma (5.157) for the scenario's payload and
+// friction ranges with |q_j'| <= qdot_max (the largest constraint bound).
+struct PsiCheck {
+  std::vector<core::Hypothesis> hypotheses;
+  proofs_check::PsiBracket bracket;
+  proofs_check::OperatingBox box;
+  bool certified = false;
+};
+PsiCheck psi_check(const Scenario& s, double qdot_max);
+
+}  // namespace smcv::analysis

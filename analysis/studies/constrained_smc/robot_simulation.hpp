@@ -1,0 +1,53 @@
+#pragma once
+// Sampled-data closed loop of Section 5.1.5: RobotCsmc runs every dt, its torque is held, the
+// true robot (friction, payload) is integrated with Euler (as in the thesis) or RK4. Events: move
+// to the next waypoint once both joint errors are inside er_M (and the hold time has passed),
+// pick up the payload at its waypoint. A monitor evaluates the theorem properties at every step;
+// a decimated trace keeps what the figures need.
+#include <string>
+#include <vector>
+
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "analysis/studies/constrained_smc/scenario.hpp"
+#include "core/records.hpp"
+
+namespace smcv::analysis {
+
+struct RunSetup {
+  plants::TwoLinkParams truth;    // friction of this run
+  double payload_kg = 0;          // mass picked up at the scenario's pick_at
+  core::Vec2 q0, qd0;
+};
+
+// The nominal run of a scenario: its first waypoint, zero velocity, its own payload and friction.
+RunSetup nominal_setup(const Scenario& s);
+
+struct TraceSample {
+  double t;
+  core::Vec2 q, qd, w, tau, sigma_r, l, psi;
+};
+
+struct SegmentResult {
+  std::string from, to;
+  double start_s = 0;
+  double reached_at_s = -1;       // < 0: not reached within max_segment_s
+  double end_s = 0;
+};
+
+struct RunResult {
+  std::vector<SegmentResult> segments;
+  std::vector<core::Verdict> verdicts;
+  double worst_constraint_margin = 0;   // min over time and joints of l - |q'| [rad/s]
+  core::Vec2 max_abs_psi = core::Vec2::Zero();
+  bool assumptions_hold = true;
+  std::vector<TraceSample> trace;       // every `trace_every`-th step
+  bool passed() const;
+};
+
+RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSetup& setup,
+                   int trace_every = 0);
+
+// Write a trace as CSV (SI units).
+void write_trace_csv(const RunResult& r, const std::string& path);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,96 @@
+#include "analysis/studies/constrained_smc/study.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/robot_json.hpp"
+#include "analysis/studies/constrained_smc/robot_report.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+// --b-m and --allow-unsafe belong to the safety study.
+Scenario load(const CommandOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  if (o.b_m) throw core::InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
+  if (o.allow_unsafe)
+    throw core::InvalidParameter(fmt::format("--allow-unsafe: scenario {} has no safety block", s.name));
+  return s;
+}
+
+void print_psi(const Scenario& s, const ScenarioBounds& b) {
+  for (int j = 0; j < 2; ++j)
+    std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
+                             b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
+                             b.psi_certified ? "" : " (applicability NOT certified)");
+}
+
+int cmd_bounds(const CommandOptions& o) {
+  const auto s = load(o);
+  const auto b = compute_bounds(s);
+  if (!o.json.empty()) write_json(bounds_json(s, b), o.json);
+  require_hypotheses(b.hypotheses);
+  if (o.json == "-") return 0;
+  for (const auto& seg : b.segments)
+    for (int j = 0; j < 2; ++j) {
+      const auto& r = seg.joints[j];
+      std::cout << fmt::format(
+          "{}->{} joint {}: sigma_r_M {:.4f}  er_M {:.6g} rad  er_M* {:.6g} rad  tau1 {:.3f} s  "
+          "tau2 {:.3f} s  tf {:.3f} s  |q'| <= {:.6g} rad/s\n",
+          seg.from, seg.to, j + 1, r.sigma_r_M.value, r.er_M.value, r.er_M_star.value,
+          r.tau1.value, r.tau2.value, r.tf.value, r.ydot_bound.value);
+    }
+  print_psi(s, b);
+  return 0;
+}
+
+int cmd_simulate(const CommandOptions& o) {
+  const auto s = load(o);
+  const auto b = compute_bounds(s);
+  require_hypotheses(b.hypotheses);
+  const auto r = simulate(s, b, nominal_setup(s), o.csv.empty() ? 0 : 10);
+  if (!o.csv.empty()) write_trace_csv(r, o.csv);
+  if (!o.json.empty()) write_json(run_json(r), o.json);
+  if (o.json != "-")
+    for (const auto& v : r.verdicts)
+      std::cout << fmt::format("{:<55} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
+                               core::to_string(v.outcome), v.margin, v.tolerance);
+  return r.passed() ? 0 : 1;
+}
+
+int cmd_verify(const CommandOptions& o) {
+  const auto s = load(o);
+  const nlohmann::json summary = run_campaign(s, o.campaign);
+  if (!o.json.empty()) write_json(summary, o.json);
+  if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
+  if (o.json != "-")
+    std::cout << fmt::format("{} runs: {} passed, {} bound violations, {} assumption violations\n",
+                             summary["runs"].get<int>(), summary["passed"].get<int>(),
+                             summary["bound_violations"].get<int>(),
+                             summary["assumption_violations"].get<int>());
+  return summary["bound_violations"].get<int>() == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Study constrained_smc_study() {
+  Study s;
+  s.kind = "constrained_smc";
+  s.title = "Section 5.1: constrained SMC on the two-link robot";
+  s.builtin_scenarios = {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"};
+  s.bounds = cmd_bounds;
+  s.simulate = cmd_simulate;
+  s.verify = cmd_verify;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    return robot_section(load_scenario(path), c.runs, c.progress, c.fig_dir, exit_code);
+  };
+  s.report_markdown = robot_markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,253 @@
+#include "analysis/studies/cstr_filters/cstr_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "analysis/report/report_parts.hpp"
+#include "analysis/studies/cstr_filters/filter_tuning.hpp"
+#include "core/random.hpp"
+#include "proofs_check/filters/filter_theorems.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+const FilterSetting& tuned(const StudyResult& r, FilterKind kind) {
+  for (const auto& t : r.training)
+    if (t.training == 0 && t.kind == kind) return t.best;
+  throw std::runtime_error("filter theorem checks: no tuned filter for training model I");
+}
+
+// Theorems 1-4 on the study's own setting: the real CSTR under the first test input, the nominal
+// model in the filters, the parameters tuned on training model I. Rows {theorem, check, measured, holds}.
+json theorem_checks(const CstrStudy& st, const StudyResult& r) {
+  proofs_check::FilterTheoremSetting setting;
+  setting.nominal = plants::cstr_nominal();
+  setting.R = st.R();
+  const std::vector<double> u(static_cast<std::size_t>(std::lround(st.test_span_min * 600)) + 1,
+                              st.test_inputs_K.front());
+  core::Rng rng = core::make_rng(core::mix_seed(st.test_seed, 0), 0);
+  setting.data = plants::simulate_cstr(plants::cstr_real(), u, setting.R, rng);
+  setting.rf_psi = tuned(r, FilterKind::kRf).svsf.psi;
+  setting.ekf = tuned(r, FilterKind::kEkf).ekf;
+  setting.ca = tuned(r, FilterKind::kCa).ca;
+  setting.seed = st.test_seed;
+  json rows = json::array();
+  for (const auto& c : proofs_check::filter_theorem_checks(setting))
+    rows.push_back({{"theorem", c.theorem}, {"check", c.check}, {"measured", c.measured}, {"holds", c.holds}});
+  return rows;
+}
+
+// The thesis's value at table[filter][key][j], or null.
+json thesis_at(const json& table, const std::string& filter, const std::string& key, int j) {
+  if (!table.is_object() || !table.contains(filter)) return nullptr;
+  const json& f = table[filter];
+  if (!f.contains(key) || !f[key].is_array() || static_cast<int>(f[key].size()) <= j) return nullptr;
+  return f[key][static_cast<std::size_t>(j)];
+}
+
+// Figures like Figs. 3.3-3.4: one realization of a step on the real plant, true states,
+// measurements and the estimates of the filters with the parameters that tested best.
+json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
+  json figs = json::object();
+  const core::Mat2 R = st.R();
+  for (std::size_t i = 0; i < st.test_inputs_K.size(); ++i) {
+    const double input = st.test_inputs_K[i];
+    const std::vector<double> u(static_cast<std::size_t>(std::lround(st.test_span_min * 600)) + 1, input);
+    core::Rng rng = core::make_rng(core::mix_seed(st.test_seed, i), 0);   // realization 0 of the test
+    const plants::CstrDataset d = plants::simulate_cstr(plants::cstr_real(), u, R, rng);
+    std::vector<std::vector<core::Vec2>> est;
+    std::vector<std::string> names;
+    for (FilterKind k : {FilterKind::kEkf, FilterKind::kSvsf, FilterKind::kCa}) {
+      const TestResult* best = nullptr;
+      for (const auto& t : r.test)
+        if (t.input_K == input && t.training >= 0 && t.filter == to_string(k) && (!best || t.mean < best->mean)) best = &t;
+      for (const auto& t : r.training)
+        if (t.training == best->training && t.kind == k) {
+          est.emplace_back();
+          filter_cost(t.best, d, plants::cstr_nominal(), R, true, &est.back());
+          names.push_back(fmt::format("{} (training {})", to_string(k), training_name(t.training)));
+        }
+    }
+    const fs::path data = dir / fmt::format("cstr_step_{}.dat", i);
+    {
+      std::ofstream f(data);
+      for (std::size_t k = 0; k < d.u.size(); k += 5) {
+        f << fmt::format("{} {} {} {} {}", k * 0.1 / 60, d.x[k](0), d.x[k](1), d.y[k](0), d.y[k](1));
+        for (const auto& e : est) f << fmt::format(" {} {}", e[k](0), e[k](1));
+        f << "\n";
+      }
+    }
+    const std::string q = fmt::format("'{}'", data.string());
+    for (int s = 0; s < 2; ++s) {
+      std::string plots = fmt::format("{} u 1:{} w p pt 0 lc rgb '#bbbbbb' t 'measurement', ", q, 4 + s);
+      for (std::size_t e = 0; e < est.size(); ++e)
+        plots += fmt::format("{} u 1:{} w l lw 1.5 t '{}', ", q, 6 + 2 * e + s, names[e]);
+      plots += fmt::format("{} u 1:{} w l lw 2 lc rgb 'black' t 'true'", q, 2 + s);
+      figs[fmt::format("step{}_{}", i, s == 0 ? "CA" : "T")] = plot(dir, fmt::format("cstr_step_{}_{}", i, s), fmt::format(
+          "set title 'Step u = {:+} K on the real CSTR: {} (like Figs. 3.3-3.4)'\nset xlabel 't [min]'\n"
+          "set ylabel '{}'\nplot {}\n", input, s == 0 ? "C_A" : "T", s == 0 ? "mol/l" : "K", plots));
+    }
+  }
+  return figs;
+}
+
+}  // namespace
+
+json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir, int& exit_code) {
+  const CstrStudy stated = load_cstr_study(path);
+  json sec = {{"kind", "cstr_filters"}, {"scenario", stated.name}, {"description", stated.description}, {"cstr_section", true}};
+  if (progress) std::cerr << "report: " << stated.name << " (stated noise reading)\n";
+  const StudyResult a = run_study(stated, stated.report_budget, 2, progress);
+  sec["stated"] = study_json(stated, a);
+  sec["theorems"] = theorem_checks(stated, a);
+  if (stated.alt_sigma_CA > 0) {
+    const CstrStudy alt = with_alt_reading(stated);
+    if (progress) std::cerr << "report: " << stated.name << " (alternative noise reading)\n";
+    sec["alt"] = study_json(alt, run_study(alt, stated.report_budget, 2, progress));
+  }
+  sec["budget"] = stated.report_budget;
+  for (const auto& t : sec["theorems"])
+    if (!t["holds"].get<bool>()) exit_code = std::max(exit_code, 1);
+  for (const char* reading : {"stated", "alt"})
+    if (sec.contains(reading))
+      for (const auto& ca : sec[reading]["training"])
+        if (ca["filter"] == "CA" && ca["J"].get<double>() > ca["start_J"].get<double>())
+          exit_code = std::max(exit_code, 1);   // Theorem 5: the search never ends above its start
+  sec["figures"] = figures(stated, a, fig_dir);
+  return sec;
+}
+
+std::string cstr_markdown(const json& sec) {
+  const json& th = sec["stated"]["thesis"];
+  const bool has_alt = sec.contains("alt");
+  std::string md = fmt::format(
+      "Time unit: {}. Training: {} evaluations per filter and training model (the report's budget; "
+      "`smcverify tune` uses Table 3.2's counts), NLopt ISRES. J is the mean over the 36 000 training "
+      "samples of ||x - x^||^2 (3.96). Two readings of sigma_CA: stated ({} mol/l, (3.104)) and "
+      "alternative ({} mol/l).\n\n",
+      sec["stated"]["time_unit"].get<std::string>(), sec["budget"].get<int>(),
+      fmt_num(sec["stated"]["noise"]["sigma_CA_mol_l"]),
+      has_alt ? fmt_num(sec["alt"]["noise"]["sigma_CA_mol_l"]) : std::string("-"));
+  md += fmt::format("Training draws of (3.95) rejected because their Euler trajectory diverged: {}.\n\n",
+                    sec["stated"]["rejected_training_draws"].get<int>());
+
+  md += "Theorems 1-4 on the CSTR (real plant, +5 K step, nominal model, the tuned parameters of training model I):\n\n"
+        "| theorem | check | measured | holds |\n|---|---|---|---|\n";
+  for (const auto& t : sec["theorems"])
+    md += fmt::format("| {} | {} | {} | {} |\n", t["theorem"].get<std::string>(), md_cell(t["check"]),
+                      md_cell(t["measured"]), t["holds"].get<bool>() ? "yes" : "NO");
+  md += "\n";
+  // Table 3.2
+  md += "Table 3.2 analog (training):\n\n| training | filter | J stated | J alternative | thesis J | evaluations | seconds | thesis evaluations | thesis minutes |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < sec["stated"]["training"].size(); ++i) {
+    const json& t = sec["stated"]["training"][i];
+    const std::string filter = t["filter"];
+    int j = 0;
+    while (j < 10 && training_name(j) != t["training"].get<std::string>()) ++j;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} |\n", t["training"].get<std::string>(), filter,
+                      fmt_num(t["J"]), has_alt ? fmt_num(sec["alt"]["training"][i]["J"]) : "-",
+                      fmt_num(thesis_at(th["table_3_2"], filter, "J", j)), t["evaluations"].get<int>(),
+                      t["seconds"].get<double>(), fmt_num(thesis_at(th["table_3_2"], filter, "evaluations", j)),
+                      fmt_num(thesis_at(th["table_3_2"], filter, "minutes", j)));
+  }
+  // Theorem 5
+  md += "\nTheorem 5: the CA search starts at the tuned reformulated SVSF (iota_bar = 0), so J_CA <= J_RF:\n\n| reading | training | J_RF | J_CA at start | J_CA | holds |\n|---|---|---|---|---|---|\n";
+  for (const char* reading : {"stated", "alt"}) {
+    if (!sec.contains(reading)) continue;
+    for (const auto& ca : sec[reading]["training"]) {
+      if (ca["filter"] != "CA") continue;
+      for (const auto& rf : sec[reading]["training"])
+        if (rf["filter"] == "RF" && rf["training"] == ca["training"])
+          md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", reading, ca["training"].get<std::string>(), fmt_num(rf["J"]),
+                            fmt_num(ca["start_J"]), fmt_num(ca["J"]), ca["J"].get<double>() <= rf["J"].get<double>() ? "yes" : "NO");
+    }
+  }
+  // Table 3.3 and A.1
+  auto param_table = [&](const std::string& filter, const std::vector<std::string>& keys, const json& thesis_table,
+                         const std::string& title) {
+    md += "\n" + title + "\n\n| parameter | reading |";
+    for (int j = 0; j < 5; ++j) md += fmt::format(" {} |", training_name(j));
+    md += "\n|---|---|---|---|---|---|---|\n";
+    for (const auto& key : keys) {
+      for (const char* reading : {"stated", "alt"}) {
+        if (!sec.contains(reading)) continue;
+        md += fmt::format("| {} | {} |", key, reading);
+        for (const auto& t : sec[reading]["training"])
+          if (t["filter"] == filter) md += fmt::format(" {} |", fmt_num(t["parameters"][key]));
+        md += "\n";
+      }
+      md += fmt::format("| {} | thesis |", key);
+      for (int j = 0; j < 5; ++j) {
+        json v = nullptr;
+        if (thesis_table.is_object() && thesis_table.contains(key)) v = thesis_table[key][static_cast<std::size_t>(j)];
+        md += fmt::format(" {} |", fmt_num(v));
+      }
+      md += "\n";
+    }
+  };
+  param_table("CA", {"alpha_bar", "beta_bar", "iota_bar", "eta", "zeta", "psi1", "psi2", "N"}, th["table_3_3"],
+              "Table 3.3 analog (combined filter parameters):");
+  md += "\nCA boundary-layer exceedings (Theta = 0) over the training run:";
+  for (const auto& t : sec["stated"]["training"])
+    if (t["filter"] == "CA")
+      md += fmt::format(" {}: {}/{};", t["training"].get<std::string>(), t["exceedings"].get<long>(), t["exceedings_possible"].get<long>());
+  md += " (thesis: 0/12000 for all five)\n";
+  param_table("EKF", {"q11", "q12", "q22"}, th["table_a_1"]["EKF"], "Table A.1 analog (EKF):");
+  param_table("SVSF", {"phi1", "phi2", "psi1", "psi2"}, th["table_a_1"]["SVSF"], "Table A.1 analog (SVSF):");
+
+  // Table 3.4
+  md += "\nTable 3.4 analog (test, c_error (3.115) mean over the realizations; variance in report.json). "
+        "\"thesis params\" runs the thesis's own Table A.1 / 3.3 parameters through the same test.\n\n"
+        "| input | training | filter | tuned, stated | tuned, alternative | thesis params, stated | thesis params, alternative | thesis |\n|---|---|---|---|---|---|---|---|\n";
+  auto find_mean = [&](const char* reading, double input, const json& training, const std::string& filter) -> json {
+    if (!sec.contains(reading)) return nullptr;
+    for (const auto& t : sec[reading]["test"])
+      if (t["input"].get<double>() == input && t["filter"] == filter && t["training"] == training) return t["c_error_mean"];
+    return nullptr;
+  };
+  for (const auto& input_json : th["table_3_4"].items()) {
+    const double input = std::stod(input_json.key());
+    for (int j = 0; j < 5; ++j)
+      for (const char* filter : {"EKF", "SVSF", "CA"}) {
+        const json tr = training_name(j), thesis_set = std::string("thesis ") + training_name(j);
+        md += fmt::format("| {:+} K | {} | {} | {} | {} | {} | {} | {} |\n", input, training_name(j), filter,
+                          fmt_num(find_mean("stated", input, tr, filter)), fmt_num(find_mean("alt", input, tr, filter)),
+                          fmt_num(find_mean("stated", input, thesis_set, filter)), fmt_num(find_mean("alt", input, thesis_set, filter)),
+                          fmt_num(input_json.value()[filter][static_cast<std::size_t>(j)]));
+      }
+    md += fmt::format("| {:+} K | - | Meas | {} | {} | | | {} |\n", input, fmt_num(find_mean("stated", input, nullptr, "Meas")),
+                      fmt_num(find_mean("alt", input, nullptr, "Meas")), fmt_num(input_json.value()["Meas"]));
+  }
+  // Is the combined filter best in every case?
+  for (const char* reading : {"stated", "alt"}) {
+    if (!sec.contains(reading)) continue;
+    for (bool thesis_params : {false, true}) {
+      int cases = 0, ca_best = 0;
+      for (const auto& input : sec[reading]["test"]) {
+        if (input["filter"] != "CA") continue;
+        const bool is_thesis = input["training"].is_string() && input["training"].get<std::string>().rfind("thesis", 0) == 0;
+        if (is_thesis != thesis_params) continue;
+        bool best = true;
+        for (const auto& other : sec[reading]["test"])
+          if (other["input"] == input["input"] && other["filter"] != "CA" &&
+              (other["training"] == input["training"] || other["filter"] == "Meas"))
+            best &= input["c_error_mean"].get<double>() < other["c_error_mean"].get<double>();
+        ++cases;
+        ca_best += best;
+      }
+      md += fmt::format("\nCombined filter best ({} reading, {} parameters): {} of {} cases.", reading,
+                        thesis_params ? "the thesis's" : "tuned", ca_best, cases);
+    }
+  }
+  md += "\n";
+  md += figures_line(sec);
+  return md;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,57 @@
+#include "analysis/studies/cstr_filters/study.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/studies/cstr_filters/cstr_report.hpp"
+#include "analysis/studies/cstr_filters/filter_tuning.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+int cmd_tune(const CommandOptions& o) {
+  if (o.budget < 0)
+    throw core::InvalidParameter("--budget", o.budget, "must be >= 1 (0: the scenario's budgets)", "(3.96)");
+  if (o.threads < 1) throw core::InvalidParameter("--threads", o.threads, "must be >= 1", "training");
+  if (o.noise_reading != "stated" && o.noise_reading != "alt")
+    throw core::InvalidParameter(fmt::format("--noise-reading '{}': must be stated or alt", o.noise_reading));
+  const auto loaded = load_cstr_study(o.scenario);
+  const auto study = o.noise_reading == "alt" ? with_alt_reading(loaded) : loaded;
+  const auto r = run_study(study, o.budget, o.threads, o.progress);
+  const auto j = study_json(study, r);
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json == "-") return 0;
+  std::cout << "training (J = mean ||x - x^||^2 over the 60 min training run):\n";
+  for (const auto& t : j["training"])
+    std::cout << fmt::format("  {:>4} {:<5} J {:<12.6g} {:>6} evaluations {:>8.2f} s  {}\n",
+                             t["training"].get<std::string>(), t["filter"].get<std::string>(), t["J"].get<double>(),
+                             t["evaluations"].get<int>(), t["seconds"].get<double>(), t["parameters"].dump());
+  std::cout << "test (c_error (3.115), mean / variance over the realizations):\n";
+  for (const auto& t : j["test"])
+    std::cout << fmt::format("  u = {:+} K {:>4} {:<5} {:.6g} / {:.3g}\n", t["input"].get<double>(),
+                             t["training"].is_null() ? "-" : t["training"].get<std::string>(),
+                             t["filter"].get<std::string>(), t["c_error_mean"].get<double>(),
+                             t["c_error_var"].get<double>());
+  return 0;
+}
+
+}  // namespace
+
+Study cstr_filters_study() {
+  Study s;
+  s.kind = "cstr_filters";
+  s.title = "Chapter 3: SVSF, EKF and the combined filter on the CSTR";
+  s.builtin_scenarios = {"cstr_filters.yaml"};
+  s.tune = cmd_tune;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    return cstr_section(path, c.progress, c.fig_dir, exit_code);
+  };
+  s.report_markdown = cstr_markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis

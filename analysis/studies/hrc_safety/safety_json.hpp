@@ -1,0 +1,13 @@
+#pragma once
+// JSON forms of a safety scenario (issue 3): `bounds` output with the `safety` object, and one run.
+#include <nlohmann/json.hpp>
+
+#include "analysis/studies/hrc_safety/safety_scenario.hpp"
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+
+namespace smcv::analysis {
+
+nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioBounds& b);
+nlohmann::json safety_run_json(const SafetyRunResult& r);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,250 @@
+#include "analysis/studies/hrc_safety/safety_report.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/common/json_helpers.hpp"
+#include "analysis/studies/constrained_smc/robot_json.hpp"
+#include "analysis/studies/hrc_safety/safety_json.hpp"
+#include "analysis/report/report_parts.hpp"
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "core/math.hpp"
+#include "proofs_check/safety/stop_zone_exact.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+// Robot, stop zone (exact CGAL outline), safety disk, obstacle at the stop-zone events, its path
+// and the contact points: like Figs. 5.9-5.12.
+std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, const fs::path& dir,
+                            const std::string& name, const std::string& title) {
+  const auto& f = s.safety;
+  const fs::path data = dir / (name + ".dat");
+  std::ofstream out(data);
+  auto block = [&](auto&& write) {
+    write();
+    out << "\n\n";
+  };
+  std::vector<StopEvent> events = r.events;
+  if (events.empty()) events.push_back({0, true, s.waypoints[0].q, f.obstacle_start});
+  if (events.size() > 2) events.resize(2);
+  int index = 0;
+  std::string plots;
+  for (const auto* w : {&s.waypoints.front(), &s.waypoints.back()}) {
+    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, w->q);
+    block([&] { out << "0 0\n" << links.elbow.transpose() << "\n" << links.tip.transpose() << "\n"; });
+    plots += fmt::format("'{}' i {} w lp lw 1 pt 6 lc rgb '#999999' t 'robot at WP-{}', ", data.string(), index++, w->name);
+  }
+  const char* colors[] = {"#1f77b4", "#d62728"};
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const auto& e = events[k];
+    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, e.q);
+    block([&] { out << "0 0\n" << links.elbow.transpose() << "\n" << links.tip.transpose() << "\n"; });
+    block([&] {
+      for (const auto& p : proofs_check::ExactStopZone(s.robot.d1, s.robot.d2, f.b, e.q).outline(0.02))
+        out << p.transpose() << "\n";
+    });
+    block([&] {
+      for (int i = 0; i <= 100; ++i) {
+        const double a = 2 * std::numbers::pi * i / 100;
+        out << e.p_oc(0) + f.ro * std::cos(a) << " " << e.p_oc(1) + f.ro * std::sin(a) << "\n";
+      }
+    });
+    const std::string what = e.entry ? fmt::format("entry t = {:.2f} s", e.t) : fmt::format("exit t = {:.2f} s", e.t);
+    plots += fmt::format("'{}' i {} w lp lw 3 pt 7 lc rgb '{}' t 'robot at {}', ", data.string(), index, colors[k], what);
+    plots += fmt::format("'{}' i {} w l lw 1.5 lc rgb '{}' t 'stop zone S (CGAL)', ", data.string(), index + 1, colors[k]);
+    plots += fmt::format("'{}' i {} w l dt 2 lc rgb '{}' t 'obstacle O', ", data.string(), index + 2, colors[k]);
+    index += 3;
+  }
+  block([&] {
+    for (const auto& p : r.obstacle_path) out << p.transpose() << "\n";
+  });
+  plots += fmt::format("'{}' i {} w l lc rgb '#888888' t 'obstacle centre path', ", data.string(), index++);
+  block([&] {
+    for (const auto& p : r.contact_points) out << p.transpose() << "\n";
+    if (r.contact_points.empty()) out << "NaN NaN\n";
+  });
+  plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.string(), index++);
+  const double D = f.graph.disk_radius;
+  return plot(dir, name, fmt::format(
+      "set title '{}'\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+      "set xrange [{}:{}]\nset yrange [{}:{}]\nset object 1 circle at 0,0 size {} fs empty border lc rgb '#2ca02c'\n"
+      "plot {}NaN w l lc rgb '#2ca02c' t 'safety disk D'\n",
+      title, -D - 1.5, D + 1.5, -D - 0.5, D + 2.5, D, plots));
+}
+
+json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const SafetyRunResult& nominal,
+             const SafetyRunResult& adversarial, const fs::path& dir) {
+  const fs::path data = dir / (s.name + "_trace.dat");
+  {
+    std::ofstream out(data);
+    for (const auto& x : nominal.trace)
+      out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", x.t, core::rad2deg(x.q(0)), core::rad2deg(x.q(1)),
+                         core::rad2deg(x.qd(0)), core::rad2deg(x.qd(1)), core::rad2deg(x.w(0)),
+                         core::rad2deg(x.w(1)), core::rad2deg(x.l), x.v_fastest, x.v_bound,
+                         x.in_stop_zone ? 1 : 0, std::max(std::abs(x.psi(0)), std::abs(x.psi(1))));
+  }
+  const std::string d = fmt::format("'{}'", data.string());
+  json figs = json::object();
+  figs["geometry"] = geometry_figure(s, nominal, dir, s.name + "_geometry",
+                                     "Nominal run: obstacle enters and leaves the stop zone (like Figs. 5.11-5.12)");
+  figs["geometry_adversarial"] = geometry_figure(s, adversarial, dir, s.name + "_geometry_pursuit",
+                                                 "Campaign run with a pursuing obstacle: contact points");
+  const double vb = b.theorem.v_collision.hi;
+  figs["speed"] = plot(dir, s.name + "_speed", fmt::format(
+      "set title 'Fastest robot point: exact (5.273), its bound (5.274), q_{{M}}(d1+2d2) (5.229) (like Fig. 5.14)'\n"
+      "set xlabel 't [s]'\nset ylabel 'm/s'\nset logscale y\nset yrange [1e-6:1]\n"
+      "plot {} u 1:($9>0?$9:1e-12) w l lw 2 t 'max v_r (exact)', {} u 1:($10>0?$10:1e-12) w l dt 2 t 'max|dq_j/dt|(d1+2d2)', "
+      "{} w l lc rgb 'red' t 'q_{{M}}(d1+2d2) = {:.4g} m/s', {} u 1:($11>0?0.5:1e-12) w l lc rgb '#aaaaaa' t 'p_{{oc}} in S'\n",
+      d, d, vb, vb, d));
+  for (int j = 1; j <= 2; ++j)
+    figs[fmt::format("joint{}", j)] = plot(dir, fmt::format("{}_joint{}", s.name, j), fmt::format(
+        "set title 'Joint {}: velocity against the contour-graph bounds, set point (like Fig. 5.13)'\n"
+        "set xlabel 't [s]'\nset ylabel 'deg/s'\nset y2label 'deg'\nset y2tics\n"
+        "plot {} u 1:{} w l lw 2 t 'dq{}/dt', {} u 1:8 w l lc rgb 'red' t '+l_c1', {} u 1:(-$8) w l lc rgb 'red' t '-l_c2', "
+        "{} u 1:{} axes x1y2 w l dt 2 t 'q{} [deg]', {} u 1:{} axes x1y2 w l dt 3 t 'w{} after Algorithm 4 [deg]'\n",
+        j, d, 3 + j, j, d, d, d, 1 + j, j, d, 5 + j, j));
+  figs["psi"] = plot(dir, s.name + "_psi", fmt::format(
+      "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\nset xlabel 't [s]'\n"
+      "plot {} u 1:12 w l t 'max_j |Psi_j|', {} w l dt 2 lw 2 t 'Psi_M', {} w l dt 3 t 'certified sup |Psi_1|'\n",
+      d, s.joints[0].Psi_M, b.psi.upper[0]));
+  return figs;
+}
+
+}  // namespace
+
+json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code) {
+  if (progress) std::cerr << "report: " << s.name << "\n";
+  const SafetyScenarioBounds b = compute_safety_bounds(s);
+  json sec = {{"kind", "hrc_safety"}, {"scenario", s.name}, {"description", s.description}, {"safety_section", true},
+              {"bounds", safety_bounds_json(s, b)}};
+  if (!core::all_hold(b.hypotheses)) {
+    sec["error"] = "hypotheses violated: see bounds.hypotheses";
+    exit_code = std::max(exit_code, 2);
+    return sec;
+  }
+  const SafetyRunResult nominal = simulate_safety(s, b, nominal_safety_setup(s), 100);
+  sec["nominal_run"] = safety_run_json(nominal);
+
+  const SafetyScenario c = campaign_view(s);
+  const SafetyScenarioBounds bc = compute_safety_bounds(c);
+  if (!core::all_hold(bc.hypotheses)) {
+    sec["error"] = "campaign hypotheses violated (payload / friction ranges): see campaign_bounds";
+    sec["campaign_bounds"] = safety_bounds_json(c, bc);
+    exit_code = std::max(exit_code, 2);
+    return sec;
+  }
+  CampaignOptions o;
+  o.runs = runs;
+  o.threads = 2;
+  o.seed = s.seed;
+  o.progress = progress;
+  const json campaign = run_safety_campaign(c, bc, o);
+  sec["campaign"] = campaign;
+  if (campaign["bound_violations"].get<int>() > 0 || campaign["collisions_above_bound"].get<int>() > 0 ||
+      !nominal.passed())
+    exit_code = std::max(exit_code, 1);
+  if (s.safety.negative_control_b > 0) {
+    const SafetyScenario n = with_stop_zone_size(c, s.safety.negative_control_b);
+    CampaignOptions on = o;
+    on.runs = std::max(8, runs / 2);
+    sec["negative_control"] = run_safety_campaign(n, compute_safety_bounds(n), on);
+  }
+
+  // One pursuit run of the campaign, replayed for its geometry.
+  const auto& kinds = c.safety.campaign_paths;
+  int pursuit = 0;
+  for (int k = 0; k < static_cast<int>(kinds.size()); ++k)
+    if (kinds[k] == "pursuit") pursuit = k;
+  const SafetyRunResult adversarial = simulate_safety(c, bc, draw_safety_run(c, o.seed, pursuit));
+
+  const auto& t = b.theorem;
+  const double deg = core::rad2deg(1.0);
+  const json th = s.thesis;
+  auto scaled = [](const core::Certified& x, double k) { return core::Certified{x.value * k, x.lo * k, x.hi * k}; };
+  json rows = json::array();
+  const auto& f = s.safety;
+  rows.push_back(row("m v_oc,M, bound of |eta_dot_ci| (5.266)", "rad/s^2", f.graph.m * f.v_max,
+                     {f.graph.m * f.v_max, f.graph.m * f.v_max, f.graph.m * f.v_max}, th, "eta_dot_bound", 1));
+  const double eta_low = f.graph.l_low - s.joints[0].eps_c;
+  rows.push_back(row("l_low - eps_c, floor of eta_ci (5.267)", "rad/s", eta_low, {eta_low, eta_low, eta_low}, th, "eta_low", 1));
+  rows.push_back(row("q'_M (5.230), (5.268)", "deg/s", t.qdot_M.value * deg, scaled(t.qdot_M, deg), th, "qdot_M_deg_s", 1,
+                     nominal.trace.empty() ? json(nullptr) : json(nullptr)));
+  rows.push_back(row("speed bound at collision q'_M (d1 + 2 d2) (5.229), (5.269)", "m/s", t.v_collision.value,
+                     t.v_collision, th, "v_collision_bound_m_s", 1, campaign["worst_collision_speed_m_s"]));
+  rows.push_back(row("tau = max tau1 + max tau2 (5.232), (5.270)", "s", t.tau.value, t.tau, th, "tau_s", 1));
+  rows.push_back(row("tau of the proof, max (tau1 + tau2) (5.244)", "s", t.tau_proof.value, t.tau_proof, th, "tau_s", 1));
+  rows.push_back(row("required b (5.228), (5.271)", "m", t.b_required.value, t.b_required, th, "b_required_m", 1));
+  rows.push_back(row("b", "m", f.b, {f.b, f.b, f.b}, th, "b_m", 1));
+  rows.push_back(row("er_M (5.236), (5.272)", "deg", t.er_M.value * deg, scaled(t.er_M, deg), th, "er_M_deg", 1));
+  for (int j = 0; j < 2; ++j) {
+    const auto& jb = t.joints[j];
+    const std::string who = fmt::format("joint {}: ", j + 1);
+    rows.push_back(row(who + "tau1 (5.233)", "s", jb.tau1.value, jb.tau1, nullptr, "", 1));
+    rows.push_back(row(who + "er_M* (5.235)", "deg", jb.er_M_star.value * deg, scaled(jb.er_M_star, deg), nullptr, "", 1));
+    rows.push_back(row(who + "tau2 (5.234)", "s", jb.tau2.value, jb.tau2, nullptr, "", 1));
+  }
+  rows.push_back(row(fmt::format("largest admissible v_oc,M for b = {} m, limited by {}", f.b, t.v_max_binding), "m/s",
+                     t.v_max_admissible, {t.v_max_admissible, t.v_max_admissible, t.v_max_admissible}, nullptr, "", 1));
+  sec["comparison"] = rows;
+  sec["figures"] = figures(s, b, nominal, adversarial, fig_dir);
+  return sec;
+}
+
+std::string safety_markdown(const json& sec) {
+  std::string md;
+  md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | worst seen in campaign |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : sec["comparison"])
+    md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
+                      r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
+                      fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
+                      fmt_num(r["worst_seen"]));
+  const auto& sb = sec["bounds"]["safety"];
+  md += fmt::format("\n(5.262): sup v_r / Omega over all q2 and |q_j'| <= Omega lies in [{}, {}] (interval "
+                    "branch-and-bound, {} boxes); the thesis's factor d1 + 2 d2 = {} is attained, so it is tight.\n",
+                    fmt_num(sb["point_speed_bracket"]["lower"]), fmt_num(sb["point_speed_bracket"]["upper"]),
+                    sb["point_speed_bracket"]["boxes"].get<int>(), fmt_num(sb["point_speed_bracket"]["claimed"]));
+  const auto& psi = sec["bounds"]["psi_bound"];
+  md += "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M |\n|---|---|---|---|\n";
+  for (int j = 0; j < 2; ++j)
+    md += fmt::format("| {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]), fmt_num(psi[j]["assumed"]));
+  const auto& n = sec["nominal_run"];
+  md += "\nNominal run (the scripted path of the scenario):\n\n| event | t [s] |\n|---|---|\n";
+  for (const auto& e : n["stop_zone_events"])
+    md += fmt::format("| obstacle centre {} S | {:.3f} |\n", e["entry"].get<bool>() ? "enters" : "leaves", e["t_s"].get<double>());
+  md += fmt::format("| WP-B held within er_M from | {} |\n", fmt_num(n["reached_at_s"]));
+  md += fmt::format("\nLongest stay in S {:.3f} s; collision: {}.\n", n["longest_stay_s"].get<double>(),
+                    n["collided"].get<bool>() ? "yes" : "no");
+  md += "\n| property | outcome | margin | tolerance |\n|---|---|---|---|\n";
+  for (const auto& v : n["verdicts"])
+    md += fmt::format("| {} | {} | {} | {} |\n", md_cell(v["property"]), v["outcome"].get<std::string>(),
+                      fmt_num(v["margin"]), fmt_num(v["tolerance"]));
+  auto campaign_md = [&](const json& c, const std::string& title) {
+    md += fmt::format("\n{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
+                      "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.\n\n",
+                      title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c["runs"].get<int>(),
+                      c["passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
+                      c["collisions"].get<int>(), c["collisions_above_bound"].get<int>(),
+                      fmt_num(c["v_collision_bound_m_s"]), fmt_num(c["worst_collision_speed_m_s"]));
+    md += "| obstacle path | runs | passed | runs with a collision | worst collision speed [m/s] |\n|---|---|---|---|---|\n";
+    for (const auto& [kind, k] : c["by_obstacle"].items())
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", kind, k["runs"].get<int>(), k["passed"].get<int>(),
+                        k["collisions"].get<int>(), fmt_num(k["worst_collision_speed_m_s"]));
+  };
+  campaign_md(sec["campaign"], "Campaign");
+  md += "\n| property | worst margin | tolerance (from dt) | run |\n|---|---|---|---|\n";
+  for (const auto& [k, v] : sec["campaign"]["worst"].items())
+    md += fmt::format("| {} | {} | {} | {} |\n", md_cell(k), fmt_num(v["margin"]), fmt_num(v["tolerance"]), v["run"].get<int>());
+  if (sec.contains("negative_control"))
+    campaign_md(sec["negative_control"], "Negative control, stop zone below (5.228), run with --allow-unsafe semantics");
+  md += figures_line(sec);
+  return md;
+}
+
+}  // namespace smcv::analysis

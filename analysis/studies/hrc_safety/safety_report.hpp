@@ -1,0 +1,17 @@
+#pragma once
+// The report's section for a safety scenario (Proposition 21): the recomputed bounds beside the
+// thesis, the nominal run, the campaign and its negative control, and figures like Figs. 5.9-5.14.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/studies/hrc_safety/safety_scenario.hpp"
+
+namespace smcv::analysis {
+
+nlohmann::json safety_section(const SafetyScenario& s, int runs, bool progress,
+                              const std::filesystem::path& fig_dir, int& exit_code);
+std::string safety_markdown(const nlohmann::json& sec);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,203 @@
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "analysis/common/monitor.hpp"
+#include "analysis/common/integrator.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "controllers/safety/safe_robot_csmc.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+using core::Vec2;
+
+SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
+  const SafetySpec& f = s.safety;
+  proofs_check::SafetyProblem pr;
+  pr.joints = s.joints;
+  for (int j = 0; j < 2; ++j) pr.mu_e[j] = s.mu_e_fraction[j] * s.joints[j].eta_m * std::numbers::sqrt2;
+  pr.graph = f.graph;
+  pr.d1 = s.robot.d1;
+  pr.d2 = s.robot.d2;
+  pr.b = f.b;
+  pr.ro = f.ro;
+  pr.v_max = f.v_max;
+  pr.qdot0_max = s.qdot_halfwidth.maxCoeff();
+  SafetyScenarioBounds out;
+  out.theorem = proofs_check::theorem20(pr);
+  out.hypotheses = out.theorem.hypotheses;
+  // Theorem 8 keeps |q_j'| <= l_high, the largest value of the contour graph.
+  PsiCheck psi = psi_check(s, f.graph.l_high);
+  out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
+  out.psi = psi.bracket;
+  out.psi_box = psi.box;
+  out.psi_certified = psi.certified;
+  return out;
+}
+
+SafetyRunSetup nominal_safety_setup(const SafetyScenario& s) {
+  return {s.robot, s.payload_kg, s.waypoints[0].q, Vec2::Zero(), scripted_plan(s.safety)};
+}
+
+bool SafetyRunResult::passed() const {
+  if (!assumptions_hold) return false;
+  return std::all_of(verdicts.begin(), verdicts.end(),
+                     [](const core::Verdict& v) { return v.outcome != core::Outcome::kViolated; });
+}
+
+SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
+                                const SafetyRunSetup& setup, int trace_every) {
+  const SafetySpec& f = s.safety;
+  const auto& th = bounds.theorem;
+  const double d1 = s.robot.d1, d2 = s.robot.d2, reach = d1 + 2 * d2, dt = s.dt;
+  SafetyRunResult out;
+  controllers::SafeRobotCsmc ctrl(s.joints, f.graph, f.b, s.robot);   // nominal model: B, C, g
+  ObstacleMotion obstacle(setup.obstacle);
+  RobotState x{setup.q0, setup.qd0};
+  double force_y = 0;
+  auto accel = [&](const RobotState& p, const Vec2& tau) {
+    return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
+  };
+
+  Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, final_reach;
+  double max_v_oc = 0;
+  std::string detail;
+  bool was_in = false;
+  double entry_t = 0;
+  std::size_t target = 1;
+  double inside_since = -1;
+  const Vec2 er_M(th.joints[0].er_M.value, th.joints[1].er_M.value);
+
+  if (controllers::in_stop_zone(controllers::robot_links(d1, d2, x.q), obstacle.position(), f.b)) {
+    out.assumptions_hold = false;
+    detail += "p_oc(t0) lies in S (Algorithm 4); ";
+  }
+  if (x.qd.cwiseAbs().maxCoeff() > f.graph.l_low) {
+    out.assumptions_hold = false;
+    detail += "|q'(t0)| > l_low, (5.222) not shown; ";
+  }
+  if (!th.b_sufficient) {
+    out.assumptions_hold = false;
+    detail += fmt::format("b = {} m < {:.6g} m required by (5.228); ", f.b, th.b_required.hi);
+  }
+
+  double t = 0;
+  for (long step = 0; t < f.max_time_s; ++step) {
+    const Vec2 w = s.waypoints[target].q;
+    if (!s.pick_at.empty() && s.waypoints[target - 1].name == s.pick_at)
+      force_y = setup.payload_kg * plants::kGravity;
+    const controllers::RobotLinks links = controllers::robot_links(d1, d2, x.q);
+    obstacle.choose_velocity(dt, links);
+    const Vec2 p = obstacle.position(), pv = obstacle.velocity();
+    const Vec2 tau = ctrl.step(x.q, x.qd, w, p, pv);
+    const Vec2 qdd = accel(x, tau);
+    const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
+    const bool in_s = ctrl.in_stop_zone();
+    if (in_s != was_in) {
+      out.events.push_back({t, in_s, x.q, p});
+      if (in_s) entry_t = t;
+      else out.longest_stay_s = std::max(out.longest_stay_s, t - entry_t);
+      was_in = in_s;
+    }
+    const double qd_max = x.qd.cwiseAbs().maxCoeff();
+    const double l = ctrl.bound();
+    // Tolerances of this step: what one sampling interval changes in q' and in l (5.218).
+    const double qdd_max = qdd.cwiseAbs().maxCoeff();
+    const double tol_qd = dt * qdd_max, tol_v = dt * reach * qdd_max;
+    for (int j = 0; j < 2; ++j) {
+      constraint.update(l - std::abs(x.qd(j)), t, dt * (std::abs(qdd(j)) + f.graph.m * pv.norm()));   // (5.223)
+      out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
+    }
+    max_v_oc = std::max(max_v_oc, pv.norm());
+    const double v_fast = controllers::fastest_point_speed(d1, d2, x.q, x.qd);
+    const double v_bound = controllers::point_speed_bound(d1, d2, x.qd);
+    exact_speed.update(v_bound - v_fast, t, 8 * std::numeric_limits<double>::epsilon() * v_bound);   // (5.264)
+    const bool touching = controllers::touches(links, p, f.ro);
+    if (touching) {
+      const double v = controllers::fastest_contact_speed(d1, d2, x.q, x.qd, p, f.ro);
+      out.collided = true;
+      out.worst_collision_speed = std::max(out.worst_collision_speed, v);
+      // (5.229) for the colliding points, and Proposition 21's stronger reading: while any point
+      // touches O, every robot point is below the bound and |q_j'| <= q'_M.
+      contact.update(th.v_collision.hi - v_fast, t, tol_v);
+      contact_qdot.update(th.qdot_M.hi - qd_max, t, tol_qd);
+      if (out.contact_points.size() < 4000 && step % 20 == 0)
+        out.contact_points.push_back(controllers::nearest_robot_point(links, p));
+    }
+    if (in_s && t - entry_t >= th.tau.hi) {                           // (5.237)-(5.238)
+      dwell_qdot.update(th.qdot_M.hi - qd_max, t, tol_qd);
+      dwell_speed.update(th.v_collision.hi - v_fast, t, tol_v);
+    }
+    if (trace_every > 0 && step % trace_every == 0)
+      out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
+    if (step % std::max(1L, std::lround(0.05 / dt)) == 0) out.obstacle_path.push_back(p);
+
+    integrate_step(x, qdd, dt, s.rk4, [&](const RobotState& y) { return accel(y, tau); });
+    obstacle.move(dt);
+    t += dt;
+
+    // The task: each waypoint within er_M (5.239) for hold_s, the last one once the obstacle is gone.
+    const bool inside = ((w - x.q).cwiseAbs().array() <= er_M.array()).all();
+    if (!inside) inside_since = -1;
+    else if (inside_since < 0) inside_since = t;
+    const bool last = target + 1 == s.waypoints.size();
+    if (inside_since >= 0 && t - inside_since >= s.hold_s) {
+      if (!last) {
+        ++target;
+        inside_since = -1;
+      } else if (obstacle.finished() && !ctrl.in_stop_zone()) {
+        break;
+      }
+    }
+  }
+  out.end_s = t;
+  if (was_in) out.longest_stay_s = std::max(out.longest_stay_s, t - entry_t);
+  out.reached_at_s = inside_since;
+  if (obstacle.finished()) {
+    const Vec2 e = (s.waypoints.back().q - x.q).cwiseAbs();
+    final_reach.update(std::min(er_M(0) - e(0), er_M(1) - e(1)), t);
+  }
+
+  for (int j = 0; j < 2; ++j)
+    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
+      out.assumptions_hold = false;
+      detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1, out.max_abs_psi(j),
+                            s.joints[j].Psi_M);
+    }
+  if (max_v_oc > f.v_max * (1 + 1e-12)) {
+    out.assumptions_hold = false;
+    detail += fmt::format("obstacle speed {:.6g} m/s > v_oc,M = {} (5.196); ", max_v_oc, f.v_max);
+  }
+  out.worst_constraint_margin = constraint.margin;
+  final_reach.tolerance = 0;   // the run ends once the error has stayed inside for hold_s
+
+  auto v = [&](const char* name, const Worst& w) { return verdict(name, w, out.assumptions_hold, detail); };
+  out.verdicts = {
+      v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", constraint),
+      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", contact),
+      v("|q_j'| <= q'_M during contact (Proposition 21)", contact_qdot),
+      v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", dwell_qdot),
+      v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", dwell_speed),
+      v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", exact_speed),
+      v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", final_reach)};
+  return out;
+}
+
+void write_safety_trace_csv(const SafetyRunResult& r, const std::string& path) {
+  std::ofstream f(path);
+  f << "t_s,q1_rad,q2_rad,qd1_rad_s,qd2_rad_s,w1_rad,w2_rad,tau1_Nm,tau2_Nm,psi1,psi2,x_oc_m,y_oc_m,"
+       "l_rad_s,v_fastest_m_s,v_bound_m_s,in_stop_zone,contact\n";
+  for (const auto& s : r.trace)
+    f << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.q(0), s.q(1), s.qd(0),
+                     s.qd(1), s.w(0), s.w(1), s.tau(0), s.tau(1), s.psi(0), s.psi(1), s.p_oc(0),
+                     s.p_oc(1), s.l, s.v_fastest, s.v_bound, int(s.in_stop_zone), int(s.contact));
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,76 @@
+#pragma once
+// The safety concept of Section 5.2 in closed loop: SafeRobotCsmc every dt, the true robot with
+// payload and friction (Euler as in the thesis, or RK4), an obstacle moving along its plan. The
+// monitor checks Theorem 19 and the claims of Theorem 20 / Proposition 21 at every step and the
+// assumptions they rest on; the fastest robot point's speed is computed exactly along the links.
+#include <string>
+#include <vector>
+
+#include "analysis/studies/hrc_safety/obstacle_motion.hpp"
+#include "analysis/studies/hrc_safety/safety_scenario.hpp"
+#include "proofs_check/constrained_smc/psi_bound.hpp"
+#include "proofs_check/safety/safety_bounds.hpp"
+
+namespace smcv::analysis {
+
+struct SafetyScenarioBounds {
+  std::vector<core::Hypothesis> hypotheses;   // Theorems 19-20 and Psi_M
+  proofs_check::SafetyBounds theorem;
+  proofs_check::PsiBracket psi;
+  proofs_check::OperatingBox psi_box;
+  bool psi_certified = false;
+};
+
+// Throws core::InvalidParameter if `s` has no safety block.
+SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s);
+
+struct SafetyRunSetup {
+  plants::TwoLinkParams truth;
+  double payload_kg = 0;
+  core::Vec2 q0, qd0;
+  ObstaclePlan obstacle;
+};
+
+SafetyRunSetup nominal_safety_setup(const SafetyScenario& s);
+
+struct SafetyTraceSample {
+  double t;
+  core::Vec2 q, qd, w, tau, psi, p_oc;
+  double l;                 // contour-graph bound (5.198)
+  double v_fastest;         // exact max robot point speed (5.273)
+  double v_bound;           // max_j |q_j'| (d1 + 2 d2), (5.274)
+  bool in_stop_zone;
+  bool contact;
+};
+
+// Entry into / exit from S: the moments of Fig. 5.12.
+struct StopEvent {
+  double t;
+  bool entry;
+  core::Vec2 q, p_oc;
+};
+
+struct SafetyRunResult {
+  std::vector<core::Verdict> verdicts;
+  bool assumptions_hold = true;
+  bool collided = false;
+  double worst_collision_speed = 0;       // fastest robot point inside O over all contacts [m/s]
+  std::vector<core::Vec2> contact_points; // robot point nearest the obstacle centre, per contact step
+  std::vector<StopEvent> events;
+  double longest_stay_s = 0;              // longest stay of p_oc in S
+  double reached_at_s = -1;               // final waypoint reached within er_M (< 0: never)
+  double end_s = 0;
+  double worst_constraint_margin = 0;
+  core::Vec2 max_abs_psi = core::Vec2::Zero();
+  std::vector<core::Vec2> obstacle_path;  // every 0.05 s
+  std::vector<SafetyTraceSample> trace;
+  bool passed() const;
+};
+
+SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
+                                const SafetyRunSetup& setup, int trace_every = 0);
+
+// Write a trace as CSV (SI units).
+void write_safety_trace_csv(const SafetyRunResult& r, const std::string& path);
+
+}  // namespace smcv::analysis

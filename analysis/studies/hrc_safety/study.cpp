@@ -1,0 +1,115 @@
+#include "analysis/studies/hrc_safety/study.hpp"
+
+#include <iostream>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/studies/hrc_safety/safety_json.hpp"
+#include "analysis/studies/hrc_safety/safety_report.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+// The scenario, with the stop-zone size overridden by --b-m when given.
+SafetyScenario load(const CommandOptions& o) {
+  const auto s = load_safety_scenario(o.scenario);
+  return o.b_m ? with_stop_zone_size(s, *o.b_m) : s;
+}
+
+// Every hypothesis is required; with --allow-unsafe the stop-zone size condition (5.228) may fail
+// (the negative control), loudly.
+void require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) {
+  std::vector<core::Hypothesis> required;
+  for (const auto& h : hs) {
+    if (allow_unsafe && h.equation == std::string("(5.228)")) {
+      if (!h.holds)
+        std::cerr << fmt::format("smcverify: --allow-unsafe: {} {} does not hold ({}); Theorem 20 does "
+                                 "not apply, runs are reported as assumption violated\n", h.id, h.equation, h.detail);
+      continue;
+    }
+    required.push_back(h);
+  }
+  require_hypotheses(required);
+}
+
+int cmd_bounds(const CommandOptions& o) {
+  const auto s = load(o);
+  const auto b = compute_safety_bounds(s);
+  if (!o.json.empty()) write_json(safety_bounds_json(s, b), o.json);
+  require_safety(b.hypotheses, o.allow_unsafe);
+  if (o.json == "-") return 0;
+  const auto& t = b.theorem;
+  const double deg = 180 / std::numbers::pi;
+  std::cout << fmt::format(
+      "q'_M {:.6g} deg/s (5.230)  speed at collision <= {:.6g} m/s (5.229)\n"
+      "tau {:.6g} s (5.232), {:.6g} s (5.244)  b required {:.6g} m (5.228), b = {} m\n"
+      "er_M {:.6g} deg (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
+      t.qdot_M.value * deg, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
+      s.safety.b, t.er_M.value * deg, t.v_max_admissible, t.v_max_binding);
+  for (int j = 0; j < 2; ++j)
+    std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
+                             b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
+                             b.psi_certified ? "" : " (applicability NOT certified)");
+  return 0;
+}
+
+int cmd_simulate(const CommandOptions& o) {
+  const auto s = load(o);
+  const auto b = compute_safety_bounds(s);
+  require_safety(b.hypotheses, o.allow_unsafe);
+  const auto r = simulate_safety(s, b, nominal_safety_setup(s), o.csv.empty() ? 0 : 20);
+  if (!o.csv.empty()) write_safety_trace_csv(r, o.csv);
+  if (!o.json.empty()) write_json(safety_run_json(r), o.json);
+  if (o.json != "-") {
+    for (const auto& v : r.verdicts)
+      std::cout << fmt::format("{:<75} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
+                               core::to_string(v.outcome), v.margin, v.tolerance);
+    std::cout << fmt::format("collision: {}, worst speed {:.4g} m/s; longest stay in S {:.3f} s; end {:.3f} s\n",
+                             r.collided ? "yes" : "no", r.worst_collision_speed, r.longest_stay_s, r.end_s);
+  }
+  return r.passed() ? 0 : 1;
+}
+
+int cmd_verify(const CommandOptions& o) {
+  const auto c = campaign_view(load(o));
+  const auto b = compute_safety_bounds(c);
+  require_safety(b.hypotheses, o.allow_unsafe);
+  const nlohmann::json summary = run_safety_campaign(c, b, o.campaign);
+  if (!o.json.empty()) write_json(summary, o.json);
+  if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
+  if (o.json != "-") {
+    std::cout << fmt::format("{} runs: {} passed, {} bound violations, {} assumption violations\n",
+                             summary["runs"].get<int>(), summary["passed"].get<int>(),
+                             summary["bound_violations"].get<int>(),
+                             summary["assumption_violations"].get<int>());
+    std::cout << fmt::format("{} runs with a collision, {} above the bound {:.4g} m/s; worst collision speed {:.4g} m/s\n",
+                             summary["collisions"].get<int>(), summary["collisions_above_bound"].get<int>(),
+                             summary["v_collision_bound_m_s"].get<double>(),
+                             summary["worst_collision_speed_m_s"].get<double>());
+  }
+  const bool above = summary["collisions_above_bound"].get<int>() > 0;
+  return summary["bound_violations"].get<int>() == 0 && !above ? 0 : 1;
+}
+
+}  // namespace
+
+Study hrc_safety_study() {
+  Study s;
+  s.kind = "hrc_safety";
+  s.title = "Section 5.2: human-robot safety concept";
+  s.builtin_scenarios = {"prop21_safety.yaml"};
+  s.bounds = cmd_bounds;
+  s.simulate = cmd_simulate;
+  s.verify = cmd_verify;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    return safety_section(load_safety_scenario(path), c.runs, c.progress, c.fig_dir, exit_code);
+  };
+  s.report_markdown = safety_markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,85 @@
+#include "controllers/constrained_smc/csmc.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "controllers/constrained_smc/csmc_laws.hpp"
+#include "core/math.hpp"
+
+namespace smcv::controllers {
+
+namespace {
+core::Hypothesis rule(const std::string& id, const std::string& eq, bool holds,
+                      const std::string& detail) {
+  return {id, eq, holds, detail};
+}
+}  // namespace
+
+std::vector<core::Hypothesis> check(const CsmcParams& p) {
+  std::vector<core::Hypothesis> h;
+  for (const auto& [name, member] : kCsmcFields)
+    h.push_back(rule(std::string(name) + " finite", "(5.34)-(5.57)", std::isfinite(p.*member),
+                     fmt::format("{} = {}, must be finite", name, p.*member)));
+  h.push_back(rule("er_floor finite", "singular |er|^(gamma-1)", std::isfinite(p.er_floor),
+                   fmt::format("er_floor = {}, must be finite", p.er_floor)));
+  auto positive = [&](const char* name, double v, const char* eq) {
+    h.push_back(rule(std::string(name) + " > 0", eq, v > 0, fmt::format("{} = {}, must be > 0", name, v)));
+  };
+  positive("mu_r", p.mu_r, "(5.44)");
+  positive("mu_c", p.mu_c, "(5.49)");
+  positive("mu_alpha", p.mu_alpha, "(5.41)");
+  positive("beta", p.beta, "(5.39)");
+  positive("eps_r", p.eps_r, "(5.56)");
+  positive("eps_c", p.eps_c, "(5.57)");
+  positive("eta_m", p.eta_m, "(5.37)");
+  positive("eta_dot_M", p.eta_dot_M, "(5.38)");
+  positive("Gamma_m", p.Gamma_m, "(5.34)");
+  positive("er_floor", p.er_floor, "singular |er|^(gamma-1)");
+  h.push_back(rule("0 < gamma < 1", "(5.39)", p.gamma > 0 && p.gamma < 1,
+                   fmt::format("gamma = {}, must lie in (0, 1)", p.gamma)));
+  h.push_back(rule("Psi_M >= 0", "(5.34)", p.Psi_M >= 0,
+                   fmt::format("Psi_M = {}, must be >= 0", p.Psi_M)));
+  h.push_back(rule("Gamma_m <= Gamma_M", "(5.34)", p.Gamma_m <= p.Gamma_M,
+                   fmt::format("Gamma_m = {} > Gamma_M = {}", p.Gamma_m, p.Gamma_M)));
+  h.push_back(rule("mu_c >= mu_r", "Theorem 12, (5.95)", p.mu_c >= p.mu_r,
+                   fmt::format("mu_c = {} < mu_r = {}", p.mu_c, p.mu_r)));
+  return h;
+}
+
+Csmc::Csmc(const CsmcParams& params, CsmcVariant variant)
+    : params_(params), variant_(variant), alpha_(alpha(params)) {
+  core::require_all(check(params));
+}
+
+double Csmc::step(const CsmcInput& in) {
+  const CsmcParams& p = params_;
+  constexpr double s_c[2] = {+1.0, -1.0};
+  const double sr = sigma_r(in.er, in.ydot, alpha_, p.beta, p.gamma);
+  const double gain = terminal_gain(p, in.er);
+  state_.sigma_r = sr;
+  for (int i = 0; i < 2; ++i) state_.sigma_c[i] = sigma_c(s_c[i], in.ydot, in.eta[i]);
+
+  // Branch selection of Algorithms 2 and 3: s_ci y' > eta_ci  <=>  sigma_ci > 0.
+  int active = -1;
+  for (int i = 0; i < 2; ++i)
+    if (state_.sigma_c[i] > 0.0) active = i;
+
+  const bool ideal = variant_ == CsmcVariant::kIdeal;
+  const double switching = ideal ? core::sgn(sr) : core::sat(sr / p.eps_r);
+  const double u_r = reaching_r(p, switching, sr, in.ydot, gain);   // (5.46) or (5.56)
+  double u = u_r;
+  if (active >= 0) {
+    const double sc = state_.sigma_c[active];
+    u = ideal ? reaching_c_ideal(p, s_c[active], sc, in.eta_dot[active], in.ydot, gain)   // (5.54)
+              : reaching_c_smoothed(p, s_c[active], sc, in.eta_dot[active], in.ydot, gain,
+                                    u_r);                                                  // (5.57)
+  }
+  state_.branch = active < 0 ? CsmcBranch::kTracking
+                             : (active == 0 ? CsmcBranch::kConstraint1 : CsmcBranch::kConstraint2);
+  state_.u = u;
+  return u;
+}
+
+}  // namespace smcv::controllers

@@ -1,0 +1,78 @@
+#pragma once
+// The safe robot controller of Section 5.2.1: Algorithm 3 per joint on the contour-graph bounds
+// eta_ci,j = l_ci,j - eps_ci,j (5.216), the stop-zone set-point shifting of Algorithm 4, and the
+// computed-torque wrapper (5.152) on the nominal model.
+#include <array>
+
+#include "controllers/constrained_smc/computed_torque.hpp"
+#include "controllers/safety/contour_graph.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/safety/safety_geometry.hpp"
+
+namespace smcv::controllers {
+
+// Algorithm 4. IsOutside starts true and p_oc(t0) is assumed outside S.
+class StopSupervisor {
+ public:
+  // The set point to track this step, given whether p_oc is in S, the task's set point w and q.
+  const core::Vec2& update(bool in_stop_zone, const core::Vec2& w, const core::Vec2& q) {
+    if (is_outside_ && in_stop_zone) {
+      is_outside_ = false;
+      w_star_ = w;    // w*_j <- w_j
+      active_ = q;    // w_j <- q_j
+    } else if (!is_outside_ && !in_stop_zone) {
+      is_outside_ = true;
+    }
+    if (is_outside_) active_ = w;   // w_j <- w*_j (the task's set point)
+    return active_;
+  }
+  bool is_outside() const { return is_outside_; }
+  const core::Vec2& stored_setpoint() const { return w_star_; }
+
+ private:
+  bool is_outside_ = true;
+  core::Vec2 w_star_ = core::Vec2::Zero();
+  core::Vec2 active_ = core::Vec2::Zero();
+};
+
+class SafeRobotCsmc {
+ public:
+  SafeRobotCsmc(const std::array<CsmcParams, 2>& joints, const ContourGraph& graph, double b,
+                const plants::TwoLinkParams& nominal)
+      : joints_{Csmc(joints[0]), Csmc(joints[1])}, graph_(graph), b_(b), nominal_(nominal) {}
+
+  // Joint torques for the task's set point w, given the obstacle centre and its velocity (the
+  // derivative (5.218) needs it); no allocation, no exceptions.
+  core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w,
+                  const core::Vec2& p_oc, const core::Vec2& p_oc_dot) {
+    in_stop_zone_ = controllers::in_stop_zone(robot_links(nominal_.d1, nominal_.d2, q), p_oc, b_);
+    const core::Vec2& target = supervisor_.update(in_stop_zone_, w, q);
+    setpoint_ = target;
+    l_ = graph_.value(p_oc);
+    const double l_dot = graph_.rate(p_oc, p_oc_dot);
+    for (int j = 0; j < 2; ++j) {
+      const double eta = l_ - joints_[j].params().eps_c;   // (5.216)
+      nu_(j) = joints_[j].step({target(j) - q(j), qd(j), {eta, eta}, {l_dot, l_dot}});
+    }
+    return computed_torque(nominal_, q, qd, nu_);
+  }
+
+  const Csmc& joint(int j) const { return joints_[j]; }
+  const core::Vec2& nu() const { return nu_; }
+  double bound() const { return l_; }                        // l_ci,j of this step
+  bool in_stop_zone() const { return in_stop_zone_; }
+  const core::Vec2& setpoint() const { return setpoint_; }          // after Algorithm 4
+
+ private:
+  std::array<Csmc, 2> joints_;
+  ContourGraph graph_;
+  double b_;
+  plants::TwoLinkParams nominal_;
+  StopSupervisor supervisor_;
+  core::Vec2 nu_ = core::Vec2::Zero();
+  core::Vec2 setpoint_ = core::Vec2::Zero();
+  double l_ = 0;
+  bool in_stop_zone_ = false;
+};
+
+}  // namespace smcv::controllers
