@@ -36,3 +36,9 @@ smcv_test(test_filter_tuning_full slow LINKS smcv::study_cstr_filters TIMEOUT 18
 # Benchmark 1.7 has no --benchmark_dry_run: one minimal pass over every benchmark instead.
 add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)
+
+# The installed tree, moved elsewhere, runs `smcverify report` and serves find_package(smcverify).
+add_test(NAME install_moved_tree_and_downstream_project
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
+set_tests_properties(install_moved_tree_and_downstream_project PROPERTIES LABELS regression TIMEOUT 600)
