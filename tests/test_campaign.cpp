@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "core/errors.hpp"
 
 using namespace smcv;
 
@@ -66,4 +67,20 @@ TEST(Campaign, ResumeKeepsFinishedRunsAndShardsCoverTheCampaign) {
   fresh.shard_count = 2;
   fresh.shard_index = 1;
   EXPECT_EQ(analysis::run_campaign(s, fresh)["runs"], 3);
+}
+
+// An exception inside a parallel run reaches the caller (it used to end the program in
+// std::terminate): bad input found inside run 5 is still an InvalidParameter, exit 2.
+TEST(Campaign, AnExceptionInsideAParallelRunReachesTheCaller) {
+  analysis::CampaignOptions o;
+  o.runs = 8;
+  o.threads = 2;
+  o.progress = false;
+  auto run_one = [](int index) -> nlohmann::json {
+    if (index == 5) throw core::InvalidParameter("run 5: bad draw");
+    return {{"index", index}, {"passed", true}, {"assumptions_hold", true}, {"verdicts", nlohmann::json::array()}};
+  };
+  EXPECT_THROW(analysis::run_lines(o, run_one), core::InvalidParameter);
+  o.runs = 5;   // without run 5 every line comes back
+  EXPECT_EQ(analysis::run_lines(o, run_one).size(), 5u);
 }

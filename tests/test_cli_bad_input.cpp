@@ -173,3 +173,80 @@ TEST(CliBadInput, SafetyOptionsOnARobotScenario) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--b-m: scenario prop16_A_to_B has no safety block"), std::string::npos) << r.output;
 }
+
+// Hardening (issue 9): scenario text never reaches a shell or leaves the output folder.
+TEST(CliBadInput, NamesThatWouldReachAShellOrLeaveTheOutputFolder) {
+  const std::string marker = std::string(::testing::TempDir()) + "smcv_pwned";
+  std::remove(marker.c_str());
+  const std::string out = std::string(::testing::TempDir()) + "smcv_report_names";
+  const Result quote = run_cli("report", replace(base_scenario(), "name: prop16_A_to_B",
+                                                 "name: \"x'; touch " + marker + "; echo '\""),
+                               "name_quote", "--runs 1 --quiet --out " + out);
+  EXPECT_EQ(quote.code, 2) << quote.output;
+  EXPECT_NE(quote.output.find("name: 'x'; touch"), std::string::npos) << quote.output;
+  EXPECT_NE(quote.output.find("must be 1-64 characters"), std::string::npos) << quote.output;
+  EXPECT_FALSE(std::ifstream(marker).good()) << "the scenario name ran a command";
+  expect_rejected(replace(base_scenario(), "name: prop16_A_to_B", "name: ../../escape"), "name_dots",
+                  {"name: '../../escape'", "must be 1-64 characters"});
+  expect_rejected(replace(base_scenario(), "{name: B,", "{name: \"B' t 'x\","), "waypoint_quote",
+                  {"waypoints[1].name", "must be 1-64 characters"});
+}
+
+// Bad input of every kind exits 2 naming the field.
+TEST(CliBadInput, DuplicateKeysAndWrongTypes) {
+  expect_rejected(replace(base_scenario(), "mu_r: 75", "mu_r: 75\n  mu_r: 80"), "duplicate",
+                  {"controller.mu_r", "duplicate key"});
+  expect_rejected(replace(base_scenario(), "name: prop16_A_to_B", "name: [a, b]"), "name_list",
+                  {"name: must be a text"});
+  expect_rejected(replace(base_scenario(), "integrator: euler", "integrator: {a: 1}"), "integrator_map",
+                  {"simulation.integrator: must be a text"});
+  expect_rejected(replace(base_scenario(), "run_to_tf: true", "run_to_tf: yes please"), "bool",
+                  {"simulation.run_to_tf", "must be true or false"});
+}
+TEST(CliBadInput, IntegersOutOfRangeOrFractional) {
+  expect_rejected(replace(base_scenario(), "seed: 16", "seed: 16.5"), "seed_fraction",
+                  {"campaign.seed", "'16.5' is not an integer"});
+  expect_rejected(replace(base_scenario(), "seed: 16", "seed: -1"), "seed_negative",
+                  {"campaign.seed = -1", "must be an integer in [0, 9007199254740992]"});
+  expect_rejected(replace(base_scenario(), "seed: 16", "seed: 1e30"), "seed_huge", {"campaign.seed", "not an integer"});
+  const std::string cstr = base_scenario("cstr_filters.yaml");
+  expect_rejected(replace(cstr, "models: 5", "models: 4000000000"), "models", {"training.models", "[1, 10]"}, "tune");
+  expect_rejected(replace(cstr, "realizations: 100", "realizations: 1.5"), "realizations",
+                  {"test.realizations", "not an integer"}, "tune");
+}
+TEST(CliBadInput, CommandLineErrorsExitTwo) {
+  const Result unknown = run_bounds(base_scenario(), "cli_unknown", "--no-such-option");
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  const Result runs = run_cli("verify", base_scenario(), "cli_runs", "--runs many");
+  EXPECT_EQ(runs.code, 2) << runs.output;
+  const Result resume = run_cli("verify", base_scenario(), "cli_resume", "--runs 2 --resume --quiet");
+  EXPECT_EQ(resume.code, 2) << resume.output;
+  EXPECT_NE(resume.output.find("--resume: needs --out"), std::string::npos) << resume.output;
+  const Result two = run_cli("bounds", base_scenario(), "cli_two_files", std::string(SMCV_SOURCE_DIR) + "/scenarios");
+  EXPECT_EQ(two.code, 2) << two.output;   // one positional too many
+}
+TEST(CliBadInput, VersionAndDirectoryAsScenario) {
+  FILE* pipe = popen((std::string(SMCV_BINARY) + " --version").c_str(), "r");
+  std::array<char, 256> buf{};
+  std::string out;
+  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0);
+  EXPECT_NE(out.find("smcverify 0."), std::string::npos) << out;
+  pipe = popen((std::string(SMCV_BINARY) + " bounds " + SMCV_SOURCE_DIR + "/scenarios 2>&1").c_str(), "r");
+  out.clear();
+  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
+  EXPECT_NE(out.find("not a regular file"), std::string::npos) << out;
+}
+
+// One exit-code contract: a run whose assumptions were violated verifies nothing (exit 2), with or
+// without --allow-unsafe.
+TEST(CliBadInput, AssumptionViolatedRunsExitTwo) {
+  const std::string safety = base_scenario("prop21_safety.yaml");
+  const Result sim = run_cli("simulate", safety, "unsafe_sim", "--b-m 0.4 --allow-unsafe");
+  EXPECT_EQ(sim.code, 2) << sim.output;
+  EXPECT_NE(sim.output.find("assumptions were violated"), std::string::npos) << sim.output;
+  const Result ver = run_cli("verify", safety, "unsafe_verify", "--runs 2 --b-m 0.4 --allow-unsafe --quiet");
+  EXPECT_EQ(ver.code, 2) << ver.output;
+  EXPECT_NE(ver.output.find("2 run(s) had their assumptions violated"), std::string::npos) << ver.output;
+}

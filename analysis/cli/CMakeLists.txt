@@ -1,5 +1,6 @@
 add_executable(smcverify main.cpp scenario_dir.cpp)
 target_link_libraries(smcverify PRIVATE smcv::report CLI11::CLI11)
 target_compile_features(smcverify PRIVATE cxx_std_20)
+target_compile_definitions(smcverify PRIVATE SMCV_VERSION="${PROJECT_VERSION}")
 target_compile_options(smcverify PRIVATE ${SMCV_WARNINGS})
 set_target_properties(smcverify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include "analysis/cli/scenario_dir.hpp"
 #include "analysis/common/study.hpp"
@@ -35,6 +36,7 @@ void parse_shard(const std::string& shard, analysis::CampaignOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"smcverify: sliding mode control, bounds certified and verified"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("smcverify ") + SMCV_VERSION);
   analysis::CommandOptions o;
   std::string shard, out_dir = "out/report", scenario_dir;
   std::vector<std::string> scenarios;
@@ -84,9 +86,18 @@ int main(int argc, char** argv) {
   report->add_option("--scenarios", scenario_dir, "folder of the built-in scenarios (default: beside the executable)");
   report->add_flag("--quiet", quiet, "no progress on stderr");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {   // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
+    app.exit(e);
+    return 2;
+  }
   o.progress = o.campaign.progress = !quiet;
   try {
+    if (*verify && o.campaign.resume && o.campaign.out_dir.empty())
+      throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir);
@@ -98,6 +109,9 @@ int main(int argc, char** argv) {
       }
   } catch (const core::InvalidParameter& e) {
     std::cerr << "smcverify: invalid input: " << e.what() << "\n";
+    return 2;
+  } catch (const YAML::Exception& e) {   // a reader that missed a type check still names the position
+    std::cerr << "smcverify: invalid input: scenario YAML: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "smcverify: internal error: " << e.what() << "\n";

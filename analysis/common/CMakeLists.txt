@@ -1,3 +1,3 @@
 smcv_library(analysis_common
-  SOURCES scenario_file.cpp json_helpers.cpp campaign_runner.cpp command_output.cpp study.cpp
+  SOURCES yaml_node.cpp scenario_file.cpp json_helpers.cpp campaign_runner.cpp command_output.cpp study.cpp
   DEPS smcv::core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/parallel_errors.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -56,8 +57,9 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   int finished = 0;
   const auto start = std::chrono::steady_clock::now();
   auto last_print = start;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
-  for (std::size_t k = 0; k < todo.size(); ++k) {
+  for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
     const int index = todo[k];
     nlohmann::json line = run_one(index);
     std::lock_guard<std::mutex> lock(mutex);
@@ -73,7 +75,8 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                todo.size(), rate, (todo.size() - finished) / rate)
                 << (finished == (int)todo.size() ? "\n" : "") << std::flush;
     }
-  }
+  });
+  errors.rethrow();
   for (auto it = done.begin(); it != done.end();)   // another shard's line (merged file)
     it = it->first % o.shard_count != o.shard_index ? done.erase(it) : std::next(it);
   return done;

@@ -21,4 +21,23 @@ void require_hypotheses(const std::vector<core::Hypothesis>& hs) {
   core::require_all(hs);
 }
 
+int run_exit_code(bool assumptions_hold, bool passed) {
+  if (!assumptions_hold) {
+    std::cerr << "smcverify: the run's assumptions were violated: it verifies nothing (exit 2)\n";
+    return 2;
+  }
+  return passed ? 0 : 1;
+}
+
+int campaign_exit_code(const nlohmann::json& summary) {
+  const int violations = summary.at("bound_violations").get<int>();
+  const int not_applicable = summary.at("assumption_violations").get<int>();
+  if (violations > 0)
+    std::cerr << fmt::format("smcverify: a bound was exceeded in {} applicable run(s)\n", violations);
+  if (not_applicable > 0)
+    std::cerr << fmt::format("smcverify: {} run(s) had their assumptions violated: they verify nothing\n",
+                             not_applicable);
+  return not_applicable > 0 ? 2 : violations > 0 ? 1 : 0;
+}
+
 }  // namespace smcv::analysis

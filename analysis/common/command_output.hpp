@@ -16,4 +16,12 @@ void write_json(const nlohmann::json& j, const std::string& target);
 // Prints every violated hypothesis to stderr, then throws core::InvalidParameter if any is violated.
 void require_hypotheses(const std::vector<core::Hypothesis>& hs);
 
+// The exit-code contract (README, "Exit codes") for one run: 0 every bound held, 1 a bound was exceeded,
+// 2 the run's assumptions were violated (it verifies nothing, whatever its margins say).
+int run_exit_code(bool assumptions_hold, bool passed);
+
+// The same for a campaign summary, the largest code of its runs: 2 if any run's assumptions were
+// violated, else 1 if a bound was exceeded in an applicable run, else 0. Says why on stderr.
+int campaign_exit_code(const nlohmann::json& summary);
+
 }  // namespace smcv::analysis

@@ -21,6 +21,25 @@ std::string scenario_kind(const YAML::Node& root, const std::string& path) {
   return root["kind"].Scalar();
 }
 
+bool is_safe_file_stem(const std::string& text) {
+  if (text.empty() || text.size() > 200 || text[0] == '.' || text[0] == '-') return false;
+  for (char c : text)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+          c == '.'))
+      return false;
+  return true;
+}
+
+bool is_identifier(const std::string& text) { return text.size() <= 64 && is_safe_file_stem(text); }
+
+std::string require_identifier(const std::string& field, const std::string& text) {
+  if (!is_identifier(text))
+    throw core::InvalidParameter(fmt::format(
+        "{}: '{}' must be 1-64 characters of A-Z a-z 0-9 _ - . not starting with '.' or '-' (it names "
+        "output files and figure labels)", field, text));
+  return text;
+}
+
 void require_kind(const YAML::Node& root, const std::string& path, const std::string& kind) {
   const std::string found = scenario_kind(root, path);
   if (found != kind)

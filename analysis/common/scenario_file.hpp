@@ -16,6 +16,15 @@ inline constexpr int kScenarioFormatVersion = 1;
 // core::InvalidParameter naming the file and the key when either is missing or malformed.
 std::string scenario_kind(const YAML::Node& root, const std::string& path);
 
+// A name that becomes part of a file name or of a figure script (the scenario's `name:`, waypoint
+// names): 1-64 characters of A-Z a-z 0-9 _ - ., not starting with '.' or '-'. Throws
+// core::InvalidParameter naming the field otherwise, so no scenario text can leave the output folder
+// as a path or reach a script as code.
+bool is_identifier(const std::string& text);
+// The same character rule without the length limit (up to 200): a file name built from identifiers.
+bool is_safe_file_stem(const std::string& text);
+std::string require_identifier(const std::string& field, const std::string& text);
+
 // Throws core::InvalidParameter unless the file's kind is `kind`.
 void require_kind(const YAML::Node& root, const std::string& path, const std::string& kind);
 

@@ -1,7 +1,10 @@
 #pragma once
-// Strict reading of YAML scenario files: every map lists its allowed keys, every value is typed and
-// finite, every error names the key's path (core::InvalidParameter, exit 2).
+// Strict reading of YAML scenario files: every map lists its allowed keys (each at most once), every
+// value is typed and finite, integers are integral and inside their range, every error names the
+// key's path (core::InvalidParameter, exit 2).
 #include <array>
+#include <charconv>
+#include <cstddef>
 #include <set>
 #include <string>
 
@@ -16,32 +19,46 @@ namespace smcv::analysis {
 
 using Range = std::array<double, 2>;
 
+// Largest accepted seed (2^53: every seed is also exact as a JSON number) and evaluation budget.
+inline constexpr long long kMaxSeed = 9007199254740992LL;
+inline constexpr long long kMaxBudget = 10000000;
+
+// A scalar node's text; throws naming `path` when the node is a map, a list or null.
+inline std::string scalar_text(const YAML::Node& n, const std::string& path, const char* what = "a text") {
+  if (!n.IsScalar()) throw core::InvalidParameter(fmt::format("{}: must be {} (a scalar)", path, what));
+  return n.Scalar();
+}
+
 // Walks one YAML map, checks its keys against an allowed list, and reads typed values by path.
 class Node {
  public:
   Node(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
 
   void allow(const std::set<std::string>& keys) const {
-    if (!node_.IsMap()) throw core::InvalidParameter(fmt::format("{}: must be a map", path_));
+    if (!node_.IsMap()) throw core::InvalidParameter(fmt::format("{}: must be a map", path_.empty() ? "file" : path_));
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
-      const auto key = kv.first.as<std::string>();
+      const auto key = scalar_text(kv.first, prefix() + "<key>", "a key");
       if (!keys.count(key))
         throw core::InvalidParameter(fmt::format("{}{}: unknown key (allowed: {})", prefix(), key,
                                            fmt::join(keys, ", ")));
+      if (!seen.insert(key).second)
+        throw core::InvalidParameter(fmt::format("{}{}: duplicate key (each key at most once)", prefix(), key));
     }
   }
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  bool has(const std::string& key) const { return node_.IsMap() && static_cast<bool>(node_[key]); }
   Node child(const std::string& key) const {
     if (!has(key)) throw core::InvalidParameter(fmt::format("{}{}: missing key", prefix(), key));
     return {node_[key], prefix() + key};
   }
   double number(const std::string& key) const {
     const Node c = child(key);
+    const std::string text = scalar_text(c.node_, c.path_, "a number");
     double v = 0;
     try {
       v = c.node_.as<double>();
     } catch (const YAML::Exception&) {
-      throw core::InvalidParameter(fmt::format("{}: '{}' is not a number", c.path_, c.node_.Scalar()));
+      throw core::InvalidParameter(fmt::format("{}: '{}' is not a number", c.path_, text));
     }
     core::require_finite(c.path_, v, "scenario format");
     return v;
@@ -49,7 +66,34 @@ class Node {
   double number_or(const std::string& key, double fallback) const {
     return has(key) ? number(key) : fallback;
   }
-  std::string text(const std::string& key) const { return child(key).node_.as<std::string>(); }
+  // An integer in [lo, hi], written as one (no fraction, no exponent).
+  long long integer(const std::string& key, long long lo, long long hi, const char* eq = "scenario format") const {
+    const Node c = child(key);
+    const std::string text = scalar_text(c.node_, c.path_, "an integer");
+    long long v = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+    if (ec == std::errc::result_out_of_range || (ec == std::errc() && ptr == end && (v < lo || v > hi)))
+      throw core::InvalidParameter(fmt::format("{} = {}: must be an integer in [{}, {}], {}", c.path_, text, lo, hi, eq));
+    if (ec != std::errc() || ptr != end)
+      throw core::InvalidParameter(fmt::format("{}: '{}' is not an integer, {}", c.path_, text, eq));
+    return v;
+  }
+  long long integer_or(const std::string& key, long long lo, long long hi, long long fallback,
+                       const char* eq = "scenario format") const {
+    return has(key) ? integer(key, lo, hi, eq) : fallback;
+  }
+  bool boolean(const std::string& key) const {
+    const Node c = child(key);
+    const std::string text = scalar_text(c.node_, c.path_, "true or false");
+    if (text == "true") return true;
+    if (text == "false") return false;
+    throw core::InvalidParameter(fmt::format("{}: '{}' must be true or false", c.path_, text));
+  }
+  std::string text(const std::string& key) const {
+    const Node c = child(key);
+    return scalar_text(c.node_, c.path_);
+  }
   Range range(const std::string& key) const {
     const Node c = child(key);
     if (!c.node_.IsSequence() || c.node_.size() != 2)
@@ -86,14 +130,14 @@ class Node {
   std::string path_;
 };
 
-// The file's YAML; a parse error names the file.
-inline YAML::Node load_yaml_file(const std::string& path) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
-  }
-}
+// Limits of a scenario file, so that a hostile file cannot exhaust memory or stack: its size, and
+// the nodes a free-form block (`thesis:`) may expand to (aliases can make a small file a huge tree).
+inline constexpr std::size_t kMaxScenarioBytes = 1 << 20;
+inline constexpr std::size_t kMaxFreeFormNodes = 100000;
+inline constexpr int kMaxFreeFormDepth = 32;
+
+// The file's YAML; a parse error, an unreadable file, a directory or an oversized file names the file.
+YAML::Node load_yaml_file(const std::string& path);
 
 inline void require_positive(const std::string& field, double v, const char* eq) {
   if (!(v > 0)) throw core::InvalidParameter(field, v, "must be > 0", eq);
@@ -103,24 +147,8 @@ inline void require_non_negative(const std::string& field, double v, const char*
   if (!(v >= 0)) throw core::InvalidParameter(field, v, "must be >= 0", eq);
 }
 
-// A YAML subtree as JSON (the free-form `thesis:` blocks).
-inline nlohmann::json yaml_to_json(const YAML::Node& n) {
-  if (n.IsMap()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& kv : n) j[kv.first.as<std::string>()] = yaml_to_json(kv.second);
-    return j;
-  }
-  if (n.IsSequence()) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& v : n) j.push_back(yaml_to_json(v));
-    return j;
-  }
-  if (n.IsNull()) return nullptr;
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    return n.as<std::string>();
-  }
-}
+// A YAML subtree as JSON (the free-form `thesis:` blocks), at most kMaxFreeFormNodes nodes and
+// kMaxFreeFormDepth levels deep.
+nlohmann::json yaml_to_json(const YAML::Node& n, const std::string& path);
 
 }  // namespace smcv::analysis

@@ -1,11 +1,18 @@
 #include "analysis/report/report_parts.hpp"
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "analysis/common/scenario_file.hpp"
 
 namespace smcv::analysis {
 
@@ -28,14 +35,40 @@ json row(const std::string& quantity, const std::string& unit, double suite, con
   return r;
 }
 
+namespace {
+
+// gnuplot SCRIPT in `dir`, with an argument vector (no shell), stderr into LOG in the same folder.
+// Returns its exit status, or -1 if it could not start.
+int run_gnuplot(const fs::path& dir, const std::string& script, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", arg = script;
+  char* argv[] = {program.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
 std::string plot(const fs::path& dir, const std::string& name, const std::string& script) {
-  const fs::path gp = dir / (name + ".gp"), svg = dir / (name + ".svg");
-  std::ofstream(gp) << "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\n"
-                    << "set output '" << svg.string() << "'\nset grid\nset key outside right\n"
-                    << script;
-  const std::string cmd = fmt::format("gnuplot '{}' 2>'{}'", gp.string(), (dir / (name + ".log")).string());
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed for " + name);
-  std::string text = read_file(svg);
+  // `name` is a validated identifier (require_identifier) plus fixed suffixes: it cannot leave `dir`.
+  if (!is_safe_file_stem(name)) throw std::logic_error("plot: figure name '" + name + "' is not a safe file name");
+  const std::string gp = name + ".gp", svg = name + ".svg";
+  std::ofstream(dir / gp) << "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\n"
+                          << "set output '" << svg << "'\nset grid\nset key outside right\n" << script;
+  const int status = run_gnuplot(dir, gp, name + ".log");
+  if (status != 0)
+    throw std::runtime_error(fmt::format("gnuplot failed for {} (status {}; see {})", name, status,
+                                         (dir / (name + ".log")).string()));
+  std::string text = read_file(dir / svg);
   const auto start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);
 }

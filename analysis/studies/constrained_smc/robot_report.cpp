@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/command_output.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
@@ -34,7 +35,7 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
                        core::rad2deg(erm[0]), core::rad2deg(erm[1]));
     }
   }
-  const std::string d = "'" + data.string() + "'";
+  const std::string d = fmt::format("'{}'", data.filename().string());   // relative: gnuplot runs in dir
   json figs = json::object();
   for (int j = 1; j <= 2; ++j) {
     const int q = 1 + j, qd = 3 + j, w = 5 + j, l = 11 + j, band = 15 + j;
@@ -82,7 +83,8 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   o.progress = progress;
   const json campaign = run_campaign(s, o);
   sec["campaign"] = campaign;
-  if (campaign["bound_violations"].get<int>() > 0 || !nominal.passed()) exit_code = std::max(exit_code, 1);
+  exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
+                        campaign_exit_code(campaign)});
 
   json rows = json::array();
   for (std::size_t k = 0; k < b.segments.size(); ++k) {

@@ -56,7 +56,7 @@ const std::set<std::string>& robot_task_keys() {
 
 Scenario read_robot_task(const Node& top) {
   Scenario s;
-  s.name = top.text("name");
+  s.name = require_identifier("name", top.text("name"));
   if (top.has("description")) s.description = top.text("description");
 
   if (top.has("robot")) {
@@ -76,7 +76,8 @@ Scenario read_robot_task(const Node& top) {
   for (std::size_t i = 0; i < wps.raw().size(); ++i) {
     const Node w(wps.raw()[i], fmt::format("waypoints[{}]", i));
     w.allow({"name", "x_m", "y_m", "q2_branch"});
-    Waypoint wp{w.text("name"), {w.number("x_m"), w.number("y_m")}, {}};
+    Waypoint wp{require_identifier(fmt::format("waypoints[{}].name", i), w.text("name")),
+                {w.number("x_m"), w.number("y_m")}, {}};
     const std::string branch = w.has("q2_branch") ? w.text("q2_branch") : "negative";
     if (branch != "negative" && branch != "positive")
       throw InvalidParameter(fmt::format("waypoints[{}].q2_branch: '{}' must be negative or positive", i, branch));
@@ -140,7 +141,7 @@ Scenario read_robot_task(const Node& top) {
   }
   s.hold_s = sim.number_or("hold_s", s.hold_s);
   require_non_negative("simulation.hold_s", s.hold_s);
-  if (sim.has("run_to_tf")) s.run_to_tf = sim.child("run_to_tf").raw().as<bool>();
+  if (sim.has("run_to_tf")) s.run_to_tf = sim.boolean("run_to_tf");
   s.max_segment_s = sim.number_or("max_segment_s", s.max_segment_s);
   if (!(s.max_segment_s > 0))
     throw InvalidParameter("simulation.max_segment_s", s.max_segment_s, "must be > 0", "simulation");
@@ -156,9 +157,9 @@ Scenario read_robot_task(const Node& top) {
     require_non_negative("campaign.fs[0]", s.fs_range[0]);
     s.q0_perturb = core::deg2rad(m.number_or("q0_perturb_deg", 0));
     require_non_negative("campaign.q0_perturb_deg", s.q0_perturb);
-    s.seed = static_cast<unsigned long long>(m.number_or("seed", 1));
+    s.seed = static_cast<unsigned long long>(m.integer_or("seed", 0, kMaxSeed, 1, "campaign"));
   }
-  if (top.has("thesis")) s.thesis = yaml_to_json(top.raw()["thesis"]);
+  if (top.has("thesis")) s.thesis = yaml_to_json(top.raw()["thesis"], "thesis");
   return s;
 }
 

@@ -60,7 +60,7 @@ int cmd_simulate(const CommandOptions& o) {
     for (const auto& v : r.verdicts)
       std::cout << fmt::format("{:<55} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
                                core::to_string(v.outcome), v.margin, v.tolerance);
-  return r.passed() ? 0 : 1;
+  return run_exit_code(r.assumptions_hold, r.passed());
 }
 
 int cmd_verify(const CommandOptions& o) {
@@ -73,7 +73,7 @@ int cmd_verify(const CommandOptions& o) {
                              summary["runs"].get<int>(), summary["passed"].get<int>(),
                              summary["bound_violations"].get<int>(),
                              summary["assumption_violations"].get<int>());
-  return summary["bound_violations"].get<int>() == 0 ? 0 : 1;
+  return campaign_exit_code(summary);
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
         f << "\n";
       }
     }
-    const std::string q = fmt::format("'{}'", data.string());
+    const std::string q = fmt::format("'{}'", data.filename().string());   // relative: gnuplot runs in dir
     for (int s = 0; s < 2; ++s) {
       std::string plots = fmt::format("{} u 1:{} w p pt 0 lc rgb '#bbbbbb' t 'measurement', ", q, 4 + s);
       for (std::size_t e = 0; e < est.size(); ++e)

@@ -28,9 +28,7 @@ CstrStudy::FixedSet read_fixed_set(const Node& n) {
     n.allow({"name", "filter", "alpha_bar", "beta_bar", "iota_bar", "eta", "zeta", "psi1", "psi2", "N"});
     s.kind = FilterKind::kCa;
     s.ca = {n.number("alpha_bar"), n.number("beta_bar"), n.number("iota_bar"), n.number("eta"), n.number("zeta"),
-            {n.number("psi1"), n.number("psi2")}, static_cast<int>(n.number("N"))};
-    if (n.number("N") != std::floor(n.number("N")))
-      throw InvalidParameter(n.path() + ".N", n.number("N"), "must be an integer >= 1", "(3.53)");
+            {n.number("psi1"), n.number("psi2")}, static_cast<int>(n.integer("N", -2147483647, 2147483647, "(3.53)"))};
   } else {
     throw InvalidParameter(fmt::format("{}.filter: '{}' must be EKF, SVSF or CA", n.path(), filter));
   }
@@ -64,7 +62,7 @@ CstrStudy load_cstr_study(const std::string& path) {
   const Node top(root, "");
   top.allow({"kind", "format_version", "name", "description", "noise", "training", "budget", "test", "evaluate", "thesis"});
   CstrStudy s;
-  s.name = top.text("name");
+  s.name = require_identifier("name", top.text("name"));
   if (top.has("description")) s.description = top.text("description");
   const Node noise = top.child("noise");
   noise.allow({"sigma_CA_mol_l", "sigma_T_K", "alt_sigma_CA_mol_l"});
@@ -76,23 +74,20 @@ CstrStudy load_cstr_study(const std::string& path) {
 
   const Node t = top.child("training");
   t.allow({"models", "variation_percent", "span_min", "seed"});
-  s.training_models = static_cast<int>(t.number("models"));
-  if (s.training_models < 1 || s.training_models > 10)
-    throw InvalidParameter("training.models", s.training_models, "must lie in [1, 10]", "(3.95)");
+  s.training_models = static_cast<int>(t.integer("models", 1, 10, "(3.95)"));
   s.variation_percent = t.number("variation_percent");
   if (!(s.variation_percent >= 0 && s.variation_percent < 100))
     throw InvalidParameter("training.variation_percent", s.variation_percent, "must lie in [0, 100)", "(3.95)");
   s.training_span_min = t.number("span_min");
   require_positive("training.span_min", s.training_span_min, "(3.112)");
-  s.training_seed = static_cast<unsigned long long>(t.number("seed"));
+  s.training_seed = static_cast<unsigned long long>(t.integer("seed", 0, kMaxSeed, "(3.95)"));
 
   const Node b = top.child("budget");
   b.allow({"EKF", "SVSF", "RF", "CA", "report"});
   for (const char* k : {"EKF", "SVSF", "RF", "CA"}) {
-    s.budget[k] = static_cast<int>(b.number(k));
-    if (s.budget[k] < 1) throw InvalidParameter(std::string("budget.") + k, s.budget[k], "must be >= 1", "(3.96)");
+    s.budget[k] = static_cast<int>(b.integer(k, 1, kMaxBudget, "(3.96)"));
   }
-  s.report_budget = static_cast<int>(b.number_or("report", s.report_budget));
+  s.report_budget = static_cast<int>(b.integer_or("report", 1, kMaxBudget, s.report_budget, "(3.96)"));
 
   const Node te = top.child("test");
   te.allow({"inputs_K", "span_min", "realizations", "seed"});
@@ -100,11 +95,10 @@ CstrStudy load_cstr_study(const std::string& path) {
   s.test_inputs_K = {inputs[0], inputs[1]};
   s.test_span_min = te.number("span_min");
   require_positive("test.span_min", s.test_span_min, "Section 3.5.2");
-  s.realizations = static_cast<int>(te.number("realizations"));
-  if (s.realizations < 2) throw InvalidParameter("test.realizations", s.realizations, "must be >= 2", "Table 3.4");
-  s.test_seed = static_cast<unsigned long long>(te.number("seed"));
+  s.realizations = static_cast<int>(te.integer("realizations", 2, 100000, "Table 3.4"));
+  s.test_seed = static_cast<unsigned long long>(te.integer("seed", 0, kMaxSeed, "Section 3.5.2"));
   if (top.has("evaluate")) s.evaluate = read_fixed_sets(top.child("evaluate"));
-  if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"]);
+  if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"], "thesis");
   return s;
 }
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "analysis/common/parallel_errors.hpp"
 #include "core/random.hpp"
 
 namespace smcv::analysis {
@@ -229,15 +230,18 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   for (int j = 0; j < st.training_models; ++j)
     for (FilterKind k : {FilterKind::kEkf, FilterKind::kSvsf, FilterKind::kRf}) phase1.push_back({j, k});
   std::vector<TrainingResult> r1(phase1.size()), r2(static_cast<std::size_t>(st.training_models));
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (std::size_t i = 0; i < phase1.size(); ++i) r1[i] = optimize(phase1[i], nullptr);
+  for (std::size_t i = 0; i < phase1.size(); ++i) errors.run([&] { r1[i] = optimize(phase1[i], nullptr); });
+  errors.rethrow();
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int j = 0; j < st.training_models; ++j) {
+  for (int j = 0; j < st.training_models; ++j) errors.run([&] {
     const TrainingResult* rf = nullptr;
     for (const auto& r : r1)
       if (r.training == j && r.kind == FilterKind::kRf) rf = &r;
     r2[static_cast<std::size_t>(j)] = optimize({j, FilterKind::kCa}, &rf->best);
-  }
+  });
+  errors.rethrow();
   out.training = r1;
   out.training.insert(out.training.end(), r2.begin(), r2.end());
   out.total_training_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -254,7 +258,7 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
     const int F = static_cast<int>(st.evaluate.size());
     std::vector<double> costs(static_cast<std::size_t>((3 * M + 1 + F) * n));
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-    for (int r = 0; r < n; ++r) {
+    for (int r = 0; r < n; ++r) errors.run([&] {
       // Realization r of this input: the same noise for every filter and parameter set.
       core::Rng rng = core::make_rng(core::mix_seed(st.test_seed, input_index), static_cast<std::uint64_t>(r));
       const plants::CstrDataset d = plants::simulate_cstr(real, u, R, rng);
@@ -269,7 +273,8 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
       for (int e = 0; e < F; ++e)
         costs[static_cast<std::size_t>((3 * M + 1 + e) * n + r)] =
             filter_cost(st.evaluate[static_cast<std::size_t>(e)].setting, d, nominal, R, true);
-    }
+    });
+    errors.rethrow();
     auto stats = [&](std::size_t offset) {
       double mean = 0, var = 0;   // a realization whose filter lost definiteness makes both inf
       for (int r = 0; r < n; ++r) mean += costs[offset + static_cast<std::size_t>(r)];

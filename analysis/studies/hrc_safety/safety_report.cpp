@@ -11,6 +11,7 @@
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "analysis/studies/hrc_safety/safety_json.hpp"
+#include "analysis/common/command_output.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "core/math.hpp"
@@ -39,7 +40,7 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
   for (const auto* w : {&s.waypoints.front(), &s.waypoints.back()}) {
     const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, w->q);
     block([&] { out << "0 0\n" << links.elbow.transpose() << "\n" << links.tip.transpose() << "\n"; });
-    plots += fmt::format("'{}' i {} w lp lw 1 pt 6 lc rgb '#999999' t 'robot at WP-{}', ", data.string(), index++, w->name);
+    plots += fmt::format("'{}' i {} w lp lw 1 pt 6 lc rgb '#999999' t 'robot at WP-{}', ", data.filename().string(), index++, w->name);
   }
   const char* colors[] = {"#1f77b4", "#d62728"};
   for (std::size_t k = 0; k < events.size(); ++k) {
@@ -57,20 +58,20 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
       }
     });
     const std::string what = e.entry ? fmt::format("entry t = {:.2f} s", e.t) : fmt::format("exit t = {:.2f} s", e.t);
-    plots += fmt::format("'{}' i {} w lp lw 3 pt 7 lc rgb '{}' t 'robot at {}', ", data.string(), index, colors[k], what);
-    plots += fmt::format("'{}' i {} w l lw 1.5 lc rgb '{}' t 'stop zone S (CGAL)', ", data.string(), index + 1, colors[k]);
-    plots += fmt::format("'{}' i {} w l dt 2 lc rgb '{}' t 'obstacle O', ", data.string(), index + 2, colors[k]);
+    plots += fmt::format("'{}' i {} w lp lw 3 pt 7 lc rgb '{}' t 'robot at {}', ", data.filename().string(), index, colors[k], what);
+    plots += fmt::format("'{}' i {} w l lw 1.5 lc rgb '{}' t 'stop zone S (CGAL)', ", data.filename().string(), index + 1, colors[k]);
+    plots += fmt::format("'{}' i {} w l dt 2 lc rgb '{}' t 'obstacle O', ", data.filename().string(), index + 2, colors[k]);
     index += 3;
   }
   block([&] {
     for (const auto& p : r.obstacle_path) out << p.transpose() << "\n";
   });
-  plots += fmt::format("'{}' i {} w l lc rgb '#888888' t 'obstacle centre path', ", data.string(), index++);
+  plots += fmt::format("'{}' i {} w l lc rgb '#888888' t 'obstacle centre path', ", data.filename().string(), index++);
   block([&] {
     for (const auto& p : r.contact_points) out << p.transpose() << "\n";
     if (r.contact_points.empty()) out << "NaN NaN\n";
   });
-  plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.string(), index++);
+  plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.filename().string(), index++);
   const double D = f.graph.disk_radius;
   return plot(dir, name, fmt::format(
       "set title '{}'\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
@@ -90,7 +91,7 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
                          core::rad2deg(x.w(1)), core::rad2deg(x.l), x.v_fastest, x.v_bound,
                          x.in_stop_zone ? 1 : 0, std::max(std::abs(x.psi(0)), std::abs(x.psi(1))));
   }
-  const std::string d = fmt::format("'{}'", data.string());
+  const std::string d = fmt::format("'{}'", data.filename().string());
   json figs = json::object();
   figs["geometry"] = geometry_figure(s, nominal, dir, s.name + "_geometry",
                                      "Nominal run: obstacle enters and leaves the stop zone (like Figs. 5.11-5.12)");
@@ -147,9 +148,9 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   o.progress = progress;
   const json campaign = run_safety_campaign(c, bc, o);
   sec["campaign"] = campaign;
-  if (campaign["bound_violations"].get<int>() > 0 || campaign["collisions_above_bound"].get<int>() > 0 ||
-      !nominal.passed())
-    exit_code = std::max(exit_code, 1);
+  // The negative control below is an expected outcome and does not enter the exit code.
+  exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
+                        campaign_exit_code(campaign), campaign["collisions_above_bound"].get<int>() > 0 ? 1 : 0});
   if (s.safety.negative_control_b > 0) {
     const SafetyScenario n = with_stop_zone_size(c, s.safety.negative_control_b);
     CampaignOptions on = o;

@@ -64,8 +64,8 @@ SafetySpec read_safety(const Node& n, const Scenario& s) {
     const Node kinds = n.child("campaign_paths");
     if (!kinds.raw().IsSequence() || kinds.raw().size() < 1)
       throw InvalidParameter("safety.campaign_paths: must list at least one path kind");
-    for (const auto& k : kinds.raw()) {
-      const auto kind = k.as<std::string>();
+    for (std::size_t i = 0; i < kinds.raw().size(); ++i) {
+      const auto kind = scalar_text(kinds.raw()[i], fmt::format("safety.campaign_paths[{}]", i));
       if (kind != "pursuit" && kind != "random_waypoints" && kind != "along_link" && kind != "scripted")
         throw InvalidParameter(fmt::format(
             "safety.campaign_paths: '{}' must be one of pursuit, random_waypoints, along_link, scripted", kind));

@@ -71,7 +71,7 @@ int cmd_simulate(const CommandOptions& o) {
     std::cout << fmt::format("collision: {}, worst speed {:.4g} m/s; longest stay in S {:.3f} s; end {:.3f} s\n",
                              r.collided ? "yes" : "no", r.worst_collision_speed, r.longest_stay_s, r.end_s);
   }
-  return r.passed() ? 0 : 1;
+  return run_exit_code(r.assumptions_hold, r.passed());
 }
 
 int cmd_verify(const CommandOptions& o) {
@@ -91,8 +91,9 @@ int cmd_verify(const CommandOptions& o) {
                              summary["v_collision_bound_m_s"].get<double>(),
                              summary["worst_collision_speed_m_s"].get<double>());
   }
-  const bool above = summary["collisions_above_bound"].get<int>() > 0;
-  return summary["bound_violations"].get<int>() == 0 && !above ? 0 : 1;
+  // A collision above (5.229) in an applicable run is also a violated verdict; counted here as well.
+  const int code = campaign_exit_code(summary);
+  return code == 0 && summary["collisions_above_bound"].get<int>() > 0 ? 1 : code;
 }
 
 }  // namespace

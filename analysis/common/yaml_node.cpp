@@ -1,0 +1,66 @@
+#include "analysis/common/yaml_node.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace smcv::analysis {
+
+YAML::Node load_yaml_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: not a regular file", path));
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, ec.message()));
+  if (size > kMaxScenarioBytes)
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {} bytes, the limit is {}", path, size,
+                                             kMaxScenarioBytes));
+  std::ifstream in(path);
+  if (!in) throw core::InvalidParameter(fmt::format("{}: cannot read scenario: cannot open it", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
+  }
+}
+
+namespace {
+
+nlohmann::json to_json(const YAML::Node& n, const std::string& path, int depth, std::size_t& nodes) {
+  if (++nodes > kMaxFreeFormNodes)
+    throw core::InvalidParameter(fmt::format("{}: more than {} nodes (aliases expanded)", path, kMaxFreeFormNodes));
+  if (depth > kMaxFreeFormDepth)
+    throw core::InvalidParameter(fmt::format("{}: nested deeper than {} levels", path, kMaxFreeFormDepth));
+  if (n.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : n) {
+      const std::string key = scalar_text(kv.first, path + ".<key>", "a key");
+      if (j.contains(key)) throw core::InvalidParameter(fmt::format("{}.{}: duplicate key", path, key));
+      j[key] = to_json(kv.second, path + "." + key, depth + 1, nodes);
+    }
+    return j;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (std::size_t i = 0; i < n.size(); ++i) j.push_back(to_json(n[i], fmt::format("{}[{}]", path, i), depth + 1, nodes));
+    return j;
+  }
+  if (n.IsNull()) return nullptr;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return n.Scalar();
+  }
+}
+
+}  // namespace
+
+nlohmann::json yaml_to_json(const YAML::Node& n, const std::string& path) {
+  std::size_t nodes = 0;
+  return to_json(n, path, 0, nodes);
+}
+
+}  // namespace smcv::analysis
