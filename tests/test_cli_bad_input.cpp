@@ -250,3 +250,20 @@ TEST(CliBadInput, AssumptionViolatedRunsExitTwo) {
   EXPECT_EQ(ver.code, 2) << ver.output;
   EXPECT_NE(ver.output.find("2 run(s) had their assumptions violated"), std::string::npos) << ver.output;
 }
+
+// Hostile YAML: an alias bomb in the free-form thesis block and nesting 50 000 levels deep are
+// rejected without exhausting memory or stack.
+TEST(CliBadInput, AliasBombAndDeepNesting) {
+  const std::string base = base_scenario();
+  const std::string head = base.substr(0, base.find("thesis:"));
+  std::string bomb = head + "thesis:\n  a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  char prev = 'a';
+  for (char k = 'b'; k <= 'j'; prev = k++) {
+    bomb += std::string("  ") + k + ": &" + k + " [";
+    for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", *" : "*") + prev;
+    bomb += "]\n";
+  }
+  expect_rejected(bomb, "alias_bomb", {"thesis.", "more than 100000 nodes"});
+  expect_rejected(head + "thesis: " + std::string(50000, '[') + std::string(50000, ']') + "\n", "deep",
+                  {"cannot read scenario"});
+}
