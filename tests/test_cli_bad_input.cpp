@@ -267,3 +267,21 @@ TEST(CliBadInput, AliasBombAndDeepNesting) {
   expect_rejected(head + "thesis: " + std::string(50000, '[') + std::string(50000, ']') + "\n", "deep",
                   {"cannot read scenario"});
 }
+
+// Absurd work is refused before it starts, with the computed step count; --max-steps moves the limit.
+TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
+  const Result tiny_dt = run_cli("simulate", replace(base_scenario(), "dt_s: 1.0e-4", "dt_s: 1.0e-12"), "dt_tiny");
+  EXPECT_EQ(tiny_dt.code, 2) << tiny_dt.output;
+  for (const char* w : {"simulation.dt_s = 1e-12", "1.2e+14 sampling steps", "--max-steps"})
+    EXPECT_NE(tiny_dt.output.find(w), std::string::npos) << w << ": " << tiny_dt.output;
+  const Result lowered = run_cli("verify", base_scenario(), "steps_lowered", "--runs 1 --quiet --max-steps 1000");
+  EXPECT_EQ(lowered.code, 2) << lowered.output;
+  EXPECT_NE(lowered.output.find("1.2e+06 sampling steps per simulated run exceed the limit 1000"), std::string::npos)
+      << lowered.output;
+  const Result years = run_cli("simulate", replace(base_scenario("prop21_safety.yaml"), "max_time_s: 60", "max_time_s: 3.2e7"),
+                               "safety_years");
+  EXPECT_EQ(years.code, 2) << years.output;
+  EXPECT_NE(years.output.find("safety.max_time_s = 32000000: 6.4e+11 sampling steps"), std::string::npos) << years.output;
+  expect_rejected(replace(base_scenario("cstr_filters.yaml"), "span_min: 60", "span_min: 5.0e7"), "cstr_span",
+                  {"training.span_min", "sampling steps"}, "tune");
+}

@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
   verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
   verify->add_option("--b-m", o.b_m, b_help);
 
+  const char* steps_help = "largest number of sampling steps one simulated run may take";
+  for (auto* sub : {simulate, verify}) sub->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+
   auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
   tune->add_option("scenario", o.scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
   tune->add_option("--budget", o.budget, "evaluations per filter and training model (default: the scenario's)");
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
   tune->add_option("--noise-reading", o.noise_reading, "stated: sigma_CA of (3.104); alt: noise.alt_sigma_CA_mol_l");
   tune->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   tune->add_flag("--quiet", quiet, "no progress on stderr");
+  tune->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
@@ -85,6 +89,7 @@ int main(int argc, char** argv) {
   report->add_option("--runs", report_runs, "campaign runs per scenario");
   report->add_option("--scenarios", scenario_dir, "folder of the built-in scenarios (default: beside the executable)");
   report->add_flag("--quiet", quiet, "no progress on stderr");
+  report->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -100,7 +105,7 @@ int main(int argc, char** argv) {
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
-      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir);
+      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps);
     }
     for (const auto* sub : {bounds, simulate, verify, tune})
       if (*sub) {

@@ -7,6 +7,12 @@
 
 namespace smcv::analysis {
 
+void require_steps(const std::string& fields, double steps, long long max_steps) {
+  if (!(steps <= static_cast<double>(max_steps)))
+    throw core::InvalidParameter(fmt::format("{}: {:.4g} sampling steps per simulated run exceed the limit {} "
+                                             "(raise it with --max-steps)", fields, steps, max_steps));
+}
+
 std::vector<std::string> Study::subcommands() const {
   std::vector<std::string> out;
   for (const auto& [name, handler] : {std::pair{"bounds", &bounds}, std::pair{"simulate", &simulate},

@@ -14,6 +14,14 @@
 
 namespace smcv::analysis {
 
+// Work limit of one simulated run, raised explicitly with --max-steps (a hostile or mistyped file,
+// dt_s: 1e-12 or a horizon of years, is rejected before any work).
+inline constexpr long long kDefaultMaxSteps = 100000000;
+
+// Throws core::InvalidParameter naming `fields` (the scenario keys that set the work) and the computed
+// step count when `steps` exceeds `max_steps`.
+void require_steps(const std::string& fields, double steps, long long max_steps);
+
 // What the command line gave, for every subcommand; each study reads the fields it uses.
 struct CommandOptions {
   std::string scenario;                 // the scenario file
@@ -26,6 +34,7 @@ struct CommandOptions {
   int threads = 2;                      // tune --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt
   bool progress = true;                 // not --quiet
+  long long max_steps = kDefaultMaxSteps;   // --max-steps: sampling steps one simulated run may take
 };
 
 // What a report section needs besides its scenario file.
@@ -33,6 +42,7 @@ struct ReportContext {
   int runs = 32;                        // campaign runs per scenario
   bool progress = true;
   std::filesystem::path fig_dir;        // figures are written here
+  long long max_steps = kDefaultMaxSteps;
 };
 
 struct Study {

@@ -90,7 +90,7 @@ std::string html(const json& rep, const std::string& md) {
 }  // namespace
 
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
-                 const std::string& scenario_dir) {
+                 const std::string& scenario_dir, long long max_steps) {
   if (scenarios.empty())
     for (const auto& study : studies())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
@@ -104,7 +104,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
                "(127, 11, 47, 67). Time unit: seconds."},
               {"scenarios", json::array()}};
   int exit_code = 0;
-  const ReportContext context{runs, progress, fig_dir};
+  const ReportContext context{runs, progress, fig_dir, max_steps};
   for (const auto& path : scenarios) {
     const Study& study = study_of_file(path);
     if (!study.report_section)

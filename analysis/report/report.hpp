@@ -4,11 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "analysis/common/study.hpp"
+
 namespace smcv::analysis {
 
 // Scenario paths; empty: every study's built-in scenarios (in `scenario_dir`), which reproduce the
 // thesis. Returns the exit code (0 all holds, 1 a bound was exceeded, 2 a hypothesis was violated).
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
-                 const std::string& scenario_dir);
+                 const std::string& scenario_dir, long long max_steps = kDefaultMaxSteps);
 
 }  // namespace smcv::analysis

@@ -175,6 +175,10 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
+double steps_per_run(const Scenario& s) {
+  return static_cast<double>(s.waypoints.size() - 1) * std::ceil(s.max_segment_s / s.dt);
+}
+
 Scenario campaign_view(const Scenario& s) {
   Scenario c = s;
   c.q_halfwidth.array() += s.q0_perturb;

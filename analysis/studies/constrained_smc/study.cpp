@@ -49,8 +49,15 @@ int cmd_bounds(const CommandOptions& o) {
   return 0;
 }
 
+void require_work(const Scenario& s, long long max_steps) {
+  require_steps(fmt::format("simulation.dt_s = {} with simulation.max_segment_s = {} over {} moves", s.dt,
+                            s.max_segment_s, s.waypoints.size() - 1),
+                steps_per_run(s), max_steps);
+}
+
 int cmd_simulate(const CommandOptions& o) {
   const auto s = load(o);
+  require_work(s, o.max_steps);
   const auto b = compute_bounds(s);
   require_hypotheses(b.hypotheses);
   const auto r = simulate(s, b, nominal_setup(s), o.csv.empty() ? 0 : 10);
@@ -65,6 +72,7 @@ int cmd_simulate(const CommandOptions& o) {
 
 int cmd_verify(const CommandOptions& o) {
   const auto s = load(o);
+  require_work(s, o.max_steps);
   const nlohmann::json summary = run_campaign(s, o.campaign);
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
@@ -87,7 +95,9 @@ Study constrained_smc_study() {
   s.simulate = cmd_simulate;
   s.verify = cmd_verify;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
-    return robot_section(load_scenario(path), c.runs, c.progress, c.fig_dir, exit_code);
+    const Scenario s = load_scenario(path);
+    require_work(s, c.max_steps);
+    return robot_section(s, c.runs, c.progress, c.fig_dir, exit_code);
   };
   s.report_markdown = robot_markdown;
   return s;

@@ -1,5 +1,6 @@
 #include "analysis/studies/cstr_filters/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -15,6 +16,13 @@ namespace smcv::analysis {
 
 namespace {
 
+// One filter run: the training span or a test step, in samples of Ts = 0.1 s (the model runs in minutes).
+void require_work(const CstrStudy& st, long long max_steps) {
+  require_steps(fmt::format("training.span_min = {} / test.span_min = {} at Ts = 0.1 s", st.training_span_min,
+                            st.test_span_min),
+                std::max(st.training_span_min, st.test_span_min) * 600, max_steps);
+}
+
 int cmd_tune(const CommandOptions& o) {
   if (o.budget < 0)
     throw core::InvalidParameter("--budget", o.budget, "must be >= 1 (0: the scenario's budgets)", "(3.96)");
@@ -22,6 +30,7 @@ int cmd_tune(const CommandOptions& o) {
   if (o.noise_reading != "stated" && o.noise_reading != "alt")
     throw core::InvalidParameter(fmt::format("--noise-reading '{}': must be stated or alt", o.noise_reading));
   const auto loaded = load_cstr_study(o.scenario);
+  require_work(loaded, o.max_steps);
   const auto study = o.noise_reading == "alt" ? with_alt_reading(loaded) : loaded;
   const auto r = run_study(study, o.budget, o.threads, o.progress);
   const auto j = study_json(study, r);
@@ -65,6 +74,7 @@ Study cstr_filters_study() {
   s.builtin_scenarios = {"cstr_filters.yaml"};
   s.tune = cmd_tune;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    require_work(load_cstr_study(path), c.max_steps);
     return cstr_section(path, c.progress, c.fig_dir, exit_code);
   };
   s.report_markdown = cstr_markdown;

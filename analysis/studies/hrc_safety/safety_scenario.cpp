@@ -1,5 +1,7 @@
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -111,6 +113,8 @@ SafetyScenario load_safety_scenario(const std::string& path) {
   check_obstacle_start(s);
   return s;
 }
+
+double safety_steps_per_run(const SafetyScenario& s) { return std::ceil(s.safety.max_time_s / s.dt); }
 
 SafetyScenario campaign_view(const SafetyScenario& s) {
   SafetyScenario c = s;

@@ -41,6 +41,9 @@ SafetyScenario load_safety_scenario(const std::string& path);
 // The scenario with another stop-zone size b (the safety disk follows, (5.197)).
 SafetyScenario with_stop_zone_size(SafetyScenario s, double b);
 
+// The most sampling steps one run can take: it ends at safety.max_time_s.
+double safety_steps_per_run(const SafetyScenario& s);
+
 // The scenario as a campaign sees it: initial box widened by the perturbation.
 SafetyScenario campaign_view(const SafetyScenario& s);
 

@@ -20,6 +20,11 @@ SafetyScenario load(const CommandOptions& o) {
   return o.b_m ? with_stop_zone_size(s, *o.b_m) : s;
 }
 
+void require_work(const SafetyScenario& s, long long max_steps) {
+  require_steps(fmt::format("simulation.dt_s = {} with safety.max_time_s = {}", s.dt, s.safety.max_time_s),
+                safety_steps_per_run(s), max_steps);
+}
+
 // Every hypothesis is required; with --allow-unsafe the stop-zone size condition (5.228) may fail
 // (the negative control), loudly.
 void require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) {
@@ -59,6 +64,7 @@ int cmd_bounds(const CommandOptions& o) {
 
 int cmd_simulate(const CommandOptions& o) {
   const auto s = load(o);
+  require_work(s, o.max_steps);
   const auto b = compute_safety_bounds(s);
   require_safety(b.hypotheses, o.allow_unsafe);
   const auto r = simulate_safety(s, b, nominal_safety_setup(s), o.csv.empty() ? 0 : 20);
@@ -76,6 +82,7 @@ int cmd_simulate(const CommandOptions& o) {
 
 int cmd_verify(const CommandOptions& o) {
   const auto c = campaign_view(load(o));
+  require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
   const nlohmann::json summary = run_safety_campaign(c, b, o.campaign);
@@ -107,7 +114,9 @@ Study hrc_safety_study() {
   s.simulate = cmd_simulate;
   s.verify = cmd_verify;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
-    return safety_section(load_safety_scenario(path), c.runs, c.progress, c.fig_dir, exit_code);
+    const SafetyScenario s = load_safety_scenario(path);
+    require_work(s, c.max_steps);
+    return safety_section(s, c.runs, c.progress, c.fig_dir, exit_code);
   };
   s.report_markdown = safety_markdown;
   return s;
