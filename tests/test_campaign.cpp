@@ -43,30 +43,130 @@ TEST(Campaign, SerialAndParallelGiveIdenticalSummaries) {
   EXPECT_EQ(serial, analysis::run_campaign(s, o));
 }
 
-TEST(Campaign, ResumeKeepsFinishedRunsAndShardsCoverTheCampaign) {
+namespace {
+
+std::vector<std::string> read_lines(const std::string& file) {
+  std::ifstream f(file);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(f, l);) lines.push_back(l);
+  return lines;
+}
+
+void write_lines(const std::string& file, const std::vector<std::string>& lines, const std::string& tail = "") {
+  std::ofstream f(file, std::ios::trunc);
+  for (const auto& l : lines) f << l << "\n";
+  f << tail;
+}
+
+analysis::CampaignOptions quick(int runs, const std::string& dir) {
+  analysis::CampaignOptions o;
+  o.runs = runs;
+  o.progress = false;
+  o.out_dir = dir;
+  return o;
+}
+
+}  // namespace
+
+TEST(Campaign, ResumeKeepsFinishedRunsAndDropsATornLastLine) {
   analysis::Scenario s = atob();
   s.run_to_tf = false;
   const std::string dir = std::string(::testing::TempDir()) + "smcv_resume";
   std::filesystem::remove_all(dir);
-  analysis::CampaignOptions o;
-  o.runs = 3;
-  o.progress = false;
-  o.out_dir = dir;
-  analysis::run_campaign(s, o);   // "interrupted" after 3 of 6 runs
-  o.runs = 6;
+  analysis::CampaignOptions o = quick(6, dir);
+  const auto full = analysis::run_campaign(s, o);
+  // "Interrupted": three finished lines and half of the fourth.
+  auto lines = read_lines(dir + "/runs.jsonl");
+  ASSERT_EQ(lines.size(), 6u);
+  write_lines(dir + "/runs.jsonl", {lines[0], lines[1], lines[2]}, lines[3].substr(0, lines[3].size() / 2));
   o.resume = true;
-  const auto resumed = analysis::run_campaign(s, o);
-  std::ifstream f(dir + "/runs.jsonl");
-  int lines = 0;
-  for (std::string l; std::getline(f, l);) ++lines;
-  EXPECT_EQ(lines, 6);
+  EXPECT_EQ(analysis::run_campaign(s, o), full);
+  EXPECT_EQ(read_lines(dir + "/runs.jsonl").size(), 6u);
   analysis::CampaignOptions fresh;
   fresh.runs = 6;
   fresh.progress = false;
-  EXPECT_EQ(resumed, analysis::run_campaign(s, fresh));
+  EXPECT_EQ(full, analysis::run_campaign(s, fresh));
   fresh.shard_count = 2;
   fresh.shard_index = 1;
   EXPECT_EQ(analysis::run_campaign(s, fresh)["runs"], 3);
+}
+
+// A directory written for another campaign is refused, naming what differs (issue 9): it used to be
+// merged silently (Proposition 17 resumed into Proposition 16's directory reported 64 passed runs).
+TEST(Campaign, ResumeRefusesAnotherCampaignsDirectory) {
+  analysis::Scenario s = atob();
+  s.run_to_tf = false;
+  const std::string dir = std::string(::testing::TempDir()) + "smcv_resume_other";
+  std::filesystem::remove_all(dir);
+  analysis::CampaignOptions o = quick(2, dir);
+  o.identity = {{"kind", "constrained_smc"}, {"scenario_fnv1a64", "0000000000000001"}};
+  analysis::run_campaign(s, o);
+  o.resume = true;
+  auto other = o;
+  other.seed = 2;
+  try {
+    analysis::run_campaign(s, other);
+    ADD_FAILURE() << "another seed was resumed";
+  } catch (const core::InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("seed: 2 here, 1 in the directory"), std::string::npos) << e.what();
+  }
+  other = o;
+  other.identity["scenario_fnv1a64"] = "0000000000000002";
+  EXPECT_THROW(analysis::run_campaign(s, other), core::InvalidParameter);
+  other = o;
+  other.runs = 3;
+  EXPECT_THROW(analysis::run_campaign(s, other), core::InvalidParameter);
+  // Without --resume an existing campaign is not overwritten unless --force says so.
+  other = o;
+  other.resume = false;
+  EXPECT_THROW(analysis::run_campaign(s, other), core::InvalidParameter);
+  other.force = true;
+  EXPECT_EQ(analysis::run_campaign(s, other)["runs"], 2);
+  // Lines of another campaign concatenated into this one's file.
+  const std::string dir2 = dir + "_b";
+  std::filesystem::remove_all(dir2);
+  auto b = quick(2, dir2);
+  b.seed = 7;
+  analysis::run_campaign(s, b);
+  auto lines = read_lines(dir + "/runs.jsonl");
+  for (const auto& l : read_lines(dir2 + "/runs.jsonl")) lines.push_back(l);
+  write_lines(dir + "/runs.jsonl", lines);
+  try {
+    analysis::run_campaign(s, o);
+    ADD_FAILURE() << "a foreign line was merged";
+  } catch (const core::InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("runs.jsonl:3: a line of another campaign"), std::string::npos) << e.what();
+  }
+  // A directory without its manifest cannot be tied to any campaign.
+  std::filesystem::remove(dir2 + "/manifest.json");
+  b.resume = true;
+  EXPECT_THROW(analysis::run_campaign(s, b), core::InvalidParameter);
+}
+
+// Shards of one campaign merge: concatenate their runs.jsonl beside one of their manifests and resume 1/1.
+TEST(Campaign, ShardsMergeIntoTheFullCampaign) {
+  analysis::Scenario s = atob();
+  s.run_to_tf = false;
+  const std::string base = std::string(::testing::TempDir()) + "smcv_shards";
+  std::vector<std::string> merged;
+  for (int k = 0; k < 2; ++k) {
+    const std::string dir = base + std::to_string(k);
+    std::filesystem::remove_all(dir);
+    auto o = quick(4, dir);
+    o.shard_count = 2;
+    o.shard_index = k;
+    EXPECT_EQ(analysis::run_campaign(s, o)["runs"], 2);
+    for (const auto& l : read_lines(dir + "/runs.jsonl")) merged.push_back(l);
+  }
+  const std::string dir = base + "_merged";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_lines(dir + "/runs.jsonl", merged);
+  std::filesystem::copy_file(base + "1/manifest.json", dir + "/manifest.json");
+  auto o = quick(4, dir);
+  o.resume = true;
+  auto fresh = quick(4, "");
+  EXPECT_EQ(analysis::run_campaign(s, o), analysis::run_campaign(s, fresh));
 }
 
 // An exception inside a parallel run reaches the caller (it used to end the program in

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -284,4 +285,20 @@ TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
   EXPECT_NE(years.output.find("safety.max_time_s = 32000000: 6.4e+11 sampling steps"), std::string::npos) << years.output;
   expect_rejected(replace(base_scenario("cstr_filters.yaml"), "span_min: 60", "span_min: 5.0e7"), "cstr_span",
                   {"training.span_min", "sampling steps"}, "tune");
+}
+
+// The example of issue 9: Proposition 17's scenario resumed into Proposition 16's campaign directory.
+TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
+  const std::string dir = std::string(::testing::TempDir()) + "smcv_cli_resume";
+  std::filesystem::remove_all(dir);
+  std::string fast = replace(base_scenario(), "run_to_tf: true", "run_to_tf: false");
+  const Result first = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --out " + dir);
+  ASSERT_EQ(first.code, 0) << first.output;
+  const Result again = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --out " + dir);
+  EXPECT_EQ(again.code, 2) << again.output;
+  EXPECT_NE(again.output.find("--resume continues it, --force starts over"), std::string::npos) << again.output;
+  const Result other = run_cli("verify", base_scenario("prop17_B_to_C.yaml"), "resume_b",
+                               "--runs 2 --quiet --resume --out " + dir);
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("belongs to another campaign (study:"), std::string::npos) << other.output;
 }

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   verify->add_option("--seed", o.campaign.seed, "campaign seed");
   verify->add_option("--shard", shard, "K/N: run every N-th run starting at K");
   verify->add_option("--out", o.campaign.out_dir, "directory for runs.jsonl and summary.json");
-  verify->add_flag("--resume", o.campaign.resume, "keep finished runs of DIR/runs.jsonl");
+  verify->add_flag("--resume", o.campaign.resume, "continue the campaign of DIR (its manifest must match)");
+  verify->add_flag("--force", o.campaign.force, "start over although DIR holds a campaign");
   verify->add_option("--json", o.json, "write the summary JSON to FILE ('-' for stdout)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
   verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
@@ -103,6 +104,8 @@ int main(int argc, char** argv) {
   try {
     if (*verify && o.campaign.resume && o.campaign.out_dir.empty())
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
+    if (*verify && o.campaign.resume && o.campaign.force)
+      throw core::InvalidParameter("--resume and --force: choose one (continue, or start over)");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps);

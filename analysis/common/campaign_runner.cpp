@@ -6,10 +6,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
+#include <cstdint>
 #include <mutex>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/common/parallel_errors.hpp"
 #include "core/errors.hpp"
@@ -17,6 +21,24 @@
 namespace smcv::analysis {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// FNV-1a, 64 bits: an integrity check against mixing up campaigns, not a defence against forgery.
+std::string fnv1a(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace
+
+nlohmann::json scenario_identity(const std::string& kind, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return {{"kind", kind}, {"scenario_fnv1a64", fnv1a(bytes.str())}};
+}
 
 void check_campaign_options(const CampaignOptions& o) {
   if (o.runs < 1) throw core::InvalidParameter("--runs", o.runs, "must be >= 1", "campaign");
@@ -26,26 +48,101 @@ void check_campaign_options(const CampaignOptions& o) {
 }
 
 
+namespace {
+
+// What a campaign directory is for: the study's identity (kind, scenario content, overrides) plus
+// seed, run count, shard and the formats. `id` hashes everything but the shard, so that the lines of
+// the shards of one campaign can be merged.
+nlohmann::json manifest_of(const CampaignOptions& o) {
+  nlohmann::json m = {{"study", o.identity}, {"seed", o.seed}, {"runs", o.runs},
+                      {"format_version", kCampaignFormatVersion}, {"suite_version", SMCV_VERSION}};
+  m["id"] = fnv1a(m.dump());
+  m["shard"] = fmt::format("{}/{}", o.shard_index + 1, o.shard_count);
+  return m;
+}
+
+// Refuses a directory written for another campaign, naming every field that differs. A merge (the
+// lines of all shards, resumed as 1/1) may differ in the shard only.
+void check_manifest(const fs::path& file, const nlohmann::json& ours) {
+  if (!fs::exists(file))
+    throw core::InvalidParameter(fmt::format("{}: missing: the runs beside it cannot be tied to this campaign "
+                                             "(start over with --force)", file.string()));
+  nlohmann::json theirs;
+  try {
+    std::ifstream in(file);
+    theirs = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw core::InvalidParameter(fmt::format("{}: not a campaign manifest: {}", file.string(), e.what()));
+  }
+  std::vector<std::string> diffs;
+  for (const char* key : {"study", "seed", "runs", "format_version", "suite_version"})
+    if (!theirs.contains(key) || theirs[key] != ours[key])
+      diffs.push_back(fmt::format("{}: {} here, {} in the directory", key, ours[key].dump(),
+                                  theirs.contains(key) ? theirs[key].dump() : "nothing"));
+  if (theirs.value("shard", "") != ours["shard"].get<std::string>() && ours["shard"] != "1/1")
+    diffs.push_back(fmt::format("shard: {} here, {} in the directory", ours["shard"].dump(),
+                                theirs.value("shard", std::string("nothing"))));
+  if (!diffs.empty())
+    throw core::InvalidParameter(fmt::format("--resume: {} belongs to another campaign ({})", file.string(),
+                                             fmt::join(diffs, "; ")));
+}
+
+// The finished lines of DIR/runs.jsonl. A torn last line (an interrupted write) is dropped and its run
+// done again; any other unreadable line, a line of another campaign or an index outside the campaign
+// is refused.
+std::map<int, nlohmann::json> read_lines(const fs::path& file, const nlohmann::json& manifest, int runs) {
+  std::vector<std::string> text;
+  {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) text.push_back(line);
+  }
+  std::map<int, nlohmann::json> done;
+  for (std::size_t n = 0; n < text.size(); ++n) {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text[n]);
+    } catch (const std::exception&) {
+      if (n + 1 == text.size()) break;   // torn last line
+      throw core::InvalidParameter(fmt::format("{}:{}: not a JSON line", file.string(), n + 1));
+    }
+    if (!j.is_object() || !j.contains("index") || !j["index"].is_number_integer() || j.value("campaign", "") != manifest["id"])
+      throw core::InvalidParameter(fmt::format("{}:{}: a line of another campaign (campaign {}, this one {})",
+                                               file.string(), n + 1, j.is_object() ? j.value("campaign", "none") : "none",
+                                               manifest["id"].get<std::string>()));
+    const int index = j["index"].get<int>();
+    if (index < 0 || index >= runs)
+      throw core::InvalidParameter(fmt::format("{}:{}: run index {} outside [0, {})", file.string(), n + 1, index, runs));
+    done[index] = std::move(j);
+  }
+  return done;
+}
+
+}  // namespace
+
 std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<nlohmann::json(int)>& run_one) {
   std::map<int, nlohmann::json> done;
   fs::path file;
+  const nlohmann::json manifest = manifest_of(o);
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
     file = fs::path(o.out_dir) / "runs.jsonl";
-    if (o.resume && fs::exists(file)) {
-      std::ifstream in(file);
-      for (std::string line; std::getline(in, line);) {
-        if (line.empty()) continue;
-        try {
-          const auto j = nlohmann::json::parse(line);
-          done[j.at("index").get<int>()] = j;
-        } catch (const std::exception&) {   // a line cut by an interruption: run it again
-        }
+    const fs::path manifest_file = fs::path(o.out_dir) / "manifest.json";
+    if (fs::exists(file)) {
+      if (o.resume) {
+        check_manifest(manifest_file, manifest);
+        done = read_lines(file, manifest, o.runs);
+        std::ofstream rewrite(file, std::ios::trunc);   // without the torn line, before appending
+        for (const auto& [index, j] : done) rewrite << j.dump() << '\n';
+      } else if (o.force) {
+        fs::remove(file);
+      } else {
+        throw core::InvalidParameter(fmt::format("{}: a campaign is already there: --resume continues it, "
+                                                 "--force starts over", file.string()));
       }
-    } else if (fs::exists(file)) {
-      fs::remove(file);
     }
+    std::ofstream(manifest_file) << manifest.dump(2) << '\n';
   }
   std::vector<int> todo;
   for (int i = 0; i < o.runs; ++i)
@@ -62,6 +159,7 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
     const int index = todo[k];
     nlohmann::json line = run_one(index);
+    line["campaign"] = manifest["id"];
     std::lock_guard<std::mutex> lock(mutex);
     if (sink.is_open()) sink << line.dump() << '\n' << std::flush;
     done[index] = std::move(line);

@@ -12,6 +12,9 @@
 
 namespace smcv::analysis {
 
+// The version of runs.jsonl and manifest.json.
+inline constexpr int kCampaignFormatVersion = 1;
+
 struct CampaignOptions {
   int runs = 32;
   int threads = 1;
@@ -19,16 +22,24 @@ struct CampaignOptions {
   int shard_index = 0;         // K - 1 of --shard K/N
   int shard_count = 1;
   std::string out_dir;         // empty: keep results in memory only
-  bool resume = false;
+  bool resume = false;         // continue the campaign of out_dir (its manifest must match)
+  bool force = false;          // start over although out_dir holds a campaign
   bool progress = true;        // runs done, rate, ETA on stderr
+  nlohmann::json identity;     // what the study runs (kind, scenario content hash, overrides)
 };
+
+// The identity of a scenario file for a campaign manifest: its kind and the hash of its bytes.
+nlohmann::json scenario_identity(const std::string& kind, const std::string& path);
 
 // Throws core::InvalidParameter for runs or threads < 1 and a shard outside 1 <= K <= N.
 void check_campaign_options(const CampaignOptions& o);
 
 // Runs this shard's runs not yet in DIR/runs.jsonl (in parallel, each appended as it finishes,
 // progress on stderr) and returns every finished line of this shard by index. Each line has
-// `index`, `passed`, `assumptions_hold` and `verdicts` [{property, outcome, margin, tolerance}].
+// `index`, `passed`, `assumptions_hold` and `verdicts` [{property, outcome, margin, tolerance}], and
+// `campaign`, the id of DIR/manifest.json. A directory that already holds runs is continued only with
+// `resume` and a matching manifest (else core::InvalidParameter naming what differs), or cleared with
+// `force`.
 std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<nlohmann::json(int)>& run_one);
 

@@ -73,7 +73,9 @@ int cmd_simulate(const CommandOptions& o) {
 int cmd_verify(const CommandOptions& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
-  const nlohmann::json summary = run_campaign(s, o.campaign);
+  CampaignOptions campaign = o.campaign;
+  campaign.identity = scenario_identity("constrained_smc", o.scenario);
+  const nlohmann::json summary = run_campaign(s, campaign);
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
   if (o.json != "-")

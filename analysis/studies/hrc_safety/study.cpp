@@ -85,7 +85,11 @@ int cmd_verify(const CommandOptions& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
-  const nlohmann::json summary = run_safety_campaign(c, b, o.campaign);
+  CampaignOptions campaign = o.campaign;
+  campaign.identity = scenario_identity("hrc_safety", o.scenario);
+  campaign.identity["b_m"] = c.safety.b;
+  campaign.identity["allow_unsafe"] = o.allow_unsafe;
+  const nlohmann::json summary = run_safety_campaign(c, b, campaign);
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
   if (o.json != "-") {
