@@ -1,7 +1,7 @@
 #pragma once
-// Boost.Interval with outward-widened transcendental functions. The `rounded_transc_std` policy
-// trusts libm; glibc's pow/sin/cos are accurate to < 1 ulp, so widening each end by 4 ulps gives
-// rigorous enclosures (DESIGN.md, "Theorem calculators").
+// Boost.Interval with a rounding policy that needs no rounding-mode changes (OutwardRounding below),
+// and outward-widened elementary functions: glibc's pow/sin/cos are accurate to < 1 ulp, so widening
+// each end by 4 ulps gives rigorous enclosures (DESIGN.md, "Theorem calculators").
 #include <boost/numeric/interval.hpp>
 #include <cmath>
 #include <limits>
@@ -11,8 +11,83 @@
 namespace smcv::proofs_check {
 
 namespace bi = boost::numeric::interval_lib;
-using Interval = boost::numeric::interval<
-    double, bi::policies<bi::save_state<bi::rounded_transc_std<double>>, bi::checking_base<double>>>;
+
+// The rounding policy of every enclosure: directed rounding without changing the FPU rounding mode.
+// Boost's own policies (rounded_arith_std) switch the mode with fesetround, and GCC moves and merges
+// floating-point operations across that call even with -frounding-math (GCC bug 34678): at -O3 the
+// lower end of [1] / [3] came out as the upper one (tests/test_interval.cpp). Here each operation is
+// computed to nearest and its exact error is recovered by an error-free transformation (TwoSum for
+// + and -, fma for *, / and sqrt); the result moves one ulp outward only when it was inexact in that
+// direction. Near underflow, where those transformations lose exactness, both ends move one ulp.
+// Elementary functions: glibc's exp, log, pow, sin, cos, ... are accurate to < 1 ulp; each end moves
+// 4 ulps outward.
+struct OutwardRounding {
+  using unprotected_rounding = OutwardRounding;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr double kTiny = 0x1p-960;   // below this, widen unconditionally
+
+  static double pred(double x) { return std::nextafter(x, -kInf); }
+  static double succ(double x) { return std::nextafter(x, kInf); }
+  // `r` rounds the exact value v; `error_sign` is the sign of v - r (0: exact).
+  static double lower(double r, double error_sign) {
+    if (std::isnan(r) || r == -kInf) return r;
+    if (std::abs(r) < kTiny || !std::isfinite(error_sign) || r == kInf) return pred(r);
+    return error_sign < 0 ? pred(r) : r;
+  }
+  static double upper(double r, double error_sign) {
+    if (std::isnan(r) || r == kInf) return r;
+    if (std::abs(r) < kTiny || !std::isfinite(error_sign) || r == -kInf) return succ(r);
+    return error_sign > 0 ? succ(r) : r;
+  }
+  static double sum_error(double x, double y, double s) {   // TwoSum: x + y - s exactly
+    const double yy = s - x;
+    return (x - (s - yy)) + (y - yy);
+  }
+  static double quotient_error(double x, double y, double q) {   // sign of x / y - q
+    const double r = std::fma(-q, y, x);                         // x - q y exactly
+    return y > 0 ? r : -r;
+  }
+
+  void init() {}
+  template <class U> double conv_down(const U& v) { const double d = static_cast<double>(v); return static_cast<U>(d) == v ? d : pred(d); }
+  template <class U> double conv_up(const U& v) { const double d = static_cast<double>(v); return static_cast<U>(d) == v ? d : succ(d); }
+  double add_down(double x, double y) { const double s = x + y; return lower(s, sum_error(x, y, s)); }
+  double add_up(double x, double y) { const double s = x + y; return upper(s, sum_error(x, y, s)); }
+  double sub_down(double x, double y) { return add_down(x, -y); }
+  double sub_up(double x, double y) { return add_up(x, -y); }
+  double mul_down(double x, double y) { const double p = x * y; return lower(p, std::fma(x, y, -p)); }
+  double mul_up(double x, double y) { const double p = x * y; return upper(p, std::fma(x, y, -p)); }
+  double div_down(double x, double y) { const double q = x / y; return lower(q, quotient_error(x, y, q)); }
+  double div_up(double x, double y) { const double q = x / y; return upper(q, quotient_error(x, y, q)); }
+  double median(double x, double y) { return 0.5 * x + 0.5 * y; }
+  double sqrt_down(double x) { const double r = std::sqrt(x); return lower(r, std::fma(-r, r, x)); }
+  double sqrt_up(double x) { const double r = std::sqrt(x); return upper(r, std::fma(-r, r, x)); }
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+
+  static double down4(double x) { for (int i = 0; i < 4; ++i) x = pred(x); return x; }
+  static double up4(double x) { for (int i = 0; i < 4; ++i) x = succ(x); return x; }
+#define SMCV_OUTWARD_FUNCTION(f)                                    \
+  double f##_down(double x) { return down4(std::f(x)); }            \
+  double f##_up(double x) { return up4(std::f(x)); }
+  SMCV_OUTWARD_FUNCTION(exp)
+  SMCV_OUTWARD_FUNCTION(log)
+  SMCV_OUTWARD_FUNCTION(sin)
+  SMCV_OUTWARD_FUNCTION(cos)
+  SMCV_OUTWARD_FUNCTION(tan)
+  SMCV_OUTWARD_FUNCTION(asin)
+  SMCV_OUTWARD_FUNCTION(acos)
+  SMCV_OUTWARD_FUNCTION(atan)
+  SMCV_OUTWARD_FUNCTION(sinh)
+  SMCV_OUTWARD_FUNCTION(cosh)
+  SMCV_OUTWARD_FUNCTION(tanh)
+  SMCV_OUTWARD_FUNCTION(asinh)
+  SMCV_OUTWARD_FUNCTION(acosh)
+  SMCV_OUTWARD_FUNCTION(atanh)
+#undef SMCV_OUTWARD_FUNCTION
+};
+
+using Interval = boost::numeric::interval<double, bi::policies<OutwardRounding, bi::checking_base<double>>>;
 
 inline double down(double x, int ulps = 4) {
   for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
