@@ -2,8 +2,13 @@
 PRESET ?= release
 BUILD := build/$(PRESET)
 JOBS ?= 2
+FUZZ_SECONDS ?= 60
 
-.PHONY: deps configure build report test bench clean
+# ccache hits across clones: paths relative to the checkout, the working directory not hashed.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
+
+.PHONY: deps configure build report test test-release sanitize fuzz bench clean
 
 deps:
 	@bash scripts/deps.sh
@@ -17,8 +22,26 @@ build: configure
 report: build
 	$(BUILD)/smcverify report --out out/report
 
-test: build
+# Everything CI runs: the Release suite (all labels but slow), the unit and property suites under
+# ASan + UBSan, and the scenario-reader fuzzer for FUZZ_SECONDS.
+test: test-release sanitize fuzz
+
+test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+sanitize: deps
+	@test -f build/asan/build.ninja || cmake --preset asan
+	cmake --build build/asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|property' -E bench_dry_run
+
+fuzz: deps
+	@test -f build/fuzz/build.ninja || cmake --preset fuzz
+	cmake --build build/fuzz --target scenario_reader_fuzzer -j $(JOBS)
+	mkdir -p build/fuzz/corpus
+	build/fuzz/tests/fuzz/scenario_reader_fuzzer -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -print_final_stats=1 build/fuzz/corpus tests/fuzz/corpus
 
 bench: build
 	mkdir -p out/bench

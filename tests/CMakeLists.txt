@@ -43,3 +43,8 @@ add_test(NAME install_moved_tree_and_downstream_project
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
 set_tests_properties(install_moved_tree_and_downstream_project PROPERTIES LABELS regression TIMEOUT 600)
+
+option(SMCV_FUZZ "build the libFuzzer target over the scenario readers (clang, `fuzz` preset)" OFF)
+if(SMCV_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -2,6 +2,10 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include "tests/allocation_counter.hpp"
+
 #include <cmath>
 
 #include "controllers/constrained_smc/csmc.hpp"
@@ -92,9 +96,19 @@ TEST(Csmc, RobotStepDoesNotAllocate) {
   RobotCsmc robot({kP, kP}, QuadraticBound{}, plants::TwoLinkParams{});
   const core::Vec2 q(0.4, -0.9), qd(0.1, -0.2), w(2.9, -1.1);
   Eigen::internal::set_is_malloc_allowed(false);
+  const smcv_test::AllocationCounter news;
   const core::Vec2 tau = robot.step(q, qd, w);
   const core::Vec2 qdd = plants::acceleration(plants::TwoLinkParams{}, q, qd, tau, 500.0);
+  const long allocations = news.count();
   Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(tau.allFinite());
   EXPECT_TRUE(qdd.allFinite());
+}
+
+// The counter sees allocations inside a library (libfmt), so the guards above can fail.
+TEST(AllocationCounter, SeesAnAllocationInsideALibrary) {
+  const smcv_test::AllocationCounter news;
+  const std::string s = fmt::format("{:>200}", 1);
+  EXPECT_GT(news.count(), 0) << s.size();
 }

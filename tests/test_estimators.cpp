@@ -3,6 +3,8 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.hpp"
+
 #include <cmath>
 #include <deque>
 #include <random>
@@ -130,26 +132,45 @@ TEST(Theorem1, SvsfWithZeroRateEqualsItsReformulation) {
 }
 
 TEST(Theorem2, OptimalGainMinimizesTheTraceOfP) {
-  // (3.45): P = R - R S^-1 R + (K - R S^-1) S (K - R S^-1)^T; K_opt = R S^-1 (3.46).
+  // The optimal-gain SVSF itself, on random models: after each step its gain is K_opt = R S^-1 (3.46)
+  // with S = P_{k+1|k} + R (3.37), here solved by a full-pivot LU (not the filter's L D L^T), its
+  // posterior is (3.43) at that gain, and no other gain gives a smaller trace of (3.43).
   std::printf("seed %llu\n", kSeed);
-  core::Rng rng = core::make_rng(kSeed, 3);
-  for (int t = 0; t < 200; ++t) {
-    Mat2 a, b;
-    for (int i = 0; i < 2; ++i)
-      for (int j = 0; j < 2; ++j) a(i, j) = core::uniform(rng, -1, 1), b(i, j) = core::uniform(rng, -1, 1);
-    const Mat2 P_prior = a * a.transpose();
-    const Mat2 R = b * b.transpose() + 0.01 * Mat2::Identity();
-    const Mat2 S = P_prior + R;                                           // (3.37)
-    auto P_of = [&](const Mat2& K) { return Mat2(K * S * K.transpose() + R - R * K.transpose() - K * R); };  // (3.43)
-    const Mat2 K_opt = R * S.inverse();
-    EXPECT_TRUE(P_of(K_opt).isApprox(R - R * S.inverse() * R, 1e-10));   // (3.45) at K_opt
-    for (int k = 0; k < 50; ++k) {
-      Mat2 K;
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) K(i, j) = K_opt(i, j) + core::uniform(rng, -0.5, 0.5) * (k < 25 ? 1 : 1e-3);
-      EXPECT_LE(P_of(K_opt).trace(), P_of(K).trace() + 1e-12);
+  for (int m = 0; m < 20; ++m) {
+    core::Rng rng = core::make_rng(kSeed, 3 + 1000 * m);
+    const RandomModel model(rng);
+    const estimators::EkfParams q{core::uniform(rng, 0.001, 0.2), 0.0, core::uniform(rng, 0.001, 0.2)};
+    const Mat2 R = (Mat2() << core::uniform(rng, 0.01, 1), 0, 0, core::uniform(rng, 0.01, 1)).finished();
+    estimators::OptimalGainSvsf og(model, q, R, R);
+    og.reset(noise(rng, 1), R);
+    for (int k = 0; k < 40; ++k) {
+      og.step(core::uniform(rng, -1, 1), noise(rng, 2));
+      const Mat2 S = og.prior() + R;                                            // (3.37)
+      const Mat2 K_ref = S.transpose().fullPivLu().solve(R.transpose()).transpose();   // K S = R
+      ASSERT_TRUE(og.gain().isApprox(K_ref, 1e-10)) << m << " " << k;
+      auto P_of = [&](const Mat2& K) { return Mat2(K * S * K.transpose() + R - R * K.transpose() - K * R); };  // (3.43)
+      ASSERT_TRUE(og.P().isApprox(P_of(og.gain()), 1e-9)) << m << " " << k;
+      for (int t = 0; t < 25; ++t) {
+        Mat2 K = og.gain();
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) K(i, j) += core::uniform(rng, -0.5, 0.5) * (t < 12 ? 1 : 1e-3);
+        EXPECT_LE(P_of(og.gain()).trace(), P_of(K).trace() + 1e-12);
+      }
     }
   }
+}
+
+// The check above can fail: a filter whose gain is off by 10 % gives a larger trace than K_opt.
+TEST(Theorem2, ABrokenGainIsCaught) {
+  core::Rng rng = core::make_rng(kSeed, 4);
+  const RandomModel model(rng);
+  const Mat2 R = 0.2 * Mat2::Identity();
+  estimators::OptimalGainSvsf og(model, {0.05, 0.0, 0.05}, R, R);
+  og.reset(noise(rng, 1), R);
+  og.step(0.3, noise(rng, 2));
+  const Mat2 S = og.prior() + R;
+  auto P_of = [&](const Mat2& K) { return Mat2(K * S * K.transpose() + R - R * K.transpose() - K * R); };
+  EXPECT_GT(P_of(1.1 * og.gain()).trace(), P_of(og.gain()).trace());
 }
 
 TEST(Theorem3, OptimalGainSvsfIsTheKalmanFilterStepByStep) {
@@ -168,8 +189,10 @@ TEST(Theorem3, OptimalGainSvsfIsTheKalmanFilterStepByStep) {
     for (int k = 0; k < 300; ++k) {
       const double u = core::uniform(rng, -1, 1);
       const Vec2 y = noise(rng, 2);
+      const smcv_test::AllocationCounter news;
       ekf.step(u, y);
       svsf.step(u, y);
+      ASSERT_EQ(news.count(), 0) << "EKF / optimal-gain SVSF step allocated";
       worst = std::max({worst, (ekf.estimate() - svsf.estimate()).cwiseAbs().maxCoeff(),
                         (ekf.P() - svsf.P()).cwiseAbs().maxCoeff()});
     }
@@ -254,8 +277,11 @@ TEST(CombinedFilter, RunningWindowEqualsTheDirectSum) {
       const Vec2 y = noise(rng, 2);
       const Vec2 e = y - model.predict(ca.estimate(), u);
       Eigen::internal::set_is_malloc_allowed(false);
+      const smcv_test::AllocationCounter news;
       ca.step(u, y);
+      const long allocations = news.count();
       Eigen::internal::set_is_malloc_allowed(true);
+      ASSERT_EQ(allocations, 0) << N << " " << k;
       last.push_back(e);
       if (static_cast<int>(last.size()) > N) last.pop_front();
       Mat2 direct = Mat2::Zero();

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <limits>
+
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 
 using namespace smcv;
@@ -67,4 +69,16 @@ TEST(FilterStudy, MeasurementBaselineMatchesTheNoiseUnderBothReadings) {
       }
     EXPECT_EQ(seen, 2);
   }
+}
+
+// The Theorem 5 check of `tune` and the report can fail: a CA whose start point does not reproduce
+// the reformulated SVSF, or a filter without a finite cost, is reported.
+TEST(FilterStudy, Theorem5CheckCatchesACombinedFilterThatIsNotTheReformulatedSvsfAtItsStart) {
+  auto rows = [](double start_J, double ca_J) {
+    return nlohmann::json::array({{{"training", "I"}, {"filter", "RF"}, {"J", 0.02}},
+                                  {{"training", "I"}, {"filter", "CA"}, {"J", ca_J}, {"start_J", start_J}}});
+  };
+  EXPECT_TRUE(analysis::study_check_failures(rows(0.02, 0.015)).empty());
+  EXPECT_EQ(analysis::study_check_failures(rows(0.0201, 0.015)).size(), 1u);
+  EXPECT_EQ(analysis::study_check_failures(rows(0.02, std::numeric_limits<double>::infinity())).size(), 1u);
 }

@@ -39,11 +39,17 @@ TEST(Theorem20, Proposition21Recomputed) {
   auto lhs = [&](double e) { return alpha * e + 5 * std::pow(e, 0.7); };
   EXPECT_NEAR(lhs(r.er_M.value), 0.002 + 0.0034, 1e-14);
   EXPECT_NEAR(lhs(r.joints[0].er_M_star.value), 0.002 + core::deg2rad(10), 1e-14);
-  std::printf("q'_M %.6g deg/s, v %.6g m/s, tau %.6g s (proof %.6g), b_req %.6g m, er_M %.6g deg, "
-              "v_max(b) %.6g m/s by %s, (5.262) sup in [%.12g, %.12g] (%d boxes)\n",
-              core::rad2deg(r.qdot_M.value), r.v_collision.value, r.tau.value, r.tau_proof.value,
-              r.b_required.value, core::rad2deg(r.er_M.value), r.v_max_admissible, r.v_max_binding,
-              r.point_speed.lower, r.point_speed.upper, r.point_speed.boxes);
+  // The rest of Proposition 21 against the thesis's printed digits: tau (5.270) 0.9944 s, b (5.271)
+  // 1.7374 m, er_M (5.272) 0.0024 deg; with equal joints (5.232) and the proof's (5.244) agree.
+  EXPECT_NEAR(r.tau.value, 0.9944, 5e-5);
+  EXPECT_NEAR(r.tau_proof.value, r.tau.value, 1e-12);
+  EXPECT_NEAR(r.b_required.value, 1.7374, 5e-5);
+  EXPECT_NEAR(core::rad2deg(r.er_M.value), 0.0024, 5e-5);
+  EXPECT_TRUE(r.b_sufficient);   // b = 1.75 m >= 1.7374 m
+  // Not in the thesis: the largest v_oc,M that b = 1.75 m admits, bound by (5.228) (the suite's value).
+  EXPECT_NEAR(r.v_max_admissible, 1.0126, 5e-5);
+  EXPECT_EQ(r.v_max_binding, std::string("(5.228)"));
+  EXPECT_LE(r.point_speed.lower, r.point_speed.upper);
 }
 
 TEST(Theorem20, EachHypothesisIsChecked) {

@@ -3,6 +3,8 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -118,11 +120,14 @@ TEST(SafeRobotCsmc, StopsTrackingInsideTheStopZoneWithoutAllocating) {
   controllers::SafeRobotCsmc ctrl({p, p}, kGraph, 1.75, plants::TwoLinkParams{});
   const Vec2 q(0.4, -0.9), qd(0.1, -0.1), w(2.7, 1.6);
   Eigen::internal::set_is_malloc_allowed(false);
+  const smcv_test::AllocationCounter news;
   const Vec2 tau_far = ctrl.step(q, qd, w, Vec2(0, 8), Vec2(0, -1));
   const bool far_in = ctrl.in_stop_zone();
   const double l_far = ctrl.bound();
   const Vec2 tau_near = ctrl.step(q, qd, w, Vec2(0.5, 1.2), Vec2(0, -1));
+  const long allocations = news.count();
   Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(allocations, 0);
   EXPECT_FALSE(far_in);
   EXPECT_DOUBLE_EQ(l_far, kGraph.l_high);
   EXPECT_TRUE(ctrl.in_stop_zone());

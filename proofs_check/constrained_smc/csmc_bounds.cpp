@@ -88,8 +88,14 @@ JointBounds theorem14(const JointProblem& pr) {
   add("sup |eta_dot_ci| < eta_dot_M", "(5.38), (5.169)", r.eta_dot_sup.hi < p.eta_dot_M,
       fmt::format("eta_dot_M = {}, certified sup |eta_dot_ci| <= {} (closed form {})",
                   p.eta_dot_M, r.eta_dot_sup.hi, r.eta_dot_sup.value));
-  add("eps_c <= l_ci - eta_ci", "(5.61), (5.117)", true,
-      fmt::format("eta_ci = l_ci - eps_c by (5.165): l - eta = eps_c = {}", p.eps_c));
+  {  // l_ci - eta_ci at both ends of the bound's range, through the controller's own eta (5.165).
+    const double gap_low = b.min_value() - controllers::eta_from_bound(b.min_value(), p.eps_c);
+    const double gap_high = b.c_c - controllers::eta_from_bound(b.c_c, p.eps_c);
+    const double gap = std::min(gap_low, gap_high), tol = 1e-12 * std::max(1.0, b.c_c);
+    add("eps_c <= l_ci - eta_ci", "(5.61), (5.117)", gap >= p.eps_c - tol,
+        fmt::format("min l_ci - eta_ci = {} over l in [{}, {}], must be >= eps_c = {}", gap, b.min_value(), b.c_c,
+                    p.eps_c));
+  }
   const double mu_e_max = p.eta_m * std::numbers::sqrt2;
   add("0 < mu_e <= eta_m sqrt2", "(5.102)", pr.mu_e > 0 && pr.mu_e <= mu_e_max,
       fmt::format("mu_e = {}, must lie in (0, {}]", pr.mu_e, mu_e_max));

@@ -115,10 +115,8 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
   for (const auto& t : sec["theorems"])
     if (!t["holds"].get<bool>()) exit_code = std::max(exit_code, 1);
   for (const char* reading : {"stated", "alt"})
-    if (sec.contains(reading))
-      for (const auto& ca : sec[reading]["training"])
-        if (ca["filter"] == "CA" && ca["J"].get<double>() > ca["start_J"].get<double>())
-          exit_code = std::max(exit_code, 1);   // Theorem 5: the search never ends above its start
+    if (sec.contains(reading) && !study_check_failures(sec[reading]["training"]).empty())
+      exit_code = std::max(exit_code, 1);   // Theorem 5: the start point is the RF filter; finite costs
   sec["figures"] = figures(stated, a, fig_dir);
   return sec;
 }
@@ -157,15 +155,19 @@ std::string cstr_markdown(const json& sec) {
                       fmt_num(thesis_at(th["table_3_2"], filter, "minutes", j)));
   }
   // Theorem 5
-  md += "\nTheorem 5: the CA search starts at the tuned reformulated SVSF (iota_bar = 0), so J_CA <= J_RF:\n\n| reading | training | J_RF | J_CA at start | J_CA | holds |\n|---|---|---|---|---|---|\n";
+  md += "\nTheorem 5: with iota_bar = 0 the combined filter is the reformulated SVSF (3.100), so the CA search "
+        "starts at J_RF exactly (checked); the improvement J_RF - J_CA is what the search found:\n\n"
+        "| reading | training | J_RF | J_CA at start | start = RF | J_CA | J_RF - J_CA |\n|---|---|---|---|---|---|---|\n";
   for (const char* reading : {"stated", "alt"}) {
     if (!sec.contains(reading)) continue;
     for (const auto& ca : sec[reading]["training"]) {
       if (ca["filter"] != "CA") continue;
       for (const auto& rf : sec[reading]["training"])
         if (rf["filter"] == "RF" && rf["training"] == ca["training"])
-          md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", reading, ca["training"].get<std::string>(), fmt_num(rf["J"]),
-                            fmt_num(ca["start_J"]), fmt_num(ca["J"]), ca["J"].get<double>() <= rf["J"].get<double>() ? "yes" : "NO");
+          md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", reading, ca["training"].get<std::string>(),
+                            fmt_num(rf["J"]), fmt_num(ca["start_J"]),
+                            start_reproduces_rf(ca["start_J"].get<double>(), rf["J"].get<double>()) ? "yes" : "NO",
+                            fmt_num(ca["J"]), fmt_num(rf["J"].get<double>() - ca["J"].get<double>()));
     }
   }
   // Table 3.3 and A.1

@@ -298,6 +298,29 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   return out;
 }
 
+bool start_reproduces_rf(double start_J, double rf_J) {
+  return std::isfinite(start_J) && std::abs(start_J - rf_J) <= 1e-12 * std::abs(rf_J);
+}
+
+std::vector<std::string> study_check_failures(const nlohmann::json& rows) {
+  std::vector<std::string> out;
+  for (const auto& t : rows) {
+    const std::string who = fmt::format("training {} {}", t["training"].get<std::string>(), t["filter"].get<std::string>());
+    if (!t["J"].is_number() || !std::isfinite(t["J"].get<double>())) {
+      out.push_back(who + ": no finite cost (3.96)");
+      continue;
+    }
+    if (t["filter"] != "CA") continue;
+    for (const auto& rf : rows)
+      if (rf["filter"] == "RF" && rf["training"] == t["training"] &&
+          !start_reproduces_rf(t["start_J"].get<double>(), rf["J"].get<double>()))
+        out.push_back(fmt::format("{}: J at the start point {} differs from J_RF {}: the combined filter with "
+                                  "iota_bar = 0 is not the reformulated SVSF (Theorem 5, (3.100))",
+                                  who, t["start_J"].get<double>(), rf["J"].get<double>()));
+  }
+  return out;
+}
+
 std::string training_name(int j) {
   static const char* roman[] = {"I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X"};
   return j >= 0 && j < 10 ? std::string(roman[j]) : std::to_string(j + 1);

@@ -59,6 +59,14 @@ StudyResult run_study(const CstrStudy& study, int budget, int threads, bool prog
 
 nlohmann::json study_json(const CstrStudy& s, const StudyResult& r);
 
+// Theorem 5 on the training rows of study_json: on each model the CA search starts at (iota_bar = 0,
+// psi = the RF optimum), where the combined filter is the reformulated SVSF (3.100), so its cost there
+// must equal J_RF (relative 1e-12); a CA implementation that does not reduce to RF fails. (That the
+// search ends at or below its start holds by construction and proves nothing.) Also every tuned filter
+// must have a finite cost. One message per failure.
+std::vector<std::string> study_check_failures(const nlohmann::json& training_rows);
+bool start_reproduces_rf(double start_J, double rf_J);
+
 // The thesis's names of the training models: I, II, ... (0-based index).
 std::string training_name(int j);
 

@@ -35,20 +35,10 @@ int cmd_tune(const CommandOptions& o) {
   const auto r = run_study(study, o.budget, o.threads, o.progress);
   const auto j = study_json(study, r);
   if (!o.json.empty()) write_json(j, o.json);
-  // A tuned filter without a finite cost, or a combined-filter search that ends above its start (the
-  // reformulated SVSF's optimum, Theorem 5), is a failed check: exit 1.
   int code = 0;
-  for (const auto& t : j["training"]) {
-    const double J = t["J"].is_number() ? t["J"].get<double>() : std::numeric_limits<double>::quiet_NaN();
-    if (!std::isfinite(J)) {
-      std::cerr << fmt::format("smcverify: training {} {}: no finite cost (3.96)\n", t["training"].get<std::string>(),
-                               t["filter"].get<std::string>());
-      code = 1;
-    } else if (t["filter"] == "CA" && J > t["start_J"].get<double>()) {
-      std::cerr << fmt::format("smcverify: training {} CA: J {} above its start {} (Theorem 5)\n",
-                               t["training"].get<std::string>(), J, t["start_J"].get<double>());
-      code = 1;
-    }
+  for (const auto& failure : study_check_failures(j["training"])) {
+    std::cerr << "smcverify: " << failure << "\n";
+    code = 1;
   }
   if (o.json == "-") return code;
   std::cout << "training (J = mean ||x - x^||^2 over the 60 min training run):\n";
