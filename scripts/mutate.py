@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Mutation harness (issue 9, item 10): does the test suite notice a small wrong change?
+
+No packaged C++ mutation tool is in Debian 12 (mull, dextool and universalmutator are not packaged),
+so this script applies a fixed list of single-token mutations, one at a time, to the library code
+(controllers, estimators, plants, proofs_check), rebuilds the Release tree incrementally, runs the
+non-slow tests (stopping at the first failure) and restores the file. A mutation is "killed" when a
+test fails, "survived" when all pass, "stillborn" when it does not compile.
+
+  python3 scripts/mutate.py [--build build/release] [--only N,...] [--json out/mutation/result.json]
+
+The source tree is restored after every mutation, also on Ctrl-C.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# (file, original, mutated, what it breaks)
+MUTATIONS = [
+    ("controllers/constrained_smc/constraint_bounds.hpp", "-2.0 * a_c * e * qdot", "-1.0 * a_c * e * qdot",
+     "(5.166) rate of the bound halved"),
+    ("controllers/constrained_smc/csmc_laws.hpp", "return ydot - alpha * er - beta * core::signed_pow(er, gamma);",
+     "return ydot - alpha * er + beta * core::signed_pow(er, gamma);", "(5.39) sign of the terminal term"),
+    ("controllers/constrained_smc/csmc_laws.hpp", "p.beta * p.gamma * std::pow", "p.beta * std::pow",
+     "(5.46) terminal gain without gamma"),
+    ("controllers/constrained_smc/csmc_laws.hpp", "(mu + p.Psi_M * std::numbers::sqrt2)", "(mu + p.Psi_M)",
+     "reaching constant without sqrt2"),
+    ("controllers/constrained_smc/csmc_laws.hpp", "return -s * (k - gain / p.Gamma_M * std::abs(ydot));",
+     "return -s * (k + gain / p.Gamma_M * std::abs(ydot));", "(5.46) second branch sign"),
+    ("controllers/constrained_smc/csmc.cpp", "if (state_.sigma_c[i] > 0.0) active = i;",
+     "if (state_.sigma_c[i] > 0.1) active = i;", "Algorithm 3 branch threshold"),
+    ("controllers/constrained_smc/csmc.cpp", "core::sat(sr / p.eps_r)", "core::sat(sr / (2 * p.eps_r))",
+     "(5.56) boundary layer doubled"),
+    ("controllers/constrained_smc/csmc_laws.hpp", "const double s = core::sat(sigma_ci / p.eps_c);",
+     "const double s = core::sgn(sigma_ci);", "(5.57) smoothing dropped"),
+    ("controllers/safety/contour_graph.hpp", "return r > disk_radius && phi(p) <= l_high ? m * p.dot(p_dot) / r : 0.0;",
+     "return r > disk_radius && phi(p) <= l_high ? 0.5 * m * p.dot(p_dot) / r : 0.0;", "(5.217) rate halved"),
+    ("controllers/safety/safety_geometry.hpp", "return std::max(std::abs(qd(0)), std::abs(qd(1))) * (d1 + 2.0 * d2);",
+     "return std::max(std::abs(qd(0)), std::abs(qd(1))) * (d1 + d2);", "(5.264) speed bound factor"),
+    ("plants/two_link_robot.cpp", "c << h * qd(1), h * (qd(0) + qd(1)), -h * qd(0), 0.0;",
+     "c << h * qd(1), h * qd(1), -h * qd(0), 0.0;", "C(q, q') (1,2) entry"),
+    ("plants/two_link_robot.cpp", "return {p.g1 * std::cos(q(0)) + p.g2 * c12, p.g2 * c12};",
+     "return {p.g1 * std::cos(q(0)) + p.g2 * c12, p.g1 * c12};", "g(q) second entry"),
+    ("plants/two_link_robot.cpp", "Vec2(p.d1 * std::cos(q(0)) + p.d2 * c12, p.d2 * c12)",
+     "Vec2(p.d1 * std::cos(q(0)) + p.d2 * c12, p.d1 * c12)", "xi(q, Fy) payload torque"),
+    ("plants/cstr.cpp", "const double dk_dT = k * p.E_R / (x(1) * x(1));", "const double dk_dT = k * p.E_R / x(1);",
+     "Jacobian dk/dT"),
+    ("plants/cstr.cpp", "p.q / p.V * (p.CAf - x(0)) - k * x(0)", "p.q / p.V * (p.CAf - x(0)) - k",
+     "(3.101) reaction term"),
+    ("estimators/svsf/svsf.cpp", "phi.cwiseProduct(e_post_.cwiseAbs())", "phi.cwiseProduct(e_prior.cwiseAbs())",
+     "(3.15) previous vs current error"),
+    ("estimators/kalman/ekf.cpp", "const core::Mat2 prior = F * P_ * F.transpose() + Q_;",
+     "const core::Mat2 prior = F * P_ * F.transpose() + 0.5 * Q_;", "EKF prediction with 0.5 Q"),
+    ("estimators/kalman/ekf.cpp", "(core::Mat2::Identity() - K) * pred_.P_prior()",
+     "(core::Mat2::Identity() - 0.5 * K) * pred_.P_prior()", "EKF covariance update"),
+    ("estimators/kalman/ekf.cpp", "pred_.R() - K_ * pred_.R());", "pred_.R() - 0.5 * K_ * pred_.R());",
+     "(3.45) optimal-gain covariance"),
+    ("estimators/combined/combined_filter.cpp", "(1 - p_.alpha_bar - p_.beta_bar) * P_dagger_;",
+     "(1 - p_.alpha_bar) * P_dagger_;", "(3.85) weight of the previous covariance"),
+    ("estimators/combined/combined_filter.cpp", "Xi_.diagonal() += (1 - p_.iota_bar) * svsf_gain;",
+     "Xi_.diagonal() += svsf_gain;", "(3.74) combined gain"),
+    ("estimators/combined/combined_filter.cpp", "(std::abs(e(0)) <= p_.psi[0]) ? 1.0 : 0.0",
+     "(std::abs(e(0)) <= 0.5 * p_.psi[0]) ? 1.0 : 0.0", "(3.77) switching Theta"),
+    ("estimators/common/covariance.cpp", "const double d1 = l1 > 0 ? l1 : eta * r_t(0, 0);",
+     "const double d1 = l1 > 0 ? l1 : r_t(0, 0);", "(3.66) PSD repair without eta"),
+    ("proofs_check/constrained_smc/csmc_bounds.cpp",
+     "r.tau2 = certified((r.er_M_star.value - r.er_M.value) * std::numbers::sqrt2 / pr.mu_e, tau2);",
+     "r.tau2 = certified((r.er_M_star.value - r.er_M.value) / pr.mu_e, tau2);", "(5.123) tau2 without sqrt2"),
+    ("proofs_check/constrained_smc/csmc_bounds.cpp",
+     "r.rho = certified(std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho_enc);",
+     "r.rho = certified(std::min(p.mu_r / 2, p.mu_alpha * p.eta_m), rho_enc);", "(5.97) rho"),
+    ("proofs_check/safety/safety_bounds.cpp",
+     "const Interval alpha = Interval(p.eta_dot_M) / Interval(p.eta_m) + Interval(p.mu_alpha);",
+     "const Interval alpha = Interval(p.eta_dot_M) / Interval(p.eta_m);", "(5.41) alpha without mu_alpha"),
+    ("proofs_check/common/interval.hpp", "return error_sign < 0 ? pred(r) : r;", "return r;",
+     "outward rounding of lower ends"),
+    ("proofs_check/common/terminal_root.cpp", "nlp.x_upper = {rhs / alpha};", "nlp.x_upper = {0.5 * rhs / alpha};",
+     "root search interval"),
+]
+
+
+def run(cmd, timeout):
+    return subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default="build/release")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--json", default="out/mutation/result.json")
+    args = ap.parse_args()
+    chosen = [int(i) for i in args.only.split(",") if i] or range(len(MUTATIONS))
+    results = []
+    for i in chosen:
+        path, old, new, what = MUTATIONS[i]
+        file = os.path.join(ROOT, path)
+        with open(file) as f:
+            text = f.read()
+        if text.count(old) != 1:
+            print(f"[{i}] {path}: the original text occurs {text.count(old)} times: not applied", flush=True)
+            results.append({"index": i, "file": path, "what": what, "outcome": "not applied"})
+            continue
+        start = time.time()
+        try:
+            with open(file, "w") as f:
+                f.write(text.replace(old, new))
+            build = run(["cmake", "--build", args.build, "-j", "2"], 1800)
+            if build.returncode != 0:
+                outcome, detail = "stillborn", build.stdout[-300:]
+            else:
+                test = run(["ctest", "--test-dir", args.build, "-LE", "slow", "-E", "install_moved_tree",
+                            "-j", "2", "--stop-on-failure"], 1800)
+                failed = [l.strip() for l in test.stdout.splitlines() if "***Failed" in l or "(Failed)" in l
+                          or "***Exception" in l or "***Timeout" in l]
+                outcome = "killed" if test.returncode != 0 else "survived"
+                detail = failed[0] if failed else ""
+        finally:
+            with open(file, "w") as f:
+                f.write(text)
+        seconds = time.time() - start
+        print(f"[{i}] {outcome:9} {seconds:6.0f} s  {path}: {what}  {detail}", flush=True)
+        results.append({"index": i, "file": path, "what": what, "outcome": outcome, "detail": detail,
+                        "seconds": round(seconds)})
+    run(["cmake", "--build", args.build, "-j", "2"], 1800)   # the tree as it was
+    applied = [r for r in results if r["outcome"] in ("killed", "survived")]
+    killed = sum(r["outcome"] == "killed" for r in applied)
+    score = killed / len(applied) if applied else 0.0
+    print(f"killed {killed} of {len(applied)} ({100 * score:.0f} %); survivors: "
+          + ", ".join(f"[{r['index']}] {r['what']}" for r in applied if r["outcome"] == "survived"))
+    os.makedirs(os.path.dirname(os.path.join(ROOT, args.json)), exist_ok=True)
+    with open(os.path.join(ROOT, args.json), "w") as f:
+        json.dump({"killed": killed, "applied": len(applied), "score": score, "results": results}, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

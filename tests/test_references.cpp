@@ -1,0 +1,128 @@
+// Step functions and closed forms against references written independently from the thesis's
+// equations (issue 9, item 10): component-wise loops and hand algebra instead of the library's Eigen
+// expressions, so that a bug shared by two library formulations (the EKF and the optimal-gain SVSF
+// share one prediction) is still seen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/constrained_smc/constraint_bounds.hpp"
+#include "core/random.hpp"
+#include "estimators/kalman/ekf.hpp"
+#include "estimators/svsf/svsf.hpp"
+
+using namespace smcv;
+using core::Mat2;
+using core::Vec2;
+
+namespace {
+
+constexpr unsigned long long kSeed = 9;
+
+// x+ = A x + b u + c sin(x) componentwise.
+class SineModel final : public estimators::FilterModel {
+ public:
+  double A[2][2] = {{0.9, 0.1}, {-0.2, 0.7}}, b[2] = {0.5, -0.3}, c = 0.2;
+  Vec2 predict(const Vec2& x, double u) const override {
+    Vec2 out;
+    for (int i = 0; i < 2; ++i) out(i) = A[i][0] * x(0) + A[i][1] * x(1) + b[i] * u + c * std::sin(x(i));
+    return out;
+  }
+  Mat2 jacobian(const Vec2& x, double) const override {
+    Mat2 J;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) J(i, j) = A[i][j] + (i == j ? c * std::cos(x(i)) : 0.0);
+    return J;
+  }
+};
+
+double sat(double v) { return v > 1 ? 1 : v < -1 ? -1 : v; }
+
+}  // namespace
+
+// SVSF (3.12)-(3.16), component by component: x̂+ = x̂p + (|e_{k+1|k}| + Phi |e_{k|k}|) o sat(e_{k+1|k} / psi),
+// with e_{k|k} the previous step's a posteriori error.
+TEST(Reference, SvsfStepsByHand) {
+  std::printf("seed %llu\n", kSeed);
+  const SineModel model;
+  estimators::SvsfParams p;
+  p.phi = {0.6, 0.3};
+  p.psi = {0.8, 0.5};
+  estimators::Svsf svsf(model, p);
+  core::Rng rng = core::make_rng(kSeed, 1);
+  Vec2 x(0.3, -0.2), e_post(0, 0);
+  svsf.reset(x);
+  for (int k = 0; k < 50; ++k) {
+    const double u = core::uniform(rng, -1, 1);
+    const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    const Vec2 xp = model.predict(x, u);
+    Vec2 next;
+    for (int i = 0; i < 2; ++i) {
+      const double e_prior = y(i) - xp(i);
+      next(i) = xp(i) + (std::abs(e_prior) + p.phi[i] * std::abs(e_post(i))) * sat(e_prior / p.psi[i]);
+    }
+    for (int i = 0; i < 2; ++i) e_post(i) = y(i) - next(i);
+    x = next;
+    const Vec2& got = svsf.step(u, y);
+    ASSERT_NEAR(got(0), x(0), 1e-14) << k;
+    ASSERT_NEAR(got(1), x(1), 1e-14) << k;
+  }
+}
+
+// EKF with H = I: P_{k+1|k} = F P F^T + Q, K = P_{k+1|k} (P_{k+1|k} + R)^-1 by the adjugate, Joseph or
+// plain update give the same P here; x̂+ = x̂p + K (y - x̂p). Every product written out.
+TEST(Reference, EkfStepsByHand) {
+  const SineModel model;
+  const estimators::EkfParams q{0.02, 0.005, 0.03};
+  const double Q[2][2] = {{0.02, 0.005}, {0.005, 0.03}};
+  const Mat2 R = (Mat2() << 0.1, 0, 0, 0.05).finished();
+  estimators::Ekf ekf(model, q, R, R);
+  core::Rng rng = core::make_rng(kSeed, 2);
+  Vec2 x(0.1, 0.4);
+  double P[2][2] = {{0.1, 0}, {0, 0.05}};
+  ekf.reset(x, R);
+  for (int k = 0; k < 50; ++k) {
+    const double u = core::uniform(rng, -1, 1);
+    const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    const Mat2 F = model.jacobian(x, u);
+    const Vec2 xp = model.predict(x, u);
+    double Pp[2][2], S[2][2], Si[2][2], K[2][2], Pn[2][2];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        double acc = Q[i][j];
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b) acc += F(i, a) * P[a][b] * F(j, b);
+        Pp[i][j] = acc;
+        S[i][j] = acc + R(i, j);
+      }
+    const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+    Si[0][0] = S[1][1] / det, Si[0][1] = -S[0][1] / det, Si[1][0] = -S[1][0] / det, Si[1][1] = S[0][0] / det;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) K[i][j] = Pp[i][0] * Si[0][j] + Pp[i][1] * Si[1][j];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) Pn[i][j] = Pp[i][j] - (K[i][0] * Pp[0][j] + K[i][1] * Pp[1][j]);
+    Vec2 next;
+    for (int i = 0; i < 2; ++i) next(i) = xp(i) + K[i][0] * (y(0) - xp(0)) + K[i][1] * (y(1) - xp(1));
+    x = next;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) P[i][j] = 0.5 * (Pn[i][j] + Pn[j][i]);
+    const Vec2& got = ekf.step(u, y);
+    ASSERT_NEAR(got(0), x(0), 1e-12) << k;
+    ASSERT_NEAR(got(1), x(1), 1e-12) << k;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) ASSERT_NEAR(ekf.P()(i, j), P[i][j], 1e-12) << k << " P" << i << j;
+  }
+}
+
+// (5.166)-(5.167): the rate of l along the motion against a central difference of l(w - q(t)),
+// q(t + h) = q + h q'.
+TEST(Reference, ConstraintBoundRateIsTheTimeDerivative) {
+  const controllers::QuadraticBound bound{0.6, 0.17453292519943295, 1.2217304763960306};
+  core::Rng rng = core::make_rng(kSeed, 3);
+  for (int t = 0; t < 200; ++t) {
+    const double e = core::uniform(rng, -1.2, 1.2), qdot = core::uniform(rng, -0.5, 0.5), h = 1e-6;
+    if (std::abs(bound.phi(e) - bound.c_c) < 1e-3) continue;   // the kink of min(phi, c_c)
+    const double fd = (bound.value(e - h * qdot) - bound.value(e + h * qdot)) / (2 * h);
+    EXPECT_NEAR(bound.rate(e, qdot), fd, 1e-7) << e << " " << qdot;
+  }
+}
