@@ -4,9 +4,11 @@
 // share one prediction) is still seen.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "controllers/constrained_smc/constraint_bounds.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
 #include "core/random.hpp"
 #include "estimators/kalman/ekf.hpp"
 #include "estimators/svsf/svsf.hpp"
@@ -125,4 +127,56 @@ TEST(Reference, ConstraintBoundRateIsTheTimeDerivative) {
     const double fd = (bound.value(e - h * qdot) - bound.value(e + h * qdot)) / (2 * h);
     EXPECT_NEAR(bound.rate(e, qdot), fd, 1e-7) << e << " " << qdot;
   }
+}
+
+// Algorithms 2 and 3 against (5.39), (5.46), (5.54), (5.56), (5.57) written out from the thesis
+// (Table 5.3's gains, Gamma_m != Gamma_M so that both divisions are seen).
+TEST(Reference, CsmcStepFollowsTheReachingLaws) {
+  controllers::CsmcParams p;
+  p.mu_r = 75, p.mu_c = 80, p.mu_alpha = 35, p.beta = 5, p.gamma = 0.8, p.eps_r = 0.007, p.eps_c = 0.009;
+  p.eta_dot_M = 1.94, p.eta_m = 0.166, p.Psi_M = 10, p.Gamma_m = 0.8, p.Gamma_M = 1.3;
+  const double alpha = p.eta_dot_M / p.eta_m + p.mu_alpha;                         // (5.41)
+  const double r2 = std::sqrt(2.0);
+  auto sgn = [](double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; };
+  core::Rng rng = core::make_rng(kSeed, 4);
+  int branches[3] = {0, 0, 0};
+  for (bool ideal : {true, false}) {
+    controllers::Csmc csmc(p, ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
+    for (int t = 0; t < 4000; ++t) {
+      controllers::CsmcInput in;
+      in.er = core::uniform(rng, -0.05, 0.05) * (t % 3 == 0 ? 0.01 : 1);
+      in.ydot = core::uniform(rng, -0.3, 0.3);
+      in.eta = {core::uniform(rng, 0.0, 0.3), core::uniform(rng, 0.0, 0.3)};
+      in.eta_dot = {core::uniform(rng, -1, 1), core::uniform(rng, -1, 1)};
+      const double e_abs = std::max(std::abs(in.er), p.er_floor);
+      const double sigma_r = in.ydot - alpha * in.er - p.beta * std::pow(std::abs(in.er), p.gamma) * sgn(in.er);   // (5.39)
+      const double gain = alpha + p.beta * p.gamma * std::pow(e_abs, p.gamma - 1);
+      const double kr = (p.mu_r + p.Psi_M * r2) / (p.Gamma_m * r2);
+      const double kc = (p.mu_c + p.Psi_M * r2) / (p.Gamma_m * r2);
+      const double s_r = ideal ? sgn(sigma_r) : std::clamp(sigma_r / p.eps_r, -1.0, 1.0);        // (5.46) / (5.56)
+      const double u_r = in.ydot * sgn(sigma_r) >= 0 ? -s_r * (kr + gain / p.Gamma_m * std::abs(in.ydot))
+                                                     : -s_r * (kr - gain / p.Gamma_M * std::abs(in.ydot));
+      double expected = u_r;
+      int active = -1;
+      const double s_c[2] = {1.0, -1.0};
+      for (int i = 0; i < 2; ++i)
+        if (-in.eta[i] + s_c[i] * in.ydot > 0) active = i;                            // sigma_ci (5.35) > 0
+      if (active >= 0) {
+        const double sc = -in.eta[active] + s_c[active] * in.ydot, si = s_c[active];
+        const double rest = kc + std::abs(in.eta_dot[active]) / p.Gamma_m + gain / p.Gamma_m * std::abs(in.ydot);
+        if (ideal) {
+          expected = -si * sgn(sc) * rest;                                               // (5.54)
+        } else {
+          const double s = std::clamp(sc / p.eps_c, -1.0, 1.0);
+          expected = u_r - si * s * (rest + si * s * u_r);                              // (5.57)
+        }
+      }
+      ++branches[active + 1];
+      const double u = csmc.step(in);
+      ASSERT_NEAR(u, expected, 1e-9 * std::max(1.0, std::abs(expected))) << "ideal " << ideal << " t " << t;
+    }
+  }
+  EXPECT_GT(branches[0], 100);   // tracking, and both constraint branches, were exercised
+  EXPECT_GT(branches[1], 100);
+  EXPECT_GT(branches[2], 100);
 }
