@@ -302,3 +302,41 @@ TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
   EXPECT_EQ(other.code, 2) << other.output;
   EXPECT_NE(other.output.find("belongs to another campaign (study:"), std::string::npos) << other.output;
 }
+
+// Issue 16: nothing lost silently. A write that fails exits 2 naming the path and the reason.
+TEST(CliBadInput, FailedWritesExitTwoNamingThePath) {
+  const Result json = run_bounds(base_scenario(), "write_json", "--json /nonexistent/dir/x.json");
+  EXPECT_EQ(json.code, 2) << json.output;
+  EXPECT_NE(json.output.find("--json /nonexistent/dir/x.json: cannot write: No such file or directory"),
+            std::string::npos) << json.output;
+  const Result csv = run_cli("simulate", replace(base_scenario(), "run_to_tf: true", "run_to_tf: false"), "write_csv",
+                             "--csv /nonexistent/dir/x.csv");
+  EXPECT_EQ(csv.code, 2) << csv.output;
+  EXPECT_NE(csv.output.find("--csv /nonexistent/dir/x.csv: cannot write"), std::string::npos) << csv.output;
+  const Result out = run_cli("verify", base_scenario(), "write_out", "--runs 1 --quiet --out /proc/nope");
+  EXPECT_EQ(out.code, 2) << out.output;
+  EXPECT_NE(out.output.find("--out /proc/nope: cannot create the directory"), std::string::npos) << out.output;
+}
+
+// Issue 16: verify uses the scenario's campaign.seed unless --seed says otherwise, and says which.
+TEST(CliBadInput, VerifyUsesTheScenariosSeed) {
+  const std::string fast = replace(base_scenario(), "run_to_tf: true", "run_to_tf: false");
+  const Result own = run_cli("verify", fast, "seed_own", "--runs 1 --quiet --json -");
+  ASSERT_EQ(own.code, 0) << own.output;
+  EXPECT_NE(own.output.find("\"seed\": 16"), std::string::npos) << own.output;
+  EXPECT_NE(own.output.find("\"seed_source\": \"campaign.seed\""), std::string::npos) << own.output;
+  const Result given = run_cli("verify", fast, "seed_given", "--runs 1 --quiet --seed 5 --json -");
+  EXPECT_NE(given.output.find("\"seed\": 5"), std::string::npos) << given.output;
+  EXPECT_NE(given.output.find("\"seed_source\": \"--seed\""), std::string::npos) << given.output;
+}
+
+// Issue 16: typos get help.
+TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
+  expect_rejected(replace(base_scenario(), "mu_alpha: 35", "mu_alhpa: 35"), "did_you_mean",
+                  {"controller.mu_alhpa: unknown key, did you mean `mu_alpha`?"});
+  expect_rejected(replace(base_scenario(), "  mu_r: 75", "\tmu_r: 75"), "tab",
+                  {":12: tab characters are not allowed in YAML indentation"});
+  const Result sub = run_cli("simulat", base_scenario(), "subcommand");
+  EXPECT_EQ(sub.code, 2) << sub.output;
+  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, report"), std::string::npos) << sub.output;
+}

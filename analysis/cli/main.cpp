@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
   verify->add_option("scenario", o.scenario, "scenario YAML")->required();
   verify->add_option("--runs", o.campaign.runs, "number of runs")->required();
   verify->add_option("--threads", o.campaign.threads, "worker threads");
-  verify->add_option("--seed", o.campaign.seed, "campaign seed");
-  verify->add_option("--shard", shard, "K/N: run every N-th run starting at K");
+  verify->add_option("--seed", o.seed, "campaign seed (default: the scenario's campaign.seed)");
+  verify->add_option("--shard", shard, "K/N, K counted from 1: the runs k with k mod N = K - 1");
   verify->add_option("--out", o.campaign.out_dir, "directory for runs.jsonl and summary.json");
   verify->add_flag("--resume", o.campaign.resume, "continue the campaign of DIR (its manifest must match)");
   verify->add_flag("--force", o.campaign.force, "start over although DIR holds a campaign");
@@ -98,6 +98,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
     app.exit(e);
+    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, report (--help on each); "
+                 "--shard K/N counts K from 1\n";
     return 2;
   }
   o.progress = o.campaign.progress = !quiet;

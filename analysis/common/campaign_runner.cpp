@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/common/parallel_errors.hpp"
 #include "core/errors.hpp"
 
@@ -126,15 +127,16 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   fs::path file;
   const nlohmann::json manifest = manifest_of(o);
   if (!o.out_dir.empty()) {
-    fs::create_directories(o.out_dir);
+    make_output_dir(o.out_dir, "--out");
     file = fs::path(o.out_dir) / "runs.jsonl";
     const fs::path manifest_file = fs::path(o.out_dir) / "manifest.json";
     if (fs::exists(file)) {
       if (o.resume) {
         check_manifest(manifest_file, manifest);
         done = read_lines(file, manifest, o.runs);
-        std::ofstream rewrite(file, std::ios::trunc);   // without the torn line, before appending
+        std::ofstream rewrite = open_output(file, "--out");   // without the torn line, before appending
         for (const auto& [index, j] : done) rewrite << j.dump() << '\n';
+        finish_output(rewrite, file, "--out");
       } else if (o.force) {
         fs::remove(file);
       } else {
@@ -142,14 +144,14 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                                  "--force starts over", file.string()));
       }
     }
-    std::ofstream(manifest_file) << manifest.dump(2) << '\n';
+    write_text(manifest_file, manifest.dump(2) + "\n", "--out");
   }
   std::vector<int> todo;
   for (int i = 0; i < o.runs; ++i)
     if (i % o.shard_count == o.shard_index && !done.count(i)) todo.push_back(i);
 
   std::ofstream sink;
-  if (!file.empty()) sink.open(file, std::ios::app);
+  if (!file.empty()) sink = open_output(file, "--out", std::ios::out | std::ios::app);
   std::mutex mutex;
   int finished = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -175,6 +177,7 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     }
   });
   errors.rethrow();
+  if (sink.is_open()) finish_output(sink, file, "--out");
   for (auto it = done.begin(); it != done.end();)   // another shard's line (merged file)
     it = it->first % o.shard_count != o.shard_index ? done.erase(it) : std::next(it);
   return done;

@@ -5,13 +5,15 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
+
 namespace smcv::analysis {
 
 void write_json(const nlohmann::json& j, const std::string& target) {
   if (target == "-") {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::ofstream(target) << j.dump(2) << "\n";
+    write_text(target, j.dump(2) + "\n", "--json");
   }
 }
 

@@ -29,7 +29,8 @@ struct CommandOptions {
   std::string csv;                      // simulate --csv FILE
   std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
   bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
-  CampaignOptions campaign;             // verify --runs, --threads, --seed, --shard, --out, --resume
+  CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
+  std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
   int budget = 0;                       // tune --budget (0: the scenario's)
   int threads = 2;                      // tune --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
+#include <algorithm>
 
 namespace smcv::analysis {
 
@@ -20,11 +22,41 @@ YAML::Node load_yaml_file(const std::string& path) {
   if (!in) throw core::InvalidParameter(fmt::format("{}: cannot read scenario: cannot open it", path));
   std::stringstream text;
   text << in.rdbuf();
+  {  // YAML forbids tabs in indentation; say so instead of yaml-cpp's generic parse error.
+    std::istringstream lines(text.str());
+    int n = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++n;
+      const auto indent = line.find_first_not_of(" \t");
+      if (line.substr(0, indent == std::string::npos ? line.size() : indent).find('\t') != std::string::npos)
+        throw core::InvalidParameter(fmt::format("{}:{}: tab characters are not allowed in YAML indentation", path, n));
+    }
+  }
   try {
     return YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
     throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, e.what()));
   }
+}
+
+std::string nearest_key(const std::string& key, const std::set<std::string>& allowed) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (const auto& a : allowed) {   // Levenshtein distance, one row at a time
+    std::vector<std::size_t> row(a.size() + 1);
+    for (std::size_t j = 0; j <= a.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= key.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= a.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (key[i - 1] == a[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    if (row[a.size()] < best_d) best_d = row[a.size()], best = a;
+  }
+  return best;
 }
 
 namespace {

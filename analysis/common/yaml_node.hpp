@@ -29,6 +29,9 @@ inline std::string scalar_text(const YAML::Node& n, const std::string& path, con
   return n.Scalar();
 }
 
+// The allowed key closest to a typo (edit distance at most 2, or a third of its length), else "".
+std::string nearest_key(const std::string& key, const std::set<std::string>& allowed);
+
 // Walks one YAML map, checks its keys against an allowed list, and reads typed values by path.
 class Node {
  public:
@@ -39,9 +42,12 @@ class Node {
     std::set<std::string> seen;
     for (const auto& kv : node_) {
       const auto key = scalar_text(kv.first, prefix() + "<key>", "a key");
-      if (!keys.count(key))
-        throw core::InvalidParameter(fmt::format("{}{}: unknown key (allowed: {})", prefix(), key,
-                                           fmt::join(keys, ", ")));
+      if (!keys.count(key)) {
+        const std::string near = nearest_key(key, keys);
+        throw core::InvalidParameter(fmt::format("{}{}: unknown key{} (allowed: {})", prefix(), key,
+                                                 near.empty() ? "" : fmt::format(", did you mean `{}`?", near),
+                                                 fmt::join(keys, ", ")));
+      }
       if (!seen.insert(key).second)
         throw core::InvalidParameter(fmt::format("{}{}: duplicate key (each key at most once)", prefix(), key));
     }

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/registry.hpp"
 #include "core/errors.hpp"
@@ -95,7 +96,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
     for (const auto& study : studies())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
   const fs::path dir(out_dir), fig_dir = dir / "figures";
-  fs::create_directories(fig_dir);
+  make_output_dir(fig_dir, "--out");
   json rep = {{"notes",
                "Every bound is computed by the suite from the scenario's parameters (Ipopt roots, "
                "Boost.Interval enclosures); the thesis column is the value printed in the thesis, "
@@ -112,9 +113,9 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
     rep["scenarios"].push_back(study.report_section(path, context, exit_code));
   }
   const std::string md = markdown(rep);
-  std::ofstream(dir / "report.json") << rep.dump(2) << "\n";
-  std::ofstream(dir / "report.md") << md;
-  std::ofstream(dir / "index.html") << html(rep, md);
+  write_text(dir / "report.json", rep.dump(2) + "\n", "--out");
+  write_text(dir / "report.md", md, "--out");
+  write_text(dir / "index.html", html(rep, md), "--out");
   if (progress) std::cerr << "report: wrote " << (dir / "index.html").string() << "\n";
   return exit_code;
 }

@@ -75,12 +75,14 @@ int cmd_verify(const CommandOptions& o) {
   require_work(s, o.max_steps);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("constrained_smc", o.scenario);
-  const nlohmann::json summary = run_campaign(s, campaign);
+  campaign.seed = o.seed.value_or(s.seed);
+  nlohmann::json summary = run_campaign(s, campaign);
+  summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
   if (o.json != "-")
-    std::cout << fmt::format("{} runs: {} passed, {} bound violations, {} assumption violations\n",
-                             summary["runs"].get<int>(), summary["passed"].get<int>(),
+    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n",
+                             campaign.seed, summary["seed_source"].get<std::string>(), summary["runs"].get<int>(), summary["passed"].get<int>(),
                              summary["bound_violations"].get<int>(),
                              summary["assumption_violations"].get<int>());
   return campaign_exit_code(summary);

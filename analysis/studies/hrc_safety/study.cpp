@@ -89,12 +89,14 @@ int cmd_verify(const CommandOptions& o) {
   campaign.identity = scenario_identity("hrc_safety", o.scenario);
   campaign.identity["b_m"] = c.safety.b;
   campaign.identity["allow_unsafe"] = o.allow_unsafe;
-  const nlohmann::json summary = run_safety_campaign(c, b, campaign);
+  campaign.seed = o.seed.value_or(c.seed);
+  nlohmann::json summary = run_safety_campaign(c, b, campaign);
+  summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
   if (o.json != "-") {
-    std::cout << fmt::format("{} runs: {} passed, {} bound violations, {} assumption violations\n",
-                             summary["runs"].get<int>(), summary["passed"].get<int>(),
+    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n",
+                             campaign.seed, summary["seed_source"].get<std::string>(), summary["runs"].get<int>(), summary["passed"].get<int>(),
                              summary["bound_violations"].get<int>(),
                              summary["assumption_violations"].get<int>());
     std::cout << fmt::format("{} runs with a collision, {} above the bound {:.4g} m/s; worst collision speed {:.4g} m/s\n",
