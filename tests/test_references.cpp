@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "core/random.hpp"
+#include "estimators/combined/combined_filter.hpp"
+#include "estimators/common/covariance.hpp"
 #include "estimators/kalman/ekf.hpp"
 #include "estimators/svsf/svsf.hpp"
 
@@ -179,4 +182,57 @@ TEST(Reference, CsmcStepFollowsTheReachingLaws) {
   EXPECT_GT(branches[0], 100);   // tracking, and both constraint branches, were exercised
   EXPECT_GT(branches[1], 100);
   EXPECT_GT(branches[2], 100);
+}
+
+// The combined filter (3.79)-(3.85) step by step: window mean of e e^T (3.53), p* (3.85), its repair
+// (the library's psd_repair, tested on its own against the general form), the combined gain
+// Xi = iota R (P† + R)^-1 + (1 - iota) diag(1 - |e_i| / psi_i) (3.74) by the adjugate, the switching
+// Theta (3.77) and the correction x̂ = y - Theta Xi e (3.81), every product written out.
+TEST(Reference, CombinedFilterStepsByHand) {
+  const SineModel model;
+  estimators::CombinedParams p;
+  p.alpha_bar = 0.3, p.beta_bar = 0.1, p.iota_bar = 0.6, p.eta = 0.5, p.zeta = 0.4, p.psi = {0.9, 0.6}, p.N = 4;
+  const Mat2 R = (Mat2() << 0.08, 0, 0, 0.05).finished();
+  estimators::CombinedFilter ca(model, p, R, R);
+  core::Rng rng = core::make_rng(kSeed, 5);
+  Vec2 x(0.2, -0.1);
+  Mat2 P_dagger = R;
+  std::vector<Vec2> window;
+  ca.reset(x, R);
+  for (int k = 0; k < 60; ++k) {
+    const double u = core::uniform(rng, -1, 1);
+    const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
+    const Vec2 xp = model.predict(x, u);
+    const Vec2 e(y(0) - xp(0), y(1) - xp(1));
+    window.push_back(e);
+    if (static_cast<int>(window.size()) > p.N) window.erase(window.begin());
+    double S[2][2] = {{0, 0}, {0, 0}};
+    for (const auto& v : window)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) S[i][j] += v(i) * v(j) / static_cast<double>(window.size());
+    Mat2 p_star;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        p_star(i, j) = p.alpha_bar * (S[i][j] - R(i, j)) + p.beta_bar * p.zeta * R(i, j) +
+                       (1 - p.alpha_bar - p.beta_bar) * P_dagger(i, j);
+    P_dagger = estimators::psd_repair(p_star, R, p.eta);
+    double M[2][2], Mi[2][2], Xi[2][2];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) M[i][j] = P_dagger(i, j) + R(i, j);
+    const double det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+    Mi[0][0] = M[1][1] / det, Mi[0][1] = -M[0][1] / det, Mi[1][0] = -M[1][0] / det, Mi[1][1] = M[0][0] / det;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        Xi[i][j] = p.iota_bar * (R(i, 0) * Mi[0][j] + R(i, 1) * Mi[1][j]) +
+                   (i == j ? (1 - p.iota_bar) * (1 - std::abs(e(i)) / p.psi[i]) : 0.0);
+    Vec2 next;
+    for (int i = 0; i < 2; ++i) {
+      const double theta = std::abs(e(i)) <= p.psi[i] ? 1.0 : 0.0;
+      next(i) = y(i) - theta * (Xi[i][0] * e(0) + Xi[i][1] * e(1));
+    }
+    x = next;
+    const Vec2& got = ca.step(u, y);
+    ASSERT_NEAR(got(0), x(0), 1e-12) << k;
+    ASSERT_NEAR(got(1), x(1), 1e-12) << k;
+  }
 }
