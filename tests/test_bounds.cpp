@@ -107,3 +107,15 @@ TEST(PsiBound, BracketContainsAGridMaximumAndIsTight) {
   }
   EXPECT_LT(b.upper[0], 10.0);   // Table 5.3's Psi_M = 10 is certified for payloads up to 100 kg
 }
+
+// (5.97): rho = min(mu_r / sqrt2, mu_alpha eta_m); Table 5.3's gains select the second, so a small
+// mu_r is needed to see the first (a mutation of it survived every other test).
+TEST(Theorem14, RhoIsTheSmallerOfItsTwoRates) {
+  auto pr = prop16_joint(kEr1);
+  pr.params.mu_r = 5;
+  const auto r = proofs_check::theorem14(pr);
+  EXPECT_NEAR(r.rho.value, 5 / std::sqrt(2.0), 1e-12);
+  EXPECT_LE(r.rho.lo, 5 / std::sqrt(2.0));
+  EXPECT_GE(r.rho.hi, 5 / std::sqrt(2.0));
+  EXPECT_NEAR(r.tau1.value, (r.sigma_r_M.value - r.sigma_r_domain) / r.rho.value, 1e-9);   // (5.122)
+}
