@@ -91,7 +91,13 @@ TEST(CliBadInput, PsiMBelowCertifiedLowerBound) {
 TEST(CliBadInput, PsiMInsideBracketRunsButIsNotCertified) {
   const Result r = run_bounds(replace(base_scenario(), "Psi_M: 10", "Psi_M: 6.853"), "bracket");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("NOT certified"), std::string::npos) << r.output;
+  // Per joint (issue 16): joint 1's sup |Psi_1| <= 6.856 is not certified below 6.853, joint 2's
+  // sup |Psi_2| <= 3.69 is.
+  EXPECT_NE(r.output.find("sup |Psi_1| in [6.85"), std::string::npos) << r.output;
+  const auto first = r.output.find("NOT certified");
+  ASSERT_NE(first, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("NOT certified", first + 1), std::string::npos) << "joint 2 is certified: " << r.output;
+  EXPECT_LT(first, r.output.find("sup |Psi_2|")) << r.output;
 }
 
 // Safety scenarios (issue 3).

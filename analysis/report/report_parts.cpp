@@ -73,6 +73,22 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
   return start == std::string::npos ? text : text.substr(start);
 }
 
+std::string psi_table(const json& psi) {
+  std::string md = "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M | certified |\n"
+                   "|---|---|---|---|---|\n";
+  std::string uncertified;
+  for (std::size_t j = 0; j < psi.size(); ++j) {
+    const bool ok = psi[j]["assumed"].get<double>() >= psi[j]["upper"].get<double>();
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]),
+                      fmt_num(psi[j]["assumed"]), ok ? "yes" : "NO");
+    if (!ok) uncertified += fmt::format("{}{}", uncertified.empty() ? "" : ", ", j + 1);
+  }
+  md += uncertified.empty() ? "\nPsi_M is certified to bound |Psi_j| for every joint.\n"
+                            : "\n**Psi_M lies inside the bracket for joint " + uncertified +
+                                  ": the theorem's applicability is not certified there.**\n";
+  return md;
+}
+
 std::string fmt_num(const json& v) {
   if (v.is_null()) return "-";
   return fmt::format("{:.6g}", v.get<double>());

@@ -23,6 +23,10 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
 
 std::string fmt_num(const json& v);
 
+// The sup |Psi_j| bracket per joint with whether Psi_M is certified for that joint (Psi_M >= the
+// certified upper end), and one sentence naming the joints where it is not.
+std::string psi_table(const json& psi_bound);
+
 // A table cell: bars (as in |q'|) escaped so that they do not end the cell.
 inline std::string md_cell(const json& text) {
   std::string out;

@@ -137,12 +137,7 @@ std::string robot_markdown(const json& sec) {
                         r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
                         fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
                         fmt_num(r["worst_seen"]));
-    const auto& psi = sec["bounds"]["psi_bound"];
-    md += "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M |\n|---|---|---|---|\n";
-    for (int j = 0; j < 2; ++j)
-      md += fmt::format("| {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]), fmt_num(psi[j]["assumed"]));
-    md += sec["bounds"]["psi_certified"].get<bool>() ? "\nPsi_M is certified to bound |Psi_j|.\n"
-                                                     : "\n**Psi_M lies inside the bracket: the theorem's applicability is not certified.**\n";
+    md += psi_table(sec["bounds"]["psi_bound"]);
     const auto& c = sec["campaign"];
     md += fmt::format("\nCampaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.\n\n",
                       c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["passed"].get<int>(),

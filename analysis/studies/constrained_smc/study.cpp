@@ -27,7 +27,8 @@ void print_psi(const Scenario& s, const ScenarioBounds& b) {
   for (int j = 0; j < 2; ++j)
     std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
                              b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
-                             b.psi_certified ? "" : " (applicability NOT certified)");
+                             // per joint (issue 16)
+                             s.joints[j].Psi_M >= b.psi.upper[j] ? "" : " (applicability NOT certified for this joint)");
 }
 
 int cmd_bounds(const CommandOptions& o) {

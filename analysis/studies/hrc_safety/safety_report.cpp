@@ -211,10 +211,7 @@ std::string safety_markdown(const json& sec) {
                     "branch-and-bound, {} boxes); the thesis's factor d1 + 2 d2 = {} is attained, so it is tight.\n",
                     fmt_num(sb["point_speed_bracket"]["lower"]), fmt_num(sb["point_speed_bracket"]["upper"]),
                     sb["point_speed_bracket"]["boxes"].get<int>(), fmt_num(sb["point_speed_bracket"]["claimed"]));
-  const auto& psi = sec["bounds"]["psi_bound"];
-  md += "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M |\n|---|---|---|---|\n";
-  for (int j = 0; j < 2; ++j)
-    md += fmt::format("| {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]), fmt_num(psi[j]["assumed"]));
+  md += psi_table(sec["bounds"]["psi_bound"]);
   const auto& n = sec["nominal_run"];
   md += "\nNominal run (the scripted path of the scenario):\n\n| event | t [s] |\n|---|---|\n";
   for (const auto& e : n["stop_zone_events"])
