@@ -48,7 +48,7 @@ BENCHMARK(BM_CsmcJointStep);
 static void BM_RobotClosedLoopStep(benchmark::State& state) {   // both joints, (5.152), dynamics, Euler
   const plants::TwoLinkParams p;
   controllers::RobotCsmc ctrl({controllers::CsmcParams{}, controllers::CsmcParams{}},
-                              controllers::QuadraticBound{}, p);
+                              controllers::QuadraticBound{0.6, core::deg2rad(10), core::deg2rad(70)}, p);
   core::Vec2 q(0.4627, -0.8957), qd(0, 0);
   const core::Vec2 w(2.9474, -1.0947);
   const double dt = 1e-4;
@@ -73,6 +73,7 @@ BENCHMARK(BM_SimulateAtoB)->Unit(benchmark::kMillisecond);
 
 static void BM_Theorem14(benchmark::State& state) {   // arg 1: certified roots, 0: Ipopt only
   proofs_check::JointProblem pr;
+  pr.bound = {0.6, core::deg2rad(10), core::deg2rad(70)};   // (5.151), Section 5.1.5
   pr.mu_e = pr.params.eta_m * 1.4142135623730951 / 100;
   pr.initial = {2.4847, 2.4847, 0, 0};
   pr.certify = state.range(0) != 0;

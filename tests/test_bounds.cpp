@@ -15,7 +15,8 @@ using namespace smcv;
 
 namespace {
 proofs_check::JointProblem prop16_joint(double er0) {
-  proofs_check::JointProblem pr;   // Table 5.3 defaults
+  proofs_check::JointProblem pr;   // Table 5.3 controller defaults
+  pr.bound = {0.6, core::deg2rad(10), core::deg2rad(70)};   // (5.151), Section 5.1.5
   pr.mu_e = pr.params.eta_m * std::numbers::sqrt2 / 100;   // Proposition 16
   pr.initial = {er0, er0, 0, 0};
   return pr;

@@ -12,6 +12,7 @@
 #include "controllers/constrained_smc/csmc_laws.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
 #include "core/errors.hpp"
+#include "core/math.hpp"
 
 using namespace smcv;
 using namespace smcv::controllers;
@@ -93,7 +94,7 @@ TEST(Csmc, ConstructorRejectsViolatedHypotheses) {
 }
 
 TEST(Csmc, RobotStepDoesNotAllocate) {
-  RobotCsmc robot({kP, kP}, QuadraticBound{}, plants::TwoLinkParams{});
+  RobotCsmc robot({kP, kP}, QuadraticBound{0.6, core::deg2rad(10), core::deg2rad(70)}, plants::TwoLinkParams{});
   const core::Vec2 q(0.4, -0.9), qd(0.1, -0.2), w(2.9, -1.1);
   Eigen::internal::set_is_malloc_allowed(false);
   const smcv_test::AllocationCounter news;
@@ -111,4 +112,13 @@ TEST(AllocationCounter, SeesAnAllocationInsideALibrary) {
   const smcv_test::AllocationCounter news;
   const std::string s = fmt::format("{:>200}", 1);
   EXPECT_GT(news.count(), 0) << s.size();
+}
+
+// Validation lives in the types (issue 9): a bound or contour graph that breaks its rules is refused
+// by the controller's constructor, and no default is a thesis example that would pass silently.
+TEST(Csmc, RobotControllerRefusesAnInvalidBound) {
+  EXPECT_FALSE(core::all_hold(controllers::check(QuadraticBound{})));
+  EXPECT_THROW(RobotCsmc({kP, kP}, QuadraticBound{}, plants::TwoLinkParams{}), core::InvalidParameter);
+  EXPECT_THROW(RobotCsmc({kP, kP}, QuadraticBound{0.6, 0.5, 0.4}, plants::TwoLinkParams{}), core::InvalidParameter);
+  EXPECT_NO_THROW(RobotCsmc({kP, kP}, QuadraticBound{0, 0.3, 0.3}, plants::TwoLinkParams{}));   // a constant bound
 }

@@ -5,6 +5,10 @@
 
 #include "tests/allocation_counter.hpp"
 
+#include <utility>
+
+#include "core/errors.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -136,4 +140,17 @@ TEST(SafeRobotCsmc, StopsTrackingInsideTheStopZoneWithoutAllocating) {
   EXPECT_TRUE(tau_far.allFinite() && tau_near.allFinite());
   // Holding the pose, the channel now brakes: sigma_r = q' - alpha*0 - 0 = q'.
   EXPECT_DOUBLE_EQ(ctrl.joint(0).state().sigma_r, qd(0));
+}
+
+TEST(SafeRobotCsmc, RefusesAnInvalidContourGraph) {
+  controllers::CsmcParams p;
+  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
+  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
+  EXPECT_FALSE(core::all_hold(controllers::check(controllers::ContourGraph{})));
+  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, controllers::ContourGraph{}, 1.75, plants::TwoLinkParams{}),
+               core::InvalidParameter);
+  controllers::ContourGraph upside_down = kGraph;
+  std::swap(upside_down.l_low, upside_down.l_high);
+  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, upside_down, 1.75, plants::TwoLinkParams{}), core::InvalidParameter);
+  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, kGraph, 0.0, plants::TwoLinkParams{}), core::InvalidParameter);
 }

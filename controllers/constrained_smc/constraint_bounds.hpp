@@ -1,15 +1,19 @@
 #pragma once
 // Bounds l_ci(t) of the velocity constraints and the auxiliary functions eta_ci built on them.
 #include <algorithm>
+#include <vector>
+
+#include "core/records.hpp"
 
 namespace smcv::controllers {
 
 // Quadratic-in-error bound (5.151): l = min(a_c e^2 + b_c, c_c), e = w - q, 0 < b_c <= c_c.
 // A constant bound L is the special case a_c = 0, b_c = c_c = L.
+// No default is a thesis example: a default-constructed bound fails check().
 struct QuadraticBound {
-  double a_c = 0.6;                  // [1/(s rad)]
-  double b_c = 0.17453292519943295;  // 10 deg/s in rad/s
-  double c_c = 1.2217304763960306;   // 70 deg/s in rad/s
+  double a_c = 0;                    // [1/(s rad)], >= 0 (Section 5.1.5 uses 0.6)
+  double b_c = 0;                    // [rad/s], l at e = 0, > 0
+  double c_c = 0;                    // [rad/s], the cap, >= b_c
 
   double phi(double e) const { return a_c * e * e + b_c; }
   double value(double e) const { return std::min(phi(e), c_c); }
@@ -18,6 +22,9 @@ struct QuadraticBound {
   double max_value() const { return c_c; }
   double min_value() const { return b_c; }
 };
+
+// a_c >= 0, 0 < b_c <= c_c, all finite (5.151); each rule with its field name.
+std::vector<core::Hypothesis> check(const QuadraticBound& b);
 
 // eta_ci = l_ci - eps_ci (5.165); its derivative equals that of l_ci.
 inline double eta_from_bound(double l, double eps_c) { return l - eps_c; }

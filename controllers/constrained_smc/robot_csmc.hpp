@@ -16,7 +16,9 @@ class RobotCsmc {
             const plants::TwoLinkParams& nominal, CsmcVariant variant = CsmcVariant::kPractical)
       : joints_{Csmc(joints[0], variant), Csmc(joints[1], variant)},
         bound_(bound),
-        nominal_(nominal) {}
+        nominal_(nominal) {
+    core::require_all(check(bound));   // throws core::InvalidParameter naming the rule
+  }
 
   // Joint torques for the reference w; no allocation, no exceptions.
   core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w) {

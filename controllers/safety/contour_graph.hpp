@@ -2,16 +2,24 @@
 // The circular contour graph (5.198) of the safety concept: the bound l_ci,j of the joint
 // velocities as a function of the obstacle centre p_oc, and its time derivative (5.217)-(5.218).
 #include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/records.hpp"
 
 #include "core/types.hpp"
 
 namespace smcv::controllers {
 
+// No default is a thesis example (Section 5.2.2 uses 30 deg/s, 10 deg/s, 0.15, 2.75 m): a
+// default-constructed graph fails check().
 struct ContourGraph {
-  double l_high = 0.5235987755982988;   // 30 deg/s [rad/s], Section 5.2.2
-  double l_low = 0.17453292519943295;   // 10 deg/s [rad/s]
-  double m = 0.15;                      // slope of phi in |p_oc| [rad/s per m], (5.198)
-  double disk_radius = 2.75;            // d1 + d2 + b, the radius of the safety disk D (5.197)
+  double l_high = 0;        // [rad/s], the cap far from the robot
+  double l_low = 0;         // [rad/s], inside the safety disk, 0 < l_low <= l_high
+  double m = 0;             // slope of phi in |p_oc| [rad/s per m], > 0 (5.198)
+  double disk_radius = 0;   // d1 + d2 + b, the radius of the safety disk D (5.197), > 0
 
   // phi of (5.198).
   double phi(const core::Vec2& p) const { return l_low + m * (p.norm() - disk_radius); }
@@ -25,5 +33,19 @@ struct ContourGraph {
     return r > disk_radius && phi(p) <= l_high ? m * p.dot(p_dot) / r : 0.0;
   }
 };
+
+// 0 < l_low <= l_high, m > 0, disk_radius > 0, all finite (5.197)-(5.198).
+inline std::vector<core::Hypothesis> check(const ContourGraph& g) {
+  const bool finite = std::isfinite(g.l_high) && std::isfinite(g.l_low) && std::isfinite(g.m) &&
+                      std::isfinite(g.disk_radius);
+  return {{"contour graph finite", "(5.198)", finite,
+           fmt::format("l_high = {}, l_low = {}, m = {}, disk_radius = {}, must be finite", g.l_high, g.l_low, g.m,
+                       g.disk_radius)},
+          {"l_low > 0", "(5.198)", g.l_low > 0, fmt::format("l_low = {} rad/s, must be > 0", g.l_low)},
+          {"l_low <= l_high", "(5.198)", g.l_low <= g.l_high,
+           fmt::format("l_high = {} rad/s, must be >= l_low = {} rad/s", g.l_high, g.l_low)},
+          {"m > 0", "(5.198)", g.m > 0, fmt::format("m = {}, must be > 0", g.m)},
+          {"disk_radius > 0", "(5.197)", g.disk_radius > 0, fmt::format("disk_radius = {} m, must be > 0", g.disk_radius)}};
+}
 
 }  // namespace smcv::controllers

@@ -39,7 +39,10 @@ class SafeRobotCsmc {
  public:
   SafeRobotCsmc(const std::array<CsmcParams, 2>& joints, const ContourGraph& graph, double b,
                 const plants::TwoLinkParams& nominal)
-      : joints_{Csmc(joints[0]), Csmc(joints[1])}, graph_(graph), b_(b), nominal_(nominal) {}
+      : joints_{Csmc(joints[0]), Csmc(joints[1])}, graph_(graph), b_(b), nominal_(nominal) {
+    core::require_all(check(graph));   // throws core::InvalidParameter naming the rule
+    if (!(b > 0)) throw core::InvalidParameter("b", b, "must be > 0", "(5.199)");
+  }
 
   // Joint torques for the task's set point w, given the obstacle centre and its velocity (the
   // derivative (5.218) needs it); no allocation, no exceptions.

@@ -74,6 +74,7 @@ JointBounds theorem14(const JointProblem& pr) {
   const QuadraticBound& b = pr.bound;
   JointBounds r;
   r.hypotheses = controllers::check(p);
+  for (const auto& h : controllers::check(b)) r.hypotheses.push_back(h);
   auto add = [&](const char* id, const char* eq, bool holds, std::string detail) {
     r.hypotheses.push_back(Hypothesis{id, eq, holds, std::move(detail)});
   };

@@ -88,10 +88,7 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
     r.hypotheses.push_back(Hypothesis{std::move(id), eq, holds, std::move(detail)});
   };
   const auto& g = pr.graph;
-  add("l_low > 0, l_high > 0, m > 0", "(5.198)", g.l_low > 0 && g.l_high > 0 && g.m > 0,
-      fmt::format("l_low = {}, l_high = {}, m = {}", g.l_low, g.l_high, g.m));
-  add("l_low <= l_high", "(5.198)", g.l_low <= g.l_high,
-      fmt::format("l_low = {} rad/s, l_high = {} rad/s", g.l_low, g.l_high));
+  for (const auto& h : controllers::check(g)) r.hypotheses.push_back(h);   // the type's own rules
   add("b > 0", "(5.197)", pr.b > 0, fmt::format("b = {} m", pr.b));
   add("r_o > 0", "(5.194)", pr.ro > 0, fmt::format("r_o = {} m", pr.ro));
   add("v_oc,M >= 0", "(5.196)", pr.v_max >= 0, fmt::format("v_oc,M = {} m/s", pr.v_max));
