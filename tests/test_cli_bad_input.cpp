@@ -346,3 +346,18 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
   EXPECT_EQ(sub.code, 2) << sub.output;
   EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, report"), std::string::npos) << sub.output;
 }
+
+// Issue 16: --budget 0 is not silently the full budget; a small budget warns and names the
+// scenario's own counts.
+TEST(CliBadInput, TuneBudgetZeroIsRejectedAndASmallOneWarns) {
+  std::string small = replace(base_scenario("cstr_filters.yaml"), "models: 5", "models: 1");
+  small = replace(small, "realizations: 100", "realizations: 2");
+  small = replace(small, "span_min: 60", "span_min: 2");
+  const Result zero = run_cli("tune", small, "budget_zero", "--budget 0 --quiet");
+  EXPECT_EQ(zero.code, 2) << zero.output;
+  EXPECT_NE(zero.output.find("--budget = 0"), std::string::npos) << zero.output;
+  const Result tiny = run_cli("tune", small, "budget_tiny", "--budget 3 --quiet");
+  EXPECT_EQ(tiny.code, 0) << tiny.output;
+  EXPECT_NE(tiny.output.find("far from converged (the scenario's own counts: EKF 3700, SVSF 4400, RF 1500, CA 9600)"),
+            std::string::npos) << tiny.output;
+}

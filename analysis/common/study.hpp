@@ -31,7 +31,7 @@ struct CommandOptions {
   bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
   CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
   std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
-  int budget = 0;                       // tune --budget (0: the scenario's)
+  std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets
   int threads = 2;                      // tune --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt
   bool progress = true;                 // not --quiet

@@ -16,6 +16,10 @@ namespace smcv::analysis {
 
 namespace {
 
+// Below this many evaluations per filter and model ISRES (population 20 (n + 1), n <= 7) has run only a
+// few generations: the result is a smoke test, not a tuning.
+constexpr int kConvergedBudget = 1000;
+
 // One filter run: the training span or a test step, in samples of Ts = 0.1 s (the model runs in minutes).
 void require_work(const CstrStudy& st, long long max_steps) {
   require_steps(fmt::format("training.span_min = {} / test.span_min = {} at Ts = 0.1 s", st.training_span_min,
@@ -24,15 +28,24 @@ void require_work(const CstrStudy& st, long long max_steps) {
 }
 
 int cmd_tune(const CommandOptions& o) {
-  if (o.budget < 0)
-    throw core::InvalidParameter("--budget", o.budget, "must be >= 1 (0: the scenario's budgets)", "(3.96)");
+  if (o.budget && *o.budget < 1)
+    throw core::InvalidParameter("--budget", *o.budget, "must be >= 1 (leave it out for the scenario's budgets)",
+                                 "(3.96)");
   if (o.threads < 1) throw core::InvalidParameter("--threads", o.threads, "must be >= 1", "training");
   if (o.noise_reading != "stated" && o.noise_reading != "alt")
     throw core::InvalidParameter(fmt::format("--noise-reading '{}': must be stated or alt", o.noise_reading));
   const auto loaded = load_cstr_study(o.scenario);
   require_work(loaded, o.max_steps);
   const auto study = o.noise_reading == "alt" ? with_alt_reading(loaded) : loaded;
-  const auto r = run_study(study, o.budget, o.threads, o.progress);
+  const std::string own = fmt::format("EKF {}, SVSF {}, RF {}, CA {}", study.budget.at("EKF"), study.budget.at("SVSF"),
+                                      study.budget.at("RF"), study.budget.at("CA"));
+  if (!o.budget) {
+    if (o.progress) std::cerr << "tune: the scenario's budgets per training model: " << own << "\n";
+  } else if (*o.budget < kConvergedBudget) {
+    std::cerr << fmt::format("tune: warning: --budget {} is below {} evaluations: the tuning is far from converged "
+                             "(the scenario's own counts: {})\n", *o.budget, kConvergedBudget, own);
+  }
+  const auto r = run_study(study, o.budget.value_or(0), o.threads, o.progress);
   const auto j = study_json(study, r);
   if (!o.json.empty()) write_json(j, o.json);
   int code = 0;
