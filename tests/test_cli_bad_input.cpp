@@ -24,17 +24,21 @@ struct Result {
   std::string output;
 };
 
-Result run_cli(const std::string& command, const std::string& yaml, const std::string& name,
-               const std::string& args = "") {
-  const std::string path = std::string(::testing::TempDir()) + name + ".yaml";
-  std::ofstream(path) << yaml;
-  const std::string cmd = std::string(SMCV_BINARY) + " " + command + " " + path + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
+// The program's output (stderr included) and exit code for a command line of the suite's binary.
+Result run_command(const std::string& args) {
+  FILE* pipe = popen((std::string(SMCV_BINARY) + " " + args + " 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
   while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
   const int status = pclose(pipe);
   return {WEXITSTATUS(status), out};
+}
+
+Result run_cli(const std::string& command, const std::string& yaml, const std::string& name,
+               const std::string& args = "") {
+  const std::string path = std::string(::testing::TempDir()) + name + ".yaml";
+  std::ofstream(path) << yaml;
+  return run_command(command + " " + path + " " + args);
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -233,17 +237,12 @@ TEST(CliBadInput, CommandLineErrorsExitTwo) {
   EXPECT_EQ(two.code, 2) << two.output;   // one positional too many
 }
 TEST(CliBadInput, VersionAndDirectoryAsScenario) {
-  FILE* pipe = popen((std::string(SMCV_BINARY) + " --version").c_str(), "r");
-  std::array<char, 256> buf{};
-  std::string out;
-  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0);
-  EXPECT_NE(out.find("smcverify 0."), std::string::npos) << out;
-  pipe = popen((std::string(SMCV_BINARY) + " bounds " + SMCV_SOURCE_DIR + "/scenarios 2>&1").c_str(), "r");
-  out.clear();
-  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
-  EXPECT_NE(out.find("not a regular file"), std::string::npos) << out;
+  const Result version = run_command("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.output.find("smcverify 0."), std::string::npos) << version.output;
+  const Result dir = run_command(std::string("bounds ") + SMCV_SOURCE_DIR + "/scenarios");
+  EXPECT_EQ(dir.code, 2) << dir.output;
+  EXPECT_NE(dir.output.find("not a regular file"), std::string::npos) << dir.output;
 }
 
 // One exit-code contract: a run whose assumptions were violated verifies nothing (exit 2), with or

@@ -31,6 +31,18 @@ int run_exit_code(bool assumptions_hold, bool passed) {
   return passed ? 0 : 1;
 }
 
+int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed) {
+  summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
+  if (!o.json.empty()) write_json(summary, o.json);
+  if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
+  if (o.json != "-")
+    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n", seed,
+                             summary["seed_source"].get<std::string>(), summary["runs"].get<int>(),
+                             summary["passed"].get<int>(), summary["bound_violations"].get<int>(),
+                             summary["assumption_violations"].get<int>());
+  return campaign_exit_code(summary);
+}
+
 int campaign_exit_code(const nlohmann::json& summary) {
   const int violations = summary.at("bound_violations").get<int>();
   const int not_applicable = summary.at("assumption_violations").get<int>();

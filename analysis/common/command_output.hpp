@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/study.hpp"
 #include "core/records.hpp"
 
 namespace smcv::analysis {
@@ -19,6 +20,10 @@ void require_hypotheses(const std::vector<core::Hypothesis>& hs);
 // The exit-code contract (README, "Exit codes") for one run: 0 every bound held, 1 a bound was exceeded,
 // 2 the run's assumptions were violated (it verifies nothing, whatever its margins say).
 int run_exit_code(bool assumptions_hold, bool passed);
+
+// What verify does with a campaign summary: records where the seed came from, writes the JSON
+// (--json, DIR/summary.json), prints the count line, and returns campaign_exit_code.
+int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed);
 
 // The same for a campaign summary, the largest code of its runs: 2 if any run's assumptions were
 // violated, else 1 if a bound was exceeded in an applicable run, else 0. Says why on stderr.

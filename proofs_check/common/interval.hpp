@@ -12,6 +12,15 @@ namespace smcv::proofs_check {
 
 namespace bi = boost::numeric::interval_lib;
 
+inline double down(double x, int ulps = 4) {
+  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
+  return x;
+}
+inline double up(double x, int ulps = 4) {
+  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, std::numeric_limits<double>::infinity());
+  return x;
+}
+
 // The rounding policy of every enclosure: directed rounding without changing the FPU rounding mode.
 // Boost's own policies (rounded_arith_std) switch the mode with fesetround, and GCC moves and merges
 // floating-point operations across that call even with -frounding-math (GCC bug 34678): at -O3 the
@@ -26,8 +35,8 @@ struct OutwardRounding {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   static constexpr double kTiny = 0x1p-960;   // below this, widen unconditionally
 
-  static double pred(double x) { return std::nextafter(x, -kInf); }
-  static double succ(double x) { return std::nextafter(x, kInf); }
+  static double pred(double x) { return down(x, 1); }
+  static double succ(double x) { return up(x, 1); }
   // `r` rounds the exact value v; `error_sign` is the sign of v - r (0: exact).
   static double lower(double r, double error_sign) {
     if (std::isnan(r) || r == -kInf) return r;
@@ -65,11 +74,9 @@ struct OutwardRounding {
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
 
-  static double down4(double x) { for (int i = 0; i < 4; ++i) x = pred(x); return x; }
-  static double up4(double x) { for (int i = 0; i < 4; ++i) x = succ(x); return x; }
 #define SMCV_OUTWARD_FUNCTION(f)                                    \
-  double f##_down(double x) { return down4(std::f(x)); }            \
-  double f##_up(double x) { return up4(std::f(x)); }
+  double f##_down(double x) { return down(std::f(x)); }             \
+  double f##_up(double x) { return up(std::f(x)); }
   SMCV_OUTWARD_FUNCTION(exp)
   SMCV_OUTWARD_FUNCTION(log)
   SMCV_OUTWARD_FUNCTION(sin)
@@ -89,14 +96,6 @@ struct OutwardRounding {
 
 using Interval = boost::numeric::interval<double, bi::policies<OutwardRounding, bi::checking_base<double>>>;
 
-inline double down(double x, int ulps = 4) {
-  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
-  return x;
-}
-inline double up(double x, int ulps = 4) {
-  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, std::numeric_limits<double>::infinity());
-  return x;
-}
 inline Interval widen(const Interval& x) { return Interval(down(x.lower()), up(x.upper())); }
 
 // x^p for x >= 0 (monotone in x for fixed p).

@@ -43,6 +43,15 @@ ScenarioBounds compute_bounds(const Scenario& s) {
   return out;
 }
 
+std::string psi_lines(const Scenario& s, const proofs_check::PsiBracket& psi) {
+  std::string out;
+  for (int j = 0; j < 2; ++j)
+    out += fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1, psi.lower[j], psi.upper[j],
+                       s.joints[j].Psi_M,
+                       s.joints[j].Psi_M >= psi.upper[j] ? "" : " (applicability NOT certified for this joint)");
+  return out;
+}
+
 PsiCheck psi_check(const Scenario& s, double qdot_max) {
   PsiCheck out;
   for (int j = 0; j < 2; ++j) {

@@ -38,4 +38,8 @@ struct PsiCheck {
 };
 PsiCheck psi_check(const Scenario& s, double qdot_max);
 
+// One text line per joint: the bracket of sup |Psi_j|, the assumed Psi_M, and "NOT certified" for a
+// joint whose certified upper end exceeds its Psi_M (the robot and safety studies print it).
+std::string psi_lines(const Scenario& s, const proofs_check::PsiBracket& psi);
+
 }  // namespace smcv::analysis

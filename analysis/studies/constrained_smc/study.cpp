@@ -23,14 +23,6 @@ Scenario load(const CommandOptions& o) {
   return s;
 }
 
-void print_psi(const Scenario& s, const ScenarioBounds& b) {
-  for (int j = 0; j < 2; ++j)
-    std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
-                             b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
-                             // per joint (issue 16)
-                             s.joints[j].Psi_M >= b.psi.upper[j] ? "" : " (applicability NOT certified for this joint)");
-}
-
 int cmd_bounds(const CommandOptions& o) {
   const auto s = load(o);
   const auto b = compute_bounds(s);
@@ -46,7 +38,7 @@ int cmd_bounds(const CommandOptions& o) {
           seg.from, seg.to, j + 1, r.sigma_r_M.value, r.er_M.value, r.er_M_star.value,
           r.tau1.value, r.tau2.value, r.tf.value, r.ydot_bound.value);
     }
-  print_psi(s, b);
+  std::cout << psi_lines(s, b.psi);
   return 0;
 }
 
@@ -78,15 +70,7 @@ int cmd_verify(const CommandOptions& o) {
   campaign.identity = scenario_identity("constrained_smc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
   nlohmann::json summary = run_campaign(s, campaign);
-  summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
-  if (!o.json.empty()) write_json(summary, o.json);
-  if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
-  if (o.json != "-")
-    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n",
-                             campaign.seed, summary["seed_source"].get<std::string>(), summary["runs"].get<int>(), summary["passed"].get<int>(),
-                             summary["bound_violations"].get<int>(),
-                             summary["assumption_violations"].get<int>());
-  return campaign_exit_code(summary);
+  return finish_campaign(summary, o, campaign.seed);
 }
 
 }  // namespace

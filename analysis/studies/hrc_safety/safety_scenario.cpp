@@ -118,7 +118,7 @@ double safety_steps_per_run(const SafetyScenario& s) { return std::ceil(s.safety
 
 SafetyScenario campaign_view(const SafetyScenario& s) {
   SafetyScenario c = s;
-  c.q_halfwidth.array() += s.q0_perturb;
+  static_cast<Scenario&>(c) = campaign_view(static_cast<const Scenario&>(s));   // the robot task's view
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_json.hpp"
 #include "analysis/studies/hrc_safety/safety_report.hpp"
@@ -55,11 +56,7 @@ int cmd_bounds(const CommandOptions& o) {
       "er_M {:.6g} deg (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
       t.qdot_M.value * deg, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
       s.safety.b, t.er_M.value * deg, t.v_max_admissible, t.v_max_binding);
-  for (int j = 0; j < 2; ++j)
-    std::cout << fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1,
-                             b.psi.lower[j], b.psi.upper[j], s.joints[j].Psi_M,
-                             // per joint (issue 16)
-                             s.joints[j].Psi_M >= b.psi.upper[j] ? "" : " (applicability NOT certified for this joint)");
+  std::cout << psi_lines(s, b.psi);
   return 0;
 }
 
@@ -92,21 +89,14 @@ int cmd_verify(const CommandOptions& o) {
   campaign.identity["allow_unsafe"] = o.allow_unsafe;
   campaign.seed = o.seed.value_or(c.seed);
   nlohmann::json summary = run_safety_campaign(c, b, campaign);
-  summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
-  if (!o.json.empty()) write_json(summary, o.json);
-  if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
-  if (o.json != "-") {
-    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n",
-                             campaign.seed, summary["seed_source"].get<std::string>(), summary["runs"].get<int>(), summary["passed"].get<int>(),
-                             summary["bound_violations"].get<int>(),
-                             summary["assumption_violations"].get<int>());
+  const int code = finish_campaign(summary, o, campaign.seed);
+  if (o.json != "-")
     std::cout << fmt::format("{} runs with a collision, {} above the bound {:.4g} m/s; worst collision speed {:.4g} m/s\n",
                              summary["collisions"].get<int>(), summary["collisions_above_bound"].get<int>(),
                              summary["v_collision_bound_m_s"].get<double>(),
                              summary["worst_collision_speed_m_s"].get<double>());
-  }
-  // A collision above (5.229) in an applicable run is also a violated verdict; counted here as well.
-  const int code = campaign_exit_code(summary);
+  // The contact verdict (5.229) allows its one-step tolerance; a collision above the bound itself
+  // fails the campaign too (as before the exit-code contract).
   return code == 0 && summary["collisions_above_bound"].get<int>() > 0 ? 1 : code;
 }
 
