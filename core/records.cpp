@@ -18,6 +18,7 @@ bool all_hold(const std::vector<Hypothesis>& hypotheses) {
 const char* to_string(Outcome outcome) {
   switch (outcome) {
     case Outcome::kHolds: return "holds";
+    case Outcome::kHoldsWithinTolerance: return "holds within tolerance";
     case Outcome::kViolated: return "violated";
     case Outcome::kAssumptionViolated: return "assumption violated";
     case Outcome::kNotApplicable: return "not applicable";

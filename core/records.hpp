@@ -27,8 +27,9 @@ struct Certified {
 };
 
 // Outcome of a property check on a trace. `margin` >= 0 means the property held with that much
-// room (bound minus worst value); `tolerance` is the discretization allowance derived from dt.
-enum class Outcome { kHolds, kViolated, kAssumptionViolated, kNotApplicable };
+// room (bound minus worst value): it holds; a margin in [-tolerance, 0) holds within the
+// discretization tolerance, derived from dt and the bounds before the run; below that it is violated.
+enum class Outcome { kHolds, kHoldsWithinTolerance, kViolated, kAssumptionViolated, kNotApplicable };
 
 struct Verdict {
   std::string property;
@@ -37,6 +38,10 @@ struct Verdict {
   double tolerance = 0;
   double time_of_worst = 0;
   std::string detail;
+  std::string unit;              // of margin and tolerance
+  std::string tolerance_rule;    // the formula the tolerance comes from
+  double tolerance_scale = 0;    // the smallest value of the bound the tolerance is compared with
+  bool meaningful = true;        // tolerance <= kMeaningfulFraction tolerance_scale (monitor.hpp)
 };
 
 const char* to_string(Outcome outcome);

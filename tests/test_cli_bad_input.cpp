@@ -292,6 +292,26 @@ TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
                   {"training.span_min", "sampling steps"}, "tune");
 }
 
+// At dt = 1 ms the a priori tolerances of the sigma_r and |q'| checks exceed their bounds: refused
+// (exit 2, naming dt and the checks) unless --accept-coarse-dt, then marked in every verdict line.
+TEST(CliBadInput, ChecksThatAreNotMeaningfulAtThisDtAreRefusedUnlessAccepted) {
+  const std::string coarse = replace(base_scenario(), "dt_s: 1.0e-4", "dt_s: 1.0e-3");
+  for (const char* command : {"simulate", "verify"}) {
+    const Result r = run_cli(command, coarse, std::string("coarse_") + command, command == std::string("verify") ? "--runs 1 --quiet" : "");
+    EXPECT_EQ(r.code, 2) << r.output;
+    for (const char* w : {"simulation.dt_s = 0.001 s", "--accept-coarse-dt", "sigma_r domain (5.95): tolerance 0.1229 rad/s",
+                          "|q'| bound (5.127): tolerance 0.1042 rad/s", "x the bound 0.02966 rad/s"})
+      EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
+  }
+  const Result accepted = run_cli("simulate", coarse, "coarse_accepted", "--accept-coarse-dt");
+  EXPECT_NE(accepted.code, 2) << accepted.output;
+  EXPECT_NE(accepted.output.find("NOT meaningful at this dt"), std::string::npos) << accepted.output;
+  // At the thesis's dt every check is meaningful and nothing is printed about it.
+  const Result fine = run_cli("simulate", base_scenario(), "fine_dt");
+  EXPECT_EQ(fine.code, 0) << fine.output;
+  EXPECT_EQ(fine.output.find("meaningful"), std::string::npos) << fine.output;
+}
+
 // The example of issue 9: Proposition 17's scenario resumed into Proposition 16's campaign directory.
 TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
   const std::string dir = std::string(::testing::TempDir()) + "smcv_cli_resume";

@@ -2,7 +2,8 @@
 // Section 5.1.2, with random admissible Psi(t), Gamma(t) (smooth, and adversarial bang-bang at the
 // bounds), random parameters satisfying every hypothesis, random initial states in the domain of
 // Corollary 15 (5.146), and the error-dependent bound (5.151) with random a_c, b_c, c_c.
-// Discrete-time tolerances: one sampling interval of the largest rate seen (DESIGN.md).
+// Discrete-time tolerances: dt times the a priori rate bounds of sampling_tolerance.hpp, fixed before
+// the run; the largest one-step change seen in the run is kept only to show what it would let through.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "core/random.hpp"
 #include "plants/siso_rd2.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
+#include "proofs_check/constrained_smc/sampling_tolerance.hpp"
 
 using namespace smcv;
 
@@ -22,12 +24,29 @@ namespace {
 
 constexpr unsigned long long kSeed = 20261213;
 
-enum class Broken { kNone, kNoConstraintBranch, kWideBoundaryLayer, kWeakReaching };
+// kChattering adds +-chatter_gain to the output, alternating every step: a controller that
+// chatters harder than the law.
+enum class Broken { kNone, kNoConstraintBranch, kWideBoundaryLayer, kWeakReaching, kChattering };
 
 struct Margins {
   double constraint = 1e300, sigma_domain = 1e300, er_domain = 1e300, rate = 1e300;
-  double tol_constraint = 0, tol_sigma = 0, tol_er = 0;
+  double tol_constraint = 0, tol_sigma = 0, tol_rate = 0, tol_er = 0;
+  double measured_tol_sigma = 0;   // the former rule: the largest one-step change of |sigma_r| seen
 };
+
+// The a priori tolerances of robot_bounds.cpp's joint_tolerances() for this SISO loop.
+void set_tolerances(Margins& m, const controllers::CsmcParams& p, const controllers::QuadraticBound& b,
+                    const proofs_check::JointBounds& jb, double dt) {
+  using namespace proofs_check;
+  const Regime band = domain_regime(p, b, jb.eta_dot_sup.hi, jb.sigma_r_domain);
+  Regime outside = band;
+  outside.outside_layer = true;
+  const LawRates on_band = law_rates(p, band), reaching = law_rates(p, outside);
+  m.tol_constraint = dt * (jb.eta_dot_sup.hi + on_band.ydd_M);
+  m.tol_sigma = dt * on_band.sigma_r_dot_M;
+  m.tol_rate = dt * (jb.rho.hi + reaching.sigma_r_dot_M);
+  m.tol_er = dt * jb.ydot_bound.hi;
+}
 
 struct Case {
   proofs_check::JointProblem problem;
@@ -84,8 +103,10 @@ Margins run(const Case& c, const proofs_check::JointBounds& jb, Broken broken) {
   double y = -c.e0, yd = c.yd0, t = 0;   // w = 0
   const double horizon = jb.tf.hi + 1.0;
   Margins m;
-  double max_ydd = 0, max_dsigma = 0, max_yd = 0, prev_sigma = std::nan("");
-  while (t < horizon) {
+  set_tolerances(m, c.problem.params, b, jb, c.dt);
+  const double chatter_gain = 20 * controllers::reaching_constant(cp, cp.mu_c);
+  double max_dsigma = 0, prev_sigma = std::nan("");
+  for (long step = 0; t < horizon; ++step) {
     const double e = -y;
     const double l = b.value(e), eta = l - c.problem.params.eps_c, eta_dot = b.rate(e, yd);
     double u = ctrl.step({e, yd, {eta, eta}, {eta_dot, eta_dot}});
@@ -93,6 +114,7 @@ Margins run(const Case& c, const proofs_check::JointBounds& jb, Broken broken) {
       const double g = controllers::terminal_gain(cp, e);
       u = controllers::reaching_r(cp, core::sat(ctrl.state().sigma_r / cp.eps_r), ctrl.state().sigma_r, yd, g);
     }
+    if (broken == Broken::kChattering) u += step % 2 == 0 ? chatter_gain : -chatter_gain;
     const double sigma = std::abs(ctrl.state().sigma_r);
     m.constraint = std::min(m.constraint, l - std::abs(yd));
     if (t >= jb.tau1.hi) m.sigma_domain = std::min(m.sigma_domain, jb.sigma_r_domain - sigma);
@@ -101,20 +123,17 @@ Margins run(const Case& c, const proofs_check::JointBounds& jb, Broken broken) {
     if (!std::isnan(prev_sigma)) max_dsigma = std::max(max_dsigma, std::abs(sigma - prev_sigma));
     prev_sigma = sigma;
     const double ydd = c.plant.acceleration(t, y, yd, u);
-    max_ydd = std::max(max_ydd, std::abs(ydd));
-    max_yd = std::max(max_yd, std::abs(yd));
     y += c.dt * yd;
     yd += c.dt * ydd;
     t += c.dt;
   }
-  m.tol_constraint = c.dt * (max_ydd + jb.eta_dot_sup.hi);
-  m.tol_sigma = max_dsigma;
-  m.tol_er = c.dt * max_yd;
+  m.measured_tol_sigma = max_dsigma;
   return m;
 }
 
 struct Tally {
   int runs = 0, constraint = 0, sigma = 0, er = 0, rate = 0;
+  int sigma_measured = 0;   // sigma domain violations under the former measured tolerance
 };
 
 Tally campaign(Broken broken, int runs) {
@@ -129,16 +148,19 @@ Tally campaign(Broken broken, int runs) {
     ++tally.runs;
     tally.constraint += m.constraint < -m.tol_constraint;
     tally.sigma += m.sigma_domain < -m.tol_sigma;
+    tally.sigma_measured += m.sigma_domain < -m.measured_tol_sigma;
     tally.er += m.er_domain < -m.tol_er;
-    tally.rate += m.rate < -m.tol_sigma;
+    tally.rate += m.rate < -m.tol_rate;
     if (broken == Broken::kNone && (m.constraint < -m.tol_constraint || m.sigma_domain < -m.tol_sigma ||
-                                    m.er_domain < -m.tol_er || m.rate < -m.tol_sigma))
+                                    m.er_domain < -m.tol_er || m.rate < -m.tol_rate))
       ADD_FAILURE() << "seed " << kSeed << " run " << i << ": constraint " << m.constraint << " (tol "
-                    << m.tol_constraint << "), sigma " << m.sigma_domain << ", er " << m.er_domain
-                    << " (tol " << m.tol_er << "), rate " << m.rate << " (tol " << m.tol_sigma << ")";
+                    << m.tol_constraint << "), sigma " << m.sigma_domain << " (tol " << m.tol_sigma
+                    << "), er " << m.er_domain << " (tol " << m.tol_er << "), rate " << m.rate << " (tol "
+                    << m.tol_rate << ")";
   }
-  std::printf("seed %llu: %d runs, violations: constraint %d, sigma domain %d, er domain %d, rate %d\n",
-              kSeed, tally.runs, tally.constraint, tally.sigma, tally.er, tally.rate);
+  std::printf("seed %llu: %d runs, violations: constraint %d, sigma domain %d (%d under the measured "
+              "tolerance), er domain %d, rate %d\n",
+              kSeed, tally.runs, tally.constraint, tally.sigma, tally.sigma_measured, tally.er, tally.rate);
   return tally;
 }
 
@@ -162,4 +184,13 @@ TEST(SisoProperty, SigmaAndErrorChecksCatchAWiderBoundaryLayerThanAssumed) {
 
 TEST(SisoProperty, RateCheckCatchesUndersizedReachingGains) {
   EXPECT_GT(campaign(Broken::kWeakReaching, 40).rate, 0);
+}
+
+// Tolerances fixed before the run: a controller chattering harder than the law leaves the sigma_r
+// domain by more than the a priori tolerance; the former rule (the largest one-step change of this
+// same run) grew with the chattering and let every such run pass.
+TEST(SisoProperty, SigmaCheckCatchesAChatteringControllerThatTheMeasuredToleranceLetThrough) {
+  const Tally t = campaign(Broken::kChattering, 40);
+  EXPECT_GT(t.sigma, 0);
+  EXPECT_EQ(t.sigma_measured, 0);
 }

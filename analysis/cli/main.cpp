@@ -73,7 +73,11 @@ int main(int argc, char** argv) {
   verify->add_option("--b-m", o.b_m, b_help);
 
   const char* steps_help = "largest number of sampling steps one simulated run may take";
-  for (auto* sub : {simulate, verify}) sub->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+  for (auto* sub : {simulate, verify}) {
+    sub->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+    sub->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
+                  "run although a check's discretization tolerance exceeds the bound it checks at this dt");
+  }
 
   auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
   tune->add_option("scenario", o.scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/monitor.hpp"
 #include "analysis/common/output_files.hpp"
+#include "core/errors.hpp"
 
 namespace smcv::analysis {
 
@@ -21,6 +23,25 @@ void require_hypotheses(const std::vector<core::Hypothesis>& hs) {
   for (const auto& h : hs)
     if (!h.holds) std::cerr << fmt::format("hypothesis violated: {} {}: {}\n", h.id, h.equation, h.detail);
   core::require_all(hs);
+}
+
+void require_meaningful(const std::vector<std::string>& coarse, double dt, bool accepted) {
+  for (const auto& line : coarse) std::cerr << "not meaningful at this dt: " << line << "\n";
+  if (coarse.empty() || accepted) return;
+  throw core::InvalidParameter(fmt::format(
+      "simulation.dt_s = {} s: {} check(s) have a discretization tolerance above {} x the bound they "
+      "check (listed above), so they cannot tell a held bound from a violated one; lower dt_s or pass "
+      "--accept-coarse-dt",
+      dt, coarse.size(), kMeaningfulFraction));
+}
+
+std::string verdict_line(const core::Verdict& v, int width) {
+  std::string outcome = core::to_string(v.outcome);
+  if (v.outcome == core::Outcome::kHoldsWithinTolerance)
+    outcome = fmt::format("{} {:.3g} {}", outcome, v.tolerance, v.unit);
+  return fmt::format("{:<{}} {:<36} margin {:.4g} {} (tolerance {:.3g} {} = {}{})\n", v.property, width, outcome,
+                     v.margin, v.unit, v.tolerance, v.unit, v.tolerance_rule,
+                     v.meaningful ? "" : ", NOT meaningful at this dt");
 }
 
 int run_exit_code(bool assumptions_hold, bool passed) {

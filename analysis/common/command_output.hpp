@@ -17,6 +17,15 @@ void write_json(const nlohmann::json& j, const std::string& target);
 // Prints every violated hypothesis to stderr, then throws core::InvalidParameter if any is violated.
 void require_hypotheses(const std::vector<core::Hypothesis>& hs);
 
+// Prints every tolerance that is not meaningful at simulation.dt_s (robot_bounds.hpp's
+// coarse_tolerances()); unless `accepted` (--accept-coarse-dt) throws core::InvalidParameter (exit 2)
+// naming dt and the rule.
+void require_meaningful(const std::vector<std::string>& coarse, double dt, bool accepted);
+
+// One text line of a verdict: property, outcome ("holds within tolerance 0.0166 rad/s"), the margin
+// and the tolerance with their unit.
+std::string verdict_line(const core::Verdict& v, int width);
+
 // The exit-code contract (README, "Exit codes") for one run: 0 every bound held, 1 a bound was exceeded,
 // 2 the run's assumptions were violated (it verifies nothing, whatever its margins say).
 int run_exit_code(bool assumptions_hold, bool passed);

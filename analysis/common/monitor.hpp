@@ -9,31 +9,43 @@
 
 namespace smcv::analysis {
 
+// A tolerance above this fraction of the bound it is compared with makes the check not meaningful at
+// this dt (a value up to twice the bound would pass): the commands refuse to run it unless
+// --accept-coarse-dt is given.
+inline constexpr double kMeaningfulFraction = 1.0;
+
+// The discretization tolerance of one property: what one sampling interval can change in it, from
+// dt and the bounds before the run (never from the run), the rule it comes from, and the smallest
+// value of the bound it is compared with.
+struct Tolerance {
+  double value = 0;
+  double scale = 0;
+  const char* rule = "";
+  bool meaningful() const { return value <= kMeaningfulFraction * scale; }
+};
+
 struct Worst {
   double margin = std::numeric_limits<double>::infinity();
   double time = 0;
-  double tolerance = 0;      // one tolerance for the run, or the one at the worst margin
+  Tolerance tolerance;       // the one at the worst margin
   bool seen = false;
-  bool per_step = false;     // tolerances given with each value
+  bool meaningful = true;    // every tolerance used was meaningful
   double slack = std::numeric_limits<double>::infinity();   // min of margin + its tolerance
-  void update(double m, double t) {
+  void update(double m, double t, const Tolerance& tol) {
     seen = true;
-    if (m < margin) margin = m, time = t;
-  }
-  // With the tolerance of this step (what this sampling interval can change).
-  void update(double m, double t, double tol) {
-    seen = per_step = true;
     if (m < margin) margin = m, time = t, tolerance = tol;
-    slack = std::min(slack, m + tol);
+    slack = std::min(slack, m + tol.value);
+    meaningful &= tol.meaningful();
   }
-  bool holds() const { return per_step ? slack >= 0 : margin >= -tolerance; }
 };
 
 // Not reached: not applicable. Assumptions violated: the run says so (the margin still shows
-// what happened) instead of passing or failing. Otherwise holds / violated against the tolerance.
-inline core::Verdict verdict(const char* name, const Worst& w, bool assumptions_hold,
+// what happened) instead of passing or failing. Otherwise holds (margin >= 0), holds within the
+// tolerance (margin + tolerance >= 0 at every step), or violated.
+inline core::Verdict verdict(const char* name, const char* unit, const Worst& w, bool assumptions_hold,
                              const std::string& assumption_detail) {
-  core::Verdict v{name, core::Outcome::kNotApplicable, w.margin, w.tolerance, w.time, ""};
+  core::Verdict v{name, core::Outcome::kNotApplicable, w.margin, w.tolerance.value, w.time, "", unit,
+                  w.tolerance.rule, w.tolerance.scale, w.meaningful};
   if (!w.seen) {
     v.margin = 0;
     v.detail = "not reached in the simulated horizon";
@@ -41,7 +53,9 @@ inline core::Verdict verdict(const char* name, const Worst& w, bool assumptions_
     v.outcome = core::Outcome::kAssumptionViolated;
     v.detail = assumption_detail;
   } else {
-    v.outcome = w.holds() ? core::Outcome::kHolds : core::Outcome::kViolated;
+    v.outcome = w.margin >= 0   ? core::Outcome::kHolds
+                : w.slack >= 0 ? core::Outcome::kHoldsWithinTolerance
+                               : core::Outcome::kViolated;
   }
   return v;
 }

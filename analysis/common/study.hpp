@@ -29,6 +29,7 @@ struct CommandOptions {
   std::string csv;                      // simulate --csv FILE
   std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
   bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
+  bool accept_coarse_dt = false;        // --accept-coarse-dt: run checks whose tolerance exceeds the bound
   CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
   std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
   std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets

@@ -26,7 +26,7 @@ namespace {
 nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : r.verdicts)
-    v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)},
+    v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)}, {"unit", x.unit},
                  {"margin", x.margin}, {"tolerance", x.tolerance}});
   nlohmann::json reached = nlohmann::json::array();
   for (const auto& s : r.segments) reached.push_back(s.reached_at_s - s.start_s);

@@ -1,8 +1,11 @@
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
+
+#include "proofs_check/constrained_smc/sampling_tolerance.hpp"
 
 namespace smcv::analysis {
 
@@ -11,7 +14,7 @@ ScenarioBounds compute_bounds(const Scenario& s) {
   // Initial box of the first move, in (q, q').
   core::Vec2 q_center = s.waypoints[0].q, q_half = s.q_halfwidth, v_half = s.qdot_halfwidth;
   for (std::size_t k = 0; k + 1 < s.waypoints.size(); ++k) {
-    SegmentBounds seg{s.waypoints[k].name, s.waypoints[k + 1].name, {}};
+    SegmentBounds seg{s.waypoints[k].name, s.waypoints[k + 1].name, {}, {}};
     for (int j = 0; j < 2; ++j) {
       proofs_check::JointProblem pr;
       pr.params = s.joints[j];
@@ -20,6 +23,7 @@ ScenarioBounds compute_bounds(const Scenario& s) {
       const double e = s.waypoints[k + 1].q(j) - q_center(j);
       pr.initial = {e - q_half(j), e + q_half(j), -v_half(j), v_half(j)};
       seg.joints[j] = proofs_check::theorem14(pr);
+      seg.tolerances[j] = joint_tolerances(s, j, seg.joints[j]);
       for (auto h : seg.joints[j].hypotheses) {
         h.id = fmt::format("{}->{} joint {}: {}", seg.from, seg.to, j + 1, h.id);
         out.hypotheses.push_back(h);
@@ -40,6 +44,46 @@ ScenarioBounds compute_bounds(const Scenario& s) {
   out.psi = psi.bracket;
   out.psi_box = psi.box;
   out.psi_certified = psi.certified;
+  return out;
+}
+
+JointTolerances joint_tolerances(const Scenario& s, int j, const proofs_check::JointBounds& jb) {
+  using namespace proofs_check;
+  const controllers::CsmcParams& p = s.joints[j];
+  const double dt = s.dt, eta_dot = jb.eta_dot_sup.hi;
+  // The gain term g(e) |y'| is bounded on the sigma_r band of (5.95) for every property: off it, near
+  // e = 0, g is singular (g(er_floor) y' with er_floor = 1e-12) and no a priori rate bound of the
+  // reaching phase is small enough to check anything (README, "Tolerances").
+  const Regime band = domain_regime(p, s.bound, eta_dot, jb.sigma_r_domain);
+  Regime outside = band;
+  outside.outside_layer = true;   // (5.94) is checked where |sigma_r| > eps_r + eps_c,M > eps_r
+  const LawRates on_band = law_rates(p, band), reaching = law_rates(p, outside);
+  const LawRates after_tf = law_rates(p, after_tf_regime(p, s.bound, eta_dot, jb.ydot_bound.hi));
+  JointTolerances t;
+  t.constraint = {dt * (eta_dot + on_band.ydd_M), s.bound.min_value(), "dt (eta'_sup + y''_M)"};
+  t.sigma_domain = {dt * on_band.sigma_r_dot_M, jb.sigma_r_domain, "dt sigma_r'_M"};
+  t.sigma_rate = {dt * (jb.rho.hi + reaching.sigma_r_dot_M), jb.sigma_r_domain,
+                  "dt (rho + sigma_r'_M for |sigma_r| >= eps_r)"};
+  t.er = {dt * jb.ydot_bound.hi, jb.er_M.hi, "dt ydot_bound (5.127)"};
+  t.ydot = {dt * after_tf.ydd_M, jb.ydot_bound.hi, "dt y''_M on |e| <= er_M, |y'| <= (5.127)"};
+  return t;
+}
+
+std::vector<std::string> coarse_tolerances(const ScenarioBounds& b) {
+  std::vector<std::string> out;
+  for (const auto& seg : b.segments)
+    for (int j = 0; j < 2; ++j) {
+      const JointTolerances& t = seg.tolerances[j];
+      const std::tuple<const char*, const char*, const Tolerance*> all[] = {
+          {"constraints (5.62)", "rad/s", &t.constraint}, {"sigma_r domain (5.95)", "rad/s", &t.sigma_domain},
+          {"sigma_r rate (5.94)", "rad/s", &t.sigma_rate}, {"|er| <= er_M (5.118)", "rad", &t.er},
+          {"|q'| bound (5.127)", "rad/s", &t.ydot}};
+      for (const auto& [name, unit, tol] : all)
+        if (!tol->meaningful())
+          out.push_back(fmt::format("{}->{} joint {}: {}: tolerance {:.4g} {} ({}) exceeds {} x the bound {:.4g} {}",
+                                    seg.from, seg.to, j + 1, name, tol->value, unit, tol->rule,
+                                    kMeaningfulFraction, tol->scale, unit));
+    }
   return out;
 }
 

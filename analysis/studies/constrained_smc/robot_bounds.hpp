@@ -6,15 +6,23 @@
 #include <string>
 #include <vector>
 
+#include "analysis/common/monitor.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/psi_bound.hpp"
 
 namespace smcv::analysis {
 
+// Per joint and move, the discretization tolerance of each monitored property of simulate()
+// (robot_simulation.hpp), from the rate bounds of proofs_check/constrained_smc/sampling_tolerance.hpp.
+struct JointTolerances {
+  Tolerance constraint, sigma_domain, sigma_rate, er, ydot;
+};
+
 struct SegmentBounds {
   std::string from, to;
   std::array<proofs_check::JointBounds, 2> joints;
+  std::array<JointTolerances, 2> tolerances;
   double tf_max() const { return std::max(joints[0].tf.hi, joints[1].tf.hi); }
 };
 
@@ -27,6 +35,13 @@ struct ScenarioBounds {
 };
 
 ScenarioBounds compute_bounds(const Scenario& s);
+
+// The tolerances of one joint and move at the scenario's dt.
+JointTolerances joint_tolerances(const Scenario& s, int j, const proofs_check::JointBounds& jb);
+
+// Every tolerance of the scenario that is not meaningful at its dt (Tolerance::meaningful), one line
+// each naming the move, joint, property, tolerance and bound; empty if all are.
+std::vector<std::string> coarse_tolerances(const ScenarioBounds& b);
 
 // The applicability of Psi_M (5.34), (5.156) and Gamma (5.157) for the scenario's payload and
 // friction ranges with |q_j'| <= qdot_max (the largest constraint bound).

@@ -48,7 +48,6 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   const double dt = s.dt;
 
   Worst constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached;
-  double max_qdd = 0, max_dsigma = 0, max_qd = 0;
   bool initial_ok = true;
   std::string assumption_detail;
   long step = 0;
@@ -78,7 +77,6 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
       }
     }
     const double tf_max = sb.tf_max();
-    Vec2 sigma_prev(std::nan(""), std::nan(""));
     while (true) {
       const Vec2 tau = ctrl.step(x.q, x.qd, w);
       const Vec2 qdd = accel(x, tau);
@@ -86,22 +84,19 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
       const double ts = t - seg.start_s;
       for (int j = 0; j < 2; ++j) {
         const auto& jb = sb.joints[j];
+        const auto& tol = sb.tolerances[j];
         const auto& cs = ctrl.joint(j).state();
         const double e = w(j) - x.q(j);
         const double l = s.bound.value(e);
-        constraint.update(l - std::abs(x.qd(j)), t);
-        max_qdd = std::max(max_qdd, std::abs(qdd(j)));
-        max_qd = std::max(max_qd, std::abs(x.qd(j)));
+        constraint.update(l - std::abs(x.qd(j)), t, tol.constraint);
         out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
-        if (!std::isnan(sigma_prev(j))) max_dsigma = std::max(max_dsigma, std::abs(cs.sigma_r - sigma_prev(j)));
-        sigma_prev(j) = cs.sigma_r;
         const double abs_sigma = std::abs(cs.sigma_r);
-        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain - abs_sigma, t);
+        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain - abs_sigma, t, tol.sigma_domain);
         if (abs_sigma > jb.sigma_r_domain)   // (5.94) with t1 = t0 of this move
-          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts - abs_sigma, t);
+          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts - abs_sigma, t, tol.sigma_rate);
         if (ts >= jb.tf.hi) {
-          er_domain.update(jb.er_M.hi - std::abs(e), t);
-          ydot_bound.update(jb.ydot_bound.hi - std::abs(x.qd(j)), t);
+          er_domain.update(jb.er_M.hi - std::abs(e), t, tol.er);
+          ydot_bound.update(jb.ydot_bound.hi - std::abs(x.qd(j)), t, tol.ydot);
         }
       }
       if (trace_every > 0 && step % trace_every == 0) {
@@ -122,16 +117,11 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
       if (ts_after >= s.max_segment_s) break;
     }
     seg.end_s = t;
-    reached.update(seg.reached_at_s < 0 ? -kInf : tf_max - (seg.reached_at_s - seg.start_s), t);
+    // The reach time is known to one sampling interval.
+    reached.update(seg.reached_at_s < 0 ? -kInf : tf_max - (seg.reached_at_s - seg.start_s), t,
+                   {dt, tf_max, "dt"});
     out.segments.push_back(seg);
   }
-
-  // Discretization tolerances: what one sampling interval can change (derived from dt and the
-  // largest rates seen in this run), stated beside every margin.
-  constraint.tolerance = dt * (max_qdd + bounds.segments[0].joints[0].eta_dot_sup.hi);
-  sigma_domain.tolerance = sigma_rate.tolerance = max_dsigma;
-  er_domain.tolerance = dt * max_qd;
-  ydot_bound.tolerance = dt * max_qdd;
 
   for (int j = 0; j < 2; ++j)
     if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
@@ -142,16 +132,15 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   out.assumptions_hold &= initial_ok;
   out.worst_constraint_margin = constraint.margin;
 
-  auto verdict = [&](const char* name, const Worst& w) {
-    return analysis::verdict(name, w, out.assumptions_hold, assumption_detail);
+  auto verdict = [&](const char* name, const char* unit, const Worst& w) {
+    return analysis::verdict(name, unit, w, out.assumptions_hold, assumption_detail);
   };
-  out.verdicts = {verdict("constraints -l_c2 <= q' <= l_c1 (5.62)", constraint),
-                  verdict("|sigma_r| <= eps_r + eps_c,M after t0 + tau1 (5.95)", sigma_domain),
-                  verdict("|sigma_r| decrease rate outside the domain (5.94)", sigma_rate),
-                  verdict("|er| <= er_M after tf (5.118)", er_domain),
-                  verdict("|q'| bound after tf (5.127)", ydot_bound),
-                  verdict("er_M reached before tf (5.121)", reached)};
-  out.verdicts.back().tolerance = dt;
+  out.verdicts = {verdict("constraints -l_c2 <= q' <= l_c1 (5.62)", "rad/s", constraint),
+                  verdict("|sigma_r| <= eps_r + eps_c,M after t0 + tau1 (5.95)", "rad/s", sigma_domain),
+                  verdict("|sigma_r| decrease rate outside the domain (5.94)", "rad/s", sigma_rate),
+                  verdict("|er| <= er_M after tf (5.118)", "rad", er_domain),
+                  verdict("|q'| bound after tf (5.127)", "rad/s", ydot_bound),
+                  verdict("er_M reached before tf (5.121)", "s", reached)};
   return out;
 }
 

@@ -53,13 +53,18 @@ int cmd_simulate(const CommandOptions& o) {
   require_work(s, o.max_steps);
   const auto b = compute_bounds(s);
   require_hypotheses(b.hypotheses);
+  require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
   const auto r = simulate(s, b, nominal_setup(s), o.csv.empty() ? 0 : 10);
   if (!o.csv.empty()) write_trace_csv(r, o.csv);
   if (!o.json.empty()) write_json(run_json(r), o.json);
-  if (o.json != "-")
-    for (const auto& v : r.verdicts)
-      std::cout << fmt::format("{:<55} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
-                               core::to_string(v.outcome), v.margin, v.tolerance);
+  if (o.json != "-") {
+    for (const auto& seg : r.segments)
+      std::cout << (seg.reached_at_s < 0
+                        ? fmt::format("{}->{}: er_M not reached within {} s\n", seg.from, seg.to, s.max_segment_s)
+                        : fmt::format("{}->{}: er_M reached after {:.4f} s\n", seg.from, seg.to,
+                                      seg.reached_at_s - seg.start_s));
+    for (const auto& v : r.verdicts) std::cout << verdict_line(v, 55);
+  }
   return run_exit_code(r.assumptions_hold, r.passed());
 }
 
@@ -69,7 +74,11 @@ int cmd_verify(const CommandOptions& o) {
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("constrained_smc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
-  nlohmann::json summary = run_campaign(s, campaign);
+  const Scenario c = campaign_view(s);
+  const ScenarioBounds b = compute_bounds(c);
+  require_hypotheses(b.hypotheses);
+  require_meaningful(coarse_tolerances(b), c.dt, o.accept_coarse_dt);
+  nlohmann::json summary = run_campaign(c, b, campaign);
   return finish_campaign(summary, o, campaign.seed);
 }
 

@@ -13,12 +13,44 @@
 #include "analysis/common/monitor.hpp"
 #include "analysis/common/integrator.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "controllers/constrained_smc/csmc_laws.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
+#include "proofs_check/constrained_smc/sampling_tolerance.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
 
 using core::Vec2;
+
+namespace {
+
+SafetyTolerances safety_tolerances(const SafetyScenario& s, const proofs_check::SafetyBounds& th) {
+  using namespace proofs_check;
+  const SafetySpec& f = s.safety;
+  const double dt = s.dt, eta_dot = f.graph.m * f.v_max, reach = s.robot.d1 + 2 * s.robot.d2;
+  SafetyTolerances t;
+  double qdot_tol = 0;
+  for (int j = 0; j < 2; ++j) {
+    const controllers::CsmcParams& p = s.joints[j];
+    // Moving: the sigma_r band (5.233) under l <= l_high, as for the robot study. Stopped: |y'| <= q'_M
+    // from entry + tau with any error, so g at its floor.
+    const controllers::QuadraticBound below_l_high{0, f.graph.l_high, f.graph.l_high};
+    const double band = p.eps_r + p.eps_c;   // eps_r + eps_c,M with eps_c,M = eps_c (5.231)
+    const LawRates moving = law_rates(p, domain_regime(p, below_l_high, eta_dot, band));
+    const double q_M = th.qdot_M.hi;
+    const double g_max = controllers::terminal_gain(p, p.er_floor);
+    const LawRates stopped = law_rates(p, {g_max * q_M, eta_dot, q_M > f.graph.l_low - p.eps_c, false});
+    t.constraint[j] = {dt * (eta_dot + moving.ydd_M), f.graph.l_low, "dt (m v_oc,M + y''_M)"};
+    t.qdot[j] = {dt * stopped.ydd_M, q_M, "dt y''_M on |y'| <= q'_M"};
+    qdot_tol = std::max(qdot_tol, t.qdot[j].value);
+  }
+  t.speed = {reach * qdot_tol, th.v_collision.hi, "(d1 + 2 d2) dt y''_M on |y'| <= q'_M"};
+  t.exact_speed = {8 * std::numeric_limits<double>::epsilon() * reach * f.graph.l_high, th.v_collision.hi,
+                   "8 eps (d1 + 2 d2) l_high: rounding only"};
+  return t;
+}
+
+}  // namespace
 
 SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   const SafetySpec& f = s.safety;
@@ -41,6 +73,23 @@ SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   out.psi = psi.bracket;
   out.psi_box = psi.box;
   out.psi_certified = psi.certified;
+  out.tolerances = safety_tolerances(s, out.theorem);
+  return out;
+}
+
+std::vector<std::string> coarse_safety_tolerances(const SafetyScenarioBounds& b) {
+  std::vector<std::string> out;
+  const SafetyTolerances& t = b.tolerances;
+  auto add = [&](const std::string& name, const char* unit, const Tolerance& tol) {
+    if (!tol.meaningful())
+      out.push_back(fmt::format("{}: tolerance {:.4g} {} ({}) exceeds {} x the bound {:.4g} {}", name, tol.value,
+                                unit, tol.rule, kMeaningfulFraction, tol.scale, unit));
+  };
+  for (int j = 0; j < 2; ++j) {
+    add(fmt::format("joint {}: constraints (5.223)", j + 1), "rad/s", t.constraint[j]);
+    add(fmt::format("joint {}: |q_j'| <= q'_M (5.238)", j + 1), "rad/s", t.qdot[j]);
+  }
+  add("robot point speed (5.229), (5.237)", "m/s", t.speed);
   return out;
 }
 
@@ -58,7 +107,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
                                 const SafetyRunSetup& setup, int trace_every) {
   const SafetySpec& f = s.safety;
   const auto& th = bounds.theorem;
-  const double d1 = s.robot.d1, d2 = s.robot.d2, reach = d1 + 2 * d2, dt = s.dt;
+  const SafetyTolerances& tol = bounds.tolerances;
+  const double d1 = s.robot.d1, d2 = s.robot.d2, dt = s.dt;
   SafetyRunResult out;
   controllers::SafeRobotCsmc ctrl(s.joints, f.graph, f.b, s.robot);   // nominal model: B, C, g
   ObstacleMotion obstacle(setup.obstacle);
@@ -109,18 +159,16 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       was_in = in_s;
     }
     const double qd_max = x.qd.cwiseAbs().maxCoeff();
+    const int j_max = std::abs(x.qd(0)) >= std::abs(x.qd(1)) ? 0 : 1;
     const double l = ctrl.bound();
-    // Tolerances of this step: what one sampling interval changes in q' and in l (5.218).
-    const double qdd_max = qdd.cwiseAbs().maxCoeff();
-    const double tol_qd = dt * qdd_max, tol_v = dt * reach * qdd_max;
     for (int j = 0; j < 2; ++j) {
-      constraint.update(l - std::abs(x.qd(j)), t, dt * (std::abs(qdd(j)) + f.graph.m * pv.norm()));   // (5.223)
+      constraint.update(l - std::abs(x.qd(j)), t, tol.constraint[j]);   // (5.223)
       out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
     }
     max_v_oc = std::max(max_v_oc, pv.norm());
     const double v_fast = controllers::fastest_point_speed(d1, d2, x.q, x.qd);
     const double v_bound = controllers::point_speed_bound(d1, d2, x.qd);
-    exact_speed.update(v_bound - v_fast, t, 8 * std::numeric_limits<double>::epsilon() * v_bound);   // (5.264)
+    exact_speed.update(v_bound - v_fast, t, tol.exact_speed);   // (5.264)
     const bool touching = controllers::touches(links, p, f.ro);
     if (touching) {
       const double v = controllers::fastest_contact_speed(d1, d2, x.q, x.qd, p, f.ro);
@@ -128,14 +176,14 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       out.worst_collision_speed = std::max(out.worst_collision_speed, v);
       // (5.229) for the colliding points, and Proposition 21's stronger reading: while any point
       // touches O, every robot point is below the bound and |q_j'| <= q'_M.
-      contact.update(th.v_collision.hi - v_fast, t, tol_v);
-      contact_qdot.update(th.qdot_M.hi - qd_max, t, tol_qd);
+      contact.update(th.v_collision.hi - v_fast, t, tol.speed);
+      contact_qdot.update(th.qdot_M.hi - qd_max, t, tol.qdot[j_max]);
       if (out.contact_points.size() < 4000 && step % 20 == 0)
         out.contact_points.push_back(controllers::nearest_robot_point(links, p));
     }
     if (in_s && t - entry_t >= th.tau.hi) {                           // (5.237)-(5.238)
-      dwell_qdot.update(th.qdot_M.hi - qd_max, t, tol_qd);
-      dwell_speed.update(th.v_collision.hi - v_fast, t, tol_v);
+      dwell_qdot.update(th.qdot_M.hi - qd_max, t, tol.qdot[j_max]);
+      dwell_speed.update(th.v_collision.hi - v_fast, t, tol.speed);
     }
     if (trace_every > 0 && step % trace_every == 0)
       out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
@@ -164,7 +212,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   out.reached_at_s = inside_since;
   if (obstacle.finished()) {
     const Vec2 e = (s.waypoints.back().q - x.q).cwiseAbs();
-    final_reach.update(std::min(er_M(0) - e(0), er_M(1) - e(1)), t);
+    // Exact: the run ends once the error has stayed inside for hold_s.
+    final_reach.update(std::min(er_M(0) - e(0), er_M(1) - e(1)), t, {0, er_M.minCoeff(), "0: exact"});
   }
 
   for (int j = 0; j < 2; ++j)
@@ -178,17 +227,18 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     detail += fmt::format("obstacle speed {:.6g} m/s > v_oc,M = {} (5.196); ", max_v_oc, f.v_max);
   }
   out.worst_constraint_margin = constraint.margin;
-  final_reach.tolerance = 0;   // the run ends once the error has stayed inside for hold_s
 
-  auto v = [&](const char* name, const Worst& w) { return verdict(name, w, out.assumptions_hold, detail); };
+  auto v = [&](const char* name, const char* unit, const Worst& w) {
+    return verdict(name, unit, w, out.assumptions_hold, detail);
+  };
   out.verdicts = {
-      v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", constraint),
-      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", contact),
-      v("|q_j'| <= q'_M during contact (Proposition 21)", contact_qdot),
-      v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", dwell_qdot),
-      v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", dwell_speed),
-      v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", exact_speed),
-      v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", final_reach)};
+      v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", "rad/s", constraint),
+      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", "m/s", contact),
+      v("|q_j'| <= q'_M during contact (Proposition 21)", "rad/s", contact_qdot),
+      v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", "rad/s", dwell_qdot),
+      v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", "m/s", dwell_speed),
+      v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", "m/s", exact_speed),
+      v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", "rad", final_reach)};
   return out;
 }
 

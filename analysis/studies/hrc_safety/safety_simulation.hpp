@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/common/monitor.hpp"
 #include "analysis/studies/hrc_safety/obstacle_motion.hpp"
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
 #include "proofs_check/constrained_smc/psi_bound.hpp"
@@ -13,9 +14,20 @@
 
 namespace smcv::analysis {
 
+// The discretization tolerances of the monitored properties (what one sampling interval can change),
+// from the rate bounds of proofs_check/constrained_smc/sampling_tolerance.hpp with |y'| <= l_high
+// (Theorem 19), |eta'| <= m v_oc,M (5.218), and |y'| <= q'_M from entry + tau (5.238).
+struct SafetyTolerances {
+  std::array<Tolerance, 2> constraint;   // l - |q_j'| [rad/s]
+  std::array<Tolerance, 2> qdot;         // q'_M - |q_j'| [rad/s]
+  Tolerance speed;                       // v bound - fastest point speed [m/s]: (d1 + 2 d2) max_j qdot
+  Tolerance exact_speed;                 // (5.264) is exact: floating-point rounding only [m/s]
+};
+
 struct SafetyScenarioBounds {
   std::vector<core::Hypothesis> hypotheses;   // Theorems 19-20 and Psi_M
   proofs_check::SafetyBounds theorem;
+  SafetyTolerances tolerances;
   proofs_check::PsiBracket psi;
   proofs_check::OperatingBox psi_box;
   bool psi_certified = false;
@@ -23,6 +35,9 @@ struct SafetyScenarioBounds {
 
 // Throws core::InvalidParameter if `s` has no safety block.
 SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s);
+
+// Every tolerance not meaningful at the scenario's dt, one line each (as coarse_tolerances()).
+std::vector<std::string> coarse_safety_tolerances(const SafetyScenarioBounds& b);
 
 struct SafetyRunSetup {
   plants::TwoLinkParams truth;

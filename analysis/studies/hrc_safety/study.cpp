@@ -65,13 +65,12 @@ int cmd_simulate(const CommandOptions& o) {
   require_work(s, o.max_steps);
   const auto b = compute_safety_bounds(s);
   require_safety(b.hypotheses, o.allow_unsafe);
+  require_meaningful(coarse_safety_tolerances(b), s.dt, o.accept_coarse_dt);
   const auto r = simulate_safety(s, b, nominal_safety_setup(s), o.csv.empty() ? 0 : 20);
   if (!o.csv.empty()) write_safety_trace_csv(r, o.csv);
   if (!o.json.empty()) write_json(safety_run_json(r), o.json);
   if (o.json != "-") {
-    for (const auto& v : r.verdicts)
-      std::cout << fmt::format("{:<75} {:<20} margin {:.4g} (tolerance {:.3g})\n", v.property,
-                               core::to_string(v.outcome), v.margin, v.tolerance);
+    for (const auto& v : r.verdicts) std::cout << verdict_line(v, 75);
     std::cout << fmt::format("collision: {}, worst speed {:.4g} m/s; longest stay in S {:.3f} s; end {:.3f} s\n",
                              r.collided ? "yes" : "no", r.worst_collision_speed, r.longest_stay_s, r.end_s);
   }
@@ -83,6 +82,7 @@ int cmd_verify(const CommandOptions& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
+  require_meaningful(coarse_safety_tolerances(b), c.dt, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("hrc_safety", o.scenario);
   campaign.identity["b_m"] = c.safety.b;

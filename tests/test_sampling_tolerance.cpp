@@ -1,0 +1,106 @@
+// The a priori rate bounds behind every discretization tolerance (sampling_tolerance.hpp), checked
+// against the controller itself: on random states of each regime, the output of Csmc::step and the
+// resulting sigma_r' never exceed the bounds, and a bound that leaves out the constraint branch is
+// exceeded (the sampling reaches that branch).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/constrained_smc/csmc_laws.hpp"
+#include "core/random.hpp"
+#include "proofs_check/constrained_smc/csmc_bounds.hpp"
+#include "proofs_check/constrained_smc/sampling_tolerance.hpp"
+
+using namespace smcv;
+
+namespace {
+
+constexpr unsigned long long kSeed = 20261214;
+
+// Table 5.3 and the bound of Section 5.1.5, in rad.
+controllers::CsmcParams table53() {
+  controllers::CsmcParams p;
+  p.mu_r = p.mu_c = 75, p.mu_alpha = 35, p.beta = 5, p.gamma = 0.8, p.eps_r = p.eps_c = 0.007;
+  p.eta_dot_M = 1.94, p.eta_m = 0.166, p.Psi_M = 10, p.Gamma_m = 1, p.Gamma_M = 1;
+  return p;
+}
+const controllers::QuadraticBound kBound{0.6, 10 * M_PI / 180, 70 * M_PI / 180};
+
+struct Worst {
+  double nu = 0, sigma_dot = 0;
+  int samples = 0;
+};
+
+// Random states of the sigma_r band: |y' - manifold(e)| <= D and |y'| <= l(e), any branch, any
+// admissible Gamma and Psi; the largest |nu| and |Gamma nu + Psi + g y'|.
+Worst sample_band(const controllers::CsmcParams& p, double eta_dot_sup, double D, int n) {
+  core::Rng rng = core::make_rng(kSeed, 0);
+  controllers::Csmc ctrl(p);
+  const double a = controllers::alpha(p);
+  Worst w;
+  for (int i = 0; i < n; ++i) {
+    const double e = std::pow(10.0, core::uniform(rng, -12, 0.5)) * (core::uniform(rng, 0, 1) < 0.5 ? -1 : 1);
+    const double m = a * e + p.beta * std::copysign(std::pow(std::abs(e), p.gamma), e);
+    const double yd = m + core::uniform(rng, -D, D);
+    const double l = kBound.value(e);
+    if (std::abs(yd) > l) continue;
+    const double eta = l - p.eps_c, eta_dot = core::uniform(rng, -eta_dot_sup, eta_dot_sup);
+    const double nu = ctrl.step({e, yd, {eta, eta}, {eta_dot, eta_dot}});
+    const double g = controllers::terminal_gain(p, e);
+    for (double gamma : {p.Gamma_m, p.Gamma_M})
+      for (double psi : {-p.Psi_M, p.Psi_M})
+        w.sigma_dot = std::max(w.sigma_dot, std::abs(gamma * nu + psi + g * yd));
+    w.nu = std::max(w.nu, std::abs(nu));
+    ++w.samples;
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST(SamplingTolerance, GainSpeedSupEnclosesADenseEvaluation) {
+  const auto p = table53();
+  const auto cap = [](double e) { return kBound.value(e); };
+  const double e_flat = std::sqrt((kBound.c_c - kBound.b_c) / kBound.a_c);
+  const double S = proofs_check::gain_speed_sup(p, e_flat, kBound.c_c, cap);
+  double dense = 0;
+  for (double x = -12; x <= 1; x += 1e-5) {
+    const double e = std::pow(10.0, x);
+    dense = std::max(dense, controllers::terminal_gain(p, e) * cap(e));
+  }
+  std::printf("sup g(e) l(e): grid enclosure %.6g, dense evaluation %.6g rad/s^2\n", S, dense);
+  EXPECT_GE(S, dense);
+  EXPECT_LE(S, dense * 1.005);
+  // At the floor: g(1e-12) b_c = (alpha + beta gamma 1e-12^(gamma - 1)) b_c, by hand.
+  const double by_hand = (1.94 / 0.166 + 35 + 5 * 0.8 * std::pow(1e-12, -0.2)) * kBound.b_c;
+  EXPECT_NEAR(S, by_hand, 1e-9 * by_hand);
+}
+
+TEST(SamplingTolerance, ControllerOutputAndSigmaRateStayWithinTheBandBounds) {
+  const auto p = table53();
+  const double eta_dot_sup = proofs_check::eta_dot_sup(kBound).hi, D = p.eps_r + p.eps_c;
+  const auto regime = proofs_check::domain_regime(p, kBound, eta_dot_sup, D);
+  const auto rates = proofs_check::law_rates(p, regime);
+  const Worst w = sample_band(p, eta_dot_sup, D, 200000);
+  std::printf("seed %llu, %d band states: |nu| <= %.4g (bound %.4g), |sigma_r'| <= %.4g (bound %.4g) rad/s^2\n",
+              kSeed, w.samples, w.nu, rates.nu_M, w.sigma_dot, rates.sigma_r_dot_M);
+  EXPECT_GT(w.samples, 10000);
+  EXPECT_LE(w.nu, rates.nu_M);
+  EXPECT_LE(w.sigma_dot, rates.sigma_r_dot_M);
+  EXPECT_NEAR(rates.ydd_M, p.Gamma_M * rates.nu_M + p.Psi_M, 1e-12);
+  // Teeth: without the constraint branch the bound is exceeded on the same states.
+  auto tracking_only = regime;
+  tracking_only.constraint_branch = false;
+  EXPECT_GT(w.nu, proofs_check::law_rates(p, tracking_only).nu_M);
+}
+
+TEST(SamplingTolerance, AfterTfTheConstraintBranchIsExcludedOnlyBelowTheSmallestEta) {
+  const auto p = table53();
+  EXPECT_FALSE(proofs_check::after_tf_regime(p, kBound, 1.94, 0.0297).constraint_branch);
+  EXPECT_TRUE(proofs_check::after_tf_regime(p, kBound, 1.94, kBound.b_c).constraint_branch);
+  // S = g(er_floor) ydot_bound.
+  EXPECT_DOUBLE_EQ(proofs_check::after_tf_regime(p, kBound, 1.94, 0.0297).gain_speed,
+                   controllers::terminal_gain(p, p.er_floor) * 0.0297);
+}
