@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "core/errors.hpp"
 
@@ -28,7 +29,11 @@ TEST(Campaign, AtoBHasNoBoundViolationIn32Runs) {
   EXPECT_EQ(summary["runs"], 32);
   EXPECT_EQ(summary["bound_violations"], 0);
   EXPECT_EQ(summary["assumption_violations"], 0);
-  EXPECT_EQ(summary["passed"], 32);
+  EXPECT_EQ(summary["runs_passed"], 32);
+  EXPECT_EQ(summary["passed"], true);   // a boolean, as in simulate
+  ASSERT_FALSE(summary["worst_robustness"].is_null());
+  EXPECT_GT(summary["worst_robustness"]["value"].get<double>(), 0);
+  EXPECT_LT(summary["worst_robustness"]["value"].get<double>(), 1);
 }
 
 TEST(Campaign, SerialAndParallelGiveIdenticalSummaries) {
@@ -183,4 +188,16 @@ TEST(Campaign, AnExceptionInsideAParallelRunReachesTheCaller) {
   EXPECT_THROW(analysis::run_lines(o, run_one), core::InvalidParameter);
   o.runs = 5;   // without run 5 every line comes back
   EXPECT_EQ(analysis::run_lines(o, run_one).size(), 5u);
+}
+
+// Robustness: margin over the smallest value of the bound, the smallest over applicable verdicts.
+TEST(Campaign, RobustnessIsTheSmallestMarginOverItsBound) {
+  const nlohmann::json verdicts = {
+      {{"property", "a"}, {"outcome", "holds"}, {"margin", 0.3}, {"tolerance_bound", 1.0}},
+      {{"property", "b"}, {"outcome", "violated"}, {"margin", -0.5}, {"tolerance_bound", 2.0}},
+      {{"property", "c"}, {"outcome", "not applicable"}, {"margin", -9.0}, {"tolerance_bound", 1.0}}};
+  const nlohmann::json worst = analysis::worst_robustness(verdicts, true);
+  EXPECT_DOUBLE_EQ(worst["value"].get<double>(), -0.25);
+  EXPECT_EQ(worst["property"], "b");
+  EXPECT_TRUE(analysis::worst_robustness(verdicts, false).is_null());
 }

@@ -56,7 +56,8 @@ TEST(Proposition21, CampaignFindsNoViolationWithTheThesisStopZone) {
   ASSERT_TRUE(core::all_hold(b.hypotheses));
   const auto summary = analysis::run_safety_campaign(s, b, options(16));
   EXPECT_EQ(summary["runs"], 16);
-  EXPECT_EQ(summary["passed"], 16) << summary.dump(1);
+  EXPECT_EQ(summary["runs_passed"], 16) << summary.dump(1);
+  EXPECT_EQ(summary["passed"], true);
   EXPECT_EQ(summary["bound_violations"], 0);
   EXPECT_EQ(summary["assumption_violations"], 0);
   EXPECT_GT(summary["collisions"].get<int>(), 0);   // the adversarial paths do reach the robot
@@ -74,7 +75,9 @@ TEST(Proposition21, NegativeControlUndersizedStopZoneCollidesFast) {
   const auto summary = analysis::run_safety_campaign(s, b, options(8));
   EXPECT_GT(summary["collisions_above_bound"].get<int>(), 0) << summary.dump(1);
   EXPECT_GT(summary["worst_collision_speed_m_s"].get<double>(), 10 * b.theorem.v_collision.hi);
-  EXPECT_EQ(summary["passed"], 0);   // never a pass: the theorem's hypothesis fails
+  EXPECT_EQ(summary["runs_passed"], 0);   // never a pass: the theorem's hypothesis fails
+  EXPECT_EQ(summary["passed"], false);
+  EXPECT_TRUE(summary["worst_robustness"].is_null());   // no run verifies anything
   EXPECT_EQ(summary["assumption_violations"], 8);
 }
 

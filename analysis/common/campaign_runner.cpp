@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "analysis/common/json_helpers.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/parallel_errors.hpp"
 #include "core/errors.hpp"
@@ -186,10 +187,12 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
 nlohmann::json summarize_campaign(const std::string& name, const std::map<int, nlohmann::json>& lines,
                          const CampaignOptions& o) {
   nlohmann::json worst = nlohmann::json::object();
+  nlohmann::json robust = nullptr;
   int passed = 0, bound_violations = 0, assumption_violations = 0;
   for (const auto& [index, j] : lines) {
     passed += j["passed"].get<bool>();
-    assumption_violations += !j["assumptions_hold"].get<bool>();
+    const bool assumptions_hold = j["assumptions_hold"].get<bool>();
+    assumption_violations += !assumptions_hold;
     bool violated = false;
     for (const auto& v : j["verdicts"]) {
       const auto outcome = v["outcome"].get<std::string>();
@@ -198,16 +201,24 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
       const std::string key = v["property"];
       const double m = v["margin"];
       if (!worst.contains(key) || m < worst[key]["margin"].get<double>())
-        worst[key] = {{"margin", m}, {"tolerance", v["tolerance"]}, {"run", index}};
+        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}};
+    }
+    nlohmann::json r = worst_robustness(j["verdicts"], assumptions_hold);
+    if (!r.is_null() && (robust.is_null() || r["value"].get<double>() < robust["value"].get<double>())) {
+      r["run"] = index;
+      robust = r;
     }
     bound_violations += violated;
   }
+  const int runs = static_cast<int>(lines.size());
   return {{"scenario", name},
-          {"runs", static_cast<int>(lines.size())},
-          {"passed", passed},
+          {"runs", runs},
+          {"runs_passed", passed},
+          {"passed", runs > 0 && passed == runs},
           {"bound_violations", bound_violations},
           {"assumption_violations", assumption_violations},
           {"worst", worst},
+          {"worst_robustness", robust},
           {"seed", o.seed}};
 }
 

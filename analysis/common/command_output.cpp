@@ -56,11 +56,20 @@ int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned l
   summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
-  if (o.json != "-")
+  if (o.json != "-") {
     std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n", seed,
                              summary["seed_source"].get<std::string>(), summary["runs"].get<int>(),
-                             summary["passed"].get<int>(), summary["bound_violations"].get<int>(),
+                             summary["runs_passed"].get<int>(), summary["bound_violations"].get<int>(),
                              summary["assumption_violations"].get<int>());
+    for (const auto& [property, w] : summary["worst"].items())
+      std::cout << fmt::format("  worst margin {:.4g} {} (tolerance {:.3g} {}, run {}): {}\n", w["margin"].get<double>(),
+                               w["unit"].get<std::string>(), w["tolerance"].get<double>(), w["unit"].get<std::string>(),
+                               w["run"].get<int>(), property);
+    const auto& r = summary["worst_robustness"];
+    if (!r.is_null())
+      std::cout << fmt::format("  worst robustness {:.4g} (margin / bound; < 0 exceeded), run {}: {}\n",
+                               r["value"].get<double>(), r["run"].get<int>(), r["property"].get<std::string>());
+  }
   return campaign_exit_code(summary);
 }
 

@@ -23,4 +23,19 @@ nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts) {
   return v;
 }
 
+double robustness(const nlohmann::json& verdict) {
+  return verdict.at("margin").get<double>() / verdict.at("tolerance_bound").get<double>();
+}
+
+nlohmann::json worst_robustness(const nlohmann::json& verdicts, bool assumptions_hold) {
+  nlohmann::json worst = nullptr;
+  if (!assumptions_hold) return worst;
+  for (const auto& v : verdicts) {
+    if (v.at("outcome") == "not applicable" || v.at("tolerance_bound").get<double>() <= 0) continue;
+    const double r = robustness(v);
+    if (worst.is_null() || r < worst["value"].get<double>()) worst = {{"value", r}, {"property", v["property"]}};
+  }
+  return worst;
+}
+
 }  // namespace smcv::analysis

@@ -12,4 +12,11 @@ nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs);
 nlohmann::json certified_json(const core::Certified& c);
 nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts);
 
+// The robustness of one verdict: its margin divided by the smallest value of the bound it checks
+// (`tolerance_bound`), so 0 is the bound, -1 twice the bound, 1 a value of 0. The run's robustness is
+// the smallest over its applicable verdicts: {"value", "property"}, or null if none applies (a run
+// whose assumptions fail has none: it verifies nothing).
+double robustness(const nlohmann::json& verdict);
+nlohmann::json worst_robustness(const nlohmann::json& verdicts, bool assumptions_hold);
+
 }  // namespace smcv::analysis

@@ -73,6 +73,7 @@ nlohmann::json run_json(const RunResult& r) {
           {"max_abs_psi", {r.max_abs_psi(0), r.max_abs_psi(1)}},
           {"assumptions_hold", r.assumptions_hold},
           {"passed", r.passed()},
+          {"worst_robustness", worst_robustness(verdicts_json(r.verdicts), r.assumptions_hold)},
           {"verdicts", verdicts_json(r.verdicts)}};
 }
 

@@ -140,7 +140,7 @@ std::string robot_markdown(const json& sec) {
     md += psi_table(sec["bounds"]["psi_bound"]);
     const auto& c = sec["campaign"];
     md += fmt::format("\nCampaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.\n\n",
-                      c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["passed"].get<int>(),
+                      c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
                       c["bound_violations"].get<int>(), c["assumption_violations"].get<int>());
     md += "| property | worst margin | tolerance (from dt) | run |\n|---|---|---|---|\n";
     for (const auto& [k, v] : c["worst"].items())

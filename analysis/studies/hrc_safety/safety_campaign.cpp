@@ -45,9 +45,9 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     above += hit && v > bound;
     worst_speed = std::max(worst_speed, v);
     auto& k = by_kind[kind];
-    if (k.is_null()) k = {{"runs", 0}, {"passed", 0}, {"collisions", 0}, {"worst_collision_speed_m_s", 0.0}};
+    if (k.is_null()) k = {{"runs", 0}, {"runs_passed", 0}, {"collisions", 0}, {"worst_collision_speed_m_s", 0.0}};
     k["runs"] = k["runs"].get<int>() + 1;
-    k["passed"] = k["passed"].get<int>() + j["passed"].get<bool>();
+    k["runs_passed"] = k["runs_passed"].get<int>() + j["passed"].get<bool>();
     k["collisions"] = k["collisions"].get<int>() + hit;
     k["worst_collision_speed_m_s"] = std::max(k["worst_collision_speed_m_s"].get<double>(), v);
   }

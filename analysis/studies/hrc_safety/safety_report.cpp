@@ -227,12 +227,12 @@ std::string safety_markdown(const json& sec) {
     md += fmt::format("\n{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
                       "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.\n\n",
                       title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c["runs"].get<int>(),
-                      c["passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
+                      c["runs_passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
                       c["collisions"].get<int>(), c["collisions_above_bound"].get<int>(),
                       fmt_num(c["v_collision_bound_m_s"]), fmt_num(c["worst_collision_speed_m_s"]));
     md += "| obstacle path | runs | passed | runs with a collision | worst collision speed [m/s] |\n|---|---|---|---|---|\n";
     for (const auto& [kind, k] : c["by_obstacle"].items())
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", kind, k["runs"].get<int>(), k["passed"].get<int>(),
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", kind, k["runs"].get<int>(), k["runs_passed"].get<int>(),
                         k["collisions"].get<int>(), fmt_num(k["worst_collision_speed_m_s"]));
   };
   campaign_md(sec["campaign"], "Campaign");
