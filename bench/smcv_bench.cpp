@@ -35,7 +35,7 @@ struct GeometryCases {
 }
 
 static void BM_CsmcJointStep(benchmark::State& state) {   // Algorithm 3, one joint
-  controllers::Csmc c(controllers::CsmcParams{});
+  controllers::Csmc c(analysis::load_scenario(kAtoB).joints[0]);   // Table 5.3
   double er = 0.5, yd = 0.1;
   for (auto _ : state) {
     er = er > 0.001 ? er * 0.999 : 0.5;
@@ -46,9 +46,9 @@ static void BM_CsmcJointStep(benchmark::State& state) {   // Algorithm 3, one jo
 BENCHMARK(BM_CsmcJointStep);
 
 static void BM_RobotClosedLoopStep(benchmark::State& state) {   // both joints, (5.152), dynamics, Euler
-  const plants::TwoLinkParams p;
-  controllers::RobotCsmc ctrl({controllers::CsmcParams{}, controllers::CsmcParams{}},
-                              controllers::QuadraticBound{0.6, core::deg2rad(10), core::deg2rad(70)}, p);
+  const analysis::Scenario s = analysis::load_scenario(kAtoB);   // Tables 5.1-5.3, (5.151)
+  const plants::TwoLinkParams p = s.robot;
+  controllers::RobotCsmc ctrl(s.joints, s.bound, p);
   core::Vec2 q(0.4627, -0.8957), qd(0, 0);
   const core::Vec2 w(2.9474, -1.0947);
   const double dt = 1e-4;
@@ -72,8 +72,10 @@ static void BM_SimulateAtoB(benchmark::State& state) {   // until er_M reached +
 BENCHMARK(BM_SimulateAtoB)->Unit(benchmark::kMillisecond);
 
 static void BM_Theorem14(benchmark::State& state) {   // arg 1: certified roots, 0: Ipopt only
+  const analysis::Scenario s = analysis::load_scenario(kAtoB);
   proofs_check::JointProblem pr;
-  pr.bound = {0.6, core::deg2rad(10), core::deg2rad(70)};   // (5.151), Section 5.1.5
+  pr.params = s.joints[0];
+  pr.bound = s.bound;   // (5.151), Section 5.1.5
   pr.mu_e = pr.params.eta_m * 1.4142135623730951 / 100;
   pr.initial = {2.4847, 2.4847, 0, 0};
   pr.certify = state.range(0) != 0;
@@ -117,11 +119,8 @@ static void BM_StopZoneFast(benchmark::State& state) {   // the control loop's t
 BENCHMARK(BM_StopZoneFast);
 
 static void BM_SafetySupervisorStep(benchmark::State& state) {   // Algorithm 4 + contour graph + Alg. 3 x2 + (5.152)
-  controllers::CsmcParams p;   // Table 5.5
-  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
-  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
-  const controllers::ContourGraph graph{core::deg2rad(30), core::deg2rad(10), 0.15, 2.75};
-  controllers::SafeRobotCsmc ctrl({p, p}, graph, 1.75, plants::TwoLinkParams{});
+  const analysis::SafetyScenario s = analysis::load_safety_scenario(kProp21);   // Tables 5.4-5.5
+  controllers::SafeRobotCsmc ctrl(s.joints, s.safety.contour, s.safety.b, s.robot);
   const core::Vec2 w(2.6828, 1.6125), qd(0.05, -0.04), v(0, -1);
   core::Vec2 q(0.4627, -0.8957), obstacle(-0.5, 4.0);
   for (auto _ : state) {
@@ -159,7 +158,7 @@ const core::Mat2 kR = core::Vec2(6.4e-7, 0.25).asDiagonal();
 
 static void BM_SvsfStep(benchmark::State& state) {   // (3.12)-(3.16)
   const CstrSteps data;
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   estimators::SvsfParams p;
   p.phi = {0.5, 0.5};
   p.psi = {4, 6};
@@ -175,7 +174,7 @@ BENCHMARK(BM_SvsfStep);
 
 static void BM_EkfStep(benchmark::State& state) {   // (3.110)-(3.111), H = I
   const CstrSteps data;
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   estimators::Ekf f(model, {0.49, -1e-4, 0.011}, kR, kR);
   f.reset(data.y[0], kR);
   std::size_t k = 0;
@@ -188,7 +187,7 @@ BENCHMARK(BM_EkfStep);
 
 static void BM_CombinedStep(benchmark::State& state) {   // (3.79)-(3.85); arg: window N, O(1) in N
   const CstrSteps data;
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   estimators::CombinedParams p;
   p.N = static_cast<int>(state.range(0));
   p.psi = {3e5, 3e5};

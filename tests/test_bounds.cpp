@@ -10,12 +10,14 @@
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/psi_bound.hpp"
 #include "proofs_check/common/terminal_root.hpp"
+#include "tests/thesis_params.hpp"
 
 using namespace smcv;
 
 namespace {
 proofs_check::JointProblem prop16_joint(double er0) {
-  proofs_check::JointProblem pr;   // Table 5.3 controller defaults
+  proofs_check::JointProblem pr;
+  pr.params = smcv_test::table53();
   pr.bound = {0.6, core::deg2rad(10), core::deg2rad(70)};   // (5.151), Section 5.1.5
   pr.mu_e = pr.params.eta_m * std::numbers::sqrt2 / 100;   // Proposition 16
   pr.initial = {er0, er0, 0, 0};
@@ -27,7 +29,7 @@ const double kEr1 = core::deg2rad(168.873 - 26.511);   // Table 5.2
 TEST(Theorem14, RootsSolveTheirEquationsAndAreCertified) {
   const auto r = proofs_check::theorem14(prop16_joint(kEr1));
   ASSERT_TRUE(core::all_hold(r.hypotheses));
-  const double alpha = controllers::alpha(controllers::CsmcParams{});
+  const double alpha = controllers::alpha(smcv_test::table53());
   auto lhs = [&](double e) { return alpha * e + 5 * std::pow(e, 0.8); };
   EXPECT_NEAR(lhs(r.er_M.value), 0.014 + 0.166 / 100, 1e-13);           // (5.119)
   EXPECT_NEAR(lhs(r.er_M_star.value), 0.014 + core::deg2rad(70), 1e-12);  // (5.126)

@@ -13,12 +13,13 @@
 #include "controllers/constrained_smc/robot_csmc.hpp"
 #include "core/errors.hpp"
 #include "core/math.hpp"
+#include "tests/thesis_params.hpp"
 
 using namespace smcv;
 using namespace smcv::controllers;
 
 namespace {
-const CsmcParams kP;   // Table 5.3
+const CsmcParams kP = smcv_test::table53();
 CsmcInput input(double er, double ydot, double eta) { return {er, ydot, {eta, eta}, {0.3, 0.3}}; }
 }  // namespace
 

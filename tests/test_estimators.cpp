@@ -95,7 +95,7 @@ TEST(Theorem1, SvsfWithZeroRateEqualsItsReformulation) {
   double worst = 0;
   for (int m = 0; m < 50; ++m) {
     core::Rng rng = core::make_rng(kSeed, 100 + m);
-    const RandomModel model(rng);
+    const auto model = std::make_shared<const RandomModel>(rng);
     estimators::SvsfParams p;
     p.psi = {core::uniform(rng, 0.01, 2), core::uniform(rng, 0.01, 2)};
     estimators::Svsf svsf(model, p);
@@ -115,7 +115,7 @@ TEST(Theorem1, SvsfWithZeroRateEqualsItsReformulation) {
   EXPECT_LT(worst, 1e-12);
   // Teeth: with Phi != 0 the two differ, so the comparison can fail.
   core::Rng rng = core::make_rng(kSeed, 99);
-  const RandomModel model(rng);
+  const auto model = std::make_shared<const RandomModel>(rng);
   estimators::SvsfParams p;
   p.phi = {0.5, 0.5};
   p.psi = {0.5, 0.5};
@@ -138,7 +138,7 @@ TEST(Theorem2, OptimalGainMinimizesTheTraceOfP) {
   std::printf("seed %llu\n", kSeed);
   for (int m = 0; m < 20; ++m) {
     core::Rng rng = core::make_rng(kSeed, 3 + 1000 * m);
-    const RandomModel model(rng);
+    const auto model = std::make_shared<const RandomModel>(rng);
     const estimators::EkfParams q{core::uniform(rng, 0.001, 0.2), 0.0, core::uniform(rng, 0.001, 0.2)};
     const Mat2 R = (Mat2() << core::uniform(rng, 0.01, 1), 0, 0, core::uniform(rng, 0.01, 1)).finished();
     estimators::OptimalGainSvsf og(model, q, R, R);
@@ -163,7 +163,7 @@ TEST(Theorem2, OptimalGainMinimizesTheTraceOfP) {
 // The check above can fail: a filter whose gain is off by 10 % gives a larger trace than K_opt.
 TEST(Theorem2, ABrokenGainIsCaught) {
   core::Rng rng = core::make_rng(kSeed, 4);
-  const RandomModel model(rng);
+  const auto model = std::make_shared<const RandomModel>(rng);
   const Mat2 R = 0.2 * Mat2::Identity();
   estimators::OptimalGainSvsf og(model, {0.05, 0.0, 0.05}, R, R);
   og.reset(noise(rng, 1), R);
@@ -178,7 +178,7 @@ TEST(Theorem3, OptimalGainSvsfIsTheKalmanFilterStepByStep) {
   double worst = 0;
   for (int m = 0; m < 30; ++m) {
     core::Rng rng = core::make_rng(kSeed, 300 + m);
-    const RandomModel model(rng);
+    const auto model = std::make_shared<const RandomModel>(rng);
     const estimators::EkfParams q{core::uniform(rng, 0, 0.2), 0.01, core::uniform(rng, 0, 0.2)};
     const Mat2 R = (Mat2() << core::uniform(rng, 0.01, 1), 0, 0, core::uniform(rng, 0.01, 1)).finished();
     estimators::Ekf ekf(model, q, R, R);
@@ -207,7 +207,7 @@ TEST(Theorem4, CombinedFilterErrorBoundsUnderBoundedNoise) {
   // (3.88) through (3.90): outside the layer the estimate must be the measurement (Theta = 0).
   std::printf("seed %llu\n", kSeed);
   const auto truth = plants::cstr_real();
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   const Vec2 b(2e-3, 1.0);
   const double a = b.norm();
   const Mat2 R = (Mat2() << b(0) * b(0) / 3, 0, 0, b(1) * b(1) / 3).finished();   // uniform noise variance
@@ -223,7 +223,7 @@ TEST(Theorem4, CombinedFilterErrorBoundsUnderBoundedNoise) {
     const double u = plants::cstr_training_input(k);
     x = plants::cstr_step(truth, x, u);
     const Vec2 y = measure(x);
-    const Vec2 prior = model.predict(ca.estimate(), u);
+    const Vec2 prior = model->predict(ca.estimate(), u);
     const Vec2& xh = ca.step(u, y);
     const Vec2 e = y - prior;
     ASSERT_LE((x - xh).norm(), (y - xh).norm() + a) << k;                  // (3.87)
@@ -243,7 +243,7 @@ TEST(Theorem5, CombinedFilterWithZeroIotaIsTheReformulatedSvsf) {
   double worst = 0;
   for (int m = 0; m < 30; ++m) {
     core::Rng rng = core::make_rng(kSeed, 500 + m);
-    const RandomModel model(rng);
+    const auto model = std::make_shared<const RandomModel>(rng);
     estimators::CombinedParams p;
     p.iota_bar = 0;
     p.psi = {core::uniform(rng, 0.05, 3), core::uniform(rng, 0.05, 3)};
@@ -265,7 +265,7 @@ TEST(Theorem5, CombinedFilterWithZeroIotaIsTheReformulatedSvsf) {
 TEST(CombinedFilter, RunningWindowEqualsTheDirectSum) {
   // (3.53) kept as a running sum: equal to the mean of the last N outer products.
   core::Rng rng = core::make_rng(kSeed, 6);
-  const RandomModel model(rng);
+  const auto model = std::make_shared<const RandomModel>(rng);
   for (int N : {1, 5, 37}) {
     estimators::CombinedParams p;
     p.N = N;
@@ -275,7 +275,7 @@ TEST(CombinedFilter, RunningWindowEqualsTheDirectSum) {
     for (int k = 0; k < 400; ++k) {
       const double u = core::uniform(rng, -1, 1);
       const Vec2 y = noise(rng, 2);
-      const Vec2 e = y - model.predict(ca.estimate(), u);
+      const Vec2 e = y - model->predict(ca.estimate(), u);
       Eigen::internal::set_is_malloc_allowed(false);
       const smcv_test::AllocationCounter news;
       ca.step(u, y);
@@ -315,7 +315,7 @@ TEST(CombinedFilter, PsdRepairClosedFormAgreesWithTheGeneralPath) {
 }
 
 TEST(Filters, ParameterDomainsAreEnforcedWithFieldNames) {
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   auto message = [](auto&& make) {
     try {
       make();
@@ -347,8 +347,8 @@ TEST(Filters, LostDefinitenessIsReportedNotPropagated) {
    public:
     Vec2 predict(const Vec2& x, double) const override { return x * 1e200; }
     Mat2 jacobian(const Vec2&, double) const override { return 1e200 * Mat2::Identity(); }
-  } model;
-  estimators::Ekf ekf(model, {0.1, 0, 0.1}, kR, kR);
+  };
+  estimators::Ekf ekf(std::make_shared<const Exploding>(), {0.1, 0, 0.1}, kR, kR);
   ekf.reset(Vec2(1, 1), kR);
   for (int k = 0; k < 5; ++k) ekf.step(0, Vec2(1, 1));
   EXPECT_FALSE(ekf.health().ok);
@@ -361,8 +361,8 @@ TEST(Filters, CombinedFilterReportsANonFinitePrediction) {
    public:
     Vec2 predict(const Vec2& x, double) const override { return x * 1e300 * 1e300; }
     Mat2 jacobian(const Vec2&, double) const override { return Mat2::Identity(); }
-  } model;
-  estimators::CombinedFilter ca(model, estimators::CombinedParams{}, kR, kR);
+  };
+  estimators::CombinedFilter ca(std::make_shared<const Exploding>(), estimators::CombinedParams{}, kR, kR);
   ca.reset(Vec2(1, 1), kR);
   for (int k = 0; k < 3; ++k) ca.step(0, Vec2(1, 2));
   EXPECT_FALSE(ca.health().ok);
@@ -395,7 +395,7 @@ TEST(Filters, EkfStaysHealthyOverALongMismatchedRun) {
   std::printf("seed %llu\n", kSeed);
   core::Rng rng = core::make_rng(kSeed, 11);
   std::normal_distribution<double> n01;
-  const estimators::CstrFilterModel model(plants::cstr_nominal());
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
   for (const estimators::EkfParams q : {estimators::EkfParams{1e-3, 0, 1e-2}, estimators::EkfParams{3.2e-7, -1.5e-5, 0.35}}) {
     estimators::Ekf ekf(model, q, kR, kR);
     Vec2 x = plants::cstr_x0();
@@ -410,4 +410,19 @@ TEST(Filters, EkfStaysHealthyOverALongMismatchedRun) {
     EXPECT_EQ(ekf.P()(0, 1), ekf.P()(1, 0));
     EXPECT_LT((ekf.estimate() - x).norm(), 3.0);
   }
+}
+
+// Filters own their model: one built on a temporary keeps working after it is gone (with a
+// reference member this read freed memory, which the asan build reports), and a null one is refused.
+TEST(Filters, OwnTheirModel) {
+  estimators::SvsfParams p;
+  p.phi = {0.0, 0.0};
+  p.psi = {0.5, 0.5};
+  auto make = [&] { return estimators::Svsf(std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal()), p); };
+  estimators::Svsf svsf = make();
+  estimators::Svsf reference(std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal()), p);
+  svsf.reset(Vec2(0.5, 350));
+  reference.reset(Vec2(0.5, 350));
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(svsf.step(0.1, Vec2(0.5, 351)), reference.step(0.1, Vec2(0.5, 351)));
+  EXPECT_THROW(estimators::Ekf(nullptr, {0.1, 0, 0.1}, kR, kR), core::InvalidParameter);
 }

@@ -49,7 +49,7 @@ double sat(double v) { return v > 1 ? 1 : v < -1 ? -1 : v; }
 // with e_{k|k} the previous step's a posteriori error.
 TEST(Reference, SvsfStepsByHand) {
   std::printf("seed %llu\n", kSeed);
-  const SineModel model;
+  const auto model = std::make_shared<const SineModel>();
   estimators::SvsfParams p;
   p.phi = {0.6, 0.3};
   p.psi = {0.8, 0.5};
@@ -60,7 +60,7 @@ TEST(Reference, SvsfStepsByHand) {
   for (int k = 0; k < 50; ++k) {
     const double u = core::uniform(rng, -1, 1);
     const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
-    const Vec2 xp = model.predict(x, u);
+    const Vec2 xp = model->predict(x, u);
     Vec2 next;
     for (int i = 0; i < 2; ++i) {
       const double e_prior = y(i) - xp(i);
@@ -77,7 +77,7 @@ TEST(Reference, SvsfStepsByHand) {
 // EKF with H = I: P_{k+1|k} = F P F^T + Q, K = P_{k+1|k} (P_{k+1|k} + R)^-1 by the adjugate, Joseph or
 // plain update give the same P here; x̂+ = x̂p + K (y - x̂p). Every product written out.
 TEST(Reference, EkfStepsByHand) {
-  const SineModel model;
+  const auto model = std::make_shared<const SineModel>();
   const estimators::EkfParams q{0.02, 0.005, 0.03};
   const double Q[2][2] = {{0.02, 0.005}, {0.005, 0.03}};
   const Mat2 R = (Mat2() << 0.1, 0, 0, 0.05).finished();
@@ -89,8 +89,8 @@ TEST(Reference, EkfStepsByHand) {
   for (int k = 0; k < 50; ++k) {
     const double u = core::uniform(rng, -1, 1);
     const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
-    const Mat2 F = model.jacobian(x, u);
-    const Vec2 xp = model.predict(x, u);
+    const Mat2 F = model->jacobian(x, u);
+    const Vec2 xp = model->predict(x, u);
     double Pp[2][2], S[2][2], Si[2][2], K[2][2], Pn[2][2];
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {
@@ -189,7 +189,7 @@ TEST(Reference, CsmcStepFollowsTheReachingLaws) {
 // Xi = iota R (P† + R)^-1 + (1 - iota) diag(1 - |e_i| / psi_i) (3.74) by the adjugate, the switching
 // Theta (3.77) and the correction x̂ = y - Theta Xi e (3.81), every product written out.
 TEST(Reference, CombinedFilterStepsByHand) {
-  const SineModel model;
+  const auto model = std::make_shared<const SineModel>();
   estimators::CombinedParams p;
   p.alpha_bar = 0.3, p.beta_bar = 0.1, p.iota_bar = 0.6, p.eta = 0.5, p.zeta = 0.4, p.psi = {0.9, 0.6}, p.N = 4;
   const Mat2 R = (Mat2() << 0.08, 0, 0, 0.05).finished();
@@ -202,7 +202,7 @@ TEST(Reference, CombinedFilterStepsByHand) {
   for (int k = 0; k < 60; ++k) {
     const double u = core::uniform(rng, -1, 1);
     const Vec2 y(core::uniform(rng, -1, 1), core::uniform(rng, -1, 1));
-    const Vec2 xp = model.predict(x, u);
+    const Vec2 xp = model->predict(x, u);
     const Vec2 e(y(0) - xp(0), y(1) - xp(1));
     window.push_back(e);
     if (static_cast<int>(window.size()) > p.N) window.erase(window.begin());

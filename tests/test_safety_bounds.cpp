@@ -1,12 +1,14 @@
 // Theorems 19-20 on Proposition 21 (Table 5.5), recomputed; the thesis's printed values beside them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
 #include "core/math.hpp"
 #include "proofs_check/safety/safety_bounds.hpp"
+#include "tests/thesis_params.hpp"
 
 using namespace smcv;
 
@@ -14,12 +16,11 @@ namespace {
 // Table 5.5 and Section 5.2.2.
 proofs_check::SafetyProblem prop21() {
   proofs_check::SafetyProblem pr;
-  controllers::CsmcParams p;
-  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
-  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17, p.Psi_M = 10, p.Gamma_m = 1, p.Gamma_M = 1;
+  const controllers::CsmcParams p = smcv_test::table55();
   pr.joints = {p, p};
   pr.mu_e = {p.eta_m * std::numbers::sqrt2 / 50, p.eta_m * std::numbers::sqrt2 / 50};   // Prop. 21
-  pr.graph = {core::deg2rad(30), core::deg2rad(10), 0.15, 0.6 + 0.4 + 1.75};
+  pr.contour = {core::deg2rad(30), core::deg2rad(10), 0.15};   // Section 5.2.2
+  pr.d1 = 0.6, pr.d2 = 0.4, pr.b = 1.75, pr.ro = 0.5, pr.v_max = 1.0;   // Table 5.1, Section 5.2.2
   return pr;
 }
 }  // namespace
@@ -119,4 +120,15 @@ TEST(Theorem20, PointSpeedInequality262IsTight) {
   EXPECT_GE(b.lower, 1.4 * (1 - 1e-15));
   EXPECT_LE(b.upper, 1.4 * (1 + 1e-9));
   EXPECT_GT(b.lower, 0.6 + 0.4);
+}
+
+// No field of the problem defaults to a thesis example: a default-constructed one fails its check().
+TEST(Theorem20, ADefaultProblemFailsItsOwnCheck) {
+  const auto hs = proofs_check::check(proofs_check::SafetyProblem{});
+  EXPECT_FALSE(core::all_hold(hs));
+  for (const char* id : {"d1 > 0", "d2 > 0", "b > 0", "r_o > 0", "l_low > 0"}) {
+    const bool found = std::any_of(hs.begin(), hs.end(), [&](const auto& h) { return h.id == id && !h.holds; });
+    EXPECT_TRUE(found) << id;
+  }
+  EXPECT_TRUE(core::all_hold(proofs_check::check(prop21())));
 }

@@ -15,13 +15,15 @@
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
+#include "tests/thesis_params.hpp"
 
 using namespace smcv;
 using core::Vec2;
 
 namespace {
 constexpr unsigned long long kSeed = 20261213;
-const controllers::ContourGraph kGraph{core::deg2rad(30), core::deg2rad(10), 0.15, 2.75};
+const controllers::ContourLimits kLimits{core::deg2rad(30), core::deg2rad(10), 0.15};   // Section 5.2.2
+const controllers::ContourGraph kGraph = controllers::contour_graph(kLimits, 0.6, 0.4, 1.75);   // Table 5.1
 }  // namespace
 
 TEST(ContourGraph, ValuesOfTheThreeZones) {
@@ -118,10 +120,8 @@ TEST(SafetyGeometry, ContactSpeedIsTheFastestRobotPointInsideTheObstacle) {
 }
 
 TEST(SafeRobotCsmc, StopsTrackingInsideTheStopZoneWithoutAllocating) {
-  controllers::CsmcParams p;   // Table 5.5
-  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
-  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
-  controllers::SafeRobotCsmc ctrl({p, p}, kGraph, 1.75, plants::TwoLinkParams{});
+  const controllers::CsmcParams p = smcv_test::table55();
+  controllers::SafeRobotCsmc ctrl({p, p}, kLimits, 1.75, plants::TwoLinkParams{});
   const Vec2 q(0.4, -0.9), qd(0.1, -0.1), w(2.7, 1.6);
   Eigen::internal::set_is_malloc_allowed(false);
   const smcv_test::AllocationCounter news;
@@ -143,14 +143,15 @@ TEST(SafeRobotCsmc, StopsTrackingInsideTheStopZoneWithoutAllocating) {
 }
 
 TEST(SafeRobotCsmc, RefusesAnInvalidContourGraph) {
-  controllers::CsmcParams p;
-  p.mu_r = 10, p.mu_c = 10, p.mu_alpha = 25, p.beta = 5, p.gamma = 0.7, p.eps_r = 0.001;
-  p.eps_c = 0.001, p.eta_dot_M = 0.16, p.eta_m = 0.17;
+  const controllers::CsmcParams p = smcv_test::table55();
   EXPECT_FALSE(core::all_hold(controllers::check(controllers::ContourGraph{})));
-  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, controllers::ContourGraph{}, 1.75, plants::TwoLinkParams{}),
+  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, controllers::ContourLimits{}, 1.75, plants::TwoLinkParams{}),
                core::InvalidParameter);
-  controllers::ContourGraph upside_down = kGraph;
+  controllers::ContourLimits upside_down = kLimits;
   std::swap(upside_down.l_low, upside_down.l_high);
   EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, upside_down, 1.75, plants::TwoLinkParams{}), core::InvalidParameter);
-  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, kGraph, 0.0, plants::TwoLinkParams{}), core::InvalidParameter);
+  EXPECT_THROW(controllers::SafeRobotCsmc({p, p}, kLimits, 0.0, plants::TwoLinkParams{}), core::InvalidParameter);
+  // The disk radius is derived: d1 + d2 + b of the nominal links (5.197).
+  EXPECT_DOUBLE_EQ(controllers::contour_graph(kLimits, 0.6, 0.4, 1.75).disk_radius, 2.75);
+  EXPECT_THROW(controllers::Csmc(controllers::CsmcParams{}), core::InvalidParameter);   // no thesis defaults
 }

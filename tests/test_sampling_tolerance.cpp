@@ -12,6 +12,7 @@
 #include "core/random.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/sampling_tolerance.hpp"
+#include "tests/thesis_params.hpp"
 
 using namespace smcv;
 
@@ -19,13 +20,8 @@ namespace {
 
 constexpr unsigned long long kSeed = 20261214;
 
-// Table 5.3 and the bound of Section 5.1.5, in rad.
-controllers::CsmcParams table53() {
-  controllers::CsmcParams p;
-  p.mu_r = p.mu_c = 75, p.mu_alpha = 35, p.beta = 5, p.gamma = 0.8, p.eps_r = p.eps_c = 0.007;
-  p.eta_dot_M = 1.94, p.eta_m = 0.166, p.Psi_M = 10, p.Gamma_m = 1, p.Gamma_M = 1;
-  return p;
-}
+using smcv_test::table53;
+// The bound of Section 5.1.5, in rad.
 const controllers::QuadraticBound kBound{0.6, 10 * M_PI / 180, 70 * M_PI / 180};
 
 struct Worst {

@@ -8,19 +8,21 @@
 
 namespace smcv::controllers {
 
+// No default is a thesis example (Table 5.3 is in scenarios/prop16_A_to_B.yaml and
+// tests/thesis_params.hpp): a default-constructed set fails check().
 struct CsmcParams {
-  double mu_r = 75;          // reaching rate of sigma_r, (5.44)
-  double mu_c = 75;          // reaching rate of sigma_ci (both constraints), (5.49)
-  double mu_alpha = 35;      // mu_alpha of alpha = eta_dot_M / eta_m + mu_alpha, (5.41)
-  double beta = 5;           // terminal manifold gain, (5.39)
-  double gamma = 0.8;        // terminal manifold exponent, 0 < gamma < 1, (5.39)
-  double eps_r = 0.007;      // boundary layer width around sigma_r = 0, (5.56)
-  double eps_c = 0.007;      // boundary layer width around sigma_ci = 0 (both), (5.57)
-  double eta_dot_M = 1.94;   // bound of |d eta_ci / dt|, (5.38)
-  double eta_m = 0.166;      // lower bound of eta_ci, (5.37)
-  double Psi_M = 10;         // uncertainty bound |Psi| <= Psi_M, (5.34)
-  double Gamma_m = 1;        // 0 < Gamma_m <= Gamma, (5.34)
-  double Gamma_M = 1;        // Gamma <= Gamma_M, (5.34)
+  double mu_r = 0;           // reaching rate of sigma_r, (5.44)
+  double mu_c = 0;           // reaching rate of sigma_ci (both constraints), (5.49)
+  double mu_alpha = 0;       // mu_alpha of alpha = eta_dot_M / eta_m + mu_alpha, (5.41)
+  double beta = 0;           // terminal manifold gain, (5.39)
+  double gamma = 0;          // terminal manifold exponent, 0 < gamma < 1, (5.39)
+  double eps_r = 0;          // boundary layer width around sigma_r = 0, (5.56)
+  double eps_c = 0;          // boundary layer width around sigma_ci = 0 (both), (5.57)
+  double eta_dot_M = 0;      // bound of |d eta_ci / dt|, (5.38)
+  double eta_m = 0;          // lower bound of eta_ci, (5.37)
+  double Psi_M = 0;          // uncertainty bound |Psi| <= Psi_M, (5.34)
+  double Gamma_m = 0;        // 0 < Gamma_m <= Gamma, (5.34)
+  double Gamma_M = 0;        // Gamma <= Gamma_M, (5.34)
   // |er|^(gamma-1) in the gain of (5.46)-(5.57) is singular at er = 0; the gain is evaluated at
   // max(|er|, er_floor). With gamma = 0.8 and er_floor = 1e-12 rad the factor is at most 251.
   double er_floor = 1e-12;

@@ -13,8 +13,16 @@
 
 namespace smcv::controllers {
 
-// No default is a thesis example (Section 5.2.2 uses 30 deg/s, 10 deg/s, 0.15, 2.75 m): a
-// default-constructed graph fails check().
+// What a user sets of (5.198); the safety disk's radius d1 + d2 + b (5.197) follows from the robot
+// and the stop zone (contour_graph()). No default is a thesis example (Section 5.2.2 uses 30 deg/s,
+// 10 deg/s, 0.15).
+struct ContourLimits {
+  double l_high = 0;        // [rad/s]
+  double l_low = 0;         // [rad/s]
+  double m = 0;             // [rad/s per m]
+};
+
+// No default is a thesis example (Section 5.2.2: 2.75 m): a default-constructed graph fails check().
 struct ContourGraph {
   double l_high = 0;        // [rad/s], the cap far from the robot
   double l_low = 0;         // [rad/s], inside the safety disk, 0 < l_low <= l_high
@@ -33,6 +41,11 @@ struct ContourGraph {
     return r > disk_radius && phi(p) <= l_high ? m * p.dot(p_dot) / r : 0.0;
   }
 };
+
+// The graph of a robot with links d1, d2 and a stop zone of size b: disk radius d1 + d2 + b (5.197).
+inline ContourGraph contour_graph(const ContourLimits& c, double d1, double d2, double b) {
+  return {c.l_high, c.l_low, c.m, d1 + d2 + b};
+}
 
 // 0 < l_low <= l_high, m > 0, disk_radius > 0, all finite (5.197)-(5.198).
 inline std::vector<core::Hypothesis> check(const ContourGraph& g) {

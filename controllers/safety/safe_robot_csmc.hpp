@@ -37,10 +37,14 @@ class StopSupervisor {
 
 class SafeRobotCsmc {
  public:
-  SafeRobotCsmc(const std::array<CsmcParams, 2>& joints, const ContourGraph& graph, double b,
+  // The contour graph's disk follows from the nominal links and b (5.197).
+  SafeRobotCsmc(const std::array<CsmcParams, 2>& joints, const ContourLimits& limits, double b,
                 const plants::TwoLinkParams& nominal)
-      : joints_{Csmc(joints[0]), Csmc(joints[1])}, graph_(graph), b_(b), nominal_(nominal) {
-    core::require_all(check(graph));   // throws core::InvalidParameter naming the rule
+      : joints_{Csmc(joints[0]), Csmc(joints[1])},
+        graph_(contour_graph(limits, nominal.d1, nominal.d2, b)),
+        b_(b),
+        nominal_(nominal) {
+    core::require_all(check(graph_));   // throws core::InvalidParameter naming the rule
     if (!(b > 0)) throw core::InvalidParameter("b", b, "must be > 0", "(5.199)");
   }
 

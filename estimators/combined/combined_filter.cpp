@@ -30,9 +30,9 @@ std::vector<core::Hypothesis> check(const CombinedParams& p) {
   return h;
 }
 
-CombinedFilter::CombinedFilter(const FilterModel& model, const CombinedParams& params, const core::Mat2& R,
+CombinedFilter::CombinedFilter(ModelPtr model, const CombinedParams& params, const core::Mat2& R,
                                const core::Mat2& P0)
-    : model_(model), p_(params), R_(R), P_dagger_(P0) {
+    : model_(require_model(std::move(model))), p_(params), R_(R), P_dagger_(P0) {
   auto h = check(params);
   for (auto& x : check_positive_definite(R, "R", "(3.30), (3.104)")) h.push_back(x);
   for (auto& x : check_positive_semidefinite(P0, "P0", "(3.107)")) h.push_back(x);
@@ -51,7 +51,7 @@ void CombinedFilter::reset(const core::Vec2& y0, const core::Mat2& P0) {
 
 const core::Vec2& CombinedFilter::step(double u, const core::Vec2& y_next) {
   ++k_;
-  const core::Vec2 x_pred = model_.predict(x_, u);                         // (3.79)
+  const core::Vec2 x_pred = model_->predict(x_, u);                         // (3.79)
   if (!health_.ok || !x_pred.allFinite()) {
     // Reported, not propagated: the filter falls back to the measurement from here on.
     health_.fail(k_, "prediction not finite");

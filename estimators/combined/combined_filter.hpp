@@ -26,7 +26,7 @@ std::vector<core::Hypothesis> check(const CombinedParams& p);
 class CombinedFilter {
  public:
   // The window's storage is allocated here, never in step(). Throws core::InvalidParameter.
-  CombinedFilter(const FilterModel& model, const CombinedParams& params, const core::Mat2& R,
+  CombinedFilter(ModelPtr model, const CombinedParams& params, const core::Mat2& R,
                  const core::Mat2& P0);
   void reset(const core::Vec2& y0, const core::Mat2& P0);
   const core::Vec2& step(double u, const core::Vec2& y_next);   // O(1) in N
@@ -39,7 +39,7 @@ class CombinedFilter {
   const FilterHealth& health() const { return health_; }
 
  private:
-  const FilterModel& model_;
+  ModelPtr model_;
   CombinedParams p_;
   core::Mat2 R_, P_dagger_, S_hat_ = core::Mat2::Zero(), Xi_ = core::Mat2::Zero();
   core::Vec2 x_ = core::Vec2::Zero();

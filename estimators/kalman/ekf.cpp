@@ -13,9 +13,9 @@ std::vector<core::Hypothesis> check(const EkfParams& p) {
   return check_positive_semidefinite(p.Q(), "ekf.Q", "(3.111)");
 }
 
-KalmanPrediction::KalmanPrediction(const FilterModel& model, const core::Mat2& Q, const core::Mat2& R,
+KalmanPrediction::KalmanPrediction(ModelPtr model, const core::Mat2& Q, const core::Mat2& R,
                                    const core::Mat2& P0)
-    : model_(model), Q_(Q), R_(R), P_(P0) {
+    : model_(require_model(std::move(model))), Q_(Q), R_(R), P_(P0) {
   auto h = check_positive_semidefinite(Q, "ekf.Q", "(3.111)");
   for (auto& x : check_positive_definite(R, "R", "(3.30), (3.104)")) h.push_back(x);
   for (auto& x : check_positive_semidefinite(P0, "P0", "(3.107)")) h.push_back(x);
@@ -32,8 +32,8 @@ void KalmanPrediction::reset(const core::Vec2& y0, const core::Mat2& P0) {
 bool KalmanPrediction::predict(double u, const core::Vec2& y_next) {
   ++k_;
   if (health_.ok) {
-    const core::Mat2 F = model_.jacobian(x_, u);
-    x_pred_ = model_.predict(x_, u);                                      // (3.19)
+    const core::Mat2 F = model_->jacobian(x_, u);
+    x_pred_ = model_->predict(x_, u);                                      // (3.19)
     const core::Mat2 prior = F * P_ * F.transpose() + Q_;
     ldlt_ = Ldlt2(prior + R_);                                            // S (3.37)
     if (x_pred_.allFinite() && ldlt_.ok) {

@@ -24,7 +24,7 @@ std::vector<core::Hypothesis> check(const EkfParams& p);
 // non-finite prediction (after which the estimate falls back to the measurement).
 class KalmanPrediction {
  public:
-  KalmanPrediction(const FilterModel& model, const core::Mat2& Q, const core::Mat2& R, const core::Mat2& P0);
+  KalmanPrediction(ModelPtr model, const core::Mat2& Q, const core::Mat2& R, const core::Mat2& P0);
   void reset(const core::Vec2& y0, const core::Mat2& P0);
   // The prediction step from x̂_k; false (estimate = y_next, reported in health) when it failed.
   bool predict(double u, const core::Vec2& y_next);
@@ -44,7 +44,7 @@ class KalmanPrediction {
   const FilterHealth& health() const { return health_; }
 
  private:
-  const FilterModel& model_;
+  ModelPtr model_;
   core::Mat2 Q_, R_, P_, P_prior_ = core::Mat2::Zero();
   Ldlt2 ldlt_{core::Mat2::Zero()};
   core::Vec2 x_ = core::Vec2::Zero(), x_pred_ = core::Vec2::Zero();
@@ -55,8 +55,8 @@ class KalmanPrediction {
 class Ekf {
  public:
   // Throws core::InvalidParameter for Q not PSD or R not PD.
-  Ekf(const FilterModel& model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0)
-      : pred_(model, params.Q(), R, P0) {}
+  Ekf(ModelPtr model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0)
+      : pred_(std::move(model), params.Q(), R, P0) {}
   void reset(const core::Vec2& y0, const core::Mat2& P0) { pred_.reset(y0, P0); }
   const core::Vec2& step(double u, const core::Vec2& y_next);
   const core::Vec2& estimate() const { return pred_.estimate(); }
@@ -70,8 +70,8 @@ class Ekf {
 // (3.19)-(3.21) with Lambda~ replaced by K_opt (3.46); P_{k+1} = R - R S^-1 R (3.45 at K_opt).
 class OptimalGainSvsf {
  public:
-  OptimalGainSvsf(const FilterModel& model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0)
-      : pred_(model, params.Q(), R, P0) {}
+  OptimalGainSvsf(ModelPtr model, const EkfParams& params, const core::Mat2& R, const core::Mat2& P0)
+      : pred_(std::move(model), params.Q(), R, P0) {}
   void reset(const core::Vec2& y0, const core::Mat2& P0) { pred_.reset(y0, P0); }
   const core::Vec2& step(double u, const core::Vec2& y_next);
   const core::Vec2& estimate() const { return pred_.estimate(); }

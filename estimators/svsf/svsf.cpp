@@ -19,7 +19,7 @@ std::vector<core::Hypothesis> check(const SvsfParams& p) {
   return h;
 }
 
-Svsf::Svsf(const FilterModel& model, const SvsfParams& params) : model_(model), p_(params) {
+Svsf::Svsf(ModelPtr model, const SvsfParams& params) : model_(require_model(std::move(model))), p_(params) {
   core::require_all(check(params));
 }
 
@@ -29,7 +29,7 @@ void Svsf::reset(const core::Vec2& y0) {
 }
 
 const core::Vec2& Svsf::step(double u, const core::Vec2& y_next) {
-  x_pred_ = model_.predict(x_, u);                                          // (3.13)
+  x_pred_ = model_->predict(x_, u);                                          // (3.13)
   const core::Vec2 e_prior = y_next - x_pred_;                              // (3.14)
   const core::Vec2 phi(p_.phi[0], p_.phi[1]);
   const core::Vec2 gain = (e_prior.cwiseAbs() + phi.cwiseProduct(e_post_.cwiseAbs()))
@@ -39,8 +39,8 @@ const core::Vec2& Svsf::step(double u, const core::Vec2& y_next) {
   return x_;
 }
 
-ReformulatedSvsf::ReformulatedSvsf(const FilterModel& model, const std::array<double, 2>& psi)
-    : model_(model), psi_(psi) {
+ReformulatedSvsf::ReformulatedSvsf(ModelPtr model, const std::array<double, 2>& psi)
+    : model_(require_model(std::move(model))), psi_(psi) {
   SvsfParams p;
   p.psi = psi;
   core::require_all(check(p));
@@ -49,7 +49,7 @@ ReformulatedSvsf::ReformulatedSvsf(const FilterModel& model, const std::array<do
 void ReformulatedSvsf::reset(const core::Vec2& y0) { x_ = x_pred_ = y0; }
 
 const core::Vec2& ReformulatedSvsf::step(double u, const core::Vec2& y_next) {
-  x_pred_ = model_.predict(x_, u);                                          // (3.19)
+  x_pred_ = model_->predict(x_, u);                                          // (3.19)
   const core::Vec2 e_prior = y_next - x_pred_;                              // (3.20)
   const core::Vec2 lambda = core::Vec2::Ones() - sat_psi(e_prior, psi_).cwiseAbs();   // (3.22)
   x_ = y_next - lambda.cwiseProduct(e_prior);                               // (3.21)

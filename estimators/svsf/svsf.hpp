@@ -26,14 +26,14 @@ inline core::Vec2 sat_psi(const core::Vec2& e, const std::array<double, 2>& psi)
 class Svsf {
  public:
   // Throws core::InvalidParameter naming the first violated rule.
-  Svsf(const FilterModel& model, const SvsfParams& params);
+  Svsf(ModelPtr model, const SvsfParams& params);
   void reset(const core::Vec2& y0);                                // x̂0 = y0 (3.106)
   const core::Vec2& step(double u, const core::Vec2& y_next);      // (3.12)-(3.16)
   const core::Vec2& estimate() const { return x_; }
   const core::Vec2& prediction() const { return x_pred_; }
 
  private:
-  const FilterModel& model_;
+  ModelPtr model_;
   SvsfParams p_;
   core::Vec2 x_ = core::Vec2::Zero(), x_pred_ = core::Vec2::Zero();
   core::Vec2 e_post_ = core::Vec2::Zero();   // ỹ_k = y_k - x̂_k (3.12)
@@ -42,14 +42,14 @@ class Svsf {
 // Theorem 1: x̂ = y - Lambda~ ỹ, Lambda~ = diag(1 - |sat(Psi^-1 ỹ)|) (3.19)-(3.22).
 class ReformulatedSvsf {
  public:
-  ReformulatedSvsf(const FilterModel& model, const std::array<double, 2>& psi);
+  ReformulatedSvsf(ModelPtr model, const std::array<double, 2>& psi);
   void reset(const core::Vec2& y0);
   const core::Vec2& step(double u, const core::Vec2& y_next);
   const core::Vec2& estimate() const { return x_; }
   const core::Vec2& prediction() const { return x_pred_; }
 
  private:
-  const FilterModel& model_;
+  ModelPtr model_;
   std::array<double, 2> psi_;
   core::Vec2 x_ = core::Vec2::Zero(), x_pred_ = core::Vec2::Zero();
 };

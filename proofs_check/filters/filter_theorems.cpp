@@ -24,7 +24,7 @@ TheoremCheck row(const char* theorem, const std::string& check, const std::strin
 
 std::vector<TheoremCheck> filter_theorem_checks(const FilterTheoremSetting& st) {
   const Mat2& R = st.R;
-  const estimators::CstrFilterModel model(st.nominal);
+  const auto model = std::make_shared<const estimators::CstrFilterModel>(st.nominal);
   const plants::CstrDataset& d = st.data;
   std::vector<TheoremCheck> rows;
 
@@ -90,7 +90,7 @@ std::vector<TheoremCheck> filter_theorem_checks(const FilterTheoremSetting& st) 
       ca.reset(db.y[0], R);
       int v387 = 0, v388 = 0, outside = 0;
       for (std::size_t k = 0; k + 1 < db.u.size(); ++k) {
-        const Vec2 prior = model.predict(ca.estimate(), db.u[k]);
+        const Vec2 prior = model->predict(ca.estimate(), db.u[k]);
         const Vec2& xh = ca.step(db.u[k], db.y[k + 1]);
         const Vec2 e = db.y[k + 1] - prior, x = db.x[k + 1];
         v387 += (x - xh).norm() > (db.y[k + 1] - xh).norm() + b.norm();

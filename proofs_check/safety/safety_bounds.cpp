@@ -82,16 +82,27 @@ PointSpeedBracket point_speed_bracket(double d1, double d2, double rel_tol) {
   return out;
 }
 
+std::vector<Hypothesis> check(const SafetyProblem& pr) {
+  std::vector<Hypothesis> out = controllers::check(pr.graph());
+  auto add = [&](const char* name, const char* rule, const char* eq, double v, bool holds, const char* unit) {
+    out.push_back({fmt::format("{} {}", name, rule), eq, std::isfinite(v) && holds, fmt::format("{} = {} {}", name, v, unit)});
+  };
+  add("d1", "> 0", "Table 5.1", pr.d1, pr.d1 > 0, "m");
+  add("d2", "> 0", "Table 5.1", pr.d2, pr.d2 > 0, "m");
+  add("b", "> 0", "(5.197)", pr.b, pr.b > 0, "m");
+  add("r_o", "> 0", "(5.194)", pr.ro, pr.ro > 0, "m");
+  add("v_oc,M", ">= 0", "(5.196)", pr.v_max, pr.v_max >= 0, "m/s");
+  return out;
+}
+
 SafetyBounds theorem20(const SafetyProblem& pr) {
   SafetyBounds r;
   auto add = [&](std::string id, const char* eq, bool holds, std::string detail) {
     r.hypotheses.push_back(Hypothesis{std::move(id), eq, holds, std::move(detail)});
   };
-  const auto& g = pr.graph;
-  for (const auto& h : controllers::check(g)) r.hypotheses.push_back(h);   // the type's own rules
-  add("b > 0", "(5.197)", pr.b > 0, fmt::format("b = {} m", pr.b));
-  add("r_o > 0", "(5.194)", pr.ro > 0, fmt::format("r_o = {} m", pr.ro));
-  add("v_oc,M >= 0", "(5.196)", pr.v_max >= 0, fmt::format("v_oc,M = {} m/s", pr.v_max));
+  const controllers::ContourGraph g = pr.graph();
+  r.hypotheses = check(pr);
+  if (!core::all_hold(r.hypotheses)) return r;
   add("|q'(t0)| <= l_low, so sigma_ci,j(t0) <= eps_ci,j", "(5.222), (5.227)", pr.qdot0_max <= g.l_low,
       fmt::format("max |q_j'(t0)| = {} rad/s, l_ci,j(t0) >= l_low = {} rad/s", pr.qdot0_max, g.l_low));
   for (int j = 0; j < 2; ++j) {

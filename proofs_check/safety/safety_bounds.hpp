@@ -15,11 +15,13 @@ namespace smcv::proofs_check {
 struct SafetyProblem {
   std::array<controllers::CsmcParams, 2> joints;   // Table 5.5
   std::array<double, 2> mu_e{};                    // 0 < mu_e,j <= eta_m,j sqrt2 (5.230)
-  controllers::ContourGraph graph;                 // l_high, l_low, m; disk_radius = d1 + d2 + b
-  double d1 = 0.6, d2 = 0.4;                       // link lengths [m]
-  double b = 1.75;                                 // stop-zone size [m]
-  double ro = 0.5;                                 // obstacle radius [m]
-  double v_max = 1.0;                              // v_oc,M [m/s], (5.196)
+  controllers::ContourLimits contour;              // l_high, l_low, m of (5.198)
+  double d1 = 0, d2 = 0;                           // link lengths [m]
+  double b = 0;                                    // stop-zone size [m]
+  double ro = 0;                                   // obstacle radius [m]
+  double v_max = 0;                                // v_oc,M [m/s], (5.196)
+  // The contour graph with its disk radius d1 + d2 + b (5.197).
+  controllers::ContourGraph graph() const { return controllers::contour_graph(contour, d1, d2, b); }
   double qdot0_max = 0;                            // max_j |q_j'(t0)|, for (5.222)
   bool certify = true;
 };
@@ -63,5 +65,10 @@ PointSpeedBracket point_speed_bracket(double d1, double d2, double rel_tol = 1e-
 // Everything above. The hypotheses include (5.228) `b >= b_required`; callers that allow an
 // undersized zone (the negative control) look at b_sufficient instead of requiring it.
 SafetyBounds theorem20(const SafetyProblem& problem);
+
+// The problem's own rules: its contour graph's check(), d1, d2, b, r_o > 0, v_oc,M >= 0, all
+// finite; no default is a thesis example (a default-constructed problem fails). Part of theorem20's
+// hypotheses.
+std::vector<core::Hypothesis> check(const SafetyProblem& problem);
 
 }  // namespace smcv::proofs_check

@@ -20,10 +20,10 @@ ObstaclePlan scripted_plan(const SafetySpec& s) {
   return plan;
 }
 
-ObstaclePlan random_plan(const SafetySpec& s, const std::string& kind, const controllers::RobotLinks& robot0,
-                         core::Rng& rng) {
+ObstaclePlan random_plan(const SafetySpec& s, double disk_radius, const std::string& kind,
+                         const controllers::RobotLinks& robot0, core::Rng& rng) {
   if (kind == "scripted") return scripted_plan(s);
-  const double D = s.graph.disk_radius;
+  const double D = disk_radius;
   auto polar = [](double r, double a) { return Vec2(r * std::cos(a), r * std::sin(a)); };
   auto angle = [&] { return core::uniform(rng, -std::numbers::pi, std::numbers::pi); };
   ObstaclePlan plan{kind, polar(core::uniform(rng, D + 0.3, D + 1.5), angle()), {}};

@@ -31,9 +31,10 @@ struct ObstaclePlan {
 
 // The scenario's scripted path.
 ObstaclePlan scripted_plan(const SafetySpec& s);
-// A random plan of the given kind; starts outside D, ends far outside D (the obstacle leaves).
-// `robot0`: the links at t0, which the approach along a link aims at.
-ObstaclePlan random_plan(const SafetySpec& s, const std::string& kind,
+// A random plan of the given kind; starts outside the safety disk D of radius `disk_radius`, ends
+// far outside it (the obstacle leaves). `robot0`: the links at t0, which the approach along a link
+// aims at.
+ObstaclePlan random_plan(const SafetySpec& s, double disk_radius, const std::string& kind,
                          const controllers::RobotLinks& robot0, core::Rng& rng);
 
 class ObstacleMotion {

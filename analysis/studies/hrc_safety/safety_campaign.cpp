@@ -14,7 +14,7 @@ SafetyRunSetup draw_safety_run(const SafetyScenario& c, unsigned long long seed,
   core::Rng rng = core::make_rng(core::mix_seed(seed, 0x5afe), static_cast<std::uint64_t>(index));
   const auto links = controllers::robot_links(c.robot.d1, c.robot.d2, base.q0);
   return {base.truth, base.payload_kg, base.q0, base.qd0,
-          random_plan(c.safety, kinds[static_cast<std::size_t>(index) % kinds.size()], links, rng)};
+          random_plan(c.safety, safety_graph(c).disk_radius, kinds[static_cast<std::size_t>(index) % kinds.size()], links, rng)};
 }
 
 nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenarioBounds& bounds,

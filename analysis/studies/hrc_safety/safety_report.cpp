@@ -72,7 +72,7 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
     if (r.contact_points.empty()) out << "NaN NaN\n";
   });
   plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.filename().string(), index++);
-  const double D = f.graph.disk_radius;
+  const double D = safety_graph(s).disk_radius;
   return plot(dir, name, fmt::format(
       "set title '{}'\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\nset object 1 circle at 0,0 size {} fs empty border lc rgb '#2ca02c'\n"
@@ -171,9 +171,9 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   auto scaled = [](const core::Certified& x, double k) { return core::Certified{x.value * k, x.lo * k, x.hi * k}; };
   json rows = json::array();
   const auto& f = s.safety;
-  rows.push_back(row("m v_oc,M, bound of |eta_dot_ci| (5.266)", "rad/s^2", f.graph.m * f.v_max,
-                     {f.graph.m * f.v_max, f.graph.m * f.v_max, f.graph.m * f.v_max}, th, "eta_dot_bound", 1));
-  const double eta_low = f.graph.l_low - s.joints[0].eps_c;
+  rows.push_back(row("m v_oc,M, bound of |eta_dot_ci| (5.266)", "rad/s^2", f.contour.m * f.v_max,
+                     {f.contour.m * f.v_max, f.contour.m * f.v_max, f.contour.m * f.v_max}, th, "eta_dot_bound", 1));
+  const double eta_low = f.contour.l_low - s.joints[0].eps_c;
   rows.push_back(row("l_low - eps_c, floor of eta_ci (5.267)", "rad/s", eta_low, {eta_low, eta_low, eta_low}, th, "eta_low", 1));
   rows.push_back(row("q'_M (5.230), (5.268)", "deg/s", t.qdot_M.value * deg, scaled(t.qdot_M, deg), th, "qdot_M_deg_s", 1,
                      nominal.trace.empty() ? json(nullptr) : json(nullptr)));

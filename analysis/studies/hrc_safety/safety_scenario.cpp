@@ -16,23 +16,22 @@ using core::InvalidParameter;
 
 namespace {
 
-SafetySpec read_safety(const Node& n, const Scenario& s) {
+SafetySpec read_safety(const Node& n) {
   n.allow({"contour_graph", "b_m", "obstacle", "campaign_paths", "max_time_s", "negative_control_b_m"});
   SafetySpec f;
   const Node g = n.child("contour_graph");
   g.allow({"l_high_deg_s", "l_low_deg_s", "m"});
-  f.graph.l_high = core::deg2rad(g.number("l_high_deg_s"));
-  f.graph.l_low = core::deg2rad(g.number("l_low_deg_s"));
-  f.graph.m = g.number("m");
+  f.contour.l_high = core::deg2rad(g.number("l_high_deg_s"));
+  f.contour.l_low = core::deg2rad(g.number("l_low_deg_s"));
+  f.contour.m = g.number("m");
   require_positive("safety.contour_graph.l_high_deg_s", g.number("l_high_deg_s"), "(5.198)");
   require_positive("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"), "(5.198)");
-  require_positive("safety.contour_graph.m", f.graph.m, "(5.198)");
-  if (!(f.graph.l_low <= f.graph.l_high))
+  require_positive("safety.contour_graph.m", f.contour.m, "(5.198)");
+  if (!(f.contour.l_low <= f.contour.l_high))
     throw InvalidParameter("safety.contour_graph.l_low_deg_s", g.number("l_low_deg_s"),
                            "must be <= l_high_deg_s", "(5.198)");
   f.b = n.number("b_m");
   require_positive("safety.b_m", f.b, "(5.197)");
-  f.graph.disk_radius = s.robot.d1 + s.robot.d2 + f.b;
   f.max_time_s = n.number_or("max_time_s", f.max_time_s);
   f.negative_control_b = n.number_or("negative_control_b_m", 0);
   require_non_negative("safety.negative_control_b_m", f.negative_control_b);
@@ -90,10 +89,13 @@ void check_obstacle_start(const SafetyScenario& s) {
 
 }  // namespace
 
+controllers::ContourGraph safety_graph(const SafetyScenario& s) {
+  return controllers::contour_graph(s.safety.contour, s.robot.d1, s.robot.d2, s.safety.b);
+}
+
 SafetyScenario with_stop_zone_size(SafetyScenario s, double b) {
   require_positive("--b-m", b, "(5.197)");
   s.safety.b = b;
-  s.safety.graph.disk_radius = s.robot.d1 + s.robot.d2 + b;
   check_obstacle_start(s);
   return s;
 }
@@ -109,7 +111,7 @@ SafetyScenario load_safety_scenario(const std::string& path) {
   top.allow(keys);
   SafetyScenario s;
   static_cast<Scenario&>(s) = read_robot_task(top);
-  s.safety = read_safety(top.child("safety"), s);
+  s.safety = read_safety(top.child("safety"));
   check_obstacle_start(s);
   return s;
 }

@@ -20,7 +20,7 @@ struct ObstacleLeg {
 // The safety concept of Section 5.2 (the `safety:` block): it replaces the quadratic bound
 // (5.151) by the contour graph (5.198).
 struct SafetySpec {
-  controllers::ContourGraph graph;   // disk_radius = d1 + d2 + b (5.197)
+  controllers::ContourLimits contour;   // (5.198); the disk radius is safety_graph()'s
   double b = 0;                      // stop-zone size [m]
   double ro = 0;                     // obstacle radius [m], (5.194)
   double v_max = 0;                  // v_oc,M [m/s], (5.196)
@@ -34,6 +34,9 @@ struct SafetySpec {
 struct SafetyScenario : Scenario {
   SafetySpec safety;
 };
+
+// The contour graph of the scenario: its limits with the disk radius d1 + d2 + b (5.197).
+controllers::ContourGraph safety_graph(const SafetyScenario& s);
 
 // A `kind: hrc_safety` file.
 SafetyScenario load_safety_scenario(const std::string& path);

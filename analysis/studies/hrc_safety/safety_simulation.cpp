@@ -27,25 +27,25 @@ namespace {
 SafetyTolerances safety_tolerances(const SafetyScenario& s, const proofs_check::SafetyBounds& th) {
   using namespace proofs_check;
   const SafetySpec& f = s.safety;
-  const double dt = s.dt, eta_dot = f.graph.m * f.v_max, reach = s.robot.d1 + 2 * s.robot.d2;
+  const double dt = s.dt, eta_dot = f.contour.m * f.v_max, reach = s.robot.d1 + 2 * s.robot.d2;
   SafetyTolerances t;
   double qdot_tol = 0;
   for (int j = 0; j < 2; ++j) {
     const controllers::CsmcParams& p = s.joints[j];
     // Moving: the sigma_r band (5.233) under l <= l_high, as for the robot study. Stopped: |y'| <= q'_M
     // from entry + tau with any error, so g at its floor.
-    const controllers::QuadraticBound below_l_high{0, f.graph.l_high, f.graph.l_high};
+    const controllers::QuadraticBound below_l_high{0, f.contour.l_high, f.contour.l_high};
     const double band = p.eps_r + p.eps_c;   // eps_r + eps_c,M with eps_c,M = eps_c (5.231)
     const LawRates moving = law_rates(p, domain_regime(p, below_l_high, eta_dot, band));
     const double q_M = th.qdot_M.hi;
     const double g_max = controllers::terminal_gain(p, p.er_floor);
-    const LawRates stopped = law_rates(p, {g_max * q_M, eta_dot, q_M > f.graph.l_low - p.eps_c, false});
-    t.constraint[j] = {dt * (eta_dot + moving.ydd_M), f.graph.l_low, "dt (m v_oc,M + y''_M)"};
+    const LawRates stopped = law_rates(p, {g_max * q_M, eta_dot, q_M > f.contour.l_low - p.eps_c, false});
+    t.constraint[j] = {dt * (eta_dot + moving.ydd_M), f.contour.l_low, "dt (m v_oc,M + y''_M)"};
     t.qdot[j] = {dt * stopped.ydd_M, q_M, "dt y''_M on |y'| <= q'_M"};
     qdot_tol = std::max(qdot_tol, t.qdot[j].value);
   }
   t.speed = {reach * qdot_tol, th.v_collision.hi, "(d1 + 2 d2) dt y''_M on |y'| <= q'_M"};
-  t.exact_speed = {8 * std::numeric_limits<double>::epsilon() * reach * f.graph.l_high, th.v_collision.hi,
+  t.exact_speed = {8 * std::numeric_limits<double>::epsilon() * reach * f.contour.l_high, th.v_collision.hi,
                    "8 eps (d1 + 2 d2) l_high: rounding only"};
   return t;
 }
@@ -57,7 +57,7 @@ SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   proofs_check::SafetyProblem pr;
   pr.joints = s.joints;
   for (int j = 0; j < 2; ++j) pr.mu_e[j] = s.mu_e_fraction[j] * s.joints[j].eta_m * std::numbers::sqrt2;
-  pr.graph = f.graph;
+  pr.contour = f.contour;
   pr.d1 = s.robot.d1;
   pr.d2 = s.robot.d2;
   pr.b = f.b;
@@ -68,7 +68,7 @@ SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   out.theorem = proofs_check::theorem20(pr);
   out.hypotheses = out.theorem.hypotheses;
   // Theorem 8 keeps |q_j'| <= l_high, the largest value of the contour graph.
-  PsiCheck psi = psi_check(s, f.graph.l_high);
+  PsiCheck psi = psi_check(s, f.contour.l_high);
   out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
   out.psi = psi.bracket;
   out.psi_box = psi.box;
@@ -110,7 +110,7 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   const SafetyTolerances& tol = bounds.tolerances;
   const double d1 = s.robot.d1, d2 = s.robot.d2, dt = s.dt;
   SafetyRunResult out;
-  controllers::SafeRobotCsmc ctrl(s.joints, f.graph, f.b, s.robot);   // nominal model: B, C, g
+  controllers::SafeRobotCsmc ctrl(s.joints, f.contour, f.b, s.robot);   // nominal model: B, C, g
   ObstacleMotion obstacle(setup.obstacle);
   RobotState x{setup.q0, setup.qd0};
   double force_y = 0;
@@ -131,7 +131,7 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     out.assumptions_hold = false;
     detail += "p_oc(t0) lies in S (Algorithm 4); ";
   }
-  if (x.qd.cwiseAbs().maxCoeff() > f.graph.l_low) {
+  if (x.qd.cwiseAbs().maxCoeff() > f.contour.l_low) {
     out.assumptions_hold = false;
     detail += "|q'(t0)| > l_low, (5.222) not shown; ";
   }
