@@ -39,6 +39,7 @@ evaluate:                       # the thesis's tuned parameters (Table A.1, Tabl
   - {name: thesis V, filter: SVSF, phi1: 0, phi2: 0, psi1: 0.0635484, psi2: 1.2476431}
   - {name: thesis V, filter: CA, alpha_bar: 0.008947, beta_bar: 4.6e-05, iota_bar: 0.999996, eta: 0.147509, zeta: 0.915384, psi1: 361599, psi2: 86378, N: 5}
 thesis:
+  parameters_fnv1a: "f9109d2687986747"   # the parameters these values belong to (smcverify tune --json: thesis_reference)
   table_3_2:                    # J(P*), iterations, minutes, per training model
     EKF: {J: [0.3755, 0.5908, 0.8531, 0.4280, 0.8534], evaluations: [4189, 2873, 3907, 3296, 4001], minutes: [3.59, 2.59, 3.28, 2.87, 3.45]}
     SVSF: {J: [0.4951, 0.5139, 0.8538, 0.3167, 0.8538], evaluations: [4800, 5223, 3672, 4753, 3578], minutes: [2.38, 2.67, 1.74, 2.40, 1.78]}

@@ -27,6 +27,7 @@ initial: {q_halfwidth_deg: [0, 0], qdot_halfwidth_deg_s: [0, 0]}
 simulation: {dt_s: 1.0e-4, integrator: euler, hold_s: 0.5, run_to_tf: true, max_segment_s: 120}
 campaign: {payload_kg: [0, 100], fv: [0, 0.4], fs: [0, 0.8], q0_perturb_deg: 0.5, seed: 58}
 thesis:                          # the whole task (end of Section 5.1.5)
+  parameters_fnv1a: "20a93846f9a95005"   # the parameters these values belong to (smcverify bounds --json: thesis_reference)
   total_time_s: 58.2
   segments:
     - from: A

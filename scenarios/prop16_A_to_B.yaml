@@ -26,6 +26,7 @@ initial: {q_halfwidth_deg: [0, 0], qdot_halfwidth_deg_s: [0, 0]}
 simulation: {dt_s: 1.0e-4, integrator: euler, hold_s: 0.5, run_to_tf: true, max_segment_s: 120}
 campaign: {payload_kg: [0, 100], fv: [0, 0.4], fs: [0, 0.8], q0_perturb_deg: 0.5, seed: 16}
 thesis:                          # values printed in Proposition 16 and (5.169)-(5.179), for comparison
+  parameters_fnv1a: "e25aef6deeabd466"   # the parameters these values belong to (smcverify bounds --json: thesis_reference)
   eta_dot_sup_rad_s2: 1.9368
   segments:
     - from: A

@@ -26,6 +26,7 @@ initial: {q_halfwidth_deg: [0.0122, 0.0122], qdot_halfwidth_deg_s: [1.71, 1.71]}
 simulation: {dt_s: 1.0e-4, integrator: euler, hold_s: 0.5, run_to_tf: true, max_segment_s: 120}
 campaign: {payload_kg: [0, 100], fv: [0, 0.4], fs: [0, 0.8], q0_perturb_deg: 0.5, seed: 17}
 thesis:                          # values printed in Proposition 17 and (5.182)-(5.192), for comparison
+  parameters_fnv1a: "edff04edfed4070c"   # the parameters these values belong to (smcverify bounds --json: thesis_reference)
   segments:
     - from: B
       to: C

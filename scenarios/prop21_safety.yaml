@@ -37,6 +37,7 @@ safety:
       - {x_m: -3.2, y_m: 4.2, speed_m_s: 1.0}
 campaign: {payload_kg: [0, 100], fv: [0, 0.4], fs: [0, 0.8], seed: 21}
 thesis:                          # values printed in Section 5.2.2 and Proposition 21
+  parameters_fnv1a: "abe745920a8fba5c"   # the parameters these values belong to (smcverify bounds --json: thesis_reference)
   eta_dot_bound: 0.1500          # (5.266): m v_oc,M
   eta_low: 0.1735                # (5.267): l_low - eps_c
   qdot_M_deg_s: 0.424            # (5.268); the statement rounds to 0.43

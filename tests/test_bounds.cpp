@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "core/math.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/psi_bound.hpp"
@@ -121,4 +122,26 @@ TEST(Theorem14, RhoIsTheSmallerOfItsTwoRates) {
   EXPECT_LE(r.rho.lo, 5 / std::sqrt(2.0));
   EXPECT_GE(r.rho.hi, 5 / std::sqrt(2.0));
   EXPECT_NEAR(r.tau1.value, (r.sigma_r_M.value - r.sigma_r_domain) / r.rho.value, 1e-9);   // (5.122)
+}
+
+// A user's copy of a thesis scenario with other gains keeps its thesis block, but the block names the
+// parameters it belongs to: the comparison says "different parameters" instead of a difference.
+TEST(ThesisReference, ACopiedScenarioWithOtherGainsIsNotComparedWithTheThesis) {
+  analysis::Scenario s = analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  const auto own = analysis::bounds_json(s, analysis::compute_bounds(s));
+  EXPECT_TRUE(own["thesis_reference"]["applies"].get<bool>()) << own["thesis_reference"].dump();
+  EXPECT_DOUBLE_EQ(own["segments"][0]["joints"][0]["thesis"]["tau2_s"].get<double>(), 12.31);
+  s.joints[0].mu_r = s.joints[1].mu_r = 80;
+  s.joints[0].mu_c = s.joints[1].mu_c = 80;
+  const auto copy = analysis::bounds_json(s, analysis::compute_bounds(s));
+  EXPECT_FALSE(copy["thesis_reference"]["applies"].get<bool>());
+  EXPECT_EQ(copy["segments"][0]["joints"][0]["thesis"], "different parameters");
+  EXPECT_NE(copy["thesis_reference"]["note"].get<std::string>().find("different parameters"), std::string::npos);
+  // The parameters are listed with units: gains, limits, payload and friction ranges, dt, seed.
+  const auto& p = copy["parameters"];
+  EXPECT_EQ(p["bounds"]["controller"][0]["mu_r"], 80);
+  for (const char* key : {"b_c_rad_s", "c_c_rad_s", "a_c_per_rad_s"}) EXPECT_TRUE(p["bounds"]["constraints"].contains(key)) << key;
+  EXPECT_EQ(p["run"]["simulation"]["dt_s"], 1e-4);
+  EXPECT_EQ(p["run"]["campaign"]["seed"], 16);
+  EXPECT_EQ(p["run"]["campaign"]["payload_kg"][1], 100);
 }

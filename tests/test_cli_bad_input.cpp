@@ -292,6 +292,11 @@ TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
                   {"training.span_min", "sampling steps"}, "tune");
 }
 
+TEST(CliBadInput, AThesisHashThatIsNotAHash) {
+  expect_rejected(replace(base_scenario(), "parameters_fnv1a: \"e25aef6deeabd466\"", "parameters_fnv1a: 42"), "thesis_hash",
+                  {"thesis.parameters_fnv1a = 42", "16 lower-case hex digits"});
+}
+
 // At dt = 1 ms the a priori tolerances of the sigma_r and |q'| checks exceed their bounds: refused
 // (exit 2, naming dt and the checks) unless --accept-coarse-dt, then marked in every verdict line.
 TEST(CliBadInput, ChecksThatAreNotMeaningfulAtThisDtAreRefusedUnlessAccepted) {

@@ -24,22 +24,11 @@ namespace smcv::analysis {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// FNV-1a, 64 bits: an integrity check against mixing up campaigns, not a defence against forgery.
-std::string fnv1a(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
-  return fmt::format("{:016x}", h);
-}
-
-}  // namespace
-
 nlohmann::json scenario_identity(const std::string& kind, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;
   bytes << in.rdbuf();
-  return {{"kind", kind}, {"scenario_fnv1a64", fnv1a(bytes.str())}};
+  return {{"kind", kind}, {"scenario_fnv1a64", fnv1a64(bytes.str())}};
 }
 
 void check_campaign_options(const CampaignOptions& o) {
@@ -58,7 +47,7 @@ namespace {
 nlohmann::json manifest_of(const CampaignOptions& o) {
   nlohmann::json m = {{"study", o.identity}, {"seed", o.seed}, {"runs", o.runs},
                       {"format_version", kCampaignFormatVersion}, {"suite_version", SMCV_VERSION}};
-  m["id"] = fnv1a(m.dump());
+  m["id"] = fnv1a64(m.dump());
   m["shard"] = fmt::format("{}/{}", o.shard_index + 1, o.shard_count);
   return m;
 }

@@ -13,7 +13,7 @@
 namespace smcv::analysis {
 
 // The version of runs.jsonl and manifest.json.
-inline constexpr int kCampaignFormatVersion = 1;
+inline constexpr int kCampaignFormatVersion = 2;   // 2: a priori tolerances, unit-suffixed keys
 
 struct CampaignOptions {
   int runs = 32;

@@ -1,6 +1,16 @@
 #include "analysis/common/json_helpers.hpp"
 
+#include <cstdint>
+
+#include <fmt/format.h>
+
 namespace smcv::analysis {
+
+std::string fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
+}
 
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs) {
   nlohmann::json out = nlohmann::json::array();

@@ -1,5 +1,6 @@
 #pragma once
 // JSON forms of the records every study reports: hypotheses, certified values, verdicts.
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,10 @@
 #include "core/records.hpp"
 
 namespace smcv::analysis {
+
+// FNV-1a, 64 bits, as 16 hex digits: an integrity check against mixing up campaigns or parameter
+// sets, not a defence against forgery.
+std::string fnv1a64(const std::string& bytes);
 
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs);
 nlohmann::json certified_json(const core::Certified& c);

@@ -100,8 +100,10 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
   json rep = {{"notes",
                "Every bound is computed by the suite from the scenario's parameters (Ipopt roots, "
                "Boost.Interval enclosures); the thesis column is the value printed in the thesis, "
-               "read from the scenario file. Units: SI in report.json, degrees where the thesis uses "
-               "them. sigma_r,M is the exact supremum over the initial set, the thesis rounds it up "
+               "read from the scenario file and converted to the suite's unit, and compared only when the "
+               "scenario's parameters are the ones the thesis values belong to (each section's parameter "
+               "table says). Units: SI everywhere (rad, rad/s, rad/s^2, m, m/s, s, N m); degrees appear "
+               "only in scenario keys ending in _deg. sigma_r,M is the exact supremum over the initial set, the thesis rounds it up "
                "(127, 11, 47, 67). Time unit: seconds."},
               {"scenarios", json::array()}};
   int exit_code = 0;

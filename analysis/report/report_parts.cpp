@@ -27,7 +27,9 @@ json row(const std::string& quantity, const std::string& unit, double suite, con
          const json& thesis, const std::string& thesis_key, double thesis_scale, json worst) {
   json r = {{"quantity", quantity}, {"unit", unit}, {"suite", suite}, {"enclosure", {c.lo, c.hi}},
             {"thesis", nullptr}, {"difference", nullptr}, {"worst_seen", worst}};
-  if (thesis.is_object() && thesis.contains(thesis_key)) {
+  if (thesis.is_string()) {
+    r["thesis"] = thesis;
+  } else if (thesis.is_object() && thesis.contains(thesis_key)) {
     const double t = thesis[thesis_key].get<double>() * thesis_scale;
     r["thesis"] = t;
     r["difference"] = suite - t;
@@ -74,7 +76,7 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
 }
 
 std::string psi_table(const json& psi) {
-  std::string md = "\n| joint | sup abs(Psi_j) lower (Ipopt) | certified upper | assumed Psi_M | certified |\n"
+  std::string md = "\n| joint | sup abs(Psi_j) lower (Ipopt) [rad/s^2] | certified upper [rad/s^2] | assumed Psi_M [rad/s^2] | certified |\n"
                    "|---|---|---|---|---|\n";
   std::string uncertified;
   for (std::size_t j = 0; j < psi.size(); ++j) {
@@ -91,7 +93,59 @@ std::string psi_table(const json& psi) {
 
 std::string fmt_num(const json& v) {
   if (v.is_null()) return "-";
+  if (v.is_string()) return v.get<std::string>();
   return fmt::format("{:.6g}", v.get<double>());
+}
+
+namespace {
+
+void flatten(const json& v, const std::string& key, std::string& md) {
+  if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) flatten(x, key.empty() ? k : key + "." + k, md);
+  } else if (v.is_array() && !v.empty() && v[0].is_structured()) {
+    for (std::size_t i = 0; i < v.size(); ++i) flatten(v[i], fmt::format("{}[{}]", key, i + 1), md);
+  } else if (v.is_array()) {
+    std::string items;
+    for (const auto& x : v) items += (items.empty() ? "" : ", ") + fmt_num(x);
+    md += fmt::format("| {} | [{}] |\n", key, items);
+  } else {
+    md += fmt::format("| {} | {} |\n", key, v.is_number() ? fmt_num(v) : v.is_string() ? v.get<std::string>() : v.dump());
+  }
+}
+
+}  // namespace
+
+std::string parameters_markdown(const json& parameters, const json& thesis_reference) {
+  std::string md = "Parameters of this section (SI, the unit in each name; thesis comparisons: " +
+                   thesis_reference["note"].get<std::string>() + "):\n\n| parameter | value |\n|---|---|\n";
+  flatten(parameters, "", md);
+  return md + "\n";
+}
+
+std::string campaign_worst_markdown(const json& c) {
+  std::string md = "| property | worst margin | tolerance (a priori, from dt) | run |\n|---|---|---|---|\n";
+  for (const auto& [k, v] : c["worst"].items()) {
+    const std::string unit = v["unit"].get<std::string>();
+    md += fmt::format("| {} | {} {} | {} {} | {} |\n", md_cell(k), fmt_num(v["margin"]), unit, fmt_num(v["tolerance"]),
+                      unit, v["run"].get<int>());
+  }
+  const json& r = c["worst_robustness"];
+  if (!r.is_null())
+    md += fmt::format("\nWorst robustness (margin over the smallest value of its bound; < 0: exceeded): {} in run {}, "
+                      "{}.\n", fmt_num(r["value"]), r["run"].get<int>(), md_cell(r["property"]));
+  return md;
+}
+
+std::string verdicts_markdown(const json& verdicts) {
+  std::string md = "\nNominal run verdicts:\n\n| property | outcome | margin | tolerance | tolerance rule |\n"
+                   "|---|---|---|---|---|\n";
+  for (const auto& v : verdicts) {
+    const std::string unit = v["unit"].get<std::string>();
+    md += fmt::format("| {} | {}{} | {} {} | {} {} | {} |\n", md_cell(v["property"]), v["outcome"].get<std::string>(),
+                      v["meaningful"].get<bool>() ? "" : " (NOT meaningful at this dt)", fmt_num(v["margin"]), unit,
+                      fmt_num(v["tolerance"]), unit, md_cell(v["tolerance_rule"]));
+  }
+  return md;
 }
 
 }  // namespace smcv::analysis

@@ -14,14 +14,27 @@ using nlohmann::json;
 
 std::string read_file(const fs::path& p);
 
-// One comparison row: suite value, thesis value (converted to the suite's unit), difference.
+// One comparison row: suite value, thesis value (converted to the suite's unit), difference. `thesis`
+// is the thesis block's object for this row, null, or the text of a thesis reference that does not
+// apply ("different parameters"), which the thesis column then shows.
 json row(const std::string& quantity, const std::string& unit, double suite, const core::Certified& c,
          const json& thesis, const std::string& thesis_key, double thesis_scale, json worst = nullptr);
 
 // gnuplot -> SVG in `dir`; returns the SVG text (inlined into the HTML).
 std::string plot(const fs::path& dir, const std::string& name, const std::string& script);
 
+// A number to 6 significant digits, "-" for null, a text as it is.
 std::string fmt_num(const json& v);
+
+// The section's parameters as a table (nested keys joined by '.', unit in the key, SI) and the line
+// saying whether the thesis values belong to them (ThesisReference::summary()).
+std::string parameters_markdown(const json& parameters, const json& thesis_reference);
+
+// A campaign's worst margin per property, with units, tolerances and runs, and its worst robustness.
+std::string campaign_worst_markdown(const json& campaign);
+
+// A run's verdicts: property, outcome, margin and tolerance with their unit, the tolerance's rule.
+std::string verdicts_markdown(const json& verdicts);
 
 // The sup |Psi_j| bracket per joint with whether Psi_M is certified for that joint (Psi_M >= the
 // certified upper end), and one sentence naming the joints where it is not.

@@ -37,7 +37,7 @@ nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
           {"fv", setup.truth.fv},
           {"fs", setup.truth.fs},
           {"q0_rad", {setup.q0(0), setup.q0(1)}},
-          {"max_abs_psi", {r.max_abs_psi(0), r.max_abs_psi(1)}},
+          {"max_abs_psi_rad_s2", {r.max_abs_psi(0), r.max_abs_psi(1)}},
           {"worst_constraint_margin_rad_s", r.worst_constraint_margin},
           {"reached_after_s", reached},
           {"verdicts", v}};

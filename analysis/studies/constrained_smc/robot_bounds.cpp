@@ -90,7 +90,7 @@ std::vector<std::string> coarse_tolerances(const ScenarioBounds& b) {
 std::string psi_lines(const Scenario& s, const proofs_check::PsiBracket& psi) {
   std::string out;
   for (int j = 0; j < 2; ++j)
-    out += fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}], assumed Psi_M = {}{}\n", j + 1, psi.lower[j], psi.upper[j],
+    out += fmt::format("sup |Psi_{}| in [{:.6g}, {:.6g}] rad/s^2, assumed Psi_M = {} rad/s^2{}\n", j + 1, psi.lower[j], psi.upper[j],
                        s.joints[j].Psi_M,
                        s.joints[j].Psi_M >= psi.upper[j] ? "" : " (applicability NOT certified for this joint)");
   return out;

@@ -15,4 +15,9 @@ nlohmann::json run_json(const RunResult& r);
 nlohmann::json psi_json(const Scenario& s, const proofs_check::PsiBracket& psi);
 nlohmann::json waypoints_json(const Scenario& s);
 
+// The parameters a report section states, SI with unit-suffixed keys: "bounds" (what Theorem 14's
+// values depend on: controller, constraints, waypoints, initial box; the thesis reference is tied to
+// their hash) and "run" (robot, payload, simulation, campaign).
+nlohmann::json robot_parameters(const Scenario& s);
+
 }  // namespace smcv::analysis

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "analysis/common/scenario_file.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "core/errors.hpp"
 #include "core/math.hpp"
 
@@ -160,6 +161,7 @@ Scenario read_robot_task(const Node& top) {
     s.seed = static_cast<unsigned long long>(m.integer_or("seed", 0, kMaxSeed, 1, "campaign"));
   }
   if (top.has("thesis")) s.thesis = yaml_to_json(top.raw()["thesis"], "thesis");
+  check_thesis_block(s.thesis, "thesis");
   return s;
 }
 

@@ -33,7 +33,7 @@ int cmd_bounds(const CommandOptions& o) {
     for (int j = 0; j < 2; ++j) {
       const auto& r = seg.joints[j];
       std::cout << fmt::format(
-          "{}->{} joint {}: sigma_r_M {:.4f}  er_M {:.6g} rad  er_M* {:.6g} rad  tau1 {:.3f} s  "
+          "{}->{} joint {}: sigma_r_M {:.4f} rad/s  er_M {:.6g} rad  er_M* {:.6g} rad  tau1 {:.3f} s  "
           "tau2 {:.3f} s  tf {:.3f} s  |q'| <= {:.6g} rad/s\n",
           seg.from, seg.to, j + 1, r.sigma_r_M.value, r.er_M.value, r.er_M_star.value,
           r.tau1.value, r.tau2.value, r.tf.value, r.ydot_bound.value);

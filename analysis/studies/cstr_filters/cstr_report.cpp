@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/thesis_reference.hpp"
+#include "analysis/common/yaml_node.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "core/random.hpp"
@@ -99,9 +101,18 @@ json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
 
 }  // namespace
 
+json cstr_parameters(const std::string& path) {
+  json parameters = yaml_to_json(load_yaml_file(path), "");
+  for (const char* key : {"name", "description", "thesis"}) parameters.erase(key);
+  return parameters;
+}
+
 json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir, int& exit_code) {
   const CstrStudy stated = load_cstr_study(path);
   json sec = {{"kind", "cstr_filters"}, {"scenario", stated.name}, {"description", stated.description}, {"cstr_section", true}};
+  const json parameters = cstr_parameters(path);
+  sec["parameters"] = parameters;
+  sec["thesis_reference"] = thesis_reference(stated.thesis, parameters).summary();
   if (progress) std::cerr << "report: " << stated.name << " (stated noise reading)\n";
   const StudyResult a = run_study(stated, stated.report_budget, 2, progress);
   sec["stated"] = study_json(stated, a);
@@ -123,8 +134,14 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
 
 std::string cstr_markdown(const json& sec) {
   const json& th = sec["stated"]["thesis"];
+  // The thesis's values, or the reason they are not compared (thesis_reference.hpp).
+  const bool applies = sec["thesis_reference"]["applies"].get<bool>();
+  const std::string not_compared =
+      sec["thesis_reference"]["thesis_parameters_fnv1a"].get<std::string>().empty() ? "parameters not stated" : "different parameters";
+  auto tcell = [&](const json& v) { return applies ? fmt_num(v) : not_compared; };
   const bool has_alt = sec.contains("alt");
-  std::string md = fmt::format(
+  std::string md = parameters_markdown(sec["parameters"], sec["thesis_reference"]);
+  md += fmt::format(
       "Time unit: {}. Training: {} evaluations per filter and training model (the report's budget; "
       "`smcverify tune` uses Table 3.2's counts), NLopt ISRES. J is the mean over the 36 000 training "
       "samples of ||x - x^||^2 (3.96). Two readings of sigma_CA: stated ({} mol/l, (3.104)) and "
@@ -150,9 +167,9 @@ std::string cstr_markdown(const json& sec) {
     while (j < 10 && training_name(j) != t["training"].get<std::string>()) ++j;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} |\n", t["training"].get<std::string>(), filter,
                       fmt_num(t["J"]), has_alt ? fmt_num(sec["alt"]["training"][i]["J"]) : "-",
-                      fmt_num(thesis_at(th["table_3_2"], filter, "J", j)), t["evaluations"].get<int>(),
-                      t["seconds"].get<double>(), fmt_num(thesis_at(th["table_3_2"], filter, "evaluations", j)),
-                      fmt_num(thesis_at(th["table_3_2"], filter, "minutes", j)));
+                      tcell(thesis_at(th["table_3_2"], filter, "J", j)), t["evaluations"].get<int>(),
+                      t["seconds"].get<double>(), tcell(thesis_at(th["table_3_2"], filter, "evaluations", j)),
+                      tcell(thesis_at(th["table_3_2"], filter, "minutes", j)));
   }
   // Theorem 5
   md += "\nTheorem 5: with iota_bar = 0 the combined filter is the reformulated SVSF (3.100), so the CA search "
@@ -188,7 +205,7 @@ std::string cstr_markdown(const json& sec) {
       for (int j = 0; j < 5; ++j) {
         json v = nullptr;
         if (thesis_table.is_object() && thesis_table.contains(key)) v = thesis_table[key][static_cast<std::size_t>(j)];
-        md += fmt::format(" {} |", fmt_num(v));
+        md += fmt::format(" {} |", tcell(v));
       }
       md += "\n";
     }
@@ -221,10 +238,10 @@ std::string cstr_markdown(const json& sec) {
         md += fmt::format("| {:+} K | {} | {} | {} | {} | {} | {} | {} |\n", input, training_name(j), filter,
                           fmt_num(find_mean("stated", input, tr, filter)), fmt_num(find_mean("alt", input, tr, filter)),
                           fmt_num(find_mean("stated", input, thesis_set, filter)), fmt_num(find_mean("alt", input, thesis_set, filter)),
-                          fmt_num(input_json.value()[filter][static_cast<std::size_t>(j)]));
+                          tcell(input_json.value()[filter][static_cast<std::size_t>(j)]));
       }
     md += fmt::format("| {:+} K | - | Meas | {} | {} | | | {} |\n", input, fmt_num(find_mean("stated", input, nullptr, "Meas")),
-                      fmt_num(find_mean("alt", input, nullptr, "Meas")), fmt_num(input_json.value()["Meas"]));
+                      fmt_num(find_mean("alt", input, nullptr, "Meas")), tcell(input_json.value()["Meas"]));
   }
   // Is the combined filter best in every case?
   for (const char* reading : {"stated", "alt"}) {

@@ -10,6 +10,10 @@
 namespace smcv::analysis {
 
 // `exit_code` becomes 1 if a theorem check or Theorem 5 fails on the study.
+// What every thesis value of Chapter 3 (tuned parameters, J, c_error) depends on: the whole study,
+// the scenario file's content but its name, description and thesis block.
+nlohmann::json cstr_parameters(const std::string& path);
+
 nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
                             int& exit_code);
 std::string cstr_markdown(const nlohmann::json& sec);

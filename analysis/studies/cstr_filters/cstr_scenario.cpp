@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/common/scenario_file.hpp"
+#include "analysis/common/thesis_reference.hpp"
 
 namespace smcv::analysis {
 
@@ -99,6 +100,7 @@ CstrStudy load_cstr_study(const std::string& path) {
   s.test_seed = static_cast<unsigned long long>(te.integer("seed", 0, kMaxSeed, "Section 3.5.2"));
   if (top.has("evaluate")) s.evaluate = read_fixed_sets(top.child("evaluate"));
   if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"], "thesis");
+  check_thesis_block(s.thesis, "thesis");
   return s;
 }
 

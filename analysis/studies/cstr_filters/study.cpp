@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "analysis/studies/cstr_filters/cstr_report.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "core/errors.hpp"
@@ -46,7 +47,8 @@ int cmd_tune(const CommandOptions& o) {
                              "(the scenario's own counts: {})\n", *o.budget, kConvergedBudget, own);
   }
   const auto r = run_study(study, o.budget.value_or(0), o.threads, o.progress);
-  const auto j = study_json(study, r);
+  auto j = study_json(study, r);
+  j["thesis_reference"] = thesis_reference(study.thesis, cstr_parameters(o.scenario)).summary();
   if (!o.json.empty()) write_json(j, o.json);
   int code = 0;
   for (const auto& failure : study_check_failures(j["training"])) {

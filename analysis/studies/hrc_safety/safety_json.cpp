@@ -3,16 +3,30 @@
 #include <numbers>
 
 #include "analysis/common/json_helpers.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 
 namespace smcv::analysis {
 
+nlohmann::json safety_parameters(const SafetyScenario& s) {
+  nlohmann::json p = robot_parameters(s);
+  p["bounds"].erase("constraints");   // the contour graph replaces (5.151)
+  const auto& f = s.safety;
+  p["bounds"]["safety"] = {{"l_high_rad_s", f.contour.l_high}, {"l_low_rad_s", f.contour.l_low},
+                           {"m_rad_s_per_m", f.contour.m}, {"b_m", f.b}, {"obstacle_radius_m", f.ro},
+                           {"v_oc_M_m_s", f.v_max}, {"d1_m", s.robot.d1}, {"d2_m", s.robot.d2}};
+  p["run"]["safety"] = {{"max_time_s", f.max_time_s}, {"campaign_paths", f.campaign_paths}};
+  return p;
+}
+
 nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioBounds& b) {
   const auto& t = b.theorem;
-  // The thesis's values in the suite's units (SI, radians).
-  nlohmann::json thesis = nlohmann::json::object();
+  const nlohmann::json parameters = safety_parameters(s);
+  const ThesisReference ref = thesis_reference(s.thesis, parameters["bounds"]);
+  // The thesis's values in the suite's units (SI, radians), when they belong to these parameters.
+  nlohmann::json thesis = ref.applies ? nlohmann::json::object() : ref.effective();
   const double deg = std::numbers::pi / 180;
-  const nlohmann::json& th = s.thesis;
+  const nlohmann::json th = ref.applies ? s.thesis : nlohmann::json::object();
   auto copy = [&](const char* from, const char* to, double scale) {
     if (th.contains(from)) thesis[to] = th[from].get<double>() * scale;
   };
@@ -24,7 +38,7 @@ nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioB
   copy("er_M_deg", "er_M_rad", deg);
   nlohmann::json joints = nlohmann::json::array();
   for (const auto& j : t.joints)
-    joints.push_back({{"rho", certified_json(j.rho)},
+    joints.push_back({{"rho_rad_s2", certified_json(j.rho)},
                       {"tau1_s", certified_json(j.tau1)},
                       {"er_M_star_rad", certified_json(j.er_M_star)},
                       {"er_M_rad", certified_json(j.er_M)},
@@ -58,6 +72,8 @@ nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioB
       {"joints", joints},
       {"thesis", thesis}};
   return {{"scenario", s.name},
+          {"parameters", parameters},
+          {"thesis_reference", ref.summary()},
           {"hypotheses", hypotheses_json(b.hypotheses)},
           {"safety", safety},
           {"psi_bound", psi_json(s, b.psi)},
@@ -78,7 +94,7 @@ nlohmann::json safety_run_json(const SafetyRunResult& r) {
           {"reached_at_s", r.reached_at_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.reached_at_s)},
           {"end_s", r.end_s},
           {"worst_constraint_margin_rad_s", r.worst_constraint_margin},
-          {"max_abs_psi", {r.max_abs_psi(0), r.max_abs_psi(1)}},
+          {"max_abs_psi_rad_s2", {r.max_abs_psi(0), r.max_abs_psi(1)}},
           {"assumptions_hold", r.assumptions_hold},
           {"passed", r.passed()},
           {"worst_robustness", worst_robustness(verdicts_json(r.verdicts), r.assumptions_hold)},

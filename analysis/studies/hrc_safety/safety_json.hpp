@@ -7,6 +7,8 @@
 
 namespace smcv::analysis {
 
+// robot_parameters() with the contour graph, the stop zone and the obstacle in place of (5.151).
+nlohmann::json safety_parameters(const SafetyScenario& s);
 nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioBounds& b);
 nlohmann::json safety_run_json(const SafetyRunResult& r);
 

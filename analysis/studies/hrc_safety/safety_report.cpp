@@ -12,6 +12,7 @@
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "analysis/studies/hrc_safety/safety_json.hpp"
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "core/math.hpp"
@@ -86,9 +87,8 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
   {
     std::ofstream out(data);
     for (const auto& x : nominal.trace)
-      out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", x.t, core::rad2deg(x.q(0)), core::rad2deg(x.q(1)),
-                         core::rad2deg(x.qd(0)), core::rad2deg(x.qd(1)), core::rad2deg(x.w(0)),
-                         core::rad2deg(x.w(1)), core::rad2deg(x.l), x.v_fastest, x.v_bound,
+      out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", x.t, x.q(0), x.q(1), x.qd(0), x.qd(1),
+                         x.w(0), x.w(1), x.l, x.v_fastest, x.v_bound,
                          x.in_stop_zone ? 1 : 0, std::max(std::abs(x.psi(0)), std::abs(x.psi(1))));
   }
   const std::string d = fmt::format("'{}'", data.filename().string());
@@ -107,9 +107,9 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
   for (int j = 1; j <= 2; ++j)
     figs[fmt::format("joint{}", j)] = plot(dir, fmt::format("{}_joint{}", s.name, j), fmt::format(
         "set title 'Joint {}: velocity against the contour-graph bounds, set point (like Fig. 5.13)'\n"
-        "set xlabel 't [s]'\nset ylabel 'deg/s'\nset y2label 'deg'\nset y2tics\n"
+        "set xlabel 't [s]'\nset ylabel 'rad/s'\nset y2label 'rad'\nset y2tics\n"
         "plot {} u 1:{} w l lw 2 t 'dq{}/dt', {} u 1:8 w l lc rgb 'red' t '+l_c1', {} u 1:(-$8) w l lc rgb 'red' t '-l_c2', "
-        "{} u 1:{} axes x1y2 w l dt 2 t 'q{} [deg]', {} u 1:{} axes x1y2 w l dt 3 t 'w{} after Algorithm 4 [deg]'\n",
+        "{} u 1:{} axes x1y2 w l dt 2 t 'q{} [rad]', {} u 1:{} axes x1y2 w l dt 3 t 'w{} after Algorithm 4 [rad]'\n",
         j, d, 3 + j, j, d, d, d, 1 + j, j, d, 5 + j, j));
   figs["psi"] = plot(dir, s.name + "_psi", fmt::format(
       "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\nset xlabel 't [s]'\n"
@@ -166,29 +166,27 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   const SafetyRunResult adversarial = simulate_safety(c, bc, draw_safety_run(c, o.seed, pursuit));
 
   const auto& t = b.theorem;
-  const double deg = core::rad2deg(1.0);
-  const json th = s.thesis;
-  auto scaled = [](const core::Certified& x, double k) { return core::Certified{x.value * k, x.lo * k, x.hi * k}; };
+  const double deg = std::numbers::pi / 180;   // the thesis prints degrees; the suite reports radians
+  const json th = thesis_reference(s.thesis, sec["bounds"]["parameters"]["bounds"]).effective();
   json rows = json::array();
   const auto& f = s.safety;
   rows.push_back(row("m v_oc,M, bound of |eta_dot_ci| (5.266)", "rad/s^2", f.contour.m * f.v_max,
                      {f.contour.m * f.v_max, f.contour.m * f.v_max, f.contour.m * f.v_max}, th, "eta_dot_bound", 1));
   const double eta_low = f.contour.l_low - s.joints[0].eps_c;
   rows.push_back(row("l_low - eps_c, floor of eta_ci (5.267)", "rad/s", eta_low, {eta_low, eta_low, eta_low}, th, "eta_low", 1));
-  rows.push_back(row("q'_M (5.230), (5.268)", "deg/s", t.qdot_M.value * deg, scaled(t.qdot_M, deg), th, "qdot_M_deg_s", 1,
-                     nominal.trace.empty() ? json(nullptr) : json(nullptr)));
+  rows.push_back(row("q'_M (5.230), (5.268)", "rad/s", t.qdot_M.value, t.qdot_M, th, "qdot_M_deg_s", deg));
   rows.push_back(row("speed bound at collision q'_M (d1 + 2 d2) (5.229), (5.269)", "m/s", t.v_collision.value,
                      t.v_collision, th, "v_collision_bound_m_s", 1, campaign["worst_collision_speed_m_s"]));
   rows.push_back(row("tau = max tau1 + max tau2 (5.232), (5.270)", "s", t.tau.value, t.tau, th, "tau_s", 1));
   rows.push_back(row("tau of the proof, max (tau1 + tau2) (5.244)", "s", t.tau_proof.value, t.tau_proof, th, "tau_s", 1));
   rows.push_back(row("required b (5.228), (5.271)", "m", t.b_required.value, t.b_required, th, "b_required_m", 1));
   rows.push_back(row("b", "m", f.b, {f.b, f.b, f.b}, th, "b_m", 1));
-  rows.push_back(row("er_M (5.236), (5.272)", "deg", t.er_M.value * deg, scaled(t.er_M, deg), th, "er_M_deg", 1));
+  rows.push_back(row("er_M (5.236), (5.272)", "rad", t.er_M.value, t.er_M, th, "er_M_deg", deg));
   for (int j = 0; j < 2; ++j) {
     const auto& jb = t.joints[j];
     const std::string who = fmt::format("joint {}: ", j + 1);
     rows.push_back(row(who + "tau1 (5.233)", "s", jb.tau1.value, jb.tau1, nullptr, "", 1));
-    rows.push_back(row(who + "er_M* (5.235)", "deg", jb.er_M_star.value * deg, scaled(jb.er_M_star, deg), nullptr, "", 1));
+    rows.push_back(row(who + "er_M* (5.235)", "rad", jb.er_M_star.value, jb.er_M_star, nullptr, "", 1));
     rows.push_back(row(who + "tau2 (5.234)", "s", jb.tau2.value, jb.tau2, nullptr, "", 1));
   }
   rows.push_back(row(fmt::format("largest admissible v_oc,M for b = {} m, limited by {}", f.b, t.v_max_binding), "m/s",
@@ -199,7 +197,7 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
 }
 
 std::string safety_markdown(const json& sec) {
-  std::string md;
+  std::string md = parameters_markdown(sec["bounds"]["parameters"], sec["bounds"]["thesis_reference"]);
   md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | worst seen in campaign |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : sec["comparison"])
     md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
@@ -219,10 +217,7 @@ std::string safety_markdown(const json& sec) {
   md += fmt::format("| WP-B held within er_M from | {} |\n", fmt_num(n["reached_at_s"]));
   md += fmt::format("\nLongest stay in S {:.3f} s; collision: {}.\n", n["longest_stay_s"].get<double>(),
                     n["collided"].get<bool>() ? "yes" : "no");
-  md += "\n| property | outcome | margin | tolerance |\n|---|---|---|---|\n";
-  for (const auto& v : n["verdicts"])
-    md += fmt::format("| {} | {} | {} | {} |\n", md_cell(v["property"]), v["outcome"].get<std::string>(),
-                      fmt_num(v["margin"]), fmt_num(v["tolerance"]));
+  md += verdicts_markdown(n["verdicts"]);
   auto campaign_md = [&](const json& c, const std::string& title) {
     md += fmt::format("\n{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
                       "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.\n\n",
@@ -236,9 +231,8 @@ std::string safety_markdown(const json& sec) {
                         k["collisions"].get<int>(), fmt_num(k["worst_collision_speed_m_s"]));
   };
   campaign_md(sec["campaign"], "Campaign");
-  md += "\n| property | worst margin | tolerance (from dt) | run |\n|---|---|---|---|\n";
-  for (const auto& [k, v] : sec["campaign"]["worst"].items())
-    md += fmt::format("| {} | {} | {} | {} |\n", md_cell(k), fmt_num(v["margin"]), fmt_num(v["tolerance"]), v["run"].get<int>());
+  md += "\n";
+  md += campaign_worst_markdown(sec["campaign"]);
   if (sec.contains("negative_control"))
     campaign_md(sec["negative_control"], "Negative control, stop zone below (5.228), run with --allow-unsafe semantics");
   md += figures_line(sec);

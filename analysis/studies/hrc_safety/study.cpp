@@ -1,7 +1,6 @@
 #include "analysis/studies/hrc_safety/study.hpp"
 
 #include <iostream>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -49,13 +48,12 @@ int cmd_bounds(const CommandOptions& o) {
   require_safety(b.hypotheses, o.allow_unsafe);
   if (o.json == "-") return 0;
   const auto& t = b.theorem;
-  const double deg = 180 / std::numbers::pi;
   std::cout << fmt::format(
-      "q'_M {:.6g} deg/s (5.230)  speed at collision <= {:.6g} m/s (5.229)\n"
+      "q'_M {:.6g} rad/s (5.230)  speed at collision <= {:.6g} m/s (5.229)\n"
       "tau {:.6g} s (5.232), {:.6g} s (5.244)  b required {:.6g} m (5.228), b = {} m\n"
-      "er_M {:.6g} deg (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
-      t.qdot_M.value * deg, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
-      s.safety.b, t.er_M.value * deg, t.v_max_admissible, t.v_max_binding);
+      "er_M {:.6g} rad (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
+      t.qdot_M.value, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
+      s.safety.b, t.er_M.value, t.v_max_admissible, t.v_max_binding);
   std::cout << psi_lines(s, b.psi);
   return 0;
 }
