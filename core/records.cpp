@@ -6,7 +6,9 @@ namespace smcv::core {
 
 void require_all(const std::vector<Hypothesis>& hypotheses) {
   for (const auto& h : hypotheses)
-    if (!h.holds) throw InvalidParameter(h.id + ": " + h.detail + " (" + h.equation + ")");
+    if (!h.holds)
+      throw InvalidParameter(h.id + ": " + h.detail + " (" + h.equation + ")" +
+                             (h.remedy.empty() ? std::string() : "; to satisfy it: " + h.remedy));
 }
 
 bool all_hold(const std::vector<Hypothesis>& hypotheses) {

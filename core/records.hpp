@@ -12,6 +12,7 @@ struct Hypothesis {
   std::string equation;
   bool holds = false;
   std::string detail;
+  std::string remedy = {};   // what would satisfy it, in the scenario's keys (set by the study that knows them)
 };
 
 // Throws InvalidParameter naming the first hypothesis that fails.

@@ -292,6 +292,35 @@ TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
                   {"training.span_min", "sampling steps"}, "tune");
 }
 
+// A hypothesis that fails because of a scenario value names the value and its key, and what would
+// satisfy it (issue 16's example: a 150 kg payload against Psi_M = 10).
+TEST(CliBadInput, AFailedHypothesisNamesTheScenarioValueAndTheRemedy) {
+  std::string heavy = replace(base_scenario(), "payload: {mass_kg: 0, pick_at: A}", "payload: {mass_kg: 150, pick_at: A}");
+  heavy = replace(heavy, "payload_kg: [0, 100]", "payload_kg: [0, 150]");
+  const Result r = run_cli("bounds", heavy, "payload_150");
+  EXPECT_EQ(r.code, 2) << r.output;
+  for (const char* w : {"payload up to 150 kg", "sup |Psi_1| to 10.27", "Psi_M = 10 rad/s^2 (controller.Psi_M)",
+                        "to satisfy it: controller.Psi_M >= 10.27"})
+    EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
+  const Result safety = run_cli("bounds", replace(base_scenario("prop21_safety.yaml"), "b_m: 1.75", "b_m: 1.5"), "b_small");
+  EXPECT_EQ(safety.code, 2) << safety.output;
+  EXPECT_NE(safety.output.find("to satisfy it: safety.b_m >= 1.737"), std::string::npos) << safety.output;
+}
+
+// Every number printed in text carries its unit, the same unit as in the report and the JSON (SI).
+TEST(Cli, PrintedNumbersCarryTheirSiUnit) {
+  const Result robot = run_command("bounds " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  for (const char* w : {"sigma_r_M 126.3577 rad/s", "er_M 0.00021211 rad", "|q'| <= 0.02966 rad/s", "assumed Psi_M = 10 rad/s^2"})
+    EXPECT_NE(robot.output.find(w), std::string::npos) << w << ": " << robot.output;
+  const Result safety = run_command("bounds " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop21_safety.yaml");
+  for (const char* w : {"q'_M 0.0074 rad/s", "er_M 4.1927e-05 rad"})
+    EXPECT_NE(safety.output.find(w), std::string::npos) << w << ": " << safety.output;
+  for (const Result* r : {&robot, &safety}) EXPECT_EQ(r->output.find("deg"), std::string::npos) << r->output;
+  const Result run = run_command("simulate " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  for (const char* w : {"A->B: er_M reached after 4.7024 s", "margin 0.001716 rad/s (tolerance 0.011 rad/s", "margin 29.87 s"})
+    EXPECT_NE(run.output.find(w), std::string::npos) << w << ": " << run.output;
+}
+
 TEST(CliBadInput, AThesisHashThatIsNotAHash) {
   expect_rejected(replace(base_scenario(), "parameters_fnv1a: \"e25aef6deeabd466\"", "parameters_fnv1a: 42"), "thesis_hash",
                   {"thesis.parameters_fnv1a = 42", "16 lower-case hex digits"});

@@ -21,7 +21,9 @@ void write_json(const nlohmann::json& j, const std::string& target) {
 
 void require_hypotheses(const std::vector<core::Hypothesis>& hs) {
   for (const auto& h : hs)
-    if (!h.holds) std::cerr << fmt::format("hypothesis violated: {} {}: {}\n", h.id, h.equation, h.detail);
+    if (!h.holds)
+      std::cerr << fmt::format("hypothesis violated: {} {}: {}{}\n", h.id, h.equation, h.detail,
+                               h.remedy.empty() ? "" : "; to satisfy it: " + h.remedy);
   core::require_all(hs);
 }
 

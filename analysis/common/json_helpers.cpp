@@ -15,7 +15,8 @@ std::string fnv1a64(const std::string& bytes) {
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& h : hs)
-    out.push_back({{"id", h.id}, {"equation", h.equation}, {"holds", h.holds}, {"detail", h.detail}});
+    out.push_back({{"id", h.id}, {"equation", h.equation}, {"holds", h.holds}, {"detail", h.detail},
+                   {"remedy", h.remedy}});
   return out;
 }
 

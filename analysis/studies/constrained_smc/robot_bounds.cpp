@@ -1,5 +1,6 @@
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <tuple>
 
@@ -8,6 +9,30 @@
 #include "proofs_check/constrained_smc/sampling_tolerance.hpp"
 
 namespace smcv::analysis {
+
+namespace {
+
+// What would satisfy a Theorem 14 hypothesis of joint j, in the scenario's keys.
+std::string remedy(const std::string& id, const Scenario& s, int j, const proofs_check::JointProblem& pr,
+                   const proofs_check::JointBounds& jb) {
+  const auto& p = pr.params;
+  const double deg = 180 / std::numbers::pi;
+  if (id == "eta_ci > 0" || id == "eta_m < min eta_ci")
+    return fmt::format("controller.eta_m < constraints.b_c_deg_s - eps_c = {:.6g} rad/s, i.e. constraints.b_c_deg_s "
+                       "> {:.6g} (eta_m + eps_c), or a smaller controller.eta_m / controller.eps_c",
+                       s.bound.min_value() - p.eps_c, (p.eta_m + p.eps_c) * deg);
+  if (id == "sup |eta_dot_ci| < eta_dot_M")
+    return fmt::format("controller.eta_dot_M > {:.6g} rad/s^2 (the certified sup of (5.169)), or a flatter bound "
+                       "(smaller constraints.a_c or c_c_deg_s)", jb.eta_dot_sup.hi);
+  if (id == "0 < mu_e <= eta_m sqrt2") return "controller.mu_e_fraction in (0, 1]";
+  if (id == "sigma_ci(t0) <= eps_ci")
+    return fmt::format("initial.qdot_halfwidth_deg_s[{}] <= {:.6g}, the bound l at the start of the move", j + 1,
+                       s.bound.value(std::max(std::abs(pr.initial.er_lo), std::abs(pr.initial.er_hi))) * deg);
+  if (id == "eps_c <= l_ci - eta_ci") return "controller.eps_c no larger than the gap between l and eta (5.165)";
+  return "";
+}
+
+}  // namespace
 
 ScenarioBounds compute_bounds(const Scenario& s) {
   ScenarioBounds out;
@@ -25,6 +50,7 @@ ScenarioBounds compute_bounds(const Scenario& s) {
       seg.joints[j] = proofs_check::theorem14(pr);
       seg.tolerances[j] = joint_tolerances(s, j, seg.joints[j]);
       for (auto h : seg.joints[j].hypotheses) {
+        h.remedy = remedy(h.id, s, j, pr, seg.joints[j]);
         h.id = fmt::format("{}->{} joint {}: {}", seg.from, seg.to, j + 1, h.id);
         out.hypotheses.push_back(h);
       }
@@ -102,7 +128,9 @@ PsiCheck psi_check(const Scenario& s, double qdot_max) {
     const double g_m = s.joints[j].Gamma_m, g_M = s.joints[j].Gamma_M;
     out.hypotheses.push_back({fmt::format("joint {}: Gamma_m <= Gamma_j = 1 <= Gamma_M", j + 1),
                               "(5.157)", g_m <= 1.0 && 1.0 <= g_M,
-                              fmt::format("Gamma_m = {}, Gamma_M = {}", g_m, g_M)});
+                              fmt::format("Gamma_m = {}, Gamma_M = {}", g_m, g_M),
+                              "controller.Gamma_m <= 1 <= controller.Gamma_M (computed torque on the nominal "
+                              "model makes Gamma_j = 1)"});
   }
   // Operating box of sup |Psi_j|: any configuration, |q'_j| within the largest bound (Theorem 8),
   // the payload and friction ranges of the scenario and its campaign.
@@ -118,9 +146,14 @@ PsiCheck psi_check(const Scenario& s, double qdot_max) {
     out.hypotheses.push_back(
         {fmt::format("joint {}: Psi_M >= sup |Psi_j| (lower end of the bracket)", j + 1),
          "(5.34), (5.156)", assumed >= out.bracket.lower[j],
-         fmt::format("Psi_M = {} must be >= {:.6g} = |Psi_{}| attained at the Ipopt maximizer; "
-                     "certified sup <= {:.6g}",
-                     assumed, out.bracket.lower[j], j + 1, out.bracket.upper[j])});
+         fmt::format("payload up to {} kg (payload.mass_kg, campaign.payload_kg), friction fv <= {}, fs <= {} "
+                     "(robot, campaign.fv, campaign.fs) and |q_j'| <= {:.6g} rad/s raise sup |Psi_{}| to {:.6g} "
+                     "rad/s^2 (attained at the Ipopt maximizer; certified sup <= {:.6g}) against Psi_M = {} rad/s^2 "
+                     "(controller.Psi_M)",
+                     out.box.mass_kg[1], out.box.fv[1], out.box.fs[1], qdot_max, j + 1, out.bracket.lower[j],
+                     out.bracket.upper[j], assumed),
+         fmt::format("controller.Psi_M >= {:.6g} (the certified sup), or a smaller payload or friction range",
+                     out.bracket.upper[j])});
   }
   return out;
 }

@@ -50,6 +50,26 @@ SafetyTolerances safety_tolerances(const SafetyScenario& s, const proofs_check::
   return t;
 }
 
+// What would satisfy a Theorem 19-20 hypothesis, in the scenario's keys.
+std::string safety_remedy(const core::Hypothesis& h, const SafetyScenario& s, const proofs_check::SafetyBounds& t) {
+  const SafetySpec& f = s.safety;
+  const double deg = 180 / std::numbers::pi;
+  auto has = [&](const char* text) { return h.id.find(text) != std::string::npos; };
+  if (h.equation == std::string("(5.228)"))
+    return fmt::format("safety.b_m >= {:.6g} m, or a slower obstacle (safety.obstacle.v_max_m_s <= {:.6g} for this b) "
+                       "or a smaller safety.contour_graph.l_low_deg_s", t.b_required.hi, t.v_max_admissible);
+  if (has("m v_oc,M < eta_dot_M"))
+    return fmt::format("controller.eta_dot_M > m v_oc,M = {:.6g} rad/s^2, or a smaller safety.contour_graph.m or "
+                       "safety.obstacle.v_max_m_s", f.contour.m * f.v_max);
+  if (has("eta_m < l_low - eps_c"))
+    return fmt::format("controller.eta_m < l_low - eps_c = {:.6g} rad/s, or safety.contour_graph.l_low_deg_s > {:.6g}",
+                       f.contour.l_low - s.joints[0].eps_c, (s.joints[0].eta_m + s.joints[0].eps_c) * deg);
+  if (has("|q'(t0)| <= l_low"))
+    return fmt::format("initial.qdot_halfwidth_deg_s <= safety.contour_graph.l_low_deg_s = {:.6g}", f.contour.l_low * deg);
+  if (has("mu_e")) return "controller.mu_e_fraction in (0, 1]";
+  return "";
+}
+
 }  // namespace
 
 SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
@@ -67,6 +87,7 @@ SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   SafetyScenarioBounds out;
   out.theorem = proofs_check::theorem20(pr);
   out.hypotheses = out.theorem.hypotheses;
+  for (auto& h : out.hypotheses) h.remedy = safety_remedy(h, s, out.theorem);
   // Theorem 8 keeps |q_j'| <= l_high, the largest value of the contour graph.
   PsiCheck psi = psi_check(s, f.contour.l_high);
   out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
