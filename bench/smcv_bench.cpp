@@ -2,16 +2,20 @@
 // inputs vary per iteration and results go through DoNotOptimize.
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/robot_simulation.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
+#include "controllers/model_free/min_ls.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
+#include "estimators/narx/narx_identifier.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
 
@@ -218,5 +222,40 @@ static void BM_FilterCostEvaluation(benchmark::State& state) {   // one 60-min t
     benchmark::DoNotOptimize(analysis::filter_cost(f, d, plants::cstr_nominal(), kR, false));
 }
 BENCHMARK(BM_FilterCostEvaluation)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Chapter 4, Section 4.1: the three-tank model's 33 weights (r = 3, m = 2, ny = nu = 2), alpha, beta,
+// P_0 of Section 4.1.3; the data cycle through a pool drawn once.
+static void BM_NarxIdentifierUpdate(benchmark::State& state) {   // (4.10)-(4.15), Joseph form
+  const estimators::NarxShape shape{3, 2, 2, 2};
+  estimators::NarxIdentifier id(shape, {0.001, 0.01, 1e10, 1.0});
+  core::Rng rng = core::make_rng(4, 0);
+  std::vector<Eigen::VectorXd> ps(256, Eigen::VectorXd(shape.n())), ys(256, Eigen::VectorXd(3));
+  for (int i = 0; i < 256; ++i) {
+    for (int j = 0; j < shape.n(); ++j) ps[i](j) = core::uniform(rng, -1, 1);
+    for (int j = 0; j < 3; ++j) ys[i](j) = core::uniform(rng, -1, 1);
+  }
+  int k = 0;
+  for (auto _ : state) {
+    id.update(ps[k], ys[k]);
+    k = (k + 1) & 255;
+    benchmark::DoNotOptimize(id.weights().data());
+  }
+}
+BENCHMARK(BM_NarxIdentifierUpdate);
+
+static void BM_MinLsStep(benchmark::State& state) {   // (4.24)-(4.28): SVD of the 2 x 2 L N_k
+  const estimators::NarxShape shape{3, 2, 2, 2};
+  core::Rng rng = core::make_rng(5, 0);
+  Eigen::MatrixXd Z(3, shape.n());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < shape.n(); ++j) Z(i, j) = core::uniform(rng, -1, 1);
+  estimators::NarxRegressor h(shape);
+  h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
+  const Eigen::MatrixXd L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  controllers::MinLsController ctrl(shape, {L, 1e-10});
+  const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
+  for (auto _ : state) benchmark::DoNotOptimize(ctrl.step(Z, h, z_ref).data());
+}
+BENCHMARK(BM_MinLsStep);
 
 BENCHMARK_MAIN();

@@ -3,3 +3,5 @@
 smcv_library(controllers_csmc SOURCES constrained_smc/csmc.cpp constrained_smc/constraint_bounds.cpp
   DEPS smcv::core smcv::plants fmt::fmt)
 smcv_library(controllers_safety DEPS smcv::controllers_csmc)
+# Section 4.1.2: model-free control on the identified local model (min-norm least squares).
+smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp DEPS smcv::estimators_narx fmt::fmt)

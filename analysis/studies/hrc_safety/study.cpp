@@ -71,6 +71,8 @@ int cmd_simulate(const CommandOptions& o) {
     for (const auto& v : r.verdicts) std::cout << verdict_line(v, 75);
     std::cout << fmt::format("collision: {}, worst speed {:.4g} m/s; longest stay in S {:.3f} s; end {:.3f} s\n",
                              r.collided ? "yes" : "no", r.worst_collision_speed, r.longest_stay_s, r.end_s);
+    std::cout << (r.reached_at_s < 0 ? std::string("last waypoint not held within er_M by the end\n")
+                                     : fmt::format("last waypoint held within er_M from {:.4f} s\n", r.reached_at_s));
   }
   return run_exit_code(r.assumptions_hold, r.passed());
 }

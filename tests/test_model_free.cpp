@@ -1,0 +1,239 @@
+// Chapter 4, Section 4.1: the three-tank plant (4.43)-(4.50), the local linear model and its
+// state-space form (4.5), (4.19)-(4.21), its Kalman-filter identification (4.10)-(4.15) and the
+// min-norm least-squares controller (4.22)-(4.28), each against an independent reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "controllers/model_free/min_ls.hpp"
+#include "core/errors.hpp"
+#include "core/random.hpp"
+#include "estimators/narx/narx_identifier.hpp"
+#include "plants/three_tank.hpp"
+#include "tests/allocation_counter.hpp"
+
+using namespace smcv;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+constexpr unsigned long long kSeed = 20261214;
+
+plants::ThreeTankParams table41() {   // Table 4.1
+  return {0.0154, 5e-5, 0.6, 1e-4, 0.22, 0.28, 0.27};
+}
+
+const estimators::NarxShape kThreeTank{3, 2, 2, 2};   // Section 4.1.3: all levels, two pumps, ny = nu = 2
+
+MatrixXd random_matrix(core::Rng& rng, int rows, int cols, double scale) {
+  MatrixXd M(rows, cols);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) M(i, j) = scale * core::uniform(rng, -1, 1);
+  return M;
+}
+
+VectorXd random_vector(core::Rng& rng, int n, double scale) { return random_matrix(rng, n, 1, scale); }
+
+}  // namespace
+
+TEST(ThreeTank, RatesMatchAHandComputedStateAndConserveWater) {
+  const auto p = table41();
+  EXPECT_TRUE(core::all_hold(plants::check(p)));
+  EXPECT_FALSE(core::all_hold(plants::check(plants::ThreeTankParams{})));   // no thesis defaults
+  const core::Vec3 h(0.3, 0.1, 0.2);
+  const core::Vec2 Q(1e-4, 5e-5);
+  const core::Vec3 d = plants::three_tank_rates(p, h, Q);
+  // (4.43)-(4.49) evaluated by hand (Python, double precision) for this state.
+  EXPECT_NEAR(d(0), 0.0032874436974228843, 1e-16);
+  EXPECT_NEAR(d(1), 0.0032012755161171602, 1e-16);
+  EXPECT_NEAR(d(2), -0.00022738865318043048, 1e-17);
+  // Mass balance: the connections cancel, SA sum h' = Q1 + Q2 - Q10 - Q20.
+  const double out = 0.28 * 5e-5 * (std::sqrt(2 * 9.81 * 0.3) + std::sqrt(2 * 9.81 * 0.1));
+  EXPECT_NEAR(p.SA * d.sum(), Q.sum() - out, 1e-18);
+  // (4.50): inflows clamped to [0, Qmax] before the Euler step.
+  EXPECT_EQ(plants::limit_inflows(p, core::Vec2(-1, 1)), core::Vec2(0, p.Q_max));
+  const core::Vec3 next = plants::three_tank_step(p, h, core::Vec2(2e-4, -1), 1.0);
+  EXPECT_NEAR(next(0), h(0) + plants::three_tank_rates(p, h, core::Vec2(1e-4, 0))(0), 1e-15);
+}
+
+TEST(Narx, DimensionsFollowTheExamples) {
+  EXPECT_EQ(kThreeTank.n(), 11);
+  EXPECT_EQ(kThreeTank.weights(), 33);                          // zeta_0 = 1 in R^33 (Section 4.1.3)
+  EXPECT_EQ((estimators::NarxShape{2, 1, 3, 2}.weights()), 18);  // zeta_0 = 1 in R^18 (Section 4.2.3)
+  EXPECT_FALSE(core::all_hold(estimators::check(estimators::NarxShape{3, 2, 2, 1})));   // nu >= 2 (4.1)
+  EXPECT_FALSE(core::all_hold(estimators::check(estimators::NarxShape{0, 2, 2, 2})));
+}
+
+TEST(Narx, RegressorAndStateSpaceReproduceTheOneStepPrediction) {
+  core::Rng rng = core::make_rng(kSeed, 1);
+  for (const estimators::NarxShape s : {kThreeTank, estimators::NarxShape{2, 1, 3, 2}, estimators::NarxShape{1, 3, 1, 4}}) {
+    const MatrixXd Z = random_matrix(rng, s.r, s.n(), 0.3);
+    estimators::NarxRegressor h(s);
+    h.reset(random_vector(rng, s.r, 1), random_vector(rng, s.m, 1));
+    for (int k = 0; k < 3; ++k) h.advance(random_vector(rng, s.r, 1), random_vector(rng, s.m, 1));
+    const auto ss = estimators::narx_state_space(s, Z);
+    VectorXd x = estimators::narx_state(h, Z.col(s.n() - 1));
+    VectorXd p(s.n());
+    for (int k = 0; k < 5; ++k) {
+      const VectorXd u = random_vector(rng, s.m, 1);
+      h.regressor(u, p);
+      // p_k = [y_k .. y_{k-ny+1}, u_k .. u_{k-nu+1}, 1] (4.5), by its blocks.
+      EXPECT_EQ(p.head(s.r), h.outputs().head(s.r));
+      EXPECT_EQ(p.segment(s.r * s.ny, s.m), u);
+      EXPECT_EQ(p(s.n() - 1), 1.0);
+      const VectorXd y_direct = Z * p;                     // (4.18)
+      x = ss.A * x + ss.B * u;                             // (4.20)
+      const VectorXd y_ss = ss.C * x;                      // (4.21)
+      EXPECT_LT((y_direct - y_ss).norm(), 1e-12 * (1 + y_direct.norm())) << "shape r=" << s.r << " step " << k;
+      h.advance(y_direct, u);
+      EXPECT_LT((estimators::narx_state(h, Z.col(s.n() - 1)) - x).norm(), 1e-12 * (1 + x.norm()));
+    }
+  }
+}
+
+// With alpha = 0 the filter is recursive least squares with the prior (zeta_0, P_0): after K updates it
+// equals the batch solution of (4.17), (I/p0 + sum H^T H / beta)^-1 (zeta0 / p0 + sum H^T y / beta),
+// written here with H = p^T kron I_r formed explicitly.
+TEST(NarxIdentifier, EqualsTheBatchWeightedLeastSquaresSolution) {
+  core::Rng rng = core::make_rng(kSeed, 2);
+  const estimators::NarxShape s{2, 1, 2, 2};
+  const estimators::NarxKalmanParams kp{0.0, 0.01, 100.0, 1.0};
+  estimators::NarxIdentifier id(s, kp);
+  const int N = s.weights();
+  MatrixXd info = MatrixXd::Identity(N, N) / kp.p0;
+  VectorXd rhs = VectorXd::Constant(N, kp.zeta0) / kp.p0;
+  for (int k = 0; k < 60; ++k) {
+    const VectorXd p = random_vector(rng, s.n(), 1), y = random_vector(rng, s.r, 1);
+    MatrixXd H = MatrixXd::Zero(s.r, N);   // p^T kron I_r (4.15)
+    for (int j = 0; j < s.n(); ++j) H.middleCols(j * s.r, s.r) = p(j) * MatrixXd::Identity(s.r, s.r);
+    info += H.transpose() * H / kp.beta;
+    rhs += H.transpose() * y / kp.beta;
+    id.update(p, y);
+  }
+  const VectorXd batch = info.ldlt().solve(rhs);
+  EXPECT_LT((id.weights() - batch).norm(), 1e-8 * batch.norm()) << (id.weights() - batch).transpose();
+  EXPECT_TRUE(id.health().ok);
+  EXPECT_LT((id.covariance() - info.inverse()).norm(), 1e-8 * info.inverse().norm());
+}
+
+TEST(NarxIdentifier, LearnsANoiseFreeLinearSystemAndReportsItsWeightChange) {
+  core::Rng rng = core::make_rng(kSeed, 3);
+  const MatrixXd Z_true = random_matrix(rng, kThreeTank.r, kThreeTank.n(), 0.2);
+  estimators::NarxIdentifier id(kThreeTank, {0.0, 0.01, 1e10, 1.0});   // P_0, zeta_0 of Section 4.1.3
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
+  VectorXd p(kThreeTank.n()), y(3);
+  double last_change = 0;
+  for (int k = 0; k < 400; ++k) {
+    const VectorXd u = random_vector(rng, 2, 1);
+    h.regressor(u, p);
+    y = Z_true * p;
+    y = y.cwiseMax(-10).cwiseMin(10);   // keep the data bounded whatever Z_true's poles
+    id.update(p, y);
+    h.advance(y, u);
+    last_change = id.weight_change();
+  }
+  EXPECT_LT((id.Z() - Z_true).norm(), 1e-6 * Z_true.norm());
+  EXPECT_LT(last_change, 1e-6);   // ||Delta Z_k|| (4.54) dies out once the weights are learnt
+}
+
+// The covariance stays symmetric positive definite over 10^6 updates (Section 4.1.3's alpha, beta,
+// P_0, on noisy data of a random linear system).
+TEST(NarxIdentifier, CovarianceStaysPositiveDefiniteOverAMillionUpdates) {
+  core::Rng rng = core::make_rng(kSeed, 4);
+  estimators::NarxIdentifier id(kThreeTank, {0.001, 0.01, 1e10, 1.0});
+  const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.3);
+  // A pool of 4096 data pairs, drawn once and cycled, so that the test times the filter, not the draws.
+  std::vector<VectorXd> ps, ys;
+  for (int i = 0; i < 4096; ++i) {
+    ps.push_back(random_vector(rng, kThreeTank.n(), 1));
+    ps.back()(kThreeTank.n() - 1) = 1;
+    ys.push_back(Z * ps.back() + random_vector(rng, 3, 0.01));
+  }
+  int checks = 0;
+  for (long k = 1; k <= 1000000; ++k) {
+    id.update(ps[k % 4096], ys[k % 4096]);
+    if (k % 100000 == 0) {
+      const auto& P = id.covariance();
+      ASSERT_EQ((P - P.transpose()).norm(), 0.0) << "update " << k;
+      Eigen::SelfAdjointEigenSolver<MatrixXd> eig(P);
+      ASSERT_GT(eig.eigenvalues().minCoeff(), 0.0) << "update " << k;
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 10);
+  EXPECT_TRUE(id.health().ok) << id.health().what;
+  EXPECT_TRUE(id.weights().allFinite());
+  std::printf("seed %llu: 1e6 updates, health ok, |Z - Z_true| = %.3g\n", kSeed, (id.Z() - Z).norm());
+}
+
+// A lost definiteness or non-finite data is reported, never a NaN in the weights.
+TEST(NarxIdentifier, ReportsBadDataInsteadOfPropagatingIt) {
+  estimators::NarxIdentifier nan_data(kThreeTank, {0.001, 0.01, 1e10, 1.0});
+  VectorXd p = VectorXd::Ones(kThreeTank.n()), y = VectorXd::Zero(3);
+  y(1) = std::nan("");
+  nan_data.update(p, y);
+  EXPECT_FALSE(nan_data.health().ok);
+  EXPECT_TRUE(nan_data.weights().allFinite());
+  estimators::NarxIdentifier overflow(kThreeTank, {0.001, 0.01, 1e10, 1.0});
+  p = VectorXd::Constant(kThreeTank.n(), 1e160);   // H P H^T overflows
+  overflow.update(p, VectorXd::Ones(3));
+  EXPECT_FALSE(overflow.health().ok);
+  EXPECT_TRUE(overflow.weights().allFinite());
+  EXPECT_TRUE(overflow.covariance().allFinite());
+  EXPECT_THROW(estimators::NarxIdentifier(kThreeTank, {0.001, 0.0, 1e10, 1.0}), core::InvalidParameter);   // R = 0
+  EXPECT_THROW(estimators::NarxIdentifier(kThreeTank, {-1.0, 0.01, 1e10, 1.0}), core::InvalidParameter);
+  EXPECT_THROW(estimators::NarxIdentifier(kThreeTank, estimators::NarxKalmanParams{}), core::InvalidParameter);
+}
+
+TEST(MinLs, IsTheMinimumNormLeastSquaresSolution) {
+  core::Rng rng = core::make_rng(kSeed, 5);
+  const estimators::NarxShape s{3, 3, 1, 2};
+  estimators::NarxRegressor h(s);
+  h.reset(random_vector(rng, 3, 1), random_vector(rng, 3, 1));
+  const MatrixXd L = (MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();   // z = (y1, y2) (4.22)
+  controllers::MinLsController ctrl(s, {L, 1e-10});
+  for (int rank : {2, 1, 0}) {
+    MatrixXd Z = random_matrix(rng, 3, s.n(), 1);
+    // N (columns r ny .. r ny + m - 1) with rank `rank` after L.
+    const MatrixXd N = random_matrix(rng, 3, rank, 1) * random_matrix(rng, rank, 3, 1);
+    Z.middleCols(s.r * s.ny, s.m) = rank == 0 ? MatrixXd::Zero(3, 3) : N;
+    const VectorXd z_ref = random_vector(rng, 2, 1);
+    const VectorXd u = ctrl.step(Z, h, z_ref);
+    EXPECT_EQ(ctrl.rank(), rank);
+    // Reference: the pseudo-inverse from a complete orthogonal decomposition (not an SVD).
+    VectorXd p0(s.n());
+    h.regressor(VectorXd::Zero(3), p0);
+    const VectorXd c = z_ref - L * Z * p0;                                       // (4.24)
+    const MatrixXd LN = L * Z.middleCols(s.r * s.ny, s.m);
+    const VectorXd reference = rank == 0 ? VectorXd::Zero(3) : VectorXd(LN.completeOrthogonalDecomposition().pseudoInverse() * c);
+    EXPECT_LT((u - reference).norm(), 1e-9 * (1 + reference.norm())) << "rank " << rank;
+  }
+  EXPECT_THROW(controllers::MinLsController(s, {L, 0.0}), core::InvalidParameter);
+  EXPECT_THROW(controllers::MinLsController(s, {MatrixXd::Identity(2, 2), 1e-10}), core::InvalidParameter);
+}
+
+TEST(ModelFree, IdentifierUpdateAndMinLsStepDoNotAllocate) {
+  core::Rng rng = core::make_rng(kSeed, 6);
+  estimators::NarxIdentifier id(kThreeTank, {0.001, 0.01, 1e10, 1.0});
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
+  const MatrixXd L = (MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  controllers::MinLsController ctrl(kThreeTank, {L, 1e-10});
+  VectorXd p(kThreeTank.n()), y = VectorXd::Zero(3), u = VectorXd::Zero(2);
+  const VectorXd z_ref = VectorXd::Constant(2, 0.1);
+  const VectorXd y_next = random_vector(rng, 3, 1);
+  const smcv_test::AllocationCounter news;
+  for (int k = 0; k < 10; ++k) {
+    h.regressor(u, p);
+    id.update(p, y_next);
+    h.advance(y_next, u);
+    u = ctrl.step(id.Z(), h, z_ref);
+  }
+  EXPECT_EQ(news.count(), 0);
+}
