@@ -32,6 +32,7 @@ smcv_test(test_references unit LINKS smcv::controllers_csmc smcv::estimators_svs
 smcv_test(test_property_siso property LINKS smcv::proofs_csmc)
 smcv_test(test_sampling_tolerance unit LINKS smcv::proofs_csmc)
 smcv_test(test_model_free property LINKS smcv::controllers_model_free smcv::plants)
+smcv_test(test_three_tank_experiment regression LINKS smcv::study_model_free)
 smcv_test(test_cli_bad_input unit)
 add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)

@@ -1,0 +1,73 @@
+#include "analysis/studies/model_free/three_tank_experiment.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "controllers/model_free/min_ls.hpp"
+
+namespace smcv::analysis {
+
+double training_inflow(double t, TrainingReading reading) {
+  const long whole = std::lround(std::floor(t));
+  const bool on = reading == TrainingReading::kEverySecond ? (whole % 333) % 2 == 0 : (whole / 333) % 2 == 0;
+  return on ? 2e-5 * std::cos(2 * std::numbers::pi * t / 1000) + 8e-5 : 0.0;   // (4.51)
+}
+
+Eigen::Vector2d three_tank_reference(double t) {
+  const double h1 = t <= 400 ? 0.15 : t <= 700 ? 0.3 : 0.15;                      // (4.52)
+  const double h2 = t <= 400 ? 0.2 : t <= 700 ? 0.4 : t <= 1000 ? 0.2 : 0.05;     // (4.53)
+  return {h1, h2};
+}
+
+ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
+  estimators::NarxIdentifier id(x.shape, x.kalman);
+  estimators::NarxRegressor history(x.shape);
+  Eigen::VectorXd p(x.shape.n()), y(3), u(2);
+  auto start = [&] {
+    y.setZero();                                   // empty tanks
+    history.reset(y, Eigen::VectorXd::Zero(2));
+  };
+  auto advance = [&] {                             // apply u, identify with {y_{k+1}, p_k} (4.16)
+    const core::Vec2 Q = plants::limit_inflows(x.plant, core::Vec2(u(0), u(1)));
+    u << Q(0), Q(1);
+    history.regressor(u, p);
+    const core::Vec3 h = plants::three_tank_step(x.plant, core::Vec3(y(0), y(1), y(2)), Q, x.Ts);
+    y << h(0), h(1), h(2);
+    id.update(p, y);
+    history.advance(y, u);
+  };
+  start();
+  const long n_train = std::lround(x.training_s / x.Ts);
+  for (long k = 0; k < n_train; ++k) {
+    const double q = training_inflow(k * x.Ts, x.reading);
+    u << q, q;
+    advance();
+  }
+  controllers::MinLsController ctrl(x.shape, {x.L, x.rank_tolerance});
+  ExperimentResult r;
+  start();
+  const long n_run = std::lround(x.run_s / x.Ts);
+  double su = 0, se = 0;
+  for (long k = 0; k < n_run; ++k) {
+    const double t_next = (k + 1) * x.Ts;
+    u = ctrl.step(id.Z(), history, three_tank_reference(t_next));
+    advance();
+    const Eigen::Vector2d e = three_tank_reference(t_next) - x.L * y;
+    su += u.squaredNorm();
+    se += e.squaredNorm();
+    r.t.push_back(t_next);
+    r.h1.push_back(y(0));
+    r.h2.push_back(y(1));
+    r.h3.push_back(y(2));
+    r.Q1.push_back(u(0));
+    r.Q2.push_back(u(1));
+    r.weight_change.push_back(id.weight_change());
+  }
+  r.mean_u2 = su / n_run;
+  r.mean_e2 = se / n_run;
+  r.final_weight_change = id.weight_change();
+  r.identifier_healthy = id.health().ok;
+  return r;
+}
+
+}  // namespace smcv::analysis

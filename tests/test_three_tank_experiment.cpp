@@ -1,0 +1,54 @@
+// Section 4.1.3 end to end: training with (4.51), then min-LS tracking of (4.52)-(4.53), against the
+// first row of Table 4.2. Both readings of (4.51) are run; the thesis values live here, not in the library.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "analysis/studies/model_free/three_tank_experiment.hpp"
+
+using namespace smcv;
+
+namespace {
+
+analysis::ThreeTankExperiment section413(analysis::TrainingReading reading) {
+  analysis::ThreeTankExperiment x;
+  x.plant = {0.0154, 5e-5, 0.6, 1e-4, 0.22, 0.28, 0.27};   // Table 4.1
+  x.shape = {3, 2, 2, 2};                                   // all levels, two pumps, ny = nu = 2
+  x.kalman = {0.001, 0.01, 1e10, 1.0};                      // alpha, beta, P_0 = 1e10 I, zeta_0 = 1
+  x.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  x.rank_tolerance = 1e-10;
+  x.Ts = 1;
+  x.training_s = 5000;
+  x.run_s = 1500;
+  x.reading = reading;
+  return x;
+}
+
+// Table 4.2, min-LS: mean u^2 = 2.7332569e-9, mean e^2 = 0.0032333.
+constexpr double kThesisU2 = 2.7332569e-9, kThesisE2 = 0.0032333;
+
+}  // namespace
+
+TEST(ThreeTankExperiment, MinLsAgainstTable42) {
+  for (auto reading : {analysis::TrainingReading::kEverySecond, analysis::TrainingReading::kBlocksOf333s}) {
+    const auto r = analysis::run_min_ls(section413(reading));
+    std::printf("reading %s: mean u^2 %.8g (thesis %.8g), mean e^2 %.8g (thesis %.8g), final ||dZ|| %.3g, healthy %d\n",
+                reading == analysis::TrainingReading::kEverySecond ? "every second" : "333 s blocks", r.mean_u2,
+                kThesisU2, r.mean_e2, kThesisE2, r.final_weight_change, r.identifier_healthy);
+    EXPECT_TRUE(r.identifier_healthy);
+    double pre = 0;   // the error taken before each step, e_k = z_ref(t_k) - L y_k, k = 0 .. N - 1, y_0 = 0
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      const Eigen::Vector2d z = k == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(r.h1[k - 1], r.h2[k - 1]);
+      pre += (analysis::three_tank_reference(k * 1.0) - z).squaredNorm();
+    }
+    std::printf("  error before each step: mean e^2 %.8g\n", pre / r.t.size());
+    // Within 2 % (u^2) and 6 % (e^2) of the thesis: the text does not say whether e is taken before or
+    // after the step, nor how the min-LS input meets (4.50) (here: clamped), nor the reading of (4.51).
+    EXPECT_NEAR(r.mean_u2, kThesisU2, 0.02 * kThesisU2);
+    EXPECT_NEAR(r.mean_e2, kThesisE2, 0.06 * kThesisE2);
+  }
+  // This suite's own values, pinned (seedless: the experiment is deterministic).
+  const auto r = analysis::run_min_ls(section413(analysis::TrainingReading::kEverySecond));
+  EXPECT_NEAR(r.mean_u2, 2.7661375e-9, 1e-6 * 2.7661375e-9);
+  EXPECT_NEAR(r.mean_e2, 0.0030821747, 1e-6 * 0.0030821747);
+}
