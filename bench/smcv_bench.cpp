@@ -10,6 +10,7 @@
 #include "controllers/constrained_smc/csmc.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
 #include "controllers/model_free/min_ls.hpp"
+#include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
@@ -257,5 +258,31 @@ static void BM_MinLsStep(benchmark::State& state) {   // (4.24)-(4.28): SVD of t
   for (auto _ : state) benchmark::DoNotOptimize(ctrl.step(Z, h, z_ref).data());
 }
 BENCHMARK(BM_MinLsStep);
+
+// (4.36)-(4.42) rebuilt from Z, then the box QP (4.40)-(4.41) by ALGLIB; args: np (nc = np - 1), algorithm.
+static void BM_PredictiveStep(benchmark::State& state) {
+  const estimators::NarxShape shape{3, 2, 2, 2};
+  core::Rng rng = core::make_rng(6, 0);
+  Eigen::MatrixXd Z(3, shape.n());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < shape.n(); ++j) Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
+  estimators::NarxRegressor h(shape);
+  h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
+  controllers::PredictiveParams pc;
+  pc.np = static_cast<int>(state.range(0));
+  pc.nc = pc.np - 1;
+  pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  pc.Q_cont = pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
+  pc.u_min = Eigen::VectorXd::Zero(2);
+  pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
+  pc.fallback_u = Eigen::VectorXd::Zero(2);
+  pc.algorithm = static_cast<controllers::QpAlgorithm>(state.range(1));
+  pc.tolerance = 1e-12;
+  controllers::PredictiveController ctrl(shape, pc);
+  const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
+  for (auto _ : state) benchmark::DoNotOptimize(ctrl.step(Z, h, z_ref).data());
+  state.SetLabel(controllers::to_string(pc.algorithm));
+}
+BENCHMARK(BM_PredictiveStep)->ArgsProduct({{20, 60}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -3,5 +3,7 @@
 smcv_library(controllers_csmc SOURCES constrained_smc/csmc.cpp constrained_smc/constraint_bounds.cpp
   DEPS smcv::core smcv::plants fmt::fmt)
 smcv_library(controllers_safety DEPS smcv::controllers_csmc)
-# Section 4.1.2: model-free control on the identified local model (min-norm least squares).
-smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp DEPS smcv::estimators_narx fmt::fmt)
+# Section 4.1.2: model-free control on the identified local model: min-norm least squares and the
+# predictive controller (ALGLIB minqp, private to predictive.cpp).
+smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/predictive.cpp
+  DEPS smcv::estimators_narx fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)

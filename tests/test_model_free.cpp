@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "controllers/model_free/min_ls.hpp"
+#include "controllers/model_free/predictive.hpp"
 #include "core/errors.hpp"
 #include "core/random.hpp"
 #include "estimators/narx/narx_identifier.hpp"
@@ -236,4 +237,121 @@ TEST(ModelFree, IdentifierUpdateAndMinLsStepDoNotAllocate) {
     u = ctrl.step(id.Z(), h, z_ref);
   }
   EXPECT_EQ(news.count(), 0);
+}
+
+namespace {
+
+controllers::PredictiveParams small_pc(int np, int nc, controllers::QpAlgorithm algorithm, double u_lim) {
+  controllers::PredictiveParams pc;
+  pc.np = np;
+  pc.nc = nc;
+  pc.L = (MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  pc.Q_cont = MatrixXd::Identity(2, 2);
+  pc.R_cont = 0.1 * MatrixXd::Identity(2, 2);
+  pc.u_min = VectorXd::Constant(2, -u_lim);
+  pc.u_max = VectorXd::Constant(2, u_lim);
+  pc.fallback_u = VectorXd::Zero(2);
+  pc.algorithm = algorithm;
+  pc.tolerance = 1e-10;
+  return pc;
+}
+
+}  // namespace
+
+// (4.38) with move blocking (4.42) against the model run forward: e_{k+i} = L y_{k+i} - z_ref with
+// y_{k+i+1} = Z p_{k+i} and the input held after the control horizon.
+TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
+  core::Rng rng = core::make_rng(kSeed, 7);
+  const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  h.advance(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  const VectorXd z_ref = random_vector(rng, 2, 1);
+  for (int nc : {3, 7}) {
+    controllers::PredictiveController ctrl(kThreeTank, small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10));
+    ctrl.step(Z, h, z_ref);
+    const VectorXd useq = random_vector(rng, 2 * nc, 1);
+    const VectorXd e = ctrl.prediction_free() * ctrl.augmented_state() + ctrl.prediction_forced() * useq;
+    estimators::NarxRegressor sim = h;
+    VectorXd p(kThreeTank.n());
+    const MatrixXd L = small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10).L;
+    for (int i = 0; i < 8; ++i) {
+      const VectorXd expected = L * sim.outputs().head(3) - z_ref;
+      EXPECT_LT((e.segment(2 * i, 2) - expected).norm(), 1e-10 * (1 + expected.norm())) << "nc " << nc << " i " << i;
+      const VectorXd u = useq.segment(2 * std::min(i, nc - 1), 2);
+      sim.regressor(u, p);
+      const VectorXd y = Z * p;
+      sim.advance(y, u);
+    }
+  }
+}
+
+// Each ALGLIB algorithm's solution meets the KKT conditions of the box-constrained QP (4.40)-(4.41),
+// checked here from G and d; with inactive limits it is -G^-1 d.
+TEST(Predictive, SolutionsMeetTheKktConditionsOfTheBoxQp) {
+  core::Rng rng = core::make_rng(kSeed, 8);
+  const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  const VectorXd z_ref = random_vector(rng, 2, 2);
+  for (auto algorithm : {controllers::QpAlgorithm::kQuickQp, controllers::QpAlgorithm::kBleic,
+                         controllers::QpAlgorithm::kDenseAul, controllers::QpAlgorithm::kDenseIpm}) {
+    for (double limit : {1e6, 0.05}) {
+      controllers::PredictiveController ctrl(kThreeTank, small_pc(10, 9, algorithm, limit));
+      ctrl.step(Z, h, z_ref);
+      ASSERT_TRUE(ctrl.status().ok) << controllers::to_string(algorithm) << ": " << ctrl.status().what;
+      const VectorXd& u = ctrl.solution();
+      const VectorXd g = ctrl.G() * u + ctrl.d();
+      const double tol = 1e-5 * (1 + ctrl.d().cwiseAbs().maxCoeff());
+      int active = 0;
+      for (int i = 0; i < u.size(); ++i) {
+        EXPECT_GE(u(i), -limit - 1e-12);
+        EXPECT_LE(u(i), limit + 1e-12);
+        if (u(i) <= -limit + 1e-9) {
+          ++active;
+          EXPECT_GE(g(i), -tol) << controllers::to_string(algorithm);
+        } else if (u(i) >= limit - 1e-9) {
+          ++active;
+          EXPECT_LE(g(i), tol) << controllers::to_string(algorithm);
+        } else {
+          EXPECT_LE(std::abs(g(i)), tol) << controllers::to_string(algorithm) << " limit " << limit << " i " << i;
+        }
+      }
+      if (limit > 1e5) {
+        EXPECT_EQ(active, 0);
+        const VectorXd free = -ctrl.G().ldlt().solve(ctrl.d());
+        EXPECT_LT((u - free).norm(), 1e-6 * (1 + free.norm())) << controllers::to_string(algorithm);
+      } else {
+        EXPECT_GT(active, 0) << "the tight limits should bind";
+      }
+    }
+  }
+}
+
+TEST(Predictive, BadParametersAndAFailedSolve) {
+  using controllers::QpAlgorithm;
+  auto rejected = [](controllers::PredictiveParams pc) {
+    EXPECT_THROW(controllers::PredictiveController(kThreeTank, pc), core::InvalidParameter);
+  };
+  rejected(small_pc(5, 5, QpAlgorithm::kDenseIpm, 1));   // nc >= np
+  rejected(small_pc(5, 0, QpAlgorithm::kDenseIpm, 1));   // nc < 1
+  auto pc = small_pc(5, 4, QpAlgorithm::kDenseIpm, 1);
+  pc.R_cont(0, 0) = 0;
+  rejected(pc);                                          // R not positive definite
+  pc = small_pc(5, 4, QpAlgorithm::kDenseIpm, 1);
+  pc.u_min(1) = 2;
+  rejected(pc);                                          // low > high
+  pc = small_pc(5, 4, QpAlgorithm::kDenseIpm, 1);
+  pc.fallback_u(0) = 5;
+  rejected(pc);                                          // fallback outside the limits
+  // Non-finite weights: the solve fails, the fallback input is applied and the status says why.
+  controllers::PredictiveController ctrl(kThreeTank, small_pc(5, 4, QpAlgorithm::kDenseIpm, 1));
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
+  MatrixXd Z = MatrixXd::Zero(3, kThreeTank.n());
+  Z(0, 0) = std::nan("");
+  const VectorXd u = ctrl.step(Z, h, VectorXd::Ones(2));
+  EXPECT_FALSE(ctrl.status().ok);
+  EXPECT_FALSE(ctrl.status().what.empty());
+  EXPECT_EQ(u, VectorXd::Zero(2));
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "analysis/studies/model_free/three_tank_experiment.hpp"
 
@@ -52,3 +53,43 @@ TEST(ThreeTankExperiment, MinLsAgainstTable42) {
   EXPECT_NEAR(r.mean_u2, 2.7661375e-9, 1e-6 * 2.7661375e-9);
   EXPECT_NEAR(r.mean_e2, 0.0030821747, 1e-6 * 0.0030821747);
 }
+
+namespace {
+
+// Table 4.2, PC np = 10 ... 90 (rows 0 ... 8), nc = np - 1. Q_cont = R_cont = I, the limits (4.50) as hard input
+// constraints, ALGLIB BLEIC (bench/: the fastest of minqp's algorithms on these box QPs).
+void predictive_rows(const std::vector<int>& rows) {
+  const double thesis_u2[] = {2.7643026e-9, 2.7650868e-9, 2.7655725e-9, 2.7665269e-9, 2.7666369e-9,
+                              2.7669043e-9, 2.7672953e-9, 2.7743995e-9, 2.7746371e-9};
+  const double thesis_e2[] = {0.0032186, 0.0032099, 0.0032064, 0.0032047, 0.0032041,
+                              0.0032039, 0.0032039, 0.0032062, 0.0032063};
+  double min_ls_e2 = analysis::run_min_ls(section413(analysis::TrainingReading::kEverySecond)).mean_e2;
+  for (int row : rows) {
+    controllers::PredictiveParams pc;
+    pc.np = 10 * (row + 1);
+    pc.nc = pc.np - 1;
+    pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+    pc.Q_cont = Eigen::MatrixXd::Identity(2, 2);
+    pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
+    pc.u_min = Eigen::VectorXd::Zero(2);
+    pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
+    pc.fallback_u = Eigen::VectorXd::Zero(2);
+    pc.algorithm = controllers::QpAlgorithm::kBleic;
+    pc.tolerance = 1e-12;
+    const auto r = analysis::run_predictive(section413(analysis::TrainingReading::kEverySecond), pc);
+    std::printf("PC np=%d: mean u^2 %.8g (thesis %.8g, %+.2f %%), mean e^2 %.8g (thesis %.8g, %+.2f %%), failed solves %d\n",
+                pc.np, r.mean_u2, thesis_u2[row], 100 * (r.mean_u2 / thesis_u2[row] - 1), r.mean_e2, thesis_e2[row],
+                100 * (r.mean_e2 / thesis_e2[row] - 1), r.failed_solves);
+    EXPECT_EQ(r.failed_solves, 0);
+    EXPECT_NEAR(r.mean_u2, thesis_u2[row], 0.02 * thesis_u2[row]);
+    EXPECT_NEAR(r.mean_e2, thesis_e2[row], 0.06 * thesis_e2[row]);
+    if (row == 0) {
+      EXPECT_LT(r.mean_e2, min_ls_e2);   // as in Table 4.2: the horizon helps
+    }
+  }
+}
+
+}  // namespace
+
+// np = 10 and 60 here (6 s); all nine rows take 28 s and belong to the experiment's report section.
+TEST(ThreeTankExperiment, PredictiveAgainstTable42) { predictive_rows({0, 5}); }

@@ -45,11 +45,20 @@ void NarxRegressor::advance(const Eigen::VectorXd& y_next, const Eigen::VectorXd
 }
 
 NarxStateSpace narx_state_space(const NarxShape& s, const Eigen::MatrixXd& Z) {
-  const int r = s.r, m = s.m, ny = r * s.ny, nb = m * (s.nu - 1), nx = s.state();
+  const int r = s.r, m = s.m, nx = s.state();
   if (Z.rows() != r || Z.cols() != s.n())
     throw core::InvalidParameter(fmt::format("narx_state_space: Z is {}x{}, the shape needs {}x{} (4.5)", Z.rows(),
                                              Z.cols(), r, s.n()));
-  NarxStateSpace out{Eigen::MatrixXd::Zero(nx, nx), Eigen::MatrixXd::Zero(nx, m), Eigen::MatrixXd::Zero(r, nx)};
+  NarxStateSpace out{Eigen::MatrixXd(nx, nx), Eigen::MatrixXd(nx, m), Eigen::MatrixXd(r, nx)};
+  fill_narx_state_space(s, Z, out);
+  return out;
+}
+
+void fill_narx_state_space(const NarxShape& s, const Eigen::Ref<const Eigen::MatrixXd>& Z, NarxStateSpace& out) {
+  const int r = s.r, m = s.m, ny = r * s.ny, nb = m * (s.nu - 1);
+  out.A.setZero();
+  out.B.setZero();
+  out.C.setZero();
   // y_{k+1} = A_k ybar_k + N_k u_k + B_k ubar_{k-1} + b_k (4.18): the first r rows.
   out.A.block(0, 0, r, ny) = Z.leftCols(ny);
   out.A.block(0, ny, r, nb) = Z.middleCols(ny + m, nb);
@@ -61,7 +70,13 @@ NarxStateSpace narx_state_space(const NarxShape& s, const Eigen::MatrixXd& Z) {
   if (nb > m) out.A.block(ny + m, ny, nb - m, nb - m).setIdentity();
   out.A.block(ny + nb, ny + nb, r, r).setIdentity();
   out.C.leftCols(r).setIdentity();   // (4.21)
-  return out;
+}
+
+void fill_narx_state(const NarxRegressor& h, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) {
+  const auto ny = h.outputs().size(), nb = h.past_inputs().size();
+  x.head(ny) = h.outputs();
+  x.segment(ny, nb) = h.past_inputs();
+  x.tail(b.size()) = b;
 }
 
 Eigen::VectorXd narx_state(const NarxRegressor& h, const Eigen::VectorXd& b) {

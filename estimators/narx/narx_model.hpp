@@ -50,6 +50,10 @@ struct NarxStateSpace {
   Eigen::MatrixXd A, B, C;
 };
 NarxStateSpace narx_state_space(const NarxShape& shape, const Eigen::MatrixXd& Z);
+// The same into `out`, whose matrices already have their sizes (no allocation): the loop's form.
+void fill_narx_state_space(const NarxShape& shape, const Eigen::Ref<const Eigen::MatrixXd>& Z, NarxStateSpace& out);
+// The state of (4.19) into `x` (size shape.state()), no allocation.
+void fill_narx_state(const NarxRegressor& h, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x);
 
 // The state of (4.19) for a regressor's history and bias b.
 Eigen::VectorXd narx_state(const NarxRegressor& h, const Eigen::VectorXd& b);

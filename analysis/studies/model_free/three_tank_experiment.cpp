@@ -19,7 +19,12 @@ Eigen::Vector2d three_tank_reference(double t) {
   return {h1, h2};
 }
 
-ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
+namespace {
+
+// Training, then the closed loop with `control(Z, history, z_ref_next)` returning u_k; `failed()`
+// tells whether this step's input is a fallback.
+template <class Control, class Failed>
+ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Failed&& failed) {
   estimators::NarxIdentifier id(x.shape, x.kalman);
   estimators::NarxRegressor history(x.shape);
   Eigen::VectorXd p(x.shape.n()), y(3), u(2);
@@ -43,16 +48,17 @@ ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
     u << q, q;
     advance();
   }
-  controllers::MinLsController ctrl(x.shape, {x.L, x.rank_tolerance});
   ExperimentResult r;
   start();
   const long n_run = std::lround(x.run_s / x.Ts);
   double su = 0, se = 0;
   for (long k = 0; k < n_run; ++k) {
     const double t_next = (k + 1) * x.Ts;
-    u = ctrl.step(id.Z(), history, three_tank_reference(t_next));
+    const Eigen::VectorXd z_ref = three_tank_reference(t_next);
+    u = control(id.Z(), history, z_ref);
+    r.failed_solves += failed();
     advance();
-    const Eigen::Vector2d e = three_tank_reference(t_next) - x.L * y;
+    const Eigen::Vector2d e = z_ref - x.L * y;
     su += u.squaredNorm();
     se += e.squaredNorm();
     r.t.push_back(t_next);
@@ -68,6 +74,21 @@ ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
   r.final_weight_change = id.weight_change();
   r.identifier_healthy = id.health().ok;
   return r;
+}
+
+}  // namespace
+
+ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
+  controllers::MinLsController ctrl(x.shape, {x.L, x.rank_tolerance});
+  return run_loop(
+      x, [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); }, [] { return false; });
+}
+
+ExperimentResult run_predictive(const ThreeTankExperiment& x, const controllers::PredictiveParams& pc) {
+  controllers::PredictiveController ctrl(x.shape, pc);
+  return run_loop(
+      x, [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); },
+      [&] { return !ctrl.status().ok; });
 }
 
 }  // namespace smcv::analysis

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "controllers/model_free/predictive.hpp"
 #include "estimators/narx/narx_identifier.hpp"
 #include "plants/three_tank.hpp"
 
@@ -35,6 +36,7 @@ struct ExperimentResult {
   double mean_e2 = 0;                // [m^2]
   double final_weight_change = 0;    // ||Delta Z|| (4.54) of the last update
   bool identifier_healthy = true;
+  int failed_solves = 0;             // predictive controller: steps that used the fallback input
   std::vector<double> t, h1, h2, h3, Q1, Q2, weight_change;   // the run, every sample
 };
 
@@ -43,6 +45,8 @@ double training_inflow(double t, TrainingReading reading);
 // (4.52)-(4.53): (h1_ref, h2_ref) [m] at time t [s].
 Eigen::Vector2d three_tank_reference(double t);
 
+// The run with the min-LS controller (4.28), or with the predictive controller (4.40) of `pc`.
 ExperimentResult run_min_ls(const ThreeTankExperiment& x);
+ExperimentResult run_predictive(const ThreeTankExperiment& x, const controllers::PredictiveParams& pc);
 
 }  // namespace smcv::analysis

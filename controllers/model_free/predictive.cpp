@@ -1,0 +1,172 @@
+#include "controllers/model_free/predictive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <Eigen/Eigenvalues>
+
+#include <fmt/format.h>
+#include <libalglib/optimization.h>
+
+#include "core/errors.hpp"
+
+namespace smcv::controllers {
+
+const char* to_string(QpAlgorithm a) {
+  switch (a) {
+    case QpAlgorithm::kQuickQp: return "quickqp";
+    case QpAlgorithm::kBleic: return "bleic";
+    case QpAlgorithm::kDenseAul: return "denseaul";
+    case QpAlgorithm::kDenseIpm: return "denseipm";
+  }
+  return "?";
+}
+
+std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators::NarxShape& s) {
+  const long l = p.L.rows();
+  auto symmetric = [](const Eigen::MatrixXd& M) {
+    return M.rows() == M.cols() && M.allFinite() && (M - M.transpose()).norm() <= 1e-12 * (1 + M.norm());
+  };
+  auto min_eig = [&](const Eigen::MatrixXd& M) {
+    return symmetric(M) && M.rows() > 0 ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff()
+                                        : -1.0;
+  };
+  const bool limits_sized = p.u_min.size() == s.m && p.u_max.size() == s.m && p.fallback_u.size() == s.m;
+  const bool limits_ok = limits_sized && p.u_min.allFinite() && p.u_max.allFinite() &&
+                         (p.u_min.array() <= p.u_max.array()).all();
+  const bool fallback_ok = limits_ok && p.fallback_u.allFinite() && (p.fallback_u.array() >= p.u_min.array()).all() &&
+                           (p.fallback_u.array() <= p.u_max.array()).all();
+  return {{"1 <= nc < np", "(4.29)", p.nc >= 1 && p.nc < p.np, fmt::format("np = {}, nc = {}", p.np, p.nc)},
+          {"np m <= 10000", "(4.40)", p.np >= 1 && static_cast<long>(p.np) * s.m <= 10000,
+           fmt::format("np = {} with m = {} inputs", p.np, s.m)},
+          {"L is l x r", "(4.33)", l >= 1 && p.L.cols() == s.r && p.L.allFinite(),
+           fmt::format("L is {}x{}, the model has r = {}", l, p.L.cols(), s.r)},
+          {"Q_cont symmetric positive semi-definite", "(4.29)", p.Q_cont.rows() == l && min_eig(p.Q_cont) >= 0,
+           fmt::format("Q_cont is {}x{}, must be l x l = {}x{}, symmetric, eigenvalues >= 0", p.Q_cont.rows(),
+                       p.Q_cont.cols(), l, l)},
+          {"R_cont symmetric positive definite", "(4.29)", p.R_cont.rows() == s.m && min_eig(p.R_cont) > 0,
+           fmt::format("R_cont is {}x{}, must be m x m = {}x{}, symmetric, eigenvalues > 0", p.R_cont.rows(),
+                       p.R_cont.cols(), s.m, s.m)},
+          {"u_min <= u_max", "(4.35)", limits_ok, "input limits: m entries each, finite, low <= high"},
+          {"u_min <= fallback_u <= u_max", "(4.35)", fallback_ok, "the fallback input must satisfy the limits"},
+          {"tolerance > 0", "(4.40)", std::isfinite(p.tolerance) && p.tolerance > 0,
+           fmt::format("tolerance = {}", p.tolerance)}};
+}
+
+struct PredictiveController::Solver {
+  alglib::minqpstate state;
+  alglib::minqpreport report;
+  alglib::real_2d_array a;
+  alglib::real_1d_array b, x, lo, hi;
+};
+
+PredictiveController::~PredictiveController() = default;
+PredictiveController::PredictiveController(PredictiveController&&) noexcept = default;
+
+PredictiveController::PredictiveController(const estimators::NarxShape& shape, const PredictiveParams& params)
+    : shape_(shape), p_(params), solver_(std::make_unique<Solver>()) {
+  core::require_all(estimators::check(shape));
+  core::require_all(check(params, shape));
+  const int nx = shape.state(), l = static_cast<int>(params.L.rows()), nt = nx + l, m = shape.m;
+  const int np = params.np, nc = params.nc, nv = m * nc;
+  ss_ = {Eigen::MatrixXd(nx, nx), Eigen::MatrixXd(nx, m), Eigen::MatrixXd(shape.r, nx)};
+  At_ = Eigen::MatrixXd::Zero(nt, nt);
+  At_.bottomRightCorner(l, l).setIdentity();
+  Bt_ = Eigen::MatrixXd::Zero(nt, m);
+  Ct_ = Eigen::MatrixXd::Zero(l, nt);
+  Ct_.rightCols(l) = -Eigen::MatrixXd::Identity(l, l);
+  Qm_.resize(np * l, nt);
+  CAB_.resize(l, m * std::max(1, np - 1));
+  TM_.resize(np * l, nv);
+  QTM_.resize(np * l, nv);
+  G_.resize(nv, nv);
+  xt_.resize(nt);
+  d_.resize(nv);
+  u_all_ = Eigen::VectorXd::Zero(nv);
+  for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = params.fallback_u;
+  u_ = params.fallback_u;
+  Solver& s = *solver_;
+  s.a.setlength(nv, nv);
+  s.b.setlength(nv);
+  s.x.setlength(nv);
+  s.lo.setlength(nv);
+  s.hi.setlength(nv);
+  for (int i = 0; i < nv; ++i) s.lo[i] = params.u_min(i % m), s.hi[i] = params.u_max(i % m);
+  alglib::minqpcreate(nv, s.state);
+  alglib::minqpsetbc(s.state, s.lo, s.hi);
+  const double eps = params.tolerance;
+  switch (params.algorithm) {
+    case QpAlgorithm::kQuickQp: alglib::minqpsetalgoquickqp(s.state, eps, 0.0, 0.0, 0, true); break;
+    case QpAlgorithm::kBleic: alglib::minqpsetalgobleic(s.state, eps, 0.0, 0.0, 0); break;
+    case QpAlgorithm::kDenseAul: alglib::minqpsetalgodenseaul(s.state, eps, 1e4, 0); break;
+    case QpAlgorithm::kDenseIpm: alglib::minqpsetalgodenseipm(s.state, eps); break;
+  }
+}
+
+const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,
+                                                  const estimators::NarxRegressor& history,
+                                                  const Eigen::VectorXd& z_ref) {
+  const int nx = shape_.state(), l = static_cast<int>(p_.L.rows()), m = shape_.m;
+  const int np = p_.np, nc = p_.nc, nv = m * nc;
+  // (4.20)-(4.21) from Z, augmented with the reference (4.36)-(4.37).
+  estimators::fill_narx_state_space(shape_, Z, ss_);
+  At_.topLeftCorner(nx, nx) = ss_.A;
+  Bt_.topRows(nx) = ss_.B;
+  Ct_.leftCols(nx).noalias() = p_.L * ss_.C;
+  estimators::fill_narx_state(history, Z.col(shape_.n() - 1), xt_.head(nx));
+  xt_.tail(l) = z_ref;
+  // Q = [C~; C~ A~; ...; C~ A~^(np-1)] and C~ A~^k B~ (4.38)-(4.39).
+  Qm_.topRows(l) = Ct_;
+  for (int i = 1; i < np; ++i) Qm_.middleRows(i * l, l).noalias() = Qm_.middleRows((i - 1) * l, l) * At_;
+  for (int k = 0; k + 1 < np; ++k) CAB_.middleCols(k * m, m).noalias() = Qm_.middleRows(k * l, l) * Bt_;
+  // T M: block (i, c) = C~ A~^(i-1-c) B~ for c < nc - 1; the last block sums the held input (4.42).
+  TM_.setZero();
+  for (int i = 1; i < np; ++i)
+    for (int j = 0; j <= i - 1 && j <= np - 2; ++j) {
+      const int c = std::min(j, nc - 1);
+      TM_.block(i * l, c * m, l, m) += CAB_.middleCols((i - 1 - j) * m, m);
+    }
+  // G = M^T T^T Q~ T M + R~, d = M^T T^T Q~ Q x~ (4.40).
+  for (int i = 0; i < np; ++i) QTM_.middleRows(i * l, l).noalias() = p_.Q_cont * TM_.middleRows(i * l, l);
+  G_.noalias() = TM_.transpose() * QTM_;
+  for (int c = 0; c < nc; ++c) G_.block(c * m, c * m, m, m) += p_.R_cont;
+  d_.noalias() = QTM_.transpose() * (Qm_ * xt_);
+  // Warm start: the previous solution shifted by one step, the last block repeated.
+  Solver& s = *solver_;
+  for (int i = 0; i < nv; ++i) {
+    const int from = std::min(i + m, nv - m + i % m);
+    s.x[i] = std::clamp(u_all_(from), s.lo[i], s.hi[i]);
+    s.b[i] = d_(i);
+    for (int j = 0; j < nv; ++j) s.a[i][j] = G_(i, j);
+  }
+  status_ = {};
+  try {
+    alglib::minqpsetquadraticterm(s.state, s.a, true);
+    alglib::minqpsetlinearterm(s.state, s.b);
+    alglib::minqpsetstartingpoint(s.state, s.x);
+    alglib::minqpoptimize(s.state);
+    alglib::minqpresults(s.state, s.x, s.report);
+    status_.termination = static_cast<int>(s.report.terminationtype);
+    status_.iterations = static_cast<int>(s.report.inneriterationscount + s.report.outeriterationscount);
+    status_.ok = status_.termination > 0;
+    if (!status_.ok) status_.what = fmt::format("ALGLIB minqp terminationtype {}", status_.termination);
+  } catch (const alglib::ap_error& e) {
+    status_.ok = false;
+    status_.what = "ALGLIB error: " + e.msg;
+  } catch (const std::exception& e) {
+    status_.ok = false;
+    status_.what = e.what();
+  }
+  if (status_.ok) {
+    for (int i = 0; i < nv; ++i) u_all_(i) = s.x[i];
+    if (!u_all_.allFinite()) status_ = {false, status_.termination, status_.iterations, "non-finite QP solution"};
+  }
+  if (!status_.ok) {
+    for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = p_.fallback_u;
+  }
+  u_ = u_all_.head(m);
+  return u_;
+}
+
+}  // namespace smcv::controllers

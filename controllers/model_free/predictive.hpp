@@ -1,0 +1,78 @@
+#pragma once
+// The receding-horizon controller of Section 4.1.2, (4.29)-(4.42), on the identified model: the
+// state space (4.19)-(4.21) rebuilt from Z every step, augmented with the reference (4.36)-(4.37),
+// the error prediction e = Q x~ + T u~ (4.38)-(4.39) with move blocking u~ = M u (4.42), and the QP
+//   min 1/2 u^T G u + d^T u,  G = M^T T^T Q~ T M + R~,  d = M^T T^T Q~ Q x~,  u_min <= u_i <= u_max   (4.40)-(4.41)
+// solved by ALGLIB minqp (the algorithm is a parameter; bench/ compares them), warm-started from the
+// previous solution shifted by one step. The reference is held over the horizon at the value the
+// loop passes (z_ref,k+1, as for min-LS). A failed solve keeps the stated fallback input and says why
+// in status(); the output is never NaN. Output constraints with slacks (Appendix B) are not here yet.
+//
+// Allocation: the controller's own matrices are sized once; ALGLIB allocates inside minqpoptimize.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/records.hpp"
+#include "estimators/narx/narx_model.hpp"
+
+namespace smcv::controllers {
+
+enum class QpAlgorithm { kQuickQp, kBleic, kDenseAul, kDenseIpm };
+const char* to_string(QpAlgorithm a);
+
+struct PredictiveParams {
+  int np = 0;                     // prediction horizon, nc < np (4.29)
+  int nc = 0;                     // control horizon, 1 <= nc
+  Eigen::MatrixXd L;              // l x r, z = L y (4.33)
+  Eigen::MatrixXd Q_cont;         // l x l, symmetric positive semi-definite (4.29)
+  Eigen::MatrixXd R_cont;         // m x m, symmetric positive definite (4.29)
+  Eigen::VectorXd u_min, u_max;   // hard input limits of (4.35), u_min <= u_max
+  Eigen::VectorXd fallback_u;     // applied when a solve fails; inside the limits
+  QpAlgorithm algorithm = QpAlgorithm::kDenseIpm;
+  double tolerance = 0;           // the solver's stopping tolerance, > 0
+};
+
+// Every rule above, each naming its field; np * m <= 10^4 variables.
+std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators::NarxShape& shape);
+
+struct QpStatus {
+  bool ok = true;
+  int termination = 0;            // ALGLIB's terminationtype (> 0 converged)
+  int iterations = 0;
+  std::string what;               // why the fallback was used
+};
+
+class PredictiveController {
+ public:
+  PredictiveController(const estimators::NarxShape& shape, const PredictiveParams& params);   // throws InvalidParameter
+  ~PredictiveController();
+  PredictiveController(PredictiveController&&) noexcept;
+
+  // u*_k for the reference z_ref (held over the horizon), the weights Z and the history; no exceptions.
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::MatrixXd>& Z, const estimators::NarxRegressor& history,
+                              const Eigen::VectorXd& z_ref);
+  const QpStatus& status() const { return status_; }
+  // The last QP and its solution, for tests and reports.
+  const Eigen::MatrixXd& G() const { return G_; }
+  const Eigen::VectorXd& d() const { return d_; }
+  const Eigen::VectorXd& solution() const { return u_all_; }
+  // The prediction of (4.38) with move blocking: e = Qx + TM u.
+  const Eigen::MatrixXd& prediction_free() const { return Qm_; }
+  const Eigen::MatrixXd& prediction_forced() const { return TM_; }
+  const Eigen::VectorXd& augmented_state() const { return xt_; }
+
+ private:
+  struct Solver;
+  estimators::NarxShape shape_;
+  PredictiveParams p_;
+  estimators::NarxStateSpace ss_;
+  Eigen::MatrixXd At_, Bt_, Ct_, CA_, Qm_, TM_, CAB_, QTM_, G_;
+  Eigen::VectorXd xt_, d_, u_all_, u_;
+  QpStatus status_;
+  std::unique_ptr<Solver> solver_;
+};
+
+}  // namespace smcv::controllers
