@@ -15,6 +15,7 @@
 #include "core/random.hpp"
 #include "estimators/narx/narx_identifier.hpp"
 #include "plants/three_tank.hpp"
+#include "proofs_check/common/ipopt_problem.hpp"
 #include "tests/allocation_counter.hpp"
 
 using namespace smcv;
@@ -354,4 +355,58 @@ TEST(Predictive, BadParametersAndAFailedSolve) {
   EXPECT_FALSE(ctrl.status().ok);
   EXPECT_FALSE(ctrl.status().what.empty());
   EXPECT_EQ(u, VectorXd::Zero(2));
+}
+
+// The loop's QP solver against Ipopt on randomized problems of the three-tank shape (np = 20,
+// nc = 19, the limits (4.50) scaled so that some bind): objectives agree to 1e-7 relative, solutions
+// to 1e-4 of the box width, and both meet the KKT conditions (largest projected-gradient residual
+// printed).
+TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
+  core::Rng rng = core::make_rng(kSeed, 9);
+  double worst_objective = 0, worst_x = 0, worst_kkt_alglib = 0, worst_kkt_ipopt = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.3);
+    estimators::NarxRegressor h(kThreeTank);
+    h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+    const double limit = core::uniform(rng, 0.05, 2);
+    controllers::PredictiveController ctrl(kThreeTank, small_pc(20, 19, controllers::QpAlgorithm::kBleic, limit));
+    ctrl.step(Z, h, random_vector(rng, 2, 2));
+    ASSERT_TRUE(ctrl.status().ok) << ctrl.status().what;
+    const MatrixXd& G = ctrl.G();
+    const VectorXd& d = ctrl.d();
+    const int n = static_cast<int>(d.size());
+    proofs_check::DenseNlp nlp;
+    nlp.x_lower.assign(n, -limit);
+    nlp.x_upper.assign(n, limit);
+    nlp.x_start.assign(n, 0.0);
+    nlp.objective = [&](const double* x) {
+      const Eigen::Map<const VectorXd> u(x, n);
+      return 0.5 * u.dot(G * u) + d.dot(u);
+    };
+    nlp.gradient = [&](const double* x, double* g) {
+      Eigen::Map<VectorXd>(g, n) = G * Eigen::Map<const VectorXd>(x, n) + d;
+    };
+    const auto ip = proofs_check::solve_with_ipopt(nlp, 1e-12);
+    ASSERT_TRUE(ip.converged) << ip.message;
+    const VectorXd u_ip = Eigen::Map<const VectorXd>(ip.x.data(), n);
+    const VectorXd& u_al = ctrl.solution();
+    auto objective = [&](const VectorXd& u) { return 0.5 * u.dot(G * u) + d.dot(u); };
+    auto kkt = [&](const VectorXd& u) {   // projected gradient: 0 at a box-QP optimum
+      const VectorXd g = G * u + d;
+      const VectorXd moved = (u - g).cwiseMax(-limit).cwiseMin(limit);
+      return (u - moved).cwiseAbs().maxCoeff();
+    };
+    const double scale = std::max(1.0, std::abs(objective(u_ip)));
+    worst_objective = std::max(worst_objective, std::abs(objective(u_al) - objective(u_ip)) / scale);
+    worst_x = std::max(worst_x, (u_al - u_ip).cwiseAbs().maxCoeff() / (2 * limit));
+    worst_kkt_alglib = std::max(worst_kkt_alglib, kkt(u_al));
+    worst_kkt_ipopt = std::max(worst_kkt_ipopt, kkt(u_ip));
+  }
+  std::printf("seed %llu, 20 QPs (38 variables): |f_alglib - f_ipopt| / |f| <= %.3g, |x_alglib - x_ipopt| / width <= %.3g, "
+              "KKT residual alglib %.3g, ipopt %.3g\n",
+              kSeed, worst_objective, worst_x, worst_kkt_alglib, worst_kkt_ipopt);
+  EXPECT_LT(worst_objective, 1e-7);
+  EXPECT_LT(worst_x, 1e-4);
+  EXPECT_LT(worst_kkt_alglib, 1e-6);
+  EXPECT_LT(worst_kkt_ipopt, 1e-6);
 }
