@@ -81,6 +81,19 @@ MUTATIONS = [
      "outward rounding of lower ends"),
     ("proofs_check/common/terminal_root.cpp", "nlp.x_upper = {rhs / alpha};", "nlp.x_upper = {0.5 * rhs / alpha};",
      "root search interval"),
+    # Chapter 4 and the a priori tolerances (added with them).
+    ("plants/three_tank.cpp", "const double Q10 = flow(p.gamma2, p.Sn, h1);", "const double Q10 = flow(p.gamma1, p.Sn, h1);",
+     "(4.49) outflow of tank 1 on gamma1"),
+    ("estimators/narx/narx_model.cpp", "if (nb > 0) out.B.block(ny, 0, m, m).setIdentity();", "",
+     "(4.20) u_k not entering the input delays"),
+    ("estimators/narx/narx_identifier.cpp", "P_.noalias() += params_.beta * (Kt_.transpose() * Kt_);", "",
+     "(4.14) Joseph form without K R K^T"),
+    ("controllers/model_free/min_ls.cpp", "w_.head(rank_).array() /= s.head(rank_).array();",
+     "w_.head(rank_).array() *= s.head(rank_).array();", "(4.28) Sigma instead of Sigma^-1"),
+    ("controllers/model_free/predictive.cpp", "const int c = std::min(j, nc - 1);", "const int c = std::min(j + 1, nc - 1);",
+     "(4.42) move blocking shifted by one"),
+    ("proofs_check/constrained_smc/sampling_tolerance.cpp", "U_r + K_c * K_c / (4 * U_r)", "U_r + K_c * K_c / (8 * U_r)",
+     "bound of (5.57)'s output halved in its quadratic term"),
 ]
 
 

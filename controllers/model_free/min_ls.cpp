@@ -19,7 +19,9 @@ std::vector<core::Hypothesis> check(const MinLsParams& p, const estimators::Narx
 }
 
 MinLsController::MinLsController(const estimators::NarxShape& shape, const MinLsParams& params)
-    : shape_(shape), params_(params) {
+    : shape_(shape),
+      params_(params),
+      svd_(std::max<Eigen::Index>(params.L.rows(), 1), std::max(shape.m, 1), Eigen::ComputeThinU | Eigen::ComputeThinV) {
   core::require_all(estimators::check(shape));
   core::require_all(check(params, shape));
   const int l = static_cast<int>(params.L.rows()), m = shape.m;
@@ -30,7 +32,6 @@ MinLsController::MinLsController(const estimators::NarxShape& shape, const MinLs
   zero_u_ = Eigen::VectorXd::Zero(m);
   w_.resize(std::min(l, m));
   LN_.resize(l, m);
-  svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(l, m, Eigen::ComputeThinU | Eigen::ComputeThinV);
 }
 
 const Eigen::VectorXd& MinLsController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,

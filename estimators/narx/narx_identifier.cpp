@@ -1,5 +1,6 @@
 #include "estimators/narx/narx_identifier.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -19,7 +20,8 @@ std::vector<core::Hypothesis> check(const NarxKalmanParams& p) {
 }
 
 NarxIdentifier::NarxIdentifier(const NarxShape& shape, const NarxKalmanParams& params)
-    : shape_(shape), params_(params) {
+    : shape_(shape), params_(params), llt_(std::max(shape.r, 1)) {   // sized in place: a copied LLT
+                                                                    // reads its unset info flag (UBSan)
   core::require_all(check(shape));
   core::require_all(check(params));
   const int N = shape.weights(), r = shape.r;
@@ -32,7 +34,6 @@ NarxIdentifier::NarxIdentifier(const NarxShape& shape, const NarxKalmanParams& p
   Kt_.resize(r, N);
   AHt_.resize(N, r);
   S_.resize(r, r);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(r);
 }
 
 void NarxIdentifier::predict(const Eigen::VectorXd& p, Eigen::VectorXd& y) const {
