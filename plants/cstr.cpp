@@ -24,9 +24,13 @@ CstrParams cstr_training_model(const CstrParams& nominal, double percent, core::
 
 core::Vec2 cstr_rates(const CstrParams& p, const core::Vec2& x, double u) {
   const double k = p.k0 * std::exp(-p.E_R / x(1));
-  const double a = p.q / p.V * (p.Tf - x(1)) + p.minus_dH * k * x(0) / (p.rho * p.Cp);
+  const double a = p.q / p.V * (p.Tf - x(1)) + p.minus_dH * k * x(0) / (p.rho * p.Cp);   // a(x) of (4.76)
   return {p.q / p.V * (p.CAf - x(0)) - k * x(0), a + p.UA / (p.V * p.rho * p.Cp) * (u + p.Teq_c - x(1))};
 }
+
+core::Vec2 cstr_drift(const CstrParams& p, const core::Vec2& x) { return cstr_rates(p, x, 0.0); }
+
+core::Vec2 cstr_input_gain(const CstrParams& p) { return {0.0, p.UA / (p.V * p.rho * p.Cp)}; }
 
 core::Mat2 cstr_jacobian(const CstrParams& p, const core::Vec2& x) {
   const double k = p.k0 * std::exp(-p.E_R / x(1));

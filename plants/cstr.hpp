@@ -49,8 +49,14 @@ CstrParams cstr_training_model(const CstrParams& nominal, double percent, core::
 
 constexpr double kCstrTsMin = 0.1 / 60.0;   // Ts = 0.1 s in minutes
 
-// f(x, u) of (3.101), per minute.
+// f(x, u) of (3.101), per minute: the input-affine form f~(x) + g u of (4.76), one model for both
+// chapters. Chapter 3's u is the coolant temperature offset of (3.101); Section 4.2.3's u is the
+// change of the coolant stream temperature Delta Tc (|Delta Tc| <= 50 K is the scenario's limit).
 core::Vec2 cstr_rates(const CstrParams& p, const core::Vec2& x, double u);
+// f~(x) of (4.76): the rates with u = 0.
+core::Vec2 cstr_drift(const CstrParams& p, const core::Vec2& x);
+// g of (4.76): (0, UA / (V rho Cp)) [K per minute per K].
+core::Vec2 cstr_input_gain(const CstrParams& p);
 // Its Jacobian df/dx (Appendix A.1, derived here):
 //   df1/dx1 = -q/V - k,                 df1/dx2 = -k0 x1 e E/R / x2^2,
 //   df2/dx1 = (-dH) k / (rho Cp),       df2/dx2 = -q/V + (-dH) k0 x1 e E/R / (x2^2 rho Cp) - UA/(V rho Cp),

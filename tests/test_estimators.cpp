@@ -72,6 +72,18 @@ TEST(Cstr, JacobianMatchesCentralDifferences) {
   }
 }
 
+// The input-affine form (4.76) of the same model, by hand (Python, double precision) at one state.
+TEST(Cstr, InputAffineFormOf476) {
+  const auto p = plants::cstr_nominal();
+  const Vec2 x(0.8, 340.0);
+  const Vec2 drift = plants::cstr_drift(p, x);
+  EXPECT_NEAR(drift(0), -0.18346546553002674, 1e-14);
+  EXPECT_NEAR(drift(1), 6.540892370298479, 1e-12);
+  EXPECT_NEAR(plants::cstr_input_gain(p)(1), 5e4 / (100 * 1000 * 0.239), 1e-15);
+  EXPECT_EQ(plants::cstr_input_gain(p)(0), 0.0);
+  EXPECT_NEAR(plants::cstr_rates(p, x, -50)(1), 6.540892370298479 - 50 * 2.092050209205021, 1e-11);
+}
+
 TEST(Cstr, NominalOperatingPointIsNearlySteadyAndTrainingModelsStayInRange) {
   const Vec2 f = plants::cstr_rates(plants::cstr_nominal(), plants::cstr_x0(), 0);
   EXPECT_LT(std::abs(f(0)), 0.01);   // mol/(l min): x0 (3.105) is close to the nominal equilibrium
