@@ -41,8 +41,8 @@ struct Verdict {
   std::string detail;
   std::string unit;              // of margin and tolerance
   std::string tolerance_rule;    // the formula the tolerance comes from
-  double tolerance_scale = 0;    // the smallest value of the bound the tolerance is compared with
-  bool meaningful = true;        // tolerance <= kMeaningfulFraction tolerance_scale (monitor.hpp)
+  double tolerance_bound = 0;    // the smallest value of the bound the tolerance is compared with
+  bool meaningful = true;        // tolerance <= kMeaningfulFraction tolerance_bound (monitor.hpp)
 };
 
 const char* to_string(Outcome outcome);

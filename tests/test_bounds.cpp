@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "core/math.hpp"
@@ -144,4 +146,22 @@ TEST(ThesisReference, ACopiedScenarioWithOtherGainsIsNotComparedWithTheThesis) {
   EXPECT_EQ(p["run"]["simulation"]["dt_s"], 1e-4);
   EXPECT_EQ(p["run"]["campaign"]["seed"], 16);
   EXPECT_EQ(p["run"]["campaign"]["payload_kg"][1], 100);
+}
+
+// The remedy of (5.146) names the smallest bound l over the initial errors: l grows with |e| (5.151).
+TEST(Theorem14, InitialBoxRemedyUsesTheSmallestBound) {
+  analysis::Scenario s = analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  s.q_halfwidth = core::Vec2(0.1, 0.1);      // joint 2's error then spans [-0.299, -0.099] rad
+  s.qdot_halfwidth = core::Vec2(1.0, 1.0);   // above every l: (5.146) fails
+  const auto b = analysis::compute_bounds(s);
+  const double e_min = std::abs(s.waypoints[1].q(1) - s.waypoints[0].q(1)) - 0.1;
+  const std::string expected = fmt::format("{:.6g}", core::rad2deg(0.6 * e_min * e_min + core::deg2rad(10)));
+  bool found = false;
+  for (const auto& h : b.hypotheses)
+    if (h.id.find("joint 2: sigma_ci(t0) <= eps_ci") != std::string::npos) {
+      found = true;
+      EXPECT_FALSE(h.holds);
+      EXPECT_NE(h.remedy.find("<= " + expected + ","), std::string::npos) << h.remedy << " expected " << expected;
+    }
+  EXPECT_TRUE(found);
 }

@@ -4,6 +4,7 @@
 // exceeded (the sampling reaches that branch).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -60,7 +61,7 @@ TEST(SamplingTolerance, GainSpeedSupEnclosesADenseEvaluation) {
   const auto p = table53();
   const auto cap = [](double e) { return kBound.value(e); };
   const double e_flat = std::sqrt((kBound.c_c - kBound.b_c) / kBound.a_c);
-  const double S = proofs_check::gain_speed_sup(p, e_flat, kBound.c_c, cap);
+  const double S = proofs_check::gain_speed_sup(p, e_flat, cap);
   double dense = 0;
   for (double x = -12; x <= 1; x += 1e-5) {
     const double e = std::pow(10.0, x);
@@ -92,11 +93,27 @@ TEST(SamplingTolerance, ControllerOutputAndSigmaRateStayWithinTheBandBounds) {
   EXPECT_GT(w.nu, proofs_check::law_rates(p, tracking_only).nu_M);
 }
 
-TEST(SamplingTolerance, AfterTfTheConstraintBranchIsExcludedOnlyBelowTheSmallestEta) {
+// A cap whose product with g peaks inside the range (at e = 0.5 for min(e, 0.5)): the grid's upper
+// bound still encloses the dense maximum, 0.5 g(0.5), within the grid ratio.
+TEST(SamplingTolerance, GainSpeedSupEnclosesAnInteriorMaximum) {
   const auto p = table53();
-  EXPECT_FALSE(proofs_check::after_tf_regime(p, kBound, 1.94, 0.0297).constraint_branch);
-  EXPECT_TRUE(proofs_check::after_tf_regime(p, kBound, 1.94, kBound.b_c).constraint_branch);
+  const auto cap = [](double e) { return std::min(e, 0.5); };
+  const double S = proofs_check::gain_speed_sup(p, 2.0, cap);
+  double dense = 0;
+  for (double x = -12; x <= std::log10(2.0); x += 1e-5) {
+    const double e = std::pow(10.0, x);
+    dense = std::max(dense, controllers::terminal_gain(p, e) * cap(e));
+  }
+  EXPECT_NEAR(dense, 0.5 * (1.94 / 0.166 + 35 + 5 * 0.8 * std::pow(0.5, -0.2)), 1e-3);   // grid of the loop
+  EXPECT_GE(S, dense);
+  EXPECT_LE(S, dense * 1.005);
+}
+
+TEST(SamplingTolerance, BoundedSpeedRegimeHasAConstraintBranchOnlyAboveTheSmallestEta) {
+  const auto p = table53();
+  EXPECT_FALSE(proofs_check::bounded_speed_regime(p, kBound, 1.94, 0.0297).constraint_branch);
+  EXPECT_TRUE(proofs_check::bounded_speed_regime(p, kBound, 1.94, kBound.b_c).constraint_branch);
   // S = g(er_floor) ydot_bound.
-  EXPECT_DOUBLE_EQ(proofs_check::after_tf_regime(p, kBound, 1.94, 0.0297).gain_speed,
+  EXPECT_DOUBLE_EQ(proofs_check::bounded_speed_regime(p, kBound, 1.94, 0.0297).gain_speed,
                    controllers::terminal_gain(p, p.er_floor) * 0.0297);
 }

@@ -29,7 +29,7 @@ nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts) {
   for (const auto& x : verdicts)
     v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)},
                  {"unit", x.unit}, {"margin", x.margin}, {"tolerance", x.tolerance},
-                 {"tolerance_rule", x.tolerance_rule}, {"tolerance_bound", x.tolerance_scale},
+                 {"tolerance_rule", x.tolerance_rule}, {"tolerance_bound", x.tolerance_bound},
                  {"meaningful", x.meaningful}, {"time_of_worst_s", x.time_of_worst}, {"detail", x.detail}});
   return v;
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "core/records.hpp"
 
 namespace smcv::analysis {
@@ -19,10 +21,16 @@ inline constexpr double kMeaningfulFraction = 1.0;
 // value of the bound it is compared with.
 struct Tolerance {
   double value = 0;
-  double scale = 0;
+  double bound = 0;
   const char* rule = "";
-  bool meaningful() const { return value <= kMeaningfulFraction * scale; }
+  bool meaningful() const { return value <= kMeaningfulFraction * bound; }
 };
+
+// One line naming a tolerance that is not meaningful: what, the tolerance with its rule, the bound.
+inline std::string coarse_line(const std::string& what, const char* unit, const Tolerance& t) {
+  return fmt::format("{}: tolerance {:.4g} {} ({}) exceeds {} x the bound {:.4g} {}", what, t.value, unit, t.rule,
+                     kMeaningfulFraction, t.bound, unit);
+}
 
 struct Worst {
   double margin = std::numeric_limits<double>::infinity();
@@ -45,7 +53,7 @@ struct Worst {
 inline core::Verdict verdict(const char* name, const char* unit, const Worst& w, bool assumptions_hold,
                              const std::string& assumption_detail) {
   core::Verdict v{name, core::Outcome::kNotApplicable, w.margin, w.tolerance.value, w.time, "", unit,
-                  w.tolerance.rule, w.tolerance.scale, w.meaningful};
+                  w.tolerance.rule, w.tolerance.bound, w.meaningful};
   if (!w.seen) {
     v.margin = 0;
     v.detail = "not reached in the simulated horizon";

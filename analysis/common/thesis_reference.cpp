@@ -45,7 +45,12 @@ nlohmann::json ThesisReference::summary() const {
   else
     note = "different parameters: the thesis values belong to parameters " + stated_hash + ", these are " + hash +
            "; nothing is compared with the thesis";
-  return {{"parameters_fnv1a", hash}, {"thesis_parameters_fnv1a", stated_hash}, {"applies", applies}, {"note", note}};
+  const nlohmann::json text = effective();
+  return {{"parameters_fnv1a", hash},
+          {"thesis_parameters_fnv1a", stated_hash},
+          {"applies", applies},
+          {"status", text.is_string() ? text.get<std::string>() : std::string(applies ? "compared" : "no thesis values")},
+          {"note", note}};
 }
 
 }  // namespace smcv::analysis

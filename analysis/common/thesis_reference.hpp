@@ -18,7 +18,8 @@ struct ThesisReference {
   // The block if it applies; the text "different parameters" (or "parameters not stated" for a
   // block without parameters_fnv1a) if it does not; null if there is none.
   nlohmann::json effective() const;
-  // For the report: {"parameters_fnv1a", "thesis_parameters_fnv1a", "applies", "note"}.
+  // For the report: {"parameters_fnv1a", "thesis_parameters_fnv1a", "applies", "status", "note"}; status
+  // is "compared" or the text of effective().
   nlohmann::json summary() const;
 };
 

@@ -81,7 +81,7 @@ void fill_narx_state(const NarxRegressor& h, const Eigen::Ref<const Eigen::Vecto
 
 Eigen::VectorXd narx_state(const NarxRegressor& h, const Eigen::VectorXd& b) {
   Eigen::VectorXd x(h.shape().state());
-  x << h.outputs(), h.past_inputs(), b;
+  fill_narx_state(h, b, x);
   return x;
 }
 

@@ -10,18 +10,17 @@ namespace smcv::proofs_check {
 using controllers::CsmcParams;
 using controllers::QuadraticBound;
 
-double gain_speed_sup(const CsmcParams& p, double e_flat, double cap_sup,
-                      const std::function<double(double)>& cap) {
+double gain_speed_sup(const CsmcParams& p, double e_max, const std::function<double(double)>& cap) {
   constexpr double kRatio = 1.002;   // cell width: the bound exceeds the sup by at most this factor
                                      // times the growth of cap over one cell
   double e_lo = p.er_floor;
   double sup = 0;
-  while (e_lo < e_flat) {
-    const double e_hi = std::min(e_lo * kRatio, e_flat);
+  while (e_lo < e_max) {
+    const double e_hi = std::min(e_lo * kRatio, e_max);
     sup = std::max(sup, controllers::terminal_gain(p, e_lo) * cap(e_hi));
     e_lo = e_hi;
   }
-  return std::max(sup, controllers::terminal_gain(p, std::max(e_flat, p.er_floor)) * cap_sup);
+  return sup;
 }
 
 LawRates law_rates(const CsmcParams& p, const Regime& r) {
@@ -47,7 +46,7 @@ LawRates law_rates(const CsmcParams& p, const Regime& r) {
 Regime domain_regime(const CsmcParams& p, const QuadraticBound& b, double eta_dot_sup,
                      double sigma_r_domain) {
   const double a = controllers::alpha(p);
-  auto manifold = [&](double e) { return a * e + p.beta * std::pow(e, p.gamma); };   // (5.39) at sigma_r = 0
+  auto manifold = [&](double e) { return -controllers::sigma_r(e, 0.0, a, p.beta, p.gamma); };   // y' at sigma_r = 0 (5.39)
   // The band holds states only while manifold(e) - D <= l(e); beyond the crossing e_max it is empty.
   // manifold - D - l is negative at 0 and positive for large e (alpha e grows past c_c): bisect.
   auto excess = [&](double e) { return manifold(e) - sigma_r_domain - b.value(e); };
@@ -58,14 +57,14 @@ Regime domain_regime(const CsmcParams& p, const QuadraticBound& b, double eta_do
     (excess(mid) <= 0 ? lo : hi) = mid;
   }
   Regime r;
-  r.gain_speed = gain_speed_sup(p, hi, 0.0, [&](double e) {
+  r.gain_speed = gain_speed_sup(p, hi, [&](double e) {
     return std::min(b.value(e), sigma_r_domain + manifold(e));
   });
   r.eta_dot = eta_dot_sup;
   return r;
 }
 
-Regime after_tf_regime(const CsmcParams& p, const QuadraticBound& b, double eta_dot_sup,
+Regime bounded_speed_regime(const CsmcParams& p, const QuadraticBound& b, double eta_dot_sup,
                        double ydot_bound) {
   Regime r;
   r.gain_speed = controllers::terminal_gain(p, p.er_floor) * ydot_bound;

@@ -21,12 +21,10 @@
 
 namespace smcv::proofs_check {
 
-// sup over |e| >= er_floor of g(e) cap(|e|), for a cap nondecreasing up to e_flat and <= cap_sup
-// beyond. g decreases in |e|, so cells [e_lo, e_hi] of a geometric grid on [er_floor, e_flat] are
-// bounded by g(e_lo) cap(e_hi), and [e_flat, inf) by g(e_flat) cap_sup: an upper bound, tight to
+// sup over er_floor <= |e| <= e_max of g(e) cap(|e|), for a nondecreasing cap. g decreases in |e|, so
+// each cell [e_lo, e_hi] of a geometric grid is bounded by g(e_lo) cap(e_hi): an upper bound, tight to
 // the grid ratio.
-double gain_speed_sup(const controllers::CsmcParams& p, double e_flat, double cap_sup,
-                      const std::function<double(double)>& cap);
+double gain_speed_sup(const controllers::CsmcParams& p, double e_max, const std::function<double(double)>& cap);
 
 // The state set of one monitored property: S, the bound of |eta'| there, whether a constraint
 // branch (5.54)/(5.57) can be active, and whether |sigma_r| >= eps_r holds throughout.
@@ -50,13 +48,13 @@ LawRates law_rates(const controllers::CsmcParams& p, const Regime& r);
 //                  |y'| <= min(l(e), D + alpha |e| + beta |e|^gamma) up to the error where the
 //                  manifold leaves l by D, empty beyond; a constant bound (a_c = 0, b_c = c_c)
 //                  stands for any l <= c_c (the contour graph)
-//   after tf       |e| <= er_M, |y'| <= ydot_bound (5.118), (5.127); a constraint branch only if
-//                  ydot_bound > b_c - eps_c (the smallest eta_ci)
+//   bounded speed  |y'| <= ydot_bound, any error: after tf (5.127) and during a stop (5.238); a
+//                  constraint branch only if ydot_bound > b_c - eps_c (the smallest eta_ci)
 // On the whole constraint set |y'| <= l(e) instead, S would be g(er_floor) b_c (183 rad/s^2 for
 // Table 5.3): the singular gain near e = 0, not the loop, would set every tolerance.
 Regime domain_regime(const controllers::CsmcParams& p, const controllers::QuadraticBound& b,
                      double eta_dot_sup, double sigma_r_domain);
-Regime after_tf_regime(const controllers::CsmcParams& p, const controllers::QuadraticBound& b,
+Regime bounded_speed_regime(const controllers::CsmcParams& p, const controllers::QuadraticBound& b,
                        double eta_dot_sup, double ydot_bound);
 
 }  // namespace smcv::proofs_check

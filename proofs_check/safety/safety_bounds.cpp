@@ -103,6 +103,7 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
   const controllers::ContourGraph g = pr.graph();
   r.hypotheses = check(pr);
   if (!core::all_hold(r.hypotheses)) return r;
+  r.eta_dot_bound = g.m * pr.v_max;   // (5.218): |d l / dt| <= m |p_oc'| <= m v_oc,M
   add("|q'(t0)| <= l_low, so sigma_ci,j(t0) <= eps_ci,j", "(5.222), (5.227)", pr.qdot0_max <= g.l_low,
       fmt::format("max |q_j'(t0)| = {} rad/s, l_ci,j(t0) >= l_low = {} rad/s", pr.qdot0_max, g.l_low));
   for (int j = 0; j < 2; ++j) {
@@ -111,8 +112,8 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
       h.id = fmt::format("joint {}: {}", j + 1, h.id);
       r.hypotheses.push_back(h);
     }
-    add(fmt::format("joint {}: m v_oc,M < eta_dot_M", j + 1), "(5.220)", g.m * pr.v_max < p.eta_dot_M,
-        fmt::format("m v_oc,M = {} * {} = {}, eta_dot_M = {}", g.m, pr.v_max, g.m * pr.v_max, p.eta_dot_M));
+    add(fmt::format("joint {}: m v_oc,M < eta_dot_M", j + 1), "(5.220)", r.eta_dot_bound < p.eta_dot_M,
+        fmt::format("m v_oc,M = {} * {} = {}, eta_dot_M = {}", g.m, pr.v_max, r.eta_dot_bound, p.eta_dot_M));
     add(fmt::format("joint {}: 0 < eta_m < l_low - eps_c", j + 1), "(5.221)",
         p.eta_m > 0 && p.eta_m < g.l_low - p.eps_c,
         fmt::format("eta_m = {}, l_low - eps_c = {}", p.eta_m, g.l_low - p.eps_c));
@@ -140,6 +141,7 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
     const Interval mu_e(pr.mu_e[j]);
     const Interval rho = min(Interval(p.mu_r) / sqrt2, Interval(p.mu_alpha) * Interval(p.eta_m));
     jb.rho = certified(std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho);
+    jb.sigma_r_domain = p.eps_r + p.eps_c;
     const Interval tau1 = max(Interval(0.0), (l_low - domain) / rho);                           // (5.233)
     jb.tau1 = certified(std::max(0.0, (g.l_low - p.eps_r - p.eps_c) / jb.rho.value), tau1);
     jb.er_M_star = solve_terminal_equation(alpha, p.beta, p.gamma, domain + l_low, pr.certify);      // (5.235)

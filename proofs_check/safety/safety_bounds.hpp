@@ -28,6 +28,7 @@ struct SafetyProblem {
 
 struct SafetyJointBounds {
   core::Certified rho;         // min(mu_r / sqrt2, mu_alpha eta_m), (5.233)
+  double sigma_r_domain = 0;   // eps_r + eps_c,M with eps_c,M = eps_c, (5.231)
   core::Certified tau1;        // (5.233)
   core::Certified er_M_star;   // root of (5.235)
   core::Certified er_M;        // root of (5.236)
@@ -45,6 +46,7 @@ struct PointSpeedBracket {
 struct SafetyBounds {
   std::vector<core::Hypothesis> hypotheses;   // Theorems 19, 20 and the controller's own
   std::array<SafetyJointBounds, 2> joints;
+  double eta_dot_bound = 0;          // m v_oc,M >= |d l / dt|, (5.218), (5.266)
   core::Certified qdot_M;            // max_j of (5.230): the design value q'_M
   core::Certified v_collision;       // q'_M (d1 + 2 d2), (5.229)
   core::Certified tau;               // max_j tau1 + max_j tau2, (5.232)

@@ -27,7 +27,7 @@ nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : r.verdicts)
     v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)}, {"unit", x.unit},
-                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"tolerance_bound", x.tolerance_scale}});
+                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"tolerance_bound", x.tolerance_bound}});
   nlohmann::json reached = nlohmann::json::array();
   for (const auto& s : r.segments) reached.push_back(s.reached_at_s - s.start_s);
   return {{"index", index},

@@ -25,9 +25,13 @@ std::string remedy(const std::string& id, const Scenario& s, int j, const proofs
     return fmt::format("controller.eta_dot_M > {:.6g} rad/s^2 (the certified sup of (5.169)), or a flatter bound "
                        "(smaller constraints.a_c or c_c_deg_s)", jb.eta_dot_sup.hi);
   if (id == "0 < mu_e <= eta_m sqrt2") return "controller.mu_e_fraction in (0, 1]";
-  if (id == "sigma_ci(t0) <= eps_ci")
-    return fmt::format("initial.qdot_halfwidth_deg_s[{}] <= {:.6g}, the bound l at the start of the move", j + 1,
-                       s.bound.value(std::max(std::abs(pr.initial.er_lo), std::abs(pr.initial.er_hi))) * deg);
+  if (id == "sigma_ci(t0) <= eps_ci") {
+    // l grows with |e| (5.151): its smallest value over the initial errors is at the smallest |e|.
+    const double lo = pr.initial.er_lo, hi = pr.initial.er_hi;
+    const double e_min = lo <= 0 && hi >= 0 ? 0.0 : std::min(std::abs(lo), std::abs(hi));
+    return fmt::format("initial.qdot_halfwidth_deg_s[{}] <= {:.6g}, the smallest bound l at the start of the move",
+                       j + 1, s.bound.value(e_min) * deg);
+  }
   if (id == "eps_c <= l_ci - eta_ci") return "controller.eps_c no larger than the gap between l and eta (5.165)";
   return "";
 }
@@ -84,7 +88,7 @@ JointTolerances joint_tolerances(const Scenario& s, int j, const proofs_check::J
   Regime outside = band;
   outside.outside_layer = true;   // (5.94) is checked where |sigma_r| > eps_r + eps_c,M > eps_r
   const LawRates on_band = law_rates(p, band), reaching = law_rates(p, outside);
-  const LawRates after_tf = law_rates(p, after_tf_regime(p, s.bound, eta_dot, jb.ydot_bound.hi));
+  const LawRates after_tf = law_rates(p, bounded_speed_regime(p, s.bound, eta_dot, jb.ydot_bound.hi));
   JointTolerances t;
   t.constraint = {dt * (eta_dot + on_band.ydd_M), s.bound.min_value(), "dt (eta'_sup + y''_M)"};
   t.sigma_domain = {dt * on_band.sigma_r_dot_M, jb.sigma_r_domain, "dt sigma_r'_M"};
@@ -106,9 +110,7 @@ std::vector<std::string> coarse_tolerances(const ScenarioBounds& b) {
           {"|q'| bound (5.127)", "rad/s", &t.ydot}};
       for (const auto& [name, unit, tol] : all)
         if (!tol->meaningful())
-          out.push_back(fmt::format("{}->{} joint {}: {}: tolerance {:.4g} {} ({}) exceeds {} x the bound {:.4g} {}",
-                                    seg.from, seg.to, j + 1, name, tol->value, unit, tol->rule,
-                                    kMeaningfulFraction, tol->scale, unit));
+          out.push_back(coarse_line(fmt::format("{}->{} joint {}: {}", seg.from, seg.to, j + 1, name), unit, *tol));
     }
   return out;
 }

@@ -136,9 +136,8 @@ std::string cstr_markdown(const json& sec) {
   const json& th = sec["stated"]["thesis"];
   // The thesis's values, or the reason they are not compared (thesis_reference.hpp).
   const bool applies = sec["thesis_reference"]["applies"].get<bool>();
-  const std::string not_compared =
-      sec["thesis_reference"]["thesis_parameters_fnv1a"].get<std::string>().empty() ? "parameters not stated" : "different parameters";
-  auto tcell = [&](const json& v) { return applies ? fmt_num(v) : not_compared; };
+  const std::string status = sec["thesis_reference"]["status"];
+  auto tcell = [&](const json& v) { return applies ? fmt_num(v) : status; };
   const bool has_alt = sec.contains("alt");
   std::string md = parameters_markdown(sec["parameters"], sec["thesis_reference"]);
   md += fmt::format(

@@ -13,7 +13,6 @@
 #include "analysis/common/monitor.hpp"
 #include "analysis/common/integrator.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
-#include "controllers/constrained_smc/csmc_laws.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "proofs_check/constrained_smc/sampling_tolerance.hpp"
 #include "core/errors.hpp"
@@ -27,19 +26,18 @@ namespace {
 SafetyTolerances safety_tolerances(const SafetyScenario& s, const proofs_check::SafetyBounds& th) {
   using namespace proofs_check;
   const SafetySpec& f = s.safety;
-  const double dt = s.dt, eta_dot = f.contour.m * f.v_max, reach = s.robot.d1 + 2 * s.robot.d2;
+  const double dt = s.dt, eta_dot = th.eta_dot_bound, reach = th.point_speed.claimed;   // m v_oc,M; d1 + 2 d2
   SafetyTolerances t;
   double qdot_tol = 0;
   for (int j = 0; j < 2; ++j) {
     const controllers::CsmcParams& p = s.joints[j];
     // Moving: the sigma_r band (5.233) under l <= l_high, as for the robot study. Stopped: |y'| <= q'_M
-    // from entry + tau with any error, so g at its floor.
+    // from entry + tau with any error. The contour graph's range [l_low, l_high] as a constant bound.
     const controllers::QuadraticBound below_l_high{0, f.contour.l_high, f.contour.l_high};
-    const double band = p.eps_r + p.eps_c;   // eps_r + eps_c,M with eps_c,M = eps_c (5.231)
-    const LawRates moving = law_rates(p, domain_regime(p, below_l_high, eta_dot, band));
+    const controllers::QuadraticBound graph_range{0, f.contour.l_low, f.contour.l_high};
+    const LawRates moving = law_rates(p, domain_regime(p, below_l_high, eta_dot, th.joints[j].sigma_r_domain));
     const double q_M = th.qdot_M.hi;
-    const double g_max = controllers::terminal_gain(p, p.er_floor);
-    const LawRates stopped = law_rates(p, {g_max * q_M, eta_dot, q_M > f.contour.l_low - p.eps_c, false});
+    const LawRates stopped = law_rates(p, bounded_speed_regime(p, graph_range, eta_dot, q_M));
     t.constraint[j] = {dt * (eta_dot + moving.ydd_M), f.contour.l_low, "dt (m v_oc,M + y''_M)"};
     t.qdot[j] = {dt * stopped.ydd_M, q_M, "dt y''_M on |y'| <= q'_M"};
     qdot_tol = std::max(qdot_tol, t.qdot[j].value);
@@ -55,15 +53,16 @@ std::string safety_remedy(const core::Hypothesis& h, const SafetyScenario& s, co
   const SafetySpec& f = s.safety;
   const double deg = 180 / std::numbers::pi;
   auto has = [&](const char* text) { return h.id.find(text) != std::string::npos; };
+  const auto& p = s.joints[h.id.rfind("joint 2", 0) == 0 ? 1 : 0];   // per-joint ids start "joint N:"
   if (h.equation == std::string("(5.228)"))
     return fmt::format("safety.b_m >= {:.6g} m, or a slower obstacle (safety.obstacle.v_max_m_s <= {:.6g} for this b) "
                        "or a smaller safety.contour_graph.l_low_deg_s", t.b_required.hi, t.v_max_admissible);
   if (has("m v_oc,M < eta_dot_M"))
     return fmt::format("controller.eta_dot_M > m v_oc,M = {:.6g} rad/s^2, or a smaller safety.contour_graph.m or "
-                       "safety.obstacle.v_max_m_s", f.contour.m * f.v_max);
+                       "safety.obstacle.v_max_m_s", t.eta_dot_bound);
   if (has("eta_m < l_low - eps_c"))
     return fmt::format("controller.eta_m < l_low - eps_c = {:.6g} rad/s, or safety.contour_graph.l_low_deg_s > {:.6g}",
-                       f.contour.l_low - s.joints[0].eps_c, (s.joints[0].eta_m + s.joints[0].eps_c) * deg);
+                       f.contour.l_low - p.eps_c, (p.eta_m + p.eps_c) * deg);
   if (has("|q'(t0)| <= l_low"))
     return fmt::format("initial.qdot_halfwidth_deg_s <= safety.contour_graph.l_low_deg_s = {:.6g}", f.contour.l_low * deg);
   if (has("mu_e")) return "controller.mu_e_fraction in (0, 1]";
@@ -102,9 +101,7 @@ std::vector<std::string> coarse_safety_tolerances(const SafetyScenarioBounds& b)
   std::vector<std::string> out;
   const SafetyTolerances& t = b.tolerances;
   auto add = [&](const std::string& name, const char* unit, const Tolerance& tol) {
-    if (!tol.meaningful())
-      out.push_back(fmt::format("{}: tolerance {:.4g} {} ({}) exceeds {} x the bound {:.4g} {}", name, tol.value,
-                                unit, tol.rule, kMeaningfulFraction, tol.scale, unit));
+    if (!tol.meaningful()) out.push_back(coarse_line(name, unit, tol));
   };
   for (int j = 0; j < 2; ++j) {
     add(fmt::format("joint {}: constraints (5.223)", j + 1), "rad/s", t.constraint[j]);

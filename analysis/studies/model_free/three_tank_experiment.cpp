@@ -64,10 +64,6 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
     r.t.push_back(t_next);
     r.h1.push_back(y(0));
     r.h2.push_back(y(1));
-    r.h3.push_back(y(2));
-    r.Q1.push_back(u(0));
-    r.Q2.push_back(u(1));
-    r.weight_change.push_back(id.weight_change());
   }
   r.mean_u2 = su / n_run;
   r.mean_e2 = se / n_run;

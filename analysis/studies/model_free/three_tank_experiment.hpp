@@ -37,7 +37,7 @@ struct ExperimentResult {
   double final_weight_change = 0;    // ||Delta Z|| (4.54) of the last update
   bool identifier_healthy = true;
   int failed_solves = 0;             // predictive controller: steps that used the fallback input
-  std::vector<double> t, h1, h2, h3, Q1, Q2, weight_change;   // the run, every sample
+  std::vector<double> t, h1, h2;     // the run, every sample: time [s] and the controlled levels [m]
 };
 
 // (4.51) at time t [s].
