@@ -260,7 +260,8 @@ controllers::PredictiveParams small_pc(int np, int nc, controllers::QpAlgorithm 
 }  // namespace
 
 // (4.38) with move blocking (4.42) against the model run forward: e_{k+i} = L y_{k+i} - z_ref with
-// y_{k+i+1} = Z p_{k+i} and the input held after the control horizon.
+// y_{k+i+1} = Z p_{k+i} and the input held after the control horizon; the same for the constrained
+// outputs F y_{k+i} of (B.2).
 TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
   core::Rng rng = core::make_rng(kSeed, 7);
   const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
@@ -269,16 +270,24 @@ TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
   h.advance(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
   const VectorXd z_ref = random_vector(rng, 2, 1);
   for (int nc : {3, 7}) {
-    controllers::PredictiveController ctrl(kThreeTank, small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10));
+    auto pc = small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10);
+    pc.F = (MatrixXd(2, 3) << 0, 0, 1, 1, -1, 0).finished();   // h3 and h1 - h2
+    pc.f_max = VectorXd::Constant(2, 0.5);
+    pc.slack_weight = 1;
+    controllers::PredictiveController ctrl(kThreeTank, pc);
     ctrl.step(Z, h, z_ref);
+    ASSERT_TRUE(ctrl.soft_constraints_active());
     const VectorXd useq = random_vector(rng, 2 * nc, 1);
     const VectorXd e = ctrl.prediction_free() * ctrl.augmented_state() + ctrl.prediction_forced() * useq;
+    const VectorXd f = ctrl.constraint_free() * ctrl.augmented_state() + ctrl.constraint_forced() * useq;
     estimators::NarxRegressor sim = h;
     VectorXd p(kThreeTank.n());
     const MatrixXd L = small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10).L;
     for (int i = 0; i < 8; ++i) {
       const VectorXd expected = L * sim.outputs().head(3) - z_ref;
       EXPECT_LT((e.segment(2 * i, 2) - expected).norm(), 1e-10 * (1 + expected.norm())) << "nc " << nc << " i " << i;
+      const VectorXd constrained = pc.F * sim.outputs().head(3);
+      EXPECT_LT((f.segment(2 * i, 2) - constrained).norm(), 1e-10 * (1 + constrained.norm())) << "nc " << nc;
       const VectorXd u = useq.segment(2 * std::min(i, nc - 1), 2);
       sim.regressor(u, p);
       const VectorXd y = Z * p;
@@ -329,6 +338,63 @@ TEST(Predictive, SolutionsMeetTheKktConditionsOfTheBoxQp) {
   }
 }
 
+// Soft output constraints (B.3)-(B.7) on h3 with a bound that the unconstrained optimum violates: every
+// slack is the violation it covers, nu_i = max(0, (A_c u - b_c)_i) (up to an objective excess
+// w (nu_i^2 - max(0, .)^2) / 2 <= 1e-8: interior-point slacks stop at 1e-5 for w = 1), the input limits hold, and the largest
+// predicted violation falls as w grows (it is the price (B.4) puts on it). A controller that ignored the
+// constraint rows would keep the unconstrained violation for every w.
+TEST(Predictive, SlacksAreTheViolationsAndShrinkWithTheirWeight) {
+  core::Rng rng = core::make_rng(kSeed, 10);
+  const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
+  estimators::NarxRegressor h(kThreeTank);
+  h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  const VectorXd z_ref = random_vector(rng, 2, 2);
+  auto violation = [&](const controllers::PredictiveController& c, const VectorXd& f_max) -> VectorXd {
+    const VectorXd f = c.constraint_free() * c.augmented_state() + c.constraint_forced() * c.solution();
+    return (f.array() - f_max(0)).matrix();
+  };
+  // The unconstrained optimum's largest predicted h3 over i >= 1 sets the bound: 0.05 below it (row 0, the
+  // current output, is not moved by the input).
+  auto pc = small_pc(10, 9, controllers::QpAlgorithm::kBleic, 5);
+  pc.F = (MatrixXd(1, 3) << 0, 0, 1).finished();
+  pc.f_max = VectorXd::Constant(1, 1e6);
+  pc.slack_weight = 1;
+  controllers::PredictiveController free_ctrl(kThreeTank, pc);
+  free_ctrl.step(Z, h, z_ref);
+  const double top = violation(free_ctrl, VectorXd::Zero(1)).tail(9).maxCoeff();
+  pc.f_max(0) = top - 0.05;
+  double previous = 0.05 + 1e-9;
+  for (auto algorithm : {controllers::QpAlgorithm::kBleic, controllers::QpAlgorithm::kDenseIpm}) {
+    previous = 0.05 + 1e-9;
+    for (double w : {1e-3, 1.0, 1e3}) {
+      pc.slack_weight = w;
+      pc.algorithm = algorithm;
+      controllers::PredictiveController ctrl(kThreeTank, pc);
+      ctrl.step(Z, h, z_ref);
+      ASSERT_TRUE(ctrl.status().ok) << ctrl.status().what;
+      const VectorXd v = violation(ctrl, pc.f_max);
+      ASSERT_EQ(ctrl.slacks().size(), v.size());
+      for (int i = 0; i < v.size(); ++i) {
+        EXPECT_GE(ctrl.slacks()(i), 0);
+        const double nu = ctrl.slacks()(i), needed = std::max(0.0, v(i));
+        EXPECT_GE(nu, needed - 1e-9) << "w " << w << " row " << i;                                  // (B.3)
+        EXPECT_LE(0.5 * w * (nu * nu - needed * needed), 1e-8) << "w " << w << " row " << i;        // no excess
+
+      }
+      EXPECT_LE(ctrl.solution().cwiseAbs().maxCoeff(), 5 + 1e-12);
+      EXPECT_LT(v.tail(9).maxCoeff(), previous) << controllers::to_string(algorithm) << " w " << w;
+      previous = v.tail(9).maxCoeff();
+    }
+    EXPECT_LT(previous, 1e-3) << "w = 1e3 nearly enforces the constraint";
+  }
+  // w = 0: (B.4) does not see the constraint, the controller solves the unconstrained QP.
+  pc.slack_weight = 0;
+  controllers::PredictiveController off(kThreeTank, pc);
+  off.step(Z, h, z_ref);
+  EXPECT_FALSE(off.soft_constraints_active());
+  EXPECT_LT((off.solution() - free_ctrl.solution()).norm(), 1e-6 * (1 + free_ctrl.solution().norm()));
+}
+
 TEST(Predictive, BadParametersAndAFailedSolve) {
   using controllers::QpAlgorithm;
   auto rejected = [](controllers::PredictiveParams pc) {
@@ -345,6 +411,17 @@ TEST(Predictive, BadParametersAndAFailedSolve) {
   pc = small_pc(5, 4, QpAlgorithm::kDenseIpm, 1);
   pc.fallback_u(0) = 5;
   rejected(pc);                                          // fallback outside the limits
+  pc = small_pc(5, 4, QpAlgorithm::kBleic, 1);
+  pc.F = MatrixXd::Zero(1, 2);
+  pc.f_max = VectorXd::Zero(1);
+  pc.slack_weight = 1;
+  rejected(pc);                                          // F is not q x r
+  pc.F = MatrixXd::Zero(1, 3);
+  pc.slack_weight = -1;
+  rejected(pc);                                          // negative slack weight
+  pc.slack_weight = 1;
+  pc.algorithm = QpAlgorithm::kQuickQp;
+  rejected(pc);                                          // QuickQP takes no linear constraints
   // Non-finite weights: the solve fails, the fallback input is applied and the status says why.
   controllers::PredictiveController ctrl(kThreeTank, small_pc(5, 4, QpAlgorithm::kDenseIpm, 1));
   estimators::NarxRegressor h(kThreeTank);

@@ -93,3 +93,33 @@ void predictive_rows(const std::vector<int>& rows) {
 
 // np = 10 and 60 here (6 s); all nine rows take 28 s and belong to the experiment's report section.
 TEST(ThreeTankExperiment, PredictiveAgainstTable42) { predictive_rows({0, 5}); }
+
+// Fig. 4.5: np = 60, nc = 59, h3 <= 0.3 m (4.55) as a soft constraint with W = w I (B.4). The thesis
+// shows the levels only as figures: without the slack term (w = 0) h3 overshoots the bound, with w = 100
+// it is "almost satisfied". w = 5 (between the two) is in the report; here 0 and 100 (22 s).
+TEST(ThreeTankExperiment, SoftConstraintOnH3Fig45) {
+  double max_h3[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    controllers::PredictiveParams pc;
+    pc.np = 60;
+    pc.nc = 59;
+    pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+    pc.Q_cont = Eigen::MatrixXd::Identity(2, 2);
+    pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
+    pc.u_min = Eigen::VectorXd::Zero(2);
+    pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
+    pc.fallback_u = Eigen::VectorXd::Zero(2);
+    pc.algorithm = controllers::QpAlgorithm::kBleic;
+    pc.tolerance = 1e-12;
+    pc.F = (Eigen::MatrixXd(1, 3) << 0, 0, 1).finished();
+    pc.f_max = Eigen::VectorXd::Constant(1, 0.3);
+    pc.slack_weight = i == 0 ? 0.0 : 100.0;
+    const auto r = analysis::run_predictive(section413(analysis::TrainingReading::kEverySecond), pc);
+    std::printf("w = %g: max h3 %.5f m, mean e^2 %.6g, mean u^2 %.6g, failed solves %d\n", pc.slack_weight, r.max_h3,
+                r.mean_e2, r.mean_u2, r.failed_solves);
+    EXPECT_EQ(r.failed_solves, 0);
+    max_h3[i] = r.max_h3;
+  }
+  EXPECT_GT(max_h3[0], 0.33);           // the constraint matters: unconstrained, h3 reaches 0.359 m
+  EXPECT_LT(max_h3[1], 0.3 + 0.005);    // enforced: 0.3012 m
+}

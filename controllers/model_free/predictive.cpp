@@ -32,14 +32,14 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators:
     return symmetric(M) && M.rows() > 0 ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff()
                                         : -1.0;
   };
+  const long q = p.F.rows();
+  const bool soft = q > 0 && p.slack_weight > 0;
   const bool limits_sized = p.u_min.size() == s.m && p.u_max.size() == s.m && p.fallback_u.size() == s.m;
   const bool limits_ok = limits_sized && p.u_min.allFinite() && p.u_max.allFinite() &&
                          (p.u_min.array() <= p.u_max.array()).all();
   const bool fallback_ok = limits_ok && p.fallback_u.allFinite() && (p.fallback_u.array() >= p.u_min.array()).all() &&
                            (p.fallback_u.array() <= p.u_max.array()).all();
   return {{"1 <= nc < np", "(4.29)", p.nc >= 1 && p.nc < p.np, fmt::format("np = {}, nc = {}", p.np, p.nc)},
-          {"np m <= 10000", "(4.40)", p.np >= 1 && static_cast<long>(p.np) * s.m <= 10000,
-           fmt::format("np = {} with m = {} inputs", p.np, s.m)},
           {"L is l x r", "(4.33)", l >= 1 && p.L.cols() == s.r && p.L.allFinite(),
            fmt::format("L is {}x{}, the model has r = {}", l, p.L.cols(), s.r)},
           {"Q_cont symmetric positive semi-definite", "(4.29)", p.Q_cont.rows() == l && min_eig(p.Q_cont) >= 0,
@@ -51,14 +51,25 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators:
           {"u_min <= u_max", "(4.35)", limits_ok, "input limits: m entries each, finite, low <= high"},
           {"u_min <= fallback_u <= u_max", "(4.35)", fallback_ok, "the fallback input must satisfy the limits"},
           {"tolerance > 0", "(4.40)", std::isfinite(p.tolerance) && p.tolerance > 0,
-           fmt::format("tolerance = {}", p.tolerance)}};
+           fmt::format("tolerance = {}", p.tolerance)},
+          {"F is q x r, f_max has q finite entries", "(4.55)",
+           q == 0 || (p.F.cols() == s.r && p.F.allFinite() && p.f_max.size() == q && p.f_max.allFinite()),
+           fmt::format("F is {}x{}, f_max has {} entries, the model has r = {}", q, p.F.cols(), p.f_max.size(), s.r)},
+          {"slack_weight >= 0", "(B.4)", std::isfinite(p.slack_weight) && p.slack_weight >= 0,
+           fmt::format("slack_weight = {}", p.slack_weight)},
+          {"output constraints need a solver of general linear constraints", "(B.6)",
+           !(soft && p.algorithm == QpAlgorithm::kQuickQp),
+           "ALGLIB QuickQP takes box constraints only: use bleic, denseaul or denseipm"},
+          {"np (m + q) <= 10000", "(B.5)", p.np >= 1 && static_cast<long>(p.np) * (s.m + (soft ? q : 0)) <= 10000,
+           fmt::format("np = {} with m = {} inputs and q = {} soft constraints", p.np, s.m, q)}};
 }
 
 struct PredictiveController::Solver {
   alglib::minqpstate state;
   alglib::minqpreport report;
-  alglib::real_2d_array a;
+  alglib::real_2d_array a, c;       // quadratic term; linear constraints [A_c, -I, b_c] (B.6)
   alglib::real_1d_array b, x, lo, hi;
+  alglib::integer_1d_array ct;      // -1: <=
 };
 
 PredictiveController::~PredictiveController() = default;
@@ -70,6 +81,7 @@ PredictiveController::PredictiveController(const estimators::NarxShape& shape, c
   core::require_all(check(params, shape));
   const int nx = shape.state(), l = static_cast<int>(params.L.rows()), nt = nx + l, m = shape.m;
   const int np = params.np, nc = params.nc, nv = m * nc;
+  const int q = params.slack_weight > 0 ? static_cast<int>(params.F.rows()) : 0, ns = np * q, n = nv + ns;
   ss_ = {Eigen::MatrixXd(nx, nx), Eigen::MatrixXd(nx, m), Eigen::MatrixXd(shape.r, nx)};
   At_ = Eigen::MatrixXd::Zero(nt, nt);
   At_.bottomRightCorner(l, l).setIdentity();
@@ -77,24 +89,41 @@ PredictiveController::PredictiveController(const estimators::NarxShape& shape, c
   Ct_ = Eigen::MatrixXd::Zero(l, nt);
   Ct_.rightCols(l) = -Eigen::MatrixXd::Identity(l, l);
   Qm_.resize(np * l, nt);
-  CAB_.resize(l, m * std::max(1, np - 1));
+  CAB_.resize(std::max(l, q), m * std::max(1, np - 1));
   TM_.resize(np * l, nv);
   QTM_.resize(np * l, nv);
   G_.resize(nv, nv);
+  Cf_ = Eigen::MatrixXd::Zero(q, nt);
+  Qf_.resize(ns, nt);
+  TMf_.resize(ns, nv);
+  bf_.resize(ns);
+  nu_ = Eigen::VectorXd::Zero(ns);
   xt_.resize(nt);
   d_.resize(nv);
   u_all_ = Eigen::VectorXd::Zero(nv);
   for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = params.fallback_u;
   u_ = params.fallback_u;
   Solver& s = *solver_;
-  s.a.setlength(nv, nv);
-  s.b.setlength(nv);
-  s.x.setlength(nv);
-  s.lo.setlength(nv);
-  s.hi.setlength(nv);
+  s.a.setlength(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) s.a[i][j] = i == j && i >= nv ? params.slack_weight : 0.0;   // W = w I (B.7)
+  s.b.setlength(n);
+  for (int i = 0; i < n; ++i) s.b[i] = 0;
+  s.x.setlength(n);
+  s.lo.setlength(n);
+  s.hi.setlength(n);
   for (int i = 0; i < nv; ++i) s.lo[i] = params.u_min(i % m), s.hi[i] = params.u_max(i % m);
-  alglib::minqpcreate(nv, s.state);
+  for (int i = nv; i < n; ++i) s.lo[i] = 0, s.hi[i] = alglib::fp_posinf;
+  alglib::minqpcreate(n, s.state);
   alglib::minqpsetbc(s.state, s.lo, s.hi);
+  if (ns > 0) {
+    s.c.setlength(ns, n + 1);
+    s.ct.setlength(ns);
+    for (int i = 0; i < ns; ++i) {
+      s.ct[i] = -1;
+      for (int j = 0; j <= n; ++j) s.c[i][j] = j == nv + i ? -1.0 : 0.0;
+    }
+  }
   const double eps = params.tolerance;
   switch (params.algorithm) {
     case QpAlgorithm::kQuickQp: alglib::minqpsetalgoquickqp(s.state, eps, 0.0, 0.0, 0, true); break;
@@ -102,6 +131,23 @@ PredictiveController::PredictiveController(const estimators::NarxShape& shape, c
     case QpAlgorithm::kDenseAul: alglib::minqpsetalgodenseaul(s.state, eps, 1e4, 0); break;
     case QpAlgorithm::kDenseIpm: alglib::minqpsetalgodenseipm(s.state, eps); break;
   }
+}
+
+void PredictiveController::fill_prediction(const Eigen::MatrixXd& C_out, Eigen::MatrixXd& Q_out,
+                                           Eigen::MatrixXd& TM_out) {
+  const int rows = static_cast<int>(C_out.rows()), m = shape_.m, np = p_.np, nc = p_.nc;
+  Q_out.topRows(rows) = C_out;
+  for (int i = 1; i < np; ++i)
+    Q_out.middleRows(i * rows, rows).noalias() = Q_out.middleRows((i - 1) * rows, rows) * At_;
+  for (int k = 0; k + 1 < np; ++k)
+    CAB_.block(0, k * m, rows, m).noalias() = Q_out.middleRows(k * rows, rows) * Bt_;
+  // T M: block (i, c) = C A^(i-1-c) B for c < nc - 1; the last block sums the held input (4.42).
+  TM_out.setZero();
+  for (int i = 1; i < np; ++i)
+    for (int j = 0; j <= i - 1 && j <= np - 2; ++j) {
+      const int c = std::min(j, nc - 1);
+      TM_out.block(i * rows, c * m, rows, m) += CAB_.block(0, (i - 1 - j) * m, rows, m);
+    }
 }
 
 const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,
@@ -116,17 +162,8 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
   Ct_.leftCols(nx).noalias() = p_.L * ss_.C;
   estimators::fill_narx_state(history, Z.col(shape_.n() - 1), xt_.head(nx));
   xt_.tail(l) = z_ref;
-  // Q = [C~; C~ A~; ...; C~ A~^(np-1)] and C~ A~^k B~ (4.38)-(4.39).
-  Qm_.topRows(l) = Ct_;
-  for (int i = 1; i < np; ++i) Qm_.middleRows(i * l, l).noalias() = Qm_.middleRows((i - 1) * l, l) * At_;
-  for (int k = 0; k + 1 < np; ++k) CAB_.middleCols(k * m, m).noalias() = Qm_.middleRows(k * l, l) * Bt_;
-  // T M: block (i, c) = C~ A~^(i-1-c) B~ for c < nc - 1; the last block sums the held input (4.42).
-  TM_.setZero();
-  for (int i = 1; i < np; ++i)
-    for (int j = 0; j <= i - 1 && j <= np - 2; ++j) {
-      const int c = std::min(j, nc - 1);
-      TM_.block(i * l, c * m, l, m) += CAB_.middleCols((i - 1 - j) * m, m);
-    }
+  // Q = [C~; C~ A~; ...; C~ A~^(np-1)] and T M (4.38)-(4.39), (4.42).
+  fill_prediction(Ct_, Qm_, TM_);
   // G = M^T T^T Q~ T M + R~, d = M^T T^T Q~ Q x~ (4.40).
   for (int i = 0; i < np; ++i) QTM_.middleRows(i * l, l).noalias() = p_.Q_cont * TM_.middleRows(i * l, l);
   G_.noalias() = TM_.transpose() * QTM_;
@@ -140,10 +177,29 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
     s.b[i] = d_(i);
     for (int j = 0; j < nv; ++j) s.a[i][j] = G_(i, j);
   }
+  // Soft output constraints (B.5)-(B.7): TMf u - nu <= f_max - Qf x~, the slacks started feasible.
+  const int ns = static_cast<int>(nu_.size());
+  if (ns > 0) {
+    Cf_.leftCols(nx).noalias() = p_.F * ss_.C;
+    fill_prediction(Cf_, Qf_, TMf_);
+    const int q = static_cast<int>(p_.F.rows());
+    for (int i = 0; i < ns; ++i) bf_(i) = p_.f_max(i % q);
+    bf_.noalias() -= Qf_ * xt_;
+    for (int i = 0; i < ns; ++i) {
+      double start = -bf_(i);
+      for (int j = 0; j < nv; ++j) {
+        s.c[i][j] = TMf_(i, j);
+        start += TMf_(i, j) * s.x[j];
+      }
+      s.c[i][nv + ns] = bf_(i);
+      s.x[nv + i] = std::max(0.0, start);
+    }
+  }
   status_ = {};
   try {
     alglib::minqpsetquadraticterm(s.state, s.a, true);
     alglib::minqpsetlinearterm(s.state, s.b);
+    if (ns > 0) alglib::minqpsetlc(s.state, s.c, s.ct);
     alglib::minqpsetstartingpoint(s.state, s.x);
     alglib::minqpoptimize(s.state);
     alglib::minqpresults(s.state, s.x, s.report);
@@ -160,10 +216,13 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
   }
   if (status_.ok) {
     for (int i = 0; i < nv; ++i) u_all_(i) = s.x[i];
-    if (!u_all_.allFinite()) status_ = {false, status_.termination, status_.iterations, "non-finite QP solution"};
+    for (int i = 0; i < ns; ++i) nu_(i) = s.x[nv + i];
+    if (!u_all_.allFinite() || !nu_.allFinite())
+      status_ = {false, status_.termination, status_.iterations, "non-finite QP solution"};
   }
   if (!status_.ok) {
     for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = p_.fallback_u;
+    nu_.setZero();
   }
   u_ = u_all_.head(m);
   return u_;

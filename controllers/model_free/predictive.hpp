@@ -6,7 +6,14 @@
 // solved by ALGLIB minqp (the algorithm is a parameter; bench/ compares them), warm-started from the
 // previous solution shifted by one step. The reference is held over the horizon at the value the
 // loop passes (z_ref,k+1, as for min-LS). A failed solve keeps the stated fallback input and says why
-// in status(); the output is never NaN. Output constraints with slacks (Appendix B) are not here yet.
+// in status(); the output is never NaN.
+//
+// Output constraints F y_{k+i} <= f_max over the predicted outputs i = 0 .. np-1 (4.55) are soft, with
+// one slack per constraint row (Appendix B): the variables become [u; nu], G~ = diag(G, w I),
+// d~ = [d; 0], [A_c, -I][u; nu] <= b_c (B.5)-(B.7). The slacks are bounded below by 0, which leaves the
+// optimum of (B.4) unchanged for w > 0 (nu_i = max(0, (A_c u - b_c)_i) either way) and keeps the QP
+// bounded. With w = 0, (B.4) does not depend on the constraint at all: the controller then solves the
+// unconstrained QP (4.40) and says so in soft_constraints_active().
 //
 // Allocation: the controller's own matrices are sized once; ALGLIB allocates inside minqpoptimize.
 #include <memory>
@@ -33,6 +40,9 @@ struct PredictiveParams {
   Eigen::VectorXd fallback_u;     // applied when a solve fails; inside the limits
   QpAlgorithm algorithm = QpAlgorithm::kDenseIpm;
   double tolerance = 0;           // the solver's stopping tolerance, > 0
+  Eigen::MatrixXd F;              // q x r output-constraint rows, F y <= f_max (4.55); 0 rows: none
+  Eigen::VectorXd f_max;          // q bounds
+  double slack_weight = 0;        // w >= 0 of W = w I (B.4), one slack per row and predicted step
 };
 
 // Every rule above, each naming its field; np * m <= 10^4 variables.
@@ -59,18 +69,27 @@ class PredictiveController {
   const Eigen::MatrixXd& G() const { return G_; }
   const Eigen::VectorXd& d() const { return d_; }
   const Eigen::VectorXd& solution() const { return u_all_; }
+  const Eigen::VectorXd& slacks() const { return nu_; }                  // nu of (B.3), 0 entries if none
+  bool soft_constraints_active() const { return nu_.size() > 0; }
   // The prediction of (4.38) with move blocking: e = Qx + TM u.
   const Eigen::MatrixXd& prediction_free() const { return Qm_; }
   const Eigen::MatrixXd& prediction_forced() const { return TM_; }
   const Eigen::VectorXd& augmented_state() const { return xt_; }
+  // The predicted constrained outputs F y_{k+i} = Qf x~ + TMf u, i = 0 .. np-1, when constraints are active.
+  const Eigen::MatrixXd& constraint_free() const { return Qf_; }
+  const Eigen::MatrixXd& constraint_forced() const { return TMf_; }
 
  private:
   struct Solver;
+  // Q_out = [C; C A; ...; C A^(np-1)] and the move-blocked T_out M of (4.38)-(4.42) for the output
+  // matrix C_out on the augmented state.
+  void fill_prediction(const Eigen::MatrixXd& C_out, Eigen::MatrixXd& Q_out, Eigen::MatrixXd& TM_out);
   estimators::NarxShape shape_;
   PredictiveParams p_;
   estimators::NarxStateSpace ss_;
-  Eigen::MatrixXd At_, Bt_, Ct_, CA_, Qm_, TM_, CAB_, QTM_, G_;
-  Eigen::VectorXd xt_, d_, u_all_, u_;
+  Eigen::MatrixXd At_, Bt_, Ct_, Qm_, TM_, CAB_, QTM_, G_;
+  Eigen::MatrixXd Cf_, Qf_, TMf_;     // output constraints (empty when none is active)
+  Eigen::VectorXd xt_, d_, u_all_, u_, nu_, bf_;
   QpStatus status_;
   std::unique_ptr<Solver> solver_;
 };

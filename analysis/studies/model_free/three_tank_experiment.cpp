@@ -1,5 +1,6 @@
 #include "analysis/studies/model_free/three_tank_experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,6 +65,8 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
     r.t.push_back(t_next);
     r.h1.push_back(y(0));
     r.h2.push_back(y(1));
+    r.h3.push_back(y(2));
+    r.max_h3 = std::max(r.max_h3, y(2));
   }
   r.mean_u2 = su / n_run;
   r.mean_e2 = se / n_run;

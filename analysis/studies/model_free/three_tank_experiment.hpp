@@ -37,7 +37,8 @@ struct ExperimentResult {
   double final_weight_change = 0;    // ||Delta Z|| (4.54) of the last update
   bool identifier_healthy = true;
   int failed_solves = 0;             // predictive controller: steps that used the fallback input
-  std::vector<double> t, h1, h2;     // the run, every sample: time [s] and the controlled levels [m]
+  double max_h3 = 0;                 // [m], the level constrained by (4.55) in the constrained problem
+  std::vector<double> t, h1, h2, h3; // the run, every sample: time [s] and the levels [m]
 };
 
 // (4.51) at time t [s].
