@@ -397,7 +397,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
                   {":12: tab characters are not allowed in YAML indentation"});
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, report"), std::string::npos) << sub.output;
+  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, report"), std::string::npos) << sub.output;
 }
 
 // Issue 16: --budget 0 is not silently the full budget; a small budget warns and names the
@@ -413,4 +413,51 @@ TEST(CliBadInput, TuneBudgetZeroIsRejectedAndASmallOneWarns) {
   EXPECT_EQ(tiny.code, 0) << tiny.output;
   EXPECT_NE(tiny.output.find("far from converged (the scenario's own counts: EKF 3700, SVSF 4400, RF 1500, CA 9600)"),
             std::string::npos) << tiny.output;
+}
+
+// Chapter 4, the model-free study: every bad value names its field, value, rule and equation.
+TEST(CliBadInput, ModelFreeParametersOutsideTheirDomains) {
+  const std::string s = base_scenario("three_tank.yaml");
+  auto rejected = [&](const std::string& from, const std::string& to, const std::string& name,
+                      const std::vector<std::string>& words) {
+    expect_rejected(replace(s, from, to), name, words, "compare");
+  };
+  rejected("{type: PC, np: 10, nc: 9}", "{type: PC, np: 10, nc: 10}", "mf_nc", {"controllers[1]", "nc < np", "nc = 10", "(4.29)"});
+  rejected("{type: PC, np: 10, nc: 9}", "{type: PC, np: 0, nc: 9}", "mf_np", {"controllers[1].np = 0", "[1, 10000]", "(4.29)"});
+  rejected("slack_weight: 5}", "slack_weight: -5}", "mf_w", {"slack_weight", "-5", ">= 0", "(B.4)"});
+  rejected("P0: 1.0e10", "P0: 0", "mf_p0", {"identification", "p0 = 0", "positive definite", "(4.14)"});
+  rejected("beta: 0.01", "beta: -0.01", "mf_beta", {"identification", "beta", "(4.17)"});
+  rejected("R_cont: 1 ", "R_cont: 0 ", "mf_r", {"predictive.R_cont = 0", "> 0", "(4.29)"});
+  rejected("Q_cont: 1 ", "Q_cont: -1 ", "mf_q", {"predictive.Q_cont = -1", ">= 0", "(4.29)"});
+  rejected("Q_max_m3_s: 1.0e-4", "Q_max_m3_s: -1.0e-4", "mf_qmax", {"plant", "Q_max = -0.0001", "> 0", "Table 4.1"});
+  rejected("{type: PC, np: 20, nc: 19}", "{type: PC, np: 10, nc: 9}", "mf_dup", {"controllers[2]", "PC np=10", "twice"});
+  rejected("{type: min-LS}", "{type: LQR}", "mf_type", {"controllers[0].type", "LQR", "min-LS or PC"});
+  rejected("solver: bleic", "solver: simplex", "mf_solver", {"predictive.solver", "simplex", "bleic"});
+  rejected("{start_s: 600, span_s: 900}", "{start_s: 600, span_s: 1000}", "mf_free", {"free_run.start_s", "run_s = 1500", "Fig. 4.4a"});
+  rejected("Ts_s: 1\n", "Ts_s: 1.0e-9\n", "mf_work", {"experiment.training_s", "exceed the limit", "--max-steps"});
+  rejected("solver: bleic", "solver: quickqp", "mf_quick", {"controllers[11]", "QuickQP", "(B.6)"});
+}
+
+// A short run of the compare command: every listed controller appears with its figures of merit,
+// the constrained one with its largest constrained output, and the thesis values are not compared
+// (the parameters are not the thesis's).
+TEST(Cli, CompareListsEveryControllerOnAShortRun) {
+  std::string s = replace(base_scenario("three_tank.yaml"), "training_s: 5000", "training_s: 500");
+  s = replace(s, "run_s: 1500", "run_s: 200");
+  s = replace(s, "free_run: {start_s: 600, span_s: 900}", "free_run: {start_s: 100, span_s: 100}");
+  const auto from = s.find("controllers:\n"), to = s.find("thesis:\n");
+  s = s.substr(0, from) + "controllers:\n  - {type: min-LS}\n  - {type: PC, np: 5, nc: 4}\n"
+      "  - {type: PC, np: 5, nc: 4, constraint: {output: 3, max_m: 0.05, slack_weight: 100}}\n" + s.substr(to);
+  const std::string json = std::string(::testing::TempDir()) + "compare.json";
+  const Result r = run_cli("compare", s, "mf_short", "--quiet --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream f(json);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string j = ss.str();
+  for (const char* key : {"\"min-LS\"", "\"PC np=5\"", "\"PC np=5 h3<=0.05 w=100\"", "\"mean_e2\"", "\"mean_u2\"",
+                          "\"switchings\"", "\"max_constrained_output\"", "\"identification\"", "\"weights\": 33",
+                          "\"final_weight_change\"", "\"free_run\"", "\"different parameters\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key << " missing in " << j;
+  EXPECT_NE(r.output.find("PC np=5 h3<=0.05 w=100"), std::string::npos) << r.output;
 }

@@ -1,4 +1,4 @@
-// smcverify: bounds | simulate | verify | tune | report (DESIGN.md, "The CLI"). Each scenario file's
+// smcverify: bounds | simulate | verify | tune | compare | report (DESIGN.md, "The CLI"). Each scenario file's
 // `kind:` names its study; the study registry says which subcommands it supports.
 // Exit codes: 0 all holds, 1 a bound was exceeded, 2 bad input or violated hypothesis,
 // 3 internal error.
@@ -88,6 +88,13 @@ int main(int argc, char** argv) {
   tune->add_flag("--quiet", quiet, "no progress on stderr");
   tune->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
 
+  auto* compare = app.add_subcommand("compare", "Chapter 4: every controller of the scenario on the same plant and references");
+  compare->add_option("scenario", o.scenario, "model-free study YAML (scenarios/three_tank.yaml)")->required();
+  compare->add_option("--threads", o.threads, "worker threads (one controller each)")->check(CLI::Range(1, 256));
+  compare->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  compare->add_flag("--quiet", quiet, "no progress on stderr");
+  compare->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
   report->add_option("--out", out_dir, "output directory");
@@ -102,7 +109,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
     app.exit(e);
-    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, report (--help on each); "
+    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, report (--help on each); "
                  "--shard K/N counts K from 1\n";
     return 2;
   }
@@ -116,7 +123,7 @@ int main(int argc, char** argv) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps);
     }
-    for (const auto* sub : {bounds, simulate, verify, tune})
+    for (const auto* sub : {bounds, simulate, verify, tune, compare})
       if (*sub) {
         if (sub == verify) parse_shard(shard, o.campaign);
         return analysis::study_of_file(o.scenario).command(sub->get_name())(o);

@@ -33,7 +33,7 @@ struct CommandOptions {
   CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
   std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
   std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets
-  int threads = 2;                      // tune --threads
+  int threads = 2;                      // tune --threads, compare --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt
   bool progress = true;                 // not --quiet
   long long max_steps = kDefaultMaxSteps;   // --max-steps: sampling steps one simulated run may take
@@ -52,7 +52,7 @@ struct Study {
   std::string kind;                     // the scenario files' `kind:`
   std::string title;                    // thesis section, one line
   std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
-  Command bounds, simulate, verify, tune;       // empty: not supported
+  Command bounds, simulate, verify, tune, compare;   // empty: not supported
   // The report's section for one scenario file (its JSON carries `kind`); raises `exit_code`.
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
   // The section's Markdown body (after its heading), from its JSON alone.

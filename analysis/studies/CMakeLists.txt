@@ -4,4 +4,4 @@ add_subdirectory(cstr_filters)
 add_subdirectory(model_free)
 # The registry: one line per study in registry.cpp.
 smcv_library(studies SOURCES registry.cpp
-  DEPS smcv::study_constrained_smc smcv::study_hrc_safety smcv::study_cstr_filters)
+  DEPS smcv::study_constrained_smc smcv::study_hrc_safety smcv::study_cstr_filters smcv::study_model_free)

@@ -8,6 +8,7 @@
 #include "analysis/studies/constrained_smc/study.hpp"
 #include "analysis/studies/cstr_filters/study.hpp"
 #include "analysis/studies/hrc_safety/study.hpp"
+#include "analysis/studies/model_free/study.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -17,6 +18,7 @@ const std::vector<Study>& studies() {
       constrained_smc_study(),   // Section 5.1
       hrc_safety_study(),        // Section 5.2
       cstr_filters_study(),      // Chapter 3
+      model_free_study(),        // Chapter 4, Section 4.1
   };
   return all;
 }

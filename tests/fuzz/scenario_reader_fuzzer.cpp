@@ -14,6 +14,7 @@
 #include "analysis/studies/constrained_smc/scenario.hpp"
 #include "analysis/studies/cstr_filters/cstr_scenario.hpp"
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
+#include "analysis/studies/model_free/model_free_scenario.hpp"
 #include "analysis/studies/registry.hpp"
 #include "core/errors.hpp"
 
@@ -35,6 +36,9 @@ void read_as_the_cli_does(const std::string& path) {
     const auto s = analysis::load_safety_scenario(path);
     analysis::require_steps("fuzz", analysis::safety_steps_per_run(s), analysis::kDefaultMaxSteps);
     analysis::with_stop_zone_size(s, 2 * s.safety.b);
+  } else if (study.kind == "model_free") {
+    const auto s = analysis::load_model_free_scenario(path);
+    analysis::require_steps("fuzz", analysis::model_free_steps(s), analysis::kDefaultMaxSteps);
   } else {
     const auto s = analysis::load_cstr_study(path);
     if (s.alt_sigma_CA > 0) analysis::with_alt_reading(s);

@@ -22,6 +22,29 @@ Eigen::Vector2d three_tank_reference(double t) {
 
 namespace {
 
+// Fig. 4.4a: from step k0 of the run, the frozen model fed its own outputs and the loop's inputs.
+FreeRun free_run(const ThreeTankExperiment& x, const Eigen::MatrixXd& Z, estimators::NarxRegressor history,
+                 const ExperimentResult& r, long k0) {
+  FreeRun f;
+  const long n = std::min<long>(std::lround(x.free_run_span_s / x.Ts), static_cast<long>(r.t.size()) - k0);
+  Eigen::VectorXd p(x.shape.n()), u(2), y(3);
+  double sum = 0;
+  for (long k = k0; k < k0 + n; ++k) {
+    u << r.q1[k], r.q2[k];
+    history.regressor(u, p);
+    y.noalias() = Z * p;
+    history.advance(y, u);
+    const core::Vec3 pred(y(0), y(1), y(2)), plant(r.h1[k], r.h2[k], r.h3[k]);
+    f.t.push_back(r.t[k]);
+    f.predicted.push_back(pred);
+    f.plant.push_back(plant);
+    sum += (pred - plant).squaredNorm();
+    f.max_error = std::max(f.max_error, (pred - plant).cwiseAbs().maxCoeff());
+  }
+  f.rms_error = n > 0 ? std::sqrt(sum / n) : 0;
+  return f;
+}
+
 // Training, then the closed loop with `control(Z, history, z_ref_next)` returning u_k; `failed()`
 // tells whether this step's input is a fallback.
 template <class Control, class Failed>
@@ -52,8 +75,16 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
   ExperimentResult r;
   start();
   const long n_run = std::lround(x.run_s / x.Ts);
+  const long k_free = x.free_run_span_s > 0 ? std::lround(x.free_run_start_s / x.Ts) : -1;
+  Eigen::MatrixXd Z_frozen;
+  estimators::NarxRegressor free_history(x.shape);
   double su = 0, se = 0;
+  Eigen::Vector2d u_prev = Eigen::Vector2d::Zero();
   for (long k = 0; k < n_run; ++k) {
+    if (k == k_free) {
+      Z_frozen = id.Z();
+      free_history = history;
+    }
     const double t_next = (k + 1) * x.Ts;
     const Eigen::VectorXd z_ref = three_tank_reference(t_next);
     u = control(id.Z(), history, z_ref);
@@ -62,12 +93,18 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
     const Eigen::Vector2d e = z_ref - x.L * y;
     su += u.squaredNorm();
     se += e.squaredNorm();
+    for (int i = 0; i < 2; ++i) r.switchings += u(i) * u_prev(i) < 0;
+    u_prev << u(0), u(1);
     r.t.push_back(t_next);
     r.h1.push_back(y(0));
     r.h2.push_back(y(1));
     r.h3.push_back(y(2));
+    r.q1.push_back(u(0));
+    r.q2.push_back(u(1));
+    r.weight_change.push_back(id.weight_change());
     r.max_h3 = std::max(r.max_h3, y(2));
   }
+  if (k_free >= 0) r.free_run = free_run(x, Z_frozen, free_history, r, k_free);
   r.mean_u2 = su / n_run;
   r.mean_e2 = se / n_run;
   r.final_weight_change = id.weight_change();

@@ -4,11 +4,16 @@
 // (4.52)-(4.53) for run_s from empty tanks again, the model still adapting online; Euler at Ts, the
 // inflows limited by (4.50). The figures of merit of Table 4.2 are means over the run's N samples:
 // mean u^2 = sum |u_k|^2 / N [m^6/s^2] and mean e^2 = sum |z_ref,k - L y_k|^2 / N [m^2].
+//
+// The free-run test of Fig. 4.4a: at free_run_start_s of the run the weights are frozen and the model
+// is fed its own outputs (with the inputs the loop applied) for free_run_span_s; the prediction error
+// is against the plant's levels over the same span.
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "controllers/model_free/predictive.hpp"
+#include "core/types.hpp"
 #include "estimators/narx/narx_identifier.hpp"
 #include "plants/three_tank.hpp"
 
@@ -29,6 +34,15 @@ struct ThreeTankExperiment {
   double training_s = 0;             // [s]
   double run_s = 0;                  // [s]
   TrainingReading reading = TrainingReading::kEverySecond;
+  double free_run_start_s = 0;       // [s] into the run; span 0: no free-run test
+  double free_run_span_s = 0;        // [s]
+};
+
+struct FreeRun {
+  std::vector<double> t;                     // [s], the run's time
+  std::vector<core::Vec3> predicted, plant;  // levels [m]
+  double rms_error = 0;                      // sqrt(mean |h_pred - h|^2) over the span [m]
+  double max_error = 0;                      // max |h_pred - h|_inf [m]
 };
 
 struct ExperimentResult {
@@ -38,7 +52,11 @@ struct ExperimentResult {
   bool identifier_healthy = true;
   int failed_solves = 0;             // predictive controller: steps that used the fallback input
   double max_h3 = 0;                 // [m], the level constrained by (4.55) in the constrained problem
+  int switchings = 0;                // sign changes of the inputs, u_i,k u_i,k-1 < 0, summed over i
   std::vector<double> t, h1, h2, h3; // the run, every sample: time [s] and the levels [m]
+  std::vector<double> q1, q2;        // the applied inflows [m^3/s]
+  std::vector<double> weight_change; // ||Delta Z_k|| (4.54) of every update of the run
+  FreeRun free_run;                  // Fig. 4.4a, when free_run_span_s > 0
 };
 
 // (4.51) at time t [s].

@@ -1,0 +1,106 @@
+#include "analysis/studies/model_free/compare.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "analysis/common/thesis_reference.hpp"
+
+namespace smcv::analysis {
+
+std::vector<ControllerRun> run_controllers(const ModelFreeScenario& s, int threads, bool progress) {
+  std::vector<ControllerRun> runs(s.controllers.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        const ControllerSpec& c = s.controllers[i];
+        runs[i].spec = c;
+        runs[i].result = c.type == ControllerSpec::Type::kMinLs ? run_min_ls(s.experiment)
+                                                                 : run_predictive(s.experiment, c.pc);
+        runs[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (progress) {
+          std::lock_guard<std::mutex> lock(mutex);
+          std::cerr << fmt::format("compare: {} done in {:.1f} s\n", c.name, runs[i].seconds);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return runs;
+}
+
+namespace {
+
+nlohmann::json thesis_row(const ThesisReference& ref, const std::string& name, const ExperimentResult& r) {
+  const nlohmann::json eff = ref.effective();
+  if (eff.is_null()) return nullptr;
+  if (eff.is_string()) return eff;
+  if (!eff.contains("table_4_2") || !eff["table_4_2"].contains(name)) return nullptr;
+  const auto& t = eff["table_4_2"][name];
+  nlohmann::json j;
+  for (const auto& [key, suite] : {std::pair{"mean_u2_m6_s2", r.mean_u2}, std::pair{"mean_e2_m2", r.mean_e2}}) {
+    if (!t.contains(key) || !t[key].is_number()) continue;
+    const double v = t[key].get<double>();
+    j[key] = v;
+    j[std::string(key) + "_difference_percent"] = 100 * (suite / v - 1);
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json compare_json(const ModelFreeScenario& s, const std::string& path, const std::vector<ControllerRun>& runs) {
+  const nlohmann::json parameters = model_free_parameters(s);
+  const ThesisReference ref = thesis_reference(s.thesis, parameters);
+  nlohmann::json out{{"kind", "model_free"}, {"scenario", s.name}, {"file", path}, {"parameters", parameters},
+                     {"thesis_reference", ref.summary()}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& run : runs) {
+    const ExperimentResult& r = run.result;
+    nlohmann::json c{{"name", run.spec.name},
+                     {"mean_e2", r.mean_e2},
+                     {"mean_u2", r.mean_u2},
+                     {"switchings", r.switchings},
+                     {"failed_solves", r.failed_solves},
+                     {"identifier_healthy", r.identifier_healthy},
+                     {"final_weight_change", r.final_weight_change},
+                     {"seconds", run.seconds}};
+    if (run.spec.pc.F.rows() > 0) {
+      c["max_constrained_output"] = r.max_h3;
+      c["constraint_max"] = run.spec.pc.f_max(0);
+    }
+    c["thesis"] = thesis_row(ref, run.spec.name, r);
+    list.push_back(c);
+  }
+  out["controllers"] = list;
+  const ExperimentResult& first = runs.front().result;
+  const auto& sh = s.experiment.shape;
+  nlohmann::json id{{"weights", sh.r * sh.n()},
+                    {"regressor", fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, "
+                                              "ny = {}, nu = {})", sh.ny - 1, sh.nu - 1, sh.n(), sh.r, sh.m, sh.ny, sh.nu)},
+                    {"run_of", runs.front().spec.name},
+                    {"final_weight_change", first.final_weight_change}};
+  if (!first.free_run.t.empty())
+    id["free_run"] = {{"start_s", s.experiment.free_run_start_s}, {"span_s", s.experiment.free_run_span_s},
+                      {"rms_error_m", first.free_run.rms_error}, {"max_error_m", first.free_run.max_error}};
+  out["identification"] = id;
+  return out;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,37 @@
+#pragma once
+// The model-free study of Section 4.1.3 (`kind: model_free`, scenarios/three_tank.yaml): the plant of
+// Table 4.1, the regressor and Kalman weights of (4.5), (4.17), the experiment's timing (4.51)-(4.53)
+// and the controllers it compares (min-LS (4.28), the predictive controller (4.40) with or without
+// the soft constraint (4.55)), plus the thesis's values for comparison. Unknown keys are errors.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/studies/model_free/three_tank_experiment.hpp"
+
+namespace smcv::analysis {
+
+struct ControllerSpec {
+  enum class Type { kMinLs, kPredictive };
+  Type type = Type::kMinLs;
+  std::string name;                    // "min-LS", "PC np=N", "PC np=N h3<=0.3 w=5"
+  controllers::PredictiveParams pc;    // kPredictive only
+};
+
+struct ModelFreeScenario {
+  std::string name, description;
+  ThreeTankExperiment experiment;
+  std::vector<ControllerSpec> controllers;
+  nlohmann::json thesis;
+};
+
+ModelFreeScenario load_model_free_scenario(const std::string& path);
+
+// What the thesis values depend on (everything but names and texts), SI, unit-suffixed keys.
+nlohmann::json model_free_parameters(const ModelFreeScenario& s);
+
+// Sampling steps of the experiment (training and run), for the work limit.
+double model_free_steps(const ModelFreeScenario& s);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,65 @@
+#include "analysis/studies/model_free/study.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/studies/model_free/compare.hpp"
+#include "analysis/studies/model_free/model_free_report.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+int cmd_compare(const CommandOptions& o) {
+  const ModelFreeScenario s = load_model_free_scenario(o.scenario);
+  require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), o.max_steps);
+  const auto runs = run_controllers(s, o.threads, o.progress);
+  const nlohmann::json j = compare_json(s, o.scenario, runs);
+  if (!o.json.empty()) write_json(j, o.json);
+  int code = 0;
+  for (const auto& c : j["controllers"])
+    if (!c["identifier_healthy"].get<bool>()) {
+      std::cerr << "smcverify: " << c["name"].get<std::string>() << ": the identifier lost positive definiteness\n";
+      code = 1;
+    }
+  if (o.json == "-") return code;
+  std::cout << fmt::format("{}: {} controllers ({})\n", s.name, runs.size(),
+                           j["thesis_reference"]["status"].get<std::string>());
+  for (const auto& c : j["controllers"]) {
+    std::string line = fmt::format("  {:<24} mean e^2 {:.6g} m^2  mean u^2 {:.6g} m^6/s^2  switchings {}",
+                                   c["name"].get<std::string>(), c["mean_e2"].get<double>(), c["mean_u2"].get<double>(),
+                                   c["switchings"].get<int>());
+    if (c.contains("max_constrained_output"))
+      line += fmt::format("  max constrained output {:.5g} m (bound {:g})", c["max_constrained_output"].get<double>(),
+                          c["constraint_max"].get<double>());
+    if (c["failed_solves"].get<int>() > 0) line += fmt::format("  failed solves {}", c["failed_solves"].get<int>());
+    std::cout << line << "\n";
+  }
+  const auto& id = j["identification"];
+  std::cout << fmt::format("identification: {} weights, final ||Delta Z|| {:.3g} ({} run)\n", id["weights"].get<int>(),
+                           id["final_weight_change"].get<double>(), id["run_of"].get<std::string>());
+  return code;
+}
+
+}  // namespace
+
+Study model_free_study() {
+  Study s;
+  s.kind = "model_free";
+  s.title = "Chapter 4, Section 4.1: NARX identification, min-LS and predictive control on the three-tank system";
+  s.builtin_scenarios = {"three_tank.yaml"};
+  s.compare = cmd_compare;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    auto sec = model_free_section(path, c.progress, c.fig_dir, c.max_steps);
+    for (const auto& ctrl : sec["controllers"])
+      if (!ctrl["identifier_healthy"].get<bool>()) exit_code = std::max(exit_code, 1);
+    return sec;
+  };
+  s.report_markdown = model_free_markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis
