@@ -7,3 +7,7 @@ smcv_library(controllers_safety DEPS smcv::controllers_csmc)
 # predictive controller (ALGLIB minqp, private to predictive.cpp).
 smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/predictive.cpp
   DEPS smcv::estimators_narx fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)
+# Section 4.2: the chattering-mitigated SMC (Algorithm 1) and the adaptive SMC baselines of Table 4.3.
+smcv_library(controllers_adaptive_smc
+  SOURCES adaptive_smc/cm_smc.cpp adaptive_smc/plestan_asmc.cpp adaptive_smc/huang_asmc.cpp
+  DEPS smcv::core fmt::fmt)

@@ -9,10 +9,11 @@ smcv_library(proofs_safety SOURCES safety/safety_bounds.cpp safety/stop_zone_exa
   DEPS smcv::proofs_common smcv::controllers_safety PRIVATE_DEPS CGAL::CGAL)
 smcv_library(proofs_filters SOURCES filters/filter_theorems.cpp
   DEPS smcv::estimators_svsf smcv::estimators_kalman smcv::estimators_combined)
+smcv_library(proofs_model_free SOURCES model_free/cm_smc_bounds.cpp DEPS smcv::proofs_common smcv::plants)
 # -frounding-math: no calculator code may assume round-to-nearest at compile time. The enclosures do
 # not depend on it: their rounding policy (common/interval.hpp) never changes the rounding mode, because
 # with Boost's mode-switching policy GCC 12 at -O3 returned [1]/[3] as a point even with this flag
 # (GCC bug 34678; tests/test_interval.cpp is the canary).
-foreach(target proofs_common proofs_csmc proofs_safety)
+foreach(target proofs_common proofs_csmc proofs_safety proofs_model_free)
   target_compile_options(smcv_${target} PRIVATE -frounding-math)
 endforeach()

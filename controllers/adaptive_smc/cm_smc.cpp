@@ -1,0 +1,48 @@
+#include "controllers/adaptive_smc/cm_smc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+#include "core/math.hpp"
+
+namespace smcv::controllers {
+
+std::vector<core::Hypothesis> check(const CmSmcParams& p) {
+  auto positive = [](const char* id, const char* eq, double v, const char* what) {
+    return core::Hypothesis{id, eq, std::isfinite(v) && v > 0, fmt::format("{} = {}, {}", what, v, "must be finite and > 0")};
+  };
+  return {positive("psi > 0", "Algorithm 1", p.psi, "psi"),
+          positive("p > 0", "(4.67), (4.69)", p.p, "p"),
+          positive("xi > 0", "(4.68), (4.70)", p.xi, "xi"),
+          positive("kappa > 0", "(4.66)", p.kappa, "kappa"),
+          positive("k(t0) > 0", "Algorithm 1", p.k0, "k0"),
+          positive("u_max > 0", "(4.76): |Delta Tc| <= u_max", p.u_max, "u_max")};
+}
+
+double cm_smc_eta(const CmSmcParams& p, double sigma) {
+  return std::pow(std::max(0.0, p.psi - std::abs(sigma)) / p.psi, p.p);   // (4.69)
+}
+
+double cm_smc_mu(const CmSmcParams& p, double sigma) { return p.xi * std::abs(sigma); }   // (4.70)
+
+CmSmc::CmSmc(const CmSmcParams& params) : p_(params), k_(params.k0) { core::require_all(check(params)); }
+
+double CmSmc::step(double sigma, double u_star, double sign_m, double dt) {
+  outside_ = std::abs(sigma) > p_.psi;
+  if (!outside_) {
+    k_ = cm_smc_mu(p_, p_.psi);   // reset
+    eta_ = cm_smc_eta(p_, sigma);
+    mu_ = cm_smc_mu(p_, sigma);
+  } else {
+    eta_ = 0;
+    mu_ = k_;
+  }
+  const double u = eta_ * u_star - mu_ / sign_m * core::sgn(sigma);   // (4.64)
+  if (outside_) k_ += dt * p_.kappa * std::abs(sigma);                 // (4.66)
+  return std::clamp(u, -p_.u_max, p_.u_max);
+}
+
+}  // namespace smcv::controllers
