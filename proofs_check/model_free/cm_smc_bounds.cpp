@@ -45,7 +45,7 @@ std::vector<core::Hypothesis> check(const CstrBox& b) {
 }
 
 CstrSlidingBounds cstr_sliding_bounds(const plants::CstrParams& p, const CstrBox& box, double lambda, double u_max,
-                                      int n) {
+                                      int n, double per_minute) {
   CstrSlidingBounds r;
   r.cells = n * n;
   double v_hi = 0, m_lo = std::numeric_limits<double>::infinity(), m_hi = 0, z_hi = 0;
@@ -56,17 +56,26 @@ CstrSlidingBounds cstr_sliding_bounds(const plants::CstrParams& p, const CstrBox
     for (int j = 0; j < n; ++j) {
       const Interval x1(at(box.x1_lo, box.x1_hi, i, n), i + 1 == n ? box.x1_hi : at(box.x1_lo, box.x1_hi, i + 1, n));
       const Interval x2(at(box.x2_lo, box.x2_hi, j, n), j + 1 == n ? box.x2_hi : at(box.x2_lo, box.x2_hi, j + 1, n));
-      const auto s = cstr_sliding(p, x1, x2, lambda);
+      const auto s = cstr_sliding(p, x1, x2, lambda, per_minute);
       v_hi = std::max({v_hi, std::abs(s.v.lower()), std::abs(s.v.upper())});
+      r.v_sup = i + j == 0 ? s.v.upper() : std::max(r.v_sup, s.v.upper());
+      r.v_inf = i + j == 0 ? s.v.lower() : std::min(r.v_inf, s.v.lower());
       m_lo = std::min(m_lo, s.m.lower());
       m_hi = std::max(m_hi, s.m.upper());
       const Interval zdd = abs(s.z_dd_free) + abs(s.m) * Interval(u_max);   // |z''| <= |L^2 h| + |m| u_max
       z_hi = std::max(z_hi, zdd.upper());
+      const double rc = p.rho * p.Cp;
+      const Interval k = p.k0 * exp_of(-p.E_R / x2);
+      const Interval f1 = p.q / p.V * (p.CAf - x1) - k * x1;
+      const Interval f2 = p.q / p.V * (p.Tf - x2) + p.minus_dH * k * x1 / rc +
+                          p.UA / (p.V * rc) * (p.Teq_c - x2 + Interval(-u_max, u_max));
+      r.x1_rate_M = std::max({r.x1_rate_M, std::abs(f1.lower()), std::abs(f1.upper())});
+      r.x2_rate_M = std::max({r.x2_rate_M, std::abs(f2.lower()), std::abs(f2.upper())});
       positive &= s.m.lower() > 0;
       rank &= s.dphi2_dx2.upper() < 0 || s.dphi2_dx2.lower() > 0;
       for (double a : {x1.lower(), x1.upper()})
         for (double c : {x2.lower(), x2.upper()}) {
-          const auto g = cstr_sliding(p, a, c, lambda);
+          const auto g = cstr_sliding(p, a, c, lambda, per_minute);
           v_grid = std::max(v_grid, std::abs(g.v));
           m_grid_lo = std::min(m_grid_lo, g.m);
           m_grid_hi = std::max(m_grid_hi, g.m);
@@ -80,6 +89,34 @@ CstrSlidingBounds cstr_sliding_bounds(const plants::CstrParams& p, const CstrBox
   r.m_positive = positive;
   r.full_rank = rank;
   return r;
+}
+
+ExcursionCertificate certify_excursion(const plants::CstrParams& p, double x1, double x2, double sigma_sign,
+                                       ReturnTimeInput in, double lambda, double scale, double per_minute, double r1,
+                                       double r2, int n) {
+  ExcursionCertificate first;
+  for (int attempt = 0; attempt < 3; ++attempt, r1 *= 0.5, r2 *= 0.5) {   // radii r, r/2, r/4
+    ExcursionCertificate c;
+    c.box = {std::max(x1 - r1, 1e-9), x1 + r1, std::max(x2 - r2, 1.0), x2 + r2};
+    const auto b = cstr_sliding_bounds(p, c.box, lambda, in.u_max, n, per_minute);
+    in.v_M = c.v_M = std::max(0.0, sigma_sign > 0 ? b.v_sup : -b.v_inf) * scale;
+    in.m_m = c.m_m = b.m_m.lo * scale;
+    in.delta = 0.5 * in.h * b.z_dd_M.hi * scale;   // the backward difference's error on this box
+    c.bound = return_time_bound(in);
+    const double T_min = c.bound.T / per_minute;
+    if (!b.m_positive || !b.full_rank) {
+      c.why = "m > 0 (4.87) or (4.93) not certified on the box";
+    } else if (!c.bound.exists) {
+      c.why = fmt::format("m_m u_max = {:.4g} <= v_M = {:.4g} on the box +-({:.3g} mol/l, {:.3g} K) (4.73)",
+                          c.m_m * in.u_max, c.v_M, r1, r2);
+    } else {
+      c.certified = true;
+      c.invariant = b.x1_rate_M * T_min <= r1 && b.x2_rate_M * T_min <= r2;
+      return c;
+    }
+    if (attempt == 0) first = c;
+  }
+  return first;
 }
 
 }  // namespace smcv::proofs_check

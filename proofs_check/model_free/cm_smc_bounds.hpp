@@ -12,6 +12,7 @@
 //
 // v_M and m_m are enclosed by intervals over a stated operating box of the CSTR (cstr_sliding_box),
 // where the sign of m (4.87) and the rank condition (4.93) are checked with the same enclosures.
+#include <string>
 #include <vector>
 
 #include "core/records.hpp"
@@ -52,16 +53,40 @@ std::vector<core::Hypothesis> check(const CstrBox& b);
 
 struct CstrSlidingBounds {
   core::Certified v_M;          // sup |v| over the box: value = grid maximum, [lo, hi] its enclosure
+  double v_sup = 0, v_inf = 0;  // enclosure ends of v itself (sup v >= v_sup is certified, inf v >= v_inf)
   core::Certified m_m;          // inf m over the box
   core::Certified m_M;          // sup m
   core::Certified z_dd_M;       // sup |z''| for |u| <= u_max: the derivative estimate's error bound
+  double x1_rate_M = 0;         // sup |x1'| over the box for |u| <= u_max [mol/l per minute], enclosure
+  double x2_rate_M = 0;         // sup |x2'| [K per minute]
   bool m_positive = false;      // (4.87): m > 0 on the whole box, certified
   bool full_rank = false;       // (4.93): dPhi2/dx2 != 0 on the whole box, certified
   int cells = 0;                // sub-boxes of the enclosure
 };
 
-// Enclosures over `box` split into n x n cells (n >= 1), grid maxima at the cells' corners.
+// Enclosures over `box` split into n x n cells (n >= 1), grid maxima at the cells' corners; time in the
+// controller's unit (`per_minute` of them per minute, cstr_sliding_dynamics.hpp).
 CstrSlidingBounds cstr_sliding_bounds(const plants::CstrParams& p, const CstrBox& box, double lambda, double u_max,
-                                      int n);
+                                      int n, double per_minute);
+
+// One excursion of the CM-SMC, bounded on a box around its start: (4.61)'s quantities are enclosed on
+// the box x(t1) +- (r1, r2), halved (up to twice) until m_m u_max > v_M holds there, one-sided (for
+// sigma > 0 only sup v pushes sigma out, for sigma < 0 only inf v: v_M = max(sup v, 0) resp.
+// max(-inf v, 0), a refinement of |v| <= v_M that keeps the proof's argument). The bound holds while
+// x stays in the box: the loop monitors that assumption (an excursion that leaves the box before it
+// returns verifies nothing). `invariant` says whether the box is also provably invariant over T
+// (sup |x'| T <= r with |u| <= u_max), in which case the assumption needs no monitoring.
+// `scale` is the controllers' concentration unit per mol/l, `per_minute` their time units per minute.
+struct ExcursionCertificate {
+  bool certified = false;       // a finite T on the box, with m > 0 (4.87) and (4.93) on it
+  bool invariant = false;
+  ReturnTimeBound bound;
+  CstrBox box;
+  double v_M = 0, m_m = 0;      // on `box`, in the controllers' units
+  std::string why;              // when not certified
+};
+ExcursionCertificate certify_excursion(const plants::CstrParams& p, double x1, double x2, double sigma_sign,
+                                       ReturnTimeInput in, double lambda, double scale, double per_minute, double r1,
+                                       double r2, int n);
 
 }  // namespace smcv::proofs_check

@@ -7,7 +7,9 @@
 // from the drift f~ and gain g of (4.76) (plants/cstr.hpp), and the Jacobian entry
 //   dPhi2/dx2 = df~1/dx2 = -k0 x1 E/(R x2^2) exp(-E/(R x2))                   (4.92)-(4.93)
 // whose sign decides (4.87) and the rank of dPhi/dx. Written once for a scalar type T: double for
-// the loop's monitors, proofs_check::Interval for the enclosures (exp enclosed outward).
+// the loop's monitors, proofs_check::Interval for the enclosures (exp enclosed outward). The model's
+// time unit is the minute; `per_minute` is the controller's time units per minute (1: minutes, 60:
+// seconds), so that v and m are the derivatives of sigma in the controller's time (lambda per that unit).
 // (4.80) is printed with a grouping that does not follow from (4.76); these are the Lie derivatives
 // of (4.76) themselves, checked against finite differences of the plant in tests/.
 #include <cmath>
@@ -26,7 +28,7 @@ struct CstrSliding {
 };
 
 template <class T>
-CstrSliding<T> cstr_sliding(const plants::CstrParams& p, const T& x1, const T& x2, double lambda) {
+CstrSliding<T> cstr_sliding(const plants::CstrParams& p, const T& x1, const T& x2, double lambda, double per_minute = 1) {
   const T k = p.k0 * exp_of(-p.E_R / x2);
   const double rc = p.rho * p.Cp, g2 = p.UA / (p.V * rc);
   const T f1 = p.q / p.V * (p.CAf - x1) - k * x1;
@@ -34,7 +36,8 @@ CstrSliding<T> cstr_sliding(const plants::CstrParams& p, const T& x1, const T& x
   const T d11 = -p.q / p.V - k;
   const T d12 = -(x1 * k * p.E_R) / (x2 * x2);
   const T lf2 = d11 * f1 + d12 * f2;
-  return {-lf2 - lambda * f1, -(d12 * g2), d12, lf2};
+  const double c = per_minute, c2 = per_minute * per_minute;
+  return {-lf2 / c2 - lambda * f1 / c, -(d12 * g2) / c2, d12 / c, lf2 / c2};
 }
 
 }  // namespace smcv::proofs_check
