@@ -9,6 +9,11 @@
 #include "analysis/studies/constrained_smc/robot_simulation.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
+#include "analysis/studies/cm_smc/cm_smc_scenario.hpp"
+#include "analysis/studies/model_free/compare.hpp"
+#include "controllers/adaptive_smc/cm_smc.hpp"
+#include "controllers/adaptive_smc/huang_asmc.hpp"
+#include "controllers/adaptive_smc/plestan_asmc.hpp"
 #include "controllers/model_free/min_ls.hpp"
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
@@ -17,6 +22,7 @@
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "estimators/narx/narx_identifier.hpp"
+#include "proofs_check/common/ipopt_problem.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
 
@@ -284,5 +290,95 @@ static void BM_PredictiveStep(benchmark::State& state) {
   state.SetLabel(controllers::to_string(pc.algorithm));
 }
 BENCHMARK(BM_PredictiveStep)->ArgsProduct({{20, 60}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+
+// The same QP (4.40)-(4.41) solved by Ipopt (the cross-check's solver, not the loop's), for comparison.
+static void BM_PredictiveStepIpopt(benchmark::State& state) {
+  const estimators::NarxShape shape{3, 2, 2, 2};
+  core::Rng rng = core::make_rng(6, 0);
+  Eigen::MatrixXd Z(3, shape.n());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < shape.n(); ++j) Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
+  estimators::NarxRegressor h(shape);
+  h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
+  controllers::PredictiveParams pc;
+  pc.np = static_cast<int>(state.range(0));
+  pc.nc = pc.np - 1;
+  pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
+  pc.Q_cont = pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
+  pc.u_min = Eigen::VectorXd::Zero(2);
+  pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
+  pc.fallback_u = Eigen::VectorXd::Zero(2);
+  pc.algorithm = controllers::QpAlgorithm::kBleic;
+  pc.tolerance = 1e-12;
+  controllers::PredictiveController ctrl(shape, pc);
+  const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
+  for (auto _ : state) {
+    ctrl.step(Z, h, z_ref);   // the prediction matrices, as in the loop
+    const Eigen::MatrixXd& G = ctrl.G();
+    const Eigen::VectorXd& d = ctrl.d();
+    const int n = static_cast<int>(d.size());
+    proofs_check::DenseNlp nlp;
+    nlp.x_lower.assign(n, 0.0);
+    nlp.x_upper.assign(n, 1e-4);
+    nlp.x_start.assign(n, 0.0);
+    nlp.objective = [&](const double* x) {
+      const Eigen::Map<const Eigen::VectorXd> u(x, n);
+      return 0.5 * u.dot(G * u) + d.dot(u);
+    };
+    nlp.gradient = [&](const double* x, double* g) {
+      Eigen::Map<Eigen::VectorXd>(g, n) = G * Eigen::Map<const Eigen::VectorXd>(x, n) + d;
+    };
+    benchmark::DoNotOptimize(proofs_check::solve_with_ipopt(nlp, 1e-10).objective);
+  }
+}
+BENCHMARK(BM_PredictiveStepIpopt)->Arg(20)->Arg(60)->Unit(benchmark::kMicrosecond);
+
+// Algorithm 1, one fine step (4.64)-(4.70), sigma sweeping in and out of the layer.
+static void BM_CmSmcStep(benchmark::State& state) {
+  controllers::CmSmc c({0.5, 1, 10, 10, 20, 50});
+  double sigma = 0;
+  for (auto _ : state) {
+    sigma = sigma > 1.0 ? -1.0 : sigma + 0.01;
+    benchmark::DoNotOptimize(c.step(sigma, 3.0, 1.0, 0.01));
+  }
+}
+BENCHMARK(BM_CmSmcStep);
+
+// Plestan's A-SMC (Algorithm 5) and Huang's adaptation, one fine step each.
+static void BM_AsmcStep(benchmark::State& state) {
+  controllers::PlestanAsmc a({1, 10, 2, 100, 20, 0, 50});
+  double sigma = 0;
+  for (auto _ : state) {
+    sigma = sigma > 2.0 ? -2.0 : sigma + 0.01;
+    benchmark::DoNotOptimize(a.step(sigma, 0.01));
+  }
+}
+BENCHMARK(BM_AsmcStep);
+static void BM_HuangAsmcStep(benchmark::State& state) {
+  controllers::HuangAsmc a({10, 20, 50});
+  double sigma = 0;
+  for (auto _ : state) {
+    sigma = sigma > 2.0 ? -2.0 : sigma + 0.01;
+    benchmark::DoNotOptimize(a.step(sigma, 1.0, 0.01));
+  }
+}
+BENCHMARK(BM_HuangAsmcStep);
+
+// Section 4.1.3 end to end: 5000 s of training and the 1500 s closed loop with PC np = 60 (BLEIC).
+static void BM_ThreeTankExperiment(benchmark::State& state) {
+  auto s = analysis::load_model_free_scenario(SMCV_SOURCE_DIR "/scenarios/three_tank.yaml");
+  controllers::PredictiveParams pc;
+  for (const auto& c : s.controllers)
+    if (c.name == "PC np=60") pc = c.pc;
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::run_predictive(s.experiment, pc).mean_e2);
+}
+BENCHMARK(BM_ThreeTankExperiment)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Section 4.2.3, one CM-SMC run: 20 min of training, 15 min of the loop at 100 fine steps per Ts.
+static void BM_CstrCmSmcRun(benchmark::State& state) {
+  const auto s = analysis::load_cm_smc_scenario(SMCV_SOURCE_DIR "/scenarios/cstr_cm_smc.yaml");
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::run_cstr(s.experiment, analysis::CstrController::kCmSmc).mean_e2);
+}
+BENCHMARK(BM_CstrCmSmcRun)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -461,3 +461,28 @@ TEST(Cli, CompareListsEveryControllerOnAShortRun) {
     EXPECT_NE(j.find(key), std::string::npos) << key << " missing in " << j;
   EXPECT_NE(r.output.find("PC np=5 h3<=0.05 w=100"), std::string::npos) << r.output;
 }
+
+// Section 4.2's CSTR study: bad values name their field, value, rule and equation.
+TEST(CliBadInput, CmSmcParametersOutsideTheirDomains) {
+  const std::string s = base_scenario("cstr_cm_smc.yaml");
+  auto rejected = [&](const std::string& from, const std::string& to, const std::string& name,
+                      const std::vector<std::string>& words) {
+    expect_rejected(replace(s, from, to), name, words, "compare");
+  };
+  rejected("psi: 0.5", "psi: 0", "cm_psi", {"cm_smc", "psi = 0", "> 0", "Algorithm 1"});
+  rejected("kappa: 10, k0: 20}            # (4.89)", "kappa: -1, k0: 20}", "cm_kappa", {"cm_smc", "kappa = -1", "(4.66)"});
+  rejected("p: 1,", "p: -1,", "cm_p", {"cm_smc", "p = -1", "(4.67)"});
+  rejected("xi: 10,", "xi: 0,", "cm_xi", {"cm_smc", "xi = 0", "(4.68)"});
+  rejected("nc: 19", "nc: 20", "cm_nc", {"predictive", "nc < np", "(4.29)"});
+  rejected("R_cont: 0.001", "R_cont: 0", "cm_r", {"predictive.R_cont = 0", "> 0", "(4.29)"});
+  rejected("P0: 1.0e10", "P0: -1", "cm_p0", {"identification", "p0 = -1", "(4.14)"});
+  rejected("u_max_K: 50", "u_max_K: -50", "cm_umax", {"predictive.u_max_K = -50", "> 0", "(4.76)"});
+  rejected("lambda: 0.05", "lambda: 0", "cm_lambda", {"sliding.lambda = 0", "(4.82)"});
+  rejected("concentration: mol/m3", "concentration: ppm", "cm_unit", {"units.concentration", "ppm", "mol/l or mol/m3"});
+  rejected("[CM-SMC, A-SMC, Huang-ASMC, PC]", "[CM-SMC, CM-SMC]", "cm_dup", {"controllers[1]", "twice"});
+  rejected("[CM-SMC, A-SMC, Huang-ASMC, PC]", "[CM-SMC, LQR]", "cm_name", {"controllers[1]", "LQR", "CM-SMC, A-SMC"});
+  rejected("{until_min: 8, value_mol_l: 0.75}", "{until_min: 3, value_mol_l: 0.75}", "cm_ref",
+           {"references[1].until_min = 3", "previous", "(4.94)"});
+  rejected("box_x2_K: [290, 350]", "box_x2_K: [0, 350]", "cm_box", {"theorem6", "0 < x2_lo", "(4.93)"});
+  rejected("substeps: 100", "substeps: 100000", "cm_work", {"timing", "exceed the limit", "--max-steps"});
+}

@@ -5,4 +5,4 @@ add_subdirectory(model_free)
 add_subdirectory(cm_smc)
 # The registry: one line per study in registry.cpp.
 smcv_library(studies SOURCES registry.cpp
-  DEPS smcv::study_constrained_smc smcv::study_hrc_safety smcv::study_cstr_filters smcv::study_model_free)
+  DEPS smcv::study_constrained_smc smcv::study_hrc_safety smcv::study_cstr_filters smcv::study_model_free smcv::study_cm_smc)

@@ -5,6 +5,7 @@
 
 #include "analysis/common/scenario_file.hpp"
 #include "analysis/common/yaml_node.hpp"
+#include "analysis/studies/cm_smc/study.hpp"
 #include "analysis/studies/constrained_smc/study.hpp"
 #include "analysis/studies/cstr_filters/study.hpp"
 #include "analysis/studies/hrc_safety/study.hpp"
@@ -19,6 +20,7 @@ const std::vector<Study>& studies() {
       hrc_safety_study(),        // Section 5.2
       cstr_filters_study(),      // Chapter 3
       model_free_study(),        // Chapter 4, Section 4.1
+      cm_smc_study(),            // Chapter 4, Section 4.2
   };
   return all;
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/studies/cm_smc/cm_smc_scenario.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 #include "analysis/studies/cstr_filters/cstr_scenario.hpp"
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
@@ -36,6 +37,9 @@ void read_as_the_cli_does(const std::string& path) {
     const auto s = analysis::load_safety_scenario(path);
     analysis::require_steps("fuzz", analysis::safety_steps_per_run(s), analysis::kDefaultMaxSteps);
     analysis::with_stop_zone_size(s, 2 * s.safety.b);
+  } else if (study.kind == "cm_smc") {
+    const auto s = analysis::load_cm_smc_scenario(path);
+    analysis::require_steps("fuzz", analysis::cm_smc_steps(s), analysis::kDefaultMaxSteps);
   } else if (study.kind == "model_free") {
     const auto s = analysis::load_model_free_scenario(path);
     analysis::require_steps("fuzz", analysis::model_free_steps(s), analysis::kDefaultMaxSteps);

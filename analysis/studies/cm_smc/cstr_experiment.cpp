@@ -185,6 +185,7 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
   r.mean_e2 = se / x.run_min;
   r.mean_u2 = su / x.run_min;
   r.identifier_healthy = id.health().ok;
+  r.final_weight_change = id.weight_change();
   return r;
 }
 

@@ -92,6 +92,7 @@ struct CstrRun {
   int switchings_sampled = 0;          // sign changes of u(k Ts)
   int failed_solves = 0;
   bool identifier_healthy = true;
+  double final_weight_change = 0;      // ||Delta Z|| (4.54) of the last update
   bool in_box = true;                  // x stayed in the box for the whole run
   std::vector<double> t, x1, x2, u, z_ref, sigma, gain, eta;   // every sample Ts (for figures)
   std::vector<Excursion> excursions;

@@ -1,0 +1,131 @@
+#include "analysis/studies/cm_smc/cm_smc_compare.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "analysis/common/thesis_reference.hpp"
+
+namespace smcv::analysis {
+
+std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, const std::vector<CstrController>& list,
+                                                    int threads) {
+  std::vector<CstrControllerRun> runs(list.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      try {
+        runs[i] = {list[i], run_cstr(x, list[i])};
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return runs;
+}
+
+nlohmann::json theorem6_json(const CstrRun& r) {
+  int total = 0, checked = 0, held = 0, violated = 0, left = 0, uncertified = 0, by_step = 0;
+  double worst = -1;
+  nlohmann::json worst_ex = nullptr;
+  for (const auto& e : r.excursions) {
+    ++total;
+    if (!e.certified) ++uncertified;
+    else if (e.ended_by_step) ++by_step;
+    else if (!e.in_box) ++left;
+    else {
+      ++checked;
+      const bool ok = e.duration >= 0 && e.duration <= e.bound && e.max_gain <= e.gain_bound;
+      (ok ? held : violated) += 1;
+      const double ratio = e.duration < 0 ? 1e300 : e.duration / e.bound;
+      if (ratio > worst) {
+        worst = ratio;
+        worst_ex = {{"t1_min", e.t1}, {"duration", e.duration}, {"bound", e.bound}, {"sigma1", e.sigma1},
+                    {"k1", e.k1}, {"max_gain", e.max_gain}, {"gain_bound", e.gain_bound}};
+      }
+    }
+  }
+  return {{"total", total},         {"checked", checked},       {"held", held},
+          {"violated", violated},   {"left_box", left},         {"not_certified", uncertified},
+          {"ended_by_step", by_step}, {"worst_duration_over_bound", worst < 0 ? nlohmann::json(nullptr) : nlohmann::json(worst)},
+          {"worst", worst_ex}};
+}
+
+nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, const std::vector<CstrControllerRun>& runs) {
+  const CstrExperiment& x = s.experiment;
+  const nlohmann::json parameters = cm_smc_parameters(path);
+  const ThesisReference ref = thesis_reference(s.thesis, parameters);
+  const nlohmann::json eff = ref.effective();
+  nlohmann::json out{{"kind", "cm_smc"}, {"scenario", s.name}, {"file", path}, {"parameters", parameters},
+                     {"thesis_reference", ref.summary()},
+                     {"units", {{"concentration", x.concentration_scale == 1 ? "mol/l" : "mol/m3"},
+                                {"time", x.controller_time_unit_s == 60 ? "min" : "s"}}}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& cr : runs) {
+    const std::string name = display_name(x, cr.controller);
+    const CstrRun& r = cr.run;
+    nlohmann::json c{{"name", name}, {"mean_e2", r.mean_e2}, {"mean_u2", r.mean_u2}, {"switchings", r.switchings_sampled},
+                     {"switchings_fine", r.switchings_fine}, {"failed_solves", r.failed_solves},
+                     {"identifier_healthy", r.identifier_healthy}, {"final_weight_change", r.final_weight_change}};
+    if (eff.is_string()) c["thesis"] = eff;
+    else if (eff.is_object() && eff.contains("table_4_3") && eff["table_4_3"].contains(name)) {
+      nlohmann::json t = eff["table_4_3"][name];
+      for (const auto& [key, suite] : {std::pair{"int_e2", r.mean_e2}, std::pair{"int_u2", r.mean_u2}})
+        if (t.contains(key) && t[key].is_number()) t[std::string(key) + "_difference_percent"] = 100 * (suite / t[key].get<double>() - 1);
+      c["thesis"] = t;
+    } else {
+      c["thesis"] = nullptr;
+    }
+    if (cr.controller == CstrController::kCmSmc) c["theorem6"] = theorem6_json(r);
+    list.push_back(c);
+  }
+  out["controllers"] = list;
+  const auto& sh = x.shape;
+  out["identification"] = {{"weights", sh.r * sh.n()},
+                           {"regressor", fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, "
+                                                     "ny = {}, nu = {})", sh.ny - 1, sh.nu - 1, sh.n(), sh.r, sh.m, sh.ny, sh.nu)},
+                           {"run_of", display_name(x, runs.front().controller)},
+                           {"final_weight_change", runs.front().run.final_weight_change}};
+  const auto b = sliding_bounds(x);
+  out["theorem6"] = {{"box_x1_mol_l", {x.box.x1_lo, x.box.x1_hi}}, {"box_x2_K", {x.box.x2_lo, x.box.x2_hi}},
+                     {"cells", b.cells}, {"m_positive", b.m_positive}, {"full_rank", b.full_rank},
+                     {"v_M", {{"value", b.v_M.value}, {"lo", b.v_M.lo}, {"hi", b.v_M.hi}}},
+                     {"m_m", {{"value", b.m_m.value}, {"lo", b.m_m.lo}, {"hi", b.m_m.hi}}},
+                     {"m_m_u_max", b.m_m.lo * x.cm.u_max},
+                     {"bound_on_the_whole_box", b.m_m.lo * x.cm.u_max > b.v_M.hi}};
+  return out;
+}
+
+int cm_smc_exit_code(const nlohmann::json& j) {
+  int code = 0;
+  if (!j["theorem6"]["m_positive"].get<bool>() || !j["theorem6"]["full_rank"].get<bool>()) {
+    std::cerr << "smcverify: (4.87) or (4.93) is not certified on the operating box\n";
+    code = 1;
+  }
+  for (const auto& c : j["controllers"]) {
+    if (!c["identifier_healthy"].get<bool>()) {
+      std::cerr << "smcverify: " << c["name"].get<std::string>() << ": the identifier lost positive definiteness\n";
+      code = 1;
+    }
+    if (c.contains("theorem6") && c["theorem6"]["violated"].get<int>() > 0) {
+      std::cerr << fmt::format("smcverify: {}: {} excursions exceeded Theorem 6's return-time or gain bound\n",
+                               c["name"].get<std::string>(), c["theorem6"]["violated"].get<int>());
+      code = 1;
+    }
+  }
+  return code;
+}
+
+}  // namespace smcv::analysis
