@@ -94,6 +94,18 @@ MUTATIONS = [
      "(4.42) move blocking shifted by one"),
     ("proofs_check/constrained_smc/sampling_tolerance.cpp", "U_r + K_c * K_c / (4 * U_r)", "U_r + K_c * K_c / (8 * U_r)",
      "bound of (5.57)'s output halved in its quadratic term"),
+    ("controllers/model_free/predictive.cpp", "        s.c[i][j] = TMf_(i, j);", "        s.c[i][j] = 0.0;",
+     "(B.6) soft constraint rows without the input's effect"),
+    ("controllers/adaptive_smc/cm_smc.cpp", "if (outside_) k_ += dt * p_.kappa * std::abs(sigma);", "",
+     "Algorithm 1 without the gain law (4.66)"),
+    ("controllers/adaptive_smc/cm_smc.cpp", "k_ = cm_smc_mu(p_, p_.psi);   // reset", "",
+     "Algorithm 1 without the reset"),
+    ("controllers/adaptive_smc/plestan_asmc.cpp", "if (!inside_) k2bar_ = k_;", "",
+     "Algorithm 5: k2bar not taken at the layer entry"),
+    ("proofs_check/model_free/cm_smc_bounds.cpp", "const double T = root <= tau_sat ? root : tau_sat + (S1(tau_sat) - layer) / gamma;",
+     "const double T = root;", "return time without the input limit's phase"),
+    ("proofs_check/model_free/cstr_sliding_dynamics.hpp", "return {-lf2 / c2 - lambda * f1 / c,", "return {-lf2 / c2 + lambda * f1 / c,",
+     "(4.85) sign of the lambda term"),
 ]
 
 

@@ -487,3 +487,71 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
   EXPECT_LT(worst_kkt_alglib, 1e-6);
   EXPECT_LT(worst_kkt_ipopt, 1e-6);
 }
+
+// The soft-constrained QP (B.5)-(B.7) against Ipopt on the same problem: variables [u; nu], the input
+// box, nu >= 0 and the rows TMf u - nu <= f_max - Qf x~ (10 randomized problems, np = 10, nc = 9,
+// h3 bounded 0.05 below its unconstrained prediction): objectives agree to 1e-6 relative (BLEIC ends up
+// to 1.4e-7 above Ipopt's optimum on these problems, whatever its tolerance below 1e-10; it is never below).
+TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
+  core::Rng rng = core::make_rng(kSeed, 11);
+  double worst = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
+    estimators::NarxRegressor h(kThreeTank);
+    h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+    const VectorXd z_ref = random_vector(rng, 2, 2);
+    auto pc = small_pc(10, 9, controllers::QpAlgorithm::kBleic, 3);
+    pc.F = (MatrixXd(1, 3) << 0, 0, 1).finished();
+    pc.f_max = VectorXd::Constant(1, 1e6);
+    pc.slack_weight = core::uniform(rng, 0.5, 50);
+    controllers::PredictiveController probe(kThreeTank, pc);
+    probe.step(Z, h, z_ref);
+    const VectorXd f = probe.constraint_free() * probe.augmented_state() + probe.constraint_forced() * probe.solution();
+    pc.f_max(0) = f.tail(9).maxCoeff() - 0.05;
+    controllers::PredictiveController ctrl(kThreeTank, pc);
+    ctrl.step(Z, h, z_ref);
+    ASSERT_TRUE(ctrl.status().ok) << ctrl.status().what;
+    const MatrixXd& G = ctrl.G();
+    const VectorXd& d = ctrl.d();
+    const MatrixXd& A = ctrl.constraint_forced();
+    const VectorXd b = VectorXd::Constant(A.rows(), pc.f_max(0)) - ctrl.constraint_free() * ctrl.augmented_state();
+    const int nu = static_cast<int>(d.size()), ns = static_cast<int>(A.rows()), n = nu + ns;
+    const double w = pc.slack_weight;
+    auto objective = [&](const VectorXd& x) {
+      return 0.5 * x.head(nu).dot(G * x.head(nu)) + d.dot(x.head(nu)) + 0.5 * w * x.tail(ns).squaredNorm();
+    };
+    proofs_check::DenseNlp nlp;
+    nlp.x_lower.assign(n, 0.0);
+    nlp.x_upper.assign(n, 1e20);
+    for (int i = 0; i < nu; ++i) nlp.x_lower[i] = -3, nlp.x_upper[i] = 3;
+    nlp.x_start.assign(n, 0.0);
+    for (int i = nu; i < n; ++i) nlp.x_start[i] = 10;   // feasible: the slacks cover every row
+    nlp.g_lower.assign(ns, -1e20);
+    nlp.g_upper.assign(b.data(), b.data() + ns);
+    nlp.objective = [&](const double* x) { return objective(Eigen::Map<const VectorXd>(x, n)); };
+    nlp.gradient = [&](const double* x, double* g) {
+      const Eigen::Map<const VectorXd> v(x, n);
+      Eigen::Map<VectorXd> out(g, n);
+      out.head(nu) = G * v.head(nu) + d;
+      out.tail(ns) = w * v.tail(ns);
+    };
+    nlp.constraints = [&](const double* x, double* g) {
+      const Eigen::Map<const VectorXd> v(x, n);
+      Eigen::Map<VectorXd>(g, ns) = A * v.head(nu) - v.tail(ns);
+    };
+    nlp.jacobian = [&](const double*, double* jac) {
+      for (int r = 0; r < ns; ++r)
+        for (int c = 0; c < n; ++c) jac[r * n + c] = c < nu ? A(r, c) : (c - nu == r ? -1.0 : 0.0);
+    };
+    const auto ip = proofs_check::solve_with_ipopt(nlp, 1e-12);
+    ASSERT_TRUE(ip.converged) << ip.message;
+    VectorXd x_al(n);
+    x_al << ctrl.solution(), ctrl.slacks();
+    const double f_ip = objective(Eigen::Map<const VectorXd>(ip.x.data(), n)), f_al = objective(x_al);
+    worst = std::max(worst, std::abs(f_al - f_ip) / std::max(1.0, std::abs(f_ip)));
+    EXPECT_GE(f_al, f_ip - 1e-9 * std::max(1.0, std::abs(f_ip))) << "Ipopt's optimum is not below ALGLIB's";
+  }
+  std::printf("seed %llu, 10 soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g\n", kSeed,
+              worst);
+  EXPECT_LT(worst, 1e-6);
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "core/math.hpp"
 #include "core/random.hpp"
@@ -101,8 +102,10 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
   history.reset(y, Eigen::VectorXd::Zero(1));
   std::unique_ptr<controllers::PredictiveController> pc;
   if (c == CstrController::kPredictive || c == CstrController::kCmSmc) pc = std::make_unique<controllers::PredictiveController>(x.shape, x.pc);
-  controllers::PlestanAsmc asmc(c == CstrController::kAsmc ? x.asmc : controllers::PlestanAsmcParams{1, 1, 1, 1, 1, 0, 1});
-  controllers::HuangAsmc huang(c == CstrController::kHuang ? x.huang : controllers::HuangAsmcParams{1, 1, 1});
+  std::optional<controllers::PlestanAsmc> asmc;
+  std::optional<controllers::HuangAsmc> huang;
+  if (c == CstrController::kAsmc) asmc.emplace(x.asmc);
+  if (c == CstrController::kHuang) huang.emplace(x.huang);
   std::unique_ptr<Algorithm1> alg1;
   if (c == CstrController::kCmSmc && !law) law = (alg1 = std::make_unique<Algorithm1>(x.cm)).get();
   const double per_minute = 60.0 / x.controller_time_unit_s;
@@ -150,8 +153,8 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
       switch (c) {
         case CstrController::kPredictive: break;
         case CstrController::kCmSmc: ui = law->step(sigma, u_star, hc); break;
-        case CstrController::kAsmc: ui = asmc.step(sigma, hc); break;
-        case CstrController::kHuang: ui = huang.step(sigma, +1.0, hc); break;
+        case CstrController::kAsmc: ui = asmc->step(sigma, hc); break;
+        case CstrController::kHuang: ui = huang->step(sigma, +1.0, hc); break;
       }
       if (active) ex.max_gain = std::max(ex.max_gain, law->gain());
       r.in_box &= in_box(x.box, s);
@@ -168,8 +171,7 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
         r.u.push_back(ui);
         r.z_ref.push_back(zr);
         r.sigma.push_back(sigma);
-        r.gain.push_back(c == CstrController::kCmSmc ? law->gain() : c == CstrController::kAsmc ? asmc.gain()
-                         : c == CstrController::kHuang ? huang.gain() : 0.0);
+        r.gain.push_back(law ? law->gain() : asmc ? asmc->gain() : huang ? huang->gain() : 0.0);
         r.eta.push_back(c == CstrController::kCmSmc ? law->eta() : c == CstrController::kPredictive ? 1.0 : 0.0);
       }
       z_prev = zr;
