@@ -91,3 +91,30 @@ TEST(Report, FilterSectionRunsBothNoiseReadings) {
   ASSERT_EQ(sec["theorems"].size(), 5u);   // Theorems 1, 2, 3 and 4 (tuned and narrow-layer CA)
   for (const auto& t : sec["theorems"]) EXPECT_TRUE(t["holds"].get<bool>()) << t.dump();
 }
+
+// Section 4.2.3's section: Table 4.3 compared under the scenario's units and shown under the literal
+// reading, Theorem 6's excursions counted, the figures inlined.
+TEST(Report, CmSmcSectionShowsBothReadingsAndTheorem6) {
+  int code = -1;
+  const auto rep = report_of({std::string(SMCV_SOURCE_DIR) + "/scenarios/cstr_cm_smc.yaml"}, "smcv_report_cm", 0, code);
+  EXPECT_EQ(code, 0);
+  const auto& sec = rep["scenarios"][0];
+  EXPECT_EQ(sec["kind"], "cm_smc");
+  EXPECT_TRUE(sec["thesis_reference"]["applies"].get<bool>());
+  bool compared = false;
+  for (const auto& c : sec["controllers"]) {
+    if (c["name"] == "CM-SMC") {
+      compared = c["thesis"].contains("int_e2_difference_percent");
+      EXPECT_GT(c["theorem6"]["checked"].get<int>(), 0);
+      EXPECT_EQ(c["theorem6"]["violated"].get<int>(), 0);
+    }
+  }
+  EXPECT_TRUE(compared);
+  EXPECT_EQ(sec["literal_reading"].size(), sec["controllers"].size());
+  for (const char* fig : {"tracking", "inputs", "weights", "excursions"}) EXPECT_TRUE(sec["figures"].contains(fig)) << fig;
+  std::ifstream md(std::string(::testing::TempDir()) + "smcv_report_cm/report.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("literal reading"), std::string::npos);
+  EXPECT_NE(ss.str().find("Excursions of the CM-SMC run"), std::string::npos);
+}
