@@ -11,3 +11,5 @@ smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/pre
 smcv_library(controllers_adaptive_smc
   SOURCES adaptive_smc/cm_smc.cpp adaptive_smc/plestan_asmc.cpp adaptive_smc/huang_asmc.cpp
   DEPS smcv::core fmt::fmt)
+# Chapter 2's control-design numerics: the SLICOT wrapper (Lyapunov, Riccati, pole placement, zeros).
+smcv_library(control_design SOURCES design/slicot.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS SLICOT::SLICOT)

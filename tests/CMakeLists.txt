@@ -35,6 +35,7 @@ smcv_test(test_model_free property LINKS smcv::controllers_model_free smcv::plan
 smcv_test(test_three_tank_experiment regression LINKS smcv::study_model_free)
 smcv_test(test_cstr_cm_smc regression LINKS smcv::study_cm_smc)
 smcv_test(test_adaptive_smc property LINKS smcv::controllers_adaptive_smc smcv::proofs_model_free)
+smcv_test(test_slicot unit LINKS smcv::control_design)
 smcv_test(test_cli_bad_input unit)
 add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)
