@@ -14,6 +14,7 @@
 #include "controllers/adaptive_smc/cm_smc.hpp"
 #include "controllers/adaptive_smc/huang_asmc.hpp"
 #include "controllers/adaptive_smc/plestan_asmc.hpp"
+#include "controllers/linear_smc/linear_smc.hpp"
 #include "controllers/model_free/min_ls.hpp"
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
@@ -363,6 +364,25 @@ static void BM_HuangAsmcStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HuangAsmcStep);
+
+// Section 2.1.1: the unit-vector law (2.17)-(2.24), n = 4 states, m = 2 inputs.
+static void BM_UnitVectorSmcStep(benchmark::State& state) {
+  core::Rng rng = core::make_rng(7, 0);
+  Eigen::MatrixXd A(4, 4), B(4, 2);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) A(i, j) = core::uniform(rng, -1, 1);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 2; ++j) B(i, j) = core::uniform(rng, -1, 1);
+  const auto rf = controllers::regular_form(A, B);
+  controllers::UnitVectorSmc c({A, B, controllers::sliding_surface_by_poles(rf, (Eigen::VectorXcd(2) << -1.0, -2.0).finished()),
+                                -Eigen::MatrixXd::Identity(2, 2), 0.5, 0.2});
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(4, 0.3);
+  for (auto _ : state) {
+    x(0) = -x(0);
+    benchmark::DoNotOptimize(c.step(x).data());
+  }
+}
+BENCHMARK(BM_UnitVectorSmcStep);
 
 // Section 4.1.3 end to end: 5000 s of training and the 1500 s closed loop with PC np = 60 (BLEIC).
 static void BM_ThreeTankExperiment(benchmark::State& state) {

@@ -13,3 +13,5 @@ smcv_library(controllers_adaptive_smc
   DEPS smcv::core fmt::fmt)
 # Chapter 2's control-design numerics: the SLICOT wrapper (Lyapunov, Riccati, pole placement, zeros).
 smcv_library(control_design SOURCES design/slicot.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS SLICOT::SLICOT)
+# Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control.
+smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp DEPS smcv::control_design)

@@ -1,0 +1,131 @@
+#include "controllers/linear_smc/linear_smc.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <fmt/format.h>
+
+#include "controllers/design/slicot.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::controllers {
+
+namespace {
+
+Eigen::MatrixXd reversal(long n) { return Eigen::MatrixXd::Identity(n, n).rowwise().reverse(); }
+
+bool hurwitz(const Eigen::MatrixXd& M) {
+  return M.rows() == M.cols() && M.allFinite() && Eigen::EigenSolver<Eigen::MatrixXd>(M).eigenvalues().real().maxCoeff() < 0;
+}
+
+}  // namespace
+
+RegularForm regular_form(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  const long n = B.rows(), m = B.cols();
+  if (A.rows() != n || A.cols() != n || !A.allFinite() || !B.allFinite())
+    throw core::InvalidParameter(fmt::format("regular form (2.3)-(2.7): A is {}x{}, B is {}x{}, both finite, A n x n",
+                                             A.rows(), A.cols(), n, m));
+  if (!(m >= 1 && n > m)) throw core::InvalidParameter(fmt::format("regular form (2.4): needs n > m >= 1, n = {}, m = {}", n, m));
+  // QL of B from the QR of the reversed matrix: B = J Q' R' J  =>  B = (J Q' J) (J R' J), J R' J = [0; L].
+  const Eigen::MatrixXd Jn = reversal(n), Jm = reversal(m);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Jn * B * Jm);
+  const Eigen::MatrixXd Q = Jn * Eigen::MatrixXd(qr.householderQ()) * Jn;
+  RegularForm rf{Q.transpose(), Eigen::MatrixXd(), Eigen::MatrixXd()};
+  rf.A_bar = rf.T * A * rf.T.transpose();
+  rf.B_bar = rf.T * B;
+  const Eigen::MatrixXd B2 = rf.B_bar.bottomRows(m);
+  const double smallest = Eigen::JacobiSVD<Eigen::MatrixXd>(B2).singularValues().minCoeff();
+  if (!(smallest > 1e-12 * (1 + B.norm())))
+    throw core::InvalidParameter(fmt::format("regular form (2.4): B2 is singular (B has rank < m = {})", m));
+  rf.B_bar.topRows(n - m).setZero();   // exactly zero by construction, up to rounding
+  return rf;
+}
+
+Eigen::MatrixXd sliding_surface_by_poles(const RegularForm& rf, const Eigen::VectorXcd& poles) {
+  const long n = rf.T.rows(), m = rf.B_bar.cols(), r = n - m;
+  if (poles.size() != r)
+    throw core::InvalidParameter(fmt::format("sliding surface (2.10): {} poles for the n - m = {} sliding states", poles.size(), r));
+  for (long i = 0; i < r; ++i)
+    if (!(poles(i).real() < 0))
+      throw core::InvalidParameter(fmt::format("sliding surface (2.10): pole {} = {}{:+}i is not in the open left half plane",
+                                               i, poles(i).real(), poles(i).imag()));
+  const auto placed = design::place_poles(rf.A_bar.topLeftCorner(r, r), rf.A_bar.topRightCorner(r, m), poles);
+  if (!placed.status.ok)
+    throw core::InvalidParameter(fmt::format("sliding surface (2.10): (A11, A12) is not controllable: {} (Edwards and "
+                                             "Spurgeon, Proposition 3.3)", placed.status.what));
+  Eigen::MatrixXd S_bar(m, n);
+  S_bar << -placed.F, Eigen::MatrixXd::Identity(m, m);   // A11 + A12 F = A11 - A12 M, M = -F
+  return S_bar * rf.T;
+}
+
+Eigen::MatrixXd sliding_surface_by_lqr(const RegularForm& rf, const Eigen::MatrixXd& Q) {
+  const long n = rf.T.rows(), m = rf.B_bar.cols(), r = n - m;
+  if (Q.rows() != n || Q.cols() != n || !Q.allFinite() || (Q - Q.transpose()).norm() > 1e-12 * (1 + Q.norm()) ||
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Q).eigenvalues().minCoeff() <= 0)
+    throw core::InvalidParameter(fmt::format("LQR surface (2.11): Q must be {}x{}, symmetric positive definite", n, n));
+  const Eigen::MatrixXd Qb = rf.T * Q * rf.T.transpose();   // (2.15)
+  const Eigen::MatrixXd Q11 = Qb.topLeftCorner(r, r), Q12 = Qb.topRightCorner(r, m), Q22 = Qb.bottomRightCorner(m, m);
+  const Eigen::MatrixXd Q22i = Q22.inverse();
+  const Eigen::MatrixXd A12 = rf.A_bar.topRightCorner(r, m);
+  const Eigen::MatrixXd Qh = Q11 - Q12 * Q22i * Q12.transpose();                         // (2.12)
+  const Eigen::MatrixXd Ah = rf.A_bar.topLeftCorner(r, r) - A12 * Q22i * Q12.transpose();  // (2.14)
+  const auto care = design::solve_care(Ah, A12, 0.5 * (Qh + Qh.transpose()), Q22);
+  if (!care.status.ok)
+    throw core::InvalidParameter(fmt::format("LQR surface (2.16): {} ((A^, A12) must be controllable)", care.status.what));
+  const Eigen::MatrixXd M = Q22i * (A12.transpose() * care.X + Q12.transpose());          // (2.13), (2.16) in (2.9)
+  Eigen::MatrixXd S_bar(m, n);
+  S_bar << M, Eigen::MatrixXd::Identity(m, m);
+  return S_bar * rf.T;
+}
+
+std::vector<core::Hypothesis> check(const UnitVectorParams& p) {
+  const long n = p.A.rows(), m = p.B.cols();
+  const bool shapes = p.A.cols() == n && p.B.rows() == n && p.S.rows() == m && p.S.cols() == n && p.Upsilon.rows() == m &&
+                      p.Upsilon.cols() == m && p.A.allFinite() && p.B.allFinite() && p.S.allFinite();
+  const bool sb = shapes && Eigen::JacobiSVD<Eigen::MatrixXd>(p.S * p.B).singularValues().minCoeff() > 1e-12;
+  return {{"A n x n, B n x m, S m x n, Upsilon m x m", "(2.1), (2.2)", shapes,
+           fmt::format("A {}x{}, B {}x{}, S {}x{}, Upsilon {}x{}", p.A.rows(), p.A.cols(), p.B.rows(), m, p.S.rows(),
+                       p.S.cols(), p.Upsilon.rows(), p.Upsilon.cols())},
+          {"SB nonsingular", "(2.18), (2.20)", sb, "S B must be invertible"},
+          {"Upsilon Hurwitz", "(2.18)", shapes && hurwitz(p.Upsilon), "every eigenvalue of Upsilon must have Re < 0"},
+          {"xi_M >= 0", "(2.26)", std::isfinite(p.xi_M) && p.xi_M >= 0, fmt::format("xi_M = {}", p.xi_M)},
+          {"gamma > 0", "(2.25)", std::isfinite(p.gamma) && p.gamma > 0, fmt::format("gamma = {}", p.gamma)}};
+}
+
+UnitVectorSmc::UnitVectorSmc(const UnitVectorParams& p) : p_(p) {
+  core::require_all(check(p));
+  const long m = p.B.cols();
+  const Eigen::MatrixXd SB = p.S * p.B;
+  SB_inv_ = SB.inverse();
+  Kl_ = SB_inv_ * (p.S * p.A - p.Upsilon * p.S);                       // (2.18)
+  const auto lyap = design::solve_lyapunov(p.Upsilon, Eigen::MatrixXd::Identity(m, m));   // (2.27)
+  if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
+  P2_ = 0.5 * (lyap.X + lyap.X.transpose());
+  lambda_min_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P2_).eigenvalues().minCoeff();
+  ks_ = SB.norm() * p.xi_M + p.gamma;                                  // (2.25), Frobenius as in (2.34)
+  sigma_ = Eigen::VectorXd::Zero(m);
+  Psigma_ = Eigen::VectorXd::Zero(m);
+  u_ = Eigen::VectorXd::Zero(m);
+  unit_ = Eigen::VectorXd::Zero(m);
+}
+
+const Eigen::VectorXd& UnitVectorSmc::step(const Eigen::VectorXd& x) {
+  sigma_.noalias() = p_.S * x;
+  Psigma_.noalias() = P2_ * sigma_;
+  const double norm = Psigma_.norm();
+  u_.noalias() = -Kl_ * x;
+  if (norm > 0) {   // (2.23)-(2.24)
+    unit_.noalias() = SB_inv_ * Psigma_;
+    u_ -= (ks_ / norm) * unit_;
+  }
+  return u_;
+}
+
+double UnitVectorSmc::lyapunov(const Eigen::VectorXd& sigma) const { return sigma.dot(P2_ * sigma); }
+
+double UnitVectorSmc::reaching_time_bound(const Eigen::VectorXd& x0) const {
+  return std::sqrt(lyapunov(p_.S * x0)) / (p_.gamma * std::sqrt(lambda_min_));   // (2.39)
+}
+
+}  // namespace smcv::controllers

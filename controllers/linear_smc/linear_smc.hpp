@@ -1,0 +1,62 @@
+#pragma once
+// Linear sliding mode control of Section 2.1.1 (Edwards and Spurgeon 1998, Chap. 3-4) for
+// x' = A x + B u + B xi (2.1), ||xi|| <= xi_M (2.26):
+//   regular form z = T x by the QL decomposition of B, T = Q^T, T B = [0; B2] (2.3)-(2.7);
+//   the sliding surface sigma = S x with S = S2 [M  I] T (S2 = I), z2 = -M z1 (2.8)-(2.9), chosen by
+//   pole placement of (A11, A12) (2.10) or by the LQR problem (2.11)-(2.16);
+//   u = u_l + u_nl, u_l = -(SB)^-1 (SA - Upsilon S) x (2.18), u_nl = -(SB)^-1 k_s phi(P2, sigma) (2.23)-(2.24),
+//   with Upsilon P2 + P2 Upsilon^T = -I (2.27) and k_s >= ||SB|| xi_M + gamma (2.25);
+//   reaching time t_r <= sqrt(V(t0)) / (gamma sqrt(lambda_min(P2))), V = sigma^T P2 sigma (2.39).
+// The numerics are SLICOT's (controllers/design/slicot.hpp).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/records.hpp"
+
+namespace smcv::controllers {
+
+struct RegularForm {
+  Eigen::MatrixXd T;            // orthogonal, z = T x (2.3)
+  Eigen::MatrixXd A_bar, B_bar; // T A T^T, T B = [0; B2] (2.7)
+};
+// (2.3)-(2.7); throws core::InvalidParameter unless B is n x m with n > m and full column rank.
+RegularForm regular_form(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
+
+// S = [M  I] T, M from eig(A11 - A12 M) = poles (2.10): (n - m) poles, Hurwitz, conjugate pairs
+// consecutive. Throws core::InvalidParameter naming the rule (a non-Hurwitz set, an uncontrollable
+// (A11, A12) (Edwards and Spurgeon, Proposition 3.3)).
+Eigen::MatrixXd sliding_surface_by_poles(const RegularForm& rf, const Eigen::VectorXcd& poles);
+// S = [M  I] T with M = Q22^-1 (A12^T P + Q12^T) from the LQR problem (2.12)-(2.16), Q symmetric
+// positive definite (2.11).
+Eigen::MatrixXd sliding_surface_by_lqr(const RegularForm& rf, const Eigen::MatrixXd& Q);
+
+struct UnitVectorParams {
+  Eigen::MatrixXd A, B, S;      // the plant (2.1) and the surface (2.2)
+  Eigen::MatrixXd Upsilon;      // m x m, Hurwitz (2.18)
+  double xi_M = 0;              // (2.26), >= 0
+  double gamma = 0;             // (2.25), > 0: k_s = ||SB|| xi_M + gamma
+};
+
+std::vector<core::Hypothesis> check(const UnitVectorParams& p);
+
+class UnitVectorSmc {
+ public:
+  explicit UnitVectorSmc(const UnitVectorParams& p);   // throws core::InvalidParameter
+  // u(x) of (2.17); no allocation, no exceptions.
+  const Eigen::VectorXd& step(const Eigen::VectorXd& x);
+  const Eigen::VectorXd& sigma() const { return sigma_; }
+  const Eigen::MatrixXd& P2() const { return P2_; }
+  double ks() const { return ks_; }
+  // sigma^T P2 sigma (2.28) and the reaching-time bound (2.39) from sigma(t0) = S x0.
+  double lyapunov(const Eigen::VectorXd& sigma) const;
+  double reaching_time_bound(const Eigen::VectorXd& x0) const;
+
+ private:
+  UnitVectorParams p_;
+  Eigen::MatrixXd SB_inv_, Kl_, P2_;
+  Eigen::VectorXd sigma_, Psigma_, u_, unit_;
+  double ks_ = 0, lambda_min_ = 0;
+};
+
+}  // namespace smcv::controllers
