@@ -15,3 +15,5 @@ smcv_library(controllers_adaptive_smc
 smcv_library(control_design SOURCES design/slicot.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS SLICOT::SLICOT)
 # Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control.
 smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp DEPS smcv::control_design)
+# Section 2.1.6: the fast terminal sliding manifold and its convergence time.
+smcv_library(controllers_terminal_smc SOURCES terminal_smc/fast_terminal.cpp DEPS smcv::core fmt::fmt)
