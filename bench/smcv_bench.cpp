@@ -375,7 +375,7 @@ static void BM_UnitVectorSmcStep(benchmark::State& state) {
     for (int j = 0; j < 2; ++j) B(i, j) = core::uniform(rng, -1, 1);
   const auto rf = controllers::regular_form(A, B);
   controllers::UnitVectorSmc c({A, B, controllers::sliding_surface_by_poles(rf, (Eigen::VectorXcd(2) << -1.0, -2.0).finished()),
-                                -Eigen::MatrixXd::Identity(2, 2), 0.5, 0.2});
+                                -Eigen::MatrixXd::Identity(2, 2), 0.5, 0.2, 0});
   Eigen::VectorXd x = Eigen::VectorXd::Constant(4, 0.3);
   for (auto _ : state) {
     x(0) = -x(0);

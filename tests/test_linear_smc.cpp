@@ -114,7 +114,7 @@ ReachResult reaching_campaign(double xi_scale, unsigned long long stream) {
     const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
     const auto rf = controllers::regular_form(A, B);
     controllers::UnitVectorParams p{A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m)),
-                                    -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), 0.5, 0.2};
+                                    -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), 0.5, 0.2, 0};
     controllers::UnitVectorSmc c(p);
     VectorXd x = 2 * random(rng, n, 1);
     const double bound = c.reaching_time_bound(x), dt = 2e-4;
@@ -166,11 +166,78 @@ TEST(LinearSmc, StepDoesNotAllocate) {
   const MatrixXd A = random(rng, 4, 4), B = random(rng, 4, 2);
   const auto rf = controllers::regular_form(A, B);
   controllers::UnitVectorSmc c({A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, 2)),
-                                -MatrixXd::Identity(2, 2), 0.5, 0.2});
+                                -MatrixXd::Identity(2, 2), 0.5, 0.2, 0});
   const VectorXd x = random(rng, 4, 1);
   const smcv_test::AllocationCounter news;
   double sum = 0;
   for (int i = 0; i < 100; ++i) sum += c.step(x)(0);
   EXPECT_EQ(news.count(), 0);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+namespace {
+
+struct LayerResult {
+  int runs = 0, exceeded = 0;
+  double worst_ratio = 0;                // sup ||sigma|| over the last second / the ultimate bound
+  long switches_layer = 0, switches_relay = 0;   // sign changes of u(0), with and without the layer
+};
+
+// The boundary layer (2.119)-(2.120) with delta = 0.05 on 20 seeded plants, the uncertainty
+// sinusoidal of size xi_scale xi_M; the same runs without the layer count the chattering.
+LayerResult layer_campaign(double xi_scale) {
+  core::Rng rng = core::make_rng(kSeed, 4);
+  LayerResult out;
+  for (int run = 0; run < 20; ++run) {
+    const int n = 4, m = 2;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
+    const auto rf = controllers::regular_form(A, B);
+    const MatrixXd S = controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m));
+    const MatrixXd U = -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2);
+    const VectorXd x0 = 2 * random(rng, n, 1);
+    double sup_tail = 0, bound = 0;
+    for (double delta : {0.05, 0.0}) {
+      controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta});
+      const double t_end = c.reaching_time_bound(x0) + 3, dt = 2e-4;
+      VectorXd x = x0;
+      double prev = 0, t = 0;
+      long switches = 0;
+      while (t < t_end) {
+        const VectorXd& u = c.step(x);
+        if (u(0) * prev < 0) ++switches;
+        prev = u(0);
+        VectorXd xi(m);
+        xi << std::sin(7 * t + run), std::cos(7 * t + run);
+        x += dt * (A * x + B * (u + xi_scale * 0.5 * xi));
+        t += dt;
+        if (delta > 0 && t > t_end - 1) sup_tail = std::max(sup_tail, (S * x).norm());
+      }
+      if (delta > 0) {
+        bound = c.ultimate_sigma_bound();
+        out.switches_layer += switches;
+      } else {
+        out.switches_relay += switches;
+      }
+    }
+    ++out.runs;
+    // Tolerance from dt: one Euler step of the smooth law moves sigma by at most dt ||sigma'||, far
+    // below the bound here; 1e-6 absolute covers the rounding of the norm.
+    out.exceeded += sup_tail > bound + 1e-6;
+    out.worst_ratio = std::max(out.worst_ratio, sup_tail / bound);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(LinearSmc, BoundaryLayerUltimateBoundHoldsAndTheLayerRemovesTheChattering) {
+  const auto good = layer_campaign(1.0);
+  std::printf("boundary layer delta = 0.05: %d runs, %d above the ultimate bound, worst ||sigma|| / bound %.3f; "
+              "sign changes of u1 %ld with the layer, %ld without\n", good.runs, good.exceeded, good.worst_ratio,
+              good.switches_layer, good.switches_relay);
+  EXPECT_EQ(good.exceeded, 0);
+  EXPECT_LT(good.switches_layer * 10, good.switches_relay);
+  const auto broken = layer_campaign(8.0);   // the bound assumes xi_M; the plant sees 8 xi_M
+  std::printf("against 8 xi_M: %d of %d above the bound\n", broken.exceeded, broken.runs);
+  EXPECT_GT(broken.exceeded, 0);
 }

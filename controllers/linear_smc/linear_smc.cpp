@@ -1,5 +1,6 @@
 #include "controllers/linear_smc/linear_smc.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -90,7 +91,8 @@ std::vector<core::Hypothesis> check(const UnitVectorParams& p) {
           {"SB nonsingular", "(2.18), (2.20)", sb, "S B must be invertible"},
           {"Upsilon Hurwitz", "(2.18)", shapes && hurwitz(p.Upsilon), "every eigenvalue of Upsilon must have Re < 0"},
           {"xi_M >= 0", "(2.26)", std::isfinite(p.xi_M) && p.xi_M >= 0, fmt::format("xi_M = {}", p.xi_M)},
-          {"gamma > 0", "(2.25)", std::isfinite(p.gamma) && p.gamma > 0, fmt::format("gamma = {}", p.gamma)}};
+          {"gamma > 0", "(2.25)", std::isfinite(p.gamma) && p.gamma > 0, fmt::format("gamma = {}", p.gamma)},
+          {"delta >= 0", "(2.119)", std::isfinite(p.delta) && p.delta >= 0, fmt::format("delta = {}", p.delta)}};
 }
 
 UnitVectorSmc::UnitVectorSmc(const UnitVectorParams& p) : p_(p) {
@@ -115,14 +117,18 @@ const Eigen::VectorXd& UnitVectorSmc::step(const Eigen::VectorXd& x) {
   Psigma_.noalias() = P2_ * sigma_;
   const double norm = Psigma_.norm();
   u_.noalias() = -Kl_ * x;
-  if (norm > 0) {   // (2.23)-(2.24)
+  if (norm > 0) {   // (2.23)-(2.24); inside a boundary layer (2.119) the unit vector is scaled down
     unit_.noalias() = SB_inv_ * Psigma_;
-    u_ -= (ks_ / norm) * unit_;
+    u_ -= (ks_ / std::max(norm, p_.delta)) * unit_;
   }
   return u_;
 }
 
 double UnitVectorSmc::lyapunov(const Eigen::VectorXd& sigma) const { return sigma.dot(P2_ * sigma); }
+
+double UnitVectorSmc::ultimate_sigma_bound() const {
+  return p_.delta * (p_.S * p_.B).norm() * p_.xi_M / ks_ / lambda_min_;
+}
 
 double UnitVectorSmc::reaching_time_bound(const Eigen::VectorXd& x0) const {
   return std::sqrt(lyapunov(p_.S * x0)) / (p_.gamma * std::sqrt(lambda_min_));   // (2.39)

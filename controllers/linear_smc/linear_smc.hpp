@@ -7,6 +7,13 @@
 //   u = u_l + u_nl, u_l = -(SB)^-1 (SA - Upsilon S) x (2.18), u_nl = -(SB)^-1 k_s phi(P2, sigma) (2.23)-(2.24),
 //   with Upsilon P2 + P2 Upsilon^T = -I (2.27) and k_s >= ||SB|| xi_M + gamma (2.25);
 //   reaching time t_r <= sqrt(V(t0)) / (gamma sqrt(lambda_min(P2))), V = sigma^T P2 sigma (2.39).
+// With a boundary layer delta > 0 (Section 2.1.4), phi = P2 sigma / delta while ||P2 sigma|| < delta
+// (2.119) and the unit vector outside (2.120). (2.118) writes the layer as sigma^T P2 sigma < delta^2 / 2
+// while (2.119)-(2.120) switch on ||P2 sigma|| = delta; the switch of (2.119)-(2.120) is used. Its
+// ultimate bound (derived here as in Edwards and Spurgeon 1998, Chap. 3.7): inside the layer
+//   V' <= -sigma^T sigma - 2 ||P2 sigma|| (k_s ||P2 sigma|| / delta - ||SB|| xi_M),
+// negative once ||P2 sigma|| > delta' = delta ||SB|| xi_M / k_s, so V ends below delta'^2 / lambda_min(P2)
+// and ||sigma|| <= delta' / lambda_min(P2).
 // The numerics are SLICOT's (controllers/design/slicot.hpp).
 #include <vector>
 
@@ -36,6 +43,7 @@ struct UnitVectorParams {
   Eigen::MatrixXd Upsilon;      // m x m, Hurwitz (2.18)
   double xi_M = 0;              // (2.26), >= 0
   double gamma = 0;             // (2.25), > 0: k_s = ||SB|| xi_M + gamma
+  double delta = 0;             // boundary layer (2.119), >= 0; 0: the discontinuous law
 };
 
 std::vector<core::Hypothesis> check(const UnitVectorParams& p);
@@ -51,6 +59,8 @@ class UnitVectorSmc {
   // sigma^T P2 sigma (2.28) and the reaching-time bound (2.39) from sigma(t0) = S x0.
   double lyapunov(const Eigen::VectorXd& sigma) const;
   double reaching_time_bound(const Eigen::VectorXd& x0) const;
+  // The boundary layer's ultimate bound on ||sigma|| (0 without a layer).
+  double ultimate_sigma_bound() const;
 
  private:
   UnitVectorParams p_;
