@@ -384,6 +384,24 @@ static void BM_UnitVectorSmcStep(benchmark::State& state) {
 }
 BENCHMARK(BM_UnitVectorSmcStep);
 
+// Section 2.1.3: integral SMC (2.108)-(2.114), n = 4, m = 2, the nominal input given.
+static void BM_IntegralSmcStep(benchmark::State& state) {
+  core::Rng rng = core::make_rng(8, 0);
+  Eigen::MatrixXd A(4, 4), B(4, 2);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) A(i, j) = core::uniform(rng, -1, 1);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 2; ++j) B(i, j) = core::uniform(rng, -1, 1);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(4, 0.3);
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Constant(2, 0.1);
+  controllers::IntegralSmc c({A, B, B.transpose(), -Eigen::MatrixXd::Identity(2, 2), 0.5, 0.2}, x);
+  for (auto _ : state) {
+    x(0) = -x(0);
+    benchmark::DoNotOptimize(c.step(x, u0, 1e-4).data());
+  }
+}
+BENCHMARK(BM_IntegralSmcStep);
+
 // Section 4.1.3 end to end: 5000 s of training and the 1500 s closed loop with PC np = 60 (BLEIC).
 static void BM_ThreeTankExperiment(benchmark::State& state) {
   auto s = analysis::load_model_free_scenario(SMCV_SOURCE_DIR "/scenarios/three_tank.yaml");

@@ -167,10 +167,11 @@ TEST(LinearSmc, StepDoesNotAllocate) {
   const auto rf = controllers::regular_form(A, B);
   controllers::UnitVectorSmc c({A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, 2)),
                                 -MatrixXd::Identity(2, 2), 0.5, 0.2, 0});
-  const VectorXd x = random(rng, 4, 1);
+  const VectorXd x = random(rng, 4, 1), u0 = random(rng, 2, 1);
+  controllers::IntegralSmc ismc({A, B, B.transpose(), -MatrixXd::Identity(2, 2), 0.5, 0.2}, x);
   const smcv_test::AllocationCounter news;
   double sum = 0;
-  for (int i = 0; i < 100; ++i) sum += c.step(x)(0);
+  for (int i = 0; i < 100; ++i) sum += c.step(x)(0) + ismc.step(x, u0, 1e-3)(0);
   EXPECT_EQ(news.count(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
@@ -239,5 +240,57 @@ TEST(LinearSmc, BoundaryLayerUltimateBoundHoldsAndTheLayerRemovesTheChattering) 
   EXPECT_LT(good.switches_layer * 10, good.switches_relay);
   const auto broken = layer_campaign(8.0);   // the bound assumes xi_M; the plant sees 8 xi_M
   std::printf("against 8 xi_M: %d of %d above the bound\n", broken.exceeded, broken.runs);
+  EXPECT_GT(broken.exceeded, 0);
+}
+
+namespace {
+
+// Integral SMC on 20 seeded plants with an LQR nominal law: sup ||sigma|| over the run, against the
+// a priori band 2 dt (k_s + ||GB|| ||xi||_max) that one Euler step of the unit vector can open.
+struct IsmcResult {
+  int runs = 0, exceeded = 0;
+  double worst_ratio = 0;
+};
+
+IsmcResult ismc_campaign(double xi_scale) {
+  core::Rng rng = core::make_rng(kSeed, 5);
+  IsmcResult out;
+  for (int run = 0; run < 20; ++run) {
+    const int n = 4, m = 2;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
+    const auto lqr = design::solve_care(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
+    EXPECT_TRUE(lqr.status.ok) << lqr.status.what;
+    const MatrixXd G = B.transpose();   // G B = B^T B nonsingular
+    const VectorXd x0 = 2 * random(rng, n, 1);
+    controllers::IntegralSmc c({A, B, G, -MatrixXd::Identity(m, m), 0.5, 0.2}, x0);
+    const double dt = 2e-4;
+    const double band = 2 * dt * (c.ks() + (G * B).norm() * xi_scale * 0.5);
+    VectorXd x = x0;
+    double sup = 0;
+    for (double t = 0; t < 5; t += dt) {
+      const VectorXd u0 = -lqr.K * x;
+      const VectorXd& u = c.step(x, u0, dt);
+      sup = std::max(sup, c.sigma().norm());
+      VectorXd xi(m);
+      xi << std::sin(2 * t + run), std::cos(3 * t);
+      xi *= xi_scale * 0.5 / std::sqrt(2.0);
+      x += dt * (A * x + B * (u + xi));
+    }
+    ++out.runs;
+    out.exceeded += sup > band;
+    out.worst_ratio = std::max(out.worst_ratio, sup / band);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(LinearSmc, IntegralSmcStaysOnItsSurfaceFromTheStartAndAnUndersizedGainLeavesIt) {
+  const auto good = ismc_campaign(1.0);
+  std::printf("integral SMC: %d runs, %d leave the a priori band, worst sup ||sigma|| / band %.3f\n", good.runs,
+              good.exceeded, good.worst_ratio);
+  EXPECT_EQ(good.exceeded, 0);
+  const auto broken = ismc_campaign(6.0);   // k_s sized for xi_M, the plant sees 6 xi_M
+  std::printf("against 6 xi_M: %d of %d leave it\n", broken.exceeded, broken.runs);
   EXPECT_GT(broken.exceeded, 0);
 }

@@ -134,4 +134,49 @@ double UnitVectorSmc::reaching_time_bound(const Eigen::VectorXd& x0) const {
   return std::sqrt(lyapunov(p_.S * x0)) / (p_.gamma * std::sqrt(lambda_min_));   // (2.39)
 }
 
+std::vector<core::Hypothesis> check(const IntegralSmcParams& p) {
+  const long n = p.A.rows(), m = p.B.cols();
+  const bool shapes = p.A.cols() == n && p.B.rows() == n && p.G.rows() == m && p.G.cols() == n && p.Upsilon.rows() == m &&
+                      p.Upsilon.cols() == m && p.A.allFinite() && p.B.allFinite() && p.G.allFinite();
+  const bool gb = shapes && Eigen::JacobiSVD<Eigen::MatrixXd>(p.G * p.B).singularValues().minCoeff() > 1e-12;
+  return {{"A n x n, B n x m, G m x n, Upsilon m x m", "(2.105), (2.108)", shapes,
+           fmt::format("A {}x{}, B {}x{}, G {}x{}, Upsilon {}x{}", p.A.rows(), p.A.cols(), p.B.rows(), m, p.G.rows(),
+                       p.G.cols(), p.Upsilon.rows(), p.Upsilon.cols())},
+          {"G B nonsingular", "(2.110)", gb, "G g(x) = G B must be invertible"},
+          {"Upsilon Hurwitz", "(2.112)", shapes && hurwitz(p.Upsilon), "every eigenvalue of Upsilon must have Re < 0"},
+          {"xi_M >= 0", "(2.113)", std::isfinite(p.xi_M) && p.xi_M >= 0, fmt::format("xi_M = {}", p.xi_M)},
+          {"gamma > 0", "(2.113)", std::isfinite(p.gamma) && p.gamma > 0, fmt::format("gamma = {}", p.gamma)}};
+}
+
+IntegralSmc::IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0) : p_(p), x0_(x0) {
+  core::require_all(check(p));
+  if (x0.size() != p.A.rows() || !x0.allFinite())
+    throw core::InvalidParameter(fmt::format("(2.108): x(t0) has {} entries, n = {}", x0.size(), p.A.rows()));
+  const long n = p.A.rows(), m = p.B.cols();
+  const Eigen::MatrixXd GB = p.G * p.B;
+  GB_inv_ = GB.inverse();
+  const auto lyap = design::solve_lyapunov(p.Upsilon, Eigen::MatrixXd::Identity(m, m));   // (2.112)
+  if (!lyap.status.ok) throw core::InvalidParameter("(2.112): " + lyap.status.what);
+  P2_ = 0.5 * (lyap.X + lyap.X.transpose());
+  ks_ = GB.norm() * p.xi_M + p.gamma;   // (2.113)
+  z_ = Eigen::VectorXd::Zero(n);
+  f_ = Eigen::VectorXd::Zero(n);
+  sigma_ = Psigma_ = u_smc_ = u_ = w_ = Eigen::VectorXd::Zero(m);
+}
+
+const Eigen::VectorXd& IntegralSmc::step(const Eigen::VectorXd& x, const Eigen::VectorXd& u0, double dt) {
+  f_ = x - x0_ + z_;
+  sigma_.noalias() = p_.G * f_;                              // (2.108)
+  Psigma_.noalias() = P2_ * sigma_;
+  const double norm = Psigma_.norm();
+  w_.noalias() = p_.Upsilon * sigma_;
+  if (norm > 0) w_ -= (ks_ / norm) * Psigma_;                // (2.111)
+  u_smc_.noalias() = GB_inv_ * w_;                           // (2.110)
+  u_ = u0 + u_smc_;                                          // (2.114)
+  f_.noalias() = p_.A * x;
+  f_.noalias() += p_.B * u0;
+  z_ -= dt * f_;                                             // (2.109)
+  return u_;
+}
+
 }  // namespace smcv::controllers

@@ -69,4 +69,34 @@ class UnitVectorSmc {
   double ks_ = 0, lambda_min_ = 0;
 };
 
+// Integral SMC of Section 2.1.3 for a linear plant f(x) = A x, g(x) = B (2.105) with a nominal input
+// u0 (given each step, e.g. an LQR law): sigma = G (x - x(t0)) + G z, z' = -(A x + B u0) (2.108)-(2.109),
+// u = u0 + (G B)^-1 (Upsilon sigma - k_s phi(P2, sigma)) (2.110)-(2.114), k_s = ||GB|| xi_M + gamma
+// (2.113), P2 from (2.112). sigma(t0) = 0: no reaching phase; z is integrated with the caller's step
+// (explicit Euler, as the plant in the tests), so that sigma_{k+1} - sigma_k = dt G B (u_SMC + xi) exactly.
+struct IntegralSmcParams {
+  Eigen::MatrixXd A, B, G;      // G B nonsingular (2.110)
+  Eigen::MatrixXd Upsilon;      // m x m, Hurwitz (2.112)
+  double xi_M = 0;              // (2.113), >= 0
+  double gamma = 0;             // (2.113), > 0
+};
+
+std::vector<core::Hypothesis> check(const IntegralSmcParams& p);
+
+class IntegralSmc {
+ public:
+  IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0);   // throws core::InvalidParameter
+  // u = u0 + u_SMC for the state x and the nominal input u0, then z advanced by dt; no allocation.
+  const Eigen::VectorXd& step(const Eigen::VectorXd& x, const Eigen::VectorXd& u0, double dt);
+  const Eigen::VectorXd& sigma() const { return sigma_; }
+  const Eigen::VectorXd& u_smc() const { return u_smc_; }
+  double ks() const { return ks_; }
+
+ private:
+  IntegralSmcParams p_;
+  Eigen::MatrixXd GB_inv_, P2_;
+  Eigen::VectorXd x0_, z_, sigma_, Psigma_, u_smc_, u_, w_, f_;
+  double ks_ = 0;
+};
+
 }  // namespace smcv::controllers
