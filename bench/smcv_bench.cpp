@@ -16,6 +16,7 @@
 #include "controllers/adaptive_smc/plestan_asmc.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
 #include "controllers/model_free/min_ls.hpp"
+#include "controllers/relay_smc/mimo_relay.hpp"
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
@@ -401,6 +402,19 @@ static void BM_IntegralSmcStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IntegralSmcStep);
+
+// Section 2.1.2: the MIMO relay (2.89)-(2.97), m = 3, gains solved every step.
+static void BM_MimoRelayStep(benchmark::State& state) {
+  const Eigen::MatrixXd D = 0.2 * Eigen::MatrixXd::Ones(3, 3);
+  controllers::MimoRelaySmc c({Eigen::MatrixXd::Identity(3, 3) * 2, D, Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(3)});
+  Eigen::VectorXd s = Eigen::VectorXd::Constant(3, 0.3);
+  const Eigen::VectorXd a = Eigen::VectorXd::Constant(3, 0.5), rho = Eigen::VectorXd::Zero(3);
+  for (auto _ : state) {
+    s(0) = -s(0);
+    benchmark::DoNotOptimize(c.step(s, a, rho).data());
+  }
+}
+BENCHMARK(BM_MimoRelayStep);
 
 // Section 4.1.3 end to end: 5000 s of training and the 1500 s closed loop with PC np = 60 (BLEIC).
 static void BM_ThreeTankExperiment(benchmark::State& state) {

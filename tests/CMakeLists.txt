@@ -38,6 +38,7 @@ smcv_test(test_adaptive_smc property LINKS smcv::controllers_adaptive_smc smcv::
 smcv_test(test_slicot unit LINKS smcv::control_design)
 smcv_test(test_linear_smc property LINKS smcv::controllers_linear_smc)
 smcv_test(test_fast_terminal property LINKS smcv::controllers_terminal_smc)
+smcv_test(test_mimo_relay property LINKS smcv::controllers_relay_smc)
 smcv_test(test_cli_bad_input unit)
 add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)
