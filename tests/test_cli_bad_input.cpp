@@ -486,3 +486,20 @@ TEST(CliBadInput, CmSmcParametersOutsideTheirDomains) {
   rejected("box_x2_K: [290, 350]", "box_x2_K: [0, 350]", "cm_box", {"theorem6", "0 < x2_lo", "(4.93)"});
   rejected("substeps: 100", "substeps: 100000", "cm_work", {"timing", "exceed the limit", "--max-steps"});
 }
+
+// Chapter 2's study: its campaigns run in memory; options that would write or split one are refused.
+TEST(CliBadInput, SlidingMethodsRefusesCampaignFilesAndBadRuns) {
+  const std::string s = base_scenario("sliding_methods.yaml");
+  Result r = run_cli("verify", s, "sm_out", "--runs 2 --out /tmp/x");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out, --shard, --resume and --force do not apply"), std::string::npos) << r.output;
+  r = run_cli("verify", s, "sm_runs", "--runs 0");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--runs"), std::string::npos) << r.output;
+  r = run_cli("verify", replace(s, "runs: 20", "runs: 0"), "sm_scen", "--runs 2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("campaign.runs = 0: must be an integer in [1, 10000]"), std::string::npos) << r.output;
+  r = run_cli("verify", s, "sm_ok", "--runs 2 --json -");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"equation\": \"(2.39)\""), std::string::npos) << r.output;
+}

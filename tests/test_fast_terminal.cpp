@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/studies/sliding_methods/method_checks.hpp"
 #include "controllers/terminal_smc/fast_terminal.hpp"
 #include "core/errors.hpp"
 #include "core/math.hpp"
@@ -17,63 +18,16 @@ namespace {
 
 constexpr unsigned long long kSeed = 2116;
 
-struct Campaign {
-  int runs = 0, late = 0;
-  double worst = 0;   // measured time to |e| <= band over the bound
-};
-
-// u = -(known part of sigma') - k sgn(sigma): sigma' = d - k sgn(sigma), eta = k - Psi_M.
-// flip: the manifold e' + alpha e - beta |e|^gamma sgn(e) (the broken variant).
-Campaign campaign(double k_over_psi, bool flip, unsigned long long stream) {
-  core::Rng rng = core::make_rng(kSeed, stream);
-  Campaign c;
-  const double dt = 1e-5;
-  for (int run = 0; run < 20; ++run) {
-    controllers::FtsmParams p{core::uniform(rng, 0.5, 3), core::uniform(rng, 0.5, 3), core::uniform(rng, 0.5, 0.9), 0, 1e-9};
-    const double psi_M = core::uniform(rng, 0.5, 2);
-    p.k = k_over_psi * psi_M + 1.0;
-    const double eta = p.k - psi_M;
-    controllers::FtsmParams law = p;
-    if (flip) law.beta = -p.beta;
-    double e = core::uniform(rng, -2, 2), v = core::uniform(rng, -1, 1);
-    const double sigma0 = controllers::ftsm_sigma(p, e, v);
-    // Bound: reaching, then (2.142) from the largest |e| the reaching phase can leave. While reaching,
-    // |sigma| <= |sigma0| (sigma' opposes sigma) and e' = sigma - alpha e - beta |e|^gamma sgn(e), so
-    // |e| <= max(|e0|, |sigma0| / alpha): a priori, not read from the run.
-    const double tr = controllers::relay_reaching_time(sigma0, eta);
-    const double e_max = std::max(std::abs(e), std::abs(sigma0) / p.alpha);
-    const double bound = tr + controllers::ftsm_convergence_time(p, e_max);
-    // Reached: |e| within the band the sampled relay leaves, (k + Psi_M) dt^(1/(1-gamma))-sized; a
-    // priori from dt and the gains (here 1e-3, three orders above it).
-    const double band = 1e-3;
-    double t = 0, reached = -1;
-    while (t < 3 * bound + 1) {
-      const double d = run % 2 ? psi_M * std::sin(5 * t + run) : psi_M * core::sgn(controllers::ftsm_sigma(law, e, v));
-      const double u = -controllers::ftsm_sigma_rate_known(law, e, v) - law.k * core::sgn(controllers::ftsm_sigma(law, e, v));
-      v += dt * (u + d);
-      e += dt * v;
-      t += dt;
-      if (reached < 0 && std::abs(e) <= band) reached = t;
-      if (reached >= 0) break;
-    }
-    ++c.runs;
-    const double measured = reached < 0 ? 1e9 : reached;
-    c.late += measured > bound + 10 * dt;
-    c.worst = std::max(c.worst, measured / bound);
-  }
-  return c;
-}
-
 }  // namespace
 
 TEST(FastTerminal, ConvergesWithinReachingPlus2142AndBrokenVariantsAreCaught) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = campaign(1.0, false, 1);
-  std::printf("FTSM: %d runs, %d late, worst time / bound %.3f\n", good.runs, good.late, good.worst);
-  EXPECT_EQ(good.late, 0);
-  const auto flipped = campaign(1.0, true, 1);
-  std::printf("terminal term's sign flipped: %d of %d late\n", flipped.late, flipped.runs);
-  EXPECT_GT(flipped.late, 0);
+  const auto good = analysis::check_fast_terminal(kSeed, 20, false);
+  std::printf("FTSM: %d runs, %d late, worst time / bound %.3f\n", good.runs, good.violations, good.worst_ratio);
+  EXPECT_EQ(good.violations, 0);
+  const auto flipped = analysis::check_fast_terminal(kSeed, 20, true);
+  std::printf("terminal term's sign flipped: %d of %d late\n", flipped.violations, flipped.runs);
+  EXPECT_GT(flipped.violations, 0);
 }
 
 TEST(FastTerminal, ConvergenceTimeIsTheSolutionOfTheSlidingDynamics) {

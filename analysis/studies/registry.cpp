@@ -10,6 +10,7 @@
 #include "analysis/studies/cstr_filters/study.hpp"
 #include "analysis/studies/hrc_safety/study.hpp"
 #include "analysis/studies/model_free/study.hpp"
+#include "analysis/studies/sliding_methods/study.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -21,6 +22,7 @@ const std::vector<Study>& studies() {
       cstr_filters_study(),      // Chapter 3
       model_free_study(),        // Chapter 4, Section 4.1
       cm_smc_study(),            // Chapter 4, Section 4.2
+      sliding_methods_study(),   // Chapter 2
   };
   return all;
 }

@@ -17,6 +17,7 @@
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
 #include "analysis/studies/model_free/model_free_scenario.hpp"
 #include "analysis/studies/registry.hpp"
+#include "analysis/studies/sliding_methods/sliding_methods_scenario.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -40,6 +41,8 @@ void read_as_the_cli_does(const std::string& path) {
   } else if (study.kind == "cm_smc") {
     const auto s = analysis::load_cm_smc_scenario(path);
     analysis::require_steps("fuzz", analysis::cm_smc_steps(s), analysis::kDefaultMaxSteps);
+  } else if (study.kind == "sliding_methods") {
+    analysis::load_sliding_methods_scenario(path);
   } else if (study.kind == "model_free") {
     const auto s = analysis::load_model_free_scenario(path);
     analysis::require_steps("fuzz", analysis::model_free_steps(s), analysis::kDefaultMaxSteps);

@@ -1,0 +1,220 @@
+#include "analysis/studies/sliding_methods/method_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include "controllers/design/slicot.hpp"
+#include "controllers/linear_smc/linear_smc.hpp"
+#include "controllers/relay_smc/mimo_relay.hpp"
+#include "controllers/terminal_smc/fast_terminal.hpp"
+#include "core/math.hpp"
+#include "core/random.hpp"
+
+namespace smcv::analysis {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+
+namespace {
+
+MatrixXd random(core::Rng& rng, int r, int c, double lo = -1, double hi = 1) {
+  MatrixXd M(r, c);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < c; ++j) M(i, j) = core::uniform(rng, lo, hi);
+  return M;
+}
+
+VectorXcd real_poles(core::Rng& rng, int k) {
+  VectorXcd p(k);
+  for (int i = 0; i < k; ++i) p(i) = -core::uniform(rng, 0.5, 3);
+  return p;
+}
+
+void count(MethodCheck& c, double measured, double bound, double tolerance) {
+  ++c.runs;
+  c.violations += measured > bound + tolerance;
+  c.worst_ratio = std::max(c.worst_ratio, measured / bound);
+}
+
+}  // namespace
+
+MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
+  core::Rng rng = core::make_rng(seed, 1);
+  MethodCheck out{"unit vector (2.17)-(2.27)", "reaching time", "(2.39)", 0, 0, 0, ""};
+  for (int run = 0; run < runs; ++run) {
+    const int n = 4, m = 2;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
+    const auto rf = controllers::regular_form(A, B);
+    controllers::UnitVectorParams p{A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m)),
+                                    -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), 0.5, 0.2, 0};
+    controllers::UnitVectorSmc c(p);
+    VectorXd x = 2 * random(rng, n, 1);
+    const double bound = c.reaching_time_bound(x), dt = 2e-4;
+    const MatrixXd SB = p.S * p.B;
+    // Reached: sqrt(V) within ten times the band one Euler step of the discontinuous law can open (a
+    // priori, from dt and the gains); the time to that band is below the time to sigma = 0.
+    const double band = 20 * dt * (SB.norm() * scale * p.xi_M + c.ks()) * std::sqrt(c.P2().norm());
+    double t = 0, reached = -1;
+    while (t < 3 * bound + 1 && reached < 0) {
+      const VectorXd& u = c.step(x);
+      VectorXd xi(m);
+      if (run % 2 == 0) {   // adversarial: along (SB)^T P2 sigma, pushing V up
+        const VectorXd dir = SB.transpose() * c.P2() * c.sigma();
+        xi = dir.norm() > 0 ? VectorXd(scale * p.xi_M * dir / dir.norm()) : VectorXd::Zero(m);
+      } else {
+        xi << std::sin(3 * t + run), std::cos(3 * t + run);
+        xi *= scale * p.xi_M;
+      }
+      x += dt * (A * x + B * (u + xi));
+      t += dt;
+      if (std::sqrt(c.lyapunov(p.S * x)) <= band) reached = t;
+    }
+    count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
+  }
+  return out;
+}
+
+MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale) {
+  core::Rng rng = core::make_rng(seed, 4);
+  MethodCheck out{"boundary layer (2.119)-(2.120)", "ultimate bound on ||sigma||", "(2.119)", 0, 0, 0, ""};
+  long with_layer = 0, without = 0;
+  for (int run = 0; run < runs; ++run) {
+    const int n = 4, m = 2;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
+    const auto rf = controllers::regular_form(A, B);
+    const MatrixXd S = controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m));
+    const MatrixXd U = -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2);
+    const VectorXd x0 = 2 * random(rng, n, 1);
+    double sup_tail = 0, bound = 0;
+    for (double delta : {0.05, 0.0}) {
+      controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta});
+      const double t_end = c.reaching_time_bound(x0) + 3, dt = 2e-4;
+      VectorXd x = x0;
+      double prev = 0;
+      long switches = 0;
+      for (double t = 0; t < t_end; t += dt) {
+        const VectorXd& u = c.step(x);
+        switches += u(0) * prev < 0;
+        prev = u(0);
+        VectorXd xi(m);
+        xi << std::sin(7 * t + run), std::cos(7 * t + run);
+        x += dt * (A * x + B * (u + scale * 0.5 * xi));
+        if (delta > 0 && t > t_end - 1) sup_tail = std::max(sup_tail, (S * x).norm());
+      }
+      (delta > 0 ? with_layer : without) += switches;
+      if (delta > 0) bound = c.ultimate_sigma_bound();
+    }
+    count(out, sup_tail, bound, 1e-6);
+  }
+  out.note = fmt::format("sign changes of u1: {} with the layer, {} without", with_layer, without);
+  return out;
+}
+
+MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) {
+  core::Rng rng = core::make_rng(seed, 5);
+  MethodCheck out{"integral SMC (2.108)-(2.114)", "sigma at zero from t0", "(2.115)", 0, 0, 0, ""};
+  for (int run = 0; run < runs; ++run) {
+    const int n = 4, m = 2;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
+    const auto lqr = design::solve_care(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
+    if (!lqr.status.ok) continue;   // the nominal law needs a stabilizable pair
+    const MatrixXd G = B.transpose();
+    const VectorXd x0 = 2 * random(rng, n, 1);
+    controllers::IntegralSmc c({A, B, G, -MatrixXd::Identity(m, m), 0.5, 0.2}, x0);
+    const double dt = 2e-4, band = 2 * dt * (c.ks() + (G * B).norm() * scale * 0.5);
+    VectorXd x = x0;
+    double sup = 0;
+    for (double t = 0; t < 5; t += dt) {
+      const VectorXd u0 = -lqr.K * x;
+      const VectorXd& u = c.step(x, u0, dt);
+      sup = std::max(sup, c.sigma().norm());
+      VectorXd xi(m);
+      xi << std::sin(2 * t + run), std::cos(3 * t);
+      xi *= scale * 0.5 / std::sqrt(2.0);
+      x += dt * (A * x + B * (u + xi));
+    }
+    count(out, sup, band, 0);
+  }
+  return out;
+}
+
+MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling) {
+  core::Rng rng = core::make_rng(seed, 1);
+  MethodCheck out{"MIMO relay (2.89)-(2.97)", "reaching time per channel", "(2.84)", 0, 0, 0, ""};
+  bool nonnegative = true;
+  for (int run = 0; run < runs; ++run) {
+    const int m = 2 + run % 2;
+    MatrixXd D = random(rng, m, m, 0, 1);
+    D *= 0.6 / Eigen::EigenSolver<MatrixXd>(D).eigenvalues().cwiseAbs().maxCoeff();   // spectral radius 0.6
+    MatrixXd Delta = D.array() * random(rng, m, m, -0.99, 0.99).array();
+    for (int i = 0; i < m; ++i) Delta(i, i) = -0.99 * D(i, i);   // the diagonal weakening the gain
+    const MatrixXd Bn = random(rng, m, m) + 2 * MatrixXd::Identity(m, m);
+    const MatrixXd B = (MatrixXd::Identity(m, m) + Delta) * Bn;
+    const MatrixXd A0 = random(rng, m, m, -3, 3);
+    const VectorXd a_M = random(rng, m, 1, 0.2, 1), mu = random(rng, m, 1, 0.5, 2);
+    controllers::MimoRelayParams p{Bn, D, a_M, mu};
+    if (ignore_coupling) p.D = D.diagonal().asDiagonal();
+    controllers::MimoRelaySmc ctrl(p);
+    VectorXd s = random(rng, m, 1, -2, 2);
+    const VectorXd s0 = s, rho = VectorXd::Zero(m);
+    const double dt = 1e-5;
+    VectorXd reached = VectorXd::Constant(m, -1), bound(m);
+    for (int i = 0; i < m; ++i) bound(i) = controllers::relay_reaching_time_bound(s0(i), mu(i));
+    const double t_end = 1.5 * bound.maxCoeff() + 0.1;
+    for (double t = 0; t < t_end; t += dt) {
+      const VectorXd a_nom = A0 * s;
+      const VectorXd& u = ctrl.step(s, a_nom, rho);
+      nonnegative &= (ctrl.gains().array() >= 0).all();
+      VectorXd d(m);
+      for (int i = 0; i < m; ++i) d(i) = a_M(i) * (run % 2 ? core::sgn(s(i)) : std::sin(9 * t + i));
+      s += dt * (a_nom + d + B * u);
+      for (int i = 0; i < m; ++i)
+        if (reached(i) < 0 && std::abs(s(i)) <= 1e-3) reached(i) = t;   // the band 1e-3, a priori >> dt k
+    }
+    for (int i = 0; i < m; ++i) count(out, reached(i) < 0 ? 1e9 : reached(i), bound(i), 2 * dt);
+  }
+  out.note = nonnegative ? "gains non-negative in every step (Frobenius-Perron)" : "a negative gain occurred";
+  return out;
+}
+
+MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term) {
+  core::Rng rng = core::make_rng(seed, 1);
+  MethodCheck out{"fast terminal SM (2.138)", "reaching + convergence time", "(2.142)", 0, 0, 0, ""};
+  const double dt = 1e-5;
+  for (int run = 0; run < runs; ++run) {
+    controllers::FtsmParams p{core::uniform(rng, 0.5, 3), core::uniform(rng, 0.5, 3), core::uniform(rng, 0.5, 0.9), 0, 1e-9};
+    const double psi_M = core::uniform(rng, 0.5, 2);
+    p.k = psi_M + 1.0;
+    const double eta = p.k - psi_M;
+    controllers::FtsmParams law = p;
+    if (flip_terminal_term) law.beta = -p.beta;
+    double e = core::uniform(rng, -2, 2), v = core::uniform(rng, -1, 1);
+    const double sigma0 = controllers::ftsm_sigma(p, e, v);
+    // While reaching, |sigma| <= |sigma0| and e' = sigma - alpha e - beta |e|^gamma sgn(e), so
+    // |e| <= max(|e0|, |sigma0| / alpha): the start of (2.142), a priori.
+    const double tr = controllers::relay_reaching_time(sigma0, eta);
+    const double bound = tr + controllers::ftsm_convergence_time(p, std::max(std::abs(e), std::abs(sigma0) / p.alpha));
+    double t = 0, reached = -1;
+    while (t < 3 * bound + 1 && reached < 0) {   // e'' = u + d, u cancels the known part of (2.140)
+      const double d = run % 2 ? psi_M * std::sin(5 * t + run) : psi_M * core::sgn(controllers::ftsm_sigma(law, e, v));
+      const double u = -controllers::ftsm_sigma_rate_known(law, e, v) - law.k * core::sgn(controllers::ftsm_sigma(law, e, v));
+      v += dt * (u + d);
+      e += dt * v;
+      t += dt;
+      if (std::abs(e) <= 1e-3) reached = t;   // the band 1e-3, a priori
+    }
+    count(out, reached < 0 ? 1e9 : reached, bound, 10 * dt);
+  }
+  return out;
+}
+
+nlohmann::json to_json(const MethodCheck& c) {
+  return {{"method", c.method}, {"claim", c.claim}, {"equation", c.equation}, {"runs", c.runs},
+          {"violations", c.violations}, {"worst_ratio", c.worst_ratio}, {"note", c.note}};
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,37 @@
+#pragma once
+// Chapter 2's methods, each with the bound its section promises checked by a seeded campaign on
+// random test systems (the families below state their bounds, so nothing is guessed):
+//   unit vector (2.17)-(2.27): reaching time (2.39), n = 4, m = 2, ||xi|| <= xi_M (adversarial or sinusoidal);
+//   boundary layer (2.119)-(2.120): the ultimate bound on ||sigma|| (linear_smc.hpp), and the chattering;
+//   integral SMC (2.108)-(2.114): sigma within 2 dt (k_s + ||GB|| xi_M) of zero from t0;
+//   MIMO relay (2.89)-(2.97): every channel within (2.84), coupled B = (I + Delta) B~;
+//   fast terminal SM (2.138): reaching + (2.142) from an a priori error bound.
+// `scale` is the uncertainty the plant sees over the one the design assumes: 1 is the theorem's
+// setting; the tests also run a broken variant (scale > 1, the coupling ignored, the terminal term's
+// sign flipped) that the same check must catch. Tolerances come from dt and the gains before the run.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace smcv::analysis {
+
+struct MethodCheck {
+  std::string method;        // "unit vector"
+  std::string claim;         // "reaching time"
+  std::string equation;      // "(2.39)"
+  int runs = 0;              // runs (channels for the MIMO relay)
+  int violations = 0;
+  double worst_ratio = 0;    // worst measured value / its bound (<= 1: held)
+  std::string note;          // e.g. the chattering counts
+};
+
+MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale);
+MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale);
+MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale);
+MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling);
+MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term);
+
+nlohmann::json to_json(const MethodCheck& c);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,92 @@
+#include "analysis/studies/sliding_methods/study.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/report/report_parts.hpp"
+#include "analysis/studies/sliding_methods/method_checks.hpp"
+#include "analysis/studies/sliding_methods/sliding_methods_scenario.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+nlohmann::json run_checks(const SlidingMethodsScenario& s, unsigned long long seed, int runs) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& c : {check_unit_vector(seed, runs, 1.0), check_boundary_layer(seed, runs, 1.0),
+                        check_integral_smc(seed, runs, 1.0), check_mimo_relay(seed, runs, false),
+                        check_fast_terminal(seed, runs, false)})
+    checks.push_back(to_json(c));
+  bool passed = true;
+  for (const auto& c : checks) passed &= c["violations"].get<int>() == 0;
+  return {{"kind", "sliding_methods"}, {"scenario", s.name}, {"seed", seed}, {"runs_per_method", runs},
+          {"checks", checks}, {"passed", passed}};
+}
+
+int cmd_verify(const CommandOptions& o) {
+  if (!o.campaign.out_dir.empty() || o.campaign.shard_count != 1 || o.campaign.resume || o.campaign.force)
+    throw core::InvalidParameter("kind: 'sliding_methods' runs its campaigns in memory: --out, --shard, --resume and "
+                                 "--force do not apply");
+  const auto s = load_sliding_methods_scenario(o.scenario);
+  if (o.campaign.runs < 1 || o.campaign.runs > 10000)
+    throw core::InvalidParameter("--runs", o.campaign.runs, "must be in [1, 10000]", "runs per method");
+  const unsigned long long seed = o.seed.value_or(s.seed);
+  const auto j = run_checks(s, seed, o.campaign.runs);
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") {
+    std::cout << fmt::format("{}: seed {}, {} runs per method\n", s.name, seed, o.campaign.runs);
+    for (const auto& c : j["checks"])
+      std::cout << fmt::format("  {:<32} {:<28} {:<8} {:>5} runs {:>4} violations, worst / bound {:.3g}{}\n",
+                               c["method"].get<std::string>(), c["claim"].get<std::string>(),
+                               c["equation"].get<std::string>(), c["runs"].get<int>(), c["violations"].get<int>(),
+                               c["worst_ratio"].get<double>(),
+                               c["note"].get<std::string>().empty() ? "" : "; " + c["note"].get<std::string>());
+  }
+  if (!j["passed"].get<bool>()) {
+    std::cerr << "smcverify: a Chapter 2 bound was exceeded\n";
+    return 1;
+  }
+  return 0;
+}
+
+std::string markdown(const nlohmann::json& sec) {
+  std::string md = fmt::format("Seed {}, {} seeded runs per method on random test systems (n = 4, m = 2 for the linear "
+                               "methods; 2-3 coupled channels for the relay; double integrators for the terminal "
+                               "manifold). Worst / bound <= 1 means the claim held in every run.\n\n",
+                               sec["seed"].get<unsigned long long>(), sec["runs_per_method"].get<int>());
+  md += "| method | claim | equation | runs | violations | worst / bound | note |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& c : sec["checks"])
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", md_cell(c["method"]), md_cell(c["claim"]),
+                      c["equation"].get<std::string>(), c["runs"].get<int>(), c["violations"].get<int>(),
+                      fmt_num(c["worst_ratio"]), md_cell(c["note"]));
+  md += "\nEach check's tests also run a broken variant that must exceed the bound (tests/test_linear_smc.cpp, "
+        "test_mimo_relay.cpp, test_fast_terminal.cpp). Not built yet: super-twisting, the terminal chain, "
+        "Edwards-Shtessel, Incremona's constrained SMC and the observers.\n";
+  return md;
+}
+
+}  // namespace
+
+Study sliding_methods_study() {
+  Study s;
+  s.kind = "sliding_methods";
+  s.title = "Chapter 2: sliding-mode methods with their bounds checked";
+  s.builtin_scenarios = {"sliding_methods.yaml"};
+  s.verify = cmd_verify;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    const auto sc = load_sliding_methods_scenario(path);
+    if (c.progress) std::cerr << "report: " << sc.name << " (" << std::max(1, std::min(c.runs, sc.runs)) << " runs per method)\n";
+    auto sec = run_checks(sc, sc.seed, std::max(1, std::min(c.runs, sc.runs)));
+    sec["description"] = sc.description;
+    if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
+    return sec;
+  };
+  s.report_markdown = markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis
