@@ -1,13 +1,11 @@
 #include "analysis/studies/cm_smc/cm_smc_compare.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <iostream>
-#include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "analysis/common/parallel_for.hpp"
 #include "analysis/common/thesis_reference.hpp"
 
 namespace smcv::analysis {
@@ -15,24 +13,7 @@ namespace smcv::analysis {
 std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, const std::vector<CstrController>& list,
                                                     int threads) {
   std::vector<CstrControllerRun> runs(list.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        runs[i] = {list[i], run_cstr(x, list[i])};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(runs.size(), threads, [&](std::size_t i) { runs[i] = {list[i], run_cstr(x, list[i])}; });
   return runs;
 }
 

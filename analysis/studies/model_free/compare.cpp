@@ -1,47 +1,30 @@
 #include "analysis/studies/model_free/compare.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "analysis/common/parallel_for.hpp"
 #include "analysis/common/thesis_reference.hpp"
 
 namespace smcv::analysis {
 
 std::vector<ControllerRun> run_controllers(const ModelFreeScenario& s, int threads, bool progress) {
   std::vector<ControllerRun> runs(s.controllers.size());
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        const auto t0 = std::chrono::steady_clock::now();
-        const ControllerSpec& c = s.controllers[i];
-        runs[i].spec = c;
-        runs[i].result = c.type == ControllerSpec::Type::kMinLs ? run_min_ls(s.experiment)
-                                                                 : run_predictive(s.experiment, c.pc);
-        runs[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (progress) {
-          std::lock_guard<std::mutex> lock(mutex);
-          std::cerr << fmt::format("compare: {} done in {:.1f} s\n", c.name, runs[i].seconds);
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
+  parallel_for(runs.size(), threads, [&](std::size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ControllerSpec& c = s.controllers[i];
+    runs[i].spec = c;
+    runs[i].result = c.type == ControllerSpec::Type::kMinLs ? run_min_ls(s.experiment) : run_predictive(s.experiment, c.pc);
+    runs[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (progress) {
+      std::lock_guard<std::mutex> lock(mutex);
+      std::cerr << fmt::format("compare: {} done in {:.1f} s\n", c.name, runs[i].seconds);
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads && static_cast<std::size_t>(t) < runs.size(); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   return runs;
 }
 
