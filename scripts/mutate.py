@@ -106,6 +106,18 @@ MUTATIONS = [
      "const double T = root;", "return time without the input limit's phase"),
     ("proofs_check/model_free/cstr_sliding_dynamics.hpp", "return {-lf2 / c2 - lambda * f1 / c,", "return {-lf2 / c2 + lambda * f1 / c,",
      "(4.85) sign of the lambda term"),
+    ("controllers/linear_smc/linear_smc.cpp", "ks_ = SB.norm() * p.xi_M + p.gamma;                                  // (2.25)",
+     "ks_ = p.gamma;", "(2.25) gain without the uncertainty term"),
+    ("controllers/linear_smc/linear_smc.cpp", "S_bar << -placed.F, Eigen::MatrixXd::Identity(m, m);",
+     "S_bar << placed.F, Eigen::MatrixXd::Identity(m, m);", "(2.9) sign of M from the placed gain"),
+    ("controllers/linear_smc/linear_smc.cpp", "u_ -= (ks_ / std::max(norm, p_.delta)) * unit_;", "u_ -= (ks_ / norm) * unit_;",
+     "(2.119) boundary layer dropped"),
+    ("controllers/relay_smc/mimo_relay.cpp", "z_.noalias() = p_.D * v_.cwiseAbs();", "z_.setZero();",
+     "(2.97) the coupling term of z dropped"),
+    ("controllers/terminal_smc/fast_terminal.cpp", "/ (p.alpha * (1 - p.gamma));   // (2.142)", "/ (p.alpha * (1 + p.gamma));   // (2.142)",
+     "(2.142) 1 - gamma written 1 + gamma"),
+    ("controllers/design/slicot.cpp", 'sb03md_("C", "B", "N", "T",', 'sb03md_("C", "B", "N", "N",',
+     "SB03MD with op(A) = A instead of A^T"),
 ]
 
 
