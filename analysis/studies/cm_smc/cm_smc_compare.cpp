@@ -18,11 +18,12 @@ std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, con
 }
 
 nlohmann::json theorem6_json(const CstrRun& r) {
-  int total = 0, checked = 0, held = 0, violated = 0, left = 0, uncertified = 0, by_step = 0;
+  int total = 0, checked = 0, held = 0, violated = 0, left = 0, uncertified = 0, by_step = 0, invariant = 0;
   double worst = -1;
   nlohmann::json worst_ex = nullptr;
   for (const auto& e : r.excursions) {
     ++total;
+    invariant += e.certified && e.invariant;
     if (!e.certified) ++uncertified;
     else if (e.ended_by_step) ++by_step;
     else if (!e.in_box) ++left;
@@ -40,7 +41,7 @@ nlohmann::json theorem6_json(const CstrRun& r) {
   }
   return {{"total", total},         {"checked", checked},       {"held", held},
           {"violated", violated},   {"left_box", left},         {"not_certified", uncertified},
-          {"ended_by_step", by_step}, {"worst_duration_over_bound", worst < 0 ? nlohmann::json(nullptr) : nlohmann::json(worst)},
+          {"ended_by_step", by_step}, {"box_proven_invariant", invariant}, {"worst_duration_over_bound", worst < 0 ? nlohmann::json(nullptr) : nlohmann::json(worst)},
           {"worst", worst_ex}};
 }
 

@@ -21,7 +21,8 @@ std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, con
                                                     int threads);
 
 // The excursion counts of a CM-SMC run: {total, checked, held, violated, left_box, not_certified,
-// ended_by_step, worst_duration_over_bound, worst {t1_min, duration, bound, sigma1, k1}}. A check is an
+// ended_by_step, box_proven_invariant (bounded excursions whose box needs no monitoring),
+// worst_duration_over_bound, worst {t1_min, duration, bound, sigma1, k1}}. A check is an
 // excursion with a bound (certified), not restarted by a reference step, whose state stayed in its box.
 nlohmann::json theorem6_json(const CstrRun& r);
 

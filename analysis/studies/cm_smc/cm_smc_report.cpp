@@ -141,10 +141,12 @@ std::string cm_smc_markdown(const json& sec) {
       const json& e = c["theorem6"];
       md += fmt::format("Excursions of the {} run: {} in all, {} checked, {} held, {} violated; not checked: {} left their "
                         "box (assumption violated: they verify nothing), {} had no bound on any box, {} were restarted "
-                        "by a reference step. Worst duration / bound: {}.\n",
+                        "by a reference step. Worst duration / bound: {}. Boxes proven invariant over their bound (no "
+                        "monitoring needed): {}.\n",
                         c["name"].get<std::string>(), e["total"].get<int>(), e["checked"].get<int>(), e["held"].get<int>(),
                         e["violated"].get<int>(), e["left_box"].get<int>(), e["not_certified"].get<int>(),
-                        e["ended_by_step"].get<int>(), fmt_num(e["worst_duration_over_bound"]));
+                        e["ended_by_step"].get<int>(), fmt_num(e["worst_duration_over_bound"]),
+                        e["box_proven_invariant"].get<int>());
     }
   md += "\nThe bound: outside the layer sigma' <= v_M - m_m min(k, u_max) with k' >= kappa psi, so sigma(t1 + tau) <= "
         "sigma1 + int_0^tau (v_M - m_m min(k1 + kappa psi s, u_max)) ds; T is the first tau where that falls to psi (a "

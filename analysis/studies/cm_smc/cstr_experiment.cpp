@@ -137,12 +137,13 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
         }
         if (!active && outside && !(k == 0 && j == 0)) {
           active = true;
-          ex = {t, std::abs(sigma), law->gain(), -1, 0, law->gain(), 0, true, false, "", false};
+          ex = {t, std::abs(sigma), law->gain(), -1, 0, law->gain(), 0, true, false, false, "", false};
           cert = proofs_check::certify_excursion(x.plant, s(0), s(1), core::sgn(sigma),
                                                  {std::abs(sigma), x.cm.psi, law->gain(), x.cm.kappa, 0, 0,
                                                   x.cm.u_max, 0, hc},
                                                  x.lambda, c_scale, per_minute, x.excursion_r1, x.excursion_r2, x.box_cells);
           ex.certified = cert.certified;
+          ex.invariant = cert.invariant;
           ex.why = cert.why;
           ex.bound = cert.bound.T;
           ex.gain_bound = cert.bound.gain_peak;

@@ -80,7 +80,8 @@ struct Excursion {
   double bound = 0;                    // return_time_bound().T [controller time unit]
   double max_gain = 0, gain_bound = 0;
   bool in_box = true;                  // x stayed in the certificate's box over the excursion
-  bool certified = false;              // certify_excursion() found a bound on an invariant box
+  bool certified = false;              // certify_excursion() found a bound on a box around x(t1)
+  bool invariant = false;              // and proved the box invariant over the bound (no monitoring needed)
   std::string why;                     // when not certified
   bool ended_by_step = false;          // a reference step restarted it (its check ends there)
 };
