@@ -267,57 +267,59 @@ static void BM_MinLsStep(benchmark::State& state) {   // (4.24)-(4.28): SVD of t
 }
 BENCHMARK(BM_MinLsStep);
 
-// (4.36)-(4.42) rebuilt from Z, then the box QP (4.40)-(4.41) by ALGLIB; args: np (nc = np - 1), algorithm.
-static void BM_PredictiveStep(benchmark::State& state) {
-  const estimators::NarxShape shape{3, 2, 2, 2};
-  core::Rng rng = core::make_rng(6, 0);
-  Eigen::MatrixXd Z(3, shape.n());
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < shape.n(); ++j) Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
-  estimators::NarxRegressor h(shape);
-  h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
+namespace {
+
+// A three-tank predictive controller (np, nc = np - 1, the limits (4.50)) on random weights Z.
+struct PredictiveSetup {
+  estimators::NarxShape shape{3, 2, 2, 2};
+  Eigen::MatrixXd Z;
+  estimators::NarxRegressor h{shape};
+  controllers::PredictiveController ctrl;
+  Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
+};
+
+controllers::PredictiveParams three_tank_pc(int np, controllers::QpAlgorithm algorithm) {
   controllers::PredictiveParams pc;
-  pc.np = static_cast<int>(state.range(0));
-  pc.nc = pc.np - 1;
+  pc.np = np;
+  pc.nc = np - 1;
   pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
   pc.Q_cont = pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
   pc.u_min = Eigen::VectorXd::Zero(2);
   pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
   pc.fallback_u = Eigen::VectorXd::Zero(2);
-  pc.algorithm = static_cast<controllers::QpAlgorithm>(state.range(1));
+  pc.algorithm = algorithm;
   pc.tolerance = 1e-12;
-  controllers::PredictiveController ctrl(shape, pc);
-  const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
-  for (auto _ : state) benchmark::DoNotOptimize(ctrl.step(Z, h, z_ref).data());
-  state.SetLabel(controllers::to_string(pc.algorithm));
+  return pc;
+}
+
+PredictiveSetup predictive_setup(int np, controllers::QpAlgorithm algorithm) {
+  const estimators::NarxShape shape{3, 2, 2, 2};
+  PredictiveSetup s{shape, Eigen::MatrixXd(3, shape.n()), estimators::NarxRegressor(shape),
+                    controllers::PredictiveController(shape, three_tank_pc(np, algorithm))};
+  core::Rng rng = core::make_rng(6, 0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < shape.n(); ++j) s.Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
+  s.h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
+  return s;
+}
+
+}  // namespace
+
+// (4.36)-(4.42) rebuilt from Z, then the box QP (4.40)-(4.41) by ALGLIB; args: np (nc = np - 1), algorithm.
+static void BM_PredictiveStep(benchmark::State& state) {
+  auto s = predictive_setup(static_cast<int>(state.range(0)), static_cast<controllers::QpAlgorithm>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(s.ctrl.step(s.Z, s.h, s.z_ref).data());
+  state.SetLabel(controllers::to_string(static_cast<controllers::QpAlgorithm>(state.range(1))));
 }
 BENCHMARK(BM_PredictiveStep)->ArgsProduct({{20, 60}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
 
 // The same QP (4.40)-(4.41) solved by Ipopt (the cross-check's solver, not the loop's), for comparison.
 static void BM_PredictiveStepIpopt(benchmark::State& state) {
-  const estimators::NarxShape shape{3, 2, 2, 2};
-  core::Rng rng = core::make_rng(6, 0);
-  Eigen::MatrixXd Z(3, shape.n());
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < shape.n(); ++j) Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
-  estimators::NarxRegressor h(shape);
-  h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
-  controllers::PredictiveParams pc;
-  pc.np = static_cast<int>(state.range(0));
-  pc.nc = pc.np - 1;
-  pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
-  pc.Q_cont = pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
-  pc.u_min = Eigen::VectorXd::Zero(2);
-  pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
-  pc.fallback_u = Eigen::VectorXd::Zero(2);
-  pc.algorithm = controllers::QpAlgorithm::kBleic;
-  pc.tolerance = 1e-12;
-  controllers::PredictiveController ctrl(shape, pc);
-  const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
+  auto s = predictive_setup(static_cast<int>(state.range(0)), controllers::QpAlgorithm::kBleic);
   for (auto _ : state) {
-    ctrl.step(Z, h, z_ref);   // the prediction matrices, as in the loop
-    const Eigen::MatrixXd& G = ctrl.G();
-    const Eigen::VectorXd& d = ctrl.d();
+    s.ctrl.step(s.Z, s.h, s.z_ref);   // the prediction matrices, as in the loop
+    const Eigen::MatrixXd& G = s.ctrl.G();
+    const Eigen::VectorXd& d = s.ctrl.d();
     const int n = static_cast<int>(d.size());
     proofs_check::DenseNlp nlp;
     nlp.x_lower.assign(n, 0.0);

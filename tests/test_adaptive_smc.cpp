@@ -116,6 +116,9 @@ TEST(CstrSliding, MatchesFiniteDifferencesOfThePlant) {
     const double dphi = (plants::cstr_drift(p, core::Vec2(x(0), x(1) + eps))(0) -
                          plants::cstr_drift(p, core::Vec2(x(0), x(1) - eps))(0)) / (2 * eps);
     EXPECT_NEAR(s.dphi2_dx2, dphi, 1e-6 * (1 + std::abs(dphi)));   // (4.92)
+    const core::Vec2 drift = plants::cstr_drift(p, x);   // the plant's own f~ of (4.76)
+    EXPECT_NEAR(s.f1, drift(0), 1e-12 * (1 + std::abs(drift(0))));
+    EXPECT_NEAR(s.f2, drift(1), 1e-12 * (1 + std::abs(drift(1))));
   }
 }
 

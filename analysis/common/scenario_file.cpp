@@ -46,4 +46,9 @@ void require_kind(const YAML::Node& root, const std::string& path, const std::st
     throw core::InvalidParameter(fmt::format("{}: kind: '{}' where this reader needs '{}'", path, found, kind));
 }
 
+void require_hypotheses_at(const std::string& path, const std::vector<core::Hypothesis>& hypotheses) {
+  for (const auto& h : hypotheses)
+    if (!h.holds) throw core::InvalidParameter(fmt::format("{}: {}: {}, {}", path, h.id, h.detail, h.equation));
+}
+
 }  // namespace smcv::analysis

@@ -3,10 +3,12 @@
 // version of its format (today 1). The study registry (analysis/studies/registry.hpp) dispatches on
 // the kind; each study's reader checks that the file is of its own kind.
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "analysis/common/yaml_node.hpp"
+#include "core/records.hpp"
 
 namespace smcv::analysis {
 
@@ -24,6 +26,10 @@ bool is_identifier(const std::string& text);
 // The same character rule without the length limit (up to 200): a file name built from identifiers.
 bool is_safe_file_stem(const std::string& text);
 std::string require_identifier(const std::string& field, const std::string& text);
+
+// Throws core::InvalidParameter naming `path` (the scenario key the parameters came from), the first
+// failing hypothesis, its detail and its equation.
+void require_hypotheses_at(const std::string& path, const std::vector<core::Hypothesis>& hypotheses);
 
 // Throws core::InvalidParameter unless the file's kind is `kind`.
 void require_kind(const YAML::Node& root, const std::string& path, const std::string& kind);

@@ -23,6 +23,12 @@ const char* to_string(QpAlgorithm a) {
   return "?";
 }
 
+std::optional<QpAlgorithm> qp_algorithm_named(const std::string& name) {
+  for (auto a : {QpAlgorithm::kQuickQp, QpAlgorithm::kBleic, QpAlgorithm::kDenseAul, QpAlgorithm::kDenseIpm})
+    if (name == to_string(a)) return a;
+  return std::nullopt;
+}
+
 std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators::NarxShape& s) {
   const long l = p.L.rows();
   auto symmetric = [](const Eigen::MatrixXd& M) {

@@ -17,6 +17,7 @@
 //
 // Allocation: the controller's own matrices are sized once; ALGLIB allocates inside minqpoptimize.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ namespace smcv::controllers {
 
 enum class QpAlgorithm { kQuickQp, kBleic, kDenseAul, kDenseIpm };
 const char* to_string(QpAlgorithm a);
+// The algorithm whose to_string() is `name`, if any.
+std::optional<QpAlgorithm> qp_algorithm_named(const std::string& name);
 
 struct PredictiveParams {
   int np = 0;                     // prediction horizon, nc < np (4.29)

@@ -6,6 +6,11 @@
 
 namespace smcv::estimators {
 
+std::string describe(const NarxShape& s) {
+  return fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, ny = {}, nu = {})", s.ny - 1,
+                     s.nu - 1, s.n(), s.r, s.m, s.ny, s.nu);
+}
+
 std::vector<core::Hypothesis> check(const NarxShape& s) {
   const long long weights = static_cast<long long>(s.r) * (static_cast<long long>(s.r) * s.ny +
                                                            static_cast<long long>(s.m) * s.nu + 1);

@@ -26,6 +26,8 @@ struct NarxShape {
 
 // r, m >= 1, ny >= 1, nu >= 2 (4.1), and at most 10^4 weights (absurd work otherwise).
 std::vector<core::Hypothesis> check(const NarxShape& s);
+// "p = [y_k .. y_k-1; u_k .. u_k-1; 1], 11 entries (r = 3, m = 2, ny = 2, nu = 2)" for the reports.
+std::string describe(const NarxShape& s);
 
 // The data of (4.16): the last ny outputs and the last nu - 1 inputs, newest first. regressor()
 // writes p_k for the input u_k; advance() records (y_{k+1}, u_k). No allocation after construction.

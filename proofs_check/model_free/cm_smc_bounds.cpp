@@ -64,11 +64,7 @@ CstrSlidingBounds cstr_sliding_bounds(const plants::CstrParams& p, const CstrBox
       m_hi = std::max(m_hi, s.m.upper());
       const Interval zdd = abs(s.z_dd_free) + abs(s.m) * Interval(u_max);   // |z''| <= |L^2 h| + |m| u_max
       z_hi = std::max(z_hi, zdd.upper());
-      const double rc = p.rho * p.Cp;
-      const Interval k = p.k0 * exp_of(-p.E_R / x2);
-      const Interval f1 = p.q / p.V * (p.CAf - x1) - k * x1;
-      const Interval f2 = p.q / p.V * (p.Tf - x2) + p.minus_dH * k * x1 / rc +
-                          p.UA / (p.V * rc) * (p.Teq_c - x2 + Interval(-u_max, u_max));
+      const Interval f1 = s.f1, f2 = s.f2 + plants::cstr_input_gain(p)(1) * Interval(-u_max, u_max);   // (4.76)
       r.x1_rate_M = std::max({r.x1_rate_M, std::abs(f1.lower()), std::abs(f1.upper())});
       r.x2_rate_M = std::max({r.x2_rate_M, std::abs(f2.lower()), std::abs(f2.upper())});
       positive &= s.m.lower() > 0;

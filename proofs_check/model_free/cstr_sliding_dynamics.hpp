@@ -25,6 +25,7 @@ inline Interval exp_of(const Interval& x) { return Interval(down(std::exp(x.lowe
 template <class T>
 struct CstrSliding {
   T v, m, dphi2_dx2, z_dd_free;   // v(x), m(x), (4.93)'s entry, L_f~^2 h (z'' with u = 0)
+  T f1, f2;                       // the drift f~(x) of (4.76) [per minute]
 };
 
 template <class T>
@@ -37,7 +38,7 @@ CstrSliding<T> cstr_sliding(const plants::CstrParams& p, const T& x1, const T& x
   const T d12 = -(x1 * k * p.E_R) / (x2 * x2);
   const T lf2 = d11 * f1 + d12 * f2;
   const double c = per_minute, c2 = per_minute * per_minute;
-  return {-lf2 / c2 - lambda * f1 / c, -(d12 * g2) / c2, d12 / c, lf2 / c2};
+  return {-lf2 / c2 - lambda * f1 / c, -(d12 * g2) / c2, d12 / c, lf2 / c2, f1, f2};
 }
 
 }  // namespace smcv::proofs_check

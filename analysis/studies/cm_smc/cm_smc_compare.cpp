@@ -75,9 +75,8 @@ nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, cons
   }
   out["controllers"] = list;
   const auto& sh = x.shape;
-  out["identification"] = {{"weights", sh.r * sh.n()},
-                           {"regressor", fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, "
-                                                     "ny = {}, nu = {})", sh.ny - 1, sh.nu - 1, sh.n(), sh.r, sh.m, sh.ny, sh.nu)},
+  out["identification"] = {{"weights", sh.weights()},
+                           {"regressor", estimators::describe(sh)},
                            {"run_of", display_name(x, runs.front().controller)},
                            {"final_weight_change", runs.front().run.final_weight_change}};
   const auto b = sliding_bounds(x);

@@ -1,6 +1,7 @@
 #include "analysis/studies/cm_smc/cm_smc_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 
@@ -116,15 +117,22 @@ std::string cm_smc_markdown(const json& sec) {
   for (const auto& c : sec["literal_reading"])
     md += fmt::format("| {} | {} | {} | {} |\n", md_cell(c["name"]), fmt_num(c["mean_e2"]), fmt_num(c["mean_u2"]),
                       c["switchings"].get<int>());
-  md += "\nUnder the literal reading the same numbers mean other things: lambda = 0.05 per minute is a 20-minute "
-        "time constant of the sliding dynamics, and R_cont = 0.001 against errors of 0.05 mol/l keeps the predictive "
-        "input near zero, so PC and CM-SMC barely act (int u^2/T of a few hundredths of K^2) and int e^2/T is of order "
-        "0.01 (mol/l)^2, five orders below Table 4.3. With mol/m^3 and seconds int e^2/T lands within a few per cent "
-        "of Table 4.3 for CM-SMC and A-SMC and within 8 % for PC; int u^2/T and the switchings depend on the training "
-        "schedule of (4.95), which the thesis does not give, and differ more. Comparable: the scale and the ranking of "
-        "int e^2, and that CM-SMC switches least and A-SMC most; not comparable digit by digit: u^2 and the switch "
-        "counts. Huang's adaptation (the same gain law, never reset) is the measure of the reset: compare its int u^2 "
-        "and switchings with CM-SMC's.\n";
+  // How far the literal reading's int e^2 is from the thesis's, in orders of magnitude (CM-SMC's row).
+  std::string orders = "-";
+  for (std::size_t i = 0; i < sec["controllers"].size(); ++i) {
+    const json& c = sec["controllers"][i];
+    if (c["name"] == "CM-SMC" && c["thesis"].is_object() && c["thesis"].contains("int_e2"))
+      orders = fmt::format("{:.1f}", std::log10(c["thesis"]["int_e2"].get<double>() /
+                                                sec["literal_reading"][i]["mean_e2"].get<double>()));
+  }
+  md += fmt::format("\nUnder the literal reading the same numbers mean other things: lambda = 0.05 per minute is a "
+                    "20-minute time constant of the sliding dynamics, and R_cont = 0.001 against errors of hundredths of "
+                    "mol/l keeps the predictive input near zero; CM-SMC's int e^2/T is then {} orders of magnitude below "
+                    "Table 4.3's. int u^2/T and the switchings depend on the training schedule of (4.95), which the "
+                    "thesis does not give: comparable are the scale and the ranking of int e^2 and which controller "
+                    "switches least and most, not the digits of u^2 and of the switch counts. Huang's adaptation (the "
+                    "same gain law, never reset) measures the reset: compare its int u^2 and switchings with CM-SMC's.\n",
+                    orders);
   const json& th = sec["theorem6"];
   md += fmt::format("\nTheorem 6 on the operating box x1 in [{}, {}] mol/l, x2 in [{}, {}] K ({} interval cells): m > 0 "
                     "(4.87) {}, rank (4.93) {}; sup |v| <= {} and inf m >= {} (controller units): m_m u_max = {} {} v_M, "

@@ -13,11 +13,6 @@ using core::InvalidParameter;
 
 namespace {
 
-void require_at(const std::string& path, const std::vector<core::Hypothesis>& hypotheses) {
-  for (const auto& h : hypotheses)
-    if (!h.holds) throw InvalidParameter(fmt::format("{}: {}: {}, {}", path, h.id, h.detail, h.equation));
-}
-
 CstrController read_controller(const std::string& path, const std::string& name) {
   if (name == "CM-SMC") return CstrController::kCmSmc;
   if (name == "A-SMC") return CstrController::kAsmc;
@@ -58,9 +53,9 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
   const Node id = top.child("identification");
   id.allow({"ny", "nu", "alpha", "beta", "P0", "zeta0"});
   x.shape = {2, 1, static_cast<int>(id.integer("ny", 1, 100, "(4.5)")), static_cast<int>(id.integer("nu", 1, 100, "(4.5)"))};
-  require_at("identification", estimators::check(x.shape));
+  require_hypotheses_at("identification", estimators::check(x.shape));
   x.kalman = {id.number("alpha"), id.number("beta"), id.number("P0"), id.number("zeta0")};
-  require_at("identification", estimators::check(x.kalman));
+  require_hypotheses_at("identification", estimators::check(x.kalman));
 
   const Node u = top.child("units");
   u.allow({"concentration", "time"});
@@ -87,27 +82,27 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
   x.pc.u_max = Eigen::VectorXd::Constant(1, u_max);
   x.pc.fallback_u = Eigen::VectorXd::Zero(1);
   const std::string solver = pr.text("solver");
-  if (solver == "bleic") x.pc.algorithm = controllers::QpAlgorithm::kBleic;
-  else if (solver == "denseipm") x.pc.algorithm = controllers::QpAlgorithm::kDenseIpm;
-  else if (solver == "quickqp") x.pc.algorithm = controllers::QpAlgorithm::kQuickQp;
-  else if (solver == "denseaul") x.pc.algorithm = controllers::QpAlgorithm::kDenseAul;
-  else throw InvalidParameter(fmt::format("predictive.solver: '{}' must be quickqp, bleic, denseaul or denseipm", solver));
+  const auto algorithm = controllers::qp_algorithm_named(solver);
+  if (!algorithm)
+    throw InvalidParameter(fmt::format("predictive.solver: '{}' must be quickqp, bleic, denseaul or denseipm (ALGLIB minqp)",
+                                       solver));
+  x.pc.algorithm = *algorithm;
   x.pc.tolerance = pr.number("tolerance");
-  require_at("predictive", controllers::check(x.pc, x.shape));
+  require_hypotheses_at("predictive", controllers::check(x.pc, x.shape));
 
   const Node cm = top.child("cm_smc");
   cm.allow({"psi", "p", "xi", "kappa", "k0"});
   x.cm = {cm.number("psi"), cm.number("p"), cm.number("xi"), cm.number("kappa"), cm.number("k0"), u_max};
-  require_at("cm_smc", controllers::check(x.cm));
+  require_hypotheses_at("cm_smc", controllers::check(x.cm));
   const Node a = top.child("a_smc");
   a.allow({"eps1", "k1bar", "k3bar", "tau1", "k0", "gamma0"});
   x.asmc = {a.number("eps1"), a.number("k1bar"), a.number("k3bar"), a.number("tau1"), a.number("k0"),
             a.number("gamma0"), u_max};
-  require_at("a_smc", controllers::check(x.asmc));
+  require_hypotheses_at("a_smc", controllers::check(x.asmc));
   const Node hu = top.child("huang");
   hu.allow({"kappa", "k0"});
   x.huang = {hu.number("kappa"), hu.number("k0"), u_max};
-  require_at("huang", controllers::check(x.huang));
+  require_hypotheses_at("huang", controllers::check(x.huang));
   const Node sl = top.child("sliding");
   sl.allow({"lambda"});
   x.lambda = sl.number("lambda");
@@ -157,7 +152,7 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
   th.allow({"box_x1_mol_l", "box_x2_K", "cells", "excursion_radius_x1_mol_l", "excursion_radius_x2_K"});
   const Range b1 = th.range("box_x1_mol_l"), b2 = th.range("box_x2_K");
   x.box = {b1[0], b1[1], b2[0], b2[1]};
-  require_at("theorem6", proofs_check::check(x.box));
+  require_hypotheses_at("theorem6", proofs_check::check(x.box));
   x.box_cells = static_cast<int>(th.integer("cells", 1, 256, "the enclosures' sub-boxes per axis"));
   x.excursion_r1 = th.number("excursion_radius_x1_mol_l");
   x.excursion_r2 = th.number("excursion_radius_x2_K");

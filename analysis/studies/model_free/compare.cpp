@@ -74,9 +74,8 @@ nlohmann::json compare_json(const ModelFreeScenario& s, const std::string& path,
   out["controllers"] = list;
   const ExperimentResult& first = runs.front().result;
   const auto& sh = s.experiment.shape;
-  nlohmann::json id{{"weights", sh.r * sh.n()},
-                    {"regressor", fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, "
-                                              "ny = {}, nu = {})", sh.ny - 1, sh.nu - 1, sh.n(), sh.r, sh.m, sh.ny, sh.nu)},
+  nlohmann::json id{{"weights", sh.weights()},
+                    {"regressor", estimators::describe(sh)},
                     {"run_of", runs.front().spec.name},
                     {"final_weight_change", first.final_weight_change}};
   if (!first.free_run.t.empty())

@@ -162,11 +162,10 @@ std::string model_free_markdown(const json& sec) {
                       id["free_run"]["span_s"].get<double>(), fmt_num(id["free_run"]["rms_error_m"]),
                       fmt_num(id["free_run"]["max_error_m"]));
   md += "\nDifferences named: the thesis does not say whether e is taken before or after each step, how min-LS "
-        "meets the limits (4.50) (here: clamped), nor which reading of (4.51) it trained with (here: the pumps "
-        "alternate every second; 333 s blocks in the scenario's training_reading); an equivalent reordering of "
-        "the Joseph update moves mean u^2 by about 0.2 %. Table 4.2's e^2 rises again after np = 70; ours keeps "
-        "falling slightly. Fig. 4.5 is given as curves only: the max h3 column is this suite's reading of it. "
-        "A solve that fails applies the fallback input (pumps off) and is counted.\n";
+        "meets the limits (4.50) (here: clamped), nor which reading of (4.51) it trained with (here: the scenario's "
+        "training_reading; every_second alternates the pumps each second, blocks_of_333s runs them for 333 s). "
+        "Fig. 4.5 is given as curves only: the max h3 column is this suite's reading of it. A solve that fails "
+        "applies the fallback input (pumps off) and is counted.\n";
   md += figures_line(sec);
   return md;
 }

@@ -16,17 +16,9 @@ namespace {
 // At most this many controllers per scenario (each is one closed-loop experiment).
 constexpr long long kMaxControllers = 64;
 
-// The first failing hypothesis of a check, named by the scenario path it came from.
-void require_at(const std::string& path, const std::vector<core::Hypothesis>& hypotheses) {
-  for (const auto& h : hypotheses)
-    if (!h.holds) throw InvalidParameter(fmt::format("{}: {}: {}, {}", path, h.id, h.detail, h.equation));
-}
-
 controllers::QpAlgorithm read_solver(const Node& n, const std::string& key) {
   const std::string v = n.text(key);
-  for (auto a : {controllers::QpAlgorithm::kQuickQp, controllers::QpAlgorithm::kBleic,
-                 controllers::QpAlgorithm::kDenseAul, controllers::QpAlgorithm::kDenseIpm})
-    if (v == controllers::to_string(a)) return a;
+  if (auto a = controllers::qp_algorithm_named(v)) return *a;
   throw InvalidParameter(fmt::format("{}.{}: '{}' must be quickqp, bleic, denseaul or denseipm (ALGLIB minqp)",
                                      n.path(), key, v));
 }
@@ -60,7 +52,7 @@ ControllerSpec read_controller(const Node& n, const controllers::PredictiveParam
     require_non_negative(k.path() + ".slack_weight", c.pc.slack_weight, "(B.4): W = w I must be >= 0");
     c.name += fmt::format(" h{}<={:g} w={:g}", out, c.pc.f_max(0), c.pc.slack_weight);
   }
-  require_at(n.path(), controllers::check(c.pc, shape));
+  require_hypotheses_at(n.path(), controllers::check(c.pc, shape));
   return c;
 }
 
@@ -81,16 +73,16 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
   plant.allow({"SA_m2", "Sn_m2", "h_max_m", "Q_max_m3_s", "gamma1", "gamma2", "gamma3"});
   x.plant = {plant.number("SA_m2"),  plant.number("Sn_m2"),  plant.number("h_max_m"), plant.number("Q_max_m3_s"),
              plant.number("gamma1"), plant.number("gamma2"), plant.number("gamma3")};
-  require_at("plant", plants::check(x.plant));
+  require_hypotheses_at("plant", plants::check(x.plant));
 
   const Node id = top.child("identification");
   id.allow({"r", "m", "ny", "nu", "alpha", "beta", "P0", "zeta0"});
   x.shape = {static_cast<int>(id.integer("r", 3, 3, "(4.43)-(4.45): the three levels")),
              static_cast<int>(id.integer("m", 2, 2, "(4.43)-(4.45): the two pumps")),
              static_cast<int>(id.integer("ny", 1, 100, "(4.5)")), static_cast<int>(id.integer("nu", 1, 100, "(4.5)"))};
-  require_at("identification", estimators::check(x.shape));
+  require_hypotheses_at("identification", estimators::check(x.shape));
   x.kalman = {id.number("alpha"), id.number("beta"), id.number("P0"), id.number("zeta0")};
-  require_at("identification", estimators::check(x.kalman));
+  require_hypotheses_at("identification", estimators::check(x.kalman));
 
   const Node e = top.child("experiment");
   e.allow({"Ts_s", "training_s", "training_reading", "run_s", "controlled_outputs", "rank_tolerance", "free_run"});
@@ -114,7 +106,7 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
     x.L(i, static_cast<int>(outs[i]) - 1) = 1;
   }
   x.rank_tolerance = e.number("rank_tolerance");
-  require_at("experiment", controllers::check(controllers::MinLsParams{x.L, x.rank_tolerance}, x.shape));
+  require_hypotheses_at("experiment", controllers::check(controllers::MinLsParams{x.L, x.rank_tolerance}, x.shape));
   if (e.has("free_run")) {
     const Node f = e.child("free_run");
     f.allow({"start_s", "span_s"});
