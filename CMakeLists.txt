@@ -24,6 +24,7 @@ find_package(benchmark REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(ALGLIB REQUIRED)   # cmake/FindALGLIB.cmake
 find_package(SLICOT REQUIRED)   # cmake/FindSLICOT.cmake
+find_package(CSDP REQUIRED)     # cmake/FindCSDP.cmake
 
 # Every target, libraries, tests and benchmarks alike, compiles with these warnings.
 set(SMCV_WARNINGS -Wall -Wextra -Wpedantic)
@@ -79,7 +80,7 @@ configure_package_config_file(cmake/smcverifyConfig.cmake.in ${PROJECT_BINARY_DI
                               INSTALL_DESTINATION ${SMCV_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/smcverifyConfig.cmake ${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cmake
-              cmake/FindALGLIB.cmake cmake/FindSLICOT.cmake DESTINATION ${SMCV_CMAKE_DIR})
+              cmake/FindALGLIB.cmake cmake/FindSLICOT.cmake cmake/FindCSDP.cmake DESTINATION ${SMCV_CMAKE_DIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -14,6 +14,8 @@ smcv_library(controllers_adaptive_smc
   DEPS smcv::core Eigen3::Eigen fmt::fmt)
 # Chapter 2's control-design numerics: the SLICOT wrapper (Lyapunov, Riccati, pole placement, zeros).
 smcv_library(control_design SOURCES design/slicot.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS SLICOT::SLICOT)
+# Section 2.2.1's LMIs (the Walcott-Zak observer): the CSDP wrapper.
+smcv_library(control_lmi SOURCES design/sdp.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS CSDP::CSDP)
 # Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control.
 smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp linear_smc/integral_tracking.cpp DEPS smcv::control_design)
 # Section 2.1.6: the fast terminal sliding manifold, the terminal chain for r = 3, their convergence times.

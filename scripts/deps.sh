@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev libfmt-dev libtbb-dev
-  nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev
+  nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev libsdp-dev
   clang libclang-rt-14-dev libomp-dev
 )
 missing=()

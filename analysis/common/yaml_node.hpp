@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -131,6 +132,15 @@ class Node {
     if (!c.node_.IsSequence() || c.node_.size() != 2)
       throw core::InvalidParameter(fmt::format("{}: must be a list of two values (joint 1, joint 2)", c.path_));
     return {c.at(0), c.at(1)};
+  }
+  // A list of between lo and hi numbers.
+  std::vector<double> numbers(const std::string& key, std::size_t lo, std::size_t hi) const {
+    const Node c = child(key);
+    if (!c.node_.IsSequence() || c.node_.size() < lo || c.node_.size() > hi)
+      throw core::InvalidParameter(fmt::format("{}: must be a list of {} to {} numbers", c.path_, lo, hi));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < c.node_.size(); ++i) v.push_back(c.at(i));
+    return v;
   }
   const YAML::Node& raw() const { return node_; }
   const std::string& path() const { return path_; }

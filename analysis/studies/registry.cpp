@@ -12,6 +12,7 @@
 #include "analysis/studies/incremona/study.hpp"
 #include "analysis/studies/model_free/study.hpp"
 #include "analysis/studies/sliding_methods/study.hpp"
+#include "analysis/studies/sliding_observers/study.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -24,6 +25,7 @@ const std::vector<Study>& studies() {
       model_free_study(),        // Chapter 4, Section 4.1
       cm_smc_study(),            // Chapter 4, Section 4.2
       sliding_methods_study(),   // Chapter 2
+      sliding_observers_study(), // Chapter 2, Section 2.2
       incremona_study(),         // Section 5.1.1
   };
   return all;

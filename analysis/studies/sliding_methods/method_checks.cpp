@@ -48,12 +48,6 @@ VectorXd random_direction(int n, int run, double t) {
   return d / d.norm();
 }
 
-void count(MethodCheck& c, double measured, double bound, double tolerance) {
-  ++c.runs;
-  c.violations += measured > bound + tolerance;
-  c.worst_ratio = std::max(c.worst_ratio, measured / bound);
-}
-
 }  // namespace
 
 MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
@@ -464,11 +458,6 @@ MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperT
   }
   out.note = fmt::format("certificate eps = {:.3g}, tau = {:.3g}", cert.eps, cert.tau);
   return out;
-}
-
-nlohmann::json to_json(const MethodCheck& c) {
-  return {{"method", c.method}, {"claim", c.claim}, {"equation", c.equation}, {"runs", c.runs},
-          {"violations", c.violations}, {"worst_ratio", c.worst_ratio}, {"note", c.note}};
 }
 
 }  // namespace smcv::analysis

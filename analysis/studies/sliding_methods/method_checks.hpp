@@ -23,19 +23,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/method_check.hpp"
 #include "controllers/higher_order_smc/super_twisting.hpp"
 
 namespace smcv::analysis {
-
-struct MethodCheck {
-  std::string method;        // "unit vector"
-  std::string claim;         // "reaching time"
-  std::string equation;      // "(2.39)"
-  int runs = 0;              // runs (channels for the MIMO relay)
-  int violations = 0;
-  double worst_ratio = 0;    // worst measured value / its bound (<= 1: held)
-  std::string note;          // e.g. the chattering counts
-};
 
 MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale);
 // Integral tracking (2.44)-(2.59): the reaching time and the invariance of the sliding dynamics (2.55).
@@ -66,7 +57,5 @@ struct SuperTwistingFamily {
 };
 // `scale` multiplies the slope of Psi the plant sees (1: the certificate's setting).
 MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperTwistingFamily& f, double scale);
-
-nlohmann::json to_json(const MethodCheck& c);
 
 }  // namespace smcv::analysis

@@ -1,0 +1,20 @@
+#pragma once
+// The named examples' estimation errors over time, for `simulate` and the report's log-scale figures:
+// the DC motor (observer_checks.hpp) under the Utkin, Walcott-Zak and Edwards-Spurgeon observers
+// (||x^ - x||, a sinusoidal actuator disturbance of amplitude 0.5 for the last two), the Van der Pol
+// oscillator under Barbot's observer (||zeta^ - zeta||) and Levant's differentiator of order 3 on
+// sin(0.5 t) + cos(0.5 t) (L = 1 bounds its fourth derivative; max_i |z_i - f^(i)|), Euler at dt.
+#include <string>
+#include <vector>
+
+namespace smcv::analysis {
+
+struct ErrorTrace {
+  std::string observer;
+  double dt = 0;
+  std::vector<double> t, error;   // every `record_every`-th sample
+};
+
+std::vector<ErrorTrace> named_example_traces(double t_end, int record_every);
+
+}  // namespace smcv::analysis

@@ -1,0 +1,371 @@
+#include "analysis/studies/sliding_observers/observer_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "core/random.hpp"
+#include "estimators/sliding_observers/barbot_observer.hpp"
+#include "estimators/sliding_observers/edwards_spurgeon.hpp"
+#include "estimators/sliding_observers/utkin_observer.hpp"
+#include "estimators/sliding_observers/walcott_zak.hpp"
+
+namespace smcv::analysis {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+struct LinearTest {
+  MatrixXd A, B, C;
+};
+
+// The DC motor (angle, speed, current; input voltage; angle and current measured).
+LinearTest dc_motor() {
+  const double J = 0.01, b = 0.1, K = 0.01, R = 1, L = 0.5;
+  LinearTest t{MatrixXd(3, 3), MatrixXd(3, 1), MatrixXd(2, 3)};
+  t.A << 0, 1, 0, 0, -b / J, K / J, 0, -K / L, -R / L;
+  t.B << 0, 0, 1 / L;
+  t.C << 1, 0, 0, 0, 0, 1;
+  return t;
+}
+
+MatrixXd random(core::Rng& rng, long r, long c) {
+  MatrixXd M(r, c);
+  for (long i = 0; i < r; ++i)
+    for (long j = 0; j < c; ++j) M(i, j) = core::uniform(rng, -1, 1);
+  return M;
+}
+
+VectorXd random_unit(core::Rng& rng, long n) {
+  VectorXd v = random(rng, n, 1);
+  return v / v.norm();
+}
+
+// Run 0: the DC motor; otherwise n = 4, p = 2, m = 1 with A shifted to be Hurwitz.
+LinearTest linear_test(core::Rng& rng, int run) {
+  if (run == 0) return dc_motor();
+  LinearTest t{random(rng, 4, 4), random(rng, 4, 1), random(rng, 2, 4)};
+  const double top = Eigen::EigenSolver<MatrixXd>(t.A).eigenvalues().real().maxCoeff();
+  t.A -= (top + core::uniform(rng, 0.1, 0.5)) * MatrixXd::Identity(4, 4);
+  return t;
+}
+
+double input(double t, int run) { return 2 * std::sin(1.3 * t + run) + std::cos(0.4 * t); }
+
+double spectral(const MatrixXd& X) { return Eigen::JacobiSVD<MatrixXd>(X).singularValues()(0); }
+
+MatrixXd sqrtm(const MatrixXd& S) {
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> es(S);
+  return es.eigenvectors() * es.eigenvalues().cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
+}
+
+}  // namespace
+
+std::vector<MethodCheck> check_utkin(unsigned long long seed, int runs, double gain_scale) {
+  core::Rng rng = core::make_rng(seed, 21);
+  MethodCheck band{"Utkin observer (2.161)-(2.162)", "y~ in the sampled sliding band from t0", "(2.162)", 0, 0, 0, ""};
+  MethodCheck env{"Utkin observer (2.161)-(2.162)", "||e1|| within its sampled envelope", "(2.161)", 0, 0, 0, ""};
+  double worst_final = 0;
+  for (int run = 0; run < runs; ++run) {
+    const LinearTest s = linear_test(rng, run);
+    const long n = s.A.rows(), p = s.C.rows(), k = n - p;
+    Eigen::VectorXcd poles(k);
+    for (long i = 0; i < k; ++i) poles(i) = -core::uniform(rng, 1, 4);
+    estimators::UtkinParams par{s.A, s.B, s.C, poles, 1.0};
+    const double r0 = 1;
+    const double required = estimators::UtkinObserver(par).required_rho(r0);
+    par.rho = gain_scale * 1.5 * required + 1e-9;
+    estimators::UtkinObserver obs(par);
+    const double dt = 1e-4, t_end = 8;
+    VectorXd x = random(rng, n, 1), e = VectorXd::Zero(n);
+    e.head(k) = r0 * random_unit(rng, k);
+    obs.reset(x + obs.T_inv() * e);   // y~(t0) = 0, ||e1(t0)|| = r0
+    // The envelope of zeta = e1 + L y~ (a priori): c = ||P^1/2 (I + dt A_s) P^-1/2||, the forcing E y~.
+    const MatrixXd Ac = obs.T() * s.A * obs.T_inv();
+    const MatrixXd E = Ac.topRightCorner(k, p) + obs.L() * obs.A22() - obs.A_s() * obs.L();
+    const MatrixXd S = sqrtm(obs.P_s()), Sinv = S.inverse();
+    const double c = spectral(S * (MatrixXd::Identity(k, k) + dt * obs.A_s()) * Sinv);
+    const double lmin = Eigen::SelfAdjointEigenSolver<MatrixXd>(obs.P_s()).eigenvalues().minCoeff();
+    const double yband = 2 * par.rho * dt, yband_norm = yband * std::sqrt(static_cast<double>(p));
+    const double forced = c < 1 ? dt * spectral(S * E) * yband_norm / (1 - c) : HUGE_VAL;
+    double zeta_P = (S * e.head(k)).norm(), worst_band = 0, worst_env = 0;
+    VectorXd u(1);
+    for (long step = 0; step * dt < t_end; ++step) {
+      const double t = step * dt;
+      u(0) = input(t, run);
+      const VectorXd y = s.C * x;
+      obs.step(u, y, dt);
+      x += dt * (s.A * x + s.B * u);
+      const VectorXd ec = obs.T() * (obs.x_hat() - x);
+      worst_band = std::max(worst_band, ec.tail(p).cwiseAbs().maxCoeff() / yband);
+      zeta_P *= c;
+      const double bound = (zeta_P + forced) / std::sqrt(lmin) + obs.L().norm() * yband_norm;
+      worst_env = std::max(worst_env, ec.head(k).norm() / bound);
+      if ((step + 1) * dt >= t_end) worst_final = std::max(worst_final, ec.head(k).norm());
+    }
+    count(band, worst_band, 1, 0);
+    count(env, worst_env, 1, 0);
+  }
+  band.note = "run 0: the DC motor; rho = 1.5 x the gain keeping |(A21 e1)_i| < rho for ||e1(t0)|| = 1";
+  env.note = fmt::format("||e1(8 s)|| <= {:.2g}", worst_final);
+  return {band, env};
+}
+
+MethodCheck check_walcott_zak(unsigned long long seed, int runs, double gain_scale, bool unmatched) {
+  core::Rng rng = core::make_rng(seed, 22);
+  MethodCheck out{"Walcott-Zak observer (2.164)-(2.168)", "||x~|| within its sampled Lyapunov envelope", "(2.166)-(2.168)", 0, 0, 0, ""};
+  double worst_t = 0;
+  int infeasible = 0;
+  for (int run = 0; run < runs; ++run) {
+    const LinearTest s = linear_test(rng, run);
+    const long n = s.A.rows();
+    const double xi_M = 0.5, eta = 0.2;
+    estimators::WalcottZakParams par{s.A, s.B, s.C, xi_M, eta};
+    const auto d = estimators::design_walcott_zak(par);
+    if (!d.hypothesis.holds) {   // counted: a system whose LMI has no solution has no observer to check
+      ++infeasible;
+      continue;
+    }
+    worst_t = std::max(worst_t, d.condition);
+    par.eta = gain_scale * (xi_M + eta) - xi_M;   // rho = gain_scale (xi_M + eta)
+    if (par.eta <= 0) par.eta = 1e-9, par.xi_M = gain_scale * (xi_M + eta);   // the broken variant: rho below xi_M
+    estimators::WalcottZakObserver obs(par);
+    const double dt = 1e-4, t_end = 8;
+    VectorXd x = random(rng, n, 1);
+    const VectorXd e0 = random_unit(rng, n);
+    obs.reset(x + e0);
+    const double V0 = e0.dot(d.P * e0);
+    const auto envelope = obs.envelope(dt);
+    const VectorXd off_range = (MatrixXd::Identity(n, n) - s.B * (s.B.transpose() * s.B).inverse() * s.B.transpose()) * random_unit(rng, n);
+    double worst = 0;
+    VectorXd u(1), xi(1);
+    for (long step = 0; step * dt < t_end; ++step) {
+      const double t = step * dt;
+      u(0) = input(t, run);
+      const VectorXd y = s.C * x;
+      if (run % 2 == 0) {   // adversarial: against nu, xi = -xi_M F y~ / ||F y~||
+        const VectorXd fy = d.F * (s.C * obs.x_hat() - y);
+        xi(0) = fy.norm() > 0 ? -xi_M * fy(0) / fy.norm() : 0.0;
+      } else {
+        xi(0) = xi_M * std::sin(3 * t + run);
+      }
+      obs.step(u, y, dt);
+      if (unmatched) x += dt * (s.A * x + s.B * u + off_range * (xi_M + 0.5 * std::abs(xi(0))));
+      else x += dt * (s.A * x + s.B * (u + xi));
+      worst = std::max(worst, (obs.x_hat() - x).norm() / envelope.at(V0, step + 1));
+    }
+    count(out, worst, 1, 0);
+  }
+  out.note = fmt::format("run 0: the DC motor; P, G, F from CSDP (largest condition bound s = {:.3g}); {} of {} systems infeasible",
+                         worst_t, infeasible, runs);
+  return out;
+}
+
+MethodCheck check_edwards_spurgeon(unsigned long long seed, int runs, double gain_scale) {
+  core::Rng rng = core::make_rng(seed, 23);
+  MethodCheck out{"Edwards-Spurgeon observer (2.171)-(2.179)", "reaching time of e_y", "(2.172), (2.179)", 0, 0, 0, ""};
+  int no_design = 0;
+  double thesis_ratio = 0;
+  for (int run = 0; run < runs; ++run) {
+    LinearTest s = linear_test(rng, run);
+    const long n = s.A.rows(), p = s.C.rows(), k = n - p;
+    const MatrixXd M = run == 0 ? s.B : random(rng, n, 1);
+    VectorXd poles(p);
+    for (long i = 0; i < p; ++i) poles(i) = -core::uniform(rng, 1, 4);
+    estimators::EdwardsSpurgeonParams par{s.A, s.B, M, s.C, poles, VectorXd(), 1.0, 0};
+    if (!core::all_hold(estimators::check(par))) {   // (2.173) or an unstable invariant zero: no observer exists
+      ++no_design;
+      continue;
+    }
+    const double xi_M = 0.5, eta = 0.2, r0 = 1;
+    const estimators::EdwardsSpurgeonObserver probe(par);
+    const double kappa1 = [&] {
+      const auto ev = Eigen::SelfAdjointEigenSolver<MatrixXd>(probe.P1()).eigenvalues();
+      return std::sqrt(ev.maxCoeff() / ev.minCoeff());
+    }();
+    const double required = probe.required_rho(kappa1 * r0, xi_M, eta);
+    thesis_ratio = std::max(thesis_ratio, required / (xi_M + eta));
+    par.rho = gain_scale * required;
+    estimators::EdwardsSpurgeonObserver obs(par);
+    const double dt = 1e-4;
+    VectorXd x = random(rng, n, 1), e = VectorXd::Zero(n);
+    e.head(k) = r0 * random_unit(rng, k);
+    e.tail(p) = 0.5 * random_unit(rng, p);
+    obs.reset(x + obs.T().inverse() * e);
+    const double bound = obs.reaching_time_bound(e.tail(p), eta), t_end = 3 * bound + 1;
+    const double band = 20 * dt * (par.rho * obs.M_norm() + 2 * xi_M * spectral(M)) * std::sqrt(spectral(obs.P2()));
+    double reached = -1;
+    VectorXd u(1), xi(1);
+    for (long step = 0; step * dt < t_end && reached < 0; ++step) {
+      const double t = step * dt;
+      u(0) = input(t, run);
+      const VectorXd y = s.C * x;
+      const VectorXd ey = obs.T().bottomRows(p) * (obs.x_hat() - x);
+      const VectorXd dir = obs.M2c().transpose() * obs.P2() * ey;   // adversarial: xi against M2c^T P2 e_y, raising V2
+      xi(0) = run % 2 == 0 && dir.norm() > 0 ? -xi_M * dir(0) / dir.norm() : xi_M * std::sin(2 * t);
+      obs.step(u, y, dt);
+      x += dt * (s.A * x + s.B * u + M * xi);
+      const VectorXd ey1 = obs.T().bottomRows(p) * (obs.x_hat() - x);
+      if (std::sqrt(ey1.dot(obs.P2() * ey1)) <= band) reached = t + dt;
+    }
+    count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
+  }
+  out.note = fmt::format("run 0: the DC motor with an actuator fault (M = B); rho from ||A21|| sup||e1|| + ||M2c|| xi_M, "
+                         "up to {:.3g} x (2.179)'s xi_M + eta; {} of {} systems without an observer ((2.173) or a zero)",
+                         thesis_ratio, no_design, runs);
+  return out;
+}
+
+MethodCheck check_fault_reconstruction(unsigned long long seed, int runs, double gain_scale) {
+  core::Rng rng = core::make_rng(seed, 24);
+  MethodCheck out{"Edwards-Spurgeon reconstruction (2.180)", "||xi^ - xi|| at a steady fault", "(2.180)", 0, 0, 0, ""};
+  int no_design = 0;
+  double worst_abs = 0;
+  for (int run = 0; run < runs; ++run) {
+    LinearTest s = linear_test(rng, run);
+    const long n = s.A.rows(), p = s.C.rows();
+    const MatrixXd M = run == 0 ? s.B : random(rng, n, 1);
+    VectorXd poles(p);
+    for (long i = 0; i < p; ++i) poles(i) = -core::uniform(rng, 1, 4);
+    const double xi_M = 1.0, eta = 0.5, delta = 1e-3;
+    estimators::EdwardsSpurgeonParams par{s.A, s.B, M, s.C, poles, VectorXd(), 1.0, delta};
+    if (!core::all_hold(estimators::check(par))) {
+      ++no_design;
+      continue;
+    }
+    par.rho = estimators::EdwardsSpurgeonObserver(par).required_rho(0, xi_M, eta);
+    const estimators::EdwardsSpurgeonObserver nominal(par);   // the claim's bound is the setting's
+    par.rho *= gain_scale;
+    estimators::EdwardsSpurgeonObserver obs(par);
+    const double dt = 1e-4, segment = 2;
+    VectorXd x = random(rng, n, 1);
+    obs.reset(x);   // x~(t0) = 0: the fault is what the observer must find
+    double worst = 0, fault = 0;
+    VectorXd u(1), xi(1);
+    for (long step = 0; step * dt < 5 * segment; ++step) {
+      const double t = step * dt;
+      if (step % static_cast<long>(segment / dt) == 0) fault = core::uniform(rng, -xi_M, xi_M);
+      u(0) = input(t, run);
+      xi(0) = fault;
+      const VectorXd y = s.C * x;
+      obs.step(u, y, dt);
+      x += dt * (s.A * x + s.B * u + M * xi);
+      if ((step + 1) % static_cast<long>(segment / dt) == 0) {   // the segment's last sample
+        const VectorXd e1 = (obs.T() * (obs.x_hat() - x)).head(n - p);
+        const double err = std::abs(obs.xi_hat()(0) - fault);
+        worst = std::max(worst, err / (2 * nominal.reconstruction_bound(xi_M, e1.norm())));
+        worst_abs = std::max(worst_abs, err);
+      }
+    }
+    count(out, worst, 1, 0);
+  }
+  out.note = fmt::format("delta = 0.001, faults uniform in [-1, 1], 5 segments of 2 s; worst |xi^ - xi| = {:.2g}; {} of {} "
+                         "systems without an observer",
+                         worst_abs, no_design, runs);
+  return out;
+}
+
+namespace {
+
+// A random triangular system of order 3 with a stable linear part and bounded triangular terms;
+// run 0: the Van der Pol oscillator zeta1' = zeta2, zeta2' = mu (1 - zeta1^2) zeta2 - zeta1 + u.
+struct TriangularTest {
+  int n = 0;
+  std::array<double, 6> k{}, beta{};
+  estimators::TriangularRow row;
+};
+
+TriangularTest triangular_test(core::Rng& rng, int run) {
+  TriangularTest t;
+  if (run == 0) {
+    t.n = 2;
+    t.row = [](int i, const estimators::TriangularState& z, double u) {
+      return i == 0 ? 0.0 : (1 - z[0] * z[0]) * z[1] - z[0] + u;
+    };
+    return t;
+  }
+  t.n = 3;
+  const double p1 = core::uniform(rng, 0.5, 1.5), p2 = core::uniform(rng, 0.5, 1.5), p3 = core::uniform(rng, 0.5, 1.5);
+  t.k = {p1 * p2 * p3, p1 * p2 + p1 * p3 + p2 * p3, p1 + p2 + p3};
+  for (int i = 0; i < 3; ++i) t.beta[static_cast<std::size_t>(i)] = core::uniform(rng, 0.2, 0.6);
+  const auto k = t.k, beta = t.beta;
+  t.row = [k, beta](int i, const estimators::TriangularState& z, double u) {
+    const auto b = beta[static_cast<std::size_t>(i)] * u * std::cos(z[static_cast<std::size_t>(i)]);
+    if (i < 2) return b;
+    return -k[0] * z[0] - k[1] * z[1] - k[2] * z[2] + 0.3 * std::sin(z[0]) + b;
+  };
+  return t;
+}
+
+}  // namespace
+
+MethodCheck check_barbot(unsigned long long seed, int runs, double gain_scale) {
+  core::Rng rng = core::make_rng(seed, 25);
+  MethodCheck out{"Barbot triangular observer (2.202)-(2.205)", "every stage in its band, step by step", "(2.202)-(2.205)", 0, 0, 0, ""};
+  double slowest = 0;
+  for (int run = 0; run < runs; ++run) {
+    const TriangularTest sys = triangular_test(rng, run);
+    const int n = sys.n;
+    const double dt = 1e-4, t_end = 10, tf = 0.01;
+    estimators::TriangularState z{};
+    for (int i = 0; i < n; ++i) z[static_cast<std::size_t>(i)] = core::uniform(rng, -1.5, 1.5);
+    if (run == 0) z[0] = 2, z[1] = 1;   // zeta^_2(t0) = 0: an initial error of 1 in zeta_2
+    // The plant first (the observed signal): its state bound B sets the gains and the bands.
+    const long steps = static_cast<long>(t_end / dt);
+    std::vector<estimators::TriangularState> traj(static_cast<std::size_t>(steps) + 1);
+    double B = 0;
+    traj[0] = z;
+    for (long s = 0; s < steps; ++s) {
+      const double u = 0.5 * std::sin(s * dt);
+      estimators::TriangularState dz{};
+      for (int i = 0; i < n; ++i)
+        dz[static_cast<std::size_t>(i)] = sys.row(i, z, u) + (i + 1 < n ? z[static_cast<std::size_t>(i) + 1] : 0.0);
+      for (int i = 0; i < n; ++i) {
+        z[static_cast<std::size_t>(i)] += dt * dz[static_cast<std::size_t>(i)];
+        B = std::max({B, std::abs(z[static_cast<std::size_t>(i)]), std::abs(dz[static_cast<std::size_t>(i)])});
+      }
+      traj[static_cast<std::size_t>(s) + 1] = z;
+    }
+    estimators::BarbotParams par{n, {}, tf};
+    for (int i = 0; i < n; ++i) par.lambda[static_cast<std::size_t>(i)] = gain_scale * 4 * (B + 1) * (n - i);
+    estimators::BarbotObserver obs(par, sys.row);
+    estimators::TriangularState zh{};
+    zh[0] = traj[0][0];   // zeta^_1(t0) = y(t0)
+    obs.reset(zh);
+    // Bands: stage 1 the sampled relay band 2 lambda_1 dt; stage i > 1 adds the filters' ripple and lag
+    // of the stages before it, lambda_(j) dt / tf + tf (B + lambda_(j+1)), doubled.
+    std::array<double, 6> band{};
+    double carried = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      band[k] = 2 * par.lambda[k] * dt + carried;
+      if (i + 1 < n) carried += 2 * (par.lambda[k] * dt / tf + tf * (B + par.lambda[k + 1]));
+    }
+    std::array<double, 6> entered{};
+    double worst = 0;
+    for (long s = 0; s < steps; ++s) {
+      const double u = 0.5 * std::sin(s * dt);
+      obs.step(traj[static_cast<std::size_t>(s)][0], u, dt);
+      const auto& truth = traj[static_cast<std::size_t>(s) + 1];
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        const double e = std::abs(obs.zeta_hat()[k] - truth[k]);
+        if (e > band[k]) entered[k] = (s + 1) * dt;
+        if ((s + 1) * dt >= t_end / 2) worst = std::max(worst, e / band[k]);
+      }
+    }
+    for (int i = 0; i < n; ++i) slowest = std::max(slowest, entered[static_cast<std::size_t>(i)]);
+    count(out, worst, 1, 0);
+  }
+  out.note = fmt::format("run 0: Van der Pol (mu = 1); n = 3 random triangular systems otherwise; filter time 0.01 s, "
+                         "dt = 1e-4 s; the last stage entered its band for good by t = {:.2g} s (no time bound in the source)",
+                         slowest);
+  return out;
+}
+
+}  // namespace smcv::analysis

@@ -1,0 +1,234 @@
+#include "analysis/studies/sliding_observers/study.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/common/output_files.hpp"
+#include "analysis/report/report_parts.hpp"
+#include "analysis/studies/sliding_observers/named_examples.hpp"
+#include "analysis/studies/sliding_observers/observer_checks.hpp"
+#include "analysis/studies/sliding_observers/sliding_observers_scenario.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+nlohmann::json exponent_json(const std::vector<ExponentRow>& rows) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : rows)
+    a.push_back({{"order", r.order}, {"derivative", r.derivative}, {"theory_tau", r.theory_tau}, {"measured_tau", r.measured_tau},
+                 {"theory_noise", r.theory_noise}, {"measured_noise", r.measured_noise},
+                 {"euler_tau", r.euler_tau}, {"euler_noise", r.euler_noise}});
+  return a;
+}
+
+nlohmann::json run_checks(const SlidingObserversScenario& s, unsigned long long seed, int runs, bool progress) {
+  std::vector<MethodCheck> all = check_utkin(seed, runs, 1.0);
+  if (progress) std::cerr << "sliding_observers: Utkin done\n";
+  all.push_back(check_walcott_zak(seed, runs, 1.0, false));
+  if (progress) std::cerr << "sliding_observers: Walcott-Zak done\n";
+  all.push_back(check_edwards_spurgeon(seed, runs, 1.0));
+  all.push_back(check_fault_reconstruction(seed, runs, 1.0));
+  if (progress) std::cerr << "sliding_observers: Edwards-Spurgeon done\n";
+  all.push_back(check_barbot(seed, runs, 1.0));
+  if (progress) std::cerr << "sliding_observers: Barbot done\n";
+  const auto rows = measure_exponents(s.differentiator, seed);
+  for (auto& c : check_exponents(rows, s.exponent_tolerance)) all.push_back(std::move(c));
+  if (progress) std::cerr << "sliding_observers: differentiator exponents done\n";
+  nlohmann::json checks = nlohmann::json::array();
+  bool passed = true;
+  for (const auto& c : all) {
+    checks.push_back(to_json(c));
+    passed &= c.violations == 0;
+  }
+  return {{"kind", "sliding_observers"}, {"scenario", s.name}, {"seed", seed}, {"runs_per_observer", runs},
+          {"checks", checks}, {"exponents", exponent_json(rows)}, {"passed", passed}};
+}
+
+int cmd_verify(const CommandOptions& o) {
+  require_in_memory_campaign(o, "sliding_observers", "runs per observer");
+  const auto s = load_sliding_observers_scenario(o.scenario, o.max_steps);
+  const unsigned long long seed = o.seed.value_or(s.seed);
+  const auto j = run_checks(s, seed, o.campaign.runs, o.progress);
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") {
+    std::cout << fmt::format("{}: seed {}, {} runs per observer\n", s.name, seed, o.campaign.runs);
+    for (const auto& c : j["checks"])
+      std::cout << fmt::format("  {:<44} {:<46} {:>4} runs {:>3} violations, worst / bound {:.3g}; {}\n",
+                               c["method"].get<std::string>(), c["claim"].get<std::string>(), c["runs"].get<int>(),
+                               c["violations"].get<int>(), c["worst_ratio"].get<double>(), c["note"].get<std::string>());
+    std::cout << "  differentiator exponents (order n, derivative i: tau theory / Taylor-term fit / plain Euler fit, the same for eps):\n";
+    for (const auto& r : j["exponents"])
+      std::cout << fmt::format("    n = {}, i = {}: {:g} / {:.2f} / {:.2f}, {:.3f} / {:.3f} / {:.3f}\n", r["order"].get<int>(),
+                               r["derivative"].get<int>(), r["theory_tau"].get<double>(), r["measured_tau"].get<double>(),
+                               r["euler_tau"].get<double>(), r["theory_noise"].get<double>(), r["measured_noise"].get<double>(),
+                               r["euler_noise"].get<double>());
+  }
+  if (!j["passed"].get<bool>()) {
+    std::cerr << "smcverify: a Section 2.2 claim was not met\n";
+    return 1;
+  }
+  return 0;
+}
+
+// The named examples: final errors in JSON, every trace in --csv (observer, t, error).
+int cmd_simulate(const CommandOptions& o) {
+  (void)load_sliding_observers_scenario(o.scenario, o.max_steps);
+  const auto traces = named_example_traces(10, o.csv.empty() ? 1000 : 10);
+  nlohmann::json j = {{"kind", "sliding_observers"}, {"examples", nlohmann::json::array()}};
+  for (const auto& tr : traces) {
+    double below = -1;   // the last time the error was above 1e-3 of its start (its settling)
+    for (std::size_t k = 0; k < tr.t.size(); ++k)
+      if (tr.error[k] > 1e-3 * tr.error.front()) below = tr.t[k];
+    j["examples"].push_back({{"observer", tr.observer}, {"dt", tr.dt}, {"initial_error", tr.error.front()},
+                             {"final_error", tr.error.back()}, {"settled_to_1e-3_at_s", below}});
+  }
+  if (!o.csv.empty()) {
+    auto f = open_output(o.csv, "--csv");
+    f << "observer,t_s,error\n";
+    for (const auto& tr : traces)
+      for (std::size_t k = 0; k < tr.t.size(); ++k) f << '"' << tr.observer << "\"," << tr.t[k] << ',' << tr.error[k] << '\n';
+    finish_output(f, o.csv, "--csv");
+  }
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-")
+    for (const auto& e : j["examples"])
+      std::cout << fmt::format("{:<38} error {:.3g} -> {:.3g}, below 1e-3 of its start from t = {:.3g} s\n",
+                               e["observer"].get<std::string>(), e["initial_error"].get<double>(),
+                               e["final_error"].get<double>(), e["settled_to_1e-3_at_s"].get<double>());
+  return 0;
+}
+
+std::string tightness_figure(const nlohmann::json& checks, const std::string& name, const std::filesystem::path& dir) {
+  const std::string data = name + "_tightness.dat";
+  std::ofstream f(dir / data);
+  int i = 0;
+  for (const auto& c : checks) {
+    std::string label = c["method"].get<std::string>();
+    label = label.substr(0, label.find(" ("));
+    f << i++ << ' ' << std::max(c["worst_ratio"].get<double>(), 1e-6) << " \"" << label << "\"\n";
+  }
+  f.close();
+  return plot(dir, name + "_tightness", fmt::format(
+      "set title 'Worst simulated value / bound per claim (<= 1: held)'\nset logscale y\nset yrange [1e-4:2]\n"
+      "set style fill solid 0.6\nset boxwidth 0.6\nset xtics rotate by -30\nunset key\n"
+      "plot '{0}' u 1:2:xtic(3) w boxes lc rgb 'steelblue', 1 w l dt 2 lc rgb 'red'\n", data));
+}
+
+std::string errors_figure(const std::vector<ErrorTrace>& traces, const std::string& name, const std::filesystem::path& dir) {
+  const std::string data = name + "_errors.dat";
+  std::ofstream f(dir / data);
+  std::string cmd;
+  int index = 0;
+  for (const auto& tr : traces) {
+    for (std::size_t k = 0; k < tr.t.size(); ++k) f << tr.t[k] << ' ' << std::max(tr.error[k], 1e-14) << '\n';
+    f << "\n\n";
+    cmd += fmt::format("{}'{}' index {} u 1:2 w l lw 1.5 t '{}'", index ? ", " : "", data, index, tr.observer);
+    ++index;
+  }
+  f.close();
+  return plot(dir, name + "_errors", "set title 'Estimation errors of the named examples'\nset key below\nset logscale y\n"
+                                     "set xlabel 't [s]'\nset ylabel 'error'\nplot " + cmd + "\n");
+}
+
+nlohmann::json discretization_section(const SlidingObserversScenario& s, const std::filesystem::path& dir, nlohmann::json& figs) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::map<std::string, std::vector<std::pair<double, double>>> curves;
+  for (const auto& r : compare_differentiator_discretizations(s.differentiator, s.seed)) {
+    nlohmann::json err = nlohmann::json::array();
+    for (int i = 0; i <= r.order; ++i) err.push_back(r.error[static_cast<std::size_t>(i)]);
+    rows.push_back({{"order", r.order}, {"discretization", r.discretization}, {"tau", r.tau}, {"error", err}, {"chattering", r.chattering}});
+    curves[fmt::format("n = {}, {}: |z_1 - f'|", r.order, r.discretization)].push_back({r.tau, r.error[1]});
+  }
+  const std::string data = s.name + "_differentiator_discretization.dat";
+  std::ofstream f(dir / data);
+  std::string cmd;
+  int index = 0;
+  for (const auto& [curve, pts] : curves) {
+    for (const auto& [tau, e] : pts) f << tau << ' ' << std::max(e, 1e-16) << '\n';
+    f << "\n\n";
+    cmd += fmt::format("{}'{}' index {} u 1:2 w lp lw 1.5 t '{}'", index ? ", " : "", data, index, curve);
+    ++index;
+  }
+  f.close();
+  figs["differentiator_discretization"] = plot(dir, s.name + "_differentiator_discretization",
+                                               "set title 'Differentiator accuracy against tau: explicit and implicit'\nset key below\n"
+                                               "set xlabel 'tau [s]'\nset ylabel 'sup |z_1 - f_dot|'\nset logscale xy\nplot " + cmd + "\n");
+  return rows;
+}
+
+std::string markdown(const nlohmann::json& sec) {
+  std::string md = fmt::format(
+      "Seed {}, {} seeded runs per observer on random test systems (n = 4, p = 2, one input or fault for the linear "
+      "observers; n = 3 triangular systems for Barbot's), run 0 of each being a named example (the DC motor, the Van der "
+      "Pol oscillator). Plant and observer advance by explicit Euler at the same dt, so every band below is computed "
+      "before the run from dt and the gains (observer_checks.hpp). Worst / bound <= 1 means the claim held in every run.\n\n",
+      sec["seed"].get<unsigned long long>(), sec["runs_per_observer"].get<int>());
+  md += "| observer | claim | equation | runs | violations | worst / bound | note |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& c : sec["checks"])
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", md_cell(c["method"]), md_cell(c["claim"]),
+                      c["equation"].get<std::string>(), c["runs"].get<int>(), c["violations"].get<int>(),
+                      fmt_num(c["worst_ratio"]), md_cell(c["note"]));
+  md += "\nWhat the thesis leaves open and how the suite reads it: (2.166) and (2.178) are written A P + P A^T = -Q; the "
+        "Lyapunov arguments need A^T P + P A = -Q (solved; for the diagonal A_s22 both agree). (2.179)'s rho >= xi_M + eta "
+        "omits the A_bar21 e1 term of the reaching condition: the note shows how much larger the sufficient rho is. "
+        "(2.203)-(2.205) omit Barbot's equivalent-value operator, without which every stage switches with the first; it is "
+        "a first-order filter here. The differentiator's parameters are Levant (2003)'s 1.1, 1.5, 2, 3, 5, 8.\n";
+  md += "\n### Levant's differentiator: accuracy exponents\n\nRecursive form (2.185)-(2.188); fitted slopes of log "
+        "sup|z_i - f^(i)| (second half of each run) against log tau without noise and against log eps at the noise runs' "
+        "tau. Levant (2003)'s exponents hold for the explicit step with Livne and Levant (2014)'s Taylor terms (the claim "
+        "checked above); the thesis's equations stepped by plain Euler are shown beside it: their error is O(tau) in every "
+        "z_i, which also hides the noise exponent at small eps.\n\n"
+        "| n | i | tau: theory | tau: Taylor terms | tau: plain Euler | eps: theory | eps: Taylor terms | eps: plain Euler |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : sec["exponents"])
+    md += fmt::format("| {} | {} | {:g} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} |\n", r["order"].get<int>(),
+                      r["derivative"].get<int>(), r["theory_tau"].get<double>(), r["measured_tau"].get<double>(),
+                      r["euler_tau"].get<double>(), r["theory_noise"].get<double>(), r["measured_noise"].get<double>(),
+                      r["euler_noise"].get<double>());
+  md += "\n### The differentiator's implicit discretization (beyond the thesis)\n\nNon-recursive form, the one-step "
+        "inclusion solved exactly (levant_differentiator.hpp). Chattering: mean |z_n(k+1) - z_n(k) - tau f^(n+1)| per "
+        "step over tau L.\n\n| n | discretization | tau [s] | sup \\|z_0 - f\\| | sup \\|z_1 - f'\\| | sup \\|z_n - f^(n)\\| | chattering |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const auto& r : sec["discretization"]) {
+    const auto& e = r["error"];
+    md += fmt::format("| {} | {} | {:g} | {} | {} | {} | {:.3g} |\n", r["order"].get<int>(), r["discretization"].get<std::string>(),
+                      r["tau"].get<double>(), fmt_num(e[0]), fmt_num(e[1]), fmt_num(e[e.size() - 1]), r["chattering"].get<double>());
+  }
+  md += figures_line(sec);
+  return md;
+}
+
+}  // namespace
+
+Study sliding_observers_study() {
+  Study s;
+  s.kind = "sliding_observers";
+  s.title = "Chapter 2, Section 2.2: sliding-mode observers and Levant's differentiator";
+  s.builtin_scenarios = {"sliding_observers.yaml"};
+  s.verify = cmd_verify;
+  s.simulate = cmd_simulate;
+  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+    const auto sc = load_sliding_observers_scenario(path, c.max_steps);
+    const int runs = std::max(1, std::min(c.runs, sc.runs));
+    if (c.progress) std::cerr << "report: " << sc.name << " (" << runs << " runs per observer)\n";
+    auto sec = run_checks(sc, sc.seed, runs, c.progress);
+    sec["description"] = sc.description;
+    nlohmann::json figs = nlohmann::json::object();
+    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir);
+    figs["errors"] = errors_figure(named_example_traces(10, 200), sc.name, c.fig_dir);
+    sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
+    sec["figures"] = figs;
+    if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
+    return sec;
+  };
+  s.report_markdown = markdown;
+  return s;
+}
+
+}  // namespace smcv::analysis
