@@ -550,3 +550,41 @@ TEST(CliBadInput, IncremonaNamesItsRulesAndComparesTheTwoControllers) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"left_box\": 0"), std::string::npos) << r.output;
 }
+
+// Section 2.2's study: an unobservable pair, a failed matching condition, an infeasible LMI, an unstable
+// invariant zero, differentiator parameters out of range: each exits 2 naming the rank, zero, solver
+// status or field; simulate runs the named examples.
+TEST(CliBadInput, SlidingObserversNameTheConditionThatFailed) {
+  const std::string s = base_scenario("sliding_observers.yaml");
+  Result r = run_cli("simulate", replace(s, "C: [[1, 0, 0], [0, 0, 1]]", "C: [[0, 1, 0], [0, 0, 1]]"), "so_unobs", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("(A, C) observable: rank [C; CA; ...; CA^2] = 2, must be n = 3"), std::string::npos) << r.output;
+  r = run_cli("simulate", replace(s, "M: [[0], [0], [2]]", "M: [[0], [1], [0]]"), "so_match", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("rank(C M) = 0, must be q = 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(2.173)"), std::string::npos) << r.output;
+  // x1' = x1 reaches the outputs only through x3, which B drives: an invariant zero at +1. The LMI of
+  // Walcott-Zak has no solution (CSDP's status named) and Edwards-Spurgeon's (2.174) fails.
+  const std::string nmp = replace(replace(replace(replace(s, "A: [[0, 1, 0], [0, -10, 1], [0, -0.02, -2]]", "A: [[1, 0, 0], [0, -1, 0], [1, 1, -2]]"),
+                                                  "B: [[0], [0], [2]]", "B: [[0], [0], [1]]"),
+                                          "C: [[1, 0, 0], [0, 0, 1]]", "C: [[0, 0, 1], [0, 1, 0]]"),
+                                  "M: [[0], [0], [2]]", "M: [[0], [0], [1]]");
+  r = run_cli("simulate", replace(nmp, "observers: [utkin, walcott_zak, edwards_spurgeon]", "observers: [utkin, walcott_zak]"), "so_sdp", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("CSDP returned"), std::string::npos) << r.output;
+  r = run_cli("simulate", replace(nmp, "observers: [utkin, walcott_zak, edwards_spurgeon]", "observers: [edwards_spurgeon]"), "so_zero", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("invariant zeros of (A, M, C): {1"), std::string::npos) << r.output;
+  expect_rejected(replace(s, "orders: [1, 2, 3, 4, 5]", "orders: [1, 6]"), "so_order", {"differentiator.orders[1]", "1..5"}, "simulate");
+  expect_rejected(replace(s, "  L: 1 ", "  L: 0 "), "so_L", {"differentiator.L", "(2.184)"}, "simulate");
+  expect_rejected(replace(s, "lambda: [1.1, 1.5, 2, 3, 5, 8]", "lambda: [1.1, -1.5, 2, 3, 5, 8]"), "so_lambda", {"differentiator.lambda[1]", "> 0"}, "simulate");
+  expect_rejected(replace(s, "taus: [0.02, 0.01", "taus: [0.01, 0.01"), "so_taus", {"differentiator.taus", "distinct"}, "simulate");
+  expect_rejected(replace(s, "observers: [utkin,", "observers: [luenberger,"), "so_name", {"observers[0]", "luenberger"}, "simulate");
+  expect_rejected(replace(s, "B: [[0], [0], [2]]", "B: [[0], [0, 1], [2]]"), "so_rows", {"system.B[1]", "one length"}, "simulate");
+  r = run_cli("simulate", s, "so_ok", "--json -");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"observer\": \"Edwards-Spurgeon (DC motor)\""), std::string::npos) << r.output;
+  r = run_cli("bounds", s, "so_bounds", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("simulate"), std::string::npos) << r.output;
+}

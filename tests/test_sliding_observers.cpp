@@ -36,6 +36,12 @@ struct Motor {
   }
 };
 
+const analysis::ObservedSystem& motor() {
+  static const Motor m;
+  static const analysis::ObservedSystem s{"DC motor", m.A, m.B, m.C, m.B};
+  return s;
+}
+
 }  // namespace
 
 TEST(LevantDifferentiator, GainsMatchThePublishedNonRecursiveTable) {
@@ -63,7 +69,7 @@ TEST(LevantDifferentiator, BadParametersAreRefused) {
 
 TEST(LevantDifferentiator, ExponentsMatchTheTheoryAndAnUndersizedLastGainIsCaught) {
   std::printf("seed %llu\n", kSeed);
-  analysis::DifferentiatorSetting s{1, 20, {0.02, 0.01, 0.005, 0.0025}, {1e-7, 1e-6, 1e-5, 1e-4}, 1e-4};
+  analysis::DifferentiatorSetting s{1, 20, {0.02, 0.01, 0.005, 0.0025}, {1e-7, 1e-6, 1e-5, 1e-4}, 1e-4, {1, 2, 3, 4, 5}};
   const auto rows = analysis::measure_exponents(s, kSeed);
   const auto checks = analysis::check_exponents(rows, 0.25);
   for (const auto& c : checks) std::printf("%s: %d of %d off; %s\n", c.claim.c_str(), c.violations, c.runs, c.note.c_str());
@@ -82,7 +88,7 @@ TEST(LevantDifferentiator, ExponentsMatchTheTheoryAndAnUndersizedLastGainIsCaugh
 }
 
 TEST(LevantDifferentiator, ImplicitStepLandsOnTheSampleAndChattersLess) {
-  analysis::DifferentiatorSetting s{1, 20, {0.02, 0.005}, {1e-6, 1e-5}, 1e-4};
+  analysis::DifferentiatorSetting s{1, 20, {0.02, 0.005}, {1e-6, 1e-5}, 1e-4, {1, 2, 3, 4, 5}};
   const auto rows = analysis::compare_differentiator_discretizations(s, kSeed);
   for (const auto& r : rows)
     std::printf("n = %d %-9s tau %.3g: |z1 - f'| %.3g, chattering %.3g\n", r.order, r.discretization.c_str(), r.tau, r.error[1], r.chattering);
@@ -104,12 +110,12 @@ TEST(LevantDifferentiator, ImplicitStepLandsOnTheSampleAndChattersLess) {
 
 TEST(UtkinObserver, SlidesFromT0AndAnUndersizedGainIsCaught) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_utkin(kSeed, 8, 1.0);
+  const auto good = analysis::check_utkin(motor(), kSeed, 8, 1.0);
   for (const auto& c : good) std::printf("%s: %d of %d, worst %.3f; %s\n", c.claim.c_str(), c.violations, c.runs, c.worst_ratio, c.note.c_str());
   EXPECT_EQ(good[0].violations, 0);
   EXPECT_EQ(good[1].violations, 0);
   EXPECT_GT(good[1].worst_ratio, 0.1);   // the envelope is not vacuous
-  const auto weak = analysis::check_utkin(kSeed, 8, 0.2);
+  const auto weak = analysis::check_utkin(motor(), kSeed, 8, 0.2);
   std::printf("rho x 0.2: %d of %d leave the band\n", weak[0].violations, weak[0].runs);
   EXPECT_GT(weak[0].violations, 0);
 }
@@ -138,11 +144,11 @@ TEST(WalcottZak, LmiSolutionSatisfiesTheConstraintAndBrokenVariantsAreCaught) {
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(-(A0.transpose() * d.P + d.P * A0)).eigenvalues().minCoeff(), 0.5);
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(d.P).eigenvalues().minCoeff(), 0.99);
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_walcott_zak(kSeed, 8, 1.0, false);
+  const auto good = analysis::check_walcott_zak(motor(), kSeed, 8, 1.0, false);
   std::printf("%d of %d outside, worst %.3f; %s\n", good.violations, good.runs, good.worst_ratio, good.note.c_str());
   EXPECT_EQ(good.violations, 0);
-  const auto weak = analysis::check_walcott_zak(kSeed, 8, 0.3, false);
-  const auto unmatched = analysis::check_walcott_zak(kSeed, 8, 1.0, true);
+  const auto weak = analysis::check_walcott_zak(motor(), kSeed, 8, 0.3, false);
+  const auto unmatched = analysis::check_walcott_zak(motor(), kSeed, 8, 1.0, true);
   std::printf("rho below xi_M: %d of %d; unmatched xi: %d of %d\n", weak.violations, weak.runs, unmatched.violations, unmatched.runs);
   EXPECT_GT(weak.violations, 0);
   EXPECT_GT(unmatched.violations, 0);
@@ -195,14 +201,14 @@ TEST(EdwardsSpurgeon, CanonicalFormHasTheStructureOf2176) {
 
 TEST(EdwardsSpurgeon, ReachesWithinItsBoundAndReconstructsTheFault) {
   std::printf("seed %llu\n", kSeed);
-  const auto reach = analysis::check_edwards_spurgeon(kSeed, 8, 1.0);
-  const auto fault = analysis::check_fault_reconstruction(kSeed, 8, 1.0);
+  const auto reach = analysis::check_edwards_spurgeon(motor(), kSeed, 8, 1.0);
+  const auto fault = analysis::check_fault_reconstruction(motor(), kSeed, 8, 1.0);
   std::printf("reaching: %d of %d late, worst %.3f; %s\n", reach.violations, reach.runs, reach.worst_ratio, reach.note.c_str());
   std::printf("fault: %d of %d off, worst %.3f; %s\n", fault.violations, fault.runs, fault.worst_ratio, fault.note.c_str());
   EXPECT_EQ(reach.violations, 0);
   EXPECT_EQ(fault.violations, 0);
-  const auto weak = analysis::check_edwards_spurgeon(kSeed, 8, 0.1);
-  const auto weak_fault = analysis::check_fault_reconstruction(kSeed, 8, 0.4);
+  const auto weak = analysis::check_edwards_spurgeon(motor(), kSeed, 8, 0.1);
+  const auto weak_fault = analysis::check_fault_reconstruction(motor(), kSeed, 8, 0.4);
   std::printf("rho x 0.1: %d of %d late; rho x 0.4 for the fault: %d of %d off\n", weak.violations, weak.runs,
               weak_fault.violations, weak_fault.runs);
   EXPECT_GT(weak.violations, 0);

@@ -39,7 +39,7 @@ MultiSine draw_signal(int order, double L, unsigned long long seed, int run) {
 AccuracyRun run_differentiator(int order, const DifferentiatorSetting& s, estimators::DifferentiatorForm form,
                                controllers::Discretization d, double tau, double eps, unsigned long long seed, int run,
                                double lambda0_scale, bool taylor_terms) {
-  auto lambda = estimators::levant_2003_lambdas();
+  auto lambda = s.lambda;
   lambda[0] *= lambda0_scale;
   estimators::LevantDifferentiator diff({order, s.L, lambda, form, d, taylor_terms});
   const MultiSine f = draw_signal(order, s.L, seed, run);
@@ -79,7 +79,7 @@ double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
 std::vector<ExponentRow> measure_exponents(const DifferentiatorSetting& s, unsigned long long seed, double lambda0_scale) {
   std::vector<ExponentRow> rows;
   using estimators::DifferentiatorForm;
-  for (int n = 1; n <= estimators::kMaxDifferentiatorOrder; ++n) {
+  for (int n : s.orders) {
     std::array<std::vector<AccuracyRun>, 2> by_tau, by_noise;   // [plain Euler, Taylor terms]
     for (int taylor = 0; taylor < 2; ++taylor) {
       for (double tau : s.taus)
@@ -113,9 +113,9 @@ std::vector<DiscretizationRow> compare_differentiator_discretizations(const Diff
 }
 
 std::vector<MethodCheck> check_exponents(const std::vector<ExponentRow>& rows, double tolerance) {
-  MethodCheck tau{"Levant differentiator (2.185)-(2.188), n = 1..5", "accuracy exponent in tau: n + 1 - i (Taylor terms)",
+  MethodCheck tau{"Levant differentiator (2.185)-(2.188)", "accuracy exponent in tau: n + 1 - i (Taylor terms)",
                   "(2.185)-(2.188)", 0, 0, 0, ""};
-  MethodCheck noise{"Levant differentiator (2.185)-(2.188), n = 1..5", "accuracy exponent in eps: (n+1-i)/(n+1) (Taylor terms)",
+  MethodCheck noise{"Levant differentiator (2.185)-(2.188)", "accuracy exponent in eps: (n+1-i)/(n+1) (Taylor terms)",
                     "(2.185)-(2.188)", 0, 0, 0, ""};
   double worst_tau = 0, worst_noise = 0;
   for (const auto& r : rows) {

@@ -24,6 +24,8 @@ struct DifferentiatorSetting {
   std::vector<double> taus;            // sampling steps for the tau exponent, > 0
   std::vector<double> noises;          // eps for the noise exponent, > 0
   double noise_tau = 1e-4;             // the sampling step of the noise runs
+  std::vector<int> orders{1, 2, 3, 4, 5};                           // n, each in 1..5
+  estimators::DifferentiatorState lambda = estimators::levant_2003_lambdas();   // lambda_0..lambda_5
 };
 
 struct AccuracyRun {
@@ -42,7 +44,7 @@ struct ExponentRow {
   double theory_tau = 0, measured_tau = 0, theory_noise = 0, measured_noise = 0;   // with Taylor terms
   double euler_tau = 0, euler_noise = 0;                                            // plain Euler
 };
-// Orders 1..5, the recursive form, explicit: fitted with Livne and Levant's Taylor terms (the claim) and
+// The setting's orders, the recursive form, explicit: fitted with Livne and Levant's Taylor terms (the claim) and
 // with plain Euler (the thesis's equations sampled as they stand, reported beside it).
 std::vector<ExponentRow> measure_exponents(const DifferentiatorSetting& s, unsigned long long seed, double lambda0_scale = 1);
 

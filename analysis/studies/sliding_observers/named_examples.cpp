@@ -1,5 +1,6 @@
 #include "analysis/studies/sliding_observers/named_examples.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -17,29 +18,23 @@ using Eigen::VectorXd;
 
 namespace {
 
-struct Motor {
-  MatrixXd A = MatrixXd(3, 3), B = MatrixXd(3, 1), C = MatrixXd(2, 3);
-  Motor() {
-    A << 0, 1, 0, 0, -10, 1, 0, -0.02, -2;
-    B << 0, 0, 2;
-    C << 1, 0, 0, 0, 0, 1;
-  }
-};
-
-// x' = A x + B (u + xi) with the observer stepped first; records ||x^ - x||.
+// x' = A x + B u + M xi with the observer stepped first; records ||x^ - x||.
 template <class Observer>
-ErrorTrace run_linear(const char* name, const Motor& m, Observer& obs, double xi_amplitude, double t_end, int every) {
+ErrorTrace run_linear(const std::string& name, const ObservedSystem& m, const MatrixXd& M, Observer& obs, double xi_amplitude,
+                      double t_end, int every) {
   const double dt = 1e-4;
   ErrorTrace tr{name, dt, {}, {}};
-  VectorXd x(3), u(1);
-  x << 0.5, 0, 0;
-  obs.reset(x + VectorXd::Constant(3, 0.5));
+  const long n = m.A.rows();
+  VectorXd x = VectorXd::Zero(n), u(m.B.cols()), xi(M.cols());
+  x(0) = 0.5;
+  obs.reset(x + VectorXd::Constant(n, 0.5));
   for (long k = 0; k * dt < t_end; ++k) {
     const double t = k * dt;
-    u(0) = 2 * std::sin(1.3 * t);
+    for (long j = 0; j < u.size(); ++j) u(j) = 2 * std::sin(1.3 * t + j);
+    for (long j = 0; j < xi.size(); ++j) xi(j) = xi_amplitude * std::sin(3 * t + j);
     const VectorXd y = m.C * x;
     obs.step(u, y, dt);
-    x += dt * (m.A * x + m.B * (u(0) + xi_amplitude * std::sin(3 * t)));
+    x += dt * (m.A * x + m.B * u + M * xi);
     if (k % every == 0) {
       tr.t.push_back(t + dt);
       tr.error.push_back((obs.x_hat() - x).norm());
@@ -48,30 +43,34 @@ ErrorTrace run_linear(const char* name, const Motor& m, Observer& obs, double xi
   return tr;
 }
 
+bool listed(const std::vector<std::string>& observers, const char* name) {
+  return std::find(observers.begin(), observers.end(), name) != observers.end();
+}
+
 }  // namespace
 
-std::vector<ErrorTrace> named_example_traces(double t_end, int every) {
+std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std::vector<std::string>& observers, double t_end,
+                                             int every) {
   std::vector<ErrorTrace> out;
-  const Motor m;
-  {
-    Eigen::VectorXcd poles(1);
-    poles(0) = -3;
-    estimators::UtkinObserver probe({m.A, m.B, m.C, poles, 1});
-    estimators::UtkinObserver obs({m.A, m.B, m.C, poles, 1.5 * probe.required_rho(1.0)});
-    out.push_back(run_linear("Utkin (DC motor)", m, obs, 0, t_end, every));
+  const long n = m.A.rows(), p = m.C.rows();
+  const double e0 = 0.5 * std::sqrt(static_cast<double>(n));   // ||x~(t0)||
+  if (listed(observers, "utkin")) {
+    const Eigen::VectorXcd poles = Eigen::VectorXcd::Constant(n - p, -3);
+    const estimators::UtkinObserver probe({m.A, m.B, m.C, poles, 1});
+    // y~(t0) = 0.5 per output here, so not the sliding-from-t0 setting: rho doubled over the e1 gain.
+    estimators::UtkinObserver obs({m.A, m.B, m.C, poles, 3 * probe.required_rho(e0 * (probe.T().norm()))});
+    out.push_back(run_linear("Utkin (" + m.name + ")", m, m.B, obs, 0, t_end, every));
   }
-  {
+  if (listed(observers, "walcott_zak")) {
     estimators::WalcottZakObserver obs({m.A, m.B, m.C, 0.5, 0.2});
-    out.push_back(run_linear("Walcott-Zak (DC motor)", m, obs, 0.5, t_end, every));
+    out.push_back(run_linear("Walcott-Zak (" + m.name + ")", m, m.B, obs, 0.5, t_end, every));
   }
-  {
-    VectorXd poles(2);
-    poles << -2, -3;
-    estimators::EdwardsSpurgeonParams p{m.A, m.B, m.B, m.C, poles, VectorXd(), 1, 0};
-    const estimators::EdwardsSpurgeonObserver probe(p);
-    p.rho = probe.required_rho(1.0, 0.5, 0.2);
-    estimators::EdwardsSpurgeonObserver obs(p);
-    out.push_back(run_linear("Edwards-Spurgeon (DC motor)", m, obs, 0.5, t_end, every));
+  if (listed(observers, "edwards_spurgeon")) {
+    estimators::EdwardsSpurgeonParams ep{m.A, m.B, m.M, m.C, VectorXd::LinSpaced(p, -2, -3), VectorXd(), 1, 0};
+    const estimators::EdwardsSpurgeonObserver probe(ep);
+    ep.rho = probe.required_rho(e0 * probe.T().norm(), 0.5, 0.2);
+    estimators::EdwardsSpurgeonObserver obs(ep);
+    out.push_back(run_linear("Edwards-Spurgeon (" + m.name + ")", m, m.M, obs, 0.5, t_end, every));
   }
   {
     const double dt = 1e-4;

@@ -20,20 +20,6 @@ using Eigen::VectorXd;
 
 namespace {
 
-struct LinearTest {
-  MatrixXd A, B, C;
-};
-
-// The DC motor (angle, speed, current; input voltage; angle and current measured).
-LinearTest dc_motor() {
-  const double J = 0.01, b = 0.1, K = 0.01, R = 1, L = 0.5;
-  LinearTest t{MatrixXd(3, 3), MatrixXd(3, 1), MatrixXd(2, 3)};
-  t.A << 0, 1, 0, 0, -b / J, K / J, 0, -K / L, -R / L;
-  t.B << 0, 0, 1 / L;
-  t.C << 1, 0, 0, 0, 0, 1;
-  return t;
-}
-
 MatrixXd random(core::Rng& rng, long r, long c) {
   MatrixXd M(r, c);
   for (long i = 0; i < r; ++i)
@@ -46,16 +32,30 @@ VectorXd random_unit(core::Rng& rng, long n) {
   return v / v.norm();
 }
 
-// Run 0: the DC motor; otherwise n = 4, p = 2, m = 1 with A shifted to be Hurwitz.
-LinearTest linear_test(core::Rng& rng, int run) {
-  if (run == 0) return dc_motor();
-  LinearTest t{random(rng, 4, 4), random(rng, 4, 1), random(rng, 2, 4)};
+// Run 0: the named system; otherwise n = 4, p = 2, one input and one uncertainty (M random, used by
+// Edwards-Spurgeon), A shifted to be Hurwitz.
+ObservedSystem linear_test(core::Rng& rng, int run, const ObservedSystem& named) {
+  if (run == 0) return named;
+  ObservedSystem t{"random", random(rng, 4, 4), random(rng, 4, 1), random(rng, 2, 4), random(rng, 4, 1)};
   const double top = Eigen::EigenSolver<MatrixXd>(t.A).eigenvalues().real().maxCoeff();
   t.A -= (top + core::uniform(rng, 0.1, 0.5)) * MatrixXd::Identity(4, 4);
   return t;
 }
 
-double input(double t, int run) { return 2 * std::sin(1.3 * t + run) + std::cos(0.4 * t); }
+// The known input: one smooth signal per channel.
+void input(double t, int run, VectorXd& u) {
+  for (long j = 0; j < u.size(); ++j) u(j) = 2 * std::sin(1.3 * t + run + j) + std::cos(0.4 * t + j);
+}
+
+// A direction of norm xi_M against `dir` (the adversary raising the Lyapunov function), or a smooth one.
+void disturbance(const VectorXd& dir, bool adversarial, double xi_M, double t, VectorXd& xi) {
+  if (adversarial && dir.norm() > 0) {
+    xi = -xi_M * dir / dir.norm();
+    return;
+  }
+  for (long j = 0; j < xi.size(); ++j) xi(j) = std::sin(3 * t + j);
+  xi *= xi_M / std::sqrt(static_cast<double>(xi.size()));
+}
 
 double spectral(const MatrixXd& X) { return Eigen::JacobiSVD<MatrixXd>(X).singularValues()(0); }
 
@@ -66,13 +66,13 @@ MatrixXd sqrtm(const MatrixXd& S) {
 
 }  // namespace
 
-std::vector<MethodCheck> check_utkin(unsigned long long seed, int runs, double gain_scale) {
+std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale) {
   core::Rng rng = core::make_rng(seed, 21);
   MethodCheck band{"Utkin observer (2.161)-(2.162)", "y~ in the sampled sliding band from t0", "(2.162)", 0, 0, 0, ""};
   MethodCheck env{"Utkin observer (2.161)-(2.162)", "||e1|| within its sampled envelope", "(2.161)", 0, 0, 0, ""};
   double worst_final = 0;
   for (int run = 0; run < runs; ++run) {
-    const LinearTest s = linear_test(rng, run);
+    const ObservedSystem s = linear_test(rng, run, named);
     const long n = s.A.rows(), p = s.C.rows(), k = n - p;
     Eigen::VectorXcd poles(k);
     for (long i = 0; i < k; ++i) poles(i) = -core::uniform(rng, 1, 4);
@@ -94,10 +94,10 @@ std::vector<MethodCheck> check_utkin(unsigned long long seed, int runs, double g
     const double yband = 2 * par.rho * dt, yband_norm = yband * std::sqrt(static_cast<double>(p));
     const double forced = c < 1 ? dt * spectral(S * E) * yband_norm / (1 - c) : HUGE_VAL;
     double zeta_P = (S * e.head(k)).norm(), worst_band = 0, worst_env = 0;
-    VectorXd u(1);
+    VectorXd u(s.B.cols());
     for (long step = 0; step * dt < t_end; ++step) {
       const double t = step * dt;
-      u(0) = input(t, run);
+      input(t, run, u);
       const VectorXd y = s.C * x;
       obs.step(u, y, dt);
       x += dt * (s.A * x + s.B * u);
@@ -111,18 +111,18 @@ std::vector<MethodCheck> check_utkin(unsigned long long seed, int runs, double g
     count(band, worst_band, 1, 0);
     count(env, worst_env, 1, 0);
   }
-  band.note = "run 0: the DC motor; rho = 1.5 x the gain keeping |(A21 e1)_i| < rho for ||e1(t0)|| = 1";
+  band.note = "run 0: " + named.name + "; rho = 1.5 x the gain keeping |(A21 e1)_i| < rho for ||e1(t0)|| = 1";
   env.note = fmt::format("||e1(8 s)|| <= {:.2g}", worst_final);
   return {band, env};
 }
 
-MethodCheck check_walcott_zak(unsigned long long seed, int runs, double gain_scale, bool unmatched) {
+MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched) {
   core::Rng rng = core::make_rng(seed, 22);
   MethodCheck out{"Walcott-Zak observer (2.164)-(2.168)", "||x~|| within its sampled Lyapunov envelope", "(2.166)-(2.168)", 0, 0, 0, ""};
   double worst_t = 0;
   int infeasible = 0;
   for (int run = 0; run < runs; ++run) {
-    const LinearTest s = linear_test(rng, run);
+    const ObservedSystem s = linear_test(rng, run, named);
     const long n = s.A.rows();
     const double xi_M = 0.5, eta = 0.2;
     estimators::WalcottZakParams par{s.A, s.B, s.C, xi_M, eta};
@@ -143,38 +143,34 @@ MethodCheck check_walcott_zak(unsigned long long seed, int runs, double gain_sca
     const auto envelope = obs.envelope(dt);
     const VectorXd off_range = (MatrixXd::Identity(n, n) - s.B * (s.B.transpose() * s.B).inverse() * s.B.transpose()) * random_unit(rng, n);
     double worst = 0;
-    VectorXd u(1), xi(1);
+    VectorXd u(s.B.cols()), xi(s.B.cols());
     for (long step = 0; step * dt < t_end; ++step) {
       const double t = step * dt;
-      u(0) = input(t, run);
+      input(t, run, u);
       const VectorXd y = s.C * x;
-      if (run % 2 == 0) {   // adversarial: against nu, xi = -xi_M F y~ / ||F y~||
-        const VectorXd fy = d.F * (s.C * obs.x_hat() - y);
-        xi(0) = fy.norm() > 0 ? -xi_M * fy(0) / fy.norm() : 0.0;
-      } else {
-        xi(0) = xi_M * std::sin(3 * t + run);
-      }
+      // Even runs adversarial: xi = -xi_M F y~ / ||F y~||, against nu (2.165).
+      disturbance(d.F * (s.C * obs.x_hat() - y), run % 2 == 0, xi_M, t, xi);
       obs.step(u, y, dt);
-      if (unmatched) x += dt * (s.A * x + s.B * u + off_range * (xi_M + 0.5 * std::abs(xi(0))));
+      if (unmatched) x += dt * (s.A * x + s.B * u + off_range * (xi_M + 0.5 * xi.norm()));
       else x += dt * (s.A * x + s.B * (u + xi));
       worst = std::max(worst, (obs.x_hat() - x).norm() / envelope.at(V0, step + 1));
     }
     count(out, worst, 1, 0);
   }
-  out.note = fmt::format("run 0: the DC motor; P, G, F from CSDP (largest condition bound s = {:.3g}); {} of {} systems infeasible",
-                         worst_t, infeasible, runs);
+  out.note = fmt::format("run 0: {}; P, G, F from CSDP (largest condition bound s = {:.3g}); {} of {} systems infeasible",
+                         named.name, worst_t, infeasible, runs);
   return out;
 }
 
-MethodCheck check_edwards_spurgeon(unsigned long long seed, int runs, double gain_scale) {
+MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale) {
   core::Rng rng = core::make_rng(seed, 23);
   MethodCheck out{"Edwards-Spurgeon observer (2.171)-(2.179)", "reaching time of e_y", "(2.172), (2.179)", 0, 0, 0, ""};
   int no_design = 0;
   double thesis_ratio = 0;
   for (int run = 0; run < runs; ++run) {
-    LinearTest s = linear_test(rng, run);
+    const ObservedSystem s = linear_test(rng, run, named);
     const long n = s.A.rows(), p = s.C.rows(), k = n - p;
-    const MatrixXd M = run == 0 ? s.B : random(rng, n, 1);
+    const MatrixXd& M = s.M;
     VectorXd poles(p);
     for (long i = 0; i < p; ++i) poles(i) = -core::uniform(rng, 1, 4);
     estimators::EdwardsSpurgeonParams par{s.A, s.B, M, s.C, poles, VectorXd(), 1.0, 0};
@@ -200,14 +196,14 @@ MethodCheck check_edwards_spurgeon(unsigned long long seed, int runs, double gai
     const double bound = obs.reaching_time_bound(e.tail(p), eta), t_end = 3 * bound + 1;
     const double band = 20 * dt * (par.rho * obs.M_norm() + 2 * xi_M * spectral(M)) * std::sqrt(spectral(obs.P2()));
     double reached = -1;
-    VectorXd u(1), xi(1);
+    VectorXd u(s.B.cols()), xi(M.cols());
     for (long step = 0; step * dt < t_end && reached < 0; ++step) {
       const double t = step * dt;
-      u(0) = input(t, run);
+      input(t, run, u);
       const VectorXd y = s.C * x;
       const VectorXd ey = obs.T().bottomRows(p) * (obs.x_hat() - x);
-      const VectorXd dir = obs.M2c().transpose() * obs.P2() * ey;   // adversarial: xi against M2c^T P2 e_y, raising V2
-      xi(0) = run % 2 == 0 && dir.norm() > 0 ? -xi_M * dir(0) / dir.norm() : xi_M * std::sin(2 * t);
+      // Even runs adversarial: xi against M2c^T P2 e_y, raising V2.
+      disturbance(obs.M2c().transpose() * obs.P2() * ey, run % 2 == 0, xi_M, t, xi);
       obs.step(u, y, dt);
       x += dt * (s.A * x + s.B * u + M * xi);
       const VectorXd ey1 = obs.T().bottomRows(p) * (obs.x_hat() - x);
@@ -215,21 +211,21 @@ MethodCheck check_edwards_spurgeon(unsigned long long seed, int runs, double gai
     }
     count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
   }
-  out.note = fmt::format("run 0: the DC motor with an actuator fault (M = B); rho from ||A21|| sup||e1|| + ||M2c|| xi_M, "
+  out.note = fmt::format("run 0: {}; rho from ||A21|| sup||e1|| + ||M2c|| xi_M, "
                          "up to {:.3g} x (2.179)'s xi_M + eta; {} of {} systems without an observer ((2.173) or a zero)",
-                         thesis_ratio, no_design, runs);
+                         named.name, thesis_ratio, no_design, runs);
   return out;
 }
 
-MethodCheck check_fault_reconstruction(unsigned long long seed, int runs, double gain_scale) {
+MethodCheck check_fault_reconstruction(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale) {
   core::Rng rng = core::make_rng(seed, 24);
   MethodCheck out{"Edwards-Spurgeon reconstruction (2.180)", "||xi^ - xi|| at a steady fault", "(2.180)", 0, 0, 0, ""};
   int no_design = 0;
   double worst_abs = 0;
   for (int run = 0; run < runs; ++run) {
-    LinearTest s = linear_test(rng, run);
+    const ObservedSystem s = linear_test(rng, run, named);
     const long n = s.A.rows(), p = s.C.rows();
-    const MatrixXd M = run == 0 ? s.B : random(rng, n, 1);
+    const MatrixXd& M = s.M;
     VectorXd poles(p);
     for (long i = 0; i < p; ++i) poles(i) = -core::uniform(rng, 1, 4);
     const double xi_M = 1.0, eta = 0.5, delta = 1e-3;
@@ -245,28 +241,30 @@ MethodCheck check_fault_reconstruction(unsigned long long seed, int runs, double
     const double dt = 1e-4, segment = 2;
     VectorXd x = random(rng, n, 1);
     obs.reset(x);   // x~(t0) = 0: the fault is what the observer must find
-    double worst = 0, fault = 0;
-    VectorXd u(1), xi(1);
+    double worst = 0;
+    VectorXd u(s.B.cols()), xi(M.cols());
     for (long step = 0; step * dt < 5 * segment; ++step) {
       const double t = step * dt;
-      if (step % static_cast<long>(segment / dt) == 0) fault = core::uniform(rng, -xi_M, xi_M);
-      u(0) = input(t, run);
-      xi(0) = fault;
+      if (step % static_cast<long>(segment / dt) == 0) {   // a new fault, ||xi|| <= xi_M
+        xi = random(rng, M.cols(), 1);
+        xi *= core::uniform(rng, 0, xi_M) / xi.norm();
+      }
+      input(t, run, u);
       const VectorXd y = s.C * x;
       obs.step(u, y, dt);
       x += dt * (s.A * x + s.B * u + M * xi);
       if ((step + 1) % static_cast<long>(segment / dt) == 0) {   // the segment's last sample
         const VectorXd e1 = (obs.T() * (obs.x_hat() - x)).head(n - p);
-        const double err = std::abs(obs.xi_hat()(0) - fault);
+        const double err = (obs.xi_hat() - xi).norm();
         worst = std::max(worst, err / (2 * nominal.reconstruction_bound(xi_M, e1.norm())));
         worst_abs = std::max(worst_abs, err);
       }
     }
     count(out, worst, 1, 0);
   }
-  out.note = fmt::format("delta = 0.001, faults uniform in [-1, 1], 5 segments of 2 s; worst |xi^ - xi| = {:.2g}; {} of {} "
+  out.note = fmt::format("run 0: {}; delta = 0.001, faults ||xi|| <= 1, 5 segments of 2 s; worst ||xi^ - xi|| = {:.2g}; {} of {} "
                          "systems without an observer",
-                         worst_abs, no_design, runs);
+                         named.name, worst_abs, no_design, runs);
   return out;
 }
 

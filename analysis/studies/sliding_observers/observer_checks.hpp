@@ -1,8 +1,8 @@
 #pragma once
 // Section 2.2's observers, each with its claim checked by a seeded campaign on random test systems
-// (run 0 is a named example: the DC motor of the Control Tutorials for MATLAB and Simulink, J = 0.01,
-// b = 0.1, K = 0.01, R = 1, L = 0.5, measuring angle and current, for the linear observers; the Van der
-// Pol oscillator, mu = 1, for Barbot's). Plant and observer are both advanced by explicit Euler at dt,
+// (run 0 is a named example: the scenario's `system:` for the linear observers, the DC motor of the
+// Control Tutorials for MATLAB and Simulink in scenarios/sliding_observers.yaml; the Van der Pol
+// oscillator, mu = 1, for Barbot's). Plant and observer are both advanced by explicit Euler at dt,
 // so the error follows the sampled error dynamics exactly and every band below is a priori:
 //   Utkin (2.161)-(2.162): y~(t0) = 0 and rho = 1.5 required_rho: |y~_i| <= 2 rho dt from t0 (the sampled
 //     sliding band), and ||e1|| within the sampled envelope of zeta = e1 + L y~ (utkin_envelope);
@@ -16,16 +16,25 @@
 //     the bands from dt, the filter time and the plant's state bound (barbot_bands).
 // `gain_scale` multiplies the switching gain (1: the setting; the tests run a value below the
 // condition that the same check must catch); `unmatched` sends xi outside range(B) (Walcott-Zak).
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "analysis/common/method_check.hpp"
 
 namespace smcv::analysis {
 
-std::vector<MethodCheck> check_utkin(unsigned long long seed, int runs, double gain_scale);
-MethodCheck check_walcott_zak(unsigned long long seed, int runs, double gain_scale, bool unmatched);
-MethodCheck check_edwards_spurgeon(unsigned long long seed, int runs, double gain_scale);
-MethodCheck check_fault_reconstruction(unsigned long long seed, int runs, double gain_scale);
+// A linear system x' = A x + B u + M xi, y = C x (2.159)-(2.160); Walcott-Zak takes M = B.
+struct ObservedSystem {
+  std::string name;
+  Eigen::MatrixXd A, B, C, M;
+};
+
+std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
+MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched);
+MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
+MethodCheck check_fault_reconstruction(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
 MethodCheck check_barbot(unsigned long long seed, int runs, double gain_scale);
 
 }  // namespace smcv::analysis

@@ -28,13 +28,21 @@ nlohmann::json exponent_json(const std::vector<ExponentRow>& rows) {
 }
 
 nlohmann::json run_checks(const SlidingObserversScenario& s, unsigned long long seed, int runs, bool progress) {
-  std::vector<MethodCheck> all = check_utkin(seed, runs, 1.0);
-  if (progress) std::cerr << "sliding_observers: Utkin done\n";
-  all.push_back(check_walcott_zak(seed, runs, 1.0, false));
-  if (progress) std::cerr << "sliding_observers: Walcott-Zak done\n";
-  all.push_back(check_edwards_spurgeon(seed, runs, 1.0));
-  all.push_back(check_fault_reconstruction(seed, runs, 1.0));
-  if (progress) std::cerr << "sliding_observers: Edwards-Spurgeon done\n";
+  std::vector<MethodCheck> all;
+  auto listed = [&](const char* name) { return std::find(s.observers.begin(), s.observers.end(), name) != s.observers.end(); };
+  if (listed("utkin")) {
+    all = check_utkin(s.system, seed, runs, 1.0);
+    if (progress) std::cerr << "sliding_observers: Utkin done\n";
+  }
+  if (listed("walcott_zak")) {
+    all.push_back(check_walcott_zak(s.system, seed, runs, 1.0, false));
+    if (progress) std::cerr << "sliding_observers: Walcott-Zak done\n";
+  }
+  if (listed("edwards_spurgeon")) {
+    all.push_back(check_edwards_spurgeon(s.system, seed, runs, 1.0));
+    all.push_back(check_fault_reconstruction(s.system, seed, runs, 1.0));
+    if (progress) std::cerr << "sliding_observers: Edwards-Spurgeon done\n";
+  }
   all.push_back(check_barbot(seed, runs, 1.0));
   if (progress) std::cerr << "sliding_observers: Barbot done\n";
   const auto rows = measure_exponents(s.differentiator, seed);
@@ -78,8 +86,8 @@ int cmd_verify(const CommandOptions& o) {
 
 // The named examples: final errors in JSON, every trace in --csv (observer, t, error).
 int cmd_simulate(const CommandOptions& o) {
-  (void)load_sliding_observers_scenario(o.scenario, o.max_steps);
-  const auto traces = named_example_traces(10, o.csv.empty() ? 1000 : 10);
+  const auto s = load_sliding_observers_scenario(o.scenario, o.max_steps);
+  const auto traces = named_example_traces(s.system, s.observers, 10, o.csv.empty() ? 1000 : 10);
   nlohmann::json j = {{"kind", "sliding_observers"}, {"examples", nlohmann::json::array()}};
   for (const auto& tr : traces) {
     double below = -1;   // the last time the error was above 1e-3 of its start (its settling)
@@ -221,7 +229,7 @@ Study sliding_observers_study() {
     sec["description"] = sc.description;
     nlohmann::json figs = nlohmann::json::object();
     figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir);
-    figs["errors"] = errors_figure(named_example_traces(10, 200), sc.name, c.fig_dir);
+    figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
     if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
