@@ -30,6 +30,11 @@
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "estimators/narx/narx_identifier.hpp"
+#include "estimators/sliding_observers/barbot_observer.hpp"
+#include "estimators/sliding_observers/edwards_spurgeon.hpp"
+#include "estimators/sliding_observers/levant_differentiator.hpp"
+#include "estimators/sliding_observers/utkin_observer.hpp"
+#include "estimators/sliding_observers/walcott_zak.hpp"
 #include "proofs_check/common/ipopt_problem.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
@@ -521,5 +526,85 @@ static void BM_CstrCmSmcRun(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analysis::run_cstr(s.experiment, analysis::CstrController::kCmSmc).mean_e2);
 }
 BENCHMARK(BM_CstrCmSmcRun)->Unit(benchmark::kMillisecond);
+
+
+// Section 2.2: the sliding-mode observers on the DC motor (n = 3, p = 2, m = 1) and the differentiator.
+namespace {
+
+struct ObserverBenchSystem {
+  Eigen::MatrixXd A = Eigen::MatrixXd(3, 3), B = Eigen::MatrixXd(3, 1), C = Eigen::MatrixXd(2, 3);
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 1.0), y = Eigen::VectorXd(2);
+  ObserverBenchSystem() {
+    A << 0, 1, 0, 0, -10, 1, 0, -0.02, -2;
+    B << 0, 0, 2;
+    C << 1, 0, 0, 0, 0, 1;
+    y << 0.3, -0.2;
+  }
+};
+
+template <class Observer>
+void observer_loop(benchmark::State& state, Observer& obs, const ObserverBenchSystem& s) {
+  Eigen::VectorXd y = s.y;
+  for (auto _ : state) {
+    y = -y;
+    benchmark::DoNotOptimize(obs.step(s.u, y, 1e-4).data());
+  }
+}
+
+}  // namespace
+
+static void BM_UtkinStep(benchmark::State& state) {
+  const ObserverBenchSystem s;
+  estimators::UtkinObserver obs({s.A, s.B, s.C, Eigen::VectorXcd::Constant(1, -3), 5});
+  observer_loop(state, obs, s);
+}
+BENCHMARK(BM_UtkinStep);
+
+static void BM_WalcottZakStep(benchmark::State& state) {
+  const ObserverBenchSystem s;
+  estimators::WalcottZakObserver obs({s.A, s.B, s.C, 0.5, 0.2});
+  observer_loop(state, obs, s);
+}
+BENCHMARK(BM_WalcottZakStep);
+
+static void BM_EdwardsSpurgeonStep(benchmark::State& state) {
+  const ObserverBenchSystem s;
+  Eigen::VectorXd poles(2);
+  poles << -2, -3;
+  estimators::EdwardsSpurgeonObserver obs({s.A, s.B, s.B, s.C, poles, Eigen::VectorXd(), 2, state.range(0) ? 1e-3 : 0.0});
+  observer_loop(state, obs, s);
+  state.SetLabel(state.range(0) ? "smoothed, with (2.180)" : "discontinuous (2.172)");
+}
+BENCHMARK(BM_EdwardsSpurgeonStep)->Arg(0)->Arg(1);
+
+// Levant's differentiator of order n = range(0): 0 recursive explicit, 1 with Taylor terms, 2 non-recursive implicit.
+static void BM_LevantDifferentiatorStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto variant = state.range(1);
+  estimators::LevantDifferentiator d({n, 1, estimators::levant_2003_lambdas(),
+                                      variant == 2 ? estimators::DifferentiatorForm::non_recursive : estimators::DifferentiatorForm::recursive,
+                                      variant == 2 ? controllers::Discretization::implicit : controllers::Discretization::explicit_euler,
+                                      variant == 1});
+  d.reset(0);
+  double t = 0;
+  for (auto _ : state) {
+    t += 1e-3;
+    benchmark::DoNotOptimize(d.step(std::sin(t), 1e-3)[0]);
+  }
+  state.SetLabel(variant == 0 ? "recursive, Euler" : variant == 1 ? "recursive, Taylor terms" : "non-recursive, implicit");
+}
+BENCHMARK(BM_LevantDifferentiatorStep)->ArgsProduct({{1, 3, 5}, {0, 1, 2}});
+
+static void BM_BarbotStep(benchmark::State& state) {
+  estimators::BarbotObserver obs({2, {40, 20}, 0.01}, [](int i, const estimators::TriangularState& z, double u) {
+    return i == 0 ? 0.0 : (1 - z[0] * z[0]) * z[1] - z[0] + u;
+  });
+  double t = 0;
+  for (auto _ : state) {
+    t += 1e-4;
+    benchmark::DoNotOptimize(obs.step(2 * std::cos(t), 0.5, 1e-4)[0]);
+  }
+}
+BENCHMARK(BM_BarbotStep);
 
 BENCHMARK_MAIN();

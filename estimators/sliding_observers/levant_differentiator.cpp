@@ -137,16 +137,21 @@ void LevantDifferentiator::step_implicit(double y, double tau) {
     const double b = std::abs(w) - a[nn];
     double u = std::pow(b, 1.0 / (n + 1));
     for (int i = 0; i < n; ++i) u = std::min(u, std::pow(b / a[static_cast<std::size_t>(i)], 1.0 / (n - i)));
+    // Horner on the coefficients of u^(n+1), u^n, ..., u^1: 1, a_0, ..., a_(n-1).
     for (int it = 0; it < 100; ++it) {
-      double g = std::pow(u, n + 1) - b, dg = (n + 1) * std::pow(u, n);
+      double g = 1, dg = 0;
       for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        g += a[k] * std::pow(u, n - i);
-        dg += a[k] * (n - i) * std::pow(u, n - i - 1);
+        dg = dg * u + g;
+        g = g * u + a[static_cast<std::size_t>(i)];
       }
+      dg = dg * u + g;   // d/du of u * (...)
+      g = g * u - b;
       if (!(dg > 0)) break;
       const double next = u - g / dg;
-      if (!(next < u) || next < 0) break;   // monotone from above: stop when it no longer decreases
+      if (!(next < u) || u - next <= 1e-15 * u || next < 0) {   // monotone from above: converged
+        if (next >= 0 && next < u) u = next;
+        break;
+      }
       u = next;
     }
     e = std::copysign(std::pow(u, n + 1), w);

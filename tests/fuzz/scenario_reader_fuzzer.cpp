@@ -19,6 +19,7 @@
 #include "analysis/studies/model_free/model_free_scenario.hpp"
 #include "analysis/studies/registry.hpp"
 #include "analysis/studies/sliding_methods/sliding_methods_scenario.hpp"
+#include "analysis/studies/sliding_observers/sliding_observers_scenario.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -44,6 +45,8 @@ void read_as_the_cli_does(const std::string& path) {
     analysis::require_steps("fuzz", analysis::cm_smc_steps(s), analysis::kDefaultMaxSteps);
   } else if (study.kind == "sliding_methods") {
     analysis::load_sliding_methods_scenario(path);
+  } else if (study.kind == "sliding_observers") {
+    analysis::load_sliding_observers_scenario(path, analysis::kDefaultMaxSteps);
   } else if (study.kind == "incremona") {
     const auto s = analysis::load_incremona_scenario(path);
     analysis::require_steps("fuzz", analysis::incremona_steps_per_run(s) * s.runs, analysis::kDefaultMaxSteps);

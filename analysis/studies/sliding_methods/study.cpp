@@ -112,7 +112,7 @@ std::string markdown(const nlohmann::json& sec) {
                       fmt_num(c["worst_ratio"]), md_cell(c["note"]));
   md += "\nEach check's tests also run a broken variant that must exceed the bound (tests/test_linear_smc.cpp, "
         "test_mimo_relay.cpp, test_fast_terminal.cpp, test_edwards_shtessel.cpp, test_super_twisting.cpp). Incremona et al.'s constrained SMC has its own "
-        "section (Section 5.1.1); Chapter 2's observers are not built yet.\n";
+        "section (Section 5.1.1); Section 2.2's observers and Levant's differentiator have theirs.\n";
   md += "\n### Explicit against implicit discretization (beyond the thesis)\n\nEach law on one fixed plant with a "
         "smooth matched disturbance, sampled with a zero-order hold at dt (20 plant sub-steps per sample), the last 2 s "
         "of 6 s. Amplitude: half the largest jump of the sampled sigma_1 between samples; sign changes of sigma_1 per "

@@ -151,7 +151,7 @@ nlohmann::json discretization_section(const SlidingObserversScenario& s, const s
     nlohmann::json err = nlohmann::json::array();
     for (int i = 0; i <= r.order; ++i) err.push_back(r.error[static_cast<std::size_t>(i)]);
     rows.push_back({{"order", r.order}, {"discretization", r.discretization}, {"tau", r.tau}, {"error", err}, {"chattering", r.chattering}});
-    curves[fmt::format("n = {}, {}: |z_1 - f'|", r.order, r.discretization)].push_back({r.tau, r.error[1]});
+    curves[fmt::format("n = {}, {}", r.order, r.discretization)].push_back({r.tau, r.error[1]});
   }
   const std::string data = s.name + "_differentiator_discretization.dat";
   std::ofstream f(dir / data);
