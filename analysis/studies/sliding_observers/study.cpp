@@ -140,7 +140,7 @@ std::string errors_figure(const std::vector<ErrorTrace>& traces, const std::stri
     ++index;
   }
   f.close();
-  return plot(dir, name + "_errors", "set title 'Estimation errors of the named examples'\nset key below\nset logscale y\n"
+  return plot(dir, name + "_errors", "set title 'Estimation errors of the named examples'\nset key below\nset logscale y\nset format y '10^{%L}'\n"
                                      "set xlabel 't [s]'\nset ylabel 'error'\nplot " + cmd + "\n");
 }
 
