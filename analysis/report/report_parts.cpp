@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <fstream>
 #include <sstream>
@@ -73,6 +74,22 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
   std::string text = read_file(dir / svg);
   const auto start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);
+}
+
+std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor) {
+  const std::string data = name + "_tightness.dat";
+  std::ofstream f(dir / data);
+  int i = 0;
+  for (const auto& c : checks) {
+    std::string label = c["method"].get<std::string>();
+    label = label.substr(0, label.find(" ("));
+    f << i++ << ' ' << std::max(c["worst_ratio"].get<double>(), floor) << " \"" << label << "\"\n";
+  }
+  f.close();
+  return plot(dir, name + "_tightness", fmt::format(
+      "set title 'Worst simulated value / bound per claim (<= 1: held)'\nset logscale y\nset yrange [{1:g}:2]\n"
+      "set style fill solid 0.6\nset boxwidth 0.6\nset xtics rotate by -30\nunset key\n"
+      "plot '{0}' u 1:2:xtic(3) w boxes lc rgb 'steelblue', 1 w l dt 2 lc rgb 'red'\n", data, floor));
 }
 
 std::string psi_table(const json& psi) {

@@ -23,6 +23,10 @@ json row(const std::string& quantity, const std::string& unit, double suite, con
 // gnuplot -> SVG in `dir`; returns the SVG text (inlined into the HTML).
 std::string plot(const fs::path& dir, const std::string& name, const std::string& script);
 
+// Chapter 2's tightness figure: worst simulated value / bound per check of `checks` (method, worst_ratio),
+// log scale down to `floor`, the method's name up to its equations as the label.
+std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor);
+
 // A number to 6 significant digits, "-" for null, a text as it is.
 std::string fmt_num(const json& v);
 

@@ -57,23 +57,6 @@ int cmd_verify(const CommandOptions& o) {
   return 0;
 }
 
-// Worst simulated value over its bound per method, log scale: how tight each bound is.
-std::string tightness_figure(const nlohmann::json& checks, const std::string& name, const std::filesystem::path& dir) {
-  const std::string data = name + "_tightness.dat";
-  std::ofstream f(dir / data);
-  int i = 0;
-  for (const auto& c : checks) {
-    std::string label = c["method"].get<std::string>();
-    label = label.substr(0, label.find(" ("));
-    f << i++ << ' ' << std::max(c["worst_ratio"].get<double>(), 1e-6) << " \"" << label << "\"\n";
-  }
-  f.close();
-  return plot(dir, name + "_tightness", fmt::format(
-      "set title 'Worst simulated value / bound per method (<= 1: held)'\nset logscale y\nset yrange [1e-3:2]\n"
-      "set style fill solid 0.6\nset boxwidth 0.6\nset xtics rotate by -30\nunset key\n"
-      "plot '{0}' u 1:2:xtic(3) w boxes lc rgb 'steelblue', 1 w l dt 2 lc rgb 'red'\n", data));
-}
-
 // The explicit/implicit comparison and its figure: chattering amplitude against dt, log-log.
 nlohmann::json discretization_section(const SlidingMethodsScenario& s, const std::filesystem::path& dir, nlohmann::json& figs) {
   nlohmann::json rows = nlohmann::json::array();
@@ -150,7 +133,7 @@ Study sliding_methods_study() {
     auto sec = run_checks(sc, sc.seed, std::max(1, std::min(c.runs, sc.runs)));
     sec["description"] = sc.description;
     nlohmann::json figs = nlohmann::json::object();
-    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir);
+    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir, 1e-4);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
     if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);

@@ -112,22 +112,6 @@ int cmd_simulate(const CommandOptions& o) {
   return 0;
 }
 
-std::string tightness_figure(const nlohmann::json& checks, const std::string& name, const std::filesystem::path& dir) {
-  const std::string data = name + "_tightness.dat";
-  std::ofstream f(dir / data);
-  int i = 0;
-  for (const auto& c : checks) {
-    std::string label = c["method"].get<std::string>();
-    label = label.substr(0, label.find(" ("));
-    f << i++ << ' ' << std::max(c["worst_ratio"].get<double>(), 1e-6) << " \"" << label << "\"\n";
-  }
-  f.close();
-  return plot(dir, name + "_tightness", fmt::format(
-      "set title 'Worst simulated value / bound per claim (<= 1: held)'\nset logscale y\nset yrange [1e-4:2]\n"
-      "set style fill solid 0.6\nset boxwidth 0.6\nset xtics rotate by -30\nunset key\n"
-      "plot '{0}' u 1:2:xtic(3) w boxes lc rgb 'steelblue', 1 w l dt 2 lc rgb 'red'\n", data));
-}
-
 std::string errors_figure(const std::vector<ErrorTrace>& traces, const std::string& name, const std::filesystem::path& dir) {
   const std::string data = name + "_errors.dat";
   std::ofstream f(dir / data);
@@ -228,7 +212,7 @@ Study sliding_observers_study() {
     auto sec = run_checks(sc, sc.seed, runs, c.progress);
     sec["description"] = sc.description;
     nlohmann::json figs = nlohmann::json::object();
-    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir);
+    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir, 1e-4);
     figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
