@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   verify->add_flag("--resume", o.campaign.resume, "continue the campaign of DIR (its manifest must match)");
   verify->add_flag("--force", o.campaign.force, "start over although DIR holds a campaign");
   verify->add_option("--json", o.json, "write the summary JSON to FILE ('-' for stdout)");
+  verify->add_option("--junit", o.junit, "write JUnit XML to FILE (one test case per claim or property)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
   verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
   verify->add_option("--b-m", o.b_m, b_help);
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   report->add_option("--runs", report_runs, "campaign runs per scenario");
   report->add_option("--scenarios", scenario_dir, "folder of the built-in scenarios (default: beside the executable)");
   report->add_flag("--quiet", quiet, "no progress on stderr");
+  report->add_option("--junit", o.junit, "also write JUnit XML to FILE (each section's campaign properties and checks)");
   report->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   try {
@@ -121,7 +123,7 @@ int main(int argc, char** argv) {
       throw core::InvalidParameter("--resume and --force: choose one (continue, or start over)");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
-      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps);
+      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit);
     }
     for (const auto* sub : {bounds, simulate, verify, tune, compare})
       if (*sub) {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/junit.hpp"
 #include "analysis/common/monitor.hpp"
 #include "analysis/common/output_files.hpp"
 #include "core/errors.hpp"
@@ -58,6 +59,7 @@ int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned l
   summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
+  if (!o.junit.empty()) write_junit({junit_of_campaign(summary.value("scenario", std::string("campaign")), summary)}, o.junit);
   if (o.json != "-") {
     std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n", seed,
                              summary["seed_source"].get<std::string>(), summary["runs"].get<int>(),

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/common/campaign_runner.hpp"
+#include "analysis/common/junit.hpp"
 
 namespace smcv::analysis {
 
@@ -32,6 +33,7 @@ void require_in_memory_campaign(const CommandOptions& o, const std::string& kind
 struct CommandOptions {
   std::string scenario;                 // the scenario file
   std::string json;                     // --json FILE, "-" for stdout
+  std::string junit;                    // verify --junit FILE: JUnit XML (junit.hpp)
   std::string csv;                      // simulate --csv FILE
   std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
   bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
@@ -63,6 +65,8 @@ struct Study {
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
   // The section's Markdown body (after its heading), from its JSON alone.
   std::function<std::string(const nlohmann::json& section)> report_markdown;
+  // The section's claims as JUnit cases; empty: every campaign summary and array of checks in it.
+  std::function<JunitSuite(const nlohmann::json& section)> report_junit;
 
   // The subcommands with a handler, in CLI order ("report" when it has a section).
   std::vector<std::string> subcommands() const;

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/junit.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/registry.hpp"
@@ -88,10 +89,35 @@ std::string html(const json& rep, const std::string& md) {
          ".fig svg{max-width:100%;height:auto}</style></head><body>" + body + "</body></html>\n";
 }
 
+// Every campaign summary (an object with `worst` and `assumption_violations`) and every array of checks
+// (objects with `violations`) inside a section, as one suite named by its scenario.
+void collect_cases(const json& j, const std::string& classname, JunitSuite& suite) {
+  if (j.is_object()) {
+    if (j.contains("worst") && j.contains("assumption_violations") && j["worst"].is_object()) {
+      for (auto& c : junit_of_campaign(classname, j).cases) suite.cases.push_back(std::move(c));
+      return;
+    }
+    if (j.contains("checks") && j["checks"].is_array() && !j["checks"].empty() && j["checks"][0].contains("violations")) {
+      for (auto& c : junit_of_checks(classname, j["checks"], j.value("seed", 0ULL)).cases) suite.cases.push_back(std::move(c));
+      return;
+    }
+    for (const auto& item : j.items()) collect_cases(item.value(), classname, suite);
+  } else if (j.is_array()) {
+    for (const auto& v : j) collect_cases(v, classname, suite);
+  }
+}
+
+JunitSuite junit_of_section(const json& sec) {
+  const std::string name = sec.value("kind", std::string("section")) + "." + sec.value("scenario", sec.value("name", std::string("?")));
+  JunitSuite suite{name, {}};
+  collect_cases(sec, name, suite);
+  return suite;
+}
+
 }  // namespace
 
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
-                 const std::string& scenario_dir, long long max_steps) {
+                 const std::string& scenario_dir, long long max_steps, const std::string& junit) {
   if (scenarios.empty())
     for (const auto& study : studies())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
@@ -118,6 +144,14 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
   write_text(dir / "report.json", rep.dump(2) + "\n", "--out");
   write_text(dir / "report.md", md, "--out");
   write_text(dir / "index.html", html(rep, md), "--out");
+  if (!junit.empty()) {
+    std::vector<JunitSuite> suites;
+    for (const auto& sec : rep["scenarios"]) {
+      const Study& study = study_of_kind(sec["kind"].get<std::string>());
+      suites.push_back(study.report_junit ? study.report_junit(sec) : junit_of_section(sec));
+    }
+    write_junit(suites, junit);
+  }
   if (progress) std::cerr << "report: wrote " << (dir / "index.html").string() << "\n";
   return exit_code;
 }

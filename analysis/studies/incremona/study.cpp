@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/junit.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/incremona/incremona_scenario.hpp"
 #include "core/errors.hpp"
@@ -72,6 +73,18 @@ json verify_json(const IncremonaScenario& s, unsigned long long seed, int runs) 
   return j;
 }
 
+// The S_I campaign's three claims as JUnit cases.
+JunitSuite junit_of_domain(const std::string& name, const json& d) {
+  const auto seed = d["seed"].get<unsigned long long>();
+  const int runs = d["runs"].get<int>();
+  auto one = [&](const char* claim, int bad, int of) {
+    return JunitCase{claim, name, bad > 0, false, fmt::format("{} of {} exceed it; seed {}", bad, of, seed)};
+  };
+  return {name, {one("from S_I the trajectory keeps S_b (5.3)", d["left_box"].get<int>(), runs),
+                 one("from S_I sigma converges", d["not_converged"].get<int>(), runs),
+                 one("(5.25)-(5.26), ordered, hold on every sample", d["band_violations"].get<int>(), d["band_checks"].get<int>())}};
+}
+
 void print_domain(const json& d) {
   std::cout << fmt::format("  domain of attraction S_I: {} runs (seed {}), {} left S_b, {} not converged (latest {:.3g} s); "
                            "(5.25)-(5.26) ordered: {} of {} samples outside, as printed: {}; on S_I's boundary itself {} of {} stuck outside S_b\n",
@@ -87,6 +100,7 @@ int cmd_verify(const CommandOptions& o) {
   require_steps("comparison.t_end / comparison.dt * runs", incremona_steps_per_run(s) * o.campaign.runs, o.max_steps);
   const json j = verify_json(s, o.seed.value_or(s.seed), o.campaign.runs);
   if (!o.json.empty()) write_json(j, o.json);
+  if (!o.junit.empty()) write_junit({junit_of_domain(s.name, j)}, o.junit);
   if (o.json != "-") print_domain(j);
   if (!j["passed"].get<bool>()) {
     std::cerr << "smcverify: Incremona's law left S_b, did not converge, or broke (5.25)-(5.26) from S_I\n";
@@ -236,6 +250,9 @@ Study incremona_study() {
   st.title = "Section 5.1.1: Incremona et al.'s constrained SMC against Algorithm 3";
   st.builtin_scenarios = {"incremona.yaml"};
   st.verify = cmd_verify;
+  st.report_junit = [](const json& sec) {
+    return junit_of_domain("incremona." + sec["scenario"].get<std::string>(), sec["domain_of_attraction"]);
+  };
   st.compare = cmd_compare;
   st.report_section = [](const std::string& path, const ReportContext& ctx, int& exit_code) {
     const auto s = load_incremona_scenario(path);

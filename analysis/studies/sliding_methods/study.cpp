@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/junit.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/sliding_methods/discretization_comparison.hpp"
 #include "analysis/studies/sliding_methods/method_checks.hpp"
@@ -41,6 +42,7 @@ int cmd_verify(const CommandOptions& o) {
   const unsigned long long seed = o.seed.value_or(s.seed);
   const auto j = run_checks(s, seed, o.campaign.runs);
   if (!o.json.empty()) write_json(j, o.json);
+  if (!o.junit.empty()) write_junit({junit_of_checks(s.name, j["checks"], seed)}, o.junit);
   if (o.json != "-") {
     std::cout << fmt::format("{}: seed {}, {} runs per method\n", s.name, seed, o.campaign.runs);
     for (const auto& c : j["checks"])

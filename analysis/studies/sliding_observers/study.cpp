@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/junit.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/sliding_observers/named_examples.hpp"
@@ -64,6 +65,7 @@ int cmd_verify(const CommandOptions& o) {
   const unsigned long long seed = o.seed.value_or(s.seed);
   const auto j = run_checks(s, seed, o.campaign.runs, o.progress);
   if (!o.json.empty()) write_json(j, o.json);
+  if (!o.junit.empty()) write_junit({junit_of_checks(s.name, j["checks"], seed)}, o.junit);
   if (o.json != "-") {
     std::cout << fmt::format("{}: seed {}, {} runs per observer\n", s.name, seed, o.campaign.runs);
     for (const auto& c : j["checks"])
