@@ -18,6 +18,7 @@
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/parallel_errors.hpp"
+#include "analysis/common/progress.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -145,7 +146,13 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   std::mutex mutex;
   int finished = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto last_print = start;
+  Progress progress(o.progress);
+  auto status = [&] {
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = finished / std::max(secs, 1e-9);
+    return fmt::format("verify: {}/{} runs, {:.1f} runs/s, ETA {:.0f} s", finished, todo.size(), rate,
+                       (todo.size() - finished) / std::max(rate, 1e-9));
+  };
   ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
   for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
@@ -156,17 +163,10 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     if (sink.is_open()) sink << line.dump() << '\n' << std::flush;
     done[index] = std::move(line);
     ++finished;
-    const auto now = std::chrono::steady_clock::now();
-    if (o.progress && (now - last_print > std::chrono::seconds(1) || finished == (int)todo.size())) {
-      last_print = now;
-      const double secs = std::chrono::duration<double>(now - start).count();
-      const double rate = finished / std::max(secs, 1e-9);
-      std::cerr << fmt::format("\rverify: {}/{} runs, {:.1f} runs/s, ETA {:.0f} s", finished,
-                               todo.size(), rate, (todo.size() - finished) / rate)
-                << (finished == (int)todo.size() ? "\n" : "") << std::flush;
-    }
+    progress.update(status);
   });
   errors.rethrow();
+  if (!todo.empty()) progress.done(status());
   if (sink.is_open()) finish_output(sink, file, "--out");
   for (auto it = done.begin(); it != done.end();)   // another shard's line (merged file)
     it = it->first % o.shard_count != o.shard_index ? done.erase(it) : std::next(it);

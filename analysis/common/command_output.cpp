@@ -12,11 +12,20 @@
 
 namespace smcv::analysis {
 
+nlohmann::json with_versions(nlohmann::json j) {
+  if (j.is_object()) {
+    if (!j.contains("format_version")) j["format_version"] = kOutputFormatVersion;
+    j["suite_version"] = SMCV_VERSION;
+  }
+  return j;
+}
+
 void write_json(const nlohmann::json& j, const std::string& target) {
+  const nlohmann::json out = with_versions(j);
   if (target == "-") {
-    std::cout << j.dump(2) << "\n";
+    std::cout << out.dump(2) << "\n";
   } else {
-    write_text(target, j.dump(2) + "\n", "--json");
+    write_text(target, out.dump(2) + "\n", "--json");
   }
 }
 

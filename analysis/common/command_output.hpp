@@ -11,7 +11,12 @@
 
 namespace smcv::analysis {
 
-// `target` "-": stdout; otherwise the file.
+// The JSON outputs' format (README, "Outputs"): 1 for every subcommand's JSON and report.json; the
+// campaign files keep their own (campaign_runner.hpp).
+inline constexpr int kOutputFormatVersion = 1;
+// `j` with format_version (unless it has its own) and suite_version (the suite's version) added.
+nlohmann::json with_versions(nlohmann::json j);
+// `target` "-": stdout; otherwise the file; the versions added.
 void write_json(const nlohmann::json& j, const std::string& target);
 
 // Prints every violated hypothesis to stderr, then throws core::InvalidParameter if any is violated.

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
@@ -141,7 +142,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
     rep["scenarios"].push_back(study.report_section(path, context, exit_code));
   }
   const std::string md = markdown(rep);
-  write_text(dir / "report.json", rep.dump(2) + "\n", "--out");
+  write_text(dir / "report.json", with_versions(rep).dump(2) + "\n", "--out");
   write_text(dir / "report.md", md, "--out");
   write_text(dir / "index.html", html(rep, md), "--out");
   if (!junit.empty()) {

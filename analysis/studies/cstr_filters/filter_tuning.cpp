@@ -7,13 +7,13 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <mutex>
 #include <random>
 
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
 #include "analysis/common/parallel_errors.hpp"
+#include "analysis/common/progress.hpp"
 #include "core/random.hpp"
 
 namespace smcv::analysis {
@@ -129,8 +129,6 @@ struct Job {
   FilterKind kind;
 };
 
-std::mutex g_progress_mutex;
-
 }  // namespace
 
 StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progress) {
@@ -166,7 +164,7 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   }
 
   const auto t_start = std::chrono::steady_clock::now();
-  auto last_print = t_start;
+  Progress line(progress, 2);
   std::vector<TrainingResult> results;
   auto optimize = [&](const Job& job, const FilterSetting* start) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -181,15 +179,11 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
       const double J = filter_cost(f, d, nominal, R, false);
       ++r.evaluations;
       if (J < r.J) r.J = J, r.best = f;
-      if (progress && r.evaluations % 250 == 0) {
-        std::lock_guard<std::mutex> lock(g_progress_mutex);
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_print > std::chrono::seconds(2)) {
-          last_print = now;
-          std::cerr << fmt::format("tune: training {} {}: {}/{} evaluations, best J {:.6g}\n", job.training + 1,
-                                   to_string(job.kind), r.evaluations, maxeval, r.J);
-        }
-      }
+      if (r.evaluations % 250 == 0)
+        line.update([&] {
+          return fmt::format("tune: training {} {}: {}/{} evaluations, best J {:.6g}", job.training + 1, to_string(job.kind),
+                             r.evaluations, maxeval, r.J);
+        });
       return std::isfinite(J) ? J : 1e6;   // ISRES ranks; a lost filter ranks last
     };
     std::vector<double> x0(sp.lo.size());
@@ -245,7 +239,7 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   out.training = r1;
   out.training.insert(out.training.end(), r2.begin(), r2.end());
   out.total_training_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  if (progress) std::cerr << fmt::format("tune: training done in {:.1f} s\n", out.total_training_s);
+  line.done(fmt::format("tune: training done in {:.1f} s", out.total_training_s));
 
   // Test (Section 3.5.2): real plant, each step input for test_span_min, shared noise.
   const plants::CstrParams real = plants::cstr_real();
