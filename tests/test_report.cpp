@@ -21,6 +21,14 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   ss << f.rdbuf();
   const std::string html = ss.str();
   EXPECT_NE(html.find("<svg"), std::string::npos);
+  // The overview first: contents linking to the section's anchor, one row per campaign property.
+  const auto overview = html.find("Overview of the simulated claims"), section = html.find("<h2 id='prop16_A_to_B'>");
+  EXPECT_NE(overview, std::string::npos);
+  EXPECT_NE(section, std::string::npos);
+  EXPECT_LT(overview, section);
+  EXPECT_NE(html.find("<li><a href='#prop16_A_to_B'>prop16_A_to_B</a></li>"), std::string::npos);
+  EXPECT_NE(html.find("<td> <a href='#prop16_A_to_B'>prop16_A_to_B</a> </td><td> |er| &lt;= er_M after tf (5.118) </td>"), std::string::npos);
+  EXPECT_EQ(html.find("EXCEEDED"), std::string::npos);
   // Links inside the page are fragments (href='#id' in gnuplot's SVG); anything else is external.
   EXPECT_FALSE(std::regex_search(html, std::regex("href=['\"][^#]")));
   for (const char* external : {"http://", "https://", "src=", "@import", "url("}) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -23,8 +24,67 @@ using nlohmann::json;
 
 namespace {
 
+// One overview row per claim a section's campaigns and checks make (the JUnit collector's scope).
+struct OverviewRow {
+  std::string claim, worst, runs, verdict;
+};
+
+void overview_rows(const json& j, std::vector<OverviewRow>& rows) {
+  if (j.is_object()) {
+    if (j.contains("worst") && j.contains("assumption_violations") && j["worst"].is_object()) {
+      const bool applicable = j["assumption_violations"].get<int>() == 0;
+      for (const auto& [property, w] : j["worst"].items()) {
+        const double m = w["margin"].get<double>(), tol = w["tolerance"].get<double>();
+        const std::string unit = w["unit"].get<std::string>();
+        rows.push_back({property, fmt::format("margin {:.4g} {} (tolerance {:.3g})", m, unit, tol),
+                        std::to_string(j["runs"].get<int>()),
+                        !applicable ? "not applicable (assumptions failed)" : m >= 0 ? "holds ✓" : m >= -tol ? "holds within tolerance ✓" : "EXCEEDED ✗"});
+      }
+      return;
+    }
+    if (j.contains("checks") && j["checks"].is_array() && !j["checks"].empty() && j["checks"][0].contains("violations")) {
+      for (const auto& c : j["checks"])
+        rows.push_back({c["method"].get<std::string>() + ": " + c["claim"].get<std::string>() + " " + c["equation"].get<std::string>(),
+                        fmt::format("worst / bound {:.3g}", c["worst_ratio"].get<double>()), std::to_string(c["runs"].get<int>()),
+                        c["violations"].get<int>() == 0 ? "holds ✓" : fmt::format("EXCEEDED ✗ ({} runs)", c["violations"].get<int>())});
+      return;
+    }
+    for (const auto& item : j.items()) overview_rows(item.value(), rows);
+  } else if (j.is_array()) {
+    for (const auto& v : j) overview_rows(v, rows);
+  }
+}
+
+// The report's first part: how to read it, the contents with anchors, and every campaign and check claim.
+std::string overview(const json& rep) {
+  std::string md = "How to read this: each section recomputes its theorems' bounds from the scenario's parameters and "
+                   "checks them by seeded simulation; the overview lists every simulated claim, its worst value "
+                   "(a margin: bound minus worst, >= 0 held; or worst / bound, <= 1 held) and its verdict, each linked "
+                   "to its section, where the tables and figures are.\n\n## Contents\n\n";
+  for (const auto& sec : rep["scenarios"]) {
+    const std::string name = sec["scenario"].get<std::string>();
+    md += fmt::format("- [{}](#{})\n", name, name);
+  }
+  md += "\n## Overview of the simulated claims\n\n| section | claim | worst | runs | verdict |\n|---|---|---|---|---|\n";
+  for (const auto& sec : rep["scenarios"]) {
+    std::vector<OverviewRow> rows;
+    const Study& study = study_of_kind(sec["kind"].get<std::string>());
+    if (study.report_junit) {   // a study that names its claims itself
+      for (const auto& c : study.report_junit(sec).cases)
+        rows.push_back({c.name, c.message, "-", c.failed ? "EXCEEDED ✗" : c.skipped ? "not applicable" : "holds ✓"});
+    } else {
+      overview_rows(sec, rows);
+    }
+    const std::string name = sec["scenario"].get<std::string>();
+    for (const auto& r : rows)
+      md += fmt::format("| [{}](#{}) | {} | {} | {} | {} |\n", name, name, md_cell(r.claim), r.worst, r.runs, r.verdict);
+    if (rows.empty()) md += fmt::format("| [{}](#{}) | its claims are in its section's tables | - | - | - |\n", name, name);
+  }
+  return md + "\n";
+}
+
 std::string markdown(const json& rep) {
-  std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n";
+  std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n" + overview(rep);
   for (const auto& sec : rep["scenarios"]) {
     md += fmt::format("## {}\n\n{}\n\n", sec["scenario"].get<std::string>(), sec["description"].get<std::string>());
     if (sec.contains("error")) {
@@ -47,11 +107,33 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
-// Markdown tables and headings to HTML, figures inlined as SVG: no external references.
+// "[text](#anchor)" to a link inside the page (the only links the report writes; anchors are section
+// names, validated identifiers).
+std::string inline_links(const std::string& escaped) {
+  std::string out;
+  for (std::size_t i = 0; i < escaped.size();) {
+    const auto close = escaped.find("](#", i);
+    if (escaped[i] == '[' && close != std::string::npos) {
+      const auto end = escaped.find(')', close);
+      if (end != std::string::npos && escaped.find('[', i + 1) > close) {
+        const std::string text = escaped.substr(i + 1, close - i - 1), anchor = escaped.substr(close + 3, end - close - 3);
+        out += "<a href='#" + anchor + "'>" + text + "</a>";
+        i = end + 1;
+        continue;
+      }
+    }
+    out += escaped[i++];
+  }
+  return out;
+}
+
+// Markdown tables, headings and link lists to HTML, figures inlined as SVG: no external references.
 std::string html(const json& rep, const std::string& md) {
+  std::set<std::string> sections;
+  for (const auto& sec : rep["scenarios"]) sections.insert(sec["scenario"].get<std::string>());
   std::string body;
   std::istringstream in(md);
-  bool table = false;
+  bool table = false, list = false;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("|", 0) == 0) {
       if (line.rfind("|---", 0) == 0) continue;
@@ -64,7 +146,7 @@ std::string html(const json& rep, const std::string& md) {
           cell += '|';
           ++i;
         } else if (line[i] == '|') {
-          body += "<td>" + html_escape(cell) + "</td>";
+          body += "<td>" + inline_links(html_escape(cell)) + "</td>";
           cell.clear();
         } else {
           cell += line[i];
@@ -74,8 +156,19 @@ std::string html(const json& rep, const std::string& md) {
       continue;
     }
     if (table) body += "</table>\n", table = false;
+    if (line.rfind("- [", 0) == 0) {
+      if (!list) body += "<ul>";
+      list = true;
+      body += "<li>" + inline_links(html_escape(line.substr(2))) + "</li>\n";
+      continue;
+    }
+    if (list) body += "</ul>\n", list = false;
     if (line.rfind("# ", 0) == 0) body += "<h1>" + html_escape(line.substr(2)) + "</h1>\n";
-    else if (line.rfind("## ", 0) == 0) body += "<h2>" + html_escape(line.substr(3)) + "</h2>\n";
+    else if (line.rfind("## ", 0) == 0) {
+      const std::string title = line.substr(3);
+      body += sections.count(title) ? "<h2 id='" + html_escape(title) + "'>" + html_escape(title) + "</h2>\n"
+                                    : "<h2>" + html_escape(title) + "</h2>\n";
+    }
     else if (line.rfind("Figures of ", 0) == 0) {
       const std::string name = line.substr(11, line.find(':') - 11);
       for (const auto& sec : rep["scenarios"])
@@ -84,6 +177,7 @@ std::string html(const json& rep, const std::string& md) {
     } else if (!line.empty()) body += "<p>" + html_escape(line) + "</p>\n";
   }
   if (table) body += "</table>\n";
+  if (list) body += "</ul>\n";
   return "<!DOCTYPE html><html><head><meta charset='utf-8'><title>smcverify bound report</title>"
          "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
          "td{border:1px solid #ccc;padding:2px 6px;font-size:90%}tr:first-child td{font-weight:bold}"
