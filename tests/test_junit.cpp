@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "analysis/common/junit.hpp"
 
@@ -22,9 +26,24 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-int run(const std::string& args) {
-  const int status = std::system((std::string(SMCV_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
-  return WEXITSTATUS(status);
+// The suite's binary with `args` as its argument vector (no shell), its output discarded; the exit code.
+int run(const std::vector<std::string>& args) {
+  std::vector<std::string> all{SMCV_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string attribute(const std::string& tag, const std::string& name) {
@@ -103,26 +122,27 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   const std::string dir = std::string(::testing::TempDir());
   const std::string ok = dir + "junit_ok.xml", bad = dir + "junit_bad.xml", checks = dir + "junit_checks.xml";
   const std::string scen = std::string(SMCV_SOURCE_DIR) + "/scenarios/";
-  ASSERT_EQ(run("verify " + scen + "prop16_A_to_B.yaml --runs 2 --quiet --junit " + ok), 0);
+  ASSERT_EQ(run({"verify", scen + "prop16_A_to_B.yaml", "--runs", "2", "--quiet", "--junit", ok}), 0);
   Counts c = check_structure(read(ok));
   EXPECT_EQ(c.suites, 1);
   EXPECT_GE(c.cases, 6);   // the monitored properties and the assumptions
   EXPECT_EQ(c.failures, 0);
   EXPECT_NE(read(ok).find("name=\"|er| &lt;= er_M after tf (5.118)\""), std::string::npos);
   // A stop zone below (5.228): the runs' assumptions fail, the case says so with the seed.
-  ASSERT_EQ(run("verify " + scen + "prop21_safety.yaml --runs 2 --b-m 0.4 --allow-unsafe --quiet --junit " + bad), 2);
+  ASSERT_EQ(run({"verify", scen + "prop21_safety.yaml", "--runs", "2", "--b-m", "0.4", "--allow-unsafe", "--quiet", "--junit", bad}), 2);
   const std::string x = read(bad);
   c = check_structure(x);
   EXPECT_GE(c.failures, 1);
   EXPECT_NE(x.find("2 of 2 runs had their assumptions violated (they verify nothing); campaign seed"), std::string::npos) << x;
-  ASSERT_EQ(run("verify " + scen + "sliding_observers.yaml --runs 2 --junit " + checks), 0);
+  ASSERT_EQ(run({"verify", scen + "sliding_observers.yaml", "--runs", "2", "--junit", checks}), 0);
   c = check_structure(read(checks));
   EXPECT_EQ(c.cases, 8);
   EXPECT_EQ(c.failures, 0);
   // report --junit: one suite per section, named kind.scenario.
   const std::string rep = dir + "junit_report.xml";
-  ASSERT_EQ(run("report " + scen + "sliding_observers.yaml " + scen + "incremona.yaml --runs 2 --quiet --out " + dir +
-                "junit_report --junit " + rep), 0);
+  ASSERT_EQ(run({"report", scen + "sliding_observers.yaml", scen + "incremona.yaml", "--runs", "2", "--quiet", "--out",
+                 dir + "junit_report", "--junit", rep}),
+            0);
   const std::string r = read(rep);
   c = check_structure(r);
   EXPECT_EQ(c.suites, 2);

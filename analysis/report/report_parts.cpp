@@ -76,6 +76,20 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
   return start == std::string::npos ? text : text.substr(start);
 }
 
+std::string curves_data(const fs::path& dir, const std::string& data, const Curves& curves, double floor,
+                        const std::string& style) {
+  std::ofstream f(dir / data);
+  std::string cmd;
+  int index = 0;
+  for (const auto& [name, points] : curves) {
+    for (const auto& [x, y] : points) f << x << ' ' << std::max(y, floor) << '\n';
+    f << "\n\n";
+    cmd += fmt::format("{}'{}' index {} u 1:2 w {} t '{}'", index ? ", " : "", data, index, style, name);
+    ++index;
+  }
+  return cmd;
+}
+
 std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor) {
   const std::string data = name + "_tightness.dat";
   std::ofstream f(dir / data);

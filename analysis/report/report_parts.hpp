@@ -23,6 +23,13 @@ json row(const std::string& quantity, const std::string& unit, double suite, con
 // gnuplot -> SVG in `dir`; returns the SVG text (inlined into the HTML).
 std::string plot(const fs::path& dir, const std::string& name, const std::string& script);
 
+// Named curves of (x, y) points written to `dir / data` (one gnuplot index block each, y at least
+// `floor`, so a log axis takes zeros); returns the plot command's curve list ("'data' index 0 u 1:2 w
+// `style` t 'name', ...").
+using Curves = std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>;
+std::string curves_data(const fs::path& dir, const std::string& data, const Curves& curves, double floor,
+                        const std::string& style);
+
 // Chapter 2's tightness figure: worst simulated value / bound per check of `checks` (method, worst_ratio),
 // log scale down to `floor`, the method's name up to its equations as the label.
 std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor);

@@ -62,20 +62,12 @@ int cmd_verify(const CommandOptions& o) {
 // The explicit/implicit comparison and its figure: chattering amplitude against dt, log-log.
 nlohmann::json discretization_section(const SlidingMethodsScenario& s, const std::filesystem::path& dir, nlohmann::json& figs) {
   nlohmann::json rows = nlohmann::json::array();
-  std::map<std::string, std::vector<const nlohmann::json*>> by_curve;
+  std::map<std::string, std::vector<std::pair<double, double>>> by_curve;
   for (const auto& r : compare_discretizations(s.super_twisting)) rows.push_back(to_json(r));
-  for (const auto& r : rows) by_curve[r["law"].get<std::string>() + ", " + r["discretization"].get<std::string>()].push_back(&r);
-  const std::string data = s.name + "_discretization.dat";
-  std::ofstream f(dir / data);
-  std::string cmd;
-  int index = 0;
-  for (const auto& [curve, pts] : by_curve) {
-    for (const auto* r : pts) f << (*r)["dt"].get<double>() << ' ' << std::max((*r)["amplitude"].get<double>(), 1e-16) << '\n';
-    f << "\n\n";
-    cmd += fmt::format("{}'{}' index {} u 1:2 w lp lw 1.5 t '{}'", index ? ", " : "", data, index, curve);
-    ++index;
-  }
-  f.close();
+  for (const auto& r : rows)
+    by_curve[r["law"].get<std::string>() + ", " + r["discretization"].get<std::string>()].push_back(
+        {r["dt"].get<double>(), r["amplitude"].get<double>()});
+  const std::string cmd = curves_data(dir, s.name + "_discretization.dat", Curves(by_curve.begin(), by_curve.end()), 1e-16, "lp lw 1.5");
   figs["discretization"] = plot(dir, s.name + "_discretization",
                                 "set title 'Chattering amplitude (half the largest sample-to-sample jump of sigma_1)'\nset key below\n"
                                 "set xlabel 'dt [s]'\nset ylabel 'amplitude'\nset logscale xy\nplot " + cmd + "\n");

@@ -61,7 +61,7 @@ void require_observers_exist(const ObservedSystem& s, const std::vector<std::str
     }
     for (auto& x : h)
       if (!x.holds)
-        throw core::InvalidParameter(fmt::format("system ({}, needed by observers: {}): {}: {} ({})", s.name, name, x.id, x.detail,
+        throw core::InvalidParameter(fmt::format("system: {} does not admit observer {}: {}: {} ({})", s.name, name, x.id, x.detail,
                                                  x.equation));
   }
 }

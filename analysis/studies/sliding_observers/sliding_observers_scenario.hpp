@@ -1,6 +1,6 @@
 #pragma once
 // The Section 2.2 study's scenario (`kind: sliding_observers`, scenarios/sliding_observers.yaml): the
-// campaign seed, the runs per observer, the named linear system (A, B, C, M as lists of rows) and the
+// campaign seed, the runs per observer, the named linear plant (A, B, C, M as lists of rows) and the
 // linear observers it must admit (each one's existence conditions checked at load, exit 2 naming the
 // rank, zero or solver status that failed), and the differentiator's measurement (orders, L, lambda,
 // the run length, the sampling steps and noise bounds the exponents are fitted over, the tolerance on a

@@ -115,17 +115,12 @@ int cmd_simulate(const CommandOptions& o) {
 }
 
 std::string errors_figure(const std::vector<ErrorTrace>& traces, const std::string& name, const std::filesystem::path& dir) {
-  const std::string data = name + "_errors.dat";
-  std::ofstream f(dir / data);
-  std::string cmd;
-  int index = 0;
+  Curves curves;
   for (const auto& tr : traces) {
-    for (std::size_t k = 0; k < tr.t.size(); ++k) f << tr.t[k] << ' ' << std::max(tr.error[k], 1e-14) << '\n';
-    f << "\n\n";
-    cmd += fmt::format("{}'{}' index {} u 1:2 w l lw 1.5 t '{}'", index ? ", " : "", data, index, tr.observer);
-    ++index;
+    curves.push_back({tr.observer, {}});
+    for (std::size_t k = 0; k < tr.t.size(); ++k) curves.back().second.push_back({tr.t[k], tr.error[k]});
   }
-  f.close();
+  const std::string cmd = curves_data(dir, name + "_errors.dat", curves, 1e-14, "l lw 1.5");
   return plot(dir, name + "_errors", "set title 'Estimation errors of the named examples'\nset key below\nset logscale y\nset format y '10^{%L}'\n"
                                      "set xlabel 't [s]'\nset ylabel 'error'\nplot " + cmd + "\n");
 }
@@ -139,17 +134,8 @@ nlohmann::json discretization_section(const SlidingObserversScenario& s, const s
     rows.push_back({{"order", r.order}, {"discretization", r.discretization}, {"tau", r.tau}, {"error", err}, {"chattering", r.chattering}});
     curves[fmt::format("n = {}, {}", r.order, r.discretization)].push_back({r.tau, r.error[1]});
   }
-  const std::string data = s.name + "_differentiator_discretization.dat";
-  std::ofstream f(dir / data);
-  std::string cmd;
-  int index = 0;
-  for (const auto& [curve, pts] : curves) {
-    for (const auto& [tau, e] : pts) f << tau << ' ' << std::max(e, 1e-16) << '\n';
-    f << "\n\n";
-    cmd += fmt::format("{}'{}' index {} u 1:2 w lp lw 1.5 t '{}'", index ? ", " : "", data, index, curve);
-    ++index;
-  }
-  f.close();
+  const std::string cmd = curves_data(dir, s.name + "_differentiator_discretization.dat", Curves(curves.begin(), curves.end()),
+                                      1e-16, "lp lw 1.5");
   figs["differentiator_discretization"] = plot(dir, s.name + "_differentiator_discretization",
                                                "set title 'Differentiator accuracy against tau: explicit and implicit'\nset key below\n"
                                                "set xlabel 'tau [s]'\nset ylabel 'sup |z_1 - f_dot|'\nset logscale xy\nplot " + cmd + "\n");
