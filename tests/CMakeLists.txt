@@ -63,6 +63,12 @@ add_dependencies(unit_property_tests ${unit_property_tests} smcverify)
 add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)
 
+# The folder READMEs describe the tree; the check's self-test plants faults it must report.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME readmes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME readmes_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py --self-test)
+set_tests_properties(readmes readmes_self_test PROPERTIES LABELS unit)
+
 # The installed tree, moved elsewhere, runs `smcverify report` and serves find_package(smcverify).
 add_test(NAME install_moved_tree_and_downstream_project
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream_check
