@@ -45,6 +45,7 @@ struct Verdict {
   std::string tolerance_rule;    // the formula the tolerance comes from
   double tolerance_bound = 0;    // the smallest value of the bound the tolerance is compared with
   bool meaningful = true;        // tolerance <= kMeaningfulFraction tolerance_bound (monitor.hpp)
+  double worst_ratio = 0;        // largest value / bound seen (the bound's tightness); NaN: none
 };
 
 const char* to_string(Outcome outcome);

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Checks that the folder READMEs describe the tree (issue 8).
+"""Checks that the folder READMEs describe the tree (issue 8): in a git checkout, the files git tracks or
+would add (ignored ones, such as node_modules/, are not part of it).
 
   check_readmes.py ROOT          every folder has a README.md naming each of its files and subfolders,
                                  every file or folder a README table names exists, and the top-level
@@ -12,6 +13,7 @@ is build glue and need not be listed.
 """
 import pathlib
 import re
+import subprocess
 import sys
 import tempfile
 
@@ -45,15 +47,25 @@ def table_entries(readme_text):
     return out
 
 
+def tree_files(root):
+    """The files of the tree: git's (tracked, or new and not ignored) in a checkout, else every file."""
+    if (root / '.git').exists():
+        out = subprocess.run(['git', '-C', str(root), 'ls-files', '--cached', '--others', '--exclude-standard', '-z'],
+                             check=True, capture_output=True).stdout.decode()
+        return [root / f for f in out.split('\0') if f and (root / f).is_file()]
+    return [p for p in root.rglob('*') if p.is_file()]
+
+
 def check(root):
     root = pathlib.Path(root)
     faults = []
+    listed_files = tree_files(root)
     folders = []
     for top in TOP:
         if not (root / top).is_dir():
             faults.append(f'{top}/: top-level folder missing')
             continue
-        folders.extend(p for p in [root / top, *sorted((root / top).rglob('*'))] if p.is_dir())
+        folders.extend(sorted({root / top, *(f.parent for f in listed_files if f.is_relative_to(root / top))}))
     exempt = set()
     for folder in folders:
         if folder in exempt or folder.name == '__pycache__':
@@ -69,7 +81,9 @@ def check(root):
             m = re.search(r'`([A-Za-z0-9_]+)/`[^|]*\|[^|]*\(data, no README\)', line)
             if m:
                 exempt.update(p for p in [folder / m.group(1), *(folder / m.group(1)).rglob('*')] if p.is_dir())
-        for child in sorted(folder.iterdir()):
+        children = {f if f.parent == folder else folder / f.relative_to(folder).parts[0]
+                    for f in listed_files if f.is_relative_to(folder) and f != folder}
+        for child in sorted(children):
             if child.name in NOT_LISTED:
                 continue
             key = child.name + '/' if child.is_dir() else child.name
@@ -118,8 +132,10 @@ def self_test():
         (root / 'core' / 'README.md').write_text('| `math.hpp` | sgn |\n| `gone.hpp/.cpp` | removed |\n')
         (root / 'plants' / 'unlisted.hpp').write_text('')
         (root / 'controllers' / 'newfolder').mkdir()
+        (root / 'controllers' / 'newfolder' / 'law.hpp').write_text('')
         (root / 'controllers' / 'README.md').write_text('| [`newfolder/`](newfolder/README.md) | x |\n')
         (root / 'tests' / 'corpus').mkdir()
+        (root / 'tests' / 'corpus' / '0a1b').write_text('')
         (root / 'tests' / 'README.md').write_text('| `corpus/` | inputs (data, no README) |\n')
         (root / 'README.md').write_text('## Folder map\n\n```\ncore/ x\n```\n')
         faults = check(root)

@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev libfmt-dev libtbb-dev
   nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev libsdp-dev
-  clang libclang-rt-14-dev libomp-dev python3
+  clang libclang-rt-14-dev libomp-dev python3 chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -16,11 +16,19 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "deps.sh: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "deps.sh: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "deps.sh: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The browser test's one npm package (playwright-core, pinned in its lock file; it drives Debian's
+# chromium and downloads no browser). Node.js 20 and npm come with the machine.
+browser_dir="$(dirname "$0")/../tests/browser"
+if [ ! -d "$browser_dir/node_modules/playwright-core" ]; then
+  command -v npm >/dev/null || { echo "deps.sh: npm (Node.js >= 20) is needed for the browser test" >&2; exit 1; }
+  echo "deps.sh: npm ci in tests/browser"
+  npm ci --prefix "$browser_dir" --no-audit --no-fund --loglevel=error
+fi

@@ -51,6 +51,7 @@ add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)
 smcv_test(test_safety_campaign regression LINKS smcv::study_hrc_safety)
 smcv_test(test_report regression LINKS smcv::report)
+smcv_test(test_decimation unit LINKS smcv::report_parts)
 smcv_test(test_filter_tuning regression LINKS smcv::study_cstr_filters)
 smcv_test(test_filter_tuning_full slow LINKS smcv::study_cstr_filters TIMEOUT 1800)
 
@@ -68,6 +69,14 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME readmes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME readmes_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py --self-test)
 set_tests_properties(readmes readmes_self_test PROPERTIES LABELS unit)
+
+# The default report opened in Debian's Chromium through playwright-core (tests/browser/README.md).
+find_program(SMCV_NODE node REQUIRED)
+add_test(NAME report_in_browser
+         COMMAND ${CMAKE_COMMAND} -DSMCVERIFY=$<TARGET_FILE:smcverify> -DNODE=${SMCV_NODE}
+                 -DSCRIPT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/browser -DOUT=${PROJECT_BINARY_DIR}/report_browser
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.cmake)
+set_tests_properties(report_in_browser PROPERTIES LABELS regression TIMEOUT 900)
 
 # The installed tree, moved elsewhere, runs `smcverify report` and serves find_package(smcverify).
 add_test(NAME install_moved_tree_and_downstream_project

@@ -3,11 +3,13 @@
 // interrupted campaign resumes to the same summary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -34,6 +36,17 @@ TEST(Campaign, AtoBHasNoBoundViolationIn32Runs) {
   ASSERT_FALSE(summary["worst_robustness"].is_null());
   EXPECT_GT(summary["worst_robustness"]["value"].get<double>(), 0);
   EXPECT_LT(summary["worst_robustness"]["value"].get<double>(), 1);
+  // Tightness (worst value / bound): in (0, 1) for every property that held; for the constant bound
+  // er_M the sample of the worst margin m has the ratio 1 - m / er_M, so the largest ratio is at least that.
+  for (const auto& [property, w] : summary["worst"].items()) {
+    ASSERT_TRUE(w["worst_ratio"].is_number()) << property;
+    EXPECT_GT(w["worst_ratio"].get<double>(), 0) << property;
+    EXPECT_LT(w["worst_ratio"].get<double>(), 1) << property;
+  }
+  const auto joints = analysis::compute_bounds(atob()).segments[0].joints;
+  const auto& er = summary["worst"]["|er| <= er_M after tf (5.118)"];
+  EXPECT_GE(er["worst_ratio"].get<double>(),
+            1 - er["margin"].get<double>() / std::max(joints[0].er_M.hi, joints[1].er_M.hi) - 1e-12);
 }
 
 TEST(Campaign, SerialAndParallelGiveIdenticalSummaries) {

@@ -95,7 +95,7 @@ TEST(Report, FilterSectionRunsBothNoiseReadings) {
     if (t["filter"] == "Meas") {
       EXPECT_NEAR(t["c_error_mean"].get<double>(), 0.89, 0.03);   // 0.64 + 0.25
     }
-  EXPECT_NE(sec["figures"]["step0_T"].get<std::string>().find("<svg"), std::string::npos);
+  EXPECT_NE(sec["figures"]["step0_T_error"].get<std::string>().find("<svg"), std::string::npos);
   ASSERT_EQ(sec["theorems"].size(), 5u);   // Theorems 1, 2, 3 and 4 (tuned and narrow-layer CA)
   for (const auto& t : sec["theorems"]) EXPECT_TRUE(t["holds"].get<bool>()) << t.dump();
 }

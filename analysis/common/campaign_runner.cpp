@@ -189,8 +189,13 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
       if (outcome == "not applicable") continue;
       const std::string key = v["property"];
       const double m = v["margin"];
-      if (!worst.contains(key) || m < worst[key]["margin"].get<double>())
-        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}};
+      if (!worst.contains(key) || m < worst[key]["margin"].get<double>()) {
+        const nlohmann::json ratio = worst.contains(key) ? worst[key]["worst_ratio"] : nlohmann::json(nullptr);
+        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}, {"worst_ratio", ratio}};
+      }
+      const nlohmann::json& r = v.contains("worst_ratio") ? v["worst_ratio"] : nlohmann::json(nullptr);
+      nlohmann::json& kept = worst[key]["worst_ratio"];
+      if (r.is_number() && (kept.is_null() || r.get<double>() > kept.get<double>())) kept = r;
     }
     nlohmann::json r = worst_robustness(j["verdicts"], assumptions_hold);
     if (!r.is_null() && (robust.is_null() || r["value"].get<double>() < robust["value"].get<double>())) {

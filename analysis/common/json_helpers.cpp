@@ -1,5 +1,6 @@
 #include "analysis/common/json_helpers.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #include <fmt/format.h>
@@ -24,13 +25,16 @@ nlohmann::json certified_json(const core::Certified& c) {
   return {{"value", c.value}, {"lo", c.lo}, {"hi", c.hi}};
 }
 
+nlohmann::json ratio_json(double ratio) { return std::isnan(ratio) ? nlohmann::json(nullptr) : nlohmann::json(ratio); }
+
 nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts) {
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : verdicts)
     v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)},
                  {"unit", x.unit}, {"margin", x.margin}, {"tolerance", x.tolerance},
                  {"tolerance_rule", x.tolerance_rule}, {"tolerance_bound", x.tolerance_bound},
-                 {"meaningful", x.meaningful}, {"time_of_worst_s", x.time_of_worst}, {"detail", x.detail}});
+                 {"meaningful", x.meaningful}, {"time_of_worst_s", x.time_of_worst}, {"detail", x.detail},
+                 {"worst_ratio", ratio_json(x.worst_ratio)}});
   return v;
 }
 

@@ -15,6 +15,9 @@ std::string fnv1a64(const std::string& bytes);
 
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs);
 nlohmann::json certified_json(const core::Certified& c);
+// A verdict's worst value / bound, null when no bound was positive (NaN).
+nlohmann::json ratio_json(double ratio);
+
 nlohmann::json verdicts_json(const std::vector<core::Verdict>& verdicts);
 
 // The robustness of one verdict: its margin divided by the smallest value of the bound it checks

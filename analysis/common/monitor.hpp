@@ -2,6 +2,7 @@
 // The property monitor shared by the simulations: the worst margin of one property over a run
 // (margin = bound - value, >= 0 holds), its discretization tolerance, and the verdict it gives.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -32,6 +33,8 @@ inline std::string coarse_line(const std::string& what, const char* unit, const 
                      kMeaningfulFraction, t.bound, unit);
 }
 
+// The worst of one property over a run: its smallest margin (bound - value) with the time and the
+// tolerance there, and its largest value / bound (how tight the bound is; NaN if no bound was positive).
 struct Worst {
   double margin = std::numeric_limits<double>::infinity();
   double time = 0;
@@ -39,11 +42,14 @@ struct Worst {
   bool seen = false;
   bool meaningful = true;    // every tolerance used was meaningful
   double slack = std::numeric_limits<double>::infinity();   // min of margin + its tolerance
-  void update(double m, double t, const Tolerance& tol) {
+  double ratio = std::numeric_limits<double>::quiet_NaN();  // max of value / bound over positive bounds
+  void update(double bound, double value, double t, const Tolerance& tol) {
+    const double m = bound - value;
     seen = true;
     if (m < margin) margin = m, time = t, tolerance = tol;
     slack = std::min(slack, m + tol.value);
     meaningful &= tol.meaningful();
+    if (bound > 0 && !std::isnan(value) && (std::isnan(ratio) || value / bound > ratio)) ratio = value / bound;
   }
 };
 
@@ -53,7 +59,7 @@ struct Worst {
 inline core::Verdict verdict(const char* name, const char* unit, const Worst& w, bool assumptions_hold,
                              const std::string& assumption_detail) {
   core::Verdict v{name, core::Outcome::kNotApplicable, w.margin, w.tolerance.value, w.time, "", unit,
-                  w.tolerance.rule, w.tolerance.bound, w.meaningful};
+                  w.tolerance.rule, w.tolerance.bound, w.meaningful, w.ratio};
   if (!w.seen) {
     v.margin = 0;
     v.detail = "not reached in the simulated horizon";

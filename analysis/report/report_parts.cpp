@@ -7,13 +7,16 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/common/scenario_file.hpp"
+#include "analysis/report/decimation.hpp"
 
 namespace smcv::analysis {
 
@@ -71,39 +74,78 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
   if (status != 0)
     throw std::runtime_error(fmt::format("gnuplot failed for {} (status {}; see {})", name, status,
                                          (dir / (name + ".log")).string()));
-  std::string text = read_file(dir / svg);
+  std::string text = compact_svg(read_file(dir / svg));
+  write_text(dir / svg, text, "--out");
   const auto start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);
 }
 
-std::string curves_data(const fs::path& dir, const std::string& data, const Curves& curves, double floor,
-                        const std::string& style) {
+std::string series_data(const fs::path& dir, const std::string& data, const std::vector<Series>& series, double floor) {
   std::ofstream f(dir / data);
+  f.precision(10);
   std::string cmd;
   int index = 0;
-  for (const auto& [name, points] : curves) {
-    for (const auto& [x, y] : points) f << x << ' ' << std::max(y, floor) << '\n';
+  for (const auto& s : series) {
+    for (std::size_t i : min_max_indices(s.x, s.y, kFigureBins)) f << s.x[i] << ' ' << std::max(s.y[i], floor) << '\n';
     f << "\n\n";
-    cmd += fmt::format("{}'{}' index {} u 1:2 w {} t '{}'", index ? ", " : "", data, index, style, name);
+    cmd += fmt::format("{}'{}' index {} u 1:2 w {} {}", index ? ", " : "", data, index, s.style,
+                       s.title.empty() ? std::string("notitle") : "t '" + s.title + "'");
     ++index;
   }
   return cmd;
 }
 
-std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor) {
+std::string curves_data(const fs::path& dir, const std::string& data, const Curves& curves, double floor,
+                        const std::string& style) {
+  std::vector<Series> series;
+  for (const auto& [name, points] : curves) {
+    Series s{name, style, {}, {}};
+    for (const auto& [x, y] : points) s.x.push_back(x), s.y.push_back(y);
+    series.push_back(std::move(s));
+  }
+  return series_data(dir, data, series, floor);
+}
+
+std::string tightness_figure(const fs::path& dir, const std::string& name, const Ratios& ratios, double floor) {
   const std::string data = name + "_tightness.dat";
+  const double top = 20;
+  double low = 0.1;   // the axis starts a decade below the smallest ratio (the figure's scale only)
+  for (const auto& r : ratios)
+    if (std::isfinite(r.second) && r.second > 0) low = std::min(low, r.second / 10);
+  low = std::max(low, floor);
   std::ofstream f(dir / data);
   int i = 0;
-  for (const auto& c : checks) {
-    std::string label = c["method"].get<std::string>();
-    label = label.substr(0, label.find(" ("));
-    f << i++ << ' ' << std::max(c["worst_ratio"].get<double>(), floor) << " \"" << label << "\"\n";
+  for (const auto& [label, ratio] : ratios) {
+    std::string text;   // gnuplot's quoted label: no double quote
+    for (char c : label) text += c == '"' ? '\'' : c;
+    f << i++ << ' ' << std::clamp(std::isfinite(ratio) ? ratio : top, low, top) << " \"" << text << "\" "
+      << (std::isfinite(ratio) ? fmt::format("{:.3g}", ratio) : std::string("inf")) << '\n';
   }
   f.close();
   return plot(dir, name + "_tightness", fmt::format(
-      "set title 'Worst simulated value / bound per claim (<= 1: held)'\nset logscale y\nset yrange [{1:g}:2]\n"
-      "set style fill solid 0.6\nset boxwidth 0.6\nset xtics rotate by -30\nunset key\n"
-      "plot '{0}' u 1:2:xtic(3) w boxes lc rgb 'steelblue', 1 w l dt 2 lc rgb 'red'\n", data, floor));
+      "set title 'Tightness: worst simulated value / bound (<= 1 held; far below 1 conservative)'\n"
+      "set logscale x\nset format x '10^{{%L}}'\nset xrange [{1:g}:{2:g}]\nset yrange [{3}:-0.5]\n"
+      "set ytics font ',8' noenhanced\nset style fill solid 0.6\nunset key\n"
+      "set arrow from 1, graph 0 to 1, graph 1 nohead dt 2 lw 2 lc rgb 'red'\n"
+      "plot '{0}' u ({1:g}):1:({1:g}):2:($1-0.3):($1+0.3):ytic(3) w boxxyerror lc rgb 'steelblue', "
+      "'' u 2:1:4 w labels left offset 0.5,0 font ',8'\n",
+      data, low, top, std::max(i, 1) - 0.5));
+}
+
+Ratios check_ratios(const json& checks) {
+  Ratios out;
+  for (const auto& c : checks) {
+    std::string label = c["method"].get<std::string>();
+    out.push_back({label.substr(0, label.find(" (")), c["worst_ratio"].get<double>()});
+  }
+  return out;
+}
+
+Ratios campaign_ratios(const json& campaign) {
+  Ratios out;
+  for (const auto& [property, w] : campaign["worst"].items())
+    if (w.contains("worst_ratio") && w["worst_ratio"].is_number()) out.push_back({property, w["worst_ratio"].get<double>()});
+  return out;
 }
 
 std::string psi_table(const json& psi) {

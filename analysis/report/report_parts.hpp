@@ -1,6 +1,7 @@
 #pragma once
 // Pieces shared by the report's sections: comparison rows, gnuplot figures, number formatting.
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,16 +24,35 @@ json row(const std::string& quantity, const std::string& unit, double suite, con
 // gnuplot -> SVG in `dir`; returns the SVG text (inlined into the HTML).
 std::string plot(const fs::path& dir, const std::string& name, const std::string& script);
 
-// Named curves of (x, y) points written to `dir / data` (one gnuplot index block each, y at least
-// `floor`, so a log axis takes zeros); returns the plot command's curve list ("'data' index 0 u 1:2 w
-// `style` t 'name', ...").
+// One drawn curve: its title in the key (empty: none; no single quote), its gnuplot `with` clause,
+// and its points.
+struct Series {
+  std::string title;
+  std::string style = "l lw 1.5";
+  std::vector<double> x, y;
+};
+
+// The series written to `dir / data`, each decimated for drawing (min_max_indices, kFigureBins
+// columns) into one gnuplot index block, y at least `floor` (so a log axis takes zeros); returns the
+// plot command's curve list ("'data' index 0 u 1:2 w `style` t 'title', ...").
+std::string series_data(const fs::path& dir, const std::string& data, const std::vector<Series>& series,
+                        double floor = -std::numeric_limits<double>::infinity());
+
+// Named curves of (x, y) points, every one drawn with `style`: series_data.
 using Curves = std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>;
 std::string curves_data(const fs::path& dir, const std::string& data, const Curves& curves, double floor,
                         const std::string& style);
 
-// Chapter 2's tightness figure: worst simulated value / bound per check of `checks` (method, worst_ratio),
-// log scale down to `floor`, the method's name up to its equations as the label.
-std::string tightness_figure(const json& checks, const std::string& name, const fs::path& dir, double floor);
+// A study's tightness figure: worst simulated value / bound per claim as bars on a log scale from
+// `floor` (<= 1: held; far below 1: conservative); an infinite or missing ratio is drawn at the top.
+using Ratios = std::vector<std::pair<std::string, double>>;
+std::string tightness_figure(const fs::path& dir, const std::string& name, const Ratios& ratios, double floor);
+
+// The ratios of Chapter 2's checks (method up to its equations, worst_ratio).
+Ratios check_ratios(const json& checks);
+
+// The ratios of a campaign summary: its properties' largest value / bound over the runs (worst_ratio).
+Ratios campaign_ratios(const json& campaign);
 
 // A number to 6 significant digits, "-" for null, a text as it is.
 std::string fmt_num(const json& v);

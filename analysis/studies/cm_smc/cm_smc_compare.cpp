@@ -19,7 +19,7 @@ std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, con
 
 nlohmann::json theorem6_json(const CstrRun& r) {
   int total = 0, checked = 0, held = 0, violated = 0, left = 0, uncertified = 0, by_step = 0, invariant = 0;
-  double worst = -1;
+  double worst = -1, worst_gain = -1;
   nlohmann::json worst_ex = nullptr;
   for (const auto& e : r.excursions) {
     ++total;
@@ -32,6 +32,7 @@ nlohmann::json theorem6_json(const CstrRun& r) {
       const bool ok = e.duration >= 0 && e.duration <= e.bound && e.max_gain <= e.gain_bound;
       (ok ? held : violated) += 1;
       const double ratio = e.duration < 0 ? 1e300 : e.duration / e.bound;
+      if (e.gain_bound > 0) worst_gain = std::max(worst_gain, e.max_gain / e.gain_bound);
       if (ratio > worst) {
         worst = ratio;
         worst_ex = {{"t1_min", e.t1}, {"duration", e.duration}, {"bound", e.bound}, {"sigma1", e.sigma1},
@@ -42,6 +43,7 @@ nlohmann::json theorem6_json(const CstrRun& r) {
   return {{"total", total},         {"checked", checked},       {"held", held},
           {"violated", violated},   {"left_box", left},         {"not_certified", uncertified},
           {"ended_by_step", by_step}, {"box_proven_invariant", invariant}, {"worst_duration_over_bound", worst < 0 ? nlohmann::json(nullptr) : nlohmann::json(worst)},
+          {"worst_gain_over_bound", worst_gain < 0 ? nlohmann::json(nullptr) : nlohmann::json(worst_gain)},
           {"worst", worst_ex}};
 }
 

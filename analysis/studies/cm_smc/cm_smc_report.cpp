@@ -87,6 +87,13 @@ json cm_smc_section(const std::string& path, bool progress, const fs::path& fig_
                   {"mean_u2", r.run.mean_u2}, {"switchings", r.run.switchings_sampled}});
   sec["literal_reading"] = lj;
   sec["figures"] = figures(s, runs, fig_dir);
+  Ratios ratios;   // Theorem 6 per controller that it covers: return time and gain peak against their bounds
+  for (const auto& c : sec["controllers"])
+    if (c.contains("theorem6"))
+      for (const auto& [key, what] : {std::pair{"worst_duration_over_bound", "return time"}, std::pair{"worst_gain_over_bound", "gain peak"}})
+        if (c["theorem6"][key].is_number())
+          ratios.push_back({c["name"].get<std::string>() + ": " + what + " (Theorem 6)", c["theorem6"][key].get<double>()});
+  if (!ratios.empty()) sec["figures"]["tightness"] = tightness_figure(fig_dir, s.name, ratios, 1e-12);
   return sec;
 }
 

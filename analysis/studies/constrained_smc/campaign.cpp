@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/common/json_helpers.hpp"
 #include "core/errors.hpp"
 #include "core/random.hpp"
 
@@ -27,7 +28,8 @@ nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : r.verdicts)
     v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)}, {"unit", x.unit},
-                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"tolerance_bound", x.tolerance_bound}});
+                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"tolerance_bound", x.tolerance_bound},
+                 {"worst_ratio", ratio_json(x.worst_ratio)}});
   nlohmann::json reached = nlohmann::json::array();
   for (const auto& s : r.segments) reached.push_back(s.reached_at_s - s.start_s);
   return {{"index", index},

@@ -19,46 +19,91 @@ namespace smcv::analysis {
 
 namespace {
 
+// A bound that holds on part of each move: one series per move, drawn from `from(k, j)` to `to(k)`
+// seconds after the move's start at `value(k, j)`, titled once.
+template <class From, class To, class Value>
+void bound_per_move(const ScenarioBounds& b, const RunResult& r, int j, const std::string& title, const std::string& style,
+                    From from, To to, Value value, std::vector<Series>& out) {
+  for (std::size_t k = 0; k < b.segments.size() && k < r.segments.size(); ++k) {
+    const double t0 = r.segments[k].start_s, a = t0 + from(k, j), z = std::min(t0 + to(k), r.segments[k].end_s);
+    if (z <= a) continue;
+    out.push_back({k == 0 ? title : "", style, {a, z}, {value(k, j), value(k, j)}});
+  }
+}
+
 json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r, const fs::path& dir) {
-  const fs::path data = dir / (s.name + "_trace.dat");
-  {
-    std::ofstream f(data);
-    for (const auto& x : r.trace) {
-      // which segment: the reference w tells; guaranteed band = er_M of that segment
-      double erm[2] = {0, 0};
-      for (std::size_t k = 0; k < b.segments.size(); ++k)
-        if (x.t >= r.segments[k].start_s)
-          for (int j = 0; j < 2; ++j) erm[j] = b.segments[k].joints[j].er_M.value;
-      f << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", x.t, x.q(0), x.q(1), x.qd(0),
-                       x.qd(1), x.w(0), x.w(1), x.tau(0), x.tau(1), x.sigma_r(0), x.sigma_r(1), x.l(0), x.l(1),
-                       std::abs(x.psi(0)), std::abs(x.psi(1)), erm[0], erm[1]);
-    }
-  }
-  const std::string d = fmt::format("'{}'", data.filename().string());   // relative: gnuplot runs in dir
+  const auto& tr = r.trace;
+  auto column = [&](auto f) {
+    Series c;
+    for (const auto& x : tr) c.x.push_back(x.t), c.y.push_back(f(x));
+    return c;
+  };
+  auto with = [](Series c, std::string title, std::string style) {
+    c.title = std::move(title);
+    c.style = std::move(style);
+    return c;
+  };
+  auto joint = [&](std::size_t k, int j) -> const proofs_check::JointBounds& { return b.segments[k].joints[j]; };
+  const double never = 1e300;
   json figs = json::object();
-  for (int j = 1; j <= 2; ++j) {
-    const int q = 1 + j, qd = 3 + j, w = 5 + j, l = 11 + j, band = 15 + j;
-    figs[fmt::format("joint{}_angle", j)] = plot(dir, fmt::format("{}_joint{}_angle", s.name, j), fmt::format(
-        "set title 'Joint {} angle and guaranteed error band (like Figs. 5.6-5.7)'\nset xlabel 't [s]'\n"
-        "set ylabel 'rad'\nplot {} u 1:{} w l lw 2 t 'q{}', {} u 1:{} w l dt 2 t 'w{}', "
-        "{} u 1:(${}+${}) w l lc rgb '#888888' t 'w +/- er_M', {} u 1:(${}-${}) w l lc rgb '#888888' notitle\n",
-        j, d, q, j, d, w, j, d, w, band, d, w, band));
-    figs[fmt::format("joint{}_velocity", j)] = plot(dir, fmt::format("{}_joint{}_velocity", s.name, j), fmt::format(
-        "set title 'Joint {} velocity and constraint bounds (5.151)'\nset xlabel 't [s]'\nset ylabel 'rad/s'\n"
-        "plot {} u 1:{} w l lw 2 t 'dq{}/dt', {} u 1:{} w l lc rgb 'red' t '+l_c1', {} u 1:(-${}) w l lc rgb 'red' t '-l_c2'\n",
-        j, d, qd, j, d, l, d, l));
+  for (int j = 0; j < 2; ++j) {
+    const std::string J = std::to_string(j + 1), stem = fmt::format("{}_joint{}", s.name, J);
+    // |e_r| against er_M* at t0 + tau1 (5.124)/(5.126), (5.130) and er_M after tf (5.118), log axis.
+    std::vector<Series> err{with(column([&](const TraceSample& x) { return std::abs(x.w(j) - x.q(j)); }), "|e_r," + J + "|", "l lw 1.5 lc rgb '#1f77b4'")};
+    bound_per_move(b, r, j, "er_M* (5.126), from t0 + tau1", "l dt 2 lw 2 lc rgb '#ff7f0e'",
+                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).er_M_star.hi; }, err);
+    bound_per_move(b, r, j, "er_M (5.119), from tf", "l lw 2 lc rgb '#d62728'",
+                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).er_M.hi; }, err);
+    figs["joint" + J + "_error"] = plot(dir, stem + "_error", fmt::format(
+        "set title 'Joint {} tracking error against its guaranteed bounds (Theorem 14; Figs. 5.6-5.7 show it on the angle)'\n"
+        "set xlabel 't [s]'\nset ylabel '|e_r| [rad]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
+        J, series_data(dir, stem + "_error.dat", err, 1e-12)));
+    // |q'| against the constraint l_c (5.151) and (5.127) after tf.
+    std::vector<Series> vel{with(column([&](const TraceSample& x) { return std::abs(x.qd(j)); }), "|dq" + J + "/dt|", "l lw 1.5 lc rgb '#1f77b4'"),
+                            with(column([&](const TraceSample& x) { return x.l(j); }), "constraint l_c (5.151)", "l lw 2 lc rgb '#d62728'")};
+    bound_per_move(b, r, j, "(5.127) after tf", "l dt 2 lw 2 lc rgb '#2ca02c'",
+                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).ydot_bound.hi; }, vel);
+    figs["joint" + J + "_velocity"] = plot(dir, stem + "_velocity", fmt::format(
+        "set title 'Joint {} speed against the constraint (5.151) and the bound (5.127)'\nset xlabel 't [s]'\n"
+        "set ylabel '|dq/dt| [rad/s]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
+        J, series_data(dir, stem + "_velocity.dat", vel, 1e-12)));
+    // sigma_r against the reaching bound sigma_r,M - rho t (5.94) and its domain eps_r + eps_c,M (5.95).
+    std::vector<Series> sig{with(column([&](const TraceSample& x) { return std::abs(x.sigma_r(j)); }), "|sigma_r," + J + "|", "l lw 1.5 lc rgb '#1f77b4'")};
+    for (std::size_t k = 0; k < b.segments.size() && k < r.segments.size(); ++k) {
+      const auto& jb = joint(k, j);
+      const double t0 = r.segments[k].start_s, z = std::min(t0 + jb.tau1.hi, r.segments[k].end_s);
+      Series reach{k == 0 ? "sigma_r,M - rho (t - t0) (5.94)" : "", "l dt 2 lw 2 lc rgb '#ff7f0e'", {}, {}};
+      for (int i = 0; i <= 64; ++i) {   // linear in t: sampled, since the axis is logarithmic
+        const double ti = t0 + (z - t0) * i / 64;
+        reach.x.push_back(ti);
+        reach.y.push_back(std::max(jb.sigma_r_M.hi - jb.rho.lo * (ti - t0), jb.sigma_r_domain));
+      }
+      sig.push_back(std::move(reach));
+    }
+    bound_per_move(b, r, j, "domain eps_r + eps_c,M (5.95), from t0 + tau1", "l lw 2 lc rgb '#d62728'",
+                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).sigma_r_domain; }, sig);
+    figs["joint" + J + "_sigma"] = plot(dir, stem + "_sigma", fmt::format(
+        "set title 'Joint {} sliding variable against its reaching bound and domain (Theorem 12)'\nset xlabel 't [s]'\n"
+        "set ylabel '|sigma_r| [rad/s]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
+        J, series_data(dir, stem + "_sigma.dat", sig, 1e-9)));
   }
-  figs["sliding"] = plot(dir, s.name + "_sigma", fmt::format(
-      "set title 'Sliding variables sigma_r,j (5.162)'\nset xlabel 't [s]'\nset ylabel 'rad/s'\nset yrange [-2:2]\n"
-      "plot {} u 1:10 w l t 'sigma_r,1', {} u 1:11 w l t 'sigma_r,2'\n", d, d));
-  figs["torque"] = plot(dir, s.name + "_torque", fmt::format(
-      "set title 'Input torques (like Fig. 5.8a)'\nset xlabel 't [s]'\nset ylabel 'N m'\n"
-      "plot {} u 1:8 w l t 'tau_1', {} u 1:9 w l t 'tau_2'\n", d, d));
-  figs["psi"] = plot(dir, s.name + "_psi", fmt::format(
-      "set title '|Psi_j| against the assumed Psi_M and the certified sup (like Fig. 5.8b)'\n"
-      "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nplot {} u 1:14 w l t '|Psi_1|', {} u 1:15 w l t '|Psi_2|', "
-      "{} w l dt 2 lw 2 t 'Psi_M', {} w l dt 3 t 'certified sup |Psi_1|', {} w l dt 3 t 'certified sup |Psi_2|'\n",
-      d, d, s.joints[0].Psi_M, b.psi.upper[0], b.psi.upper[1]));
+  std::vector<Series> torque{with(column([](const TraceSample& x) { return x.tau(0); }), "tau_1", "l lw 1.5"),
+                             with(column([](const TraceSample& x) { return x.tau(1); }), "tau_2", "l lw 1.5")};
+  figs["torque"] = plot(dir, s.name + "_torque", "set title 'Input torques (like Fig. 5.8a)'\nset xlabel 't [s]'\n"
+                        "set ylabel 'N m'\nplot " + series_data(dir, s.name + "_torque.dat", torque) + "\n");
+  const double t_end = tr.empty() ? 0 : tr.back().t;
+  std::vector<Series> psi{with(column([](const TraceSample& x) { return std::abs(x.psi(0)); }), "|Psi_1|", "l lw 1.5"),
+                          with(column([](const TraceSample& x) { return std::abs(x.psi(1)); }), "|Psi_2|", "l lw 1.5"),
+                          {"assumed Psi_M", "l dt 2 lw 2 lc rgb '#d62728'", {0, t_end}, {s.joints[0].Psi_M, s.joints[0].Psi_M}},
+                          {"certified sup |Psi_1|", "l dt 3 lc rgb '#555555'", {0, t_end}, {b.psi.upper[0], b.psi.upper[0]}},
+                          {"certified sup |Psi_2|", "l dt 4 lc rgb '#555555'", {0, t_end}, {b.psi.upper[1], b.psi.upper[1]}}};
+  figs["psi"] = plot(dir, s.name + "_psi", "set title '|Psi_j| against the assumed Psi_M and the certified sup (like Fig. 5.8b)'\n"
+                     "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nset logscale y\nset format y '10^{%L}'\nset key below\nplot " +
+                     series_data(dir, s.name + "_psi.dat", psi, 1e-6) + "\n");
   return figs;
 }
 
@@ -127,6 +172,7 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   rows.push_back(row("sup |eta_dot_ci| (5.169)", "rad/s^2", ed.value, ed, thesis, "eta_dot_sup_rad_s2", 1));
   sec["comparison"] = rows;
   sec["figures"] = figures_for(s, b, nominal, fig_dir);
+  sec["figures"]["tightness"] = tightness_figure(fig_dir, s.name, campaign_ratios(campaign), 1e-12);
   return sec;
 }
 

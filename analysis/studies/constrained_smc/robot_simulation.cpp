@@ -88,15 +88,15 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
         const auto& cs = ctrl.joint(j).state();
         const double e = w(j) - x.q(j);
         const double l = s.bound.value(e);
-        constraint.update(l - std::abs(x.qd(j)), t, tol.constraint);
+        constraint.update(l, std::abs(x.qd(j)), t, tol.constraint);
         out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
         const double abs_sigma = std::abs(cs.sigma_r);
-        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain - abs_sigma, t, tol.sigma_domain);
+        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, abs_sigma, t, tol.sigma_domain);
         if (abs_sigma > jb.sigma_r_domain)   // (5.94) with t1 = t0 of this move
-          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts - abs_sigma, t, tol.sigma_rate);
+          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts, abs_sigma, t, tol.sigma_rate);
         if (ts >= jb.tf.hi) {
-          er_domain.update(jb.er_M.hi - std::abs(e), t, tol.er);
-          ydot_bound.update(jb.ydot_bound.hi - std::abs(x.qd(j)), t, tol.ydot);
+          er_domain.update(jb.er_M.hi, std::abs(e), t, tol.er);
+          ydot_bound.update(jb.ydot_bound.hi, std::abs(x.qd(j)), t, tol.ydot);
         }
       }
       if (trace_every > 0 && step % trace_every == 0) {
@@ -118,7 +118,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     }
     seg.end_s = t;
     // The reach time is known to one sampling interval.
-    reached.update(seg.reached_at_s < 0 ? -kInf : tf_max - (seg.reached_at_s - seg.start_s), t,
+    reached.update(tf_max, seg.reached_at_s < 0 ? kInf : seg.reached_at_s - seg.start_s, t,
                    {dt, tf_max, "dt"});
     out.segments.push_back(seg);
   }

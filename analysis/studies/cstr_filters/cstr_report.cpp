@@ -76,24 +76,24 @@ json figures(const CstrStudy& st, const StudyResult& r, const fs::path& dir) {
           names.push_back(fmt::format("{} (training {})", to_string(k), training_name(t.training)));
         }
     }
-    const fs::path data = dir / fmt::format("cstr_step_{}.dat", i);
-    {
-      std::ofstream f(data);
-      for (std::size_t k = 0; k < d.u.size(); k += 5) {
-        f << fmt::format("{} {} {} {} {}", k * 0.1 / 60, d.x[k](0), d.x[k](1), d.y[k](0), d.y[k](1));
-        for (const auto& e : est) f << fmt::format(" {} {}", e[k](0), e[k](1));
-        f << "\n";
-      }
-    }
-    const std::string q = fmt::format("'{}'", data.filename().string());   // relative: gnuplot runs in dir
     for (int s = 0; s < 2; ++s) {
-      std::string plots = fmt::format("{} u 1:{} w p pt 0 lc rgb '#bbbbbb' t 'measurement', ", q, 4 + s);
-      for (std::size_t e = 0; e < est.size(); ++e)
-        plots += fmt::format("{} u 1:{} w l lw 1.5 t '{}', ", q, 6 + 2 * e + s, names[e]);
-      plots += fmt::format("{} u 1:{} w l lw 2 lc rgb 'black' t 'true'", q, 2 + s);
-      figs[fmt::format("step{}_{}", i, s == 0 ? "CA" : "T")] = plot(dir, fmt::format("cstr_step_{}_{}", i, s), fmt::format(
-          "set title 'Step u = {:+} K on the real CSTR: {} (like Figs. 3.3-3.4)'\nset xlabel 't [min]'\n"
-          "set ylabel '{}'\nplot {}\n", input, s == 0 ? "C_A" : "T", s == 0 ? "mol/l" : "K", plots));
+      // The estimation errors on a log axis, against the measurement's own error.
+      std::vector<Series> errors{{"measurement y - x", "l lc rgb '#bbbbbb'", {}, {}}};
+      for (std::size_t e = 0; e < est.size(); ++e) errors.push_back({names[e], "l lw 1.5", {}, {}});
+      for (std::size_t k = 0; k < d.u.size(); ++k) {
+        const double tk = k * 0.1 / 60;
+        errors[0].x.push_back(tk);
+        errors[0].y.push_back(std::abs(d.y[k](s) - d.x[k](s)));
+        for (std::size_t e = 0; e < est.size(); ++e) {
+          errors[e + 1].x.push_back(tk);
+          errors[e + 1].y.push_back(std::abs(est[e][k](s) - d.x[k](s)));
+        }
+      }
+      const std::string stem = fmt::format("cstr_step_{}_{}_error", i, s);
+      figs[fmt::format("step{}_{}_error", i, s == 0 ? "CA" : "T")] = plot(dir, stem, fmt::format(
+          "set title 'Step u = {:+} K on the real CSTR: estimation error of {} (the states of Figs. 3.3-3.4)'\nset xlabel 't [min]'\nset ylabel '|error| [{}]'\n"
+          "set logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n", input, s == 0 ? "C_A" : "T",
+          s == 0 ? "mol/l" : "K", series_data(dir, stem + ".dat", errors, 1e-9)));
     }
   }
   return figs;

@@ -1,9 +1,11 @@
 #include "analysis/studies/hrc_safety/safety_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,7 @@
 #include "analysis/studies/hrc_safety/safety_json.hpp"
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/thesis_reference.hpp"
+#include "analysis/report/decimation.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "core/math.hpp"
@@ -28,6 +31,7 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
                             const std::string& name, const std::string& title) {
   const auto& f = s.safety;
   const fs::path data = dir / (name + ".dat");
+  const double D = safety_graph(s).disk_radius;
   std::ofstream out(data);
   auto block = [&](auto&& write) {
     write();
@@ -64,16 +68,20 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
     plots += fmt::format("'{}' i {} w l dt 2 lc rgb '{}' t 'obstacle O', ", data.filename().string(), index + 2, colors[k]);
     index += 3;
   }
-  block([&] {
-    for (const auto& p : r.obstacle_path) out << p.transpose() << "\n";
+  block([&] {   // a path in the plane: decimated like a curve (min_max_indices)
+    std::vector<double> px, py;
+    for (const auto& p : r.obstacle_path) px.push_back(p(0)), py.push_back(p(1));
+    for (std::size_t i : min_max_indices(px, py, kFigureBins)) out << px[i] << " " << py[i] << "\n";
   });
   plots += fmt::format("'{}' i {} w l lc rgb '#888888' t 'obstacle centre path', ", data.filename().string(), index++);
-  block([&] {
-    for (const auto& p : r.contact_points) out << p.transpose() << "\n";
+  block([&] {   // contact points drawn as marks: one per pixel at most
+    std::set<std::pair<long, long>> drawn;
+    const double pixel = 2 * (D + 1.5) / kFigureBins;
+    for (const auto& p : r.contact_points)
+      if (drawn.insert({std::lround(p(0) / pixel), std::lround(p(1) / pixel)}).second) out << p.transpose() << "\n";
     if (r.contact_points.empty()) out << "NaN NaN\n";
   });
   plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.filename().string(), index++);
-  const double D = safety_graph(s).disk_radius;
   return plot(dir, name, fmt::format(
       "set title '{}'\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\nset object 1 circle at 0,0 size {} fs empty border lc rgb '#2ca02c'\n"
@@ -83,38 +91,48 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
 
 json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const SafetyRunResult& nominal,
              const SafetyRunResult& adversarial, const fs::path& dir) {
-  const fs::path data = dir / (s.name + "_trace.dat");
-  {
-    std::ofstream out(data);
-    for (const auto& x : nominal.trace)
-      out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", x.t, x.q(0), x.q(1), x.qd(0), x.qd(1),
-                         x.w(0), x.w(1), x.l, x.v_fastest, x.v_bound,
-                         x.in_stop_zone ? 1 : 0, std::max(std::abs(x.psi(0)), std::abs(x.psi(1))));
-  }
-  const std::string d = fmt::format("'{}'", data.filename().string());
+  const auto& tr = nominal.trace;
+  auto column = [&](std::string title, std::string style, auto f) {
+    Series c{std::move(title), std::move(style), {}, {}};
+    for (const auto& x : tr) c.x.push_back(x.t), c.y.push_back(f(x));
+    return c;
+  };
+  const double t_end = tr.empty() ? 0 : tr.back().t;
+  auto level = [&](std::string title, std::string style, double v) { return Series{std::move(title), std::move(style), {0, t_end}, {v, v}}; };
   json figs = json::object();
   figs["geometry"] = geometry_figure(s, nominal, dir, s.name + "_geometry",
                                      "Nominal run: obstacle enters and leaves the stop zone (like Figs. 5.11-5.12)");
   figs["geometry_adversarial"] = geometry_figure(s, adversarial, dir, s.name + "_geometry_pursuit",
                                                  "Campaign run with a pursuing obstacle: contact points");
   const double vb = b.theorem.v_collision.hi;
-  figs["speed"] = plot(dir, s.name + "_speed", fmt::format(
-      "set title 'Fastest robot point: exact (5.273), its bound (5.274), q_{{M}}(d1+2d2) (5.229) (like Fig. 5.14)'\n"
-      "set xlabel 't [s]'\nset ylabel 'm/s'\nset logscale y\nset yrange [1e-6:1]\n"
-      "plot {} u 1:($9>0?$9:1e-12) w l lw 2 t 'max v_r (exact)', {} u 1:($10>0?$10:1e-12) w l dt 2 t 'max|dq_j/dt|(d1+2d2)', "
-      "{} w l lc rgb 'red' t 'q_{{M}}(d1+2d2) = {:.4g} m/s', {} u 1:($11>0?0.5:1e-12) w l lc rgb '#aaaaaa' t 'p_{{oc}} in S'\n",
-      d, d, vb, vb, d));
-  for (int j = 1; j <= 2; ++j)
-    figs[fmt::format("joint{}", j)] = plot(dir, fmt::format("{}_joint{}", s.name, j), fmt::format(
-        "set title 'Joint {}: velocity against the contour-graph bounds, set point (like Fig. 5.13)'\n"
-        "set xlabel 't [s]'\nset ylabel 'rad/s'\nset y2label 'rad'\nset y2tics\n"
-        "plot {} u 1:{} w l lw 2 t 'dq{}/dt', {} u 1:8 w l lc rgb 'red' t '+l_c1', {} u 1:(-$8) w l lc rgb 'red' t '-l_c2', "
-        "{} u 1:{} axes x1y2 w l dt 2 t 'q{} [rad]', {} u 1:{} axes x1y2 w l dt 3 t 'w{} after Algorithm 4 [rad]'\n",
-        j, d, 3 + j, j, d, d, d, 1 + j, j, d, 5 + j, j));
-  figs["psi"] = plot(dir, s.name + "_psi", fmt::format(
-      "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\nset xlabel 't [s]'\n"
-      "plot {} u 1:12 w l t 'max_j |Psi_j|', {} w l dt 2 lw 2 t 'Psi_M', {} w l dt 3 t 'certified sup |Psi_1|'\n",
-      d, s.joints[0].Psi_M, b.psi.upper[0]));
+  const std::vector<Series> speed{
+      column("max v_r (exact)", "l lw 2", [](const SafetyTraceSample& x) { return x.v_fastest; }),
+      column("max|dq_j/dt|(d1+2d2)", "l dt 2", [](const SafetyTraceSample& x) { return x.v_bound; }),
+      level(fmt::format("q_{{M}}(d1+2d2) = {:.4g} m/s (5.229)", vb), "l lw 2 lc rgb 'red'", vb),
+      column("p_{oc} in S", "l lc rgb '#aaaaaa'", [](const SafetyTraceSample& x) { return x.in_stop_zone ? 0.5 : 0.0; })};
+  figs["speed"] = plot(dir, s.name + "_speed",
+      "set title 'Fastest robot point: exact (5.273), its bound (5.274), q_{M}(d1+2d2) (5.229) (like Fig. 5.14)'\n"
+      "set xlabel 't [s]'\nset ylabel 'm/s'\nset logscale y\nset format y '10^{%L}'\nset yrange [1e-6:1]\nset key below\nplot " +
+      series_data(dir, s.name + "_speed.dat", speed, 1e-12) + "\n");
+  for (int j = 0; j < 2; ++j) {
+    const std::string J = std::to_string(j + 1);
+    const std::vector<Series> joint{
+        column("dq" + J + "/dt", "l lw 2", [j](const SafetyTraceSample& x) { return x.qd(j); }),
+        column("+l_c1", "l lc rgb 'red'", [](const SafetyTraceSample& x) { return x.l; }),
+        column("-l_c2", "l lc rgb 'red'", [](const SafetyTraceSample& x) { return -x.l; }),
+        column("q" + J + " [rad]", "l dt 2 axes x1y2", [j](const SafetyTraceSample& x) { return x.q(j); }),
+        column("w" + J + " after Algorithm 4 [rad]", "l dt 3 axes x1y2", [j](const SafetyTraceSample& x) { return x.w(j); })};
+    figs["joint" + J] = plot(dir, s.name + "_joint" + J,
+        "set title 'Joint " + J + ": velocity against the contour-graph bounds, set point (like Fig. 5.13)'\n"
+        "set xlabel 't [s]'\nset ylabel 'rad/s'\nset y2label 'rad'\nset y2tics\nset key below\nplot " +
+        series_data(dir, s.name + "_joint" + J + ".dat", joint) + "\n");
+  }
+  const std::vector<Series> psi{
+      column("max_j |Psi_j|", "l lw 1.5", [](const SafetyTraceSample& x) { return std::max(std::abs(x.psi(0)), std::abs(x.psi(1))); }),
+      level("Psi_M", "l dt 2 lw 2 lc rgb 'red'", s.joints[0].Psi_M),
+      level("certified sup |Psi_1|", "l dt 3 lc rgb '#555555'", b.psi.upper[0])};
+  figs["psi"] = plot(dir, s.name + "_psi", "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\n"
+                     "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nset key below\nplot " + series_data(dir, s.name + "_psi.dat", psi) + "\n");
   return figs;
 }
 
@@ -193,6 +211,7 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
                      t.v_max_admissible, {t.v_max_admissible, t.v_max_admissible, t.v_max_admissible}, nullptr, "", 1));
   sec["comparison"] = rows;
   sec["figures"] = figures(s, b, nominal, adversarial, fig_dir);
+  sec["figures"]["tightness"] = tightness_figure(fig_dir, s.name, campaign_ratios(campaign), 1e-12);
   return sec;
 }
 

@@ -180,13 +180,13 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     const int j_max = std::abs(x.qd(0)) >= std::abs(x.qd(1)) ? 0 : 1;
     const double l = ctrl.bound();
     for (int j = 0; j < 2; ++j) {
-      constraint.update(l - std::abs(x.qd(j)), t, tol.constraint[j]);   // (5.223)
+      constraint.update(l, std::abs(x.qd(j)), t, tol.constraint[j]);   // (5.223)
       out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
     }
     max_v_oc = std::max(max_v_oc, pv.norm());
     const double v_fast = controllers::fastest_point_speed(d1, d2, x.q, x.qd);
     const double v_bound = controllers::point_speed_bound(d1, d2, x.qd);
-    exact_speed.update(v_bound - v_fast, t, tol.exact_speed);   // (5.264)
+    exact_speed.update(v_bound, v_fast, t, tol.exact_speed);   // (5.264)
     const bool touching = controllers::touches(links, p, f.ro);
     if (touching) {
       const double v = controllers::fastest_contact_speed(d1, d2, x.q, x.qd, p, f.ro);
@@ -194,14 +194,14 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       out.worst_collision_speed = std::max(out.worst_collision_speed, v);
       // (5.229) for the colliding points, and Proposition 21's stronger reading: while any point
       // touches O, every robot point is below the bound and |q_j'| <= q'_M.
-      contact.update(th.v_collision.hi - v_fast, t, tol.speed);
-      contact_qdot.update(th.qdot_M.hi - qd_max, t, tol.qdot[j_max]);
+      contact.update(th.v_collision.hi, v_fast, t, tol.speed);
+      contact_qdot.update(th.qdot_M.hi, qd_max, t, tol.qdot[j_max]);
       if (out.contact_points.size() < 4000 && step % 20 == 0)
         out.contact_points.push_back(controllers::nearest_robot_point(links, p));
     }
     if (in_s && t - entry_t >= th.tau.hi) {                           // (5.237)-(5.238)
-      dwell_qdot.update(th.qdot_M.hi - qd_max, t, tol.qdot[j_max]);
-      dwell_speed.update(th.v_collision.hi - v_fast, t, tol.speed);
+      dwell_qdot.update(th.qdot_M.hi, qd_max, t, tol.qdot[j_max]);
+      dwell_speed.update(th.v_collision.hi, v_fast, t, tol.speed);
     }
     if (trace_every > 0 && step % trace_every == 0)
       out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
@@ -232,7 +232,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   if (obstacle.finished()) {
     const Vec2 e = (s.waypoints.back().q - x.q).cwiseAbs();
     // Exact: the run ends once the error has stayed inside for hold_s.
-    final_reach.update(std::min(er_M(0) - e(0), er_M(1) - e(1)), t, {0, er_M.minCoeff(), "0: exact"});
+    const int j = er_M(0) - e(0) <= er_M(1) - e(1) ? 0 : 1;   // the joint nearer its bound
+    final_reach.update(er_M(j), e(j), t, {0, er_M.minCoeff(), "0: exact"});
   }
 
   for (int j = 0; j < 2; ++j)

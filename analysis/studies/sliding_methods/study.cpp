@@ -127,7 +127,7 @@ Study sliding_methods_study() {
     auto sec = run_checks(sc, sc.seed, std::max(1, std::min(c.runs, sc.runs)));
     sec["description"] = sc.description;
     nlohmann::json figs = nlohmann::json::object();
-    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir, 1e-4);
+    figs["tightness"] = tightness_figure(c.fig_dir, sc.name, check_ratios(sec["checks"]), 1e-12);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
     if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);

@@ -200,7 +200,7 @@ Study sliding_observers_study() {
     auto sec = run_checks(sc, sc.seed, runs, c.progress);
     sec["description"] = sc.description;
     nlohmann::json figs = nlohmann::json::object();
-    figs["tightness"] = tightness_figure(sec["checks"], sc.name, c.fig_dir, 1e-4);
+    figs["tightness"] = tightness_figure(c.fig_dir, sc.name, check_ratios(sec["checks"]), 1e-12);
     figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
