@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/document.hpp"
 #include "analysis/report/report.hpp"
 
 TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
@@ -22,12 +23,13 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   const std::string html = ss.str();
   EXPECT_NE(html.find("<svg"), std::string::npos);
   // The overview first: contents linking to the section's anchor, one row per campaign property.
-  const auto overview = html.find("Overview of the simulated claims"), section = html.find("<h2 id='prop16_A_to_B'>");
+  const auto overview = html.find("Overview of the claims"), section = html.find("<h2 id='prop16_A_to_B'>");
   EXPECT_NE(overview, std::string::npos);
   EXPECT_NE(section, std::string::npos);
   EXPECT_LT(overview, section);
   EXPECT_NE(html.find("<li><a href='#prop16_A_to_B'>prop16_A_to_B</a></li>"), std::string::npos);
-  EXPECT_NE(html.find("<td> <a href='#prop16_A_to_B'>prop16_A_to_B</a> </td><td> |er| &lt;= er_M after tf (5.118) </td>"), std::string::npos);
+  EXPECT_NE(html.find("<td><a href='#prop16_A_to_B'>prop16_A_to_B</a></td><td>|er| &lt;= er_M after tf (5.118)</td><td>0.00021211 rad</td>"),
+            std::string::npos);
   EXPECT_EQ(html.find("EXCEEDED"), std::string::npos);
   // Links inside the page are fragments (href='#id' in gnuplot's SVG); anything else is external.
   EXPECT_FALSE(std::regex_search(html, std::regex("href=['\"][^#]")));
@@ -40,6 +42,13 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   }
   std::ifstream j(dir + "/report.json");
   const auto rep = nlohmann::json::parse(j);
+  // One source: report.md and index.html are the renderings of report.json's document.
+  std::ifstream m(dir + "/report.md");
+  std::stringstream md;
+  md << m.rdbuf();
+  EXPECT_EQ(md.str(), smcv::analysis::to_markdown(rep["document"]));
+  EXPECT_EQ(html, smcv::analysis::to_html(rep["document"], rep));
+  EXPECT_NE(md.str().find("| [prop16_A_to_B](#prop16_A_to_B) | \\|er\\| <= er_M after tf (5.118) |"), std::string::npos);
   bool tau2_named = false;
   for (const auto& r : rep["scenarios"][0]["comparison"])
     if (r["quantity"].get<std::string>().find("tau2") != std::string::npos && !r["difference"].is_null())
@@ -125,4 +134,22 @@ TEST(Report, CmSmcSectionShowsBothReadingsAndTheorem6) {
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("literal reading"), std::string::npos);
   EXPECT_NE(ss.str().find("Excursions of the CM-SMC run"), std::string::npos);
+}
+
+// The renderers: text escaped in HTML and bars escaped in Markdown cells, links, lead paragraphs, and
+// rows that do not fit their table refused.
+TEST(Report, DocumentRendersEscapedTextLinksAndLeads) {
+  smcv::analysis::Document doc;
+  doc.heading(2, "a <b> & 'c'", "sec_1").paragraph("x < y & z", "Lead.").strong("warning");
+  doc.table({"claim", "where"}).row({"|q'| <= l", smcv::analysis::link("sec_1", "sec_1")});
+  doc.links({{"sec_1", "sec_1"}}).figures("none");
+  EXPECT_THROW(doc.row({"one cell"}), std::logic_error);
+  const std::string md = smcv::analysis::to_markdown(doc.blocks());
+  EXPECT_EQ(md, "## a <b> & 'c'\n\n**Lead.** x < y & z\n\n**warning**\n\n| claim | where |\n|---|---|\n"
+                "| \\|q'\\| <= l | [sec_1](#sec_1) |\n\n- [sec_1](#sec_1)\n\nFigures of none: see figures/ and index.html.\n\n");
+  const std::string html = smcv::analysis::to_html(doc.blocks(), {{"scenarios", nlohmann::json::array()}});
+  EXPECT_NE(html.find("<h2 id='sec_1'>a &lt;b&gt; &amp; &#39;c&#39;</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<p><strong>Lead.</strong> x &lt; y &amp; z</p>"), std::string::npos);
+  EXPECT_NE(html.find("<td>|q&#39;| &lt;= l</td><td><a href='#sec_1'>sec_1</a></td>"), std::string::npos);
+  EXPECT_EQ(html.find("<b>"), std::string::npos);
 }

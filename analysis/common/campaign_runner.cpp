@@ -191,7 +191,8 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
       const double m = v["margin"];
       if (!worst.contains(key) || m < worst[key]["margin"].get<double>()) {
         const nlohmann::json ratio = worst.contains(key) ? worst[key]["worst_ratio"] : nlohmann::json(nullptr);
-        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}, {"worst_ratio", ratio}};
+        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}, {"worst_ratio", ratio},
+                      {"bound", v.contains("tolerance_bound") ? v["tolerance_bound"] : nlohmann::json(nullptr)}};
       }
       const nlohmann::json& r = v.contains("worst_ratio") ? v["worst_ratio"] : nlohmann::json(nullptr);
       nlohmann::json& kept = worst[key]["worst_ratio"];

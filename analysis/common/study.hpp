@@ -55,6 +55,8 @@ struct ReportContext {
   long long max_steps = kDefaultMaxSteps;
 };
 
+class Document;   // analysis/report/document.hpp
+
 struct Study {
   using Command = std::function<int(const CommandOptions&)>;   // returns the exit code
   std::string kind;                     // the scenario files' `kind:`
@@ -63,8 +65,8 @@ struct Study {
   Command bounds, simulate, verify, tune, compare;   // empty: not supported
   // The report's section for one scenario file (its JSON carries `kind`); raises `exit_code`.
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
-  // The section's Markdown body (after its heading), from its JSON alone.
-  std::function<std::string(const nlohmann::json& section)> report_markdown;
+  // The section's body (after its heading) as document blocks, from its JSON alone.
+  std::function<void(const nlohmann::json& section, Document& doc)> report_document;
   // The section's claims as JUnit cases; empty: every campaign summary and array of checks in it.
   std::function<JunitSuite(const nlohmann::json& section)> report_junit;
 

@@ -1,18 +1,16 @@
 #include "analysis/report/report.hpp"
 
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <set>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/report/document.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/registry.hpp"
 #include "core/errors.hpp"
@@ -24,164 +22,125 @@ using nlohmann::json;
 
 namespace {
 
-// One overview row per claim a section's campaigns and checks make (the JUnit collector's scope).
+// One overview row per claim: the claim with its equation, the bound, worst value / bound, the margin,
+// the runs and a verdict mark.
 struct OverviewRow {
-  std::string claim, worst, runs, verdict;
+  std::string claim, bound, ratio, margin, runs, verdict;
 };
 
-void overview_rows(const json& j, std::vector<OverviewRow>& rows) {
+const char* kHolds = "holds ✓";
+const char* kExceeded = "EXCEEDED ✗";
+
+// Campaign summaries (`worst` and `assumption_violations`) and arrays of Chapter 2 checks in a section.
+// `prefix` names the campaign (a negative control's claims are expected to fail).
+void overview_rows(const json& j, bool certified, const std::string& prefix, std::vector<OverviewRow>& rows) {
   if (j.is_object()) {
     if (j.contains("worst") && j.contains("assumption_violations") && j["worst"].is_object()) {
       const bool applicable = j["assumption_violations"].get<int>() == 0;
       for (const auto& [property, w] : j["worst"].items()) {
         const double m = w["margin"].get<double>(), tol = w["tolerance"].get<double>();
         const std::string unit = w["unit"].get<std::string>();
-        rows.push_back({property, fmt::format("margin {:.4g} {} (tolerance {:.3g})", m, unit, tol),
-                        std::to_string(j["runs"].get<int>()),
-                        !applicable ? "not applicable (assumptions failed)" : m >= 0 ? "holds ✓" : m >= -tol ? "holds within tolerance ✓" : "EXCEEDED ✗"});
+        const std::string verdict = !applicable ? "not applicable (assumptions failed)"
+                                    : m < -tol   ? kExceeded
+                                    : !certified ? "not certified (Psi_M below the certified sup)"
+                                    : m >= 0     ? kHolds
+                                                 : "holds within tolerance ✓";
+        rows.push_back({prefix + property, w.contains("bound") ? fmt_num(w["bound"]) + " " + unit : "-",
+                        w.contains("worst_ratio") ? fmt_num(w["worst_ratio"]) : "-",
+                        fmt::format("{:.4g} {} (tolerance {:.3g})", m, unit, tol), std::to_string(j["runs"].get<int>()), verdict});
       }
       return;
     }
     if (j.contains("checks") && j["checks"].is_array() && !j["checks"].empty() && j["checks"][0].contains("violations")) {
-      for (const auto& c : j["checks"])
-        rows.push_back({c["method"].get<std::string>() + ": " + c["claim"].get<std::string>() + " " + c["equation"].get<std::string>(),
-                        fmt::format("worst / bound {:.3g}", c["worst_ratio"].get<double>()), std::to_string(c["runs"].get<int>()),
-                        c["violations"].get<int>() == 0 ? "holds ✓" : fmt::format("EXCEEDED ✗ ({} runs)", c["violations"].get<int>())});
+      for (const auto& c : j["checks"]) {
+        const int v = c["violations"].get<int>();
+        rows.push_back({prefix + c["method"].get<std::string>() + ": " + c["claim"].get<std::string>() + " " + c["equation"].get<std::string>(),
+                        "per run (its section)", fmt_num(c["worst_ratio"]), "-", std::to_string(c["runs"].get<int>()),
+                        v == 0 ? kHolds : fmt::format("{} ({} runs)", kExceeded, v)});
+      }
       return;
     }
-    for (const auto& item : j.items()) overview_rows(item.value(), rows);
+    for (const auto& item : j.items())
+      overview_rows(item.value(), certified, item.key() == "negative_control" ? "negative control: " : prefix, rows);
   } else if (j.is_array()) {
-    for (const auto& v : j) overview_rows(v, rows);
+    for (const auto& v : j) overview_rows(v, certified, prefix, rows);
   }
 }
 
-// The report's first part: how to read it, the contents with anchors, and every campaign and check claim.
-std::string overview(const json& rep) {
-  std::string md = "How to read this: each section recomputes its theorems' bounds from the scenario's parameters and "
-                   "checks them by seeded simulation; the overview lists every simulated claim, its worst value "
-                   "(a margin: bound minus worst, >= 0 held; or worst / bound, <= 1 held) and its verdict, each linked "
-                   "to its section, where the tables and figures are.\n\n## Contents\n\n";
-  for (const auto& sec : rep["scenarios"]) {
-    const std::string name = sec["scenario"].get<std::string>();
-    md += fmt::format("- [{}](#{})\n", name, name);
-  }
-  md += "\n## Overview of the simulated claims\n\n| section | claim | worst | runs | verdict |\n|---|---|---|---|---|\n";
+// Claims a section states outside campaigns: Chapter 3's theorem checks, Theorem 6's excursions.
+void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
+  if (sec.contains("theorems"))
+    for (const auto& t : sec["theorems"])
+      rows.push_back({"Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "-",
+                      "-", t["measured"].get<std::string>(), "1 run", t["holds"].get<bool>() ? kHolds : kExceeded});
+  if (sec.contains("controllers"))
+    for (const auto& c : sec["controllers"]) {
+      if (!c.contains("theorem6")) continue;
+      const json& e = c["theorem6"];
+      const std::string runs = fmt::format("{} of {} excursions checked", e["checked"].get<int>(), e["total"].get<int>());
+      const std::string verdict = e["checked"].get<int>() == 0   ? "not applicable (no excursion checked)"
+                                  : e["violated"].get<int>() > 0 ? fmt::format("{} ({})", kExceeded, e["violated"].get<int>())
+                                                                 : kHolds;
+      const json& w = e["worst"];
+      rows.push_back({c["name"].get<std::string>() + ": return time to the layer (Theorem 6, (4.71)-(4.75))",
+                      w.is_object() ? fmt_num(w["bound"]) + " s (worst case)" : "-", fmt_num(e["worst_duration_over_bound"]), "-", runs, verdict});
+      rows.push_back({c["name"].get<std::string>() + ": gain peak (Theorem 6)", w.is_object() ? fmt_num(w["gain_bound"]) + " (worst case)" : "-",
+                      fmt_num(e["worst_gain_over_bound"]), "-", runs, verdict});
+    }
+}
+
+// The report's first part: how to read it, the contents with anchors, and every claim.
+Document overview(const json& rep) {
+  Document doc;
+  doc.paragraph("Each section recomputes its theorems' bounds from the scenario's parameters (certified: Ipopt roots "
+                "enclosed by interval arithmetic) and checks them by seeded simulation. The overview lists every claim: "
+                "its bound (the smallest value where the bound varies along a run), the worst value seen divided by the "
+                "bound (<= 1 held; far below 1: the bound is conservative), the worst margin (bound minus value) with "
+                "the tolerance one sampling interval allows, the runs and the verdict; each row links to its section, "
+                "where the tables and figures are (a tightness figure per section).", "How to read this.");
+  doc.heading(2, "Contents");
+  std::vector<std::pair<std::string, std::string>> contents;
+  for (const auto& sec : rep["scenarios"]) contents.push_back({sec["scenario"].get<std::string>(), sec["scenario"].get<std::string>()});
+  doc.links(contents);
+  doc.heading(2, "Overview of the claims");
+  doc.table({"section", "claim", "bound", "worst / bound", "worst margin", "runs", "verdict"});
   for (const auto& sec : rep["scenarios"]) {
     std::vector<OverviewRow> rows;
     const Study& study = study_of_kind(sec["kind"].get<std::string>());
-    if (study.report_junit) {   // a study that names its claims itself
+    if (sec.contains("error")) {
+      rows.push_back({"the section could not run", "-", "-", "-", "-", sec["error"].get<std::string>()});
+    } else if (study.report_junit) {   // a study that names its claims itself
       for (const auto& c : study.report_junit(sec).cases)
-        rows.push_back({c.name, c.message, "-", c.failed ? "EXCEEDED ✗" : c.skipped ? "not applicable" : "holds ✓"});
+        rows.push_back({c.name, "-", "-", c.message, "-", c.failed ? kExceeded : c.skipped ? "not applicable" : kHolds});
     } else {
-      overview_rows(sec, rows);
+      const bool certified = !sec.contains("bounds") || sec["bounds"].value("psi_certified", true);
+      overview_rows(sec, certified, "", rows);
+      section_claims(sec, rows);
     }
     const std::string name = sec["scenario"].get<std::string>();
-    for (const auto& r : rows)
-      md += fmt::format("| [{}](#{}) | {} | {} | {} | {} |\n", name, name, md_cell(r.claim), r.worst, r.runs, r.verdict);
-    if (rows.empty()) md += fmt::format("| [{}](#{}) | its claims are in its section's tables | - | - | - |\n", name, name);
+    if (rows.empty()) rows.push_back({"comparisons with the thesis, no bound claimed (see its tables)", "-", "-", "-", "-", "-"});
+    for (const auto& r : rows) doc.row({link(name, name), r.claim, r.bound, r.ratio, r.margin, r.runs, r.verdict});
   }
-  return md + "\n";
+  return doc;
 }
 
-std::string markdown(const json& rep) {
-  std::string md = "# smcverify bound report\n\n" + rep["notes"].get<std::string>() + "\n\n" + overview(rep);
+// The whole report as blocks: title, notes, overview, then each section from its study.
+json document(const json& rep) {
+  Document doc;
+  doc.heading(1, "smcverify bound report");
+  doc.paragraph(rep["notes"].get<std::string>());
+  doc.append(overview(rep));
   for (const auto& sec : rep["scenarios"]) {
-    md += fmt::format("## {}\n\n{}\n\n", sec["scenario"].get<std::string>(), sec["description"].get<std::string>());
+    const std::string name = sec["scenario"].get<std::string>();
+    doc.heading(2, name, name);
+    doc.paragraph(sec["description"].get<std::string>());
     if (sec.contains("error")) {
-      md += "**" + sec["error"].get<std::string>() + "**\n\n";
+      doc.strong(sec["error"].get<std::string>());
       continue;
     }
-    md += study_of_kind(sec["kind"].get<std::string>()).report_markdown(sec);
+    study_of_kind(sec["kind"].get<std::string>()).report_document(sec, doc);
   }
-  return md;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
-
-// "[text](#anchor)" to a link inside the page (the only links the report writes; anchors are section
-// names, validated identifiers).
-std::string inline_links(const std::string& escaped) {
-  std::string out;
-  for (std::size_t i = 0; i < escaped.size();) {
-    const auto close = escaped.find("](#", i);
-    if (escaped[i] == '[' && close != std::string::npos) {
-      const auto end = escaped.find(')', close);
-      if (end != std::string::npos && escaped.find('[', i + 1) > close) {
-        const std::string text = escaped.substr(i + 1, close - i - 1), anchor = escaped.substr(close + 3, end - close - 3);
-        out += "<a href='#" + anchor + "'>" + text + "</a>";
-        i = end + 1;
-        continue;
-      }
-    }
-    out += escaped[i++];
-  }
-  return out;
-}
-
-// Markdown tables, headings and link lists to HTML, figures inlined as SVG: no external references.
-std::string html(const json& rep, const std::string& md) {
-  std::set<std::string> sections;
-  for (const auto& sec : rep["scenarios"]) sections.insert(sec["scenario"].get<std::string>());
-  std::string body;
-  std::istringstream in(md);
-  bool table = false, list = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("|", 0) == 0) {
-      if (line.rfind("|---", 0) == 0) continue;
-      if (!table) body += "<table>";
-      table = true;
-      body += "<tr>";
-      std::string cell;   // cells end at an unescaped '|'; "\|" is a literal bar (md_cell)
-      for (std::size_t i = 1; i < line.size(); ++i) {
-        if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
-          cell += '|';
-          ++i;
-        } else if (line[i] == '|') {
-          body += "<td>" + inline_links(html_escape(cell)) + "</td>";
-          cell.clear();
-        } else {
-          cell += line[i];
-        }
-      }
-      body += "</tr>\n";
-      continue;
-    }
-    if (table) body += "</table>\n", table = false;
-    if (line.rfind("- [", 0) == 0) {
-      if (!list) body += "<ul>";
-      list = true;
-      body += "<li>" + inline_links(html_escape(line.substr(2))) + "</li>\n";
-      continue;
-    }
-    if (list) body += "</ul>\n", list = false;
-    if (line.rfind("# ", 0) == 0) body += "<h1>" + html_escape(line.substr(2)) + "</h1>\n";
-    else if (line.rfind("## ", 0) == 0) {
-      const std::string title = line.substr(3);
-      body += sections.count(title) ? "<h2 id='" + html_escape(title) + "'>" + html_escape(title) + "</h2>\n"
-                                    : "<h2>" + html_escape(title) + "</h2>\n";
-    }
-    else if (line.rfind("Figures of ", 0) == 0) {
-      const std::string name = line.substr(11, line.find(':') - 11);
-      for (const auto& sec : rep["scenarios"])
-        if (sec["scenario"] == name && sec.contains("figures"))
-          for (const auto& [k, svg] : sec["figures"].items()) body += "<div class='fig'>" + svg.get<std::string>() + "</div>\n";
-    } else if (!line.empty()) body += "<p>" + html_escape(line) + "</p>\n";
-  }
-  if (table) body += "</table>\n";
-  if (list) body += "</ul>\n";
-  return "<!DOCTYPE html><html><head><meta charset='utf-8'><title>smcverify bound report</title>"
-         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
-         "td{border:1px solid #ccc;padding:2px 6px;font-size:90%}tr:first-child td{font-weight:bold}"
-         ".fig svg{max-width:100%;height:auto}</style></head><body>" + body + "</body></html>\n";
+  return doc.blocks();
 }
 
 // Every campaign summary (an object with `worst` and `assumption_violations`) and every array of checks
@@ -235,10 +194,10 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
       throw core::InvalidParameter(fmt::format("{}: kind: '{}' has no report section", path, study.kind));
     rep["scenarios"].push_back(study.report_section(path, context, exit_code));
   }
-  const std::string md = markdown(rep);
+  rep["document"] = document(rep);   // report.md and index.html are both rendered from report.json
   write_text(dir / "report.json", with_versions(rep).dump(2) + "\n", "--out");
-  write_text(dir / "report.md", md, "--out");
-  write_text(dir / "index.html", html(rep, md), "--out");
+  write_text(dir / "report.md", to_markdown(rep["document"]), "--out");
+  write_text(dir / "index.html", to_html(rep["document"], rep), "--out");
   if (!junit.empty()) {
     std::vector<JunitSuite> suites;
     for (const auto& sec : rep["scenarios"]) {

@@ -148,20 +148,16 @@ Ratios campaign_ratios(const json& campaign) {
   return out;
 }
 
-std::string psi_table(const json& psi) {
-  std::string md = "\n| joint | sup abs(Psi_j) lower (Ipopt) [rad/s^2] | certified upper [rad/s^2] | assumed Psi_M [rad/s^2] | certified |\n"
-                   "|---|---|---|---|---|\n";
+void psi_table(Document& doc, const json& psi) {
+  doc.table({"joint", "sup abs(Psi_j) lower (Ipopt) [rad/s^2]", "certified upper [rad/s^2]", "assumed Psi_M [rad/s^2]", "certified"});
   std::string uncertified;
   for (std::size_t j = 0; j < psi.size(); ++j) {
     const bool ok = psi[j]["assumed"].get<double>() >= psi[j]["upper"].get<double>();
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", j + 1, fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]),
-                      fmt_num(psi[j]["assumed"]), ok ? "yes" : "NO");
+    doc.row({std::to_string(j + 1), fmt_num(psi[j]["lower"]), fmt_num(psi[j]["upper"]), fmt_num(psi[j]["assumed"]), ok ? "yes" : "NO"});
     if (!ok) uncertified += fmt::format("{}{}", uncertified.empty() ? "" : ", ", j + 1);
   }
-  md += uncertified.empty() ? "\nPsi_M is certified to bound |Psi_j| for every joint.\n"
-                            : "\n**Psi_M lies inside the bracket for joint " + uncertified +
-                                  ": the theorem's applicability is not certified there.**\n";
-  return md;
+  if (uncertified.empty()) doc.paragraph("Psi_M is certified to bound |Psi_j| for every joint.");
+  else doc.strong("Psi_M lies inside the bracket for joint " + uncertified + ": the theorem's applicability is not certified there.");
 }
 
 std::string fmt_num(const json& v) {
@@ -172,53 +168,64 @@ std::string fmt_num(const json& v) {
 
 namespace {
 
-void flatten(const json& v, const std::string& key, std::string& md) {
+void flatten(const json& v, const std::string& key, Document& doc) {
   if (v.is_object()) {
-    for (const auto& [k, x] : v.items()) flatten(x, key.empty() ? k : key + "." + k, md);
+    for (const auto& [k, x] : v.items()) flatten(x, key.empty() ? k : key + "." + k, doc);
   } else if (v.is_array() && !v.empty() && v[0].is_structured()) {
-    for (std::size_t i = 0; i < v.size(); ++i) flatten(v[i], fmt::format("{}[{}]", key, i + 1), md);
+    for (std::size_t i = 0; i < v.size(); ++i) flatten(v[i], fmt::format("{}[{}]", key, i + 1), doc);
   } else if (v.is_array()) {
     std::string items;
     for (const auto& x : v) items += (items.empty() ? "" : ", ") + fmt_num(x);
-    md += fmt::format("| {} | [{}] |\n", key, items);
+    doc.row({key, "[" + items + "]"});
   } else {
-    md += fmt::format("| {} | {} |\n", key, v.is_number() ? fmt_num(v) : v.is_string() ? v.get<std::string>() : v.dump());
+    doc.row({key, v.is_number() ? fmt_num(v) : v.is_string() ? v.get<std::string>() : v.dump()});
   }
 }
 
 }  // namespace
 
-std::string parameters_markdown(const json& parameters, const json& thesis_reference) {
-  std::string md = "Parameters of this section (SI, the unit in each name; thesis comparisons: " +
-                   thesis_reference["note"].get<std::string>() + "):\n\n| parameter | value |\n|---|---|\n";
-  flatten(parameters, "", md);
-  return md + "\n";
+void parameters_table(Document& doc, const json& parameters, const json& thesis_reference) {
+  doc.paragraph("Parameters of this section (SI, the unit in each name; thesis comparisons: " +
+                thesis_reference["note"].get<std::string>() + "):");
+  doc.table({"parameter", "value"});
+  flatten(parameters, "", doc);
 }
 
-std::string campaign_worst_markdown(const json& c) {
-  std::string md = "| property | worst margin | tolerance (a priori, from dt) | run |\n|---|---|---|---|\n";
+void comparison_table(Document& doc, const json& rows, const std::string& seen_header) {
+  doc.table({"quantity", "unit", "suite", "certified enclosure", "thesis", "suite - thesis", seen_header});
+  for (const auto& r : rows)
+    doc.row({r["quantity"], r["unit"], fmt_num(r["suite"]), fmt::format("[{}, {}]", fmt_num(r["enclosure"][0]), fmt_num(r["enclosure"][1])),
+             fmt_num(r["thesis"]), fmt_num(r["difference"]), fmt_num(r["worst_seen"])});
+}
+
+void checks_table(Document& doc, const json& checks, const std::string& what) {
+  doc.table({what, "claim", "equation", "runs", "violations", "worst / bound", "note"});
+  for (const auto& c : checks)
+    doc.row({c["method"], c["claim"], c["equation"], std::to_string(c["runs"].get<int>()),
+             std::to_string(c["violations"].get<int>()), fmt_num(c["worst_ratio"]), c["note"]});
+}
+
+void campaign_worst_table(Document& doc, const json& c) {
+  doc.table({"property", "worst margin", "tolerance (a priori, from dt)", "worst value / bound", "run"});
   for (const auto& [k, v] : c["worst"].items()) {
     const std::string unit = v["unit"].get<std::string>();
-    md += fmt::format("| {} | {} {} | {} {} | {} |\n", md_cell(k), fmt_num(v["margin"]), unit, fmt_num(v["tolerance"]),
-                      unit, v["run"].get<int>());
+    doc.row({k, fmt_num(v["margin"]) + " " + unit, fmt_num(v["tolerance"]) + " " + unit,
+             v.contains("worst_ratio") ? fmt_num(v["worst_ratio"]) : "-", std::to_string(v["run"].get<int>())});
   }
   const json& r = c["worst_robustness"];
   if (!r.is_null())
-    md += fmt::format("\nWorst robustness (margin over the smallest value of its bound; < 0: exceeded): {} in run {}, "
-                      "{}.\n", fmt_num(r["value"]), r["run"].get<int>(), md_cell(r["property"]));
-  return md;
+    doc.paragraph(fmt::format("Worst robustness (margin over the smallest value of its bound; < 0: exceeded): {} in run {}, {}.",
+                              fmt_num(r["value"]), r["run"].get<int>(), r["property"].get<std::string>()));
 }
 
-std::string verdicts_markdown(const json& verdicts) {
-  std::string md = "\nNominal run verdicts:\n\n| property | outcome | margin | tolerance | tolerance rule |\n"
-                   "|---|---|---|---|---|\n";
+void verdicts_table(Document& doc, const json& verdicts) {
+  doc.paragraph("Nominal run verdicts:");
+  doc.table({"property", "outcome", "margin", "tolerance", "tolerance rule"});
   for (const auto& v : verdicts) {
     const std::string unit = v["unit"].get<std::string>();
-    md += fmt::format("| {} | {}{} | {} {} | {} {} | {} |\n", md_cell(v["property"]), v["outcome"].get<std::string>(),
-                      v["meaningful"].get<bool>() ? "" : " (NOT meaningful at this dt)", fmt_num(v["margin"]), unit,
-                      fmt_num(v["tolerance"]), unit, md_cell(v["tolerance_rule"]));
+    doc.row({v["property"], v["outcome"].get<std::string>() + (v["meaningful"].get<bool>() ? "" : " (NOT meaningful at this dt)"),
+             fmt_num(v["margin"]) + " " + unit, fmt_num(v["tolerance"]) + " " + unit, v["tolerance_rule"]});
   }
-  return md;
 }
 
 }  // namespace smcv::analysis

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/document.hpp"
 #include "core/records.hpp"
 
 namespace smcv::analysis {
@@ -57,30 +58,27 @@ Ratios campaign_ratios(const json& campaign);
 // A number to 6 significant digits, "-" for null, a text as it is.
 std::string fmt_num(const json& v);
 
-// The section's parameters as a table (nested keys joined by '.', unit in the key, SI) and the line
+// The section's parameters as a table (nested keys joined by '.', unit in the key, SI) after the line
 // saying whether the thesis values belong to them (ThesisReference::summary()).
-std::string parameters_markdown(const json& parameters, const json& thesis_reference);
+void parameters_table(Document& doc, const json& parameters, const json& thesis_reference);
 
-// A campaign's worst margin per property, with units, tolerances and runs, and its worst robustness.
-std::string campaign_worst_markdown(const json& campaign);
+// The comparison rows (row()): quantity, unit, suite, certified enclosure, thesis, difference and what
+// a simulation saw (`seen_header` names it).
+void comparison_table(Document& doc, const json& rows, const std::string& seen_header);
+
+// Chapter 2's checks (MethodCheck JSON): the method, claim, equation, runs, violations, worst / bound
+// and note; `what` names the first column (method, observer).
+void checks_table(Document& doc, const json& checks, const std::string& what);
+
+// A campaign's worst margin per property, with units, tolerances, its worst value / bound and run,
+// and its worst robustness.
+void campaign_worst_table(Document& doc, const json& campaign);
 
 // A run's verdicts: property, outcome, margin and tolerance with their unit, the tolerance's rule.
-std::string verdicts_markdown(const json& verdicts);
+void verdicts_table(Document& doc, const json& verdicts);
 
 // The sup |Psi_j| bracket per joint with whether Psi_M is certified for that joint (Psi_M >= the
 // certified upper end), and one sentence naming the joints where it is not.
-std::string psi_table(const json& psi_bound);
-
-// A table cell: bars (as in |q'|) escaped so that they do not end the cell.
-inline std::string md_cell(const json& text) {
-  std::string out;
-  for (char c : text.get<std::string>()) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-// The markdown line where the HTML inlines a section's figures.
-inline std::string figures_line(const json& sec) {
-  return "\nFigures of " + sec["scenario"].get<std::string>() + ": see figures/ and index.html.\n\n";
-}
+void psi_table(Document& doc, const json& psi_bound);
 
 }  // namespace smcv::analysis

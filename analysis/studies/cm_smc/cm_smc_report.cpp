@@ -97,14 +97,13 @@ json cm_smc_section(const std::string& path, bool progress, const fs::path& fig_
   return sec;
 }
 
-std::string cm_smc_markdown(const json& sec) {
-  std::string md = parameters_markdown(sec["parameters"], sec["thesis_reference"]);
+void cm_smc_document(const json& sec, Document& doc) {
+  parameters_table(doc, sec["parameters"], sec["thesis_reference"]);
   const std::string cu = sec["units"]["concentration"], tu = sec["units"]["time"];
-  md += fmt::format("\nTable 4.3 analog, the controllers seeing concentrations in {} and time in {} (the reading "
-                    "that explains Table 4.3's scale); int e^2 / Tsim in ({})^2, int u^2 / Tsim in K^2, switchings: sign "
-                    "changes of u at the samples (and on the fine grid).\n\n", cu, tu, cu);
-  md += "| controller | int e^2/T | thesis | diff | int u^2/T | thesis | diff | switchings | thesis | fine grid |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  doc.paragraph(fmt::format("Table 4.3 analog, the controllers seeing concentrations in {} and time in {} (the reading "
+                            "that explains Table 4.3's scale); int e^2 / Tsim in ({})^2, int u^2 / Tsim in K^2, switchings: sign "
+                            "changes of u at the samples (and on the fine grid).", cu, tu, cu));
+  doc.table({"controller", "int e^2/T", "thesis", "diff", "int u^2/T", "thesis", "diff", "switchings", "thesis", "fine grid"});
   for (const auto& c : sec["controllers"]) {
     const json& t = c["thesis"];
     auto th = [&](const char* k) -> std::string {
@@ -115,15 +114,13 @@ std::string cm_smc_markdown(const json& sec) {
       const std::string key = std::string(k) + "_difference_percent";
       return t.is_object() && t.contains(key) ? fmt::format("{:+.1f} %", t[key].get<double>()) : "-";
     };
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(c["name"]), fmt_num(c["mean_e2"]),
-                      th("int_e2"), diff("int_e2"), fmt_num(c["mean_u2"]), th("int_u2"), diff("int_u2"),
-                      c["switchings"].get<int>(), th("switchings"), c["switchings_fine"].get<int>());
+    doc.row({c["name"], fmt_num(c["mean_e2"]), th("int_e2"), diff("int_e2"), fmt_num(c["mean_u2"]), th("int_u2"), diff("int_u2"),
+             std::to_string(c["switchings"].get<int>()), th("switchings"), std::to_string(c["switchings_fine"].get<int>())});
   }
-  md += "\nThe literal reading (mol/l and minutes, the CSTR model's own units, the same printed parameters):\n\n"
-        "| controller | int e^2/T [(mol/l)^2] | int u^2/T [K^2] | switchings |\n|---|---|---|---|\n";
+  doc.paragraph("The literal reading (mol/l and minutes, the CSTR model's own units, the same printed parameters):");
+  doc.table({"controller", "int e^2/T [(mol/l)^2]", "int u^2/T [K^2]", "switchings"});
   for (const auto& c : sec["literal_reading"])
-    md += fmt::format("| {} | {} | {} | {} |\n", md_cell(c["name"]), fmt_num(c["mean_e2"]), fmt_num(c["mean_u2"]),
-                      c["switchings"].get<int>());
+    doc.row({c["name"], fmt_num(c["mean_e2"]), fmt_num(c["mean_u2"]), std::to_string(c["switchings"].get<int>())});
   // How far the literal reading's int e^2 is from the thesis's, in orders of magnitude (CM-SMC's row).
   std::string orders = "-";
   for (std::size_t i = 0; i < sec["controllers"].size(); ++i) {
@@ -132,43 +129,42 @@ std::string cm_smc_markdown(const json& sec) {
       orders = fmt::format("{:.1f}", std::log10(c["thesis"]["int_e2"].get<double>() /
                                                 sec["literal_reading"][i]["mean_e2"].get<double>()));
   }
-  md += fmt::format("\nUnder the literal reading the same numbers mean other things: lambda = 0.05 per minute is a "
+  doc.paragraph(fmt::format("Under the literal reading the same numbers mean other things: lambda = 0.05 per minute is a "
                     "20-minute time constant of the sliding dynamics, and R_cont = 0.001 against errors of hundredths of "
                     "mol/l keeps the predictive input near zero; CM-SMC's int e^2/T is then {} orders of magnitude below "
                     "Table 4.3's. int u^2/T and the switchings depend on the training schedule of (4.95), which the "
                     "thesis does not give: comparable are the scale and the ranking of int e^2 and which controller "
                     "switches least and most, not the digits of u^2 and of the switch counts. Huang's adaptation (the "
-                    "same gain law, never reset) measures the reset: compare its int u^2 and switchings with CM-SMC's.\n",
-                    orders);
+                    "same gain law, never reset) measures the reset: compare its int u^2 and switchings with CM-SMC's.",
+                    orders));
   const json& th = sec["theorem6"];
-  md += fmt::format("\nTheorem 6 on the operating box x1 in [{}, {}] mol/l, x2 in [{}, {}] K ({} interval cells): m > 0 "
+  doc.paragraph(fmt::format("Theorem 6 on the operating box x1 in [{}, {}] mol/l, x2 in [{}, {}] K ({} interval cells): m > 0 "
                     "(4.87) {}, rank (4.93) {}; sup |v| <= {} and inf m >= {} (controller units): m_m u_max = {} {} v_M, "
                     "so a return-time bound on the whole box {}. Each excursion is therefore bounded on a box around its "
-                    "start (cm_smc_bounds.hpp), whose state the run monitors.\n",
+                    "start (cm_smc_bounds.hpp), whose state the run monitors.",
                     th["box_x1_mol_l"][0].get<double>(), th["box_x1_mol_l"][1].get<double>(),
                     th["box_x2_K"][0].get<double>(), th["box_x2_K"][1].get<double>(), th["cells"].get<int>(),
                     th["m_positive"].get<bool>() ? "certified" : "NOT certified",
                     th["full_rank"].get<bool>() ? "certified" : "NOT certified", fmt_num(th["v_M"]["hi"]),
                     fmt_num(th["m_m"]["lo"]), fmt_num(th["m_m_u_max"]), th["bound_on_the_whole_box"].get<bool>() ? ">" : "<=",
-                    th["bound_on_the_whole_box"].get<bool>() ? "exists" : "does not exist with |u| <= u_max");
+                    th["bound_on_the_whole_box"].get<bool>() ? "exists" : "does not exist with |u| <= u_max"));
   for (const auto& c : sec["controllers"])
     if (c.contains("theorem6")) {
       const json& e = c["theorem6"];
-      md += fmt::format("Excursions of the {} run: {} in all, {} checked, {} held, {} violated; not checked: {} left their "
+      doc.paragraph(fmt::format("Excursions of the {} run: {} in all, {} checked, {} held, {} violated; not checked: {} left their "
                         "box (assumption violated: they verify nothing), {} had no bound on any box, {} were restarted "
                         "by a reference step. Worst duration / bound: {}. Boxes proven invariant over their bound (no "
-                        "monitoring needed): {}.\n",
+                        "monitoring needed): {}.",
                         c["name"].get<std::string>(), e["total"].get<int>(), e["checked"].get<int>(), e["held"].get<int>(),
                         e["violated"].get<int>(), e["left_box"].get<int>(), e["not_certified"].get<int>(),
                         e["ended_by_step"].get<int>(), fmt_num(e["worst_duration_over_bound"]),
-                        e["box_proven_invariant"].get<int>());
+                        e["box_proven_invariant"].get<int>()));
     }
-  md += "\nThe bound: outside the layer sigma' <= v_M - m_m min(k, u_max) with k' >= kappa psi, so sigma(t1 + tau) <= "
+  doc.paragraph("The bound: outside the layer sigma' <= v_M - m_m min(k, u_max) with k' >= kappa psi, so sigma(t1 + tau) <= "
         "sigma1 + int_0^tau (v_M - m_m min(k1 + kappa psi s, u_max)) ds; T is the first tau where that falls to psi (a "
         "parabola until the gain reaches u_max, a line of slope m_m u_max - v_M after), with the sampled loop's "
-        "corrections: sigma estimated within delta = h/2 sup |x1''|, the gain held over h, the return seen h late.\n";
-  md += figures_line(sec);
-  return md;
+        "corrections: sigma estimated within delta = h/2 sup |x1''|, the gain held over h, the return seen h late.");
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace smcv::analysis

@@ -6,10 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/document.hpp"
+
 namespace smcv::analysis {
 
 nlohmann::json cm_smc_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
                               long long max_steps, int& exit_code);
-std::string cm_smc_markdown(const nlohmann::json& sec);
+void cm_smc_document(const nlohmann::json& sec, Document& doc);
 
 }  // namespace smcv::analysis

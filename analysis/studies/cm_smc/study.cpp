@@ -50,7 +50,7 @@ Study cm_smc_study() {
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     return cm_smc_section(path, c.progress, c.fig_dir, c.max_steps, exit_code);
   };
-  s.report_markdown = cm_smc_markdown;
+  s.report_document = cm_smc_document;
   return s;
 }
 

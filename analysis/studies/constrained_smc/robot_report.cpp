@@ -176,23 +176,17 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   return sec;
 }
 
-std::string robot_markdown(const json& sec) {
-  std::string md = parameters_markdown(sec["bounds"]["parameters"], sec["bounds"]["thesis_reference"]);
-    md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | seen in nominal run |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& r : sec["comparison"])
-      md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
-                        r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
-                        fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
-                        fmt_num(r["worst_seen"]));
-    md += psi_table(sec["bounds"]["psi_bound"]);
-    const auto& c = sec["campaign"];
-    md += fmt::format("\nCampaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.\n\n",
-                      c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
-                      c["bound_violations"].get<int>(), c["assumption_violations"].get<int>());
-    md += campaign_worst_markdown(c);
-    md += verdicts_markdown(sec["nominal_run"]["verdicts"]);
-    md += figures_line(sec);
-  return md;
+void robot_document(const json& sec, Document& doc) {
+  parameters_table(doc, sec["bounds"]["parameters"], sec["bounds"]["thesis_reference"]);
+  comparison_table(doc, sec["comparison"], "seen in nominal run");
+  psi_table(doc, sec["bounds"]["psi_bound"]);
+  const auto& c = sec["campaign"];
+  doc.paragraph(fmt::format("Campaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.",
+                            c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
+                            c["bound_violations"].get<int>(), c["assumption_violations"].get<int>()));
+  campaign_worst_table(doc, c);
+  verdicts_table(doc, sec["nominal_run"]["verdicts"]);
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace smcv::analysis

@@ -97,7 +97,7 @@ Study constrained_smc_study() {
     require_work(s, c.max_steps);
     return robot_section(s, c.runs, c.progress, c.fig_dir, exit_code);
   };
-  s.report_markdown = robot_markdown;
+  s.report_document = robot_document;
   return s;
 }
 

@@ -132,97 +132,95 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
   return sec;
 }
 
-std::string cstr_markdown(const json& sec) {
+void cstr_document(const json& sec, Document& doc) {
   const json& th = sec["stated"]["thesis"];
   // The thesis's values, or the reason they are not compared (thesis_reference.hpp).
   const bool applies = sec["thesis_reference"]["applies"].get<bool>();
   const std::string status = sec["thesis_reference"]["status"];
   auto tcell = [&](const json& v) { return applies ? fmt_num(v) : status; };
   const bool has_alt = sec.contains("alt");
-  std::string md = parameters_markdown(sec["parameters"], sec["thesis_reference"]);
-  md += fmt::format(
+  parameters_table(doc, sec["parameters"], sec["thesis_reference"]);
+  doc.paragraph(fmt::format(
       "Time unit: {}. Training: {} evaluations per filter and training model (the report's budget; "
-      "`smcverify tune` uses Table 3.2's counts), NLopt ISRES. J is the mean over the 36 000 training "
+      "smcverify tune uses Table 3.2's counts), NLopt ISRES. J is the mean over the 36 000 training "
       "samples of ||x - x^||^2 (3.96). Two readings of sigma_CA: stated ({} mol/l, (3.104)) and "
-      "alternative ({} mol/l).\n\n",
+      "alternative ({} mol/l).",
       sec["stated"]["time_unit"].get<std::string>(), sec["budget"].get<int>(),
       fmt_num(sec["stated"]["noise"]["sigma_CA_mol_l"]),
-      has_alt ? fmt_num(sec["alt"]["noise"]["sigma_CA_mol_l"]) : std::string("-"));
-  md += fmt::format("Training draws of (3.95) rejected because their Euler trajectory diverged: {}.\n\n",
-                    sec["stated"]["rejected_training_draws"].get<int>());
+      has_alt ? fmt_num(sec["alt"]["noise"]["sigma_CA_mol_l"]) : std::string("-")));
+  doc.paragraph(fmt::format("Training draws of (3.95) rejected because their Euler trajectory diverged: {}.",
+                            sec["stated"]["rejected_training_draws"].get<int>()));
 
-  md += "Theorems 1-4 on the CSTR (real plant, +5 K step, nominal model, the tuned parameters of training model I):\n\n"
-        "| theorem | check | measured | holds |\n|---|---|---|---|\n";
-  for (const auto& t : sec["theorems"])
-    md += fmt::format("| {} | {} | {} | {} |\n", t["theorem"].get<std::string>(), md_cell(t["check"]),
-                      md_cell(t["measured"]), t["holds"].get<bool>() ? "yes" : "NO");
-  md += "\n";
+  doc.paragraph("Theorems 1-4 on the CSTR (real plant, +5 K step, nominal model, the tuned parameters of training model I):");
+  doc.table({"theorem", "check", "measured", "holds"});
+  for (const auto& t : sec["theorems"]) doc.row({t["theorem"], t["check"], t["measured"], t["holds"].get<bool>() ? "yes" : "NO"});
   // Table 3.2
-  md += "Table 3.2 analog (training):\n\n| training | filter | J stated | J alternative | thesis J | evaluations | seconds | thesis evaluations | thesis minutes |\n|---|---|---|---|---|---|---|---|---|\n";
+  doc.paragraph("Table 3.2 analog (training):");
+  doc.table({"training", "filter", "J stated", "J alternative", "thesis J", "evaluations", "seconds", "thesis evaluations", "thesis minutes"});
   for (std::size_t i = 0; i < sec["stated"]["training"].size(); ++i) {
     const json& t = sec["stated"]["training"][i];
     const std::string filter = t["filter"];
     int j = 0;
     while (j < 10 && training_name(j) != t["training"].get<std::string>()) ++j;
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} |\n", t["training"].get<std::string>(), filter,
-                      fmt_num(t["J"]), has_alt ? fmt_num(sec["alt"]["training"][i]["J"]) : "-",
-                      tcell(thesis_at(th["table_3_2"], filter, "J", j)), t["evaluations"].get<int>(),
-                      t["seconds"].get<double>(), tcell(thesis_at(th["table_3_2"], filter, "evaluations", j)),
-                      tcell(thesis_at(th["table_3_2"], filter, "minutes", j)));
+    doc.row({t["training"], filter, fmt_num(t["J"]), has_alt ? fmt_num(sec["alt"]["training"][i]["J"]) : "-",
+             tcell(thesis_at(th["table_3_2"], filter, "J", j)), std::to_string(t["evaluations"].get<int>()),
+             fmt::format("{:.2f}", t["seconds"].get<double>()), tcell(thesis_at(th["table_3_2"], filter, "evaluations", j)),
+             tcell(thesis_at(th["table_3_2"], filter, "minutes", j))});
   }
   // Theorem 5
-  md += "\nTheorem 5: with iota_bar = 0 the combined filter is the reformulated SVSF (3.100), so the CA search "
-        "starts at J_RF exactly (checked); the improvement J_RF - J_CA is what the search found:\n\n"
-        "| reading | training | J_RF | J_CA at start | start = RF | J_CA | J_RF - J_CA |\n|---|---|---|---|---|---|---|\n";
+  doc.paragraph("Theorem 5: with iota_bar = 0 the combined filter is the reformulated SVSF (3.100), so the CA search "
+                "starts at J_RF exactly (checked); the improvement J_RF - J_CA is what the search found:");
+  doc.table({"reading", "training", "J_RF", "J_CA at start", "start = RF", "J_CA", "J_RF - J_CA"});
   for (const char* reading : {"stated", "alt"}) {
     if (!sec.contains(reading)) continue;
     for (const auto& ca : sec[reading]["training"]) {
       if (ca["filter"] != "CA") continue;
       for (const auto& rf : sec[reading]["training"])
         if (rf["filter"] == "RF" && rf["training"] == ca["training"])
-          md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", reading, ca["training"].get<std::string>(),
-                            fmt_num(rf["J"]), fmt_num(ca["start_J"]),
-                            start_reproduces_rf(ca["start_J"].get<double>(), rf["J"].get<double>()) ? "yes" : "NO",
-                            fmt_num(ca["J"]), fmt_num(rf["J"].get<double>() - ca["J"].get<double>()));
+          doc.row({reading, ca["training"], fmt_num(rf["J"]), fmt_num(ca["start_J"]),
+                   start_reproduces_rf(ca["start_J"].get<double>(), rf["J"].get<double>()) ? "yes" : "NO",
+                   fmt_num(ca["J"]), fmt_num(rf["J"].get<double>() - ca["J"].get<double>())});
     }
   }
   // Table 3.3 and A.1
   auto param_table = [&](const std::string& filter, const std::vector<std::string>& keys, const json& thesis_table,
                          const std::string& title) {
-    md += "\n" + title + "\n\n| parameter | reading |";
-    for (int j = 0; j < 5; ++j) md += fmt::format(" {} |", training_name(j));
-    md += "\n|---|---|---|---|---|---|---|\n";
+    doc.paragraph(title);
+    std::vector<std::string> header{"parameter", "reading"};
+    for (int j = 0; j < 5; ++j) header.push_back(training_name(j));
+    doc.table(header);
     for (const auto& key : keys) {
       for (const char* reading : {"stated", "alt"}) {
         if (!sec.contains(reading)) continue;
-        md += fmt::format("| {} | {} |", key, reading);
+        std::vector<json> cells{key, reading};
         for (const auto& t : sec[reading]["training"])
-          if (t["filter"] == filter) md += fmt::format(" {} |", fmt_num(t["parameters"][key]));
-        md += "\n";
+          if (t["filter"] == filter) cells.push_back(fmt_num(t["parameters"][key]));
+        cells.resize(header.size(), "-");
+        doc.row(cells);
       }
-      md += fmt::format("| {} | thesis |", key);
+      std::vector<json> cells{key, "thesis"};
       for (int j = 0; j < 5; ++j) {
         json v = nullptr;
         if (thesis_table.is_object() && thesis_table.contains(key)) v = thesis_table[key][static_cast<std::size_t>(j)];
-        md += fmt::format(" {} |", tcell(v));
+        cells.push_back(tcell(v));
       }
-      md += "\n";
+      doc.row(cells);
     }
   };
   param_table("CA", {"alpha_bar", "beta_bar", "iota_bar", "eta", "zeta", "psi1", "psi2", "N"}, th["table_3_3"],
               "Table 3.3 analog (combined filter parameters):");
-  md += "\nCA boundary-layer exceedings (Theta = 0) over the training run:";
+  std::string exceedings = "CA boundary-layer exceedings (Theta = 0) over the training run:";
   for (const auto& t : sec["stated"]["training"])
     if (t["filter"] == "CA")
-      md += fmt::format(" {}: {}/{};", t["training"].get<std::string>(), t["exceedings"].get<long>(), t["exceedings_possible"].get<long>());
-  md += " (thesis: 0/12000 for all five)\n";
+      exceedings += fmt::format(" {}: {}/{};", t["training"].get<std::string>(), t["exceedings"].get<long>(), t["exceedings_possible"].get<long>());
+  doc.paragraph(exceedings + " (thesis: 0/12000 for all five)");
   param_table("EKF", {"q11", "q12", "q22"}, th["table_a_1"]["EKF"], "Table A.1 analog (EKF):");
   param_table("SVSF", {"phi1", "phi2", "psi1", "psi2"}, th["table_a_1"]["SVSF"], "Table A.1 analog (SVSF):");
 
   // Table 3.4
-  md += "\nTable 3.4 analog (test, c_error (3.115) mean over the realizations; variance in report.json). "
-        "\"thesis params\" runs the thesis's own Table A.1 / 3.3 parameters through the same test.\n\n"
-        "| input | training | filter | tuned, stated | tuned, alternative | thesis params, stated | thesis params, alternative | thesis |\n|---|---|---|---|---|---|---|---|\n";
+  doc.paragraph("Table 3.4 analog (test, c_error (3.115) mean over the realizations; variance in report.json). "
+                "\"thesis params\" runs the thesis's own Table A.1 / 3.3 parameters through the same test.");
+  doc.table({"input", "training", "filter", "tuned, stated", "tuned, alternative", "thesis params, stated", "thesis params, alternative", "thesis"});
   auto find_mean = [&](const char* reading, double input, const json& training, const std::string& filter) -> json {
     if (!sec.contains(reading)) return nullptr;
     for (const auto& t : sec[reading]["test"])
@@ -231,16 +229,16 @@ std::string cstr_markdown(const json& sec) {
   };
   for (const auto& input_json : th["table_3_4"].items()) {
     const double input = std::stod(input_json.key());
+    const std::string in = fmt::format("{:+} K", input);
     for (int j = 0; j < 5; ++j)
       for (const char* filter : {"EKF", "SVSF", "CA"}) {
         const json tr = training_name(j), thesis_set = std::string("thesis ") + training_name(j);
-        md += fmt::format("| {:+} K | {} | {} | {} | {} | {} | {} | {} |\n", input, training_name(j), filter,
-                          fmt_num(find_mean("stated", input, tr, filter)), fmt_num(find_mean("alt", input, tr, filter)),
-                          fmt_num(find_mean("stated", input, thesis_set, filter)), fmt_num(find_mean("alt", input, thesis_set, filter)),
-                          tcell(input_json.value()[filter][static_cast<std::size_t>(j)]));
+        doc.row({in, training_name(j), filter, fmt_num(find_mean("stated", input, tr, filter)), fmt_num(find_mean("alt", input, tr, filter)),
+                 fmt_num(find_mean("stated", input, thesis_set, filter)), fmt_num(find_mean("alt", input, thesis_set, filter)),
+                 tcell(input_json.value()[filter][static_cast<std::size_t>(j)])});
       }
-    md += fmt::format("| {:+} K | - | Meas | {} | {} | | | {} |\n", input, fmt_num(find_mean("stated", input, nullptr, "Meas")),
-                      fmt_num(find_mean("alt", input, nullptr, "Meas")), tcell(input_json.value()["Meas"]));
+    doc.row({in, "-", "Meas", fmt_num(find_mean("stated", input, nullptr, "Meas")), fmt_num(find_mean("alt", input, nullptr, "Meas")),
+             "", "", tcell(input_json.value()["Meas"])});
   }
   // Is the combined filter best in every case?
   for (const char* reading : {"stated", "alt"}) {
@@ -259,13 +257,11 @@ std::string cstr_markdown(const json& sec) {
         ++cases;
         ca_best += best;
       }
-      md += fmt::format("\nCombined filter best ({} reading, {} parameters): {} of {} cases.", reading,
-                        thesis_params ? "the thesis's" : "tuned", ca_best, cases);
+      doc.paragraph(fmt::format("Combined filter best ({} reading, {} parameters): {} of {} cases.", reading,
+                                thesis_params ? "the thesis's" : "tuned", ca_best, cases));
     }
   }
-  md += "\n";
-  md += figures_line(sec);
-  return md;
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace smcv::analysis

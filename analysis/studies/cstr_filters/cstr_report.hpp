@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/document.hpp"
+
 namespace smcv::analysis {
 
 // `exit_code` becomes 1 if a theorem check or Theorem 5 fails on the study.
@@ -16,6 +18,6 @@ nlohmann::json cstr_parameters(const std::string& path);
 
 nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
                             int& exit_code);
-std::string cstr_markdown(const nlohmann::json& sec);
+void cstr_document(const nlohmann::json& sec, Document& doc);
 
 }  // namespace smcv::analysis

@@ -82,7 +82,7 @@ Study cstr_filters_study() {
     require_work(load_cstr_study(path), c.max_steps);
     return cstr_section(path, c.progress, c.fig_dir, exit_code);
   };
-  s.report_markdown = cstr_markdown;
+  s.report_document = cstr_document;
   return s;
 }
 

@@ -215,47 +215,41 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   return sec;
 }
 
-std::string safety_markdown(const json& sec) {
-  std::string md = parameters_markdown(sec["bounds"]["parameters"], sec["bounds"]["thesis_reference"]);
-  md += "| quantity | unit | suite | certified enclosure | thesis | suite - thesis | worst seen in campaign |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& r : sec["comparison"])
-    md += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", md_cell(r["quantity"]),
-                      r["unit"].get<std::string>(), fmt_num(r["suite"]), fmt_num(r["enclosure"][0]),
-                      fmt_num(r["enclosure"][1]), fmt_num(r["thesis"]), fmt_num(r["difference"]),
-                      fmt_num(r["worst_seen"]));
+void safety_document(const json& sec, Document& doc) {
+  parameters_table(doc, sec["bounds"]["parameters"], sec["bounds"]["thesis_reference"]);
+  comparison_table(doc, sec["comparison"], "worst seen in campaign");
   const auto& sb = sec["bounds"]["safety"];
-  md += fmt::format("\n(5.262): sup v_r / Omega over all q2 and |q_j'| <= Omega lies in [{}, {}] (interval "
-                    "branch-and-bound, {} boxes); the thesis's factor d1 + 2 d2 = {} is attained, so it is tight.\n",
-                    fmt_num(sb["point_speed_bracket"]["lower"]), fmt_num(sb["point_speed_bracket"]["upper"]),
-                    sb["point_speed_bracket"]["boxes"].get<int>(), fmt_num(sb["point_speed_bracket"]["claimed"]));
-  md += psi_table(sec["bounds"]["psi_bound"]);
+  doc.paragraph(fmt::format("(5.262): sup v_r / Omega over all q2 and |q_j'| <= Omega lies in [{}, {}] (interval "
+                            "branch-and-bound, {} boxes); the thesis's factor d1 + 2 d2 = {} is attained, so it is tight.",
+                            fmt_num(sb["point_speed_bracket"]["lower"]), fmt_num(sb["point_speed_bracket"]["upper"]),
+                            sb["point_speed_bracket"]["boxes"].get<int>(), fmt_num(sb["point_speed_bracket"]["claimed"])));
+  psi_table(doc, sec["bounds"]["psi_bound"]);
   const auto& n = sec["nominal_run"];
-  md += "\nNominal run (the scripted path of the scenario):\n\n| event | t [s] |\n|---|---|\n";
+  doc.paragraph("Nominal run (the scripted path of the scenario):");
+  doc.table({"event", "t [s]"});
   for (const auto& e : n["stop_zone_events"])
-    md += fmt::format("| obstacle centre {} S | {:.3f} |\n", e["entry"].get<bool>() ? "enters" : "leaves", e["t_s"].get<double>());
-  md += fmt::format("| WP-B held within er_M from | {} |\n", fmt_num(n["reached_at_s"]));
-  md += fmt::format("\nLongest stay in S {:.3f} s; collision: {}.\n", n["longest_stay_s"].get<double>(),
-                    n["collided"].get<bool>() ? "yes" : "no");
-  md += verdicts_markdown(n["verdicts"]);
-  auto campaign_md = [&](const json& c, const std::string& title) {
-    md += fmt::format("\n{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
-                      "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.\n\n",
-                      title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c["runs"].get<int>(),
-                      c["runs_passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
-                      c["collisions"].get<int>(), c["collisions_above_bound"].get<int>(),
-                      fmt_num(c["v_collision_bound_m_s"]), fmt_num(c["worst_collision_speed_m_s"]));
-    md += "| obstacle path | runs | passed | runs with a collision | worst collision speed [m/s] |\n|---|---|---|---|---|\n";
+    doc.row({fmt::format("obstacle centre {} S", e["entry"].get<bool>() ? "enters" : "leaves"), fmt::format("{:.3f}", e["t_s"].get<double>())});
+  doc.row({"WP-B held within er_M from", fmt_num(n["reached_at_s"])});
+  doc.paragraph(fmt::format("Longest stay in S {:.3f} s; collision: {}.", n["longest_stay_s"].get<double>(),
+                            n["collided"].get<bool>() ? "yes" : "no"));
+  verdicts_table(doc, n["verdicts"]);
+  auto campaign_blocks = [&](const json& c, const std::string& title) {
+    doc.paragraph(fmt::format("{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
+                              "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.",
+                              title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c["runs"].get<int>(),
+                              c["runs_passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
+                              c["collisions"].get<int>(), c["collisions_above_bound"].get<int>(),
+                              fmt_num(c["v_collision_bound_m_s"]), fmt_num(c["worst_collision_speed_m_s"])));
+    doc.table({"obstacle path", "runs", "passed", "runs with a collision", "worst collision speed [m/s]"});
     for (const auto& [kind, k] : c["by_obstacle"].items())
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", kind, k["runs"].get<int>(), k["runs_passed"].get<int>(),
-                        k["collisions"].get<int>(), fmt_num(k["worst_collision_speed_m_s"]));
+      doc.row({kind, std::to_string(k["runs"].get<int>()), std::to_string(k["runs_passed"].get<int>()),
+               std::to_string(k["collisions"].get<int>()), fmt_num(k["worst_collision_speed_m_s"])});
   };
-  campaign_md(sec["campaign"], "Campaign");
-  md += "\n";
-  md += campaign_worst_markdown(sec["campaign"]);
+  campaign_blocks(sec["campaign"], "Campaign");
+  campaign_worst_table(doc, sec["campaign"]);
   if (sec.contains("negative_control"))
-    campaign_md(sec["negative_control"], "Negative control, stop zone below (5.228), run with --allow-unsafe semantics");
-  md += figures_line(sec);
-  return md;
+    campaign_blocks(sec["negative_control"], "Negative control, stop zone below (5.228), run with --allow-unsafe semantics");
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace smcv::analysis

@@ -115,7 +115,7 @@ Study hrc_safety_study() {
     require_work(s, c.max_steps);
     return safety_section(s, c.runs, c.progress, c.fig_dir, exit_code);
   };
-  s.report_markdown = safety_markdown;
+  s.report_document = safety_document;
   return s;
 }
 

@@ -195,51 +195,53 @@ json figures(const IncremonaScenario& s, const LoopResult& inc, const LoopResult
   return figs;
 }
 
-std::string markdown(const json& sec) {
+void document(const json& sec, Document& doc) {
   const auto& c = sec["comparison"];
   const auto& d = sec["domain_of_attraction"];
-  std::string md = fmt::format(
+  doc.paragraph(fmt::format(
       "Incremona et al. (2016)'s law (5.10)-(5.11) on sigma2' = Psi + Gamma u with |Psi| <= {:g}, Gamma in [{:g}, {:g}], "
-      "alpha = {:g} (alpha_l = {:.4g}, alpha_h = {:.4g}), box S_b = [{:g}, {:g}] x [{:g}, {:g}].\n\n",
+      "alpha = {:g} (alpha_l = {:.4g}, alpha_h = {:.4g}), box S_b = [{:g}, {:g}] x [{:g}, {:g}].",
       sec["plant"]["Psi_M"].get<double>(), sec["plant"]["Gamma_m"].get<double>(), sec["plant"]["Gamma_M"].get<double>(),
       sec["alpha"].get<double>(), sec["alpha_l"].get<double>(), sec["alpha_h"].get<double>(), sec["box"][0].get<double>(),
-      sec["box"][1].get<double>(), sec["box"][2].get<double>(), sec["box"][3].get<double>());
-  md += fmt::format(
-      "**Domain of attraction S_I** (Fig. 5.2b): {} seeded runs (seed {}) from S_I less the sampling margin {:.3g} "
-      "(2 dt max|sigma2|) under switching, smooth and weakest disturbances: {} left S_b (sigma2 allowed the one-step "
-      "overshoot 2 dt alpha_h of (5.11)), {} did not converge (latest {:.3g} s). **(5.25)-(5.26)**: {} samples on "
-      "stretches in one region, {} outside the bounds in order; as printed (the larger bound first, an empty interval "
-      "whenever sigma2 changes) {} would be outside. **On S_I's boundary itself** (the third of the starts moved onto "
-      "the curve through (5.27)), {} of {} runs end stuck just outside S_b: the sampled trajectory overshoots s1_hi with "
-      "sigma2 near zero and (5.11) then holds sigma2 at zero, the stuck case of the section in sampled time.\n\n",
-      d["runs"].get<int>(), d["seed"].get<unsigned long long>(), d["margin"].get<double>(), d["left_box"].get<int>(),
-      d["not_converged"].get<int>(), d["latest_convergence_s"].get<double>(), d["band_checks"].get<int>(),
-      d["band_violations"].get<int>(), d["printed_band_violations"].get<int>(), d["boundary_stuck"].get<int>(),
-      d["boundary_runs"].get<int>());
-  md += "**Incremona against Algorithm 3** (same plant, start and smooth disturbance):\n\n"
-        "| controller | mean e^2 | mean u^2 | switchings of u |\n|---|---|---|---|\n";
+      sec["box"][1].get<double>(), sec["box"][2].get<double>(), sec["box"][3].get<double>()));
+  doc.paragraph(fmt::format(
+      "(Fig. 5.2b): {} seeded runs (seed {}) from S_I less the sampling margin {:.3g} (2 dt max|sigma2|) under switching, "
+      "smooth and weakest disturbances: {} left S_b (sigma2 allowed the one-step overshoot 2 dt alpha_h of (5.11)), {} did "
+      "not converge (latest {:.3g} s).", d["runs"].get<int>(), d["seed"].get<unsigned long long>(), d["margin"].get<double>(),
+      d["left_box"].get<int>(), d["not_converged"].get<int>(), d["latest_convergence_s"].get<double>()), "Domain of attraction S_I");
+  doc.paragraph(fmt::format(
+      "{} samples on stretches in one region, {} outside the bounds in order; as printed (the larger bound first, an empty "
+      "interval whenever sigma2 changes) {} would be outside.", d["band_checks"].get<int>(), d["band_violations"].get<int>(),
+      d["printed_band_violations"].get<int>()), "(5.25)-(5.26):");
+  doc.paragraph(fmt::format(
+      "(the third of the starts moved onto the curve through (5.27)), {} of {} runs end stuck just outside S_b: the sampled "
+      "trajectory overshoots s1_hi with sigma2 near zero and (5.11) then holds sigma2 at zero, the stuck case of the section "
+      "in sampled time.", d["boundary_stuck"].get<int>(), d["boundary_runs"].get<int>()), "On S_I's boundary itself");
+  doc.paragraph("(same plant, start and smooth disturbance):", "Incremona against Algorithm 3");
+  doc.table({"controller", "mean e^2", "mean u^2", "switchings of u"});
   for (const auto& r : c["controllers"])
-    md += fmt::format("| {} | {} | {} | {} |\n", r["name"].get<std::string>(), fmt_num(r["mean_e2"]), fmt_num(r["mean_u2"]),
-                      r["switchings"].get<int>());
+    doc.row({r["name"], fmt_num(r["mean_e2"]), fmt_num(r["mean_u2"]), std::to_string(r["switchings"].get<int>())});
   const auto& st = c["stuck"];
   const auto& sm = c["smoothing"];
   const auto& mb = c["moving_bound"];
-  md += fmt::format(
-      "\nThe drawbacks Section 5.1.1 states, as scenarios:\n\n"
-      "- **Stuck**: from sigma1(t0) = {:g} < s1_lo with sigma2(t0) = 0, (5.11) holds sigma2 near zero: Incremona ends at "
-      "sigma1 = {:.4g} (S_b entered: {}); Algorithm 3 from the same start ends at {:.4g}.\n"
-      "- **Smoothing voids the guarantee**: from the corner (5.27) under the weakest plant, sigma1 exceeds s1_hi by "
-      "{:.3g} with the law as stated and by {:.3g} with a boundary layer delta = {:g}.\n"
-      "- **Static bounds only**: the velocity bound falls from {:g} to {:g} at {:.3g} per s (alpha_l = {:.3g}); sigma2 "
-      "exceeds the moving bound by {:.3g} under Incremona (told the bound through its box) and by {:.3g} under "
-      "Algorithm 3, whose law takes the bound's rate (5.38).\n",
-      st["sigma1_0"].get<double>(), st["Incremona"]["final_sigma1"].get<double>(),
-      st["Incremona"]["entered_box"].get<bool>() ? "yes" : "no", st["Algorithm 3"]["final_sigma1"].get<double>(),
-      sm["discontinuous"]["max_s1_excess"].get<double>(), sm["smoothed"]["max_s1_excess"].get<double>(), sm["delta"].get<double>(),
-      mb["s2_hi"].get<double>(), mb["s2_hi_end"].get<double>(), mb["rate"].get<double>(), mb["alpha_l"].get<double>(),
-      mb["Incremona"]["max_s2_excess"].get<double>(), mb["Algorithm 3"]["max_s2_excess"].get<double>());
-  md += figures_line(sec);
-  return md;
+  doc.paragraph("The drawbacks Section 5.1.1 states, as scenarios:");
+  doc.paragraph(fmt::format("from sigma1(t0) = {:g} < s1_lo with sigma2(t0) = 0, (5.11) holds sigma2 near zero: Incremona ends "
+                            "at sigma1 = {:.4g} (S_b entered: {}); Algorithm 3 from the same start ends at {:.4g}.",
+                            st["sigma1_0"].get<double>(), st["Incremona"]["final_sigma1"].get<double>(),
+                            st["Incremona"]["entered_box"].get<bool>() ? "yes" : "no", st["Algorithm 3"]["final_sigma1"].get<double>()),
+                "Stuck:");
+  doc.paragraph(fmt::format("from the corner (5.27) under the weakest plant, sigma1 exceeds s1_hi by {:.3g} with the law as "
+                            "stated and by {:.3g} with a boundary layer delta = {:g}.",
+                            sm["discontinuous"]["max_s1_excess"].get<double>(), sm["smoothed"]["max_s1_excess"].get<double>(),
+                            sm["delta"].get<double>()),
+                "Smoothing voids the guarantee:");
+  doc.paragraph(fmt::format("the velocity bound falls from {:g} to {:g} at {:.3g} per s (alpha_l = {:.3g}); sigma2 exceeds the "
+                            "moving bound by {:.3g} under Incremona (told the bound through its box) and by {:.3g} under "
+                            "Algorithm 3, whose law takes the bound's rate (5.38).",
+                            mb["s2_hi"].get<double>(), mb["s2_hi_end"].get<double>(), mb["rate"].get<double>(), mb["alpha_l"].get<double>(),
+                            mb["Incremona"]["max_s2_excess"].get<double>(), mb["Algorithm 3"]["max_s2_excess"].get<double>()),
+                "Static bounds only:");
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace
@@ -271,7 +273,7 @@ Study incremona_study() {
     sec["figures"] = figures(s, inc, a3, ctx.fig_dir);
     return sec;
   };
-  st.report_markdown = markdown;
+  st.report_document = document;
   return st;
 }
 

@@ -129,12 +129,12 @@ json model_free_section(const std::string& path, bool progress, const fs::path& 
   return sec;
 }
 
-std::string model_free_markdown(const json& sec) {
-  std::string md = parameters_markdown(sec["parameters"], sec["thesis_reference"]);
-  md += "\nTable 4.2 analog: each controller's closed loop of (4.52)-(4.53) after the training (4.51); means over "
-        "the run's samples, e taken after each step (e_k+1 = z_ref - L y_k+1).\n\n";
-  md += "| controller | mean u^2 [m^6/s^2] | thesis | diff | mean e^2 [m^2] | thesis | diff | switchings | "
-        "max h3 [m] | failed solves | time [s] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+void model_free_document(const json& sec, Document& doc) {
+  parameters_table(doc, sec["parameters"], sec["thesis_reference"]);
+  doc.paragraph("Table 4.2 analog: each controller's closed loop of (4.52)-(4.53) after the training (4.51); means over "
+                "the run's samples, e taken after each step (e_k+1 = z_ref - L y_k+1).");
+  doc.table({"controller", "mean u^2 [m^6/s^2]", "thesis", "diff", "mean e^2 [m^2]", "thesis", "diff", "switchings",
+             "max h3 [m]", "failed solves", "time [s]"});
   for (const auto& c : sec["controllers"]) {
     const json& t = c["thesis"];
     auto th = [&](const char* key) -> std::string {
@@ -145,29 +145,27 @@ std::string model_free_markdown(const json& sec) {
       const std::string k = std::string(key) + "_difference_percent";
       return t.is_object() && t.contains(k) ? fmt::format("{:+.2f} %", t[k].get<double>()) : "-";
     };
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1f} |\n", md_cell(c["name"]),
-                      fmt_num(c["mean_u2"]), th("mean_u2_m6_s2"), diff("mean_u2_m6_s2"), fmt_num(c["mean_e2"]),
-                      th("mean_e2_m2"), diff("mean_e2_m2"), c["switchings"].get<int>(),
-                      c.contains("max_constrained_output") ? fmt_num(c["max_constrained_output"]) : "-",
-                      c["failed_solves"].get<int>(), c["seconds"].get<double>());
+    doc.row({c["name"], fmt_num(c["mean_u2"]), th("mean_u2_m6_s2"), diff("mean_u2_m6_s2"), fmt_num(c["mean_e2"]),
+             th("mean_e2_m2"), diff("mean_e2_m2"), std::to_string(c["switchings"].get<int>()),
+             c.contains("max_constrained_output") ? fmt_num(c["max_constrained_output"]) : "-",
+             std::to_string(c["failed_solves"].get<int>()), fmt::format("{:.1f}", c["seconds"].get<double>())});
   }
   const json& id = sec["identification"];
-  md += fmt::format("\nIdentification: {} weights, regressor {}; final ||Delta Z|| (4.54) of the {} run: {}.\n",
-                    id["weights"].get<int>(), id["regressor"].get<std::string>(), id["run_of"].get<std::string>(),
-                    fmt_num(id["final_weight_change"]));
+  doc.paragraph(fmt::format("Identification: {} weights, regressor {}; final ||Delta Z|| (4.54) of the {} run: {}.",
+                            id["weights"].get<int>(), id["regressor"].get<std::string>(), id["run_of"].get<std::string>(),
+                            fmt_num(id["final_weight_change"])));
   if (id.contains("free_run"))
-    md += fmt::format("Free run (Fig. 4.4a): the weights frozen at t = {:g} s of the {} run, the model fed its own "
-                      "outputs for {:g} s: rms level error {} m, largest {} m (the thesis shows the curves only).\n",
-                      id["free_run"]["start_s"].get<double>(), id["run_of"].get<std::string>(),
-                      id["free_run"]["span_s"].get<double>(), fmt_num(id["free_run"]["rms_error_m"]),
-                      fmt_num(id["free_run"]["max_error_m"]));
-  md += "\nDifferences named: the thesis does not say whether e is taken before or after each step, how min-LS "
-        "meets the limits (4.50) (here: clamped), nor which reading of (4.51) it trained with (here: the scenario's "
-        "training_reading; every_second alternates the pumps each second, blocks_of_333s runs them for 333 s). "
-        "Fig. 4.5 is given as curves only: the max h3 column is this suite's reading of it. A solve that fails "
-        "applies the fallback input (pumps off) and is counted.\n";
-  md += figures_line(sec);
-  return md;
+    doc.paragraph(fmt::format("Free run (Fig. 4.4a): the weights frozen at t = {:g} s of the {} run, the model fed its own "
+                              "outputs for {:g} s: rms level error {} m, largest {} m (the thesis shows the curves only).",
+                              id["free_run"]["start_s"].get<double>(), id["run_of"].get<std::string>(),
+                              id["free_run"]["span_s"].get<double>(), fmt_num(id["free_run"]["rms_error_m"]),
+                              fmt_num(id["free_run"]["max_error_m"])));
+  doc.paragraph("Differences named: the thesis does not say whether e is taken before or after each step, how min-LS "
+                "meets the limits (4.50) (here: clamped), nor which reading of (4.51) it trained with (here: the scenario's "
+                "training_reading; every_second alternates the pumps each second, blocks_of_333s runs them for 333 s). "
+                "Fig. 4.5 is given as curves only: the max h3 column is this suite's reading of it. A solve that fails "
+                "applies the fallback input (pumps off) and is counted.");
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace smcv::analysis

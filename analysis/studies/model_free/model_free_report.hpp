@@ -6,10 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/document.hpp"
+
 namespace smcv::analysis {
 
 nlohmann::json model_free_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
                                   long long max_steps);
-std::string model_free_markdown(const nlohmann::json& sec);
+void model_free_document(const nlohmann::json& sec, Document& doc);
 
 }  // namespace smcv::analysis

@@ -58,7 +58,7 @@ Study model_free_study() {
       if (!ctrl["identifier_healthy"].get<bool>()) exit_code = std::max(exit_code, 1);
     return sec;
   };
-  s.report_markdown = model_free_markdown;
+  s.report_document = model_free_document;
   return s;
 }
 

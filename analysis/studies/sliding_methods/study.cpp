@@ -74,43 +74,39 @@ nlohmann::json discretization_section(const SlidingMethodsScenario& s, const std
   return rows;
 }
 
-std::string markdown(const nlohmann::json& sec) {
-  std::string md = fmt::format("Seed {}, {} seeded runs per method on random test systems (n = 4, m = 2 for the linear "
-                               "methods; 2-3 coupled channels for the relay; double and triple integrators for the "
-                               "terminal manifolds, and Chapter 5's two-link robot under computed torque as a named "
-                               "example; first-order sliding variables for super-twisting and Edwards-Shtessel). Worst / "
-                               "bound <= 1 means the claim held in every run; runs whose assumptions failed are not "
-                               "counted (see the notes).\n\n",
-                               sec["seed"].get<unsigned long long>(), sec["runs_per_method"].get<int>());
-  md += "| method | claim | equation | runs | violations | worst / bound | note |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& c : sec["checks"])
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", md_cell(c["method"]), md_cell(c["claim"]),
-                      c["equation"].get<std::string>(), c["runs"].get<int>(), c["violations"].get<int>(),
-                      fmt_num(c["worst_ratio"]), md_cell(c["note"]));
-  md += "\nEach check's tests also run a broken variant that must exceed the bound (tests/test_linear_smc.cpp, "
-        "test_mimo_relay.cpp, test_fast_terminal.cpp, test_edwards_shtessel.cpp, test_super_twisting.cpp). Incremona et al.'s constrained SMC has its own "
-        "section (Section 5.1.1); Section 2.2's observers and Levant's differentiator have theirs.\n";
-  md += "\n### Explicit against implicit discretization (beyond the thesis)\n\nEach law on one fixed plant with a "
-        "smooth matched disturbance, sampled with a zero-order hold at dt (20 plant sub-steps per sample), the last 2 s "
-        "of 6 s. Amplitude: half the largest jump of the sampled sigma_1 between samples; sign changes of sigma_1 per "
-        "second; accuracy sup ||sigma||. The implicit law solves the one-step inclusion of its nominal sliding "
-        "dynamics (Acary and Brogliato 2010); the explicit one is the thesis's form and stays the default.\n\n"
-        "| law | discretization | dt [s] | amplitude | sign changes / s | sup \\|sigma\\| |\n|---|---|---|---|---|---|\n";
+void document(const nlohmann::json& sec, Document& doc) {
+  doc.paragraph(fmt::format("Seed {}, {} seeded runs per method on random test systems (n = 4, m = 2 for the linear "
+                            "methods; 2-3 coupled channels for the relay; double and triple integrators for the "
+                            "terminal manifolds, and Chapter 5's two-link robot under computed torque as a named "
+                            "example; first-order sliding variables for super-twisting and Edwards-Shtessel). Worst / "
+                            "bound <= 1 means the claim held in every run; runs whose assumptions failed are not "
+                            "counted (see the notes).",
+                            sec["seed"].get<unsigned long long>(), sec["runs_per_method"].get<int>()));
+  checks_table(doc, sec["checks"], "method");
+  doc.paragraph("Each check's tests also run a broken variant that must exceed the bound (tests/test_linear_smc.cpp, "
+                "test_mimo_relay.cpp, test_fast_terminal.cpp, test_edwards_shtessel.cpp, test_super_twisting.cpp). Incremona et al.'s constrained SMC has its own "
+                "section (Section 5.1.1); Section 2.2's observers and Levant's differentiator have theirs.");
+  doc.heading(3, "Explicit against implicit discretization (beyond the thesis)");
+  doc.paragraph("Each law on one fixed plant with a smooth matched disturbance, sampled with a zero-order hold at dt (20 plant "
+                "sub-steps per sample), the last 2 s of 6 s. Amplitude: half the largest jump of the sampled sigma_1 between "
+                "samples; sign changes of sigma_1 per second; accuracy sup ||sigma||. The implicit law solves the one-step "
+                "inclusion of its nominal sliding dynamics (Acary and Brogliato 2010); the explicit one is the thesis's form "
+                "and stays the default.");
+  doc.table({"law", "discretization", "dt [s]", "amplitude", "sign changes / s", "sup |sigma|"});
   for (const auto& r : sec["discretization"])
-    md += fmt::format("| {} | {} | {:g} | {} | {:g} | {} |\n", r["law"].get<std::string>(), r["discretization"].get<std::string>(),
-                      r["dt"].get<double>(), fmt_num(r["amplitude"]), r["sign_changes_per_s"].get<double>(), fmt_num(r["sup_sigma"]));
+    doc.row({r["law"], r["discretization"], fmt::format("{:g}", r["dt"].get<double>()), fmt_num(r["amplitude"]),
+             fmt::format("{:g}", r["sign_changes_per_s"].get<double>()), fmt_num(r["sup_sigma"])});
   // The accuracy each discretization buys, computed: implicit over explicit sup ||sigma|| at the largest dt.
   std::map<std::string, std::map<std::string, double>> at_largest;
   double largest = 0;
   for (const auto& r : sec["discretization"]) largest = std::max(largest, r["dt"].get<double>());
   for (const auto& r : sec["discretization"])
     if (r["dt"].get<double>() == largest) at_largest[r["law"]][r["discretization"]] = r["sup_sigma"].get<double>();
-  md += fmt::format("\nAt dt = {:g} s, sup ||sigma|| implicit / explicit:", largest);
-  for (const auto& [law, v] : at_largest) md += fmt::format(" {} {:.3g};", law, v.at("implicit") / v.at("explicit"));
-  md += " above one means the implicit law, whose one-step prediction omits the disturbance, settles at an offset of "
-        "order dt |Psi| that the explicit super-twisting (accuracy of order dt^2) does not have.\n";
-  md += figures_line(sec);
-  return md;
+  std::string ratio = fmt::format("At dt = {:g} s, sup ||sigma|| implicit / explicit:", largest);
+  for (const auto& [law, v] : at_largest) ratio += fmt::format(" {} {:.3g};", law, v.at("implicit") / v.at("explicit"));
+  doc.paragraph(ratio + " above one means the implicit law, whose one-step prediction omits the disturbance, settles at an "
+                "offset of order dt |Psi| that the explicit super-twisting (accuracy of order dt^2) does not have.");
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace
@@ -133,7 +129,7 @@ Study sliding_methods_study() {
     if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
     return sec;
   };
-  s.report_markdown = markdown;
+  s.report_document = document;
   return s;
 }
 

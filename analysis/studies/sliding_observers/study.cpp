@@ -142,46 +142,40 @@ nlohmann::json discretization_section(const SlidingObserversScenario& s, const s
   return rows;
 }
 
-std::string markdown(const nlohmann::json& sec) {
-  std::string md = fmt::format(
+void document(const nlohmann::json& sec, Document& doc) {
+  doc.paragraph(fmt::format(
       "Seed {}, {} seeded runs per observer on random test systems (n = 4, p = 2, one input or fault for the linear "
       "observers; n = 3 triangular systems for Barbot's), run 0 of each being a named example (the DC motor, the Van der "
       "Pol oscillator). Plant and observer advance by explicit Euler at the same dt, so every band below is computed "
-      "before the run from dt and the gains (observer_checks.hpp). Worst / bound <= 1 means the claim held in every run.\n\n",
-      sec["seed"].get<unsigned long long>(), sec["runs_per_observer"].get<int>());
-  md += "| observer | claim | equation | runs | violations | worst / bound | note |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& c : sec["checks"])
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", md_cell(c["method"]), md_cell(c["claim"]),
-                      c["equation"].get<std::string>(), c["runs"].get<int>(), c["violations"].get<int>(),
-                      fmt_num(c["worst_ratio"]), md_cell(c["note"]));
-  md += "\nWhat the thesis leaves open and how the suite reads it: (2.166) and (2.178) are written A P + P A^T = -Q; the "
-        "Lyapunov arguments need A^T P + P A = -Q (solved; for the diagonal A_s22 both agree). (2.179)'s rho >= xi_M + eta "
-        "omits the A_bar21 e1 term of the reaching condition: the note shows how much larger the sufficient rho is. "
-        "(2.203)-(2.205) omit Barbot's equivalent-value operator, without which every stage switches with the first; it is "
-        "a first-order filter here. The differentiator's parameters are Levant (2003)'s 1.1, 1.5, 2, 3, 5, 8.\n";
-  md += "\n### Levant's differentiator: accuracy exponents\n\nRecursive form (2.185)-(2.188); fitted slopes of log "
-        "sup|z_i - f^(i)| (second half of each run) against log tau without noise and against log eps at the noise runs' "
-        "tau. Levant (2003)'s exponents hold for the explicit step with Livne and Levant (2014)'s Taylor terms (the claim "
-        "checked above); the thesis's equations stepped by plain Euler are shown beside it: their error is O(tau) in every "
-        "z_i, which also hides the noise exponent at small eps.\n\n"
-        "| n | i | tau: theory | tau: Taylor terms | tau: plain Euler | eps: theory | eps: Taylor terms | eps: plain Euler |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+      "before the run from dt and the gains (observer_checks.hpp). Worst / bound <= 1 means the claim held in every run.",
+      sec["seed"].get<unsigned long long>(), sec["runs_per_observer"].get<int>()));
+  checks_table(doc, sec["checks"], "observer");
+  doc.paragraph("What the thesis leaves open and how the suite reads it: (2.166) and (2.178) are written A P + P A^T = -Q; the "
+                "Lyapunov arguments need A^T P + P A = -Q (solved; for the diagonal A_s22 both agree). (2.179)'s rho >= xi_M + eta "
+                "omits the A_bar21 e1 term of the reaching condition: the note shows how much larger the sufficient rho is. "
+                "(2.203)-(2.205) omit Barbot's equivalent-value operator, without which every stage switches with the first; it is "
+                "a first-order filter here. The differentiator's parameters are Levant (2003)'s 1.1, 1.5, 2, 3, 5, 8.");
+  doc.heading(3, "Levant's differentiator: accuracy exponents");
+  doc.paragraph("Recursive form (2.185)-(2.188); fitted slopes of log sup|z_i - f^(i)| (second half of each run) against log tau "
+                "without noise and against log eps at the noise runs' tau. Levant (2003)'s exponents hold for the explicit step "
+                "with Livne and Levant (2014)'s Taylor terms (the claim checked above); the thesis's equations stepped by plain "
+                "Euler are shown beside it: their error is O(tau) in every z_i, which also hides the noise exponent at small eps.");
+  doc.table({"n", "i", "tau: theory", "tau: Taylor terms", "tau: plain Euler", "eps: theory", "eps: Taylor terms", "eps: plain Euler"});
   for (const auto& r : sec["exponents"])
-    md += fmt::format("| {} | {} | {:g} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} |\n", r["order"].get<int>(),
-                      r["derivative"].get<int>(), r["theory_tau"].get<double>(), r["measured_tau"].get<double>(),
-                      r["euler_tau"].get<double>(), r["theory_noise"].get<double>(), r["measured_noise"].get<double>(),
-                      r["euler_noise"].get<double>());
-  md += "\n### The differentiator's implicit discretization (beyond the thesis)\n\nNon-recursive form, the one-step "
-        "inclusion solved exactly (levant_differentiator.hpp). Chattering: mean |z_n(k+1) - z_n(k) - tau f^(n+1)| per "
-        "step over tau L.\n\n| n | discretization | tau [s] | sup \\|z_0 - f\\| | sup \\|z_1 - f'\\| | sup \\|z_n - f^(n)\\| | chattering |\n"
-        "|---|---|---|---|---|---|---|\n";
+    doc.row({std::to_string(r["order"].get<int>()), std::to_string(r["derivative"].get<int>()),
+             fmt::format("{:g}", r["theory_tau"].get<double>()), fmt::format("{:.2f}", r["measured_tau"].get<double>()),
+             fmt::format("{:.2f}", r["euler_tau"].get<double>()), fmt::format("{:.3f}", r["theory_noise"].get<double>()),
+             fmt::format("{:.3f}", r["measured_noise"].get<double>()), fmt::format("{:.3f}", r["euler_noise"].get<double>())});
+  doc.heading(3, "The differentiator's implicit discretization (beyond the thesis)");
+  doc.paragraph("Non-recursive form, the one-step inclusion solved exactly (levant_differentiator.hpp). Chattering: mean "
+                "|z_n(k+1) - z_n(k) - tau f^(n+1)| per step over tau L.");
+  doc.table({"n", "discretization", "tau [s]", "sup |z_0 - f|", "sup |z_1 - f'|", "sup |z_n - f^(n)|", "chattering"});
   for (const auto& r : sec["discretization"]) {
     const auto& e = r["error"];
-    md += fmt::format("| {} | {} | {:g} | {} | {} | {} | {:.3g} |\n", r["order"].get<int>(), r["discretization"].get<std::string>(),
-                      r["tau"].get<double>(), fmt_num(e[0]), fmt_num(e[1]), fmt_num(e[e.size() - 1]), r["chattering"].get<double>());
+    doc.row({std::to_string(r["order"].get<int>()), r["discretization"], fmt::format("{:g}", r["tau"].get<double>()),
+             fmt_num(e[0]), fmt_num(e[1]), fmt_num(e[e.size() - 1]), fmt::format("{:.3g}", r["chattering"].get<double>())});
   }
-  md += figures_line(sec);
-  return md;
+  doc.figures(sec["scenario"]);
 }
 
 }  // namespace
@@ -207,7 +201,7 @@ Study sliding_observers_study() {
     if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
     return sec;
   };
-  s.report_markdown = markdown;
+  s.report_document = document;
   return s;
 }
 
