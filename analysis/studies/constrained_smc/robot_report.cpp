@@ -19,16 +19,22 @@ namespace smcv::analysis {
 
 namespace {
 
-// A bound that holds on part of each move: one series per move, drawn from `from(k, j)` to `to(k)`
-// seconds after the move's start at `value(k, j)`, titled once.
-template <class From, class To, class Value>
+// A bound that holds from `from(k, j)` seconds after the start of each move k to its end, at
+// `value(k, j)`: one series per move, titled once.
+template <class From, class Value>
 void bound_per_move(const ScenarioBounds& b, const RunResult& r, int j, const std::string& title, const std::string& style,
-                    From from, To to, Value value, std::vector<Series>& out) {
+                    From from, Value value, std::vector<Series>& out) {
   for (std::size_t k = 0; k < b.segments.size() && k < r.segments.size(); ++k) {
-    const double t0 = r.segments[k].start_s, a = t0 + from(k, j), z = std::min(t0 + to(k), r.segments[k].end_s);
-    if (z <= a) continue;
-    out.push_back({k == 0 ? title : "", style, {a, z}, {value(k, j), value(k, j)}});
+    const double a = r.segments[k].start_s + from(k, j), z = r.segments[k].end_s;
+    if (z > a) out.push_back({k == 0 ? title : "", style, {a, z}, {value(k, j), value(k, j)}});
   }
+}
+
+// A time plot on a log axis (values below `floor` drawn at it).
+std::string log_time_plot(const fs::path& dir, const std::string& stem, const std::string& title, const std::string& ylabel,
+                          const std::vector<Series>& series, double floor) {
+  return plot(dir, stem, fmt::format("set title '{}'\nset xlabel 't [s]'\nset ylabel '{}'\nset logscale y\nset format y '10^{{%L}}'\n"
+                                     "set key below\nplot {}\n", title, ylabel, series_data(dir, stem + ".dat", series, floor)));
 }
 
 json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r, const fs::path& dir) {
@@ -44,32 +50,28 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
     return c;
   };
   auto joint = [&](std::size_t k, int j) -> const proofs_check::JointBounds& { return b.segments[k].joints[j]; };
-  const double never = 1e300;
   json figs = json::object();
   for (int j = 0; j < 2; ++j) {
     const std::string J = std::to_string(j + 1), stem = fmt::format("{}_joint{}", s.name, J);
     // |e_r| against er_M* at t0 + tau1 (5.124)/(5.126), (5.130) and er_M after tf (5.118), log axis.
     std::vector<Series> err{with(column([&](const TraceSample& x) { return std::abs(x.w(j) - x.q(j)); }), "|e_r," + J + "|", "l lw 1.5 lc rgb '#1f77b4'")};
     bound_per_move(b, r, j, "er_M* (5.126), from t0 + tau1", "l dt 2 lw 2 lc rgb '#ff7f0e'",
-                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; },
                    [&](std::size_t k, int jj) { return joint(k, jj).er_M_star.hi; }, err);
     bound_per_move(b, r, j, "er_M (5.119), from tf", "l lw 2 lc rgb '#d62728'",
-                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; },
                    [&](std::size_t k, int jj) { return joint(k, jj).er_M.hi; }, err);
-    figs["joint" + J + "_error"] = plot(dir, stem + "_error", fmt::format(
-        "set title 'Joint {} tracking error against its guaranteed bounds (Theorem 14; Figs. 5.6-5.7 show it on the angle)'\n"
-        "set xlabel 't [s]'\nset ylabel '|e_r| [rad]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
-        J, series_data(dir, stem + "_error.dat", err, 1e-12)));
+    figs["joint" + J + "_error"] = log_time_plot(
+        dir, stem + "_error", "Joint " + J + " tracking error against its guaranteed bounds (Theorem 14; Figs. 5.6-5.7 show it on the angle)",
+        "|e_r| [rad]", err, 1e-12);
     // |q'| against the constraint l_c (5.151) and (5.127) after tf.
     std::vector<Series> vel{with(column([&](const TraceSample& x) { return std::abs(x.qd(j)); }), "|dq" + J + "/dt|", "l lw 1.5 lc rgb '#1f77b4'"),
                             with(column([&](const TraceSample& x) { return x.l(j); }), "constraint l_c (5.151)", "l lw 2 lc rgb '#d62728'")};
     bound_per_move(b, r, j, "(5.127) after tf", "l dt 2 lw 2 lc rgb '#2ca02c'",
-                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).tf.hi; },
                    [&](std::size_t k, int jj) { return joint(k, jj).ydot_bound.hi; }, vel);
-    figs["joint" + J + "_velocity"] = plot(dir, stem + "_velocity", fmt::format(
-        "set title 'Joint {} speed against the constraint (5.151) and the bound (5.127)'\nset xlabel 't [s]'\n"
-        "set ylabel '|dq/dt| [rad/s]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
-        J, series_data(dir, stem + "_velocity.dat", vel, 1e-12)));
+    figs["joint" + J + "_velocity"] = log_time_plot(
+        dir, stem + "_velocity", "Joint " + J + " speed against the constraint (5.151) and the bound (5.127)", "|dq/dt| [rad/s]", vel, 1e-12);
     // sigma_r against the reaching bound sigma_r,M - rho t (5.94) and its domain eps_r + eps_c,M (5.95).
     std::vector<Series> sig{with(column([&](const TraceSample& x) { return std::abs(x.sigma_r(j)); }), "|sigma_r," + J + "|", "l lw 1.5 lc rgb '#1f77b4'")};
     for (std::size_t k = 0; k < b.segments.size() && k < r.segments.size(); ++k) {
@@ -84,12 +86,10 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
       sig.push_back(std::move(reach));
     }
     bound_per_move(b, r, j, "domain eps_r + eps_c,M (5.95), from t0 + tau1", "l lw 2 lc rgb '#d62728'",
-                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; }, [&](std::size_t) { return never; },
+                   [&](std::size_t k, int jj) { return joint(k, jj).tau1.hi; },
                    [&](std::size_t k, int jj) { return joint(k, jj).sigma_r_domain; }, sig);
-    figs["joint" + J + "_sigma"] = plot(dir, stem + "_sigma", fmt::format(
-        "set title 'Joint {} sliding variable against its reaching bound and domain (Theorem 12)'\nset xlabel 't [s]'\n"
-        "set ylabel '|sigma_r| [rad/s]'\nset logscale y\nset format y '10^{{%L}}'\nset key below\nplot {}\n",
-        J, series_data(dir, stem + "_sigma.dat", sig, 1e-9)));
+    figs["joint" + J + "_sigma"] = log_time_plot(
+        dir, stem + "_sigma", "Joint " + J + " sliding variable against its reaching bound and domain (Theorem 12)", "|sigma_r| [rad/s]", sig, 1e-9);
   }
   std::vector<Series> torque{with(column([](const TraceSample& x) { return x.tau(0); }), "tau_1", "l lw 1.5"),
                              with(column([](const TraceSample& x) { return x.tau(1); }), "tau_2", "l lw 1.5")};
@@ -101,9 +101,8 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
                           {"assumed Psi_M", "l dt 2 lw 2 lc rgb '#d62728'", {0, t_end}, {s.joints[0].Psi_M, s.joints[0].Psi_M}},
                           {"certified sup |Psi_1|", "l dt 3 lc rgb '#555555'", {0, t_end}, {b.psi.upper[0], b.psi.upper[0]}},
                           {"certified sup |Psi_2|", "l dt 4 lc rgb '#555555'", {0, t_end}, {b.psi.upper[1], b.psi.upper[1]}}};
-  figs["psi"] = plot(dir, s.name + "_psi", "set title '|Psi_j| against the assumed Psi_M and the certified sup (like Fig. 5.8b)'\n"
-                     "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nset logscale y\nset format y '10^{%L}'\nset key below\nplot " +
-                     series_data(dir, s.name + "_psi.dat", psi, 1e-6) + "\n");
+  figs["psi"] = log_time_plot(dir, s.name + "_psi", "|Psi_j| against the assumed Psi_M and the certified sup (like Fig. 5.8b)",
+                              "rad/s^2", psi, 1e-6);
   return figs;
 }
 
