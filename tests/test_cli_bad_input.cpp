@@ -166,7 +166,22 @@ TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
     EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
   const Result t = run_cli("tune", base_scenario(), "robot_tune", "--budget 1 --quiet");
   EXPECT_EQ(t.code, 2) << t.output;
-  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, report"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, report"), std::string::npos) << t.output;
+}
+
+// falsify (issue 15): a budget outside [1, 100000], an unknown algorithm, a study without it: exit 2.
+TEST(CliBadInput, FalsifyBudgetAlgorithmAndStudy) {
+  const Result b = run_cli("falsify", base_scenario(), "falsify_budget", "--budget 0 --quiet");
+  EXPECT_EQ(b.code, 2) << b.output;
+  for (const char* w : {"--budget", "must be in [1, 100000]", "simulations of the search"})
+    EXPECT_NE(b.output.find(w), std::string::npos) << w << ": " << b.output;
+  const Result a = run_cli("falsify", base_scenario(), "falsify_algorithm", "--budget 1 --algorithm simplex --quiet");
+  EXPECT_EQ(a.code, 2) << a.output;
+  for (const char* w : {"--algorithm 'simplex'", "isres, crs2, direct_l, esch"})
+    EXPECT_NE(a.output.find(w), std::string::npos) << w << ": " << a.output;
+  const Result s = run_cli("falsify", base_scenario("cstr_filters.yaml"), "falsify_study", "--budget 1 --quiet");
+  EXPECT_EQ(s.code, 2) << s.output;
+  EXPECT_NE(s.output.find("does not support `smcverify falsify`"), std::string::npos) << s.output;
 }
 TEST(CliBadInput, MissingOrUnknownKind) {
   expect_rejected(replace(base_scenario(), "kind: constrained_smc\n", ""), "no_kind",

@@ -1,4 +1,4 @@
-// smcverify: bounds | simulate | verify | tune | compare | report (DESIGN.md, "The CLI"). Each scenario file's
+// smcverify: bounds | simulate | verify | tune | compare | falsify | report (DESIGN.md, "The CLI"). Each scenario file's
 // `kind:` names its study; the study registry says which subcommands it supports.
 // Exit codes: 0 all holds, 1 a bound was exceeded, 2 bad input or violated hypothesis,
 // 3 internal error.
@@ -96,6 +96,17 @@ int main(int argc, char** argv) {
   compare->add_flag("--quiet", quiet, "no progress on stderr");
   compare->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
 
+  auto* falsify = app.add_subcommand("falsify", "search the campaign box for the run closest to breaking a claim (NLopt), beside as many random runs");
+  falsify->add_option("scenario", o.scenario, "scenario YAML")->required();
+  falsify->add_option("--budget", o.budget, "simulations of the search (and of the Monte-Carlo comparison)")->required();
+  falsify->add_option("--seed", o.seed, "the search's and the random runs' seed (default: the scenario's campaign.seed)");
+  falsify->add_option("--algorithm", o.algorithm, "NLopt global algorithm: isres, crs2, direct_l, esch");
+  falsify->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  falsify->add_flag("--quiet", quiet, "no progress on stderr");
+  falsify->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+  falsify->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
+                    "run although a check's discretization tolerance exceeds the bound it checks at this dt");
+
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
   report->add_option("--out", out_dir, "output directory");
@@ -111,7 +122,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
     app.exit(e);
-    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, report (--help on each); "
+    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, falsify, report (--help on each); "
                  "--shard K/N counts K from 1\n";
     return 2;
   }
@@ -125,7 +136,7 @@ int main(int argc, char** argv) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit);
     }
-    for (const auto* sub : {bounds, simulate, verify, tune, compare})
+    for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify})
       if (*sub) {
         if (sub == verify) parse_shard(shard, o.campaign);
         return analysis::study_of_file(o.scenario).command(sub->get_name())(o);

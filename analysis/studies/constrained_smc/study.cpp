@@ -6,6 +6,7 @@
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "analysis/studies/constrained_smc/robot_report.hpp"
 #include "core/errors.hpp"
@@ -82,6 +83,33 @@ int cmd_verify(const CommandOptions& o) {
   return finish_campaign(summary, o, campaign.seed);
 }
 
+// The largest search: each simulation is a whole run.
+constexpr int kMaxBudget = 100000;
+
+int cmd_falsify(const CommandOptions& o) {
+  const auto s = load(o);
+  require_work(s, o.max_steps);
+  if (!o.budget || *o.budget < 1 || *o.budget > kMaxBudget)
+    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxBudget),
+                                 "simulations of the search");
+  const ScenarioBounds b = compute_bounds(campaign_view(s));
+  require_hypotheses(b.hypotheses);
+  require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
+  const FalsifyOptions fo{*o.budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
+  const Falsification f = falsify(s, s, fo);
+  const nlohmann::json j = falsification_json(s, f);
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") {
+    auto line = [](const char* what, const SearchResult& r) {
+      return fmt::format("{}: {} simulations, least robust {:.4g} ({}), {}\n", what, r.simulations, r.worst.value,
+                         r.worst.property, r.first_violation < 0 ? std::string("no violation")
+                                                                 : fmt::format("first violation at simulation {}", r.first_violation));
+    };
+    std::cout << line(fmt::format("search ({}, seed {})", fo.algorithm, fo.seed).c_str(), f.search) << line("random runs", f.monte_carlo);
+  }
+  return f.search.first_violation > 0 || f.monte_carlo.first_violation > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 Study constrained_smc_study() {
@@ -92,6 +120,7 @@ Study constrained_smc_study() {
   s.bounds = cmd_bounds;
   s.simulate = cmd_simulate;
   s.verify = cmd_verify;
+  s.falsify = cmd_falsify;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const Scenario s = load_scenario(path);
     require_work(s, c.max_steps);

@@ -1,0 +1,68 @@
+// Falsification (issue 15, item 2) on Proposition 16's A -> B move: the search finds the violation of a
+// broken controller variant (bounds claimed for the scenario, runs simulated with an oversized gain),
+// none on the thesis scenario, and its numbers beside random sampling are printed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "analysis/studies/constrained_smc/falsify.hpp"
+#include "core/errors.hpp"
+
+using namespace smcv;
+
+namespace {
+
+analysis::Scenario atob() { return analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml"); }
+
+// The simulated controller's gain is sized for `f` times the disturbance bound Psi_M the bounds are
+// claimed for (the runs only): at f = 14 its sampled switching overshoots the velocity limit (5.151)
+// by more than one sampling step's tolerance (at f = 10 by less: "holds within tolerance").
+analysis::Scenario oversized_gain(double f) {
+  analysis::Scenario s = atob();
+  for (auto& j : s.joints) j.Psi_M *= f;
+  return s;
+}
+
+void print(const char* what, const analysis::Falsification& f) {
+  std::printf("%s [%s]: search %d sims, least robust %.4g (%s), first violation %d; random %d sims, least robust %.4g, first violation %d\n",
+              what, f.algorithm.c_str(), f.search.simulations, f.search.worst.value, f.search.worst.property.c_str(),
+              f.search.first_violation, f.monte_carlo.simulations, f.monte_carlo.worst.value, f.monte_carlo.first_violation);
+}
+
+}  // namespace
+
+TEST(Falsify, FindsTheBrokenVariantAndNothingOnTheThesisScenario) {
+  const auto claimed = atob();
+  const analysis::FalsifyOptions o{30, 16, "esch", false};
+  std::printf("seed %llu, budget %d\n", o.seed, o.budget);
+  const auto thesis = analysis::falsify(claimed, claimed, o);
+  print("thesis", thesis);
+  EXPECT_EQ(thesis.search.first_violation, -1);
+  EXPECT_EQ(thesis.monte_carlo.first_violation, -1);
+  EXPECT_EQ(thesis.search.simulations, 30);
+  EXPECT_GT(thesis.search.worst.value, 0);
+  EXPECT_LT(thesis.search.worst.value, 0.05) << "the constraint (5.62) is nearly active: its robustness is small";
+  const auto broken = analysis::falsify(claimed, oversized_gain(14), o);
+  print("Psi_M x 14 in the controller", broken);
+  EXPECT_EQ(broken.search.worst.property, "constraints -l_c2 <= q' <= l_c1 (5.62)");
+  EXPECT_GT(broken.search.first_violation, 0);
+  EXPECT_LT(broken.search.worst.value, 0);
+  EXPECT_EQ(broken.search.simulations, broken.search.first_violation) << "the search stops at its first violation";
+}
+
+TEST(Falsify, RefusesAnEmptyBudgetAndAnUnknownAlgorithm) {
+  const auto s = atob();
+  EXPECT_THROW(analysis::falsify(s, s, {0, 1, "esch", false}), core::InvalidParameter);
+  EXPECT_THROW(analysis::falsify(s, s, {5, 1, "simplex", false}), core::InvalidParameter);
+}
+
+TEST(Falsify, TheUnitCubeSpansTheCampaignBox) {
+  const auto c = analysis::campaign_view(atob());
+  const auto lo = analysis::setup_at(c, {0, 0, 0, 0, 0, 0, 0}), hi = analysis::setup_at(c, {1, 1, 1, 1, 1, 1, 1});
+  EXPECT_DOUBLE_EQ(lo.payload_kg, c.payload_range[0]);
+  EXPECT_DOUBLE_EQ(hi.payload_kg, c.payload_range[1]);
+  EXPECT_DOUBLE_EQ(hi.truth.fs, c.fs_range[1]);
+  EXPECT_NEAR(hi.q0(0) - lo.q0(0), 2 * c.q_halfwidth(0), 1e-12);
+  EXPECT_GT(c.q_halfwidth(0), 0);
+}
