@@ -422,7 +422,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
                   {":12: tab characters are not allowed in YAML indentation"});
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, report"), std::string::npos) << sub.output;
+  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, falsify, report"), std::string::npos) << sub.output;
 }
 
 // Issue 16: --budget 0 is not silently the full budget; a small budget warns and names the
