@@ -49,6 +49,12 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   EXPECT_EQ(md.str(), smcv::analysis::to_markdown(rep["document"]));
   EXPECT_EQ(html, smcv::analysis::to_html(rep["document"], rep));
   EXPECT_NE(md.str().find("| [prop16_A_to_B](#prop16_A_to_B) | \\|er\\| <= er_M after tf (5.118) |"), std::string::npos);
+  // Falsification beside the campaign: its random runs are the campaign's own draws, so their least
+  // robust run is the campaign's worst robustness.
+  const auto& fals = rep["scenarios"][0]["falsification"];
+  EXPECT_EQ(fals["simulations"], 2);
+  EXPECT_DOUBLE_EQ(fals["monte_carlo"]["worst_robustness"].get<double>(),
+                   rep["scenarios"][0]["campaign"]["worst_robustness"]["value"].get<double>());
   bool tau2_named = false;
   for (const auto& r : rep["scenarios"][0]["comparison"])
     if (r["quantity"].get<std::string>().find("tau2") != std::string::npos && !r["difference"].is_null())

@@ -73,6 +73,14 @@ void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
     for (const auto& t : sec["theorems"])
       rows.push_back({"Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "-",
                       "-", t["measured"].get<std::string>(), "1 run", t["holds"].get<bool>() ? kHolds : kExceeded});
+  if (sec.contains("falsification")) {
+    const json& f = sec["falsification"];
+    const bool violated = !f["first_violation"].is_null();
+    rows.push_back({fmt::format("falsification ({}): the least robust run of the campaign box, {}", f["algorithm"].get<std::string>(),
+                                f["property"].get<std::string>()),
+                    "-", "-", "robustness " + fmt_num(f["worst_robustness"]) + " (random runs " + fmt_num(f["monte_carlo"]["worst_robustness"]) + ")",
+                    std::to_string(f["simulations"].get<int>()), violated ? kExceeded : kHolds});
+  }
   if (sec.contains("controllers"))
     for (const auto& c : sec["controllers"]) {
       if (!c.contains("theorem6")) continue;

@@ -12,6 +12,7 @@
 #include "analysis/common/thesis_reference.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "core/math.hpp"
 
@@ -128,8 +129,11 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   o.progress = progress;
   const json campaign = run_campaign(s, o);
   sec["campaign"] = campaign;
+  // Falsification beside the campaign: as many searched runs as random ones (falsify.hpp).
+  const Falsification falsified = falsify(s, s, {runs, s.seed, "esch", false});
+  sec["falsification"] = falsification_json(s, falsified);
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
-                        campaign_exit_code(campaign)});
+                        campaign_exit_code(campaign), falsified.search.first_violation > 0 ? 1 : 0});
 
   json rows = json::array();
   for (std::size_t k = 0; k < b.segments.size(); ++k) {
@@ -184,6 +188,18 @@ void robot_document(const json& sec, Document& doc) {
                             c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
                             c["bound_violations"].get<int>(), c["assumption_violations"].get<int>()));
   campaign_worst_table(doc, c);
+  const auto& f = sec["falsification"];
+  auto found = [](const json& r) {
+    return r["first_violation"].is_null() ? std::string("no violation")
+                                          : fmt::format("a violation at simulation {}", r["first_violation"].get<int>());
+  };
+  doc.paragraph(fmt::format("{} searched the campaign box for the least robust run (robustness: {}): {} simulations, "
+                            "least robust {} ({}), {}; {} random runs of the same seed: least robust {}, {}.",
+                            f["algorithm"].get<std::string>(), f["robustness"].get<std::string>(), f["simulations"].get<int>(),
+                            fmt_num(f["worst_robustness"]), f["property"].get<std::string>(), found(f),
+                            f["monte_carlo"]["simulations"].get<int>(), fmt_num(f["monte_carlo"]["worst_robustness"]),
+                            found(f["monte_carlo"])),
+                "Falsification.");
   verdicts_table(doc, sec["nominal_run"]["verdicts"]);
   doc.figures(sec["scenario"]);
 }
