@@ -34,16 +34,17 @@ void print(const char* what, const analysis::Falsification& f) {
 
 TEST(Falsify, FindsTheBrokenVariantAndNothingOnTheThesisScenario) {
   const auto claimed = atob();
+  const auto bounds = analysis::compute_bounds(analysis::campaign_view(claimed));
   const analysis::FalsifyOptions o{30, 16, "esch", false};
   std::printf("seed %llu, budget %d\n", o.seed, o.budget);
-  const auto thesis = analysis::falsify(claimed, claimed, o);
+  const auto thesis = analysis::falsify(bounds, claimed, o);
   print("thesis", thesis);
   EXPECT_EQ(thesis.search.first_violation, -1);
   EXPECT_EQ(thesis.monte_carlo.first_violation, -1);
   EXPECT_EQ(thesis.search.simulations, 30);
   EXPECT_GT(thesis.search.worst.value, 0);
   EXPECT_LT(thesis.search.worst.value, 0.05) << "the constraint (5.62) is nearly active: its robustness is small";
-  const auto broken = analysis::falsify(claimed, oversized_gain(14), o);
+  const auto broken = analysis::falsify(bounds, oversized_gain(14), o);
   print("Psi_M x 14 in the controller", broken);
   EXPECT_EQ(broken.search.worst.property, "constraints -l_c2 <= q' <= l_c1 (5.62)");
   EXPECT_GT(broken.search.first_violation, 0);
@@ -53,8 +54,9 @@ TEST(Falsify, FindsTheBrokenVariantAndNothingOnTheThesisScenario) {
 
 TEST(Falsify, RefusesAnEmptyBudgetAndAnUnknownAlgorithm) {
   const auto s = atob();
-  EXPECT_THROW(analysis::falsify(s, s, {0, 1, "esch", false}), core::InvalidParameter);
-  EXPECT_THROW(analysis::falsify(s, s, {5, 1, "simplex", false}), core::InvalidParameter);
+  const auto bounds = analysis::compute_bounds(analysis::campaign_view(s));
+  EXPECT_THROW(analysis::falsify(bounds, s, {0, 1, "esch", false}), core::InvalidParameter);
+  EXPECT_THROW(analysis::falsify(bounds, s, {5, 1, "simplex", false}), core::InvalidParameter);
 }
 
 TEST(Falsify, TheUnitCubeSpansTheCampaignBox) {

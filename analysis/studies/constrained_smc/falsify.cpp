@@ -76,24 +76,19 @@ RunSetup setup_at(const Scenario& c, const BoxPoint& u) {
 }
 
 Robustness run_robustness(const RunResult& r) {
-  Robustness out{kInf, "", false};
-  if (!r.assumptions_hold) return {kInf, "assumptions failed", false};
-  for (const auto& v : r.verdicts) {
-    if (v.outcome == core::Outcome::kNotApplicable || v.tolerance_bound <= 0) continue;
-    const double rob = v.margin / v.tolerance_bound;
-    if (rob < out.value) out.value = rob, out.property = v.property;
-    out.violated |= v.outcome == core::Outcome::kViolated;
-  }
-  return out;
+  const nlohmann::json worst = worst_robustness(verdicts_json(r.verdicts), r.assumptions_hold);
+  if (worst.is_null()) return {kInf, r.assumptions_hold ? "" : "assumptions failed", false};
+  bool violated = false;
+  for (const auto& v : r.verdicts) violated |= v.outcome == core::Outcome::kViolated;
+  return {worst["value"].get<double>(), worst["property"].get<std::string>(), violated};
 }
 
 std::vector<std::string> falsify_algorithms() { return {"isres", "crs2", "direct_l", "esch"}; }
 
-Falsification falsify(const Scenario& claimed, const Scenario& simulated, const FalsifyOptions& o) {
+Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const FalsifyOptions& o) {
   if (o.budget < 1) throw core::InvalidParameter("--budget", o.budget, "must be >= 1", "simulations per search");
   const nlopt::algorithm algorithm = algorithm_named(o.algorithm);
-  const Scenario c = campaign_view(claimed), sim = campaign_view(simulated);
-  const ScenarioBounds bounds = compute_bounds(c);
+  const Scenario sim = campaign_view(simulated);
   core::require_all(bounds.hypotheses);
   auto robustness_at = [&](const BoxPoint& u) { return run_robustness(simulate(sim, bounds, setup_at(sim, u))); };
 

@@ -52,10 +52,10 @@ struct Falsification {
   std::string algorithm;
 };
 
-// Searches `claimed`'s campaign box: the bounds are `claimed`'s, the runs simulate `simulated` (the
-// same scenario, or a broken variant of it). Throws core::InvalidParameter on a budget < 1 or an
-// unknown algorithm.
-Falsification falsify(const Scenario& claimed, const Scenario& simulated, const FalsifyOptions& o);
+// Searches the campaign box of `simulated` (the scenario the bounds are claimed for, or a broken
+// variant of it) against `bounds`, the claimed scenario's compute_bounds(campaign_view(...)).
+// Throws core::InvalidParameter on a budget < 1, an unknown algorithm or a failed hypothesis.
+Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const FalsifyOptions& o);
 
 nlohmann::json falsification_json(const Scenario& campaign, const Falsification& f);
 

@@ -14,6 +14,7 @@
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
+#include "core/errors.hpp"
 #include "core/math.hpp"
 
 namespace smcv::analysis {
@@ -127,10 +128,14 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   o.threads = 2;
   o.seed = s.seed;
   o.progress = progress;
-  const json campaign = run_campaign(s, o);
+  // The campaign and the falsification beside it (as many searched runs as random ones) share the
+  // campaign view's bounds.
+  const Scenario view = campaign_view(s);
+  const ScenarioBounds view_bounds = compute_bounds(view);
+  core::require_all(view_bounds.hypotheses);
+  const json campaign = run_campaign(view, view_bounds, o);
   sec["campaign"] = campaign;
-  // Falsification beside the campaign: as many searched runs as random ones (falsify.hpp).
-  const Falsification falsified = falsify(s, s, {runs, s.seed, "esch", false});
+  const Falsification falsified = falsify(view_bounds, s, {runs, s.seed, "esch", false});
   sec["falsification"] = falsification_json(s, falsified);
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
                         campaign_exit_code(campaign), falsified.search.first_violation > 0 ? 1 : 0});
