@@ -4,6 +4,7 @@ smcv_library(proofs_common SOURCES common/ipopt_problem.cpp common/terminal_root
   DEPS smcv::core Boost::boost fmt::fmt PRIVATE_DEPS PkgConfig::IPOPT)
 smcv_library(proofs_csmc SOURCES constrained_smc/csmc_bounds.cpp constrained_smc/psi_bound.cpp
   constrained_smc/sampling_tolerance.cpp constrained_smc/incremona_bounds.cpp
+  constrained_smc/csmc_enclosure.cpp
   DEPS smcv::proofs_common smcv::controllers_csmc smcv::plants)
 smcv_library(proofs_safety SOURCES safety/safety_bounds.cpp safety/stop_zone_exact.cpp
   DEPS smcv::proofs_common smcv::controllers_safety PRIVATE_DEPS CGAL::CGAL)

@@ -53,6 +53,8 @@ smcv_test(test_safety_campaign regression LINKS smcv::study_hrc_safety)
 smcv_test(test_report regression LINKS smcv::report)
 smcv_test(test_decimation unit LINKS smcv::report_parts)
 smcv_test(test_falsify regression LINKS smcv::study_constrained_smc)
+smcv_test(test_csmc_enclosure property LINKS smcv::study_siso_csmc)
+smcv_test(test_reach regression LINKS smcv::study_siso_csmc)
 smcv_test(test_filter_tuning regression LINKS smcv::study_cstr_filters)
 smcv_test(test_filter_tuning_full slow LINKS smcv::study_cstr_filters TIMEOUT 1800)
 

@@ -1,4 +1,4 @@
-// smcverify: bounds | simulate | verify | tune | compare | falsify | report (DESIGN.md, "The CLI"). Each scenario file's
+// smcverify: bounds | simulate | verify | tune | compare | falsify | reach | report (DESIGN.md, "The CLI"). Each scenario file's
 // `kind:` names its study; the study registry says which subcommands it supports.
 // Exit codes: 0 all holds, 1 a bound was exceeded, 2 bad input or violated hypothesis,
 // 3 internal error.
@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
   falsify->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
                     "run although a check's discretization tolerance exceeds the bound it checks at this dt");
 
+  auto* reach = app.add_subcommand("reach", "interval reachability of the sampled loop: prove the constraint for every admissible disturbance");
+  reach->add_option("scenario", o.scenario, "siso_csmc scenario YAML")->required();
+  reach->add_option("--steps", o.steps, "horizon in sampling steps (default: the scenario's simulation.steps)");
+  reach->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  reach->add_flag("--quiet", quiet, "no progress on stderr");
+  reach->add_flag("--allow-unsafe", o.allow_unsafe, "run although the plant's bounds exceed the law's (5.34) (a variant the claims do not cover)");
+
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
   report->add_option("--out", out_dir, "output directory");
@@ -122,7 +129,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
     app.exit(e);
-    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, falsify, report (--help on each); "
+    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, falsify, reach, report (--help on each); "
                  "--shard K/N counts K from 1\n";
     return 2;
   }
@@ -136,7 +143,7 @@ int main(int argc, char** argv) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit);
     }
-    for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify})
+    for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify, reach})
       if (*sub) {
         if (sub == verify) parse_shard(shard, o.campaign);
         return analysis::study_of_file(o.scenario).command(sub->get_name())(o);

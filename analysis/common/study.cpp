@@ -25,7 +25,8 @@ std::vector<std::string> Study::subcommands() const {
   std::vector<std::string> out;
   for (const auto& [name, handler] : {std::pair{"bounds", &bounds}, std::pair{"simulate", &simulate},
                                       std::pair{"verify", &verify}, std::pair{"tune", &tune},
-                                      std::pair{"compare", &compare}, std::pair{"falsify", &falsify}})
+                                      std::pair{"compare", &compare}, std::pair{"falsify", &falsify},
+                                      std::pair{"reach", &reach}})
     if (*handler) out.emplace_back(name);
   if (report_section) out.emplace_back("report");
   return out;
@@ -34,7 +35,7 @@ std::vector<std::string> Study::subcommands() const {
 const Study::Command& Study::command(const std::string& name) const {
   const Command* c = name == "bounds" ? &bounds : name == "simulate" ? &simulate
                    : name == "verify" ? &verify : name == "tune" ? &tune : name == "compare" ? &compare
-                   : name == "falsify" ? &falsify : nullptr;
+                   : name == "falsify" ? &falsify : name == "reach" ? &reach : nullptr;
   if (c == nullptr || !*c)
     throw core::InvalidParameter(fmt::format("kind: '{}' does not support `smcverify {}` (it supports: {})", kind,
                                              name, fmt::join(subcommands(), ", ")));

@@ -41,6 +41,7 @@ struct CommandOptions {
   CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
   std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
   std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets; falsify --budget
+  std::optional<long long> steps;       // reach --steps, >= 1; absent: the scenario's horizon
   std::string algorithm = "esch";       // falsify --algorithm
   int threads = 2;                      // tune --threads, compare --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt
@@ -63,7 +64,7 @@ struct Study {
   std::string kind;                     // the scenario files' `kind:`
   std::string title;                    // thesis section, one line
   std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
-  Command bounds, simulate, verify, tune, compare, falsify;   // empty: not supported
+  Command bounds, simulate, verify, tune, compare, falsify, reach;   // empty: not supported
   // The report's section for one scenario file (its JSON carries `kind`); raises `exit_code`.
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
   // The section's body (after its heading) as document blocks, from its JSON alone.

@@ -73,6 +73,23 @@ void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
     for (const auto& t : sec["theorems"])
       rows.push_back({"Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "-",
                       "-", t["measured"].get<std::string>(), "1 run", t["holds"].get<bool>() ? kHolds : kExceeded});
+  auto reach_row = [&](const json& r, const std::string& prefix) {
+    const bool proved = r["proved"].get<bool>();
+    rows.push_back({fmt::format("{}reachability: {} for every admissible Psi_k, Gamma_k", prefix, r["property"].get<std::string>()),
+                    "-", "-", fmt::format("certified margin >= {:.4g} (tolerance {:.3g})", r["lower_bound_margin"].get<double>(), r["tolerance"].get<double>()),
+                    fmt::format("{} of {} steps, {} boxes", r["steps_proved"].get<long long>(), r["steps"].get<long long>(), r["boxes"].get<long long>()),
+                    proved ? "proved ✓" : (r.contains("counterexample") && !r["counterexample"].is_null() ? kExceeded : "not proved")});
+  };
+  if (sec.contains("reachability")) reach_row(sec["reachability"], "");
+  if (sec.contains("negative_control") && sec["negative_control"].contains("reachability"))
+    reach_row(sec["negative_control"]["reachability"], "negative control: ");
+  if (sec.contains("negative_control") && sec["negative_control"].contains("falsification")) {
+    const json& f = sec["negative_control"]["falsification"];
+    rows.push_back({fmt::format("negative control: falsification ({}), {}", f["algorithm"].get<std::string>(), f["property"].get<std::string>()),
+                    "-", "-", "robustness " + fmt_num(f["worst_robustness"]) + " (random runs " + fmt_num(f["monte_carlo"]["worst_robustness"]) + ")",
+                    fmt::format("first violation: search {}, random {}", fmt_num(f["first_violation"]), fmt_num(f["monte_carlo"]["first_violation"])),
+                    f["first_violation"].is_null() ? kHolds : kExceeded});
+  }
   if (sec.contains("falsification")) {
     const json& f = sec["falsification"];
     const bool violated = !f["first_violation"].is_null();

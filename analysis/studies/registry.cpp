@@ -11,6 +11,7 @@
 #include "analysis/studies/hrc_safety/study.hpp"
 #include "analysis/studies/incremona/study.hpp"
 #include "analysis/studies/model_free/study.hpp"
+#include "analysis/studies/siso_csmc/study.hpp"
 #include "analysis/studies/sliding_methods/study.hpp"
 #include "analysis/studies/sliding_observers/study.hpp"
 #include "core/errors.hpp"
@@ -27,6 +28,7 @@ const std::vector<Study>& studies() {
       sliding_methods_study(),   // Chapter 2
       sliding_observers_study(), // Chapter 2, Section 2.2
       incremona_study(),         // Section 5.1.1
+      siso_csmc_study(),         // Section 5.1.2, falsification and reachability
   };
   return all;
 }

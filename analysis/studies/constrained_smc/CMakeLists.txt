@@ -1,4 +1,3 @@
 smcv_library(study_constrained_smc
   SOURCES scenario.cpp robot_bounds.cpp robot_simulation.cpp robot_json.cpp campaign.cpp robot_report.cpp falsify.cpp study.cpp
-  DEPS smcv::analysis_common smcv::report_parts smcv::proofs_csmc smcv::controllers_csmc
-  PRIVATE_DEPS PkgConfig::NLOPT)
+  DEPS smcv::analysis_common smcv::report_parts smcv::proofs_csmc smcv::controllers_csmc)

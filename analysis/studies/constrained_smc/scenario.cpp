@@ -19,6 +19,20 @@ using core::InvalidParameter;
 
 namespace {
 
+void read_constraints(const Node& c, Scenario& s) {
+  c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
+  s.bound.a_c = c.number("a_c");
+  s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
+  s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
+  require_non_negative("constraints.a_c", s.bound.a_c);
+  if (!(s.bound.b_c > 0))
+    throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
+  if (!(s.bound.b_c <= s.bound.c_c))
+    throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
+}
+
+}  // namespace
+
 std::pair<controllers::CsmcParams, double> read_controller(const Node& n) {
   std::set<std::string> keys = {"mu_e_fraction"};
   for (const auto& field : controllers::kCsmcFields) keys.insert(field.first);
@@ -36,20 +50,6 @@ std::pair<controllers::CsmcParams, double> read_controller(const Node& n) {
                            "must lie in (0, 1] so that 0 < mu_e <= eta_m sqrt2", "(5.102)");
   return {p, fraction};
 }
-
-void read_constraints(const Node& c, Scenario& s) {
-  c.allow({"a_c", "b_c_deg_s", "c_c_deg_s"});
-  s.bound.a_c = c.number("a_c");
-  s.bound.b_c = core::deg2rad(c.number("b_c_deg_s"));
-  s.bound.c_c = core::deg2rad(c.number("c_c_deg_s"));
-  require_non_negative("constraints.a_c", s.bound.a_c);
-  if (!(s.bound.b_c > 0))
-    throw InvalidParameter("constraints.b_c_deg_s", c.number("b_c_deg_s"), "must be > 0", "(5.151)");
-  if (!(s.bound.b_c <= s.bound.c_c))
-    throw InvalidParameter("constraints.c_c_deg_s", c.number("c_c_deg_s"), "must be >= b_c", "(5.151)");
-}
-
-}  // namespace
 
 const std::set<std::string>& robot_task_keys() {
   static const std::set<std::string> keys = {"kind", "format_version", "name", "description", "robot", "waypoints",

@@ -50,6 +50,10 @@ struct Scenario {
   nlohmann::json thesis;                        // the thesis's values, for the report only
 };
 
+// A `controller:` block: the Table 5.3 fields (kCsmcFields, per-constraint kCsmcConstraintFields) and
+// mu_e_fraction (mu_e = fraction eta_m sqrt2, (5.102)); every structural rule of check() names the field.
+std::pair<controllers::CsmcParams, double> read_controller(const Node& n);
+
 // A `kind: constrained_smc` file: the robot task and the bound (5.151) of `constraints:`.
 Scenario load_scenario(const std::string& path);
 

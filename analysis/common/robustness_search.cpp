@@ -1,0 +1,107 @@
+#include "analysis/common/robustness_search.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlopt.hpp>
+
+#include "analysis/common/json_helpers.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+nlopt::algorithm algorithm_named(const std::string& name) {
+  if (name == "isres") return nlopt::GN_ISRES;
+  if (name == "crs2") return nlopt::GN_CRS2_LM;
+  if (name == "direct_l") return nlopt::GN_DIRECT_L;
+  if (name == "esch") return nlopt::GN_ESCH;
+  throw core::InvalidParameter(fmt::format("--algorithm '{}': expected one of {}", name, fmt::join(falsify_algorithms(), ", ")));
+}
+
+void require_budget(int budget) {
+  if (budget < 1) throw core::InvalidParameter("--budget", budget, "must be >= 1", "simulations per search");
+}
+
+// Keeps the least robust run and the first violation of a search.
+void record(SearchResult& s, const Robustness& r, const std::vector<double>& u) {
+  ++s.simulations;
+  if (s.simulations == 1 || r.value < s.worst.value) s.worst = r, s.at = u;
+  if (r.violated && s.first_violation < 0) s.first_violation = s.simulations;
+}
+
+struct SearchState {
+  SearchResult result;
+  const std::function<Robustness(const std::vector<double>&)>* eval = nullptr;
+  int budget = 0;
+  bool progress = false;
+};
+
+double objective(unsigned n, const double* x, double*, void* data) {
+  auto& s = *static_cast<SearchState*>(data);
+  if (s.result.simulations >= s.budget) throw nlopt::forced_stop();
+  const std::vector<double> u(x, x + n);
+  const Robustness r = (*s.eval)(u);
+  record(s.result, r, u);
+  if (s.progress)
+    std::cerr << fmt::format("\rfalsify: {}/{} runs, least robust {:.4g}   ", s.result.simulations, s.budget, s.result.worst.value);
+  if (r.violated) throw nlopt::forced_stop();
+  return std::isfinite(r.value) ? r.value : 1e6;   // a run that verifies nothing: far from a counterexample
+}
+
+}  // namespace
+
+Robustness robustness_of(const std::vector<core::Verdict>& verdicts, bool assumptions_hold) {
+  const nlohmann::json worst = worst_robustness(verdicts_json(verdicts), assumptions_hold);
+  if (worst.is_null()) return {kInf, assumptions_hold ? "" : "assumptions failed", false};
+  bool violated = false;
+  for (const auto& v : verdicts) violated |= v.outcome == core::Outcome::kViolated;
+  return {worst["value"].get<double>(), worst["property"].get<std::string>(), violated};
+}
+
+std::vector<std::string> falsify_algorithms() { return {"isres", "crs2", "direct_l", "esch"}; }
+
+SearchResult minimize_robustness(int dimensions, const std::function<Robustness(const std::vector<double>&)>& eval,
+                                 const SearchOptions& o) {
+  require_budget(o.budget);
+  const nlopt::algorithm algorithm = algorithm_named(o.algorithm);
+  SearchState state{{}, &eval, o.budget, o.progress};
+  nlopt::srand(o.seed);
+  nlopt::opt opt(algorithm, static_cast<unsigned>(dimensions));
+  opt.set_lower_bounds(std::vector<double>(dimensions, 0.0));
+  opt.set_upper_bounds(std::vector<double>(dimensions, 1.0));
+  opt.set_maxeval(o.budget);
+  opt.set_min_objective(objective, &state);
+  std::vector<double> x(dimensions, 0.5);
+  double fx = 0;
+  try {
+    opt.optimize(x, fx);
+  } catch (const nlopt::forced_stop&) {   // the first violation, or the budget
+  } catch (const nlopt::roundoff_limited&) {
+  }
+  if (o.progress) std::cerr << "\n";
+  return state.result;
+}
+
+SearchResult sample_robustness(const std::function<Robustness(int)>& run, const SearchOptions& o) {
+  require_budget(o.budget);
+  SearchResult s;
+  for (int k = 0; k < o.budget && s.first_violation < 0; ++k) record(s, run(k), {});
+  return s;
+}
+
+nlohmann::json search_json(const SearchResult& s) {
+  return {{"worst_robustness", std::isfinite(s.worst.value) ? nlohmann::json(s.worst.value) : nlohmann::json(nullptr)},
+          {"property", s.worst.property},
+          {"violated", s.worst.violated},
+          {"simulations", s.simulations},
+          {"first_violation", s.first_violation < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.first_violation)}};
+}
+
+}  // namespace smcv::analysis

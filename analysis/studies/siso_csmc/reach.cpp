@@ -1,0 +1,205 @@
+#include "analysis/studies/siso_csmc/reach.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "controllers/constrained_smc/csmc.hpp"
+#include "analysis/common/parallel_for.hpp"
+#include "analysis/studies/siso_csmc/siso_falsify.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+using proofs_check::Interval;
+using proofs_check::StateBox;
+
+proofs_check::StateBox Paving::box(std::size_t k) const {
+  const auto [i, j] = cells[k];
+  return {Interval(static_cast<double>(i) * h_er, static_cast<double>(i + 1) * h_er),
+          Interval(static_cast<double>(j) * h_ydot, static_cast<double>(j + 1) * h_ydot)};
+}
+
+bool Paving::contains(double er, double ydot) const {
+  const double fi = er / h_er, fj = ydot / h_ydot;
+  for (const long long i : {static_cast<long long>(std::floor(fi)), static_cast<long long>(std::ceil(fi)) - 1})
+    for (const long long j : {static_cast<long long>(std::floor(fj)), static_cast<long long>(std::ceil(fj)) - 1})
+      if (std::binary_search(cells.begin(), cells.end(), std::pair{i, j})) return true;
+  return false;
+}
+
+void cover(const StateBox& b, double h_er, double h_ydot, std::vector<std::pair<long long, long long>>& out) {
+  const auto i0 = static_cast<long long>(std::floor(b.er.lower() / h_er)), i1 = static_cast<long long>(std::floor(b.er.upper() / h_er));
+  const auto j0 = static_cast<long long>(std::floor(b.ydot.lower() / h_ydot)), j1 = static_cast<long long>(std::floor(b.ydot.upper() / h_ydot));
+  for (long long i = i0; i <= i1; ++i)
+    for (long long j = j0; j <= j1; ++j) out.emplace_back(i, j);
+}
+
+PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, const BoxMargin& margin, int threads) {
+  // Chunks of cells, each with its own results, joined in chunk order: the same for any thread count.
+  const std::size_t chunks = std::min<std::size_t>(p.cells.size(), 64);
+  std::vector<PavingStep> part(chunks);
+  parallel_for(chunks, threads, [&](std::size_t c) {
+    PavingStep& out = part[c];
+    out.margins.assign(steps, std::numeric_limits<double>::infinity());
+    out.worst.resize(steps);
+    for (std::size_t k = c * p.cells.size() / chunks; k < (c + 1) * p.cells.size() / chunks; ++k) {
+      const StateBox cell = p.box(k);
+      const double e0 = cell.er.lower(), y0 = cell.ydot.lower();
+      const double de = (cell.er.upper() - e0) / split, dy = (cell.ydot.upper() - y0) / split;
+      for (int a = 0; a < split; ++a)
+        for (int b = 0; b < split; ++b) {
+          // Sub-box sides on the cell's own ends where they meet them, so the sub-boxes cover the cell.
+          const double elo = a == 0 ? e0 : e0 + a * de, ehi = a == split - 1 ? cell.er.upper() : e0 + (a + 1) * de;
+          const double ylo = b == 0 ? y0 : y0 + b * dy, yhi = b == split - 1 ? cell.ydot.upper() : y0 + (b + 1) * dy;
+          StateBox x{Interval(elo, ehi), Interval(ylo, yhi)};
+          for (int m = 0; m < steps; ++m) {
+            x = f(x);
+            const double mg = margin(x);
+            if (mg < out.margins[m]) out.margins[m] = mg, out.worst[m] = x;
+          }
+          cover(x, p.h_er, p.h_ydot, out.next.cells);
+        }
+    }
+  });
+  PavingStep joined{{p.h_er, p.h_ydot, {}}, std::vector<double>(steps, std::numeric_limits<double>::infinity()), std::vector<StateBox>(steps)};
+  for (auto& c : part) {
+    joined.next.cells.insert(joined.next.cells.end(), c.next.cells.begin(), c.next.cells.end());
+    for (int m = 0; m < steps; ++m)
+      if (c.margins[m] < joined.margins[m]) joined.margins[m] = c.margins[m], joined.worst[m] = c.worst[m];
+  }
+  auto& cells = joined.next.cells;
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return joined;
+}
+
+namespace {
+
+constexpr int kCounterexampleDraws = 64;
+
+// inf l(er) - sup |y'| over a box: a certified lower bound of the constraint's margin there.
+double margin_lower_bound(const controllers::QuadraticBound& b, const StateBox& x) {
+  const double speed = std::max(-x.ydot.lower(), x.ydot.upper());
+  return proofs_check::OutwardRounding().sub_down(proofs_check::bound_enclosure(b, x.er).lower(), speed);
+}
+
+// The outward-steering adversary from `start`: returns the first step beyond the constraint and its
+// tolerance (-1: none) with that margin, and records its Psi and Gamma.
+long long steer_outward(const SisoScenario& s, long long steps, double tol, const SisoStart& start, SisoDisturbance& d, double& margin) {
+  controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
+  d = {{}, {}, 1};
+  double er = start.er, yd = start.ydot;
+  for (long long k = 0; k <= steps; ++k) {
+    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
+    margin = l - std::abs(yd);
+    if (margin < -tol) return k;
+    if (k == steps) break;
+    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+    const double out = yd >= 0 ? 1.0 : -1.0;
+    const double psi = out * s.plant.Psi_M, gamma = out * u > 0 ? s.plant.Gamma_M : s.plant.Gamma_m;
+    d.psi.push_back(psi), d.gamma.push_back(gamma);
+    er -= s.dt * yd;
+    yd += s.dt * (psi + gamma * u);
+  }
+  return -1;
+}
+
+// The first step of a run under `d` beyond the constraint and its tolerance (-1: none), with that margin.
+long long first_excess(const SisoScenario& s, long long steps, double tol, const SisoStart& start, const SisoDisturbance& d,
+                       double& margin) {
+  controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
+  double er = start.er, yd = start.ydot;
+  for (long long k = 0; k <= steps; ++k) {
+    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
+    margin = l - std::abs(yd);
+    if (margin < -tol) return k;
+    if (k == steps) break;
+    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+    er -= s.dt * yd;
+    yd += s.dt * (d.psi_at(k) + d.gamma_at(k) * u);
+  }
+  return -1;
+}
+
+}  // namespace
+
+ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOptions& o) {
+  if (o.steps < 1) throw core::InvalidParameter("--steps", static_cast<double>(o.steps), "must be >= 1", "reach horizon");
+  const auto start_time = std::chrono::steady_clock::now();
+  ReachResult r;
+  r.steps = o.steps;
+  r.tolerance = tol.value;
+  const proofs_check::LoopEnclosure loop(s.params, s.ideal, s.bound, s.plant, s.dt);
+  const BoxMap f = [&](const StateBox& x) { return loop.step(x); };
+  Paving p{s.cell_er, s.cell_ydot, {}};
+  const StateBox initial{Interval(s.initial.er_lo, s.initial.er_hi), Interval(s.initial.ydot_lo, s.initial.ydot_hi)};
+  cover(initial, s.cell_er, s.cell_ydot, p.cells);
+  std::sort(p.cells.begin(), p.cells.end());
+  r.lower_bound_margin = margin_lower_bound(s.bound, initial);
+  r.boxes = static_cast<long long>(p.cells.size());
+  r.step_margins.push_back(r.lower_bound_margin);
+  if (o.on_step) o.on_step(0, p);
+  const bool start_ok = r.lower_bound_margin >= -tol.value;
+  if (!start_ok) r.failure = "constraint", r.failed_step = 0, r.failed_box = initial, r.failed_margin = r.lower_bound_margin;
+  const BoxMargin margin = [&](const StateBox& x) { return margin_lower_bound(s.bound, x); };
+  for (long long k = 0; start_ok && k < o.steps && r.failure.empty();) {
+    const int m = static_cast<int>(std::min<long long>(s.snap_every, o.steps - k));
+    r.box_maps += static_cast<long long>(p.cells.size()) * s.split * s.split * m;
+    PavingStep next = step_paving(p, s.split, m, f, margin, o.threads);
+    for (int i = 0; i < m; ++i) {
+      if (next.margins[i] < -tol.value) {
+        r.failure = "constraint", r.failed_step = k + i + 1, r.failed_box = next.worst[i], r.failed_margin = next.margins[i];
+        break;
+      }
+      r.lower_bound_margin = std::min(r.lower_bound_margin, next.margins[i]);
+      r.step_margins.push_back(next.margins[i]);
+      r.steps_proved = k + i + 1;
+    }
+    if (!r.failure.empty()) break;
+    k += m;
+    p = std::move(next.next);
+    r.boxes = std::max(r.boxes, static_cast<long long>(p.cells.size()));
+    if (o.on_step) o.on_step(k, p);
+    if (static_cast<long long>(p.cells.size()) > s.max_boxes) {
+      r.failure = "max_boxes";
+      break;
+    }
+    if (o.progress)
+      std::cerr << fmt::format("\rreach: step {}/{}, {} boxes, margin >= {:.4g}   ", k, o.steps, p.cells.size(), r.lower_bound_margin);
+  }
+  if (o.progress) std::cerr << "\n";
+  r.proved = r.failure.empty() && r.steps_proved == o.steps;
+  if (!r.proved && r.failure == "constraint") {
+    // Concrete trajectories from the initial box: the outward-steering adversary from 9 points, and
+    // the campaign's first kCounterexampleDraws draws; the earliest violation is kept.
+    auto keep = [&](const SisoStart& st, SisoDisturbance d, long long at, double m, std::string source) {
+      if (at >= 0 && (!r.counterexample || at < r.counterexample_step))
+        r.counterexample = true, r.counterexample_start = st, r.counterexample_step = at, r.counterexample_margin = m,
+        r.counterexample_disturbance = std::move(d), r.counterexample_source = std::move(source);
+    };
+    const auto& b = s.initial;
+    for (double a : {0.0, 0.5, 1.0})
+      for (double c : {0.0, 0.5, 1.0}) {
+        const SisoStart st{b.er_lo + a * (b.er_hi - b.er_lo), b.ydot_lo + c * (b.ydot_hi - b.ydot_lo)};
+        SisoDisturbance d;
+        double m = 0;
+        const long long at = steer_outward(s, o.steps, tol.value, st, d, m);
+        keep(st, std::move(d), at, m, "Psi = Psi_M sgn(y'), Gamma the end that makes Gamma u outward");
+      }
+    for (int k = 0; k < kCounterexampleDraws; ++k) {
+      const SisoSetup x = draw_siso_run(s, s.seed, k);
+      double m = 0;
+      const long long at = first_excess(s, o.steps, tol.value, x.start, x.disturbance, m);
+      keep(x.start, x.disturbance, at, m, fmt::format("campaign run {} (seed {})", k, s.seed));
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return r;
+}
+
+}  // namespace smcv::analysis

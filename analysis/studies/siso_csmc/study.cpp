@@ -1,0 +1,149 @@
+#include "analysis/studies/siso_csmc/study.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "analysis/common/command_output.hpp"
+#include "analysis/common/json_helpers.hpp"
+#include "analysis/studies/siso_csmc/reach.hpp"
+#include "analysis/studies/siso_csmc/siso_campaign.hpp"
+#include "analysis/studies/siso_csmc/siso_falsify.hpp"
+#include "analysis/studies/siso_csmc/siso_json.hpp"
+#include "analysis/studies/siso_csmc/siso_report.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+namespace {
+
+SisoScenario load(const CommandOptions& o) {
+  const SisoScenario s = load_siso_scenario(o.scenario, o.allow_unsafe);
+  if (o.b_m) throw core::InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
+  return s;
+}
+
+// The claims' hypotheses (Theorems 8-14, Corollary 15) and the dt checks, before any run.
+SisoChecks checks_of(const SisoScenario& s, const CommandOptions& o) {
+  SisoChecks c = siso_checks(s);
+  require_hypotheses(c.bounds.hypotheses);
+  if (!c.bounds.in_domain_of_attraction)
+    throw core::InvalidParameter(fmt::format("initial: the box er in [{:g}, {:g}], y' in [{:g}, {:g}] leaves -l(er) <= y' <= l(er) "
+                                             "(Corollary 15, (5.146))", s.initial.er_lo, s.initial.er_hi, s.initial.ydot_lo,
+                                             s.initial.ydot_hi));
+  std::vector<std::string> coarse;
+  for (const auto& [name, t] : {std::pair{"constraints (5.31)-(5.32)", &c.constraint}, std::pair{"sigma_r domain (5.95)", &c.sigma_domain},
+                                std::pair{"|er| <= er_M (5.118)", &c.er}})
+    if (!t->meaningful()) coarse.push_back(coarse_line(name, "y/s", *t));
+  require_meaningful(coarse, s.dt, o.accept_coarse_dt);
+  return c;
+}
+
+void require_work(const SisoScenario& s, double runs, long long max_steps) {
+  require_steps(fmt::format("simulation.steps = {} x {} runs", s.steps, runs), static_cast<double>(s.steps) * runs, max_steps);
+}
+
+int cmd_bounds(const CommandOptions& o) {
+  const SisoScenario s = load(o);
+  const SisoChecks c = siso_checks(s);
+  if (!o.json.empty()) write_json(siso_bounds_json(s, c), o.json);
+  require_hypotheses(c.bounds.hypotheses);
+  if (o.json == "-") return 0;
+  const auto& b = c.bounds;
+  std::cout << fmt::format("{}: sigma_r_M {:.6g}  tau1 {:.4g} s  er_M {:.6g}  er_M* {:.6g}  tau2 {:.4g} s  tf {:.4g} s  |y'| <= {:.6g} after tf; "
+                           "constraint tolerance {:.3g} ({})\n",
+                           s.name, b.sigma_r_M.value, b.tau1.value, b.er_M.value, b.er_M_star.value, b.tau2.value, b.tf.value,
+                           b.ydot_bound.value, c.constraint.value, c.constraint.rule);
+  return 0;
+}
+
+int cmd_simulate(const CommandOptions& o) {
+  const SisoScenario s = load(o);
+  require_work(s, 1, o.max_steps);
+  const SisoChecks c = checks_of(s, o);
+  const SisoSetup x = draw_siso_run(s, o.seed.value_or(s.seed), 0);
+  const SisoRun r = simulate_siso(s, c, x.start, x.disturbance, !o.csv.empty());
+  if (!o.csv.empty()) {
+    const std::string csv = write_siso_csv(s, r, x.disturbance);
+    std::ofstream f(o.csv);
+    if (!f) throw core::InvalidParameter(fmt::format("--csv {}: cannot write", o.csv));
+    f << csv;
+  }
+  if (!o.json.empty()) write_json(siso_run_json(r), o.json);
+  if (o.json != "-") {
+    std::cout << fmt::format("{}: run 0 of seed {} from er = {:.6g}, y' = {:.6g}\n", s.name, o.seed.value_or(s.seed), x.start.er, x.start.ydot);
+    for (const auto& v : r.verdicts) std::cout << verdict_line(v, 30);
+  }
+  return run_exit_code(r.assumptions_hold, r.passed);
+}
+
+int cmd_verify(const CommandOptions& o) {
+  const SisoScenario s = load(o);
+  require_work(s, o.campaign.runs, o.max_steps);
+  const SisoChecks c = checks_of(s, o);
+  CampaignOptions campaign = o.campaign;
+  campaign.identity = scenario_identity("siso_csmc", o.scenario);
+  campaign.seed = o.seed.value_or(s.seed);
+  nlohmann::json summary = run_siso_campaign(s, c, campaign);
+  return finish_campaign(summary, o, campaign.seed);
+}
+
+constexpr int kMaxBudget = 100000;
+
+int cmd_falsify(const CommandOptions& o) {
+  const SisoScenario s = load(o);
+  if (!o.budget || *o.budget < 1 || *o.budget > kMaxBudget)
+    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxBudget),
+                                 "simulations of the search");
+  require_work(s, 2.0 * *o.budget, o.max_steps);
+  const SisoChecks c = checks_of(s, o);
+  const SearchOptions so{*o.budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
+  const SisoFalsification f = falsify_siso(c, s, so);
+  const nlohmann::json j = siso_falsification_json(s, f);
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") std::cout << falsification_lines(j);
+  return f.search.first_violation > 0 || f.monte_carlo.first_violation > 0 ? 1 : 0;
+}
+
+constexpr long long kMaxReachSteps = 10000000;
+
+int cmd_reach(const CommandOptions& o) {
+  const SisoScenario s = load(o);
+  const long long steps = o.steps.value_or(s.reach_steps);
+  if (steps < 1 || steps > kMaxReachSteps)
+    throw core::InvalidParameter("--steps", static_cast<double>(steps), fmt::format("must be in [1, {}]", kMaxReachSteps), "reach horizon");
+  require_steps("reach --steps", static_cast<double>(steps), o.max_steps);
+  const SisoChecks c = checks_of(s, o);
+  const ReachResult r = reach(s, c.constraint, {steps, 2, o.progress, nullptr});
+  nlohmann::json j = reach_json(s, r);
+  j["assumptions_hold"] = core::all_hold(plant_hypotheses(s));
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") std::cout << reach_lines(j);
+  return r.proved ? 0 : 1;
+}
+
+}  // namespace
+
+Study siso_csmc_study() {
+  Study st;
+  st.kind = "siso_csmc";
+  st.title = "Section 5.1.2: the relative-degree-two SISO family, falsification and interval reachability";
+  st.builtin_scenarios = {"siso_constrained.yaml"};
+  st.bounds = cmd_bounds;
+  st.simulate = cmd_simulate;
+  st.verify = cmd_verify;
+  st.falsify = cmd_falsify;
+  st.reach = cmd_reach;
+  st.report_section = [](const std::string& path, const ReportContext& ctx, int& exit_code) {
+    const SisoScenario s = load_siso_scenario(path);
+    require_work(s, 2.0 * ctx.runs + 9, ctx.max_steps);
+    return siso_section(s, ctx, exit_code);
+  };
+  st.report_document = siso_document;
+  return st;
+}
+
+}  // namespace smcv::analysis
