@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/constrained_smc/falsify.hpp"
+#include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/robot_simulation.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
@@ -119,6 +121,32 @@ static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2
   state.counters["runs_per_s"] = benchmark::Counter(16.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Falsification of A -> B at budget 200 (issue 15): ESCH's search and as many random runs, each run until
+// er_M is reached + hold (run_to_tf off, as BM_SimulateAtoB). One iteration is tens of seconds: the
+// test suite's dry run leaves it out (tests/CMakeLists.txt).
+static void BM_FalsifyAtoB(benchmark::State& state) {
+  analysis::Scenario s = analysis::load_scenario(kAtoB);
+  s.run_to_tf = false;
+  const auto bounds = analysis::compute_bounds(analysis::campaign_view(s));
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::falsify(bounds, s, {200, 16, "esch", false}).search.simulations);
+  state.counters["simulations"] = 400;
+}
+BENCHMARK(BM_FalsifyAtoB)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// Interval reachability of scenarios/siso_constrained.yaml over a fixed horizon of 100 steps, 2 threads.
+static void BM_ReachSiso(benchmark::State& state) {
+  const auto s = analysis::load_siso_scenario(SMCV_SOURCE_DIR "/scenarios/siso_constrained.yaml");
+  const auto c = analysis::siso_checks(s);
+  long long maps = 0;
+  for (auto _ : state) {
+    const auto r = analysis::reach(s, c.constraint, {100, 2, false, nullptr});
+    maps = r.box_maps;
+    benchmark::DoNotOptimize(r.proved);
+  }
+  state.counters["box_steps_per_s"] = benchmark::Counter(static_cast<double>(maps) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ReachSiso)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_StopZoneExact(benchmark::State& state) {   // CGAL union of S1..S5 + one membership query
   const GeometryCases cases;

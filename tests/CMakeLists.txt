@@ -52,7 +52,7 @@ smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)
 smcv_test(test_safety_campaign regression LINKS smcv::study_hrc_safety)
 smcv_test(test_report regression LINKS smcv::report)
 smcv_test(test_decimation unit LINKS smcv::report_parts)
-smcv_test(test_falsify regression LINKS smcv::study_constrained_smc)
+smcv_test(test_falsify regression LINKS smcv::study_constrained_smc smcv::study_hrc_safety)
 smcv_test(test_csmc_enclosure property LINKS smcv::study_siso_csmc)
 smcv_test(test_reach regression LINKS smcv::study_siso_csmc)
 smcv_test(test_filter_tuning regression LINKS smcv::study_cstr_filters)
@@ -64,7 +64,7 @@ add_custom_target(unit_property_tests)
 add_dependencies(unit_property_tests ${unit_property_tests} smcverify)
 
 # Benchmark 1.7 has no --benchmark_dry_run: one minimal pass over every benchmark instead.
-add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
+add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001 --benchmark_filter=-BM_FalsifyAtoB)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)
 
 # The folder READMEs describe the tree; the check's self-test plants faults it must report.

@@ -183,6 +183,29 @@ TEST(CliBadInput, FalsifyBudgetAlgorithmAndStudy) {
   EXPECT_EQ(s.code, 2) << s.output;
   EXPECT_NE(s.output.find("does not support `smcverify falsify`"), std::string::npos) << s.output;
 }
+// siso_csmc and reach (issue 15): a plant beyond the law's (5.34) names the bound; reach --steps < 1, an
+// initial box outside the constraint, and a study without reach: exit 2.
+TEST(CliBadInput, SisoPlantStepsBoxAndStudy) {
+  const std::string siso = base_scenario("siso_constrained.yaml");
+  expect_rejected(replace(siso, "plant: {Psi_M: 1,", "plant: {Psi_M: 1.5,"), "siso_plant",
+                  {"plant.Psi_M = 1.5 exceeds the bound the law assumes, controller.Psi_M = 1", "(5.34)", "--allow-unsafe"});
+  expect_rejected(replace(siso, "initial: {er: [0.45, 0.5], ydot: [0, 0.05]}", "initial: {er: [0.45, 0.5], ydot: [0, 0.7]}"),
+                  "siso_box", {"max |y'(t0)| = 0.7", "(5.115), (5.144)"}, "verify --runs 1");
+  const Result st = run_cli("reach", siso, "reach_steps", "--steps 0 --quiet");
+  EXPECT_EQ(st.code, 2) << st.output;
+  for (const char* w : {"--steps", "must be in [1, 10000000]", "reach horizon"})
+    EXPECT_NE(st.output.find(w), std::string::npos) << w << ": " << st.output;
+  const Result k = run_cli("reach", base_scenario(), "reach_robot", "--quiet");
+  EXPECT_EQ(k.code, 2) << k.output;
+  EXPECT_NE(k.output.find("does not support `smcverify reach`"), std::string::npos) << k.output;
+  const Result f = run_cli("falsify", siso, "siso_budget", "--budget 0 --quiet");
+  EXPECT_EQ(f.code, 2) << f.output;
+  EXPECT_NE(f.output.find("--budget"), std::string::npos) << f.output;
+  const Result ok = run_cli("reach", siso, "reach_short", "--steps 20 --quiet --json -");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("\"proved\": true"), std::string::npos) << ok.output;
+}
+
 TEST(CliBadInput, MissingOrUnknownKind) {
   expect_rejected(replace(base_scenario(), "kind: constrained_smc\n", ""), "no_kind",
                   {"kind: missing key", "allowed: constrained_smc, hrc_safety, cstr_filters"});
@@ -422,7 +445,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
                   {":12: tab characters are not allowed in YAML indentation"});
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, falsify, report"), std::string::npos) << sub.output;
+  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, falsify, reach, report"), std::string::npos) << sub.output;
 }
 
 // Issue 16: --budget 0 is not silently the full budget; a small budget warns and names the

@@ -1,12 +1,14 @@
-// Falsification (issue 15, item 2) on Proposition 16's A -> B move: the search finds the violation of a
+// Falsification (issue 15, item 2) on Proposition 16's A -> B move and Proposition 21's safety scenario: the search finds the violation of a
 // broken controller variant (bounds claimed for the scenario, runs simulated with an oversized gain),
 // none on the thesis scenario, and its numbers beside random sampling are printed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "analysis/studies/constrained_smc/falsify.hpp"
+#include "analysis/studies/hrc_safety/safety_falsify.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -67,4 +69,31 @@ TEST(Falsify, TheUnitCubeSpansTheCampaignBox) {
   EXPECT_DOUBLE_EQ(hi.truth.fs, c.fs_range[1]);
   EXPECT_NEAR(hi.q0(0) - lo.q0(0), 2 * c.q_halfwidth(0), 1e-12);
   EXPECT_GT(c.q_halfwidth(0), 0);
+}
+
+// Section 5.2 (issue 15, item 2): the search over the campaign box and a pursuing obstacle finds nothing
+// on Proposition 21's scenario and beats as many random runs there; with the stop zone below (5.228)
+// (the report's negative control, b = 0.4 m) it finds the violation at once, as random runs do.
+TEST(Falsify, SafetyFindsTheUndersizedStopZoneAndNothingOnProposition21) {
+  const auto s = analysis::campaign_view(analysis::load_safety_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop21_safety.yaml"));
+  const auto bounds = analysis::compute_safety_bounds(s);
+  const analysis::SearchOptions o{16, 21, "esch", false};
+  const auto ok = analysis::falsify_safety(bounds, s, o, false);
+  std::printf("prop21: search %.4g (%s), random %.4g\n", ok.search.worst.value, ok.search.worst.property.c_str(), ok.monte_carlo.worst.value);
+  EXPECT_EQ(ok.search.first_violation, -1);
+  EXPECT_EQ(ok.monte_carlo.first_violation, -1);
+  EXPECT_GT(ok.search.worst.value, 0) << "(5.264), met with equality at rest, must not set the robustness";
+  EXPECT_LE(ok.search.worst.value, ok.monte_carlo.worst.value);
+  const auto small = analysis::with_stop_zone_size(s, s.safety.negative_control_b);
+  const auto small_bounds = analysis::compute_safety_bounds(small);
+  ASSERT_FALSE(small_bounds.theorem.b_sufficient);
+  const auto broken = analysis::falsify_safety(small_bounds, small, o, true);
+  std::printf("b = %.3g m: search first violation %d (%.4g, %s), random %d\n", small.safety.b, broken.search.first_violation,
+              broken.search.worst.value, broken.search.worst.property.c_str(), broken.monte_carlo.first_violation);
+  EXPECT_GT(broken.search.first_violation, 0);
+  EXPECT_LT(broken.search.worst.value, 0);
+  // Without the negative-control reading the same runs verify nothing and are never counterexamples.
+  const auto strict = analysis::falsify_safety(small_bounds, small, {2, 21, "esch", false}, false);
+  EXPECT_EQ(strict.search.first_violation, -1);
+  EXPECT_FALSE(std::isfinite(strict.search.worst.value));
 }

@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
   falsify->add_option("--algorithm", o.algorithm, "NLopt global algorithm: isres, crs2, direct_l, esch");
   falsify->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   falsify->add_flag("--quiet", quiet, "no progress on stderr");
+  falsify->add_flag("--allow-unsafe", o.allow_unsafe, "safety scenarios: search although b violates (5.228) (negative control)");
+  falsify->add_option("--b-m", o.b_m, b_help);
   falsify->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
   falsify->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
                     "run although a check's discretization tolerance exceeds the bound it checks at this dt");

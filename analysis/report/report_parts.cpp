@@ -228,4 +228,18 @@ void verdicts_table(Document& doc, const json& verdicts) {
   }
 }
 
+void falsification_paragraph(Document& doc, const json& f, const std::string& lead) {
+  auto found = [](const json& r) {
+    return r["first_violation"].is_null() ? std::string("no violation")
+                                          : fmt::format("a violation at simulation {}", r["first_violation"].get<int>());
+  };
+  doc.paragraph(fmt::format("{} searched {} for the least robust run (robustness: {}): {} simulations, least robust {} ({}), {}; "
+                            "{} random runs of the same seed: least robust {}, {}.",
+                            f["algorithm"].get<std::string>(), f.contains("parameterization") ? f["parameterization"].get<std::string>() : "the campaign box",
+                            f["robustness"].get<std::string>(), f["simulations"].get<int>(), fmt_num(f["worst_robustness"]),
+                            f["property"].get<std::string>(), found(f), f["monte_carlo"]["simulations"].get<int>(),
+                            fmt_num(f["monte_carlo"]["worst_robustness"]), found(f["monte_carlo"])),
+                lead);
+}
+
 }  // namespace smcv::analysis

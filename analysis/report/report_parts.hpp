@@ -55,6 +55,10 @@ Ratios check_ratios(const json& checks);
 // The ratios of a campaign summary: its properties' largest value / bound over the runs (worst_ratio).
 Ratios campaign_ratios(const json& campaign);
 
+// One paragraph of a falsification's JSON (robustness_search's search_json plus algorithm, robustness and
+// parameterization when present): the searched and the random runs, their least robust and first violation.
+void falsification_paragraph(Document& doc, const json& f, const std::string& lead);
+
 // A number to 6 significant digits, "-" for null, a text as it is.
 std::string fmt_num(const json& v);
 

@@ -193,18 +193,7 @@ void robot_document(const json& sec, Document& doc) {
                             c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
                             c["bound_violations"].get<int>(), c["assumption_violations"].get<int>()));
   campaign_worst_table(doc, c);
-  const auto& f = sec["falsification"];
-  auto found = [](const json& r) {
-    return r["first_violation"].is_null() ? std::string("no violation")
-                                          : fmt::format("a violation at simulation {}", r["first_violation"].get<int>());
-  };
-  doc.paragraph(fmt::format("{} searched the campaign box for the least robust run (robustness: {}): {} simulations, "
-                            "least robust {} ({}), {}; {} random runs of the same seed: least robust {}, {}.",
-                            f["algorithm"].get<std::string>(), f["robustness"].get<std::string>(), f["simulations"].get<int>(),
-                            fmt_num(f["worst_robustness"]), f["property"].get<std::string>(), found(f),
-                            f["monte_carlo"]["simulations"].get<int>(), fmt_num(f["monte_carlo"]["worst_robustness"]),
-                            found(f["monte_carlo"])),
-                "Falsification.");
+  falsification_paragraph(doc, sec["falsification"], "Falsification.");
   verdicts_table(doc, sec["nominal_run"]["verdicts"]);
   doc.figures(sec["scenario"]);
 }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/studies/hrc_safety/safety_falsify.hpp"
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/robot_json.hpp"
 #include "analysis/studies/hrc_safety/safety_json.hpp"
@@ -166,6 +167,8 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   o.progress = progress;
   const json campaign = run_safety_campaign(c, bc, o);
   sec["campaign"] = campaign;
+  // The falsification beside it: as many searched runs (a pursuing obstacle, safety_falsify.hpp).
+  sec["falsification"] = safety_falsification_json(c, falsify_safety(bc, c, {runs, s.seed, "esch", false}, false));
   // The negative control below is an expected outcome and does not enter the exit code.
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
                         campaign_exit_code(campaign), campaign["collisions_above_bound"].get<int>() > 0 ? 1 : 0});
@@ -173,7 +176,9 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
     const SafetyScenario n = with_stop_zone_size(c, s.safety.negative_control_b);
     CampaignOptions on = o;
     on.runs = std::max(8, runs / 2);
-    sec["negative_control"] = run_safety_campaign(n, compute_safety_bounds(n), on);
+    const SafetyScenarioBounds bn = compute_safety_bounds(n);
+    sec["negative_control"] = run_safety_campaign(n, bn, on);
+    sec["negative_control"]["falsification"] = safety_falsification_json(n, falsify_safety(bn, n, {on.runs, s.seed, "esch", false}, true));
   }
 
   // One pursuit run of the campaign, replayed for its geometry.
@@ -247,8 +252,11 @@ void safety_document(const json& sec, Document& doc) {
   };
   campaign_blocks(sec["campaign"], "Campaign");
   campaign_worst_table(doc, sec["campaign"]);
-  if (sec.contains("negative_control"))
+  falsification_paragraph(doc, sec["falsification"], "Falsification.");
+  if (sec.contains("negative_control")) {
     campaign_blocks(sec["negative_control"], "Negative control, stop zone below (5.228), run with --allow-unsafe semantics");
+    falsification_paragraph(doc, sec["negative_control"]["falsification"], "Falsification of the negative control.");
+  }
   doc.figures(sec["scenario"]);
 }
 

@@ -166,16 +166,6 @@ void siso_document(const json& sec, Document& doc) {
                             "(half of them at the bounds).", sec["campaign"]["runs"].get<int>(), sec["campaign"]["seed"].get<unsigned long long>(),
                             p["simulation"]["hold_steps"].get<int>()), "Campaign:");
   campaign_worst_table(doc, sec["campaign"]);
-  auto falsification = [&](const json& f, const std::string& what) {
-    doc.paragraph(fmt::format("{} ({}, {}): least robust run {} ({}) in {} simulations, first violation {}; {} random runs: least robust {}, "
-                              "first violation {}.", what, f["algorithm"].get<std::string>(), f["parameterization"].get<std::string>(),
-                              fmt_num(f["worst_robustness"]), f["property"].get<std::string>(), f["simulations"].get<int>(),
-                              f["first_violation"].is_null() ? "none" : fmt::format("at simulation {}", f["first_violation"].get<int>()),
-                              f["monte_carlo"]["simulations"].get<int>(), fmt_num(f["monte_carlo"]["worst_robustness"]),
-                              f["monte_carlo"]["first_violation"].is_null() ? "none"
-                                                                            : fmt::format("at run {}", f["monte_carlo"]["first_violation"].get<int>())),
-                  "Falsification:");
-  };
   auto reachability = [&](const json& r) {
     std::string text = fmt::format("{} for {} of {} steps: every state reachable under every admissible Psi_k, Gamma_k is enclosed by at most "
                                    "{} grid cells of {:g} x {:g} ({} sub-boxes mapped, {:.3g} s); certified margin l(er) - |y'| >= {:.4g} "
@@ -195,11 +185,11 @@ void siso_document(const json& sec, Document& doc) {
     }
     doc.paragraph(text, "Reachability:");
   };
-  falsification(sec["falsification"], "Searched");
+  falsification_paragraph(doc, sec["falsification"], "Falsification.");
   reachability(sec["reachability"]);
   const auto& nc = sec["negative_control"];
   doc.paragraph(fmt::format("{}: both must find the violation.", nc["variant"].get<std::string>()), "Negative control (undersized gain):");
-  falsification(nc["falsification"], "Searched");
+  falsification_paragraph(doc, nc["falsification"], "Falsification of the variant.");
   reachability(nc["reachability"]);
   doc.figures(sec["scenario"]);
 }

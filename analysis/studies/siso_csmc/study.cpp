@@ -131,7 +131,7 @@ Study siso_csmc_study() {
   Study st;
   st.kind = "siso_csmc";
   st.title = "Section 5.1.2: the relative-degree-two SISO family, falsification and interval reachability";
-  st.builtin_scenarios = {"siso_constrained.yaml"};
+  st.builtin_scenarios = {"siso_constrained.yaml", "siso_ideal.yaml"};
   st.bounds = cmd_bounds;
   st.simulate = cmd_simulate;
   st.verify = cmd_verify;
