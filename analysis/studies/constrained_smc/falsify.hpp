@@ -18,6 +18,17 @@ namespace smcv::analysis {
 inline constexpr int kBoxDimensions = 7;
 RunSetup setup_at(const Scenario& campaign, const std::vector<double>& u);
 
+// Besides the box the search chooses a disturbance inside the theorems' assumptions: an additive joint
+// acceleration d_j (a torque M(q) d), kDisturbanceLevels piecewise-constant levels per joint in
+// [-h_j, h_j] with h_j = Psi_M_j - the certified sup |Psi_j| (the Psi bracket's upper end, (5.156)), so
+// sup |Psi_j + d_j| <= Psi_M_j wherever the bracket holds (the run still monitors |Psi_j| itself). Level k
+// holds on [k T, (k + 1) T) / kDisturbanceLevels, T the sum over the moves of min(max_segment_s,
+// tf_max + hold_s). The random runs are the campaign's own draws, without disturbance.
+inline constexpr int kDisturbanceLevels = 4;
+inline constexpr int kSearchDimensions = kBoxDimensions + 2 * kDisturbanceLevels;
+core::Vec2 disturbance_headroom(const Scenario& campaign, const ScenarioBounds& bounds);
+RunSetup search_setup_at(const Scenario& campaign, const ScenarioBounds& bounds, const std::vector<double>& u);
+
 Robustness run_robustness(const RunResult& r);
 
 struct FalsifyOptions {
@@ -37,6 +48,6 @@ struct Falsification {
 // Throws core::InvalidParameter on a budget < 1, an unknown algorithm or a failed hypothesis.
 Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const FalsifyOptions& o);
 
-nlohmann::json falsification_json(const Scenario& campaign, const Falsification& f);
+nlohmann::json falsification_json(const Scenario& campaign, const ScenarioBounds& bounds, const Falsification& f);
 
 }  // namespace smcv::analysis

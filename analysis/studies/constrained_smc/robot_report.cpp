@@ -136,7 +136,7 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   const json campaign = run_campaign(view, view_bounds, o);
   sec["campaign"] = campaign;
   const Falsification falsified = falsify(view_bounds, s, {runs, s.seed, "esch", false});
-  sec["falsification"] = falsification_json(s, falsified);
+  sec["falsification"] = falsification_json(s, view_bounds, falsified);
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
                         campaign_exit_code(campaign), falsified.search.first_violation > 0 ? 1 : 0});
 

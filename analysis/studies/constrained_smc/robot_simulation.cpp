@@ -52,8 +52,14 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   std::string assumption_detail;
   long step = 0;
 
-  auto accel = [&](const RobotState& p, const Vec2& tau) {
-    return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
+  Vec2 d = Vec2::Zero();   // the disturbance of the current sampling interval
+  auto disturbance_at = [&](double time) -> Vec2 {
+    if (setup.disturbance.empty()) return Vec2::Zero();
+    const auto k = static_cast<std::size_t>(std::max(0.0, time / setup.disturbance_hold_s));
+    return setup.disturbance[std::min(k, setup.disturbance.size() - 1)];
+  };
+  auto accel = [&](const RobotState& p, const Vec2& tau) -> Vec2 {
+    return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y) + d;
   };
 
   const std::size_t n_seg = std::min(bounds.segments.size(), s.waypoints.size() - 1);
@@ -79,6 +85,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     const double tf_max = sb.tf_max();
     while (true) {
       const Vec2 tau = ctrl.step(x.q, x.qd, w);
+      d = disturbance_at(t);
       const Vec2 qdd = accel(x, tau);
       const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
       const double ts = t - seg.start_s;

@@ -17,6 +17,10 @@ struct RunSetup {
   plants::TwoLinkParams truth;    // friction of this run
   double payload_kg = 0;          // mass picked up at the scenario's pick_at
   core::Vec2 q0, qd0;
+  // An additive joint acceleration, level k held on [k hold_s, (k + 1) hold_s), the last one to the
+  // end; it enters Psi_j (5.155) and is monitored with it. Empty: none (the campaigns).
+  std::vector<core::Vec2> disturbance;
+  double disturbance_hold_s = 0;
 };
 
 // The nominal run of a scenario: its first waypoint, zero velocity, its own payload and friction.

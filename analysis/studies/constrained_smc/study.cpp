@@ -97,7 +97,7 @@ int cmd_falsify(const CommandOptions& o) {
   require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
   const FalsifyOptions fo{*o.budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const Falsification f = falsify(b, s, fo);
-  const nlohmann::json j = falsification_json(s, f);
+  const nlohmann::json j = falsification_json(s, b, f);
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-") {
     auto line = [](const char* what, const SearchResult& r) {
