@@ -122,9 +122,8 @@ static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Falsification of A -> B at budget 200 (issue 15): ESCH's search and as many random runs, each run until
-// er_M is reached + hold (run_to_tf off, as BM_SimulateAtoB). One iteration is tens of seconds: the
-// test suite's dry run leaves it out (tests/CMakeLists.txt).
+// Falsification of A -> B at budget 200 (issue 15): ESCH's search (box and disturbance) and as many
+// random runs, each run until er_M is reached + hold (run_to_tf off, as BM_SimulateAtoB).
 static void BM_FalsifyAtoB(benchmark::State& state) {
   analysis::Scenario s = analysis::load_scenario(kAtoB);
   s.run_to_tf = false;

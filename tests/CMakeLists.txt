@@ -64,7 +64,7 @@ add_custom_target(unit_property_tests)
 add_dependencies(unit_property_tests ${unit_property_tests} smcverify)
 
 # Benchmark 1.7 has no --benchmark_dry_run: one minimal pass over every benchmark instead.
-add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001 --benchmark_filter=-BM_FalsifyAtoB)
+add_test(NAME bench_dry_run COMMAND smcv_bench --benchmark_min_time=0.0001)
 set_tests_properties(bench_dry_run PROPERTIES LABELS unit)
 
 # The folder READMEs describe the tree; the check's self-test plants faults it must report.
