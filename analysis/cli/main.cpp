@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "analysis/cli/scenario_dir.hpp"
+#include "analysis/common/mpi_session.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/studies/registry.hpp"
@@ -34,6 +35,7 @@ void parse_shard(const std::string& shard, analysis::CampaignOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  analysis::MpiSession mpi(argc, argv);   // under mpirun / srun: campaigns across ranks (mpi_session.hpp)
   CLI::App app{"smcverify: sliding mode control, bounds certified and verified"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("smcverify ") + SMCV_VERSION);
@@ -141,6 +143,8 @@ int main(int argc, char** argv) {
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
     if (*verify && o.campaign.resume && o.campaign.force)
       throw core::InvalidParameter("--resume and --force: choose one (continue, or start over)");
+    if (analysis::mpi_size() > 1 && !*verify)
+      throw core::InvalidParameter("under mpirun / srun only `smcverify verify` distributes its runs over the ranks");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit);
@@ -150,14 +154,19 @@ int main(int argc, char** argv) {
         if (sub == verify) parse_shard(shard, o.campaign);
         return analysis::study_of_file(o.scenario).command(sub->get_name())(o);
       }
+  } catch (const analysis::MpiWorkerFinished&) {   // an MPI worker whose chunks are done: rank 0 reports
+    return 0;
   } catch (const core::InvalidParameter& e) {
     std::cerr << "smcverify: invalid input: " << e.what() << "\n";
+    analysis::mpi_abort(2);
     return 2;
   } catch (const YAML::Exception& e) {   // a reader that missed a type check still names the position
     std::cerr << "smcverify: invalid input: scenario YAML: " << e.what() << "\n";
+    analysis::mpi_abort(2);
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "smcverify: internal error: " << e.what() << "\n";
+    analysis::mpi_abort(3);
     return 3;
   }
   return 3;

@@ -16,6 +16,7 @@
 #include <fmt/ranges.h>
 
 #include "analysis/common/json_helpers.hpp"
+#include "analysis/common/mpi_session.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/parallel_errors.hpp"
 #include "analysis/common/progress.hpp"
@@ -117,6 +118,22 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   std::map<int, nlohmann::json> done;
   fs::path file;
   const nlohmann::json manifest = manifest_of(o);
+  if (mpi_size() > 1 && mpi_rank() != 0) {   // an MPI worker: rank 0 owns the directory and the outputs
+    mpi_work([&](const std::vector<int>& indices) {
+      std::vector<std::string> lines(indices.size());
+      ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic) num_threads(o.threads)
+      for (std::size_t k = 0; k < indices.size(); ++k) errors.run([&] {
+        nlohmann::json line = run_one(indices[k]);
+        line["index"] = indices[k];
+        line["campaign"] = manifest["id"];
+        lines[k] = line.dump();
+      });
+      errors.rethrow();
+      return fmt::format("{}", fmt::join(lines, "\n"));
+    });
+    throw MpiWorkerFinished{};
+  }
   if (!o.out_dir.empty()) {
     make_output_dir(o.out_dir, "--out");
     file = fs::path(o.out_dir) / "runs.jsonl";
@@ -153,21 +170,40 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     return fmt::format("verify: {}/{} runs, {:.1f} runs/s, ETA {:.0f} s", finished, todo.size(), rate,
                        (todo.size() - finished) / std::max(rate, 1e-9));
   };
-  ParallelErrors errors;
-#pragma omp parallel for schedule(dynamic) num_threads(o.threads)
-  for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
-    const int index = todo[k];
-    nlohmann::json line = run_one(index);
-    line["campaign"] = manifest["id"];
-    std::lock_guard<std::mutex> lock(mutex);
+  auto keep = [&](nlohmann::json line) {   // one finished run: to the file at once, then in memory
+    const int index = line["index"].get<int>();
     if (sink.is_open()) sink << line.dump() << '\n' << std::flush;
     done[index] = std::move(line);
     ++finished;
     progress.update(status);
-  });
-  errors.rethrow();
+  };
+  if (mpi_size() > 1) {   // rank 0 of an MPI job: chunks to the workers, their lines to the file
+    const int chunk = std::max<int>(1, static_cast<int>(todo.size()) / (8 * (mpi_size() - 1)));
+    mpi_coordinate(todo, chunk, [&](const std::string& block) {
+      std::istringstream in(block);
+      for (std::string text; std::getline(in, text);)
+        if (!text.empty()) keep(nlohmann::json::parse(text));
+    });
+  } else {
+    ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic) num_threads(o.threads)
+    for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
+      nlohmann::json line = run_one(todo[k]);
+      line["index"] = todo[k];
+      line["campaign"] = manifest["id"];
+      std::lock_guard<std::mutex> lock(mutex);
+      keep(std::move(line));
+    });
+    errors.rethrow();
+  }
   if (!todo.empty()) progress.done(status());
-  if (sink.is_open()) finish_output(sink, file, "--out");
+  if (sink.is_open()) {
+    finish_output(sink, file, "--out");
+    // In index order, whatever the threads, ranks or resumes: one campaign, one file.
+    std::ofstream sorted = open_output(file, "--out");
+    for (const auto& [index, j] : done) sorted << j.dump() << '\n';
+    finish_output(sorted, file, "--out");
+  }
   for (auto it = done.begin(); it != done.end();)   // another shard's line (merged file)
     it = it->first % o.shard_count != o.shard_index ? done.erase(it) : std::next(it);
   return done;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "analysis/common/mpi_session.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -14,6 +15,8 @@ void require_steps(const std::string& fields, double steps, long long max_steps)
 }
 
 void require_in_memory_campaign(const CommandOptions& o, const std::string& kind, const char* what) {
+  if (mpi_size() > 1)
+    throw core::InvalidParameter(fmt::format("kind: '{}' runs its campaigns in memory: run it without mpirun", kind));
   if (!o.campaign.out_dir.empty() || o.campaign.shard_count != 1 || o.campaign.resume || o.campaign.force)
     throw core::InvalidParameter(fmt::format("kind: '{}' runs its campaigns in memory: --out, --shard, --resume and "
                                              "--force do not apply", kind));
