@@ -118,17 +118,18 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
   std::map<int, nlohmann::json> done;
   fs::path file;
   const nlohmann::json manifest = manifest_of(o);
+  auto line_of = [&](int index) {   // one run's line, tied to this campaign
+    nlohmann::json line = run_one(index);
+    line["index"] = index;
+    line["campaign"] = manifest["id"];
+    return line;
+  };
   if (mpi_size() > 1 && mpi_rank() != 0) {   // an MPI worker: rank 0 owns the directory and the outputs
     mpi_work([&](const std::vector<int>& indices) {
       std::vector<std::string> lines(indices.size());
       ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
-      for (std::size_t k = 0; k < indices.size(); ++k) errors.run([&] {
-        nlohmann::json line = run_one(indices[k]);
-        line["index"] = indices[k];
-        line["campaign"] = manifest["id"];
-        lines[k] = line.dump();
-      });
+      for (std::size_t k = 0; k < indices.size(); ++k) errors.run([&] { lines[k] = line_of(indices[k]).dump(); });
       errors.rethrow();
       return fmt::format("{}", fmt::join(lines, "\n"));
     });
@@ -188,9 +189,7 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
     for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
-      nlohmann::json line = run_one(todo[k]);
-      line["index"] = todo[k];
-      line["campaign"] = manifest["id"];
+      nlohmann::json line = line_of(todo[k]);
       std::lock_guard<std::mutex> lock(mutex);
       keep(std::move(line));
     });

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <functional>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -88,29 +90,10 @@ double margin_lower_bound(const controllers::QuadraticBound& b, const StateBox& 
   return proofs_check::OutwardRounding().sub_down(proofs_check::bound_enclosure(b, x.er).lower(), speed);
 }
 
-// The outward-steering adversary from `start`: returns the first step beyond the constraint and its
-// tolerance (-1: none) with that margin, and records its Psi and Gamma.
-long long steer_outward(const SisoScenario& s, long long steps, double tol, const SisoStart& start, SisoDisturbance& d, double& margin) {
-  controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
-  d = {{}, {}, 1};
-  double er = start.er, yd = start.ydot;
-  for (long long k = 0; k <= steps; ++k) {
-    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
-    margin = l - std::abs(yd);
-    if (margin < -tol) return k;
-    if (k == steps) break;
-    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
-    const double out = yd >= 0 ? 1.0 : -1.0;
-    const double psi = out * s.plant.Psi_M, gamma = out * u > 0 ? s.plant.Gamma_M : s.plant.Gamma_m;
-    d.psi.push_back(psi), d.gamma.push_back(gamma);
-    er -= s.dt * yd;
-    yd += s.dt * (psi + gamma * u);
-  }
-  return -1;
-}
-
-// The first step of a run under `d` beyond the constraint and its tolerance (-1: none), with that margin.
-long long first_excess(const SisoScenario& s, long long steps, double tol, const SisoStart& start, const SisoDisturbance& d,
+// A run from `start` whose Psi and Gamma at step k are plant(k, y', u): its first step beyond the
+// constraint and its tolerance (-1: none), with the margin there.
+using PlantChoice = std::function<std::pair<double, double>(long long k, double ydot, double u)>;
+long long first_excess(const SisoScenario& s, long long steps, double tol, const SisoStart& start, const PlantChoice& plant,
                        double& margin) {
   controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
   double er = start.er, yd = start.ydot;
@@ -120,8 +103,9 @@ long long first_excess(const SisoScenario& s, long long steps, double tol, const
     if (margin < -tol) return k;
     if (k == steps) break;
     const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+    const auto [psi, gamma] = plant(k, yd, u);
     er -= s.dt * yd;
-    yd += s.dt * (d.psi_at(k) + d.gamma_at(k) * u);
+    yd += s.dt * (psi + gamma * u);
   }
   return -1;
 }
@@ -186,15 +170,21 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
     for (double a : {0.0, 0.5, 1.0})
       for (double c : {0.0, 0.5, 1.0}) {
         const SisoStart st{b.er_lo + a * (b.er_hi - b.er_lo), b.ydot_lo + c * (b.ydot_hi - b.ydot_lo)};
-        SisoDisturbance d;
+        SisoDisturbance d{{}, {}, 1};
+        auto outward = [&](long long, double yd, double u) {   // recorded, one level per step
+          const double out = yd >= 0 ? 1.0 : -1.0;
+          d.psi.push_back(out * s.plant.Psi_M), d.gamma.push_back(out * u > 0 ? s.plant.Gamma_M : s.plant.Gamma_m);
+          return std::pair{d.psi.back(), d.gamma.back()};
+        };
         double m = 0;
-        const long long at = steer_outward(s, o.steps, tol.value, st, d, m);
+        const long long at = first_excess(s, o.steps, tol.value, st, outward, m);
         keep(st, std::move(d), at, m, "Psi = Psi_M sgn(y'), Gamma the end that makes Gamma u outward");
       }
     for (int k = 0; k < kCounterexampleDraws; ++k) {
       const SisoSetup x = draw_siso_run(s, s.seed, k);
       double m = 0;
-      const long long at = first_excess(s, o.steps, tol.value, x.start, x.disturbance, m);
+      const auto drawn = [&](long long k, double, double) { return std::pair{x.disturbance.psi_at(k), x.disturbance.gamma_at(k)}; };
+      const long long at = first_excess(s, o.steps, tol.value, x.start, drawn, m);
       keep(x.start, x.disturbance, at, m, fmt::format("campaign run {} (seed {})", k, s.seed));
     }
   }
