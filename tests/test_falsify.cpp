@@ -37,7 +37,7 @@ void print(const char* what, const analysis::Falsification& f) {
 TEST(Falsify, FindsTheBrokenVariantAndNothingOnTheThesisScenario) {
   const auto claimed = atob();
   const auto bounds = analysis::compute_bounds(analysis::campaign_view(claimed));
-  const analysis::FalsifyOptions o{30, 16, "esch", false};
+  const analysis::SearchOptions o{30, 16, "esch", false};
   std::printf("seed %llu, budget %d\n", o.seed, o.budget);
   const auto thesis = analysis::falsify(bounds, claimed, o);
   print("thesis", thesis);

@@ -104,4 +104,16 @@ nlohmann::json search_json(const SearchResult& s) {
           {"first_violation", s.first_violation < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.first_violation)}};
 }
 
+std::string search_lines(const std::string& search_title, const SearchResult& search, const SearchResult& random) {
+  auto line = [](const std::string& what, const SearchResult& r) {
+    return fmt::format("{}: {} simulations, least robust {:.4g} ({}), {}\n", what, r.simulations, r.worst.value, r.worst.property,
+                       r.first_violation < 0 ? std::string("no violation") : fmt::format("first violation at simulation {}", r.first_violation));
+  };
+  return line(search_title, search) + line("random runs", random);
+}
+
+int falsify_exit_code(const SearchResult& search, const SearchResult& random) {
+  return search.first_violation > 0 || random.first_violation > 0 ? 1 : 0;
+}
+
 }  // namespace smcv::analysis

@@ -52,4 +52,9 @@ SearchResult sample_robustness(const std::function<Robustness(int)>& run, const 
 // worst_robustness (null if +inf), property, violated, simulations, first_violation (null if none).
 nlohmann::json search_json(const SearchResult& s);
 
+// What `smcverify falsify` prints (one line each for the search, titled `search_title`, and the random
+// runs) and its exit code: 1 if either found a violation, else 0.
+std::string search_lines(const std::string& search_title, const SearchResult& search, const SearchResult& random);
+int falsify_exit_code(const SearchResult& search, const SearchResult& random);
+
 }  // namespace smcv::analysis

@@ -24,6 +24,13 @@ void require_in_memory_campaign(const CommandOptions& o, const std::string& kind
     throw core::InvalidParameter("--runs", o.campaign.runs, "must be in [1, 10000]", what);
 }
 
+int falsify_budget(const CommandOptions& o) {
+  if (!o.budget || *o.budget < 1 || *o.budget > kMaxFalsifyBudget)
+    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxFalsifyBudget),
+                                 "simulations of the search");
+  return *o.budget;
+}
+
 std::vector<std::string> Study::subcommands() const {
   std::vector<std::string> out;
   for (const auto& [name, handler] : {std::pair{"bounds", &bounds}, std::pair{"simulate", &simulate},

@@ -29,6 +29,11 @@ struct CommandOptions;
 // (naming `kind`) and a --runs outside [1, 10000] (naming `what` the runs are).
 void require_in_memory_campaign(const CommandOptions& o, const std::string& kind, const char* what);
 
+// falsify --budget: required, in [1, kMaxFalsifyBudget] (each simulation is a whole run), else
+// core::InvalidParameter naming it.
+inline constexpr int kMaxFalsifyBudget = 100000;
+int falsify_budget(const CommandOptions& o);
+
 // What the command line gave, for every subcommand; each study reads the fields it uses.
 struct CommandOptions {
   std::string scenario;                 // the scenario file

@@ -44,17 +44,16 @@ RunSetup search_setup_at(const Scenario& c, const ScenarioBounds& b, const std::
 
 Robustness run_robustness(const RunResult& r) { return robustness_of(r.verdicts, r.assumptions_hold); }
 
-Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const FalsifyOptions& o) {
+Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const SearchOptions& so) {
   const Scenario sim = campaign_view(simulated);
   core::require_all(bounds.hypotheses);
-  const SearchOptions so{o.budget, o.seed, o.algorithm, o.progress};
   Falsification f;
-  f.algorithm = o.algorithm;
+  f.algorithm = so.algorithm;
   f.search = minimize_robustness(kSearchDimensions, [&](const std::vector<double>& u) {
     return run_robustness(simulate(sim, bounds, search_setup_at(sim, bounds, u)));
   }, so);
   // Monte Carlo: the campaign's own draws, as many runs.
-  f.monte_carlo = sample_robustness([&](int k) { return run_robustness(simulate(sim, bounds, draw_run(sim, o.seed, k))); }, so);
+  f.monte_carlo = sample_robustness([&](int k) { return run_robustness(simulate(sim, bounds, draw_run(sim, so.seed, k))); }, so);
   return f;
 }
 

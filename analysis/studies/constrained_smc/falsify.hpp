@@ -31,12 +31,6 @@ RunSetup search_setup_at(const Scenario& campaign, const ScenarioBounds& bounds,
 
 Robustness run_robustness(const RunResult& r);
 
-struct FalsifyOptions {
-  int budget = 100;                 // simulations per search, >= 1
-  unsigned long long seed = 0;      // the optimizer's and the Monte-Carlo campaign's seed
-  std::string algorithm = "esch";
-  bool progress = false;
-};
 
 struct Falsification {
   SearchResult search, monte_carlo;
@@ -46,7 +40,7 @@ struct Falsification {
 // Searches the campaign box of `simulated` (the scenario the bounds are claimed for, or a broken
 // variant of it) against `bounds`, the claimed scenario's compute_bounds(campaign_view(...)).
 // Throws core::InvalidParameter on a budget < 1, an unknown algorithm or a failed hypothesis.
-Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const FalsifyOptions& o);
+Falsification falsify(const ScenarioBounds& bounds, const Scenario& simulated, const SearchOptions& o);
 
 nlohmann::json falsification_json(const Scenario& campaign, const ScenarioBounds& bounds, const Falsification& f);
 

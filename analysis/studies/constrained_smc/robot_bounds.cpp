@@ -78,19 +78,23 @@ ScenarioBounds compute_bounds(const Scenario& s) {
 }
 
 JointTolerances joint_tolerances(const Scenario& s, int j, const proofs_check::JointBounds& jb) {
+  return channel_tolerances(s.joints[j], s.bound, jb, s.dt);
+}
+
+JointTolerances channel_tolerances(const controllers::CsmcParams& p, const controllers::QuadraticBound& bound,
+                                   const proofs_check::JointBounds& jb, double dt) {
   using namespace proofs_check;
-  const controllers::CsmcParams& p = s.joints[j];
-  const double dt = s.dt, eta_dot = jb.eta_dot_sup.hi;
+  const double eta_dot = jb.eta_dot_sup.hi;
   // The gain term g(e) |y'| is bounded on the sigma_r band of (5.95) for every property: off it, near
   // e = 0, g is singular (g(er_floor) y' with er_floor = 1e-12) and no a priori rate bound of the
   // reaching phase is small enough to check anything (README, "Tolerances").
-  const Regime band = domain_regime(p, s.bound, eta_dot, jb.sigma_r_domain);
+  const Regime band = domain_regime(p, bound, eta_dot, jb.sigma_r_domain);
   Regime outside = band;
   outside.outside_layer = true;   // (5.94) is checked where |sigma_r| > eps_r + eps_c,M > eps_r
   const LawRates on_band = law_rates(p, band), reaching = law_rates(p, outside);
-  const LawRates after_tf = law_rates(p, bounded_speed_regime(p, s.bound, eta_dot, jb.ydot_bound.hi));
+  const LawRates after_tf = law_rates(p, bounded_speed_regime(p, bound, eta_dot, jb.ydot_bound.hi));
   JointTolerances t;
-  t.constraint = {dt * (eta_dot + on_band.ydd_M), s.bound.min_value(), "dt (eta'_sup + y''_M)"};
+  t.constraint = {dt * (eta_dot + on_band.ydd_M), bound.min_value(), "dt (eta'_sup + y''_M)"};
   t.sigma_domain = {dt * on_band.sigma_r_dot_M, jb.sigma_r_domain, "dt sigma_r'_M"};
   t.sigma_rate = {dt * (jb.rho.hi + reaching.sigma_r_dot_M), jb.sigma_r_domain,
                   "dt (rho + sigma_r'_M for |sigma_r| >= eps_r)"};

@@ -36,6 +36,9 @@ struct ScenarioBounds {
 
 ScenarioBounds compute_bounds(const Scenario& s);
 
+// The tolerances of one Algorithm-3 channel with bound (5.151) at dt (a robot joint, the SISO loop).
+JointTolerances channel_tolerances(const controllers::CsmcParams& p, const controllers::QuadraticBound& bound,
+                                   const proofs_check::JointBounds& jb, double dt);
 // The tolerances of one joint and move at the scenario's dt.
 JointTolerances joint_tolerances(const Scenario& s, int j, const proofs_check::JointBounds& jb);
 

@@ -28,7 +28,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 RunSetup nominal_setup(const Scenario& s) {
-  return {s.robot, s.payload_kg, s.waypoints[0].q, Vec2::Zero()};
+  return {s.robot, s.payload_kg, s.waypoints[0].q, Vec2::Zero(), {}, 0};
 }
 
 bool RunResult::passed() const {

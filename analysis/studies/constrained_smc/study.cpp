@@ -83,31 +83,19 @@ int cmd_verify(const CommandOptions& o) {
   return finish_campaign(summary, o, campaign.seed);
 }
 
-// The largest search: each simulation is a whole run.
-constexpr int kMaxBudget = 100000;
-
 int cmd_falsify(const CommandOptions& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
-  if (!o.budget || *o.budget < 1 || *o.budget > kMaxBudget)
-    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxBudget),
-                                 "simulations of the search");
+  const int budget = falsify_budget(o);
   const ScenarioBounds b = compute_bounds(campaign_view(s));
   require_hypotheses(b.hypotheses);
   require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
-  const FalsifyOptions fo{*o.budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
+  const SearchOptions fo{budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const Falsification f = falsify(b, s, fo);
   const nlohmann::json j = falsification_json(s, b, f);
   if (!o.json.empty()) write_json(j, o.json);
-  if (o.json != "-") {
-    auto line = [](const char* what, const SearchResult& r) {
-      return fmt::format("{}: {} simulations, least robust {:.4g} ({}), {}\n", what, r.simulations, r.worst.value,
-                         r.worst.property, r.first_violation < 0 ? std::string("no violation")
-                                                                 : fmt::format("first violation at simulation {}", r.first_violation));
-    };
-    std::cout << line(fmt::format("search ({}, seed {})", fo.algorithm, fo.seed).c_str(), f.search) << line("random runs", f.monte_carlo);
-  }
-  return f.search.first_violation > 0 || f.monte_carlo.first_violation > 0 ? 1 : 0;
+  if (o.json != "-") std::cout << search_lines(fmt::format("search ({}, seed {})", fo.algorithm, fo.seed), f.search, f.monte_carlo);
+  return falsify_exit_code(f.search, f.monte_carlo);
 }
 
 }  // namespace

@@ -102,32 +102,23 @@ int cmd_verify(const CommandOptions& o) {
   return code == 0 && summary["collisions_above_bound"].get<int>() > 0 ? 1 : code;
 }
 
-constexpr int kMaxBudget = 100000;
-
 // Falsification over the campaign box and a pursuing obstacle; with --allow-unsafe and a stop zone below
 // (5.228) the search is the negative control (safety_falsify.hpp).
 int cmd_falsify(const CommandOptions& o) {
   const auto c = campaign_view(load(o));
-  if (!o.budget || *o.budget < 1 || *o.budget > kMaxBudget)
-    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxBudget),
-                                 "simulations of the search");
+  const int budget = falsify_budget(o);
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
   require_meaningful(coarse_safety_tolerances(b), c.dt, o.accept_coarse_dt);
-  const SearchOptions so{*o.budget, o.seed.value_or(c.seed), o.algorithm, o.progress};
+  const SearchOptions so{budget, o.seed.value_or(c.seed), o.algorithm, o.progress};
   const SafetyFalsification f = falsify_safety(b, c, so, !b.theorem.b_sufficient);
   const nlohmann::json j = safety_falsification_json(c, f);
   if (!o.json.empty()) write_json(j, o.json);
-  if (o.json != "-") {
-    auto line = [](const std::string& what, const SearchResult& r) {
-      return fmt::format("{}: {} simulations, least robust {:.4g} ({}), {}\n", what, r.simulations, r.worst.value, r.worst.property,
-                         r.first_violation < 0 ? std::string("no violation") : fmt::format("first violation at simulation {}", r.first_violation));
-    };
-    std::cout << line(fmt::format("search ({}, seed {}{})", so.algorithm, so.seed, f.negative_control ? ", negative control" : ""), f.search)
-              << line("random runs", f.monte_carlo);
-  }
-  return f.search.first_violation > 0 || f.monte_carlo.first_violation > 0 ? 1 : 0;
+  if (o.json != "-")
+    std::cout << search_lines(fmt::format("search ({}, seed {}{})", so.algorithm, so.seed, f.negative_control ? ", negative control" : ""),
+                              f.search, f.monte_carlo);
+  return falsify_exit_code(f.search, f.monte_carlo);
 }
 
 }  // namespace

@@ -3,20 +3,16 @@
 #include <cmath>
 
 #include "controllers/constrained_smc/csmc.hpp"
-#include "proofs_check/constrained_smc/sampling_tolerance.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
 
 namespace smcv::analysis {
 
 SisoChecks siso_checks(const SisoScenario& s) {
-  using namespace proofs_check;
   SisoChecks c;
-  c.bounds = theorem14(siso_problem(s));
+  c.bounds = proofs_check::theorem14(siso_problem(s));
   c.assumed = {s.params.Psi_M, s.params.Gamma_m, s.params.Gamma_M};
-  const double dt = s.dt, eta_dot = c.bounds.eta_dot_sup.hi;
-  const LawRates on_band = law_rates(s.params, domain_regime(s.params, s.bound, eta_dot, c.bounds.sigma_r_domain));
-  c.constraint = {dt * (eta_dot + on_band.ydd_M), s.bound.min_value(), "dt (eta'_sup + y''_M)"};
-  c.sigma_domain = {dt * on_band.sigma_r_dot_M, c.bounds.sigma_r_domain, "dt sigma_r'_M"};
-  c.er = {dt * c.bounds.ydot_bound.hi, c.bounds.er_M.hi, "dt ydot_bound (5.127)"};
+  const JointTolerances t = channel_tolerances(s.params, s.bound, c.bounds, s.dt);   // as the robot's joints
+  c.constraint = t.constraint, c.sigma_domain = t.sigma_domain, c.er = t.er;
   return c;
 }
 

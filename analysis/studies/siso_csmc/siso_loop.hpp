@@ -15,7 +15,7 @@ namespace smcv::analysis {
 struct SisoChecks {
   proofs_check::JointBounds bounds;        // Theorems 8, 12, 14 and Corollary 15 (theorem14)
   proofs_check::PlantBounds assumed;       // (5.34) as the law assumes it: a run outside verifies nothing
-  Tolerance constraint, sigma_domain, er;  // as robot_bounds.cpp's joint_tolerances
+  Tolerance constraint, sigma_domain, er;  // robot_bounds' channel_tolerances, as for a robot joint
 };
 SisoChecks siso_checks(const SisoScenario& claimed);
 

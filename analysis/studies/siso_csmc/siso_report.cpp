@@ -27,16 +27,6 @@ std::string write_siso_csv(const SisoScenario& s, const SisoRun& r, const SisoDi
   return out;
 }
 
-std::string falsification_lines(const nlohmann::json& f) {
-  auto line = [](const std::string& what, const nlohmann::json& r) {
-    return fmt::format("{}: {} simulations, least robust {} ({}), {}\n", what, r["simulations"].get<int>(), fmt_num(r["worst_robustness"]),
-                       r["property"].get<std::string>(),
-                       r["first_violation"].is_null() ? std::string("no violation")
-                                                      : fmt::format("first violation at simulation {}", r["first_violation"].get<int>()));
-  };
-  return line(fmt::format("search ({})", f["algorithm"].get<std::string>()), f) + line("random runs", f["monte_carlo"]);
-}
-
 std::string reach_lines(const nlohmann::json& r) {
   std::string out = fmt::format("{}: {} for {} of {} steps ({:.4g} s), at most {} boxes, {} sub-boxes mapped, margin l - |y'| >= {:.4g} "
                                 "(tolerance {:.3g}), {:.3g} s\n",

@@ -17,8 +17,7 @@ inline constexpr double kUndersizedGain = 30;
 // A run's trace as CSV: step, t, er, ydot, sigma_r, l, psi, gamma.
 std::string write_siso_csv(const SisoScenario& s, const SisoRun& r, const SisoDisturbance& d);
 
-// What falsify and reach print, from their JSON.
-std::string falsification_lines(const nlohmann::json& f);
+// What reach prints, from its JSON.
 std::string reach_lines(const nlohmann::json& r);
 
 nlohmann::json siso_section(const SisoScenario& s, const ReportContext& ctx, int& exit_code);

@@ -91,21 +91,17 @@ int cmd_verify(const CommandOptions& o) {
   return finish_campaign(summary, o, campaign.seed);
 }
 
-constexpr int kMaxBudget = 100000;
-
 int cmd_falsify(const CommandOptions& o) {
   const SisoScenario s = load(o);
-  if (!o.budget || *o.budget < 1 || *o.budget > kMaxBudget)
-    throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxBudget),
-                                 "simulations of the search");
-  require_work(s, 2.0 * *o.budget, o.max_steps);
+  const int budget = falsify_budget(o);
+  require_work(s, 2.0 * budget, o.max_steps);
   const SisoChecks c = checks_of(s, o);
-  const SearchOptions so{*o.budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
+  const SearchOptions so{budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const SisoFalsification f = falsify_siso(c, s, so);
   const nlohmann::json j = siso_falsification_json(s, f);
   if (!o.json.empty()) write_json(j, o.json);
-  if (o.json != "-") std::cout << falsification_lines(j);
-  return f.search.first_violation > 0 || f.monte_carlo.first_violation > 0 ? 1 : 0;
+  if (o.json != "-") std::cout << search_lines(fmt::format("search ({}, seed {})", so.algorithm, so.seed), f.search, f.monte_carlo);
+  return falsify_exit_code(f.search, f.monte_carlo);
 }
 
 constexpr long long kMaxReachSteps = 10000000;
