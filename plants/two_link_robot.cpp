@@ -1,6 +1,5 @@
 #include "plants/two_link_robot.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <numbers>
 
@@ -11,39 +10,17 @@ namespace smcv::plants {
 using core::Mat2;
 using core::Vec2;
 
-Mat2 inertia(const TwoLinkParams& p, const Vec2& q) {
-  const double c2 = std::cos(q(1));
-  Mat2 b;
-  b << p.b1 + p.b2 * c2, p.b3 + p.b4 * c2, p.b3 + p.b4 * c2, p.b5;
-  return b;
-}
-
-Mat2 coriolis(const TwoLinkParams& p, const Vec2& q, const Vec2& qd) {
-  const double h = -p.c1 * std::sin(q(1));
-  Mat2 c;
-  c << h * qd(1), h * (qd(0) + qd(1)), -h * qd(0), 0.0;  // (1,1) entry corrected, see header
-  return c;
-}
-
-Vec2 gravity(const TwoLinkParams& p, const Vec2& q) {
-  const double c12 = std::cos(q(0) + q(1));
-  return {p.g1 * std::cos(q(0)) + p.g2 * c12, p.g2 * c12};
-}
-
 Vec2 friction(const TwoLinkParams& p, const Vec2& qd) {
   return {p.fv * qd(0) + p.fs * core::sgn(qd(0)), p.fv * qd(1) + p.fs * core::sgn(qd(1))};
 }
 
-Vec2 payload_torque(const TwoLinkParams& p, const Vec2& q, double force_y) {
-  const double c12 = std::cos(q(0) + q(1));
-  return force_y * Vec2(p.d1 * std::cos(q(0)) + p.d2 * c12, p.d2 * c12);
-}
-
-Vec2 acceleration(const TwoLinkParams& p, const Vec2& q, const Vec2& qd, const Vec2& tau,
+Vec2 acceleration(const TwoLinkParams& p, const JointTrig& t, const Vec2& qd, const Vec2& tau,
                   double force_y) {
-  const Vec2 rhs = tau + payload_torque(p, q, force_y) - coriolis(p, q, qd) * qd -
-                   friction(p, qd) - gravity(p, q);
-  return Eigen::LLT<Mat2>(inertia(p, q)).solve(rhs);  // B(q) is SPD for Table 5.1 (tested)
+  const Vec2 rhs = tau + payload_torque(p, t, force_y) - coriolis(p, t, qd) * qd - friction(p, qd) -
+                   gravity(p, t);
+  const Mat2 b = inertia(p, t);
+  const double det = b(0, 0) * b(1, 1) - b(0, 1) * b(1, 0);
+  return Vec2(b(1, 1) * rhs(0) - b(0, 1) * rhs(1), b(0, 0) * rhs(1) - b(1, 0) * rhs(0)) / det;
 }
 
 double energy(const TwoLinkParams& p, const Vec2& q, const Vec2& qd) {

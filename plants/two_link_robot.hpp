@@ -9,6 +9,7 @@
 // passes both tests; this model uses that corrected matrix.
 //
 // xi(q, Fy) is implemented with the sign printed in (5.147): +Fy [d1 cos q1 + d2 cos(q1+q2); ...].
+#include <cmath>
 #include <optional>
 
 #include "core/types.hpp"
@@ -32,16 +33,53 @@ struct TwoLinkParams {   // Table 5.1
 
 constexpr double kGravity = 9.81;  // [m/s^2], Fy = m * 9.81 (Section 5.1.5)
 
-// The terms of (5.147), each a free function of the configuration.
-core::Mat2 inertia(const TwoLinkParams& p, const core::Vec2& q);                          // B(q)
-core::Mat2 coriolis(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd);   // C(q,q')
-core::Vec2 gravity(const TwoLinkParams& p, const core::Vec2& q);                          // g(q)
-core::Vec2 friction(const TwoLinkParams& p, const core::Vec2& qd);                        // ff(q')
-core::Vec2 payload_torque(const TwoLinkParams& p, const core::Vec2& q, double force_y);   // xi(q,Fy)
+// The trigonometry of a configuration that every term of (5.147) and the computed torque (5.152)
+// share: cos q1, cos q2, sin q2, cos(q1 + q2). One evaluation per step serves controller and plant.
+struct JointTrig {
+  double c1, c2, s2, c12;
+};
+inline JointTrig joint_trig(const core::Vec2& q) {
+  return {std::cos(q(0)), std::cos(q(1)), std::sin(q(1)), std::cos(q(0) + q(1))};
+}
 
-// q'' from (5.147) for the given torque; B is factorized (LLT), never inverted.
-core::Vec2 acceleration(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd,
+// The terms of (5.147), each a free function of the configuration (given by its trigonometry).
+inline core::Mat2 inertia(const TwoLinkParams& p, const JointTrig& t) {                    // B(q)
+  core::Mat2 b;
+  b << p.b1 + p.b2 * t.c2, p.b3 + p.b4 * t.c2, p.b3 + p.b4 * t.c2, p.b5;
+  return b;
+}
+inline core::Mat2 coriolis(const TwoLinkParams& p, const JointTrig& t, const core::Vec2& qd) {   // C(q,q')
+  const double h = -p.c1 * t.s2;
+  core::Mat2 c;
+  c << h * qd(1), h * (qd(0) + qd(1)), -h * qd(0), 0.0;   // (1,1) entry corrected, see above
+  return c;
+}
+inline core::Vec2 gravity(const TwoLinkParams& p, const JointTrig& t) {                    // g(q)
+  return {p.g1 * t.c1 + p.g2 * t.c12, p.g2 * t.c12};
+}
+inline core::Vec2 payload_torque(const TwoLinkParams& p, const JointTrig& t, double force_y) {   // xi(q,Fy)
+  return force_y * core::Vec2(p.d1 * t.c1 + p.d2 * t.c12, p.d2 * t.c12);
+}
+core::Vec2 friction(const TwoLinkParams& p, const core::Vec2& qd);                        // ff(q')
+
+// The same terms at q.
+inline core::Mat2 inertia(const TwoLinkParams& p, const core::Vec2& q) { return inertia(p, joint_trig(q)); }
+inline core::Mat2 coriolis(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd) {
+  return coriolis(p, joint_trig(q), qd);
+}
+inline core::Vec2 gravity(const TwoLinkParams& p, const core::Vec2& q) { return gravity(p, joint_trig(q)); }
+inline core::Vec2 payload_torque(const TwoLinkParams& p, const core::Vec2& q, double force_y) {
+  return payload_torque(p, joint_trig(q), force_y);
+}
+
+// q'' from (5.147) for the given torque: B(q) q'' = rhs solved in closed form (B is 2 x 2 and SPD
+// for Table 5.1, tested; det B > 0), never inverted as a matrix.
+core::Vec2 acceleration(const TwoLinkParams& p, const JointTrig& t, const core::Vec2& qd,
                         const core::Vec2& tau, double force_y);
+inline core::Vec2 acceleration(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd,
+                               const core::Vec2& tau, double force_y) {
+  return acceleration(p, joint_trig(q), qd, tau, force_y);
+}
 
 // Kinetic plus potential energy; U(q) = g1 sin q1 + g2 sin(q1 + q2) has gradient g(q).
 double energy(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd);

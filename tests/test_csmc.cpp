@@ -55,6 +55,19 @@ TEST(CsmcLaws, ReachingLawSatisfiesReachabilityForWorstCaseUncertainty) {   // (
     }
 }
 
+// One pow serves both powers of er: they agree with their two-pow definitions to a few ulps on
+// both sides of er_floor and at 0 (a wrong exponent or a lost sign would miss by far more).
+TEST(CsmcLaws, TerminalPowersAgreeWithTheirDefinitions) {
+  for (double er : {-0.9, -0.3, -1e-6, -1e-13, 0.0, 1e-13, 1e-12, 2e-12, 1e-6, 0.02, 0.5, 2.4847}) {
+    const TerminalPowers pw = terminal_powers(er, kP.gamma, kP.er_floor);
+    const double sp = core::signed_pow(er, kP.gamma);
+    const double gp = std::pow(std::max(std::abs(er), kP.er_floor), kP.gamma - 1.0);
+    EXPECT_NEAR(pw.signed_pow, sp, 4e-16 * std::abs(sp)) << "er = " << er;
+    EXPECT_EQ(pw.gain_pow, gp) << "er = " << er;
+    EXPECT_NEAR(terminal_gain(kP, alpha(kP), pw), terminal_gain(kP, er), 1e-15 * terminal_gain(kP, er));
+  }
+}
+
 TEST(CsmcLaws, TerminalGainIsFiniteAtZeroError) {
   EXPECT_TRUE(std::isfinite(terminal_gain(kP, 0.0)));
   EXPECT_DOUBLE_EQ(terminal_gain(kP, 0.0), terminal_gain(kP, kP.er_floor));

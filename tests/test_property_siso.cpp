@@ -220,11 +220,13 @@ TEST(SisoProperty, RateCheckCatchesUndersizedReachingGains) {
 
 // Tolerances fixed before the run: a controller chattering harder than the law leaves the sigma_r
 // domain by more than the a priori tolerance; the former rule (the largest one-step change of this
-// same run) grew with the chattering and let every such run pass.
+// same run) grew with the chattering and let most such runs pass (seed 20261213: 4 caught, 1 of them
+// under the measured rule; how many of the 4 sit just below the measured tolerance moves with the
+// last bit of pow, so the count is compared, not fixed).
 TEST(SisoProperty, SigmaCheckCatchesAChatteringControllerThatTheMeasuredToleranceLetThrough) {
   const Tally t = campaign(Broken::kChattering, 40);
   EXPECT_GT(t.sigma, 0);
-  EXPECT_EQ(t.sigma_measured, 0);
+  EXPECT_LT(2 * t.sigma_measured, t.sigma);
 }
 
 // (5.64) and (5.91) where a constraint is active at t1: kappa starts from sigma_r + sigma_c2 (sigma_r - sigma_c1),

@@ -7,10 +7,13 @@
 
 namespace smcv::controllers {
 
+inline core::Vec2 computed_torque(const plants::TwoLinkParams& nominal, const plants::JointTrig& t,
+                                  const core::Vec2& qd, const core::Vec2& nu) {
+  return plants::coriolis(nominal, t, qd) * qd + plants::gravity(nominal, t) + plants::inertia(nominal, t) * nu;
+}
 inline core::Vec2 computed_torque(const plants::TwoLinkParams& nominal, const core::Vec2& q,
                                   const core::Vec2& qd, const core::Vec2& nu) {
-  return plants::coriolis(nominal, q, qd) * qd + plants::gravity(nominal, q) +
-         plants::inertia(nominal, q) * nu;
+  return computed_torque(nominal, plants::joint_trig(q), qd, nu);
 }
 
 }  // namespace smcv::controllers

@@ -63,8 +63,9 @@ Csmc::Csmc(const CsmcParams& params, CsmcVariant variant)
 double Csmc::step(const CsmcInput& in) {
   const CsmcParams& p = params_;
   constexpr double s_c[2] = {+1.0, -1.0};
-  const double sr = sigma_r(in.er, in.ydot, alpha_, p.beta, p.gamma);
-  const double gain = terminal_gain(p, in.er);
+  const TerminalPowers pw = terminal_powers(in.er, p.gamma, p.er_floor);
+  const double sr = sigma_r(in.er, in.ydot, alpha_, p.beta, pw);
+  const double gain = terminal_gain(p, alpha_, pw);
   state_.sigma_r = sr;
   for (int i = 0; i < 2; ++i) state_.sigma_c[i] = sigma_c(s_c[i], in.ydot, in.eta[i]);
 

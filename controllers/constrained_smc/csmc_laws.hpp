@@ -10,7 +10,23 @@
 
 namespace smcv::controllers {
 
+// The two powers of er the law needs, from one pow: |er|^gamma sgn(er) of (5.39) and
+// max(|er|, er_floor)^(gamma-1) of the gain below; above the floor |er|^gamma = |er| |er|^(gamma-1).
+struct TerminalPowers {
+  double signed_pow;   // |er|^gamma sgn(er)
+  double gain_pow;     // max(|er|, er_floor)^(gamma - 1)
+};
+inline TerminalPowers terminal_powers(double er, double gamma, double er_floor) {
+  const double a = std::abs(er);
+  if (a < er_floor) return {core::signed_pow(er, gamma), std::pow(er_floor, gamma - 1.0)};
+  const double g = std::pow(a, gamma - 1.0);
+  return {std::copysign(a * g, er), g};
+}
+
 // sigma_r = -er' - alpha er - beta |er|^gamma sgn(er), with er' = -y_r' (5.39), (5.40).
+inline double sigma_r(double er, double ydot, double alpha, double beta, const TerminalPowers& pw) {
+  return ydot - alpha * er - beta * pw.signed_pow;
+}
 inline double sigma_r(double er, double ydot, double alpha, double beta, double gamma) {
   return ydot - alpha * er - beta * core::signed_pow(er, gamma);
 }
@@ -19,6 +35,9 @@ inline double sigma_r(double er, double ydot, double alpha, double beta, double 
 inline double sigma_c(double s, double ydot, double eta) { return -eta + s * ydot; }
 
 // alpha + beta gamma |er|^(gamma-1), the factor of |y_r'| in (5.46), (5.53), (5.56), (5.57).
+inline double terminal_gain(const CsmcParams& p, double alpha, const TerminalPowers& pw) {
+  return alpha + p.beta * p.gamma * pw.gain_pow;
+}
 inline double terminal_gain(const CsmcParams& p, double er) {
   return alpha(p) + p.beta * p.gamma * std::pow(std::max(std::abs(er), p.er_floor), p.gamma - 1.0);
 }

@@ -20,8 +20,12 @@ class RobotCsmc {
     core::require_all(check(bound));   // throws core::InvalidParameter naming the rule
   }
 
-  // Joint torques for the reference w; no allocation, no exceptions.
+  // Joint torques for the reference w; no allocation, no exceptions. `trig` is joint_trig(q), which
+  // the caller shares with the plant.
   core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w) {
+    return step(q, qd, w, plants::joint_trig(q));
+  }
+  core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w, const plants::JointTrig& trig) {
     for (int j = 0; j < 2; ++j) {
       const double e = w(j) - q(j);
       const auto& eps_c = joints_[j].params().eps_c;
@@ -29,7 +33,7 @@ class RobotCsmc {
       const double eta_dot = bound_.rate(e, qd(j));
       nu_(j) = joints_[j].step({e, qd(j), {eta_from_bound(l, eps_c[0]), eta_from_bound(l, eps_c[1])}, {eta_dot, eta_dot}});
     }
-    return computed_torque(nominal_, q, qd, nu_);
+    return computed_torque(nominal_, trig, qd, nu_);
   }
 
   const Csmc& joint(int j) const { return joints_[j]; }
