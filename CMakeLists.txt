@@ -19,6 +19,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
+# xsimd (Debian libxsimd-dev): the batched campaign engine's vectors and sin, cos, pow (issue 13).
+find_package(xsimd 8 REQUIRED)
 # MPI (Debian libopenmpi-dev): campaigns across ranks under mpirun / srun; optional, on when found.
 find_package(MPI COMPONENTS CXX QUIET)
 option(SMCV_WITH_MPI "distribute verify campaigns over MPI ranks" ${MPI_CXX_FOUND})

@@ -2,8 +2,11 @@
 // inputs vary per iteration and results go through DoNotOptimize.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
@@ -79,8 +82,9 @@ static void BM_RobotClosedLoopStep(benchmark::State& state) {   // both joints, 
   const core::Vec2 w(2.9474, -1.0947);
   const double dt = 1e-4;
   for (auto _ : state) {
-    const core::Vec2 tau = ctrl.step(q, qd, w);
-    const core::Vec2 qdd = plants::acceleration(p, q, qd, tau, 0.0);
+    const plants::JointTrig trig = plants::joint_trig(q);   // as simulate(): shared by (5.152) and (5.147)
+    const core::Vec2 tau = ctrl.step(q, qd, w, trig);
+    const core::Vec2 qdd = plants::acceleration(p, trig, qd, tau, 0.0);
     q += dt * qd;
     qd += dt * qdd;
     benchmark::DoNotOptimize(q.data());
@@ -121,6 +125,58 @@ static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2
   state.counters["runs_per_s"] = benchmark::Counter(16.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A -> B campaigns over the numpy baseline's horizon (../shared/baselines/csmc_campaign_numpy.py RUNS 0.5):
+// every run stops after 0.5 s = 5000 steps. Args: threads, engine (1 batched, 0 scalar), runs. Counter
+// ns_per_run_step = wall time / (runs x steps), the campaign machinery (draws, JSON lines) included.
+static void BM_CampaignBatched(benchmark::State& state) {
+  analysis::Scenario s = analysis::campaign_view(analysis::load_scenario(kAtoB));
+  s.run_to_tf = false;
+  s.max_segment_s = 0.5;
+  const auto bounds = analysis::compute_bounds(s);
+  const auto probe = analysis::simulate(s, bounds, analysis::draw_run(s, 16, 0));
+  const double steps = std::round(probe.segments.back().end_s / s.dt);   // the same for every run
+  analysis::CampaignOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  o.engine = state.range(1) != 0 ? analysis::Engine::kBatched : analysis::Engine::kScalar;
+  o.runs = static_cast<int>(state.range(2));
+  o.seed = 16;
+  o.progress = false;
+  for (auto _ : state) benchmark::DoNotOptimize(analysis::run_campaign(s, bounds, o).size());
+  state.counters["ns_per_run_step"] = benchmark::Counter(
+      o.runs * steps * static_cast<double>(state.iterations()) * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps_per_run"] = steps;
+}
+BENCHMARK(BM_CampaignBatched)
+    ->ArgNames({"threads", "batched", "runs"})
+    ->Args({1, 1, 4096})->Args({2, 1, 4096})->Args({1, 0, 256})->Args({2, 0, 256})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The batched kernels alone (no campaign machinery), 256 A -> B runs over 0.5 s, one thread. Arg: the
+// kernel, 0 = avx512bw, 1 = avx2 (skipped where this machine lacks it).
+static void BM_SimulateBatch(benchmark::State& state) {
+  static const char* const kIsa[] = {"avx512bw", "avx2"};
+  const char* isa = kIsa[state.range(0)];
+  const auto isas = analysis::available_batch_isas();
+  if (std::none_of(isas.begin(), isas.end(), [&](const auto& i) { return std::string(i.name) == isa; }))
+    return state.SkipWithError("this machine lacks the instruction set");
+  analysis::Scenario s = analysis::campaign_view(analysis::load_scenario(kAtoB));
+  s.run_to_tf = false;
+  s.max_segment_s = 0.5;
+  const auto bounds = analysis::compute_bounds(s);
+  std::vector<analysis::RunSetup> setups;
+  for (int i = 0; i < 256; ++i) setups.push_back(analysis::draw_run(s, 16, i));
+  double steps = 0;
+  for (auto _ : state) {
+    const auto results = analysis::simulate_batch(s, bounds, setups, isa);
+    steps = 256 * std::round(results[0].segments.back().end_s / s.dt);
+  }
+  state.SetLabel(isa);
+  state.counters["ns_per_run_step"] = benchmark::Counter(steps * static_cast<double>(state.iterations()) * 1e-9,
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SimulateBatch)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Falsification of A -> B at budget 200 (issue 15): ESCH's search (box and disturbance) and as many
 // random runs, each run until er_M is reached + hold (run_to_tf off, as BM_SimulateAtoB).

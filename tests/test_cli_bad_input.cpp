@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <iterator>
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
@@ -283,6 +284,25 @@ TEST(CliBadInput, CommandLineErrorsExitTwo) {
   EXPECT_NE(resume.output.find("--resume: needs --out"), std::string::npos) << resume.output;
   const Result two = run_cli("bounds", base_scenario(), "cli_two_files", std::string(SMCV_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(two.code, 2) << two.output;   // one positional too many
+  const Result engine = run_cli("verify", base_scenario(), "cli_engine", "--runs 2 --engine simd --quiet");
+  EXPECT_EQ(engine.code, 2) << engine.output;
+  EXPECT_NE(engine.output.find("--engine"), std::string::npos) << engine.output;
+  EXPECT_NE(engine.output.find("batched"), std::string::npos) << engine.output;   // the allowed values
+}
+
+// Both engines run a campaign and write the engine into the manifest; a campaign begun by one is not
+// resumed by the other (its runs would be merged with another engine's).
+TEST(CliBadInput, EnginesDoNotResumeEachOthersCampaigns) {
+  const std::string out = std::string(::testing::TempDir()) + "engine_campaign";
+  std::filesystem::remove_all(out);
+  const Result scalar = run_cli("verify", base_scenario(), "engine_scalar", "--runs 2 --engine scalar --quiet --out " + out);
+  EXPECT_EQ(scalar.code, 0) << scalar.output;
+  std::ifstream manifest(out + "/manifest.json");
+  const std::string text((std::istreambuf_iterator<char>(manifest)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"engine\": \"scalar\""), std::string::npos) << text;
+  const Result resumed = run_cli("verify", base_scenario(), "engine_scalar", "--runs 4 --resume --quiet --out " + out);
+  EXPECT_EQ(resumed.code, 2) << resumed.output;   // the default engine is batched
+  EXPECT_NE(resumed.output.find("engine"), std::string::npos) << resumed.output;
 }
 TEST(CliBadInput, VersionAndDirectoryAsScenario) {
   const Result version = run_command("--version");

@@ -4,6 +4,7 @@
 // 3 internal error.
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,10 @@ int main(int argc, char** argv) {
   verify->add_flag("--quiet", quiet, "no progress on stderr");
   verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
   verify->add_option("--b-m", o.b_m, b_help);
+  const std::map<std::string, analysis::Engine> engines{{"batched", analysis::Engine::kBatched},
+                                                        {"scalar", analysis::Engine::kScalar}};
+  const char* engine_help = "robot campaigns: batched (SIMD lanes, the default) or scalar (one run at a time)";
+  verify->add_option("--engine", o.campaign.engine, engine_help)->transform(CLI::CheckedTransformer(engines));
 
   const char* steps_help = "largest number of sampling steps one simulated run may take";
   for (auto* sub : {simulate, verify}) {
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
   report->add_flag("--quiet", quiet, "no progress on stderr");
   report->add_option("--junit", o.junit, "also write JUnit XML to FILE (each section's campaign properties and checks)");
   report->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+  report->add_option("--engine", o.campaign.engine, engine_help)->transform(CLI::CheckedTransformer(engines));
 
   try {
     app.parse(argc, argv);
@@ -147,7 +153,7 @@ int main(int argc, char** argv) {
       throw core::InvalidParameter("under mpirun / srun only `smcverify verify` distributes its runs over the ranks");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
-      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit);
+      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit, o.campaign.engine);
     }
     for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify, reach})
       if (*sub) {

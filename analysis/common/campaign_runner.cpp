@@ -46,8 +46,9 @@ namespace {
 // What a campaign directory is for: the study's identity (kind, scenario content, overrides) plus
 // seed, run count, shard and the formats. `id` hashes everything but the shard, so that the lines of
 // the shards of one campaign can be merged.
-nlohmann::json manifest_of(const CampaignOptions& o) {
+nlohmann::json manifest_of(const CampaignOptions& o, const std::string& engine) {
   nlohmann::json m = {{"study", o.identity}, {"seed", o.seed}, {"runs", o.runs},
+                      {"engine", engine},
                       {"format_version", kCampaignFormatVersion}, {"suite_version", SMCV_VERSION}};
   m["id"] = fnv1a64(m.dump());
   m["shard"] = fmt::format("{}/{}", o.shard_index + 1, o.shard_count);
@@ -115,21 +116,57 @@ std::map<int, nlohmann::json> read_lines(const fs::path& file, const nlohmann::j
 
 std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<nlohmann::json(int)>& run_one) {
+  return run_lines(
+      o,
+      [&](const std::vector<int>& indices) {
+        std::vector<nlohmann::json> lines;
+        for (int index : indices) lines.push_back(run_one(index));
+        return lines;
+      },
+      1, "scalar");
+}
+
+namespace {
+// Consecutive pieces of `indices` of at most `size` runs each.
+std::vector<std::vector<int>> batches_of(const std::vector<int>& indices, std::size_t size) {
+  std::vector<std::vector<int>> out;
+  for (std::size_t k = 0; k < indices.size(); k += size)
+    out.emplace_back(indices.begin() + static_cast<long>(k),
+                     indices.begin() + static_cast<long>(std::min(indices.size(), k + size)));
+  return out;
+}
+}  // namespace
+
+std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
+                                        const std::function<std::vector<nlohmann::json>(const std::vector<int>&)>& run_batch,
+                                        int lanes, const std::string& engine) {
   std::map<int, nlohmann::json> done;
   fs::path file;
-  const nlohmann::json manifest = manifest_of(o);
-  auto line_of = [&](int index) {   // one run's line, tied to this campaign
-    nlohmann::json line = run_one(index);
-    line["index"] = index;
-    line["campaign"] = manifest["id"];
-    return line;
+  const nlohmann::json manifest = manifest_of(o, engine);
+  auto lines_of = [&](const std::vector<int>& indices) {   // the runs' lines, tied to this campaign
+    std::vector<nlohmann::json> lines = run_batch(indices);
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      lines[k]["index"] = indices[k];
+      lines[k]["campaign"] = manifest["id"];
+    }
+    return lines;
+  };
+  auto batch_size = [&](std::size_t runs) {   // lanes .. 16 lanes, about 4 batches per thread
+    if (lanes <= 1) return std::size_t{1};
+    const auto per_thread = runs / (4 * static_cast<std::size_t>(o.threads));
+    return std::clamp(per_thread, static_cast<std::size_t>(lanes), 16 * static_cast<std::size_t>(lanes));
   };
   if (mpi_size() > 1 && mpi_rank() != 0) {   // an MPI worker: rank 0 owns the directory and the outputs
     mpi_work([&](const std::vector<int>& indices) {
-      std::vector<std::string> lines(indices.size());
+      const auto batches = batches_of(indices, batch_size(indices.size()));
+      std::vector<std::string> lines(batches.size());
       ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
-      for (std::size_t k = 0; k < indices.size(); ++k) errors.run([&] { lines[k] = line_of(indices[k]).dump(); });
+      for (std::size_t k = 0; k < batches.size(); ++k) errors.run([&] {
+        std::vector<std::string> text;
+        for (const auto& line : lines_of(batches[k])) text.push_back(line.dump());
+        lines[k] = fmt::format("{}", fmt::join(text, "\n"));
+      });
       errors.rethrow();
       return fmt::format("{}", fmt::join(lines, "\n"));
     });
@@ -179,19 +216,20 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     progress.update(status);
   };
   if (mpi_size() > 1) {   // rank 0 of an MPI job: chunks to the workers, their lines to the file
-    const int chunk = std::max<int>(1, static_cast<int>(todo.size()) / (8 * (mpi_size() - 1)));
+    const int chunk = std::max<int>(lanes, static_cast<int>(todo.size()) / (8 * (mpi_size() - 1)));
     mpi_coordinate(todo, chunk, [&](const std::string& block) {
       std::istringstream in(block);
       for (std::string text; std::getline(in, text);)
         if (!text.empty()) keep(nlohmann::json::parse(text));
     });
   } else {
+    const auto batches = batches_of(todo, batch_size(todo.size()));
     ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) num_threads(o.threads)
-    for (std::size_t k = 0; k < todo.size(); ++k) errors.run([&] {
-      nlohmann::json line = line_of(todo[k]);
+    for (std::size_t k = 0; k < batches.size(); ++k) errors.run([&] {
+      std::vector<nlohmann::json> lines = lines_of(batches[k]);
       std::lock_guard<std::mutex> lock(mutex);
-      keep(std::move(line));
+      for (auto& line : lines) keep(std::move(line));
     });
     errors.rethrow();
   }

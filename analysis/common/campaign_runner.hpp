@@ -15,6 +15,10 @@ namespace smcv::analysis {
 // The version of runs.jsonl and manifest.json.
 inline constexpr int kCampaignFormatVersion = 2;   // 2: a priori tolerances, unit-suffixed keys
 
+// How a study that has both simulates its runs: lanes of its batched engine (the default) or one run
+// at a time. The engine a campaign ran with is part of its identity (manifest.json).
+enum class Engine { kBatched, kScalar };
+
 struct CampaignOptions {
   int runs = 32;
   int threads = 1;
@@ -26,6 +30,7 @@ struct CampaignOptions {
   bool force = false;          // start over although out_dir holds a campaign
   bool progress = true;        // runs done, rate, ETA on stderr
   nlohmann::json identity;     // what the study runs (kind, scenario content hash, overrides)
+  Engine engine = Engine::kBatched;
 };
 
 // The identity of a scenario file for a campaign manifest: its kind and the hash of its bytes.
@@ -42,6 +47,15 @@ void check_campaign_options(const CampaignOptions& o);
 // `force`.
 std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<nlohmann::json(int)>& run_one);
+
+// The same for a batched engine: run_batch(indices) gives the lines of those runs in their order.
+// Batches are `lanes` to 16 `lanes` runs (fewer when there are few runs per thread), handed to the
+// threads or MPI ranks dynamically; a run's line must depend on its index alone. `engine` names the
+// engine and its instruction set in the manifest (the per-run overload's is "scalar"), so that a
+// campaign is resumed only by the engine that began it.
+std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
+                                        const std::function<std::vector<nlohmann::json>(const std::vector<int>&)>& run_batch,
+                                        int lanes, const std::string& engine);
 
 // The summary JSON of DESIGN.md / issue 2: scenario, runs, passed, bound_violations,
 // assumption_violations, worst (per property), seed.

@@ -60,6 +60,7 @@ struct ReportContext {
   bool progress = true;
   std::filesystem::path fig_dir;        // figures are written here
   long long max_steps = kDefaultMaxSteps;
+  Engine engine = Engine::kBatched;     // --engine: the robot campaigns' engine
 };
 
 class Document;   // analysis/report/document.hpp

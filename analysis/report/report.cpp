@@ -196,7 +196,7 @@ JunitSuite junit_of_section(const json& sec) {
 }  // namespace
 
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
-                 const std::string& scenario_dir, long long max_steps, const std::string& junit) {
+                 const std::string& scenario_dir, long long max_steps, const std::string& junit, Engine engine) {
   if (scenarios.empty())
     for (const auto& study : studies())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
@@ -212,7 +212,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
                "(127, 11, 47, 67). Time unit: seconds."},
               {"scenarios", json::array()}};
   int exit_code = 0;
-  const ReportContext context{runs, progress, fig_dir, max_steps};
+  const ReportContext context{runs, progress, fig_dir, max_steps, engine};
   for (const auto& path : scenarios) {
     const Study& study = study_of_file(path);
     if (!study.report_section)

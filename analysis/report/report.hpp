@@ -12,6 +12,7 @@ namespace smcv::analysis {
 // thesis. Returns the exit code (0 all holds, 1 a bound was exceeded, 2 a hypothesis was violated).
 // `junit`: also JUnit XML there (one suite per section: its campaigns' properties and its checks).
 int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
-                 const std::string& scenario_dir, long long max_steps = kDefaultMaxSteps, const std::string& junit = "");
+                 const std::string& scenario_dir, long long max_steps = kDefaultMaxSteps, const std::string& junit = "",
+                 Engine engine = Engine::kBatched);
 
 }  // namespace smcv::analysis

@@ -1,8 +1,12 @@
 #include "analysis/studies/constrained_smc/campaign.hpp"
 
+#include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "analysis/common/json_helpers.hpp"
+#include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "core/errors.hpp"
 #include "core/random.hpp"
 
@@ -24,25 +28,33 @@ RunSetup draw_run(const Scenario& c, unsigned long long seed, int index) {
 
 namespace {
 
+// Built member by member: nested initializer lists copy every value once more (a third of a batched
+// campaign's time went there).
 nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
-  nlohmann::json v = nlohmann::json::array();
-  for (const auto& x : r.verdicts)
-    v.push_back({{"property", x.property}, {"outcome", core::to_string(x.outcome)}, {"unit", x.unit},
-                 {"margin", x.margin}, {"tolerance", x.tolerance}, {"tolerance_bound", x.tolerance_bound},
-                 {"worst_ratio", ratio_json(x.worst_ratio)}});
-  nlohmann::json reached = nlohmann::json::array();
+  nlohmann::json line = nlohmann::json::object();
+  line["index"] = index;
+  line["passed"] = r.passed();
+  line["assumptions_hold"] = r.assumptions_hold;
+  line["payload_kg"] = setup.payload_kg;
+  line["fv"] = setup.truth.fv;
+  line["fs"] = setup.truth.fs;
+  line["q0_rad"] = std::array<double, 2>{setup.q0(0), setup.q0(1)};
+  line["max_abs_psi_rad_s2"] = std::array<double, 2>{r.max_abs_psi(0), r.max_abs_psi(1)};
+  line["worst_constraint_margin_rad_s"] = r.worst_constraint_margin;
+  nlohmann::json& reached = line["reached_after_s"] = nlohmann::json::array();
   for (const auto& s : r.segments) reached.push_back(s.reached_at_s - s.start_s);
-  return {{"index", index},
-          {"passed", r.passed()},
-          {"assumptions_hold", r.assumptions_hold},
-          {"payload_kg", setup.payload_kg},
-          {"fv", setup.truth.fv},
-          {"fs", setup.truth.fs},
-          {"q0_rad", {setup.q0(0), setup.q0(1)}},
-          {"max_abs_psi_rad_s2", {r.max_abs_psi(0), r.max_abs_psi(1)}},
-          {"worst_constraint_margin_rad_s", r.worst_constraint_margin},
-          {"reached_after_s", reached},
-          {"verdicts", v}};
+  nlohmann::json& verdicts = line["verdicts"] = nlohmann::json::array();
+  for (const auto& x : r.verdicts) {
+    nlohmann::json& v = verdicts.emplace_back(nlohmann::json::object());
+    v["property"] = x.property;
+    v["outcome"] = core::to_string(x.outcome);
+    v["unit"] = x.unit;
+    v["margin"] = x.margin;
+    v["tolerance"] = x.tolerance;
+    v["tolerance_bound"] = x.tolerance_bound;
+    v["worst_ratio"] = ratio_json(x.worst_ratio);
+  }
+  return line;
 }
 
 }  // namespace
@@ -57,10 +69,25 @@ nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& o) {
 
 nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, const CampaignOptions& o) {
   check_campaign_options(o);
-  const auto lines = run_lines(o, [&](int index) {
-    const RunSetup setup = draw_run(c, o.seed, index);
-    return run_line(index, setup, simulate(c, bounds, setup));
-  });
+  if (o.engine == Engine::kScalar || !batch_supports(c)) {
+    const auto lines = run_lines(o, [&](int index) {
+      const RunSetup setup = draw_run(c, o.seed, index);
+      return run_line(index, setup, simulate(c, bounds, setup));
+    });
+    return summarize_campaign(c.name, lines, o);
+  }
+  const BatchIsa isa = batch_isa();
+  const auto lines = run_lines(
+      o,
+      [&](const std::vector<int>& indices) {
+        std::vector<RunSetup> setups;
+        for (int index : indices) setups.push_back(draw_run(c, o.seed, index));
+        const std::vector<RunResult> results = simulate_batch(c, bounds, setups);
+        std::vector<nlohmann::json> out;
+        for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(run_line(indices[k], setups[k], results[k]));
+        return out;
+      },
+      isa.lanes, fmt::format("batched ({})", isa.name));
   return summarize_campaign(c.name, lines, o);
 }
 

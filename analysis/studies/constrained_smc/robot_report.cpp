@@ -110,7 +110,7 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
 
 }  // namespace
 
-json robot_section(const Scenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code) {
+json robot_section(const Scenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code, Engine engine) {
   if (progress) std::cerr << "report: " << s.name << "\n";
   const ScenarioBounds b = compute_bounds(s);
   json sec = {{"kind", "constrained_smc"}, {"scenario", s.name}, {"description", s.description}, {"bounds", bounds_json(s, b)}};
@@ -128,6 +128,7 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   o.threads = 2;
   o.seed = s.seed;
   o.progress = progress;
+  o.engine = engine;
   // The campaign and the falsification beside it (as many searched runs as random ones) share the
   // campaign view's bounds.
   const Scenario view = campaign_view(s);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/campaign_runner.hpp"
 #include "analysis/report/document.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 
@@ -14,7 +15,7 @@ namespace smcv::analysis {
 
 // `exit_code` becomes 2 if a hypothesis is violated, 1 if a bound was exceeded.
 nlohmann::json robot_section(const Scenario& s, int runs, bool progress, const std::filesystem::path& fig_dir,
-                             int& exit_code);
+                             int& exit_code, Engine engine = Engine::kBatched);
 // The section's tables and figures as document blocks.
 void robot_document(const nlohmann::json& sec, Document& doc);
 

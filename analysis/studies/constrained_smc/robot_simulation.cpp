@@ -37,6 +37,43 @@ bool RunResult::passed() const {
                      [](const Verdict& v) { return v.outcome != Outcome::kViolated; });
 }
 
+std::string initial_box_violation(const Scenario& s, const SegmentBounds& sb, const Vec2& w, const RobotState& x) {
+  std::string detail;
+  for (int j = 0; j < 2; ++j) {
+    const auto& init = sb.joints[j];
+    const double e = w(j) - x.q(j);
+    const double l = s.bound.value(e);
+    if (std::abs(x.qd(j)) > l || std::abs(init.sigma_r_M.hi) <
+            std::abs(controllers::sigma_r(e, x.qd(j), controllers::alpha(s.joints[j]),
+                                          s.joints[j].beta, s.joints[j].gamma)))
+      detail += fmt::format("{}->{} joint {}: initial state outside the box of (5.115)-(5.116); ", sb.from,
+                            sb.to, j + 1);
+  }
+  return detail;
+}
+
+void finish_run(const Scenario& s, const RunMonitors& m, bool initial_ok, std::string assumption_detail,
+                RunResult& out) {
+  for (int j = 0; j < 2; ++j)
+    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
+      out.assumptions_hold = false;
+      assumption_detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1,
+                                       out.max_abs_psi(j), s.joints[j].Psi_M);
+    }
+  out.assumptions_hold &= initial_ok;
+  out.worst_constraint_margin = m.constraint.margin;
+
+  auto verdict = [&](const char* name, const char* unit, const Worst& w) {
+    return analysis::verdict(name, unit, w, out.assumptions_hold, assumption_detail);
+  };
+  out.verdicts = {verdict("constraints -l_c2 <= q' <= l_c1 (5.62)", "rad/s", m.constraint),
+                  verdict("|sigma_r| <= eps_r + eps_c,M after t0 + tau1 (5.95)", "rad/s", m.sigma_domain),
+                  verdict("|sigma_r| decrease rate outside the domain (5.94)", "rad/s", m.sigma_rate),
+                  verdict("|er| <= er_M after tf (5.118)", "rad", m.er_domain),
+                  verdict("|q'| bound after tf (5.127)", "rad/s", m.ydot_bound),
+                  verdict("er_M reached before tf (5.121)", "s", m.reached)};
+}
+
 RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSetup& setup,
                    int trace_every) {
   RunResult out;
@@ -47,7 +84,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
   double force_y = 0;
   const double dt = s.dt;
 
-  Worst constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached;
+  Worst constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached;   // RunMonitors' order
   bool initial_ok = true;
   std::string assumption_detail;
   long step = 0;
@@ -69,24 +106,15 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     const Vec2 w = s.waypoints[k + 1].q;
     if (!s.pick_at.empty() && s.waypoints[k].name == s.pick_at)
       force_y = setup.payload_kg * plants::kGravity;
-    // Theorem 14 holds for this move only if its state starts inside the assumed initial box.
-    for (int j = 0; j < 2; ++j) {
-      const auto& init = sb.joints[j];
-      const double e = w(j) - x.q(j);
-      const double l = s.bound.value(e);
-      if (std::abs(x.qd(j)) > l || std::abs(init.sigma_r_M.hi) <
-              std::abs(controllers::sigma_r(e, x.qd(j), controllers::alpha(s.joints[j]),
-                                            s.joints[j].beta, s.joints[j].gamma))) {
-        initial_ok = false;
-        assumption_detail += fmt::format("{}->{} joint {}: initial state outside the box of "
-                                         "(5.115)-(5.116); ", sb.from, sb.to, j + 1);
-      }
-    }
+    const std::string outside = initial_box_violation(s, sb, w, x);
+    initial_ok &= outside.empty();
+    assumption_detail += outside;
     const double tf_max = sb.tf_max();
     while (true) {
-      const Vec2 tau = ctrl.step(x.q, x.qd, w);
+      const plants::JointTrig trig = plants::joint_trig(x.q);   // shared by (5.152) and (5.147)
+      const Vec2 tau = ctrl.step(x.q, x.qd, w, trig);
       d = disturbance_at(t);
-      const Vec2 qdd = accel(x, tau);
+      const Vec2 qdd = plants::acceleration(setup.truth, trig, x.qd, tau, force_y) + d;
       const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
       const double ts = t - seg.start_s;
       for (int j = 0; j < 2; ++j) {
@@ -130,24 +158,8 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     out.segments.push_back(seg);
   }
 
-  for (int j = 0; j < 2; ++j)
-    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
-      out.assumptions_hold = false;
-      assumption_detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1,
-                                       out.max_abs_psi(j), s.joints[j].Psi_M);
-    }
-  out.assumptions_hold &= initial_ok;
-  out.worst_constraint_margin = constraint.margin;
-
-  auto verdict = [&](const char* name, const char* unit, const Worst& w) {
-    return analysis::verdict(name, unit, w, out.assumptions_hold, assumption_detail);
-  };
-  out.verdicts = {verdict("constraints -l_c2 <= q' <= l_c1 (5.62)", "rad/s", constraint),
-                  verdict("|sigma_r| <= eps_r + eps_c,M after t0 + tau1 (5.95)", "rad/s", sigma_domain),
-                  verdict("|sigma_r| decrease rate outside the domain (5.94)", "rad/s", sigma_rate),
-                  verdict("|er| <= er_M after tf (5.118)", "rad", er_domain),
-                  verdict("|q'| bound after tf (5.127)", "rad/s", ydot_bound),
-                  verdict("er_M reached before tf (5.121)", "s", reached)};
+  finish_run(s, {constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached}, initial_ok,
+             std::move(assumption_detail), out);
   return out;
 }
 

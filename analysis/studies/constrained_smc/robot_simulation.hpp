@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/common/integrator.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 #include "core/records.hpp"
@@ -50,6 +51,20 @@ struct RunResult {
 
 RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSetup& setup,
                    int trace_every = 0);
+
+// The pieces simulate() shares with the batched engine (batched_simulation.hpp), so that both give
+// one verdict for one run.
+// Theorem 14 holds for a move only if its state x starts inside the assumed initial box
+// (5.115)-(5.116): empty if it does, else one detail line per joint outside.
+std::string initial_box_violation(const Scenario& s, const SegmentBounds& sb, const core::Vec2& w,
+                                  const RobotState& x);
+// The run's monitors, in the order of its verdicts.
+struct RunMonitors {
+  Worst constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached;
+};
+// Psi_M (5.156) against out.max_abs_psi, the assumptions, the worst constraint margin and the verdicts.
+void finish_run(const Scenario& s, const RunMonitors& m, bool initial_ok, std::string assumption_detail,
+                RunResult& out);
 
 // Write a trace as CSV (SI units).
 void write_trace_csv(const RunResult& r, const std::string& path);

@@ -112,7 +112,7 @@ Study constrained_smc_study() {
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const Scenario s = load_scenario(path);
     require_work(s, c.max_steps);
-    return robot_section(s, c.runs, c.progress, c.fig_dir, exit_code);
+    return robot_section(s, c.runs, c.progress, c.fig_dir, exit_code, c.engine);
   };
   s.report_document = robot_document;
   return s;

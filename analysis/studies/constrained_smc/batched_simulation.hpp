@@ -1,0 +1,38 @@
+#pragma once
+// The batched engine of a robot campaign (issue 13): runs advanced together in SIMD lanes
+// (structure of arrays, 4 or 8 runs per vector by the instruction set found at run time), the
+// controller (5.161)-(5.165), the computed torque (5.152) and the dynamics (5.147) evaluated with
+// xsimd's vectorized sin, cos and pow; each lane keeps its own waypoint switching, payload pickup
+// and monitors with masks, and a lane whose run ends takes the next run. It gives simulate()'s
+// RunResult (without trace) through the same initial_box_violation() and finish_run().
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+
+namespace smcv::analysis {
+
+// Whether the batched engine runs this scenario here: the Euler step (the thesis' integrator) on a
+// machine with AVX2 at least; RK4 scenarios run scalar. Setups with a disturbance (falsify) are not
+// campaign runs and run scalar too.
+bool batch_supports(const Scenario& s);
+
+// A kernel: "avx512bw" (8 lanes) or "avx2" (4).
+struct BatchIsa {
+  const char* name;
+  int lanes;
+};
+// The best kernel this machine runs (cpuid); {"none", 0} without AVX2.
+BatchIsa batch_isa();
+// Every kernel this machine runs, best first.
+std::vector<BatchIsa> available_batch_isas();
+
+// simulate(s, bounds, setup) of every setup, without trace, with the kernel `isa` names (empty: the
+// best). Throws core::InvalidParameter if !batch_supports(s), a setup has a disturbance, or `isa`
+// is not one this machine runs. A run's result depends on its setup alone (not on its lane, its
+// neighbours or how the setups are split).
+std::vector<RunResult> simulate_batch(const Scenario& s, const ScenarioBounds& bounds,
+                                      std::span<const RunSetup> setups, const std::string& isa = "");
+
+}  // namespace smcv::analysis
