@@ -82,14 +82,19 @@ add_test(NAME report_in_browser
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.cmake)
 set_tests_properties(report_in_browser PROPERTIES LABELS regression TIMEOUT 900)
 
-# MPI (issue 13, item 4): the campaign across 3 ranks equals the threaded one, also resumed.
+# MPI (issue 13, item 4): the campaign across 3 ranks equals the threaded one, also resumed; so does tune.
 if(SMCV_WITH_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi_campaign_matches_threads
            COMMAND ${CMAKE_COMMAND} -DSMCVERIFY=$<TARGET_FILE:smcverify> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/prop16_A_to_B.yaml -DOUT=${PROJECT_BINARY_DIR}/mpi_check
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run.cmake)
   # OpenMPI refuses root unless told; CI runs as root.
-  set_tests_properties(mpi_campaign_matches_threads PROPERTIES LABELS regression TIMEOUT 300
+  add_test(NAME mpi_tune_matches_threads
+           COMMAND ${CMAKE_COMMAND} -DSMCVERIFY=$<TARGET_FILE:smcverify> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/cstr_filters.yaml -DOUT=${PROJECT_BINARY_DIR}/mpi_tune_check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/tune.cmake)
+  # OpenMPI refuses root unless told; CI runs as root.
+  set_tests_properties(mpi_campaign_matches_threads mpi_tune_matches_threads PROPERTIES LABELS regression TIMEOUT 300
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 

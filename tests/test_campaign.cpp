@@ -1,4 +1,4 @@
-// Robot campaigns on the A -> B task: no bound violation in 32 runs (payload 0-100 kg, fv 0-0.4,
+// Robot campaigns on the A -> B task: no bound violation in 128 runs (payload 0-100 kg, fv 0-0.4,
 // fs 0-0.8, initial angles perturbed by up to 0.5 deg); results independent of threads; an
 // interrupted campaign resumes to the same summary.
 #include <gtest/gtest.h>
@@ -20,18 +20,20 @@ analysis::Scenario atob() {
 }
 }  // namespace
 
-TEST(Campaign, AtoBHasNoBoundViolationIn32Runs) {
+// 128 runs: the batched engine's (2 threads, 0.65 s for 32) at about the time the scalar engine took
+// for the former 32 (1.46 s).
+TEST(Campaign, AtoBHasNoBoundViolationIn128Runs) {
   analysis::CampaignOptions o;
-  o.runs = 32;
+  o.runs = 128;
   o.threads = 2;
   o.seed = 16;
   o.progress = false;
   const auto summary = analysis::run_campaign(atob(), o);
   std::printf("seed %llu: %s\n", o.seed, summary.dump().c_str());
-  EXPECT_EQ(summary["runs"], 32);
+  EXPECT_EQ(summary["runs"], 128);
   EXPECT_EQ(summary["bound_violations"], 0);
   EXPECT_EQ(summary["assumption_violations"], 0);
-  EXPECT_EQ(summary["runs_passed"], 32);
+  EXPECT_EQ(summary["runs_passed"], 128);
   EXPECT_EQ(summary["passed"], true);   // a boolean, as in simulate
   ASSERT_FALSE(summary["worst_robustness"].is_null());
   EXPECT_GT(summary["worst_robustness"]["value"].get<double>(), 0);

@@ -149,8 +149,9 @@ int main(int argc, char** argv) {
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
     if (*verify && o.campaign.resume && o.campaign.force)
       throw core::InvalidParameter("--resume and --force: choose one (continue, or start over)");
-    if (analysis::mpi_size() > 1 && !*verify)
-      throw core::InvalidParameter("under mpirun / srun only `smcverify verify` distributes its runs over the ranks");
+    if (analysis::mpi_size() > 1 && !*verify && !*tune)
+      throw core::InvalidParameter("under mpirun / srun only `smcverify verify` and `smcverify tune` distribute their "
+                                   "work over the ranks");
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit, o.campaign.engine);

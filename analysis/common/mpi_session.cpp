@@ -110,4 +110,16 @@ void mpi_work(const std::function<std::string(const std::vector<int>&)>& run_chu
 #endif
 }
 
+void mpi_broadcast(std::string& text) {
+#ifdef SMCV_HAVE_MPI
+  if (!g_active || mpi_size() < 2) return;
+  unsigned long long bytes = text.size();
+  MPI_Bcast(&bytes, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  text.resize(static_cast<std::size_t>(bytes));
+  MPI_Bcast(text.data(), static_cast<int>(bytes), MPI_CHAR, 0, MPI_COMM_WORLD);
+#else
+  (void)text;
+#endif
+}
+
 }  // namespace smcv::analysis

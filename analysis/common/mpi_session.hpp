@@ -41,4 +41,7 @@ void mpi_coordinate(const std::vector<int>& todo, int chunk, const std::function
 // sends them back, until rank 0 has none left.
 void mpi_work(const std::function<std::string(const std::vector<int>&)>& run_chunk);
 
+// Every rank: rank 0's `text` replaces the others' (a no-op in a single process).
+void mpi_broadcast(std::string& text);
+
 }  // namespace smcv::analysis

@@ -37,7 +37,7 @@ endforeach()
 # A subcommand that does not distribute is refused on every rank (exit 2 via MPI_Abort).
 execute_process(COMMAND ${MPIEXEC} --oversubscribe -n 2 ${SMCVERIFY} bounds ${SCENARIO} RESULT_VARIABLE rc_bounds
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc_bounds EQUAL 0 OR NOT err MATCHES "only `smcverify verify` distributes")
+if(rc_bounds EQUAL 0 OR NOT err MATCHES "only `smcverify verify` and `smcverify tune` distribute")
   message(FATAL_ERROR "bounds under mpirun: exit ${rc_bounds}: ${err}")
 endif()
 message(STATUS "threaded and MPI campaigns agree (12 runs, 3 ranks), also after --resume")

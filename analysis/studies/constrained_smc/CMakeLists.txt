@@ -13,7 +13,7 @@ set_property(SOURCE batched_kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS "-ma
 # kernel does lane by lane (BM_SimulateBatch 19.5 against 20.7 ns per run-step). Eigen requires -mfma
 # beside -mavx512f; GCC 12 (bug 105593) warns inside avx512fintrin.h.
 set_property(SOURCE batched_kernel_avx512bw.cpp APPEND PROPERTY COMPILE_OPTIONS
-  "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mfma;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")
 # xsimd is header-only; Debian's xsimd target also links "xtl", which Debian 12 does not package, so
 # the kernels take its headers only (nothing of it in the exported link interface).
 target_include_directories(smcv_study_constrained_smc SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)

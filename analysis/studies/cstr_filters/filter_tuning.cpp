@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "analysis/common/distributed_jobs.hpp"
+#include "analysis/common/mpi_session.hpp"
 #include "analysis/common/parallel_errors.hpp"
 #include "analysis/common/progress.hpp"
 #include "core/random.hpp"
@@ -129,6 +131,32 @@ struct Job {
   FilterKind kind;
 };
 
+// A training result as one JSON line (run_jobs) and back: the best point travels as the optimizer's x
+// and is decoded again (Space::decode), a cost that never became finite as null.
+std::string text_of(const TrainingResult& r) {
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return nlohmann::json{{"training", r.training}, {"kind", static_cast<int>(r.kind)}, {"J", finite(r.J)},
+                        {"evaluations", r.evaluations}, {"seconds", r.seconds}, {"exceedings", r.exceedings},
+                        {"exceedings_possible", r.exceedings_possible}, {"x", r.best_x}, {"start_J", finite(r.start_J)}}
+      .dump();
+}
+TrainingResult result_of_text(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  auto number = [](const nlohmann::json& v) { return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>(); };
+  TrainingResult r;
+  r.training = j["training"].get<int>();
+  r.kind = static_cast<FilterKind>(j["kind"].get<int>());
+  r.J = number(j["J"]);
+  r.evaluations = j["evaluations"].get<int>();
+  r.seconds = j["seconds"].get<double>();
+  r.exceedings = j["exceedings"].get<long>();
+  r.exceedings_possible = j["exceedings_possible"].get<long>();
+  r.best_x = j["x"].get<std::vector<double>>();
+  r.best = space(r.kind).decode(r.kind, r.best_x.data());
+  r.start_J = number(j["start_J"]);
+  return r;
+}
+
 }  // namespace
 
 StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progress) {
@@ -171,14 +199,13 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
     const Space sp = space(job.kind);
     const plants::CstrDataset& d = data[static_cast<std::size_t>(job.training)];
     const int maxeval = budget > 0 ? budget : st.budget.at(to_string(job.kind));
-    TrainingResult r{job.training, job.kind, std::numeric_limits<double>::infinity(), 0, 0, 0, 0, {}, -1};
-    r.best = sp.decode(job.kind, std::vector<double>(sp.lo).data());
-    std::vector<double> best_x;
+    TrainingResult r{job.training, job.kind, std::numeric_limits<double>::infinity(), 0, 0, 0, 0, {}, sp.lo, -1};
+    r.best = sp.decode(job.kind, r.best_x.data());
     auto objective = [&](const std::vector<double>& x) {
       const FilterSetting f = sp.decode(job.kind, x.data());
       const double J = filter_cost(f, d, nominal, R, false);
       ++r.evaluations;
-      if (J < r.J) r.J = J, r.best = f;
+      if (J < r.J) r.J = J, r.best = f, r.best_x = x;
       if (r.evaluations % 250 == 0)
         line.update([&] {
           return fmt::format("tune: training {} {}: {}/{} evaluations, best J {:.6g}", job.training + 1, to_string(job.kind),
@@ -223,19 +250,23 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
   std::vector<Job> phase1;
   for (int j = 0; j < st.training_models; ++j)
     for (FilterKind k : {FilterKind::kEkf, FilterKind::kSvsf, FilterKind::kRf}) phase1.push_back({j, k});
-  std::vector<TrainingResult> r1(phase1.size()), r2(static_cast<std::size_t>(st.training_models));
-  ParallelErrors errors;
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (std::size_t i = 0; i < phase1.size(); ++i) errors.run([&] { r1[i] = optimize(phase1[i], nullptr); });
-  errors.rethrow();
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int j = 0; j < st.training_models; ++j) errors.run([&] {
+  // Each phase's jobs over the threads, or the MPI ranks (distributed_jobs.hpp); every rank gets the results.
+  auto results_of = [&](const std::vector<std::string>& texts) {
+    std::vector<TrainingResult> rs;
+    for (const auto& text : texts) rs.push_back(result_of_text(text));
+    return rs;
+  };
+  const std::vector<TrainingResult> r1 = results_of(run_jobs(static_cast<int>(phase1.size()), threads, [&](int i) {
+    return text_of(optimize(phase1[static_cast<std::size_t>(i)], nullptr));
+  }));
+  const std::vector<TrainingResult> r2 = results_of(run_jobs(st.training_models, threads, [&](int j) {
     const TrainingResult* rf = nullptr;
     for (const auto& r : r1)
       if (r.training == j && r.kind == FilterKind::kRf) rf = &r;
-    r2[static_cast<std::size_t>(j)] = optimize({j, FilterKind::kCa}, &rf->best);
-  });
-  errors.rethrow();
+    return text_of(optimize({j, FilterKind::kCa}, &rf->best));
+  }));
+  if (mpi_rank() != 0) throw MpiWorkerFinished{};   // rank 0 tests the filters and writes the outputs
+  ParallelErrors errors;
   out.training = r1;
   out.training.insert(out.training.end(), r2.begin(), r2.end());
   out.total_training_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

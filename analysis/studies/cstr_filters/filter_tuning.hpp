@@ -34,6 +34,7 @@ struct TrainingResult {
   long exceedings = 0;       // CA: zeros of Theta over the training run (Table 3.3)
   long exceedings_possible = 0;
   FilterSetting best;
+  std::vector<double> best_x;   // the optimizer's coordinates of `best` (what an MPI rank sends back)
   double start_J = -1;       // CA: the cost at its start point (the RF optimum, Theorem 5)
 };
 
