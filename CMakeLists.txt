@@ -57,6 +57,23 @@ function(smcv_library name)
   install(TARGETS smcv_${name} EXPORT smcverifyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
+# The batched engines' kernels of `target` (issue 13): one source compiled for AVX2, one for AVX-512,
+# chosen at run time (analysis/studies/constrained_smc/batched_dispatch.hpp); no contraction into FMA,
+# so that their sums and products round as the scalar engine's. xsimd's avx512bw is F + CD + DQ + BW
+# (Skylake-SP and later; xsimd 8.1 declares avx512cd's registers only with BW): DQ converts double <->
+# int64 in one instruction (2^n in pow's exp), which an avx512f kernel does lane by lane
+# (BM_SimulateBatch 19.5 against 20.7 ns per run-step). Eigen requires -mfma beside -mavx512f; GCC 12
+# (bug 105593) warns inside avx512fintrin.h. xsimd is header-only; Debian's xsimd target also links
+# "xtl", which Debian 12 does not package, so the kernels take its headers only.
+function(smcv_batch_kernels target avx2_source avx512_source)
+  set_source_files_properties(${avx2_source} ${avx512_source}
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_property(SOURCE ${avx2_source} APPEND PROPERTY COMPILE_OPTIONS "-mavx2")
+  set_property(SOURCE ${avx512_source} APPEND PROPERTY COMPILE_OPTIONS
+    "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")
+  target_include_directories(${target} SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(plants)
 add_subdirectory(controllers)

@@ -30,6 +30,8 @@
 #include "controllers/terminal_smc/terminal_chain.hpp"
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
+#include "analysis/studies/hrc_safety/safety_batched.hpp"
+#include "analysis/studies/hrc_safety/safety_campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_simulation.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
@@ -244,6 +246,31 @@ static void BM_SimulateProp21(benchmark::State& state) {   // the scripted run o
   for (auto _ : state) benchmark::DoNotOptimize(analysis::simulate_safety(s, b, setup).end_s);
 }
 BENCHMARK(BM_SimulateProp21)->Unit(benchmark::kMillisecond);
+
+// Proposition 21's campaign runs (seed 21, every obstacle kind), 16 of them on one thread: arg 1 the
+// batched safety engine (best kernel), 0 the scalar one. Counter ns_per_run_step over the runs' steps.
+static void BM_SafetyRunsBatched(benchmark::State& state) {
+  if (state.range(0) != 0 && analysis::available_batch_isas().empty())
+    return state.SkipWithError("no AVX2 here");
+  const analysis::SafetyScenario s = analysis::campaign_view(analysis::load_safety_scenario(kProp21));
+  const auto b = analysis::compute_safety_bounds(s);
+  std::vector<analysis::SafetyRunSetup> setups;
+  for (int i = 0; i < 16; ++i) setups.push_back(analysis::draw_safety_run(s, 21, i));
+  double steps = 0;
+  for (auto _ : state) {
+    std::vector<analysis::SafetyRunResult> results;
+    if (state.range(0) != 0) {
+      results = analysis::simulate_safety_batch(s, b, setups);
+    } else {
+      for (const auto& u : setups) results.push_back(analysis::simulate_safety(s, b, u));
+    }
+    steps = 0;
+    for (const auto& r : results) steps += std::round(r.end_s / s.dt);
+  }
+  state.counters["ns_per_run_step"] = benchmark::Counter(steps * static_cast<double>(state.iterations()) * 1e-9,
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SafetyRunsBatched)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Chapter 3 filters on the nominal CSTR: one step at the training input, measurements of the real
 // plant precomputed (1024, cycled) so that only the filter is timed.

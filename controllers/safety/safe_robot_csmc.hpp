@@ -59,9 +59,14 @@ class SafeRobotCsmc {
   }
 
   // Joint torques for the task's set point w, given the obstacle centre and its velocity (the
-  // derivative (5.218) needs it); no allocation, no exceptions.
+  // derivative (5.218) needs it); no allocation, no exceptions. `trig` is joint_trig(q), which the
+  // caller shares with the plant.
   core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w,
                   const core::Vec2& p_oc, const core::Vec2& p_oc_dot) {
+    return step(q, qd, w, p_oc, p_oc_dot, plants::joint_trig(q));
+  }
+  core::Vec2 step(const core::Vec2& q, const core::Vec2& qd, const core::Vec2& w,
+                  const core::Vec2& p_oc, const core::Vec2& p_oc_dot, const plants::JointTrig& trig) {
     in_stop_zone_ = controllers::in_stop_zone(robot_links(nominal_.d1, nominal_.d2, q), p_oc, b_);
     const core::Vec2& target = supervisor_.update(in_stop_zone_, w, q);
     setpoint_ = target;
@@ -71,7 +76,7 @@ class SafeRobotCsmc {
       const auto& eps_c = joints_[j].params().eps_c;   // eta_ci = l - eps_ci (5.216)
       nu_(j) = joints_[j].step({target(j) - q(j), qd(j), {l_ - eps_c[0], l_ - eps_c[1]}, {l_dot, l_dot}});
     }
-    return computed_torque(nominal_, q, qd, nu_);
+    return computed_torque(nominal_, trig, qd, nu_);
   }
 
   const Csmc& joint(int j) const { return joints_[j]; }

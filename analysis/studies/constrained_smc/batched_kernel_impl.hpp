@@ -1,8 +1,7 @@
 #pragma once
-// The batched kernel's definition, included by the per-ISA translation units only. Each step does
-// for all lanes what simulate() does for one run, in its order of operations (these files are
-// compiled with -ffp-contract=off, so that sums and products round as in the scalar code): the
-// results differ from the scalar engine's only through xsimd's sin, cos and pow (1-2 ulp from libm).
+// The robot kernel's definition, included by the per-ISA translation units only. Each step does for
+// all lanes what simulate() does for one run, in its order of operations (batched_lanes.hpp): the
+// results differ from the scalar engine's only through xsimd's sin, cos and pow (a few ulp from libm).
 #include <array>
 #include <cmath>
 #include <limits>
@@ -10,76 +9,9 @@
 #include <string>
 
 #include "analysis/studies/constrained_smc/batched_kernel.hpp"
-#include "controllers/constrained_smc/csmc_laws.hpp"
+#include "analysis/studies/constrained_smc/batched_lanes.hpp"
 
 namespace smcv::analysis::batched {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-template <class Arch>
-struct Types {
-  using B = xsimd::batch<double, Arch>;
-  using M = xsimd::batch_bool<double, Arch>;
-  static constexpr std::size_t N = B::size;
-};
-
-// Lane i of v set to x (events only: a run starting or a move ending).
-template <class B>
-void set_lane(B& v, std::size_t i, double x) {
-  alignas(64) std::array<double, B::size> a;
-  v.store_aligned(a.data());
-  a[i] = x;
-  v = B::load_aligned(a.data());
-}
-template <class B>
-double lane(const B& v, std::size_t i) {
-  alignas(64) std::array<double, B::size> a;
-  v.store_aligned(a.data());
-  return a[i];
-}
-
-template <class B, class M>
-B sgn(const B& a) { return xsimd::select(a > B(0.0), B(1.0), xsimd::select(a < B(0.0), B(-1.0), B(0.0))); }
-template <class B>
-B sat(const B& a) { return xsimd::select(a >= B(1.0), B(1.0), xsimd::select(a <= B(-1.0), B(-1.0), a)); }   // (5.55)
-
-// Worst (monitor.hpp) over lanes: the masked lanes take the update. The tolerance at the worst margin
-// is kept as its index 2 * move + joint into ScenarioBounds (-1: none yet).
-template <class B, class M>
-struct WorstLanes {
-  B margin = B(kInf), time = B(0.0), tolerance = B(-1.0), slack = B(kInf), ratio = B(-kInf);
-  B seen = B(0.0), meaningful = B(1.0);
-  void update(const M& mask, const B& bound, const B& value, const B& t, const B& tol_index, const B& tol_value,
-              const B& tol_meaningful) {
-    if (!xsimd::any(mask)) return;   // before t0 + tau1 or tf, most steps skip most monitors
-    const B m = bound - value;
-    seen = xsimd::select(mask, B(1.0), seen);
-    const M better = mask & (m < margin);
-    margin = xsimd::select(better, m, margin);
-    time = xsimd::select(better, t, time);
-    tolerance = xsimd::select(better, tol_index, tolerance);
-    const B s = m + tol_value;
-    slack = xsimd::select(mask & (s < slack), s, slack);
-    meaningful = xsimd::select(mask, xsimd::min(meaningful, tol_meaningful), meaningful);
-    const B r = value / bound;
-    ratio = xsimd::select(mask & (bound > B(0.0)) & (r > ratio), r, ratio);
-  }
-  void reset(std::size_t i) {
-    set_lane(margin, i, kInf), set_lane(time, i, 0.0), set_lane(tolerance, i, -1.0), set_lane(slack, i, kInf);
-    set_lane(ratio, i, -kInf), set_lane(seen, i, 0.0), set_lane(meaningful, i, 1.0);
-  }
-  template <class Pick>
-  Worst worst(std::size_t i, const ScenarioBounds& b, Pick pick) const {
-    Worst w;
-    w.margin = lane(margin, i), w.time = lane(time, i), w.seen = lane(seen, i) != 0.0;
-    w.slack = lane(slack, i), w.meaningful = lane(meaningful, i) != 0.0;
-    const double r = lane(ratio, i);
-    w.ratio = r == -kInf ? std::numeric_limits<double>::quiet_NaN() : r;
-    const auto k = static_cast<int>(lane(tolerance, i));
-    if (k >= 0) w.tolerance = pick(b.segments[static_cast<std::size_t>(k / 2)].tolerances[static_cast<std::size_t>(k % 2)]);
-    return w;
-  }
-};
 
 // One joint's per-move constants of simulate()'s monitors, per lane (each lane is on its own move).
 template <class B>
@@ -99,41 +31,6 @@ struct JointLanes {
     set_lane(ok_ydot, i, t.ydot.meaningful());
   }
 };
-
-// Algorithm 3 of one joint (Csmc::step, csmc_laws.hpp) over lanes: returns nu_j, sets sigma_r.
-template <class B, class M>
-[[gnu::always_inline]] inline B practical_law(const controllers::CsmcParams& p, const controllers::QuadraticBound& bound, const B& e,
-                const B& qd, B& sigma) {
-  const B phi = B(bound.a_c) * e * e + B(bound.b_c);
-  const B l = xsimd::min(phi, B(bound.c_c));
-  const B eta_dot = xsimd::select(phi <= B(bound.c_c), B(-2.0 * bound.a_c) * e * qd, B(0.0));   // (5.166)
-  const B eta0 = l - B(p.eps_c[0]), eta1 = l - B(p.eps_c[1]);                                   // (5.165)
-  // terminal_powers(): one pow for |er|^gamma and max(|er|, er_floor)^(gamma - 1).
-  const B a = xsimd::abs(e);
-  const B g = xsimd::pow(xsimd::max(a, B(p.er_floor)), B(p.gamma - 1.0));
-  B sp = xsimd::copysign(a * g, e);
-  const M tiny = a < B(p.er_floor);
-  if (xsimd::any(tiny)) sp = xsimd::select(tiny, sgn<B, M>(e) * xsimd::pow(a, B(p.gamma)), sp);
-  const double alpha = controllers::alpha(p);
-  sigma = qd - B(alpha) * e - B(p.beta) * sp;                 // (5.39)
-  const B gain = B(alpha) + B(p.beta * p.gamma) * g;
-  const B sc0 = -eta0 + qd, sc1 = -eta1 - qd;                  // (5.35)
-  const B sw = sat(sigma / B(p.eps_r));
-  const B k = B(controllers::reaching_constant(p, p.mu_r));
-  const B abs_qd = xsimd::abs(qd);
-  const B speed_m = gain / B(p.Gamma_m) * abs_qd;
-  const M same = qd * sgn<B, M>(sigma) >= B(0.0);
-  const B u_r = xsimd::select(same, -sw * (k + speed_m), -sw * (k - gain / B(p.Gamma_M) * abs_qd));   // (5.56)
-  const B rate = xsimd::abs(eta_dot) / B(p.Gamma_m);
-  auto constraint = [&](int i, double s_ci, const B& sc) {      // (5.57)
-    const B s = B(s_ci) * sat(sc / B(p.eps_c[i]));
-    return u_r - s * (B(controllers::reaching_constant(p, p.mu_c[i])) + rate + s * u_r + speed_m);
-  };
-  B u = u_r;
-  u = xsimd::select(sc0 > B(0.0), constraint(0, +1.0, sc0), u);
-  u = xsimd::select(sc1 > B(0.0), constraint(1, -1.0, sc1), u);   // the last active branch wins, as Csmc::step
-  return u;
-}
 
 // Per-lane bookkeeping of the events (scalar; a move ends every few thousand steps).
 struct LaneRun {
@@ -184,11 +81,16 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     LaneRun& r = lanes[i];
     RunResult& out = r.result;
     out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
-    const RunMonitors m{constraint.worst(i, bounds, [](const JointTolerances& x) { return x.constraint; }),
-                        domain.worst(i, bounds, [](const JointTolerances& x) { return x.sigma_domain; }),
-                        rate.worst(i, bounds, [](const JointTolerances& x) { return x.sigma_rate; }),
-                        er.worst(i, bounds, [](const JointTolerances& x) { return x.er; }),
-                        ydot.worst(i, bounds, [](const JointTolerances& x) { return x.ydot; }), r.reached};
+    // Index 2 * move + joint: the tolerances of that move and joint.
+    auto of = [&](Tolerance JointTolerances::*property) {
+      return [&bounds, property](int k) {
+        return bounds.segments[static_cast<std::size_t>(k / 2)].tolerances[static_cast<std::size_t>(k % 2)].*property;
+      };
+    };
+    const RunMonitors m{constraint.worst(i, of(&JointTolerances::constraint)),
+                        domain.worst(i, of(&JointTolerances::sigma_domain)),
+                        rate.worst(i, of(&JointTolerances::sigma_rate)), er.worst(i, of(&JointTolerances::er)),
+                        ydot.worst(i, of(&JointTolerances::ydot)), r.reached};
     finish_run(s, m, r.initial_ok, std::move(r.detail), out);
     results[static_cast<std::size_t>(r.run)] = std::move(out);
   };
@@ -216,35 +118,24 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   const controllers::CsmcParams& c1 = s.joints[1];
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    // joint_trig(q): shared by (5.152) and (5.147); cos(q1 + q2) by the addition theorem (within an ulp
-    // or two of libm's cos of the sum, as the other functions are).
-    const auto [s1, cq1] = xsimd::sincos(q0);
-    const auto [s2, c2] = xsimd::sincos(q1);
-    const B c12 = cq1 * c2 - s1 * s2;
+    const TrigLanes<B> trig = trig_lanes(q0, q1);   // shared by (5.152) and (5.147)
     const B e0 = jl[0].w - q0, e1 = jl[1].w - q1;
-    B sig0, sig1;
-    const B nu0 = practical_law<B, M>(c0, s.bound, e0, v0, sig0);
-    const B nu1 = practical_law<B, M>(c1, s.bound, e1, v1, sig1);
-    // computed_torque (5.152) on the nominal model: C q' + g + B nu.
-    const B h = B(-p.c1) * s2;
-    const B cqd0 = h * v1 * v0 + h * (v0 + v1) * v1;
-    const B cqd1 = -h * v0 * v0 + B(0.0) * v1;
-    const B g0 = B(p.g1) * cq1 + B(p.g2) * c12, g1 = B(p.g2) * c12;
-    const B b00 = B(p.b1) + B(p.b2) * c2, b01 = B(p.b3) + B(p.b4) * c2, b11 = B(p.b5);
-    const B tau0 = cqd0 + g0 + (b00 * nu0 + b01 * nu1);
-    const B tau1 = cqd1 + g1 + (b01 * nu0 + b11 * nu1);
-    // acceleration (5.147) of the true robot: friction and payload of the lane's run.
-    const B xi0 = force_y * (B(p.d1) * cq1 + B(p.d2) * c12), xi1 = force_y * (B(p.d2) * c12);
-    const B ff0 = fv * v0 + fs * sgn<B, M>(v0), ff1 = fv * v1 + fs * sgn<B, M>(v1);
-    const B rhs0 = tau0 + xi0 - cqd0 - ff0 - g0, rhs1 = tau1 + xi1 - cqd1 - ff1 - g1;
-    const B det = b00 * b11 - b01 * b01;
-    const B a0 = (b11 * rhs0 - b01 * rhs1) / det, a1 = (b00 * rhs1 - b01 * rhs0) / det;
+    // The bound (5.151) and its rate (5.166) of each joint.
+    auto bound_of = [&](const B& e, const B& v, B& l, B& eta_dot) {
+      const B phi = B(s.bound.a_c) * e * e + B(s.bound.b_c);
+      l = xsimd::min(phi, B(s.bound.c_c));
+      eta_dot = xsimd::select(phi <= B(s.bound.c_c), B(-2.0 * s.bound.a_c) * e * v, B(0.0));
+    };
+    B l0, l1, ed0, ed1, sig0, sig1;
+    bound_of(e0, v0, l0, ed0);
+    bound_of(e1, v1, l1, ed1);
+    const B nu0 = practical_law<B, M>(c0, l0, ed0, e0, v0, sig0);
+    const B nu1 = practical_law<B, M>(c1, l1, ed1, e1, v1, sig1);
+    const auto [a0, a1] = robot_acceleration<B, M>(p, trig, v0, v1, nu0, nu1, fv, fs, force_y);
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
     const B ts = t - start;
-    auto monitor = [&](const JointLanes<B>& j, const B& e, const B& v, const B& sig) {
-      const B phi = B(s.bound.a_c) * e * e + B(s.bound.b_c);
-      const B l = xsimd::min(phi, B(s.bound.c_c));
+    auto monitor = [&](const JointLanes<B>& j, const B& e, const B& v, const B& l, const B& sig) {
       const B abs_v = xsimd::abs(v), abs_sigma = xsimd::abs(sig);
       constraint.update(on, l, abs_v, t, j.tol_index, j.tol_constraint, j.ok_constraint);
       domain.update(on & (ts >= j.tau1), j.domain, abs_sigma, t, j.tol_index, j.tol_domain, j.ok_domain);
@@ -254,8 +145,8 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
       er.update(after_tf, j.er_M_hi, xsimd::abs(e), t, j.tol_index, j.tol_er, j.ok_er);
       ydot.update(after_tf, j.ydot_hi, abs_v, t, j.tol_index, j.tol_ydot, j.ok_ydot);
     };
-    monitor(jl[0], e0, v0, sig0);
-    monitor(jl[1], e1, v1, sig1);
+    monitor(jl[0], e0, v0, l0, sig0);
+    monitor(jl[1], e1, v1, l1, sig1);
     // Euler with the torque held (integrator.hpp).
     q0 = xsimd::select(on, q0 + B(dt) * v0, q0);
     q1 = xsimd::select(on, q1 + B(dt) * v1, q1);

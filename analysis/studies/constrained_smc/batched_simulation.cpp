@@ -2,14 +2,11 @@
 
 #include <fmt/format.h>
 
+#include "analysis/studies/constrained_smc/batched_dispatch.hpp"
 #include "analysis/studies/constrained_smc/batched_kernel.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
-
-namespace {
-using Kernels = xsimd::arch_list<xsimd::avx512bw, xsimd::avx2>;   // the dispatcher's order
-}  // namespace
 
 bool batch_supports(const Scenario& s) { return !s.rk4 && !available_batch_isas().empty(); }
 
@@ -17,7 +14,7 @@ std::vector<BatchIsa> available_batch_isas() {
   // xsimd::dispatch's rule: a kernel runs if this machine's best instruction set (cpuid) reaches its version.
   const unsigned best = xsimd::available_architectures().best;
   std::vector<BatchIsa> out;
-  Kernels::for_each([&](auto arch) {
+  BatchKernels::for_each([&](auto arch) {
     using Arch = decltype(arch);
     if (Arch::version() <= best) out.push_back({Arch::name(), static_cast<int>(Arch::alignment() / sizeof(double))});
   });
@@ -34,26 +31,11 @@ std::vector<RunResult> simulate_batch(const Scenario& s, const ScenarioBounds& b
   if (s.rk4)
     throw core::InvalidParameter(fmt::format("--engine batched: {} integrates with rk4; the batched engine runs the "
                                              "Euler step only (--engine scalar runs it)", s.name));
-  if (available_batch_isas().empty())
-    throw core::InvalidParameter("--engine batched: this machine has no AVX2 (--engine scalar runs it)");
   for (const RunSetup& u : setups)
     if (!u.disturbance.empty())
       throw core::InvalidParameter("--engine batched: a run with a disturbance is not a campaign draw (--engine scalar)");
   std::vector<RunResult> results(setups.size());
-  const std::span<RunResult> out(results);
-  if (isa.empty()) {
-    xsimd::dispatch<Kernels>(BatchedKernel{})(s, bounds, setups, out);
-    return results;
-  }
-  bool ran = false;
-  Kernels::for_each([&](auto arch) {
-    using Arch = decltype(arch);
-    if (!ran && isa == Arch::name() && Arch::version() <= xsimd::available_architectures().best) {
-      BatchedKernel{}(arch, s, bounds, setups, out);
-      ran = true;
-    }
-  });
-  if (!ran) throw core::InvalidParameter(fmt::format("batched kernel '{}': not one this machine runs", isa));
+  run_batch_kernel(isa, BatchedKernel{}, s, bounds, setups, std::span<RunResult>(results));
   return results;
 }
 

@@ -1,8 +1,13 @@
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
 
 #include <algorithm>
+#include <map>
 
+#include <fmt/format.h>
+
+#include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
+#include "analysis/studies/hrc_safety/safety_batched.hpp"
 #include "analysis/studies/hrc_safety/safety_json.hpp"
 #include "core/random.hpp"
 
@@ -20,9 +25,7 @@ SafetyRunSetup draw_safety_run(const SafetyScenario& c, unsigned long long seed,
 nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenarioBounds& bounds,
                                    const CampaignOptions& o) {
   check_campaign_options(o);
-  const auto lines = run_lines(o, [&](int index) {
-    const SafetyRunSetup setup = draw_safety_run(c, o.seed, index);
-    const SafetyRunResult r = simulate_safety(c, bounds, setup);
+  auto line_of = [](int index, const SafetyRunSetup& setup, const SafetyRunResult& r) {
     nlohmann::json line = safety_run_json(r);
     line["index"] = index;
     line["obstacle"] = setup.obstacle.kind;
@@ -31,7 +34,27 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     line["fs"] = setup.truth.fs;
     line.erase("stop_zone_events");
     return line;
-  });
+  };
+  std::map<int, nlohmann::json> lines;
+  if (o.engine == Engine::kScalar || !safety_batch_supports(c)) {
+    lines = run_lines(o, [&](int index) {
+      const SafetyRunSetup setup = draw_safety_run(c, o.seed, index);
+      return line_of(index, setup, simulate_safety(c, bounds, setup));
+    });
+  } else {
+    const BatchIsa isa = batch_isa();
+    lines = run_lines(
+        o,
+        [&](const std::vector<int>& indices) {
+          std::vector<SafetyRunSetup> setups;
+          for (int index : indices) setups.push_back(draw_safety_run(c, o.seed, index));
+          const std::vector<SafetyRunResult> results = simulate_safety_batch(c, bounds, setups);
+          std::vector<nlohmann::json> out;
+          for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(line_of(indices[k], setups[k], results[k]));
+          return out;
+        },
+        isa.lanes, fmt::format("batched ({})", isa.name));
+  }
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
   int collisions = 0, above = 0;
   double worst_speed = 0;

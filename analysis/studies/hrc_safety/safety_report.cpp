@@ -139,7 +139,8 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
 
 }  // namespace
 
-json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code) {
+json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code,
+                    Engine engine) {
   if (progress) std::cerr << "report: " << s.name << "\n";
   const SafetyScenarioBounds b = compute_safety_bounds(s);
   json sec = {{"kind", "hrc_safety"}, {"scenario", s.name}, {"description", s.description}, {"safety_section", true},
@@ -165,6 +166,7 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   o.threads = 2;
   o.seed = s.seed;
   o.progress = progress;
+  o.engine = engine;
   const json campaign = run_safety_campaign(c, bc, o);
   sec["campaign"] = campaign;
   // The falsification beside it: as many searched runs (a pursuing obstacle, safety_falsify.hpp).

@@ -6,13 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/campaign_runner.hpp"
 #include "analysis/report/document.hpp"
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"
 
 namespace smcv::analysis {
 
 nlohmann::json safety_section(const SafetyScenario& s, int runs, bool progress,
-                              const std::filesystem::path& fig_dir, int& exit_code);
+                              const std::filesystem::path& fig_dir, int& exit_code, Engine engine = Engine::kBatched);
 // The section's tables and figures as document blocks.
 void safety_document(const nlohmann::json& sec, Document& doc);
 

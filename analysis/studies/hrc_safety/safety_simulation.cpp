@@ -121,6 +121,54 @@ bool SafetyRunResult::passed() const {
                      [](const core::Verdict& v) { return v.outcome != core::Outcome::kViolated; });
 }
 
+std::string safety_initial_violation(const SafetyScenario& s, const SafetyScenarioBounds& bounds, const Vec2& q0,
+                                     const Vec2& qd0, const Vec2& p_oc0) {
+  const SafetySpec& f = s.safety;
+  std::string detail;
+  if (controllers::in_stop_zone(controllers::robot_links(s.robot.d1, s.robot.d2, q0), p_oc0, f.b))
+    detail += "p_oc(t0) lies in S (Algorithm 4); ";
+  if (qd0.cwiseAbs().maxCoeff() > f.contour.l_low) detail += "|q'(t0)| > l_low, (5.222) not shown; ";
+  if (!bounds.theorem.b_sufficient)
+    detail += fmt::format("b = {} m < {:.6g} m required by (5.228); ", f.b, bounds.theorem.b_required.hi);
+  return detail;
+}
+
+void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& bounds, SafetyMonitors m, double max_v_oc,
+                       bool obstacle_finished, const Vec2& q, double t, std::string detail, SafetyRunResult& out) {
+  const auto& th = bounds.theorem;
+  const Vec2 er_M(th.joints[0].er_M.value, th.joints[1].er_M.value);
+  out.end_s = t;
+  if (obstacle_finished) {
+    const Vec2 e = (s.waypoints.back().q - q).cwiseAbs();
+    // Exact: the run ends once the error has stayed inside for hold_s.
+    const int j = er_M(0) - e(0) <= er_M(1) - e(1) ? 0 : 1;   // the joint nearer its bound
+    m.final_reach.update(er_M(j), e(j), t, {0, er_M.minCoeff(), "0: exact"});
+  }
+  for (int j = 0; j < 2; ++j)
+    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
+      out.assumptions_hold = false;
+      detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1, out.max_abs_psi(j),
+                            s.joints[j].Psi_M);
+    }
+  if (max_v_oc > s.safety.v_max * (1 + 1e-12)) {
+    out.assumptions_hold = false;
+    detail += fmt::format("obstacle speed {:.6g} m/s > v_oc,M = {} (5.196); ", max_v_oc, s.safety.v_max);
+  }
+  out.worst_constraint_margin = m.constraint.margin;
+
+  auto v = [&](const char* name, const char* unit, const Worst& w) {
+    return verdict(name, unit, w, out.assumptions_hold, detail);
+  };
+  out.verdicts = {
+      v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", "rad/s", m.constraint),
+      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", "m/s", m.contact),
+      v("|q_j'| <= q'_M during contact (Proposition 21)", "rad/s", m.contact_qdot),
+      v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", "rad/s", m.dwell_qdot),
+      v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", "m/s", m.dwell_speed),
+      v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", "m/s", m.exact_speed),
+      v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", "rad", m.final_reach)};
+}
+
 SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
                                 const SafetyRunSetup& setup, int trace_every) {
   const SafetySpec& f = s.safety;
@@ -136,7 +184,7 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
   };
 
-  Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, final_reach;
+  Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed;   // SafetyMonitors' order
   double max_v_oc = 0;
   std::string detail;
   bool was_in = false;
@@ -145,18 +193,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   double inside_since = -1;
   const Vec2 er_M(th.joints[0].er_M.value, th.joints[1].er_M.value);
 
-  if (controllers::in_stop_zone(controllers::robot_links(d1, d2, x.q), obstacle.position(), f.b)) {
-    out.assumptions_hold = false;
-    detail += "p_oc(t0) lies in S (Algorithm 4); ";
-  }
-  if (x.qd.cwiseAbs().maxCoeff() > f.contour.l_low) {
-    out.assumptions_hold = false;
-    detail += "|q'(t0)| > l_low, (5.222) not shown; ";
-  }
-  if (!th.b_sufficient) {
-    out.assumptions_hold = false;
-    detail += fmt::format("b = {} m < {:.6g} m required by (5.228); ", f.b, th.b_required.hi);
-  }
+  detail = safety_initial_violation(s, bounds, x.q, x.qd, obstacle.position());
+  out.assumptions_hold = detail.empty();
 
   double t = 0;
   for (long step = 0; t < f.max_time_s; ++step) {
@@ -166,8 +204,9 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     const controllers::RobotLinks links = controllers::robot_links(d1, d2, x.q);
     obstacle.choose_velocity(dt, links);
     const Vec2 p = obstacle.position(), pv = obstacle.velocity();
-    const Vec2 tau = ctrl.step(x.q, x.qd, w, p, pv);
-    const Vec2 qdd = accel(x, tau);
+    const plants::JointTrig trig = plants::joint_trig(x.q);   // shared by (5.152) and (5.147)
+    const Vec2 tau = ctrl.step(x.q, x.qd, w, p, pv, trig);
+    const Vec2 qdd = plants::acceleration(setup.truth, trig, x.qd, tau, force_y);
     const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
     const bool in_s = ctrl.in_stop_zone();
     if (in_s != was_in) {
@@ -226,39 +265,10 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       }
     }
   }
-  out.end_s = t;
   if (was_in) out.longest_stay_s = std::max(out.longest_stay_s, t - entry_t);
   out.reached_at_s = inside_since;
-  if (obstacle.finished()) {
-    const Vec2 e = (s.waypoints.back().q - x.q).cwiseAbs();
-    // Exact: the run ends once the error has stayed inside for hold_s.
-    const int j = er_M(0) - e(0) <= er_M(1) - e(1) ? 0 : 1;   // the joint nearer its bound
-    final_reach.update(er_M(j), e(j), t, {0, er_M.minCoeff(), "0: exact"});
-  }
-
-  for (int j = 0; j < 2; ++j)
-    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
-      out.assumptions_hold = false;
-      detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1, out.max_abs_psi(j),
-                            s.joints[j].Psi_M);
-    }
-  if (max_v_oc > f.v_max * (1 + 1e-12)) {
-    out.assumptions_hold = false;
-    detail += fmt::format("obstacle speed {:.6g} m/s > v_oc,M = {} (5.196); ", max_v_oc, f.v_max);
-  }
-  out.worst_constraint_margin = constraint.margin;
-
-  auto v = [&](const char* name, const char* unit, const Worst& w) {
-    return verdict(name, unit, w, out.assumptions_hold, detail);
-  };
-  out.verdicts = {
-      v("constraints -l_c2 <= q' <= l_c1 under the contour graph (5.223), Theorem 19", "rad/s", constraint),
-      v("fastest robot point during contact <= q'_M (d1 + 2 d2) (5.229)", "m/s", contact),
-      v("|q_j'| <= q'_M during contact (Proposition 21)", "rad/s", contact_qdot),
-      v("|q_j'| <= q'_M from entry + tau while p_oc in S (5.238)", "rad/s", dwell_qdot),
-      v("v_r <= q'_M (d1 + 2 d2) from entry + tau while p_oc in S (5.237)", "m/s", dwell_speed),
-      v("exact fastest point speed <= max_j |q_j'| (d1 + 2 d2) (5.264)", "m/s", exact_speed),
-      v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", "rad", final_reach)};
+  finish_safety_run(s, bounds, {constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, {}},
+                    max_v_oc, obstacle.finished(), x.q, t, std::move(detail), out);
   return out;
 }
 

@@ -85,6 +85,21 @@ struct SafetyRunResult {
 SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
                                 const SafetyRunSetup& setup, int trace_every = 0);
 
+// The pieces simulate_safety() shares with the batched engine (safety_batched.hpp), so that both give
+// one verdict for one run.
+// The assumptions checked at t0 (p_oc(t0) outside S, |q'(t0)| <= l_low, b of (5.228)): empty if they
+// hold, else their detail lines.
+std::string safety_initial_violation(const SafetyScenario& s, const SafetyScenarioBounds& bounds, const core::Vec2& q0,
+                                     const core::Vec2& qd0, const core::Vec2& p_oc0);
+// The run's monitors, in the order of its verdicts (final_reach is set by finish_safety_run).
+struct SafetyMonitors {
+  Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, final_reach;
+};
+// At the run's end (time t, joints q): end_s, (5.239) if the obstacle has left, Psi_M (5.156) and
+// v_oc,M (5.196) against out.max_abs_psi and max_v_oc, the worst constraint margin and the verdicts.
+void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& bounds, SafetyMonitors m, double max_v_oc,
+                       bool obstacle_finished, const core::Vec2& q, double t, std::string detail, SafetyRunResult& out);
+
 // Write a trace as CSV (SI units).
 void write_safety_trace_csv(const SafetyRunResult& r, const std::string& path);
 

@@ -135,7 +135,7 @@ Study hrc_safety_study() {
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const SafetyScenario s = load_safety_scenario(path);
     require_work(s, c.max_steps);
-    return safety_section(s, c.runs, c.progress, c.fig_dir, exit_code);
+    return safety_section(s, c.runs, c.progress, c.fig_dir, exit_code, c.engine);
   };
   s.report_document = safety_document;
   return s;

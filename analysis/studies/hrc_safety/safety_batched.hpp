@@ -1,0 +1,25 @@
+#pragma once
+// The batched engine of a safety campaign (issue 13, Section 5.2): runs advanced together in SIMD lanes
+// as the robot's (constrained_smc/batched_simulation.hpp), each lane with its own obstacle (its plan's
+// legs, pursuit of the nearest robot point), stop zone (5.199), Algorithm 4's set-point shifting,
+// contour graph (5.198), (5.217)-(5.218), contacts and waypoint task, all with masks. It gives
+// simulate_safety()'s SafetyRunResult (without trace) through the same safety_initial_violation() and
+// finish_safety_run().
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+
+namespace smcv::analysis {
+
+// Whether the batched engine runs this scenario here: the Euler step on a machine with AVX2 at least.
+bool safety_batch_supports(const SafetyScenario& s);
+
+// simulate_safety(s, bounds, setup) of every setup, without trace, with the kernel `isa` names (empty:
+// the best). Throws core::InvalidParameter if !safety_batch_supports(s) or `isa` is not one this
+// machine runs. A run's result depends on its setup alone.
+std::vector<SafetyRunResult> simulate_safety_batch(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
+                                                   std::span<const SafetyRunSetup> setups, const std::string& isa = "");
+
+}  // namespace smcv::analysis

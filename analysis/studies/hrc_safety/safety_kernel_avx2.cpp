@@ -1,0 +1,6 @@
+// The safety kernel for avx2 (compiled with its ISA flags: smcv_batch_kernels in the top CMakeLists.txt).
+#include "analysis/studies/hrc_safety/safety_kernel_impl.hpp"
+
+namespace smcv::analysis {
+SMCV_SAFETY_KERNEL(xsimd::avx2);
+}  // namespace smcv::analysis

@@ -1,0 +1,279 @@
+#pragma once
+// The safety kernel's definition, included by the per-ISA translation units only. Each step does for
+// all lanes what simulate_safety() does for one run, in its order of operations (batched_lanes.hpp);
+// the rare events (entering or leaving S, a contact, a leg or waypoint done, a run's end) are handled
+// lane by lane with the scalar code.
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "analysis/studies/constrained_smc/batched_lanes.hpp"
+#include "analysis/studies/hrc_safety/safety_kernel.hpp"
+#include "controllers/safety/safety_geometry.hpp"
+
+namespace smcv::analysis::batched {
+
+// The point of segment [a, b] closest to p, as closest_parameter() (safety_geometry.hpp), over lanes.
+template <class B>
+struct Point {
+  B x, y;
+};
+template <class B>
+B closest_parameter(const Point<B>& p, const Point<B>& a, const Point<B>& b) {
+  const B abx = b.x - a.x, aby = b.y - a.y;
+  const B len2 = abx * abx + aby * aby;
+  const B t = ((p.x - a.x) * abx + (p.y - a.y) * aby) / len2;
+  const B clamped = xsimd::select(t < B(0.0), B(0.0), xsimd::select(B(1.0) < t, B(1.0), t));
+  return xsimd::select(len2 > B(0.0), clamped, B(0.0));
+}
+template <class B>
+Point<B> on_segment(const Point<B>& a, const Point<B>& b, const B& t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+template <class B>
+B squared_distance(const Point<B>& a, const Point<B>& p) {
+  const B dx = a.x - p.x, dy = a.y - p.y;
+  return dx * dx + dy * dy;
+}
+
+enum : int { kGoTo = 0, kPursue = 1, kAlongLink = 2, kDwell = 3 };   // LegKind as lane codes
+
+// Per-lane bookkeeping of the events (scalar).
+struct SafetyLaneRun {
+  long run = -1;                 // index into setups, -1: the lane is idle
+  std::size_t target = 1;        // the task's waypoint
+  std::size_t leg = 0;           // the obstacle's leg
+  long steps = 0;                // steps taken
+  SafetyRunResult result;
+  std::string detail;
+};
+
+template <class Arch>
+void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std::span<const SafetyRunSetup> setups,
+                std::span<SafetyRunResult> results) {
+  using B = typename Types<Arch>::B;
+  using M = typename Types<Arch>::M;
+  constexpr std::size_t N = Types<Arch>::N;
+  const SafetySpec& f = s.safety;
+  const auto& th = bounds.theorem;
+  const SafetyTolerances& tol = bounds.tolerances;
+  const plants::TwoLinkParams& p = s.robot;   // nominal model = the truth's links, inertias, gravity
+  const controllers::ContourGraph graph = safety_graph(s);
+  const double d1 = p.d1, d2 = p.d2, dt = s.dt;
+  const long path_every = std::max(1L, std::lround(0.05 / dt));
+  const double er_M0 = th.joints[0].er_M.value, er_M1 = th.joints[1].er_M.value;
+
+  B q0(0.0), q1(0.0), v0(0.0), v1(0.0), t(0.0), fv(0.0), fs(0.0), force_y(0.0), live(0.0);
+  B w0(0.0), w1(0.0), last(0.0);                     // the task's waypoint, whether it is the last one
+  B act0(0.0), act1(0.0), star0(0.0), star1(0.0), outside(1.0);   // Algorithm 4: w_j, w*_j, IsOutside
+  B was_in(0.0), entry_t(0.0), inside_since(-1.0), max_v_oc(0.0), psi0(0.0), psi1(0.0);
+  B px(0.0), py(0.0), finished(1.0), last_leg(0.0), kind(0.0), to_x(0.0), to_y(0.0), link(2.0), speed(0.0);
+  B duration(0.0), leg_time(0.0);
+  WorstLanes<B, M> constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed;
+  std::array<SafetyLaneRun, N> lanes;
+  std::size_t next = 0;
+
+  auto set_leg = [&](std::size_t i) {   // the obstacle's current leg into lane i, or finished
+    const auto& legs = setups[static_cast<std::size_t>(lanes[i].run)].obstacle.legs;
+    set_lane(leg_time, i, 0.0);
+    if (lanes[i].leg >= legs.size()) return set_lane(finished, i, 1.0);
+    const MotionLeg& g = legs[lanes[i].leg];
+    set_lane(finished, i, 0.0), set_lane(kind, i, static_cast<double>(static_cast<int>(g.kind)));
+    set_lane(to_x, i, g.to(0)), set_lane(to_y, i, g.to(1)), set_lane(link, i, g.link);
+    set_lane(speed, i, g.speed), set_lane(duration, i, g.duration_s), set_lane(last_leg, i, lanes[i].leg + 1 == legs.size());
+  };
+  auto set_target = [&](std::size_t i) {   // the task writes w_j (Algorithm 4: kept while stopped)
+    SafetyLaneRun& r = lanes[i];
+    const core::Vec2 w = s.waypoints[r.target].q;
+    set_lane(w0, i, w(0)), set_lane(w1, i, w(1)), set_lane(last, i, r.target + 1 == s.waypoints.size());
+    if (lane(outside, i) != 0.0) set_lane(act0, i, w(0)), set_lane(act1, i, w(1));
+    if (!s.pick_at.empty() && s.waypoints[r.target - 1].name == s.pick_at)
+      set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
+  };
+  auto finish = [&](std::size_t i) {
+    SafetyLaneRun& r = lanes[i];
+    SafetyRunResult& out = r.result;
+    const double now = lane(t, i);
+    out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
+    if (lane(was_in, i) != 0.0) out.longest_stay_s = std::max(out.longest_stay_s, now - lane(entry_t, i));
+    out.reached_at_s = lane(inside_since, i);
+    auto qdot = [&](int k) { return tol.qdot[static_cast<std::size_t>(k)]; };
+    auto speed_tol = [&](int) { return tol.speed; };
+    const SafetyMonitors m{constraint.worst(i, [&](int k) { return tol.constraint[static_cast<std::size_t>(k)]; }),
+                           contact.worst(i, speed_tol), contact_qdot.worst(i, qdot), dwell_qdot.worst(i, qdot),
+                           dwell_speed.worst(i, speed_tol), exact_speed.worst(i, [&](int) { return tol.exact_speed; }),
+                           {}};
+    finish_safety_run(s, bounds, m, lane(max_v_oc, i), lane(finished, i) != 0.0, {lane(q0, i), lane(q1, i)}, now,
+                      std::move(r.detail), out);
+    results[static_cast<std::size_t>(r.run)] = std::move(out);
+  };
+  auto load = [&](std::size_t i) {   // the next run into lane i, or the lane goes idle
+    if (next >= setups.size()) {
+      lanes[i].run = -1;
+      return set_lane(live, i, 0.0);
+    }
+    const SafetyRunSetup& u = setups[next];
+    lanes[i] = SafetyLaneRun{};
+    lanes[i].run = static_cast<long>(next++);
+    lanes[i].detail = safety_initial_violation(s, bounds, u.q0, u.qd0, u.obstacle.start);
+    lanes[i].result.assumptions_hold = lanes[i].detail.empty();
+    set_lane(q0, i, u.q0(0)), set_lane(q1, i, u.q0(1)), set_lane(v0, i, u.qd0(0)), set_lane(v1, i, u.qd0(1));
+    set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
+    set_lane(outside, i, 1.0), set_lane(was_in, i, 0.0), set_lane(entry_t, i, 0.0), set_lane(inside_since, i, -1.0);
+    set_lane(max_v_oc, i, 0.0), set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
+    set_lane(px, i, u.obstacle.start(0)), set_lane(py, i, u.obstacle.start(1));
+    for (auto* w : {&constraint, &contact, &contact_qdot, &dwell_qdot, &dwell_speed, &exact_speed}) w->reset(i);
+    set_leg(i);
+    set_target(i);
+  };
+  for (std::size_t i = 0; i < N; ++i) load(i);
+
+  const B tol_c0(tol.constraint[0].value), tol_c1(tol.constraint[1].value), tol_q0(tol.qdot[0].value);
+  const B tol_q1(tol.qdot[1].value), tol_speed(tol.speed.value), tol_exact(tol.exact_speed.value);
+  const B ok_c0(tol.constraint[0].meaningful()), ok_c1(tol.constraint[1].meaningful());
+  const B ok_q0(tol.qdot[0].meaningful()), ok_q1(tol.qdot[1].meaningful());
+  const B ok_speed(tol.speed.meaningful()), ok_exact(tol.exact_speed.meaningful());
+  const B v_col(th.v_collision.hi), qdot_M(th.qdot_M.hi), tau(th.tau.hi);
+  while (xsimd::any(live != B(0.0))) {
+    const M on = live != B(0.0);
+    const TrigLanes<B> trig = trig_lanes(q0, q1);   // links (5.212)-(5.214), (5.152) and (5.147)
+    const Point<B> base{B(0.0), B(0.0)}, elbow{B(d1) * trig.c1, B(d1) * trig.s1};
+    const Point<B> tip{elbow.x + B(d2) * trig.c12, elbow.y + B(d2) * trig.s12};
+    const Point<B> pos{px, py};
+    // The robot point nearest p_oc (the pursuit's target, the contact point) and the distance (5.211).
+    const Point<B> near1 = on_segment(base, elbow, closest_parameter(pos, base, elbow));
+    const Point<B> near2 = on_segment(elbow, tip, closest_parameter(pos, elbow, tip));
+    const B dd1 = squared_distance(near1, pos), dd2 = squared_distance(near2, pos);
+    const M first = dd1 <= dd2;
+    const Point<B> nearest{xsimd::select(first, near1.x, near2.x), xsimd::select(first, near1.y, near2.y)};
+    const B distance = xsimd::min(xsimd::sqrt(dd1), xsimd::sqrt(dd2));
+    // ObstacleMotion::choose_velocity: towards the leg's target at its speed, stopping on it.
+    const M go_to = kind == B(kGoTo), pursue = kind == B(kPursue), along = kind == B(kAlongLink);
+    const M link1 = link == B(1.0);
+    const B tx = xsimd::select(go_to, to_x, xsimd::select(pursue, nearest.x, xsimd::select(link1, elbow.x, tip.x)));
+    const B ty = xsimd::select(go_to, to_y, xsimd::select(pursue, nearest.y, xsimd::select(link1, elbow.y, tip.y)));
+    const B dx = tx - px, dy = ty - py;
+    const B dist = xsimd::sqrt(dx * dx + dy * dy);
+    const M arrive = dist <= speed * B(dt);
+    const M moving = (go_to | pursue | along) & (finished == B(0.0));
+    const B vx = xsimd::select(moving, xsimd::select(arrive, dx / B(dt), dx * (speed / dist)), B(0.0));
+    const B vy = xsimd::select(moving, xsimd::select(arrive, dy / B(dt), dy * (speed / dist)), B(0.0));
+    const M timed_out = leg_time + B(dt) >= duration;
+    const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | (!go_to & timed_out));
+    // SafeRobotCsmc::step: S (5.199), Algorithm 4, the contour graph (5.198), (5.217)-(5.218), Algorithm 3.
+    const M in_s = distance <= B(f.b);
+    const M enter = (outside != B(0.0)) & in_s, leave = (outside == B(0.0)) & !in_s;
+    star0 = xsimd::select(enter, act0, star0), star1 = xsimd::select(enter, act1, star1);
+    act0 = xsimd::select(enter, q0, xsimd::select(leave, star0, act0));
+    act1 = xsimd::select(enter, q1, xsimd::select(leave, star1, act1));
+    outside = xsimd::select(enter, B(0.0), xsimd::select(leave, B(1.0), outside));
+    const B r = xsimd::sqrt(px * px + py * py);
+    const B phi = B(graph.l_low) + B(graph.m) * (r - B(graph.disk_radius));
+    const B l = xsimd::select(r <= B(graph.disk_radius), B(graph.l_low), xsimd::min(phi, B(graph.l_high)));
+    const B l_dot = xsimd::select((r > B(graph.disk_radius)) & (phi <= B(graph.l_high)),
+                                  B(graph.m) * (px * vx + py * vy) / r, B(0.0));
+    B sig0, sig1;
+    const B nu0 = practical_law<B, M>(s.joints[0], l, l_dot, act0 - q0, v0, sig0);
+    const B nu1 = practical_law<B, M>(s.joints[1], l, l_dot, act1 - q1, v1, sig1);
+    const auto [a0, a1] = robot_acceleration<B, M>(p, trig, v0, v1, nu0, nu1, fv, fs, force_y);
+    psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
+    psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
+    // The monitors of simulate_safety().
+    const B in_now = xsimd::select(in_s, B(1.0), B(0.0));
+    const M toggled = on & (in_now != was_in);
+    const B abs0 = xsimd::abs(v0), abs1 = xsimd::abs(v1);
+    const B qd_max = xsimd::max(abs0, abs1);
+    const M j0 = abs0 >= abs1;   // j_max = 0
+    const B j_max = xsimd::select(j0, B(0.0), B(1.0));
+    const B tol_jmax = xsimd::select(j0, tol_q0, tol_q1), ok_jmax = xsimd::select(j0, ok_q0, ok_q1);
+    constraint.update(on, l, abs0, t, B(0.0), tol_c0, ok_c0);   // (5.223)
+    constraint.update(on, l, abs1, t, B(1.0), tol_c1, ok_c1);
+    max_v_oc = xsimd::select(on, xsimd::max(max_v_oc, xsimd::sqrt(vx * vx + vy * vy)), max_v_oc);
+    const B s12 = v0 + v1;   // fastest_point_speed: the elbow or the tip (link2_point_speed at d2)
+    const B v2 = B(d1 * d1) * v0 * v0 + B(d2 * d2) * s12 * s12 + B(2.0 * d1 * d2) * v0 * s12 * trig.c2;
+    const B v_fast = xsimd::max(B(d1) * abs0, xsimd::sqrt(xsimd::max(v2, B(0.0))));
+    const B v_bound = qd_max * B(d1 + 2.0 * d2);
+    exact_speed.update(on, v_bound, v_fast, t, B(0.0), tol_exact, ok_exact);   // (5.264)
+    const M touching = on & (distance <= B(f.ro));
+    contact.update(touching, v_col, v_fast, t, B(0.0), tol_speed, ok_speed);   // (5.229)
+    contact_qdot.update(touching, qdot_M, qd_max, t, j_max, tol_jmax, ok_jmax);
+    // (5.237)-(5.238): from entry + tau while p_oc in S (entry_t as updated by this step's toggle).
+    const B entry_now = xsimd::select(toggled & in_s, t, entry_t);
+    const M dwelling = on & in_s & (t - entry_now >= tau);
+    dwell_qdot.update(dwelling, qdot_M, qd_max, t, j_max, tol_jmax, ok_jmax);
+    dwell_speed.update(dwelling, v_col, v_fast, t, B(0.0), tol_speed, ok_speed);
+    // Rare per-lane work: S entered or left, a contact (its exact speed and point), the obstacle path.
+    const bool any_toggle = xsimd::any(toggled), any_touch = xsimd::any(touching);
+    for (std::size_t i = 0; i < N; ++i) {
+      SafetyLaneRun& run = lanes[i];
+      if (run.run < 0) continue;
+      SafetyRunResult& out = run.result;
+      if (any_toggle && lane(xsimd::select(toggled, B(1.0), B(0.0)), i) != 0.0) {
+        const bool entry = lane(in_now, i) != 0.0;
+        const double now = lane(t, i);
+        out.events.push_back({now, entry, {lane(q0, i), lane(q1, i)}, {lane(px, i), lane(py, i)}});
+        if (!entry) out.longest_stay_s = std::max(out.longest_stay_s, now - lane(entry_t, i));
+      }
+      if (any_touch && lane(xsimd::select(touching, B(1.0), B(0.0)), i) != 0.0) {
+        const core::Vec2 q{lane(q0, i), lane(q1, i)}, qd{lane(v0, i), lane(v1, i)}, o{lane(px, i), lane(py, i)};
+        out.collided = true;
+        out.worst_collision_speed =
+            std::max(out.worst_collision_speed, controllers::fastest_contact_speed(d1, d2, q, qd, o, f.ro));
+        if (out.contact_points.size() < 4000 && run.steps % 20 == 0)
+          out.contact_points.push_back({lane(nearest.x, i), lane(nearest.y, i)});
+      }
+      if (lane(xsimd::select(on, B(1.0), B(0.0)), i) != 0.0 && run.steps % path_every == 0)
+        out.obstacle_path.push_back({lane(px, i), lane(py, i)});
+    }
+    entry_t = entry_now;
+    was_in = xsimd::select(on, in_now, was_in);
+    // Euler with the torque held (integrator.hpp); ObstacleMotion::move.
+    q0 = xsimd::select(on, q0 + B(dt) * v0, q0);
+    q1 = xsimd::select(on, q1 + B(dt) * v1, q1);
+    v0 = xsimd::select(on, v0 + B(dt) * a0, v0);
+    v1 = xsimd::select(on, v1 + B(dt) * a1, v1);
+    px = xsimd::select(on, px + vx * B(dt), px);
+    py = xsimd::select(on, py + vy * B(dt), py);
+    leg_time = xsimd::select(on & (finished == B(0.0)), leg_time + B(dt), leg_time);
+    t = xsimd::select(on, t + B(dt), t);
+    // The task: each waypoint within er_M (5.239) for hold_s (paused while stopped), the last one once
+    // the obstacle has left.
+    const M inside = !in_s & (xsimd::abs(w0 - q0) <= B(er_M0)) & (xsimd::abs(w1 - q1) <= B(er_M1));
+    inside_since = xsimd::select(on, xsimd::select(inside, xsimd::select(inside_since < B(0.0), t, inside_since), B(-1.0)),
+                                 inside_since);
+    const M held = on & (inside_since >= B(0.0)) & (t - inside_since >= B(s.hold_s));
+    const M next_waypoint = held & (last == B(0.0));
+    const M leg_ends = on & leg_done;
+    const M gone = (finished != B(0.0)) | (leg_ends & (last_leg != B(0.0)));   // obstacle.finished() after move
+    const M done = held & (last != B(0.0)) & gone & !in_s;
+    const M out_of_time = on & !done & (t >= B(f.max_time_s));   // simulate_safety's loop condition
+    for (std::size_t i = 0; i < N; ++i)
+      if (lanes[i].run >= 0) ++lanes[i].steps;
+    if (!xsimd::any(leg_ends | next_waypoint | done | out_of_time)) continue;
+    const B leg_end = xsimd::select(leg_ends, B(1.0), B(0.0)), to_next = xsimd::select(next_waypoint, B(1.0), B(0.0));
+    const B run_ends = xsimd::select(done | out_of_time, B(1.0), B(0.0));
+    for (std::size_t i = 0; i < N; ++i) {
+      SafetyLaneRun& run = lanes[i];
+      if (run.run < 0) continue;
+      if (lane(leg_end, i) != 0.0) ++run.leg, set_leg(i);
+      if (lane(to_next, i) != 0.0) {
+        ++run.target;
+        set_lane(inside_since, i, -1.0);
+        set_target(i);
+      }
+      if (lane(run_ends, i) != 0.0) finish(i), load(i);
+    }
+  }
+}
+
+}  // namespace smcv::analysis::batched
+
+namespace smcv::analysis {
+
+template <class Arch>
+void SafetyKernel::operator()(Arch, const SafetyScenario& s, const SafetyScenarioBounds& bounds,
+                              std::span<const SafetyRunSetup> setups, std::span<SafetyRunResult> results) const {
+  batched::run_safety<Arch>(s, bounds, setups, results);
+}
+
+}  // namespace smcv::analysis
