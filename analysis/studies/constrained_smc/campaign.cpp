@@ -74,9 +74,12 @@ nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, con
       const RunSetup setup = draw_run(c, o.seed, index);
       return run_line(index, setup, simulate(c, bounds, setup));
     });
-    return summarize_campaign(c.name, lines, o);
+    nlohmann::json summary = summarize_campaign(c.name, lines, o);
+    summary["engine"] = "scalar";
+    return summary;
   }
   const BatchIsa isa = batch_isa();
+  const std::string engine = fmt::format("batched ({})", isa.name);
   const auto lines = run_lines(
       o,
       [&](const std::vector<int>& indices) {
@@ -87,8 +90,10 @@ nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, con
         for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(run_line(indices[k], setups[k], results[k]));
         return out;
       },
-      isa.lanes, fmt::format("batched ({})", isa.name));
-  return summarize_campaign(c.name, lines, o);
+      isa.lanes, engine);
+  nlohmann::json summary = summarize_campaign(c.name, lines, o);
+  summary["engine"] = engine;   // as in the manifest
+  return summary;
 }
 
 }  // namespace smcv::analysis

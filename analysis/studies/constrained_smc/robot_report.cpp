@@ -190,8 +190,8 @@ void robot_document(const json& sec, Document& doc) {
   comparison_table(doc, sec["comparison"], "seen in nominal run");
   psi_table(doc, sec["bounds"]["psi_bound"]);
   const auto& c = sec["campaign"];
-  doc.paragraph(fmt::format("Campaign (seed {}): {} runs, {} passed, {} bound violations, {} assumption violations.",
-                            c["seed"].get<unsigned long long>(), c["runs"].get<int>(), c["runs_passed"].get<int>(),
+  doc.paragraph(fmt::format("Campaign (seed {}, {} engine): {} runs, {} passed, {} bound violations, {} assumption violations.",
+                            c["seed"].get<unsigned long long>(), c.value("engine", "scalar"), c["runs"].get<int>(), c["runs_passed"].get<int>(),
                             c["bound_violations"].get<int>(), c["assumption_violations"].get<int>()));
   campaign_worst_table(doc, c);
   falsification_paragraph(doc, sec["falsification"], "Falsification.");

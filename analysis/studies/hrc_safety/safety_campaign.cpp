@@ -36,6 +36,7 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     return line;
   };
   std::map<int, nlohmann::json> lines;
+  std::string engine = "scalar";
   if (o.engine == Engine::kScalar || !safety_batch_supports(c)) {
     lines = run_lines(o, [&](int index) {
       const SafetyRunSetup setup = draw_safety_run(c, o.seed, index);
@@ -43,6 +44,7 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     });
   } else {
     const BatchIsa isa = batch_isa();
+    engine = fmt::format("batched ({})", isa.name);
     lines = run_lines(
         o,
         [&](const std::vector<int>& indices) {
@@ -53,7 +55,7 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
           for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(line_of(indices[k], setups[k], results[k]));
           return out;
         },
-        isa.lanes, fmt::format("batched ({})", isa.name));
+        isa.lanes, engine);
   }
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
   int collisions = 0, above = 0;
@@ -81,6 +83,7 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
   summary["b_m"] = c.safety.b;
   summary["b_sufficient"] = bounds.theorem.b_sufficient;
   summary["by_obstacle"] = by_kind;
+  summary["engine"] = engine;   // as in the manifest
   return summary;
 }
 

@@ -241,9 +241,9 @@ void safety_document(const json& sec, Document& doc) {
                             n["collided"].get<bool>() ? "yes" : "no"));
   verdicts_table(doc, n["verdicts"]);
   auto campaign_blocks = [&](const json& c, const std::string& title) {
-    doc.paragraph(fmt::format("{} (seed {}, b = {} m): {} runs, {} passed, {} bound violations, {} assumption violations; "
+    doc.paragraph(fmt::format("{} (seed {}, b = {} m, {} engine): {} runs, {} passed, {} bound violations, {} assumption violations; "
                               "{} runs with a collision, {} above the bound {} m/s; worst collision speed {} m/s.",
-                              title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c["runs"].get<int>(),
+                              title, c["seed"].get<unsigned long long>(), fmt_num(c["b_m"]), c.value("engine", "scalar"), c["runs"].get<int>(),
                               c["runs_passed"].get<int>(), c["bound_violations"].get<int>(), c["assumption_violations"].get<int>(),
                               c["collisions"].get<int>(), c["collisions_above_bound"].get<int>(),
                               fmt_num(c["v_collision_bound_m_s"]), fmt_num(c["worst_collision_speed_m_s"])));
