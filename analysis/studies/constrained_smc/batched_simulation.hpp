@@ -5,9 +5,15 @@
 // xsimd's vectorized sin, cos and pow; each lane keeps its own waypoint switching, payload pickup
 // and monitors with masks, and a lane whose run ends takes the next run. It gives simulate()'s
 // RunResult (without trace) through the same initial_box_violation() and finish_run().
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "analysis/common/campaign_runner.hpp"
 
 #include "analysis/studies/constrained_smc/robot_simulation.hpp"
 
@@ -34,5 +40,34 @@ std::vector<BatchIsa> available_batch_isas();
 // neighbours or how the setups are split).
 std::vector<RunResult> simulate_batch(const Scenario& s, const ScenarioBounds& bounds,
                                       std::span<const RunSetup> setups, const std::string& isa = "");
+
+// A campaign's lines (campaign_runner's run_lines) with the engine o.engine asks for, the batched one
+// only where `batched_here` (else one run at a time): draw(index) gives a run's setup, one(setup) its
+// result, batch(setups) theirs, line(index, setup, result) its JSON line. `engine` gets the engine's
+// name as the manifest records it ("scalar", "batched (avx512bw)").
+template <class Draw, class One, class Batch, class Line>
+std::map<int, nlohmann::json> engine_lines(const CampaignOptions& o, bool batched_here, Draw draw, One one, Batch batch,
+                                           Line line, std::string& engine) {
+  if (o.engine == Engine::kScalar || !batched_here) {
+    engine = "scalar";
+    return run_lines(o, [&](int index) {
+      const auto setup = draw(index);
+      return line(index, setup, one(setup));
+    });
+  }
+  const BatchIsa isa = batch_isa();
+  engine = fmt::format("batched ({})", isa.name);
+  return run_lines(
+      o,
+      [&](const std::vector<int>& indices) {
+        std::vector<decltype(draw(0))> setups;
+        for (int index : indices) setups.push_back(draw(index));
+        const auto results = batch(std::span<const decltype(draw(0))>(setups));
+        std::vector<nlohmann::json> out;
+        for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(line(indices[k], setups[k], results[k]));
+        return out;
+      },
+      isa.lanes, engine);
+}
 
 }  // namespace smcv::analysis

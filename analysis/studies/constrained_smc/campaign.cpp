@@ -3,8 +3,6 @@
 #include <array>
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "core/errors.hpp"
@@ -69,28 +67,11 @@ nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& o) {
 
 nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, const CampaignOptions& o) {
   check_campaign_options(o);
-  if (o.engine == Engine::kScalar || !batch_supports(c)) {
-    const auto lines = run_lines(o, [&](int index) {
-      const RunSetup setup = draw_run(c, o.seed, index);
-      return run_line(index, setup, simulate(c, bounds, setup));
-    });
-    nlohmann::json summary = summarize_campaign(c.name, lines, o);
-    summary["engine"] = "scalar";
-    return summary;
-  }
-  const BatchIsa isa = batch_isa();
-  const std::string engine = fmt::format("batched ({})", isa.name);
-  const auto lines = run_lines(
-      o,
-      [&](const std::vector<int>& indices) {
-        std::vector<RunSetup> setups;
-        for (int index : indices) setups.push_back(draw_run(c, o.seed, index));
-        const std::vector<RunResult> results = simulate_batch(c, bounds, setups);
-        std::vector<nlohmann::json> out;
-        for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(run_line(indices[k], setups[k], results[k]));
-        return out;
-      },
-      isa.lanes, engine);
+  std::string engine;
+  const auto lines = engine_lines(
+      o, batch_supports(c), [&](int index) { return draw_run(c, o.seed, index); },
+      [&](const RunSetup& setup) { return simulate(c, bounds, setup); },
+      [&](std::span<const RunSetup> setups) { return simulate_batch(c, bounds, setups); }, run_line, engine);
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
   summary["engine"] = engine;   // as in the manifest
   return summary;

@@ -1,9 +1,6 @@
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
 
 #include <algorithm>
-#include <map>
-
-#include <fmt/format.h>
 
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
@@ -35,28 +32,11 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     line.erase("stop_zone_events");
     return line;
   };
-  std::map<int, nlohmann::json> lines;
-  std::string engine = "scalar";
-  if (o.engine == Engine::kScalar || !safety_batch_supports(c)) {
-    lines = run_lines(o, [&](int index) {
-      const SafetyRunSetup setup = draw_safety_run(c, o.seed, index);
-      return line_of(index, setup, simulate_safety(c, bounds, setup));
-    });
-  } else {
-    const BatchIsa isa = batch_isa();
-    engine = fmt::format("batched ({})", isa.name);
-    lines = run_lines(
-        o,
-        [&](const std::vector<int>& indices) {
-          std::vector<SafetyRunSetup> setups;
-          for (int index : indices) setups.push_back(draw_safety_run(c, o.seed, index));
-          const std::vector<SafetyRunResult> results = simulate_safety_batch(c, bounds, setups);
-          std::vector<nlohmann::json> out;
-          for (std::size_t k = 0; k < indices.size(); ++k) out.push_back(line_of(indices[k], setups[k], results[k]));
-          return out;
-        },
-        isa.lanes, engine);
-  }
+  std::string engine;
+  const auto lines = engine_lines(
+      o, safety_batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
+      [&](const SafetyRunSetup& setup) { return simulate_safety(c, bounds, setup); },
+      [&](std::span<const SafetyRunSetup> setups) { return simulate_safety_batch(c, bounds, setups); }, line_of, engine);
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
   int collisions = 0, above = 0;
   double worst_speed = 0;
