@@ -159,7 +159,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const B vx = xsimd::select(moving, xsimd::select(arrive, dx / B(dt), dx * (speed / dist)), B(0.0));
     const B vy = xsimd::select(moving, xsimd::select(arrive, dy / B(dt), dy * (speed / dist)), B(0.0));
     const M timed_out = leg_time + B(dt) >= duration;
-    const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | (!go_to & timed_out));
+    const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | ((!go_to) & timed_out));
     // SafeRobotCsmc::step: S (5.199), Algorithm 4, the contour graph (5.198), (5.217)-(5.218), Algorithm 3.
     const M in_s = distance <= B(f.b);
     const M enter = (outside != B(0.0)) & in_s, leave = (outside == B(0.0)) & !in_s;
@@ -238,7 +238,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     t = xsimd::select(on, t + B(dt), t);
     // The task: each waypoint within er_M (5.239) for hold_s (paused while stopped), the last one once
     // the obstacle has left.
-    const M inside = !in_s & (xsimd::abs(w0 - q0) <= B(er_M0)) & (xsimd::abs(w1 - q1) <= B(er_M1));
+    const M inside = (!in_s) & (xsimd::abs(w0 - q0) <= B(er_M0)) & (xsimd::abs(w1 - q1) <= B(er_M1));
     inside_since = xsimd::select(on, xsimd::select(inside, xsimd::select(inside_since < B(0.0), t, inside_since), B(-1.0)),
                                  inside_since);
     const M held = on & (inside_since >= B(0.0)) & (t - inside_since >= B(s.hold_s));
