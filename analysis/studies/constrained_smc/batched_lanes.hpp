@@ -39,7 +39,7 @@ double lane(const B& v, std::size_t i) {
   return a[i];
 }
 
-template <class B, class M>
+template <class B>
 B sgn(const B& a) { return xsimd::select(a > B(0.0), B(1.0), xsimd::select(a < B(0.0), B(-1.0), B(0.0))); }
 template <class B>
 B sat(const B& a) { return xsimd::select(a >= B(1.0), B(1.0), xsimd::select(a <= B(-1.0), B(-1.0), a)); }   // (5.55)
@@ -94,7 +94,7 @@ template <class B, class M>
   const B g = xsimd::pow(xsimd::max(a, B(p.er_floor)), B(p.gamma - 1.0));
   B sp = xsimd::copysign(a * g, e);
   const M tiny = a < B(p.er_floor);
-  if (xsimd::any(tiny)) sp = xsimd::select(tiny, sgn<B, M>(e) * xsimd::pow(a, B(p.gamma)), sp);
+  if (xsimd::any(tiny)) sp = xsimd::select(tiny, sgn(e) * xsimd::pow(a, B(p.gamma)), sp);
   const double alpha = controllers::alpha(p);
   sigma = qd - B(alpha) * e - B(p.beta) * sp;                 // (5.39)
   const B gain = B(alpha) + B(p.beta * p.gamma) * g;
@@ -103,7 +103,7 @@ template <class B, class M>
   const B k = B(controllers::reaching_constant(p, p.mu_r));
   const B abs_qd = xsimd::abs(qd);
   const B speed_m = gain / B(p.Gamma_m) * abs_qd;
-  const M same = qd * sgn<B, M>(sigma) >= B(0.0);
+  const M same = qd * sgn(sigma) >= B(0.0);
   const B u_r = xsimd::select(same, -sw * (k + speed_m), -sw * (k - gain / B(p.Gamma_M) * abs_qd));   // (5.56)
   const B rate = xsimd::abs(eta_dot) / B(p.Gamma_m);
   auto constraint = [&](int i, double s_ci, const B& sc) {      // (5.57)
@@ -144,7 +144,7 @@ template <class B, class M>
   const B tau0 = cqd0 + g0 + (b00 * nu0 + b01 * nu1);   // (5.152)
   const B tau1 = cqd1 + g1 + (b01 * nu0 + b11 * nu1);
   const B xi0 = force_y * (B(p.d1) * t.c1 + B(p.d2) * t.c12), xi1 = force_y * (B(p.d2) * t.c12);
-  const B ff0 = fv * v0 + fs * sgn<B, M>(v0), ff1 = fv * v1 + fs * sgn<B, M>(v1);
+  const B ff0 = fv * v0 + fs * sgn(v0), ff1 = fv * v1 + fs * sgn(v1);
   const B rhs0 = tau0 + xi0 - cqd0 - ff0 - g0, rhs1 = tau1 + xi1 - cqd1 - ff1 - g1;
   const B det = b00 * b11 - b01 * b01;
   return {(b11 * rhs0 - b01 * rhs1) / det, (b00 * rhs1 - b01 * rhs0) / det};

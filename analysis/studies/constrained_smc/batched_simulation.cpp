@@ -21,6 +21,14 @@ std::vector<BatchIsa> available_batch_isas() {
   return out;
 }
 
+void require_batch_support(const Scenario& s) {
+  if (s.rk4)
+    throw core::InvalidParameter(fmt::format("--engine batched: {} integrates with rk4; the batched engine runs the "
+                                             "Euler step only (--engine scalar runs it)", s.name));
+  if (available_batch_isas().empty())
+    throw core::InvalidParameter("--engine batched: this machine has no AVX2 (--engine scalar runs it)");
+}
+
 BatchIsa batch_isa() {
   const auto isas = available_batch_isas();
   return isas.empty() ? BatchIsa{"none", 0} : isas.front();
@@ -28,9 +36,7 @@ BatchIsa batch_isa() {
 
 std::vector<RunResult> simulate_batch(const Scenario& s, const ScenarioBounds& bounds,
                                       std::span<const RunSetup> setups, const std::string& isa) {
-  if (s.rk4)
-    throw core::InvalidParameter(fmt::format("--engine batched: {} integrates with rk4; the batched engine runs the "
-                                             "Euler step only (--engine scalar runs it)", s.name));
+  require_batch_support(s);
   for (const RunSetup& u : setups)
     if (!u.disturbance.empty())
       throw core::InvalidParameter("--engine batched: a run with a disturbance is not a campaign draw (--engine scalar)");

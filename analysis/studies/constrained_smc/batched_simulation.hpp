@@ -22,7 +22,9 @@ namespace smcv::analysis {
 // Whether the batched engine runs this scenario here: the Euler step (the thesis' integrator) on a
 // machine with AVX2 at least; RK4 scenarios run scalar. Setups with a disturbance (falsify) are not
 // campaign runs and run scalar too.
-bool batch_supports(const Scenario& s);
+bool batch_supports(const Scenario& s);   // a SafetyScenario is one too
+// Throws core::InvalidParameter naming why the batched engine does not run `s` (rk4, no AVX2).
+void require_batch_support(const Scenario& s);
 
 // A kernel: "avx512bw" (8 lanes) or "avx2" (4).
 struct BatchIsa {

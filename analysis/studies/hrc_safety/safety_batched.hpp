@@ -13,11 +13,8 @@
 
 namespace smcv::analysis {
 
-// Whether the batched engine runs this scenario here: the Euler step on a machine with AVX2 at least.
-bool safety_batch_supports(const SafetyScenario& s);
-
 // simulate_safety(s, bounds, setup) of every setup, without trace, with the kernel `isa` names (empty:
-// the best). Throws core::InvalidParameter if !safety_batch_supports(s) or `isa` is not one this
+// the best). Throws core::InvalidParameter if !batch_supports(s) (batched_simulation.hpp) or `isa` is not one this
 // machine runs. A run's result depends on its setup alone.
 std::vector<SafetyRunResult> simulate_safety_batch(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
                                                    std::span<const SafetyRunSetup> setups, const std::string& isa = "");

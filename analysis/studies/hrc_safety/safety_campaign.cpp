@@ -34,7 +34,7 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
   };
   std::string engine;
   const auto lines = engine_lines(
-      o, safety_batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
+      o, batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
       [&](const SafetyRunSetup& setup) { return simulate_safety(c, bounds, setup); },
       [&](std::span<const SafetyRunSetup> setups) { return simulate_safety_batch(c, bounds, setups); }, line_of, engine);
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
