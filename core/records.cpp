@@ -32,6 +32,18 @@ const char* to_string(Outcome outcome) {
   return "unknown";
 }
 
+const char* to_string(ClaimOutcome outcome) {
+  switch (outcome) {
+    case ClaimOutcome::kHolds: return "holds";
+    case ClaimOutcome::kHoldsWithinTolerance: return "holds within tolerance";
+    case ClaimOutcome::kExceeded: return "exceeded";
+    case ClaimOutcome::kNotChecked: return "not checked";
+    case ClaimOutcome::kAssumptionViolated: return "assumption violated";
+    case ClaimOutcome::kNotCertified: return "not certified";
+  }
+  return "unknown";
+}
+
 Hypothesis positive(const char* id, const char* equation, double v, const char* what) {
   return {id, equation, std::isfinite(v) && v > 0, fmt::format("{} = {}, must be finite and > 0", what, v)};
 }

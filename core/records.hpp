@@ -50,4 +50,30 @@ struct Verdict {
 
 const char* to_string(Outcome outcome);
 
+// What a campaign establishes about one claim, over all its runs. Not checked (no run reached it)
+// and assumption violated (every run that reached it had its assumptions fail) are never a pass.
+enum class ClaimOutcome { kHolds, kHoldsWithinTolerance, kExceeded, kNotChecked, kAssumptionViolated, kNotCertified };
+
+// One claim, typed: every rendering (text, summary JSON, JUnit, the report's overview, the exit code)
+// is made from these fields.
+struct Claim {
+  std::string id;                  // the property as the runs name it: statement and equation
+  std::string statement;           // "|er| <= er_M after tf"
+  std::string equation;            // "(5.118)"
+  std::string unit;                // of the bound, the margin and the tolerance
+  double bound = 0;                // the smallest value of the bound the runs compared with
+  double worst_ratio = 0;          // largest value / bound seen; NaN: no positive bound
+  double worst_margin = 0;         // smallest bound - value over the checking runs
+  double tolerance = 0;            // the discretization tolerance at that margin
+  int worst_run = -1;              // the run of the worst margin (-1: none)
+  int runs_checked = 0;            // runs whose assumptions held and that reached it
+  int runs_unreached = 0;          // runs whose horizon ended before it applied
+  int runs_assumption_failed = 0;  // runs that reached it with their assumptions violated
+  ClaimOutcome outcome = ClaimOutcome::kNotChecked;
+  std::string reason;              // why it is not checked (or not certified), and what would fix it
+  bool passes() const { return outcome == ClaimOutcome::kHolds || outcome == ClaimOutcome::kHoldsWithinTolerance; }
+};
+
+const char* to_string(ClaimOutcome outcome);
+
 }  // namespace smcv::core

@@ -40,15 +40,23 @@ TEST(Campaign, AtoBHasNoBoundViolationIn128Runs) {
   EXPECT_LT(summary["worst_robustness"]["value"].get<double>(), 1);
   // Tightness (worst value / bound): in (0, 1) for every property that held; for the constant bound
   // er_M the sample of the worst margin m has the ratio 1 - m / er_M, so the largest ratio is at least that.
-  for (const auto& [property, w] : summary["worst"].items()) {
-    ASSERT_TRUE(w["worst_ratio"].is_number()) << property;
-    EXPECT_GT(w["worst_ratio"].get<double>(), 0) << property;
-    EXPECT_LT(w["worst_ratio"].get<double>(), 1) << property;
+  EXPECT_EQ(summary["claims_not_checked"], 0);
+  nlohmann::json er;
+  for (const auto& c : summary["claims"]) {
+    const std::string id = c["id"];
+    EXPECT_EQ(c["runs_checked"], 128) << id;   // every run reaches every claim of this task
+    EXPECT_EQ(c["outcome"].get<std::string>().rfind("holds", 0), 0u) << id;
+    ASSERT_TRUE(c["worst_ratio"].is_number()) << id;
+    EXPECT_GT(c["worst_ratio"].get<double>(), 0) << id;
+    EXPECT_LT(c["worst_ratio"].get<double>(), 1) << id;
+    if (id == "|er| <= er_M after tf (5.118)") er = c;
   }
+  ASSERT_TRUE(er.is_object()) << summary["claims"].dump();
+  EXPECT_EQ(er["equation"], "(5.118)");
+  EXPECT_EQ(er["statement"], "|er| <= er_M after tf");
   const auto joints = analysis::compute_bounds(atob()).segments[0].joints;
-  const auto& er = summary["worst"]["|er| <= er_M after tf (5.118)"];
   EXPECT_GE(er["worst_ratio"].get<double>(),
-            1 - er["margin"].get<double>() / std::max(joints[0].er_M.hi, joints[1].er_M.hi) - 1e-12);
+            1 - er["worst_margin"].get<double>() / std::max(joints[0].er_M.hi, joints[1].er_M.hi) - 1e-12);
 }
 
 TEST(Campaign, SerialAndParallelGiveIdenticalSummaries) {

@@ -121,11 +121,13 @@ TEST(CliBadInput, SafetyScenarioIsAcceptedAndReportsTheSafetyKeys) {
 TEST(CliBadInput, StopZoneBelowTheorem20Condition) {
   expect_rejected(replace(base_scenario("prop21_safety.yaml"), "b_m: 1.75", "b_m: 1.7"), "b_small",
                   {"safety.b_m = 1.7", "1.7374", "(5.228)"});
-  // Behind --allow-unsafe it runs, and says why the theorem does not apply.
+  // Behind --allow-unsafe it runs, says why the theorem does not apply, and still exits 2: its
+  // results verify nothing.
   const Result r = run_bounds(replace(base_scenario("prop21_safety.yaml"), "b_m: 1.75", "b_m: 1.7"), "b_unsafe",
                               "--allow-unsafe");
-  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("does not apply"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verify nothing (exit 2)"), std::string::npos) << r.output;
 }
 TEST(CliBadInput, ObstacleFasterThanItsBound) {
   expect_rejected(replace(base_scenario("prop21_safety.yaml"), "y_m: 2.0, speed_m_s: 1.0", "y_m: 2.0, speed_m_s: 1.5"),
@@ -419,9 +421,10 @@ TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
   const std::string dir = std::string(::testing::TempDir()) + "smcv_cli_resume";
   std::filesystem::remove_all(dir);
   std::string fast = replace(base_scenario(), "run_to_tf: true", "run_to_tf: false");
-  const Result first = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --out " + dir);
+  // run_to_tf: false ends every move before tf: the claims after tf are not checked (--allow-unchecked).
+  const Result first = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --allow-unchecked --out " + dir);
   ASSERT_EQ(first.code, 0) << first.output;
-  const Result again = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --out " + dir);
+  const Result again = run_cli("verify", fast, "resume_a", "--runs 2 --quiet --allow-unchecked --out " + dir);
   EXPECT_EQ(again.code, 2) << again.output;
   EXPECT_NE(again.output.find("--resume continues it, --force starts over"), std::string::npos) << again.output;
   const Result other = run_cli("verify", base_scenario("prop17_B_to_C.yaml"), "resume_b",
@@ -448,11 +451,11 @@ TEST(CliBadInput, FailedWritesExitTwoNamingThePath) {
 // Issue 16: verify uses the scenario's campaign.seed unless --seed says otherwise, and says which.
 TEST(CliBadInput, VerifyUsesTheScenariosSeed) {
   const std::string fast = replace(base_scenario(), "run_to_tf: true", "run_to_tf: false");
-  const Result own = run_cli("verify", fast, "seed_own", "--runs 1 --quiet --json -");
+  const Result own = run_cli("verify", fast, "seed_own", "--runs 1 --quiet --allow-unchecked --json -");
   ASSERT_EQ(own.code, 0) << own.output;
   EXPECT_NE(own.output.find("\"seed\": 16"), std::string::npos) << own.output;
   EXPECT_NE(own.output.find("\"seed_source\": \"campaign.seed\""), std::string::npos) << own.output;
-  const Result given = run_cli("verify", fast, "seed_given", "--runs 1 --quiet --seed 5 --json -");
+  const Result given = run_cli("verify", fast, "seed_given", "--runs 1 --quiet --allow-unchecked --seed 5 --json -");
   EXPECT_NE(given.output.find("\"seed\": 5"), std::string::npos) << given.output;
   EXPECT_NE(given.output.find("\"seed_source\": \"--seed\""), std::string::npos) << given.output;
 }

@@ -88,7 +88,7 @@ TEST(Proposition21, SerialAndParallelCampaignsAgree) {
   one.threads = 1;
   const auto a = analysis::run_safety_campaign(s, b, one);
   const auto c = analysis::run_safety_campaign(s, b, two);
-  EXPECT_EQ(a["worst"], c["worst"]);
+  EXPECT_EQ(a["claims"], c["claims"]);
   EXPECT_EQ(a["worst_collision_speed_m_s"], c["worst_collision_speed_m_s"]);
   EXPECT_EQ(a["by_obstacle"], c["by_obstacle"]);
 }

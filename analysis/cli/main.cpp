@@ -3,8 +3,11 @@
 // Exit codes: 0 all holds, 1 a bound was exceeded, 2 bad input or violated hypothesis,
 // 3 internal error.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -13,7 +16,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "analysis/cli/scenario_dir.hpp"
+#include "analysis/common/campaign_store.hpp"
 #include "analysis/common/mpi_session.hpp"
+#include "analysis/common/output_files.hpp"
+#include "analysis/common/yaml_node.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/studies/registry.hpp"
@@ -23,14 +29,64 @@ using namespace smcv;
 
 namespace {
 
-// --shard K/N into the campaign options (checked with the other campaign options).
+// The most worker threads a command starts (far above a machine's cores: a typo, not a request).
+constexpr int kMaxThreads = 1024;
+
+// --shard K/N into the campaign options (checked with the other campaign options): K and N decimal
+// integers without sign, spaces or anything after them.
 void parse_shard(const std::string& shard, analysis::CampaignOptions& o) {
   if (shard.empty()) return;
-  int k = 0, n = 0;
-  if (std::sscanf(shard.c_str(), "%d/%d", &k, &n) != 2)
-    throw core::InvalidParameter(fmt::format("--shard '{}': expected K/N", shard));
-  o.shard_index = k - 1;
-  o.shard_count = n;
+  static const std::regex form("([1-9][0-9]{0,8})/([1-9][0-9]{0,8})");
+  std::smatch m;
+  if (!std::regex_match(shard, m, form))
+    throw core::InvalidParameter(fmt::format("--shard '{}': expected K/N, two integers from 1 (K <= N)", shard));
+  o.shard_index = std::stoi(m[1]) - 1;
+  o.shard_count = std::stoi(m[2]);
+}
+
+// --seed: an exact decimal integer in the range campaign.seed allows (no sign: -1 is not 2^64 - 1).
+std::optional<unsigned long long> parse_seed(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  static const std::regex digits("[0-9]{1,16}");
+  if (!std::regex_match(text, digits) || std::stoull(text) > static_cast<unsigned long long>(analysis::kMaxSeed))
+    throw core::InvalidParameter(fmt::format("--seed '{}': must be an integer in [0, {}] (the range of campaign.seed)",
+                                             text, analysis::kMaxSeed));
+  return std::stoull(text);
+}
+
+// --max-memory: a positive number of bytes, optionally with K, M or G (powers of 1024).
+double parse_memory(const std::string& text) {
+  if (text.empty()) return 0;
+  static const std::regex form("([0-9]{1,12}(\\.[0-9]{1,6})?)([KMG]?)");
+  std::smatch m;
+  if (!std::regex_match(text, m, form) || std::stod(m[1]) <= 0)
+    throw core::InvalidParameter(fmt::format("--max-memory '{}': expected a positive number of bytes, optionally with K, M "
+                                             "or G (e.g. 4G)", text));
+  const std::string unit = m[3];
+  return std::stod(m[1]) * (unit == "G" ? 1073741824.0 : unit == "M" ? 1048576.0 : unit == "K" ? 1024.0 : 1.0);
+}
+
+// A path as the collision checks compare it: absolute, with `.`, `..` and existing links resolved.
+std::filesystem::path resolved(const std::string& path) {
+  return std::filesystem::weakly_canonical(std::filesystem::absolute(path));
+}
+
+// No output may be an input or another output (`bounds X --json X` would overwrite its scenario,
+// `--junit DIR/manifest.json` a campaign's manifest). `outputs` and `inputs` are (option, path) pairs.
+void require_distinct(const std::vector<std::pair<std::string, std::filesystem::path>>& outputs,
+                      const std::vector<std::pair<std::string, std::filesystem::path>>& inputs) {
+  for (std::size_t a = 0; a < outputs.size(); ++a) {
+    const auto out = resolved(outputs[a].second);
+    for (const auto& [what, in] : inputs)
+      if (resolved(in) == out)
+        throw core::InvalidParameter(fmt::format("{} {}: is the input {} ({}): an output never replaces an input",
+                                                 outputs[a].first, outputs[a].second.string(), in.string(), what));
+    for (std::size_t b = a + 1; b < outputs.size(); ++b)
+      if (resolved(outputs[b].second) == out)
+        throw core::InvalidParameter(fmt::format("{} {} and {} {}: the same file: each output needs its own path",
+                                                 outputs[a].first, outputs[a].second.string(), outputs[b].first,
+                                                 outputs[b].second.string()));
+  }
 }
 
 }  // namespace
@@ -41,7 +97,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("smcverify ") + SMCV_VERSION);
   analysis::CommandOptions o;
-  std::string shard, out_dir = "out/report", scenario_dir;
+  std::string shard, seed, max_memory, out_dir = "out/report", scenario_dir;
   std::vector<std::string> scenarios;
   bool quiet = false;
   int report_runs = 32;
@@ -64,8 +120,8 @@ int main(int argc, char** argv) {
   auto* verify = app.add_subcommand("verify", "Monte-Carlo campaign against the bounds");
   verify->add_option("scenario", o.scenario, "scenario YAML")->required();
   verify->add_option("--runs", o.campaign.runs, "number of runs")->required();
-  verify->add_option("--threads", o.campaign.threads, "worker threads");
-  verify->add_option("--seed", o.seed, "campaign seed (default: the scenario's campaign.seed)");
+  verify->add_option("--threads", o.campaign.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
+  verify->add_option("--seed", seed, "campaign seed (default: the scenario's campaign.seed)");
   verify->add_option("--shard", shard, "K/N, K counted from 1: the runs k with k mod N = K - 1");
   verify->add_option("--out", o.campaign.out_dir, "directory for runs.jsonl and summary.json");
   verify->add_flag("--resume", o.campaign.resume, "continue the campaign of DIR (its manifest must match)");
@@ -73,6 +129,8 @@ int main(int argc, char** argv) {
   verify->add_option("--json", o.json, "write the summary JSON to FILE ('-' for stdout)");
   verify->add_option("--junit", o.junit, "write JUnit XML to FILE (one test case per claim or property)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
+  verify->add_flag("--allow-unchecked", o.allow_unchecked,
+                   "exit by the other claims although a claim was checked by no run (it is still listed as not checked)");
   verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
   verify->add_option("--b-m", o.b_m, b_help);
   const std::map<std::string, analysis::Engine> engines{{"batched", analysis::Engine::kBatched},
@@ -90,7 +148,7 @@ int main(int argc, char** argv) {
   auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
   tune->add_option("scenario", o.scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
   tune->add_option("--budget", o.budget, "evaluations per filter and training model (default: the scenario's)");
-  tune->add_option("--threads", o.threads, "worker threads");
+  tune->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
   tune->add_option("--noise-reading", o.noise_reading, "stated: sigma_CA of (3.104); alt: noise.alt_sigma_CA_mol_l");
   tune->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   tune->add_flag("--quiet", quiet, "no progress on stderr");
@@ -98,7 +156,7 @@ int main(int argc, char** argv) {
 
   auto* compare = app.add_subcommand("compare", "Chapter 4: every controller of the scenario on the same plant and references");
   compare->add_option("scenario", o.scenario, "model-free study YAML (scenarios/three_tank.yaml)")->required();
-  compare->add_option("--threads", o.threads, "worker threads (one controller each)")->check(CLI::Range(1, 256));
+  compare->add_option("--threads", o.threads, "worker threads (one controller each)")->check(CLI::Range(1, kMaxThreads));
   compare->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   compare->add_flag("--quiet", quiet, "no progress on stderr");
   compare->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
@@ -106,7 +164,7 @@ int main(int argc, char** argv) {
   auto* falsify = app.add_subcommand("falsify", "search the campaign box for the run closest to breaking a claim (NLopt), beside as many random runs");
   falsify->add_option("scenario", o.scenario, "scenario YAML")->required();
   falsify->add_option("--budget", o.budget, "simulations of the search (and of the Monte-Carlo comparison)")->required();
-  falsify->add_option("--seed", o.seed, "the search's and the random runs' seed (default: the scenario's campaign.seed)");
+  falsify->add_option("--seed", seed, "the search's and the random runs' seed (default: the scenario's campaign.seed)");
   falsify->add_option("--algorithm", o.algorithm, "NLopt global algorithm: isres, crs2, direct_l, esch");
   falsify->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   falsify->add_flag("--quiet", quiet, "no progress on stderr");
@@ -121,6 +179,8 @@ int main(int argc, char** argv) {
   reach->add_option("--steps", o.steps, "horizon in sampling steps (default: the scenario's simulation.steps)");
   reach->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
   reach->add_flag("--quiet", quiet, "no progress on stderr");
+  reach->add_option("--max-memory", max_memory, "refuse a reach whose pavings may need more (bytes, or with K, M, G; "
+                    "default: a quarter of this machine's memory)");
   reach->add_flag("--allow-unsafe", o.allow_unsafe, "run although the plant's bounds exceed the law's (5.34) (a variant the claims do not cover)");
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
@@ -144,7 +204,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.progress = o.campaign.progress = !quiet;
+  int code = 3;
   try {
+    o.seed = parse_seed(seed);
+    o.max_memory_bytes = parse_memory(max_memory);
+    for (auto* sub : app.get_subcommands())
+      for (const auto* opt : sub->get_options())
+        if (opt->count() > 0 && opt->get_type_size() != 0 && !opt->results().empty() && opt->results().front().empty())
+          throw core::InvalidParameter(fmt::format("{}: an empty value (a path or a value is needed)", opt->get_name()));
     if (*verify && o.campaign.resume && o.campaign.out_dir.empty())
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
     if (*verify && o.campaign.resume && o.campaign.force)
@@ -152,15 +219,31 @@ int main(int argc, char** argv) {
     if (analysis::mpi_size() > 1 && !*verify && !*tune)
       throw core::InvalidParameter("under mpirun / srun only `smcverify verify` and `smcverify tune` distribute their "
                                    "work over the ranks");
+    std::vector<std::pair<std::string, std::filesystem::path>> outputs, inputs;
+    auto output = [&](const char* what, const std::string& path) {
+      if (!path.empty() && path != "-") outputs.emplace_back(what, path);
+    };
+    output("--json", o.json);
+    output("--junit", o.junit);
+    output("--csv", o.csv);
+    if (!o.scenario.empty()) inputs.emplace_back("scenario", o.scenario);
+    for (const auto& f : scenarios) inputs.emplace_back("scenario", f);
+    if (*verify && !o.campaign.out_dir.empty())
+      for (const auto& f : analysis::campaign_files(o.campaign.out_dir)) output("--out", f.string());
+    if (*report)
+      for (const char* f : {"report.json", "report.md", "index.html"}) output("--out", (std::filesystem::path(out_dir) / f).string());
+    require_distinct(outputs, inputs);
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
-      return analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit, o.campaign.engine);
+      code = analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit, o.campaign.engine);
     }
     for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify, reach})
       if (*sub) {
         if (sub == verify) parse_shard(shard, o.campaign);
-        return analysis::study_of_file(o.scenario).command(sub->get_name())(o);
+        code = analysis::study_of_file(o.scenario).command(sub->get_name())(o);
       }
+    analysis::write_stdout("");   // everything printed reached standard output, or exit 2 naming it
+    return code;
   } catch (const analysis::MpiWorkerFinished&) {   // an MPI worker whose chunks are done: rank 0 reports
     return 0;
   } catch (const core::InvalidParameter& e) {
@@ -176,5 +259,5 @@ int main(int argc, char** argv) {
     analysis::mpi_abort(3);
     return 3;
   }
-  return 3;
+  return code;
 }

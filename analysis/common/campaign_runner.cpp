@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <iostream>
-#include <cstdint>
 #include <mutex>
+#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
@@ -17,7 +17,8 @@
 
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/common/mpi_session.hpp"
-#include "analysis/common/output_files.hpp"
+#include "analysis/common/campaign_store.hpp"
+#include "analysis/common/claims.hpp"
 #include "analysis/common/parallel_errors.hpp"
 #include "analysis/common/progress.hpp"
 #include "core/errors.hpp"
@@ -55,63 +56,6 @@ nlohmann::json manifest_of(const CampaignOptions& o, const std::string& engine) 
   return m;
 }
 
-// Refuses a directory written for another campaign, naming every field that differs. A merge (the
-// lines of all shards, resumed as 1/1) may differ in the shard only.
-void check_manifest(const fs::path& file, const nlohmann::json& ours) {
-  if (!fs::exists(file))
-    throw core::InvalidParameter(fmt::format("{}: missing: the runs beside it cannot be tied to this campaign "
-                                             "(start over with --force)", file.string()));
-  nlohmann::json theirs;
-  try {
-    std::ifstream in(file);
-    theirs = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw core::InvalidParameter(fmt::format("{}: not a campaign manifest: {}", file.string(), e.what()));
-  }
-  std::vector<std::string> diffs;
-  for (const char* key : {"study", "seed", "runs", "format_version", "suite_version"})
-    if (!theirs.contains(key) || theirs[key] != ours[key])
-      diffs.push_back(fmt::format("{}: {} here, {} in the directory", key, ours[key].dump(),
-                                  theirs.contains(key) ? theirs[key].dump() : "nothing"));
-  if (theirs.value("shard", "") != ours["shard"].get<std::string>() && ours["shard"] != "1/1")
-    diffs.push_back(fmt::format("shard: {} here, {} in the directory", ours["shard"].dump(),
-                                theirs.value("shard", std::string("nothing"))));
-  if (!diffs.empty())
-    throw core::InvalidParameter(fmt::format("--resume: {} belongs to another campaign ({})", file.string(),
-                                             fmt::join(diffs, "; ")));
-}
-
-// The finished lines of DIR/runs.jsonl. A torn last line (an interrupted write) is dropped and its run
-// done again; any other unreadable line, a line of another campaign or an index outside the campaign
-// is refused.
-std::map<int, nlohmann::json> read_lines(const fs::path& file, const nlohmann::json& manifest, int runs) {
-  std::vector<std::string> text;
-  {
-    std::ifstream in(file);
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty()) text.push_back(line);
-  }
-  std::map<int, nlohmann::json> done;
-  for (std::size_t n = 0; n < text.size(); ++n) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text[n]);
-    } catch (const std::exception&) {
-      if (n + 1 == text.size()) break;   // torn last line
-      throw core::InvalidParameter(fmt::format("{}:{}: not a JSON line", file.string(), n + 1));
-    }
-    if (!j.is_object() || !j.contains("index") || !j["index"].is_number_integer() || j.value("campaign", "") != manifest["id"])
-      throw core::InvalidParameter(fmt::format("{}:{}: a line of another campaign (campaign {}, this one {})",
-                                               file.string(), n + 1, j.is_object() ? j.value("campaign", "none") : "none",
-                                               manifest["id"].get<std::string>()));
-    const int index = j["index"].get<int>();
-    if (index < 0 || index >= runs)
-      throw core::InvalidParameter(fmt::format("{}:{}: run index {} outside [0, {})", file.string(), n + 1, index, runs));
-    done[index] = std::move(j);
-  }
-  return done;
-}
-
 }  // namespace
 
 std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
@@ -141,7 +85,6 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<std::vector<nlohmann::json>(const std::vector<int>&)>& run_batch,
                                         int lanes, const std::string& engine) {
   std::map<int, nlohmann::json> done;
-  fs::path file;
   const nlohmann::json manifest = manifest_of(o, engine);
   auto lines_of = [&](const std::vector<int>& indices) {   // the runs' lines, tied to this campaign
     std::vector<nlohmann::json> lines = run_batch(indices);
@@ -172,32 +115,15 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     });
     throw MpiWorkerFinished{};
   }
+  std::unique_ptr<CampaignStore> store;
   if (!o.out_dir.empty()) {
-    make_output_dir(o.out_dir, "--out");
-    file = fs::path(o.out_dir) / "runs.jsonl";
-    const fs::path manifest_file = fs::path(o.out_dir) / "manifest.json";
-    if (fs::exists(file)) {
-      if (o.resume) {
-        check_manifest(manifest_file, manifest);
-        done = read_lines(file, manifest, o.runs);
-        std::ofstream rewrite = open_output(file, "--out");   // without the torn line, before appending
-        for (const auto& [index, j] : done) rewrite << j.dump() << '\n';
-        finish_output(rewrite, file, "--out");
-      } else if (o.force) {
-        fs::remove(file);
-      } else {
-        throw core::InvalidParameter(fmt::format("{}: a campaign is already there: --resume continues it, "
-                                                 "--force starts over", file.string()));
-      }
-    }
-    write_text(manifest_file, manifest.dump(2) + "\n", "--out");
+    store = std::make_unique<CampaignStore>(o.out_dir, manifest, o.runs, o.resume, o.force, o.line_keys);
+    done = std::move(store->done());
   }
   std::vector<int> todo;
   for (int i = 0; i < o.runs; ++i)
     if (i % o.shard_count == o.shard_index && !done.count(i)) todo.push_back(i);
 
-  std::ofstream sink;
-  if (!file.empty()) sink = open_output(file, "--out", std::ios::out | std::ios::app);
   std::mutex mutex;
   int finished = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -208,19 +134,23 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     return fmt::format("verify: {}/{} runs, {:.1f} runs/s, ETA {:.0f} s", finished, todo.size(), rate,
                        (todo.size() - finished) / std::max(rate, 1e-9));
   };
-  auto keep = [&](nlohmann::json line) {   // one finished run: to the file at once, then in memory
-    const int index = line["index"].get<int>();
-    if (sink.is_open()) sink << line.dump() << '\n' << std::flush;
-    done[index] = std::move(line);
-    ++finished;
+  auto keep = [&](std::vector<nlohmann::json> lines) {   // one finished batch: to the file at once, then in memory
+    if (store) store->append(lines);
+    for (auto& line : lines) {
+      const int index = line["index"].get<int>();
+      done[index] = std::move(line);
+      ++finished;
+    }
     progress.update(status);
   };
   if (mpi_size() > 1) {   // rank 0 of an MPI job: chunks to the workers, their lines to the file
     const int chunk = std::max<int>(lanes, static_cast<int>(todo.size()) / (8 * (mpi_size() - 1)));
     mpi_coordinate(todo, chunk, [&](const std::string& block) {
       std::istringstream in(block);
+      std::vector<nlohmann::json> lines;
       for (std::string text; std::getline(in, text);)
-        if (!text.empty()) keep(nlohmann::json::parse(text));
+        if (!text.empty()) lines.push_back(nlohmann::json::parse(text));
+      keep(std::move(lines));
     });
   } else {
     const auto batches = batches_of(todo, batch_size(todo.size()));
@@ -229,26 +159,19 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
     for (std::size_t k = 0; k < batches.size(); ++k) errors.run([&] {
       std::vector<nlohmann::json> lines = lines_of(batches[k]);
       std::lock_guard<std::mutex> lock(mutex);
-      for (auto& line : lines) keep(std::move(line));
+      keep(std::move(lines));
     });
     errors.rethrow();
   }
   if (!todo.empty()) progress.done(status());
-  if (sink.is_open()) {
-    finish_output(sink, file, "--out");
-    // In index order, whatever the threads, ranks or resumes: one campaign, one file.
-    std::ofstream sorted = open_output(file, "--out");
-    for (const auto& [index, j] : done) sorted << j.dump() << '\n';
-    finish_output(sorted, file, "--out");
-  }
+  if (store) store->finish(done);   // in index order, whatever the threads, ranks or resumes: one campaign, one file
   for (auto it = done.begin(); it != done.end();)   // another shard's line (merged file)
     it = it->first % o.shard_count != o.shard_index ? done.erase(it) : std::next(it);
   return done;
 }
 
 nlohmann::json summarize_campaign(const std::string& name, const std::map<int, nlohmann::json>& lines,
-                         const CampaignOptions& o) {
-  nlohmann::json worst = nlohmann::json::object();
+                                  const CampaignOptions& o) {
   nlohmann::json robust = nullptr;
   int passed = 0, bound_violations = 0, assumption_violations = 0;
   for (const auto& [index, j] : lines) {
@@ -256,21 +179,7 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
     const bool assumptions_hold = j["assumptions_hold"].get<bool>();
     assumption_violations += !assumptions_hold;
     bool violated = false;
-    for (const auto& v : j["verdicts"]) {
-      const auto outcome = v["outcome"].get<std::string>();
-      violated |= outcome == "violated";
-      if (outcome == "not applicable") continue;
-      const std::string key = v["property"];
-      const double m = v["margin"];
-      if (!worst.contains(key) || m < worst[key]["margin"].get<double>()) {
-        const nlohmann::json ratio = worst.contains(key) ? worst[key]["worst_ratio"] : nlohmann::json(nullptr);
-        worst[key] = {{"margin", m}, {"unit", v["unit"]}, {"tolerance", v["tolerance"]}, {"run", index}, {"worst_ratio", ratio},
-                      {"bound", v.contains("tolerance_bound") ? v["tolerance_bound"] : nlohmann::json(nullptr)}};
-      }
-      const nlohmann::json& r = v.contains("worst_ratio") ? v["worst_ratio"] : nlohmann::json(nullptr);
-      nlohmann::json& kept = worst[key]["worst_ratio"];
-      if (r.is_number() && (kept.is_null() || r.get<double>() > kept.get<double>())) kept = r;
-    }
+    for (const auto& v : j["verdicts"]) violated |= v["outcome"] == "violated";
     nlohmann::json r = worst_robustness(j["verdicts"], assumptions_hold);
     if (!r.is_null() && (robust.is_null() || r["value"].get<double>() < robust["value"].get<double>())) {
       r["run"] = index;
@@ -278,14 +187,17 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
     }
     bound_violations += violated;
   }
+  const auto claims = campaign_claims(lines);
   const int runs = static_cast<int>(lines.size());
+  const int unchecked = not_checked(claims);
   return {{"scenario", name},
           {"runs", runs},
           {"runs_passed", passed},
-          {"passed", runs > 0 && passed == runs},
+          {"passed", runs > 0 && passed == runs && unchecked == 0},
           {"bound_violations", bound_violations},
           {"assumption_violations", assumption_violations},
-          {"worst", worst},
+          {"claims", claims_json(claims)},
+          {"claims_not_checked", unchecked},
           {"worst_robustness", robust},
           {"seed", o.seed}};
 }

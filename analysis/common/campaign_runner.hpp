@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/campaign_store.hpp"
+
 namespace smcv::analysis {
 
 // The version of runs.jsonl and manifest.json.
@@ -31,6 +33,7 @@ struct CampaignOptions {
   bool progress = true;        // runs done, rate, ETA on stderr
   nlohmann::json identity;     // what the study runs (kind, scenario content hash, overrides)
   Engine engine = Engine::kBatched;
+  std::vector<LineKey> line_keys;   // keys the study adds to its lines and reads back (validated on resume)
 };
 
 // The identity of a scenario file for a campaign manifest: its kind and the hash of its bytes.
@@ -57,8 +60,9 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         const std::function<std::vector<nlohmann::json>(const std::vector<int>&)>& run_batch,
                                         int lanes, const std::string& engine);
 
-// The summary JSON of DESIGN.md / issue 2: scenario, runs, passed, bound_violations,
-// assumption_violations, worst (per property), seed.
+// The summary JSON: scenario, runs, runs_passed, passed (every run passed and every claim was
+// checked), bound_violations, assumption_violations, claims (claims.hpp), claims_not_checked,
+// worst_robustness, seed.
 nlohmann::json summarize_campaign(const std::string& name, const std::map<int, nlohmann::json>& lines,
                                   const CampaignOptions& o);
 

@@ -1,10 +1,11 @@
 #include "analysis/common/command_output.hpp"
 
-#include <fstream>
+#include <cctype>
 #include <iostream>
 
 #include <fmt/format.h>
 
+#include "analysis/common/claims.hpp"
 #include "analysis/common/junit.hpp"
 #include "analysis/common/monitor.hpp"
 #include "analysis/common/output_files.hpp"
@@ -23,7 +24,7 @@ nlohmann::json with_versions(nlohmann::json j) {
 void write_json(const nlohmann::json& j, const std::string& target) {
   const nlohmann::json out = with_versions(j);
   if (target == "-") {
-    std::cout << out.dump(2) << "\n";
+    write_stdout(out.dump(2) + "\n");
   } else {
     write_text(target, out.dump(2) + "\n", "--json");
   }
@@ -64,37 +65,61 @@ int run_exit_code(bool assumptions_hold, bool passed) {
   return passed ? 0 : 1;
 }
 
+int unsafe_exit_code(int code, bool hypotheses_hold) {
+  if (hypotheses_hold) return code;
+  std::cerr << "smcverify: --allow-unsafe let it run with a hypothesis violated (above): its results verify nothing "
+               "(exit 2)\n";
+  return 2;
+}
+
+std::string claim_line(const core::Claim& c) {
+  std::string outcome = core::to_string(c.outcome);
+  if (!c.passes()) for (auto& ch : outcome) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  if (c.runs_checked == 0)
+    return fmt::format("  {:<24} {} ({} runs not reaching it, {} with assumptions violated): {}\n", outcome, c.reason,
+                       c.runs_unreached, c.runs_assumption_failed, c.id);
+  return fmt::format("  {:<24} worst margin {} {} (tolerance {} {}, run {}), checked by {} of {} runs: {}\n", outcome,
+                     fmt::format("{:.4g}", c.worst_margin), c.unit, fmt::format("{:.3g}", c.tolerance), c.unit, c.worst_run, c.runs_checked,
+                     c.runs_checked + c.runs_unreached + c.runs_assumption_failed, c.id);
+}
+
 int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed) {
   summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
   if (!o.junit.empty()) write_junit({junit_of_campaign(summary.value("scenario", std::string("campaign")), summary)}, o.junit);
   if (o.json != "-") {
-    std::cout << fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations\n", seed,
-                             summary["seed_source"].get<std::string>(), summary["runs"].get<int>(),
-                             summary["runs_passed"].get<int>(), summary["bound_violations"].get<int>(),
-                             summary["assumption_violations"].get<int>());
-    for (const auto& [property, w] : summary["worst"].items())
-      std::cout << fmt::format("  worst margin {:.4g} {} (tolerance {:.3g} {}, run {}): {}\n", w["margin"].get<double>(),
-                               w["unit"].get<std::string>(), w["tolerance"].get<double>(), w["unit"].get<std::string>(),
-                               w["run"].get<int>(), property);
+    std::string text = fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations; "
+                                   "{} claims, {} not checked\n", seed, summary["seed_source"].get<std::string>(),
+                                   summary["runs"].get<int>(), summary["runs_passed"].get<int>(),
+                                   summary["bound_violations"].get<int>(), summary["assumption_violations"].get<int>(),
+                                   summary["claims"].size(), summary["claims_not_checked"].get<int>());
+    for (const auto& c : claims_from_json(summary["claims"])) text += claim_line(c);
     const auto& r = summary["worst_robustness"];
     if (!r.is_null())
-      std::cout << fmt::format("  worst robustness {:.4g} (margin / bound; < 0 exceeded), run {}: {}\n",
-                               r["value"].get<double>(), r["run"].get<int>(), r["property"].get<std::string>());
+      text += fmt::format("  worst robustness {} (margin / bound; < 0 exceeded), run {}: {}\n", fmt::format("{:.4g}", r["value"].get<double>()),
+                          r["run"].get<int>(), r["property"].get<std::string>());
+    write_stdout(text);
   }
-  return campaign_exit_code(summary);
+  return campaign_exit_code(summary, o.allow_unchecked);
 }
 
-int campaign_exit_code(const nlohmann::json& summary) {
+int campaign_exit_code(const nlohmann::json& summary, bool allow_unchecked) {
   const int violations = summary.at("bound_violations").get<int>();
   const int not_applicable = summary.at("assumption_violations").get<int>();
+  const int unchecked = summary.at("claims_not_checked").get<int>();
   if (violations > 0)
     std::cerr << fmt::format("smcverify: a bound was exceeded in {} applicable run(s)\n", violations);
   if (not_applicable > 0)
     std::cerr << fmt::format("smcverify: {} run(s) had their assumptions violated: they verify nothing\n",
                              not_applicable);
-  return not_applicable > 0 ? 2 : violations > 0 ? 1 : 0;
+  if (unchecked > 0)
+    std::cerr << fmt::format("smcverify: {} claim(s) were checked by no run (listed above as NOT CHECKED): a claim no "
+                             "run checked is not a pass; lengthen the simulated horizon so that the runs reach them{}\n",
+                             unchecked, allow_unchecked ? " (--allow-unchecked: the exit code follows the rest)"
+                                                        : ", or pass --allow-unchecked");
+  if (not_applicable > 0 || (unchecked > 0 && !allow_unchecked)) return 2;
+  return violations > 0 ? 1 : 0;
 }
 
 }  // namespace smcv::analysis

@@ -13,7 +13,7 @@ namespace smcv::analysis {
 
 // The JSON outputs' format (README, "Outputs"): 1 for every subcommand's JSON and report.json; the
 // campaign files keep their own (campaign_runner.hpp).
-inline constexpr int kOutputFormatVersion = 1;
+inline constexpr int kOutputFormatVersion = 2;   // 2: campaign summaries list `claims` (1: `worst`)
 // `j` with format_version (unless it has its own) and suite_version (the suite's version) added.
 nlohmann::json with_versions(nlohmann::json j);
 // `target` "-": stdout; otherwise the file; the versions added.
@@ -39,8 +39,17 @@ int run_exit_code(bool assumptions_hold, bool passed);
 // (--json, DIR/summary.json), prints the count line, and returns campaign_exit_code.
 int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed);
 
-// The same for a campaign summary, the largest code of its runs: 2 if any run's assumptions were
-// violated, else 1 if a bound was exceeded in an applicable run, else 0. Says why on stderr.
-int campaign_exit_code(const nlohmann::json& summary);
+// The exit code of a command that --allow-unsafe let run although a hypothesis failed: 2 (it verifies
+// nothing, whatever its results), said on stderr; `code` otherwise.
+int unsafe_exit_code(int code, bool hypotheses_hold);
+
+// One text line of a claim: its outcome (capitals when it is not a pass), the worst margin with its
+// tolerance and run and the runs that checked it, or why no run did.
+std::string claim_line(const core::Claim& c);
+
+// The exit code of a campaign summary: 2 if any run's assumptions were violated or a claim was checked
+// by no run (unless `allow_unchecked`), else 1 if a bound was exceeded in an applicable run, else 0.
+// Says why on stderr.
+int campaign_exit_code(const nlohmann::json& summary, bool allow_unchecked = false);
 
 }  // namespace smcv::analysis

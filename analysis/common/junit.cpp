@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/claims.hpp"
 #include "analysis/common/output_files.hpp"
 
 namespace smcv::analysis {
@@ -65,11 +66,15 @@ void write_junit(const std::vector<JunitSuite>& suites, const std::string& path)
 JunitSuite junit_of_campaign(const std::string& classname, const nlohmann::json& summary) {
   JunitSuite s{classname, {}};
   const auto seed = summary.value("seed", 0ULL);
-  for (const auto& [property, w] : summary.at("worst").items()) {
-    const double margin = w.at("margin").get<double>(), tol = w.at("tolerance").get<double>();
-    s.cases.push_back({property, classname, margin < -tol, false,
-                       fmt::format("worst margin {:.6g} {} (tolerance {:.3g}) in run {} of campaign seed {}", margin,
-                                   w.at("unit").get<std::string>(), tol, w.at("run").get<int>(), seed)});
+  for (const auto& c : claims_from_json(summary.at("claims"))) {
+    const bool failed = c.outcome == core::ClaimOutcome::kExceeded || c.outcome == core::ClaimOutcome::kAssumptionViolated;
+    const bool skipped = c.outcome == core::ClaimOutcome::kNotChecked || c.outcome == core::ClaimOutcome::kNotCertified;
+    const std::string message =
+        c.runs_checked == 0
+            ? fmt::format("{}: {}; campaign seed {}", core::to_string(c.outcome), c.reason, seed)
+            : fmt::format("{}: worst margin {:.6g} {} (tolerance {:.3g}) in run {} of campaign seed {}; checked by {} runs",
+                          core::to_string(c.outcome), c.worst_margin, c.unit, c.tolerance, c.worst_run, seed, c.runs_checked);
+    s.cases.push_back({c.id, classname, failed, skipped, message});
   }
   const int bad = summary.at("assumption_violations").get<int>();
   s.cases.push_back({"assumptions hold in every run", classname, bad > 0, false,

@@ -43,10 +43,12 @@ struct CommandOptions {
   std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
   bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
   bool accept_coarse_dt = false;        // --accept-coarse-dt: run checks whose tolerance exceeds the bound
+  bool allow_unchecked = false;         // verify --allow-unchecked: a claim no run checked does not make it exit 2
   CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
   std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
   std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets; falsify --budget
   std::optional<long long> steps;       // reach --steps, >= 1; absent: the scenario's horizon
+  double max_memory_bytes = 0;          // reach --max-memory; 0: a quarter of the machine's memory
   std::string algorithm = "esch";       // falsify --algorithm
   int threads = 2;                      // tune --threads, compare --threads
   std::string noise_reading = "stated"; // tune --noise-reading stated|alt

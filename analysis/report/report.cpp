@@ -1,15 +1,19 @@
 #include "analysis/report/report.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/scenario_file.hpp"
 #include "analysis/report/document.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/registry.hpp"
@@ -31,23 +35,24 @@ struct OverviewRow {
 const char* kHolds = "holds ✓";
 const char* kExceeded = "EXCEEDED ✗";
 
-// Campaign summaries (`worst` and `assumption_violations`) and arrays of Chapter 2 checks in a section.
+// Campaign summaries (`claims` and `assumption_violations`) and arrays of Chapter 2 checks in a section.
 // `prefix` names the campaign (a negative control's claims are expected to fail).
 void overview_rows(const json& j, bool certified, const std::string& prefix, std::vector<OverviewRow>& rows) {
   if (j.is_object()) {
-    if (j.contains("worst") && j.contains("assumption_violations") && j["worst"].is_object()) {
+    if (j.contains("claims") && j.contains("assumption_violations") && j["claims"].is_array()) {
       const bool applicable = j["assumption_violations"].get<int>() == 0;
-      for (const auto& [property, w] : j["worst"].items()) {
-        const double m = w["margin"].get<double>(), tol = w["tolerance"].get<double>();
-        const std::string unit = w["unit"].get<std::string>();
+      for (const auto& c : claims_from_json(j["claims"])) {
+        const bool checked = c.runs_checked > 0, reached = c.worst_run >= 0;
         const std::string verdict = !applicable ? "not applicable (assumptions failed)"
-                                    : m < -tol   ? kExceeded
+                                    : c.outcome == core::ClaimOutcome::kExceeded ? kExceeded
+                                    : !checked ? fmt::format("NOT CHECKED ✗ ({})", c.reason)
                                     : !certified ? "not certified (Psi_M below the certified sup)"
-                                    : m >= 0     ? kHolds
+                                    : c.outcome == core::ClaimOutcome::kHolds ? kHolds
                                                  : "holds within tolerance ✓";
-        rows.push_back({prefix + property, w.contains("bound") ? fmt_num(w["bound"]) + " " + unit : "-",
-                        w.contains("worst_ratio") ? fmt_num(w["worst_ratio"]) : "-",
-                        fmt::format("{:.4g} {} (tolerance {:.3g})", m, unit, tol), std::to_string(j["runs"].get<int>()), verdict});
+        rows.push_back({prefix + c.id, reached ? fmt::format("{:.6g} {}", c.bound, c.unit) : "-",
+                        reached && !std::isnan(c.worst_ratio) ? fmt::format("{:.6g}", c.worst_ratio) : "-",
+                        reached ? fmt::format("{:.4g} {} (tolerance {:.3g})", c.worst_margin, c.unit, c.tolerance) : "-",
+                        fmt::format("{} of {}", c.runs_checked, j["runs"].get<int>()), verdict});
       }
       return;
     }
@@ -168,11 +173,11 @@ json document(const json& rep) {
   return doc.blocks();
 }
 
-// Every campaign summary (an object with `worst` and `assumption_violations`) and every array of checks
+// Every campaign summary (an object with `claims` and `assumption_violations`) and every array of checks
 // (objects with `violations`) inside a section, as one suite named by its scenario.
 void collect_cases(const json& j, const std::string& classname, JunitSuite& suite) {
   if (j.is_object()) {
-    if (j.contains("worst") && j.contains("assumption_violations") && j["worst"].is_object()) {
+    if (j.contains("claims") && j.contains("assumption_violations") && j["claims"].is_array()) {
       for (auto& c : junit_of_campaign(classname, j).cases) suite.cases.push_back(std::move(c));
       return;
     }
@@ -184,6 +189,17 @@ void collect_cases(const json& j, const std::string& classname, JunitSuite& suit
   } else if (j.is_array()) {
     for (const auto& v : j) collect_cases(v, classname, suite);
   }
+}
+
+// The scenario's `name:` when it is an identifier (the study's reader enforces that), else "": only a
+// checked identifier ever becomes a folder name.
+std::string declared_name(const std::string& path) {
+  try {
+    const YAML::Node name = YAML::LoadFile(path)["name"];
+    if (name && name.IsScalar() && is_identifier(name.Scalar())) return name.Scalar();
+  } catch (const YAML::Exception&) {   // the study's reader names the error
+  }
+  return "";
 }
 
 JunitSuite junit_of_section(const json& sec) {
@@ -212,12 +228,21 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
                "(127, 11, 47, 67). Time unit: seconds."},
               {"scenarios", json::array()}};
   int exit_code = 0;
-  const ReportContext context{runs, progress, fig_dir, max_steps, engine};
+  std::map<std::string, int> seen;   // a name given twice: its own anchor and figure folder, "<name>-2"
   for (const auto& path : scenarios) {
     const Study& study = study_of_file(path);
     if (!study.report_section)
       throw core::InvalidParameter(fmt::format("{}: kind: '{}' has no report section", path, study.kind));
-    rep["scenarios"].push_back(study.report_section(path, context, exit_code));
+    const std::string name = declared_name(path);
+    const int occurrence = ++seen[name];
+    ReportContext context{runs, progress, fig_dir, max_steps, engine};
+    if (occurrence > 1) {
+      context.fig_dir = fig_dir / fmt::format("{}-{}", name, occurrence);
+      make_output_dir(context.fig_dir, "--out");
+    }
+    json sec = study.report_section(path, context, exit_code);
+    if (occurrence > 1) sec["scenario"] = fmt::format("{}-{}", sec["scenario"].get<std::string>(), occurrence);
+    rep["scenarios"].push_back(std::move(sec));
   }
   rep["document"] = document(rep);   // report.md and index.html are both rendered from report.json
   write_text(dir / "report.json", with_versions(rep).dump(2) + "\n", "--out");

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/output_files.hpp"
+#include "core/errors.hpp"
 #include "analysis/common/scenario_file.hpp"
 #include "analysis/report/decimation.hpp"
 
@@ -68,20 +69,24 @@ std::string plot(const fs::path& dir, const std::string& name, const std::string
   // `name` is a validated identifier (require_identifier) plus fixed suffixes: it cannot leave `dir`.
   if (!is_safe_file_stem(name)) throw std::logic_error("plot: figure name '" + name + "' is not a safe file name");
   const std::string gp = name + ".gp", svg = name + ".svg";
-  std::ofstream(dir / gp) << "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\n"
-                          << "set output '" << svg << "'\nset grid\nset key outside right\n" << script;
+  write_text(dir / gp, "set terminal svg size 900,420 dynamic enhanced font 'sans,11'\nset output '" + svg +
+                           "'\nset grid\nset key outside right\n" + script, "--out");
   const int status = run_gnuplot(dir, gp, name + ".log");
   if (status != 0)
     throw std::runtime_error(fmt::format("gnuplot failed for {} (status {}; see {})", name, status,
                                          (dir / (name + ".log")).string()));
-  std::string text = compact_svg(read_file(dir / svg));
+  const std::string drawn = read_file(dir / svg);
+  if (drawn.find("</svg>") == std::string::npos)   // gnuplot could not write it whole (a full disk)
+    throw core::InvalidParameter(fmt::format("--out {}: the figure was not written whole (see {})", (dir / svg).string(),
+                                             (dir / (name + ".log")).string()));
+  std::string text = compact_svg(drawn);
   write_text(dir / svg, text, "--out");
   const auto start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);
 }
 
 std::string series_data(const fs::path& dir, const std::string& data, const std::vector<Series>& series, double floor) {
-  std::ofstream f(dir / data);
+  std::ostringstream f;
   f.precision(10);
   std::string cmd;
   int index = 0;
@@ -92,6 +97,7 @@ std::string series_data(const fs::path& dir, const std::string& data, const std:
                        s.title.empty() ? std::string("notitle") : "t '" + s.title + "'");
     ++index;
   }
+  write_text(dir / data, f.str(), "--out");
   return cmd;
 }
 
@@ -113,7 +119,7 @@ std::string tightness_figure(const fs::path& dir, const std::string& name, const
   for (const auto& r : ratios)
     if (std::isfinite(r.second) && r.second > 0) low = std::min(low, r.second / 10);
   low = std::max(low, floor);
-  std::ofstream f(dir / data);
+  std::ostringstream f;
   int i = 0;
   for (const auto& [label, ratio] : ratios) {
     std::string text;   // gnuplot's quoted label: no double quote
@@ -121,7 +127,7 @@ std::string tightness_figure(const fs::path& dir, const std::string& name, const
     f << i++ << ' ' << std::clamp(std::isfinite(ratio) ? ratio : top, low, top) << " \"" << text << "\" "
       << (std::isfinite(ratio) ? fmt::format("{:.3g}", ratio) : std::string("inf")) << '\n';
   }
-  f.close();
+  write_text(dir / data, f.str(), "--out");
   return plot(dir, name + "_tightness", fmt::format(
       "set title 'Tightness: worst simulated value / bound (<= 1 held; far below 1 conservative)'\n"
       "set logscale x\nset format x '10^{{%L}}'\nset xrange [{1:g}:{2:g}]\nset yrange [{3}:-0.5]\n"
@@ -143,8 +149,8 @@ Ratios check_ratios(const json& checks) {
 
 Ratios campaign_ratios(const json& campaign) {
   Ratios out;
-  for (const auto& [property, w] : campaign["worst"].items())
-    if (w.contains("worst_ratio") && w["worst_ratio"].is_number()) out.push_back({property, w["worst_ratio"].get<double>()});
+  for (const auto& c : campaign["claims"])
+    if (c["worst_ratio"].is_number()) out.push_back({c["id"].get<std::string>(), c["worst_ratio"].get<double>()});
   return out;
 }
 
@@ -206,11 +212,16 @@ void checks_table(Document& doc, const json& checks, const std::string& what) {
 }
 
 void campaign_worst_table(Document& doc, const json& c) {
-  doc.table({"property", "worst margin", "tolerance (a priori, from dt)", "worst value / bound", "run"});
-  for (const auto& [k, v] : c["worst"].items()) {
+  doc.table({"claim", "outcome", "worst margin", "tolerance (a priori, from dt)", "worst value / bound", "run", "runs checked"});
+  for (const auto& v : c["claims"]) {
     const std::string unit = v["unit"].get<std::string>();
-    doc.row({k, fmt_num(v["margin"]) + " " + unit, fmt_num(v["tolerance"]) + " " + unit,
-             v.contains("worst_ratio") ? fmt_num(v["worst_ratio"]) : "-", std::to_string(v["run"].get<int>())});
+    const bool checked = !v["worst_run"].is_null();   // some run reached it
+    const std::string reason = v["reason"].get<std::string>();
+    doc.row({v["id"], v["outcome"].get<std::string>() + (reason.empty() ? "" : " (" + reason + ")"),
+             checked ? fmt_num(v["worst_margin"]) + " " + unit : "-", checked ? fmt_num(v["tolerance"]) + " " + unit : "-",
+             fmt_num(v["worst_ratio"]), checked ? std::to_string(v["worst_run"].get<int>()) : "-",
+             fmt::format("{} of {}", v["runs_checked"].get<int>(),
+                         v["runs_checked"].get<int>() + v["runs_unreached"].get<int>() + v["runs_assumption_failed"].get<int>())});
   }
   const json& r = c["worst_robustness"];
   if (!r.is_null())

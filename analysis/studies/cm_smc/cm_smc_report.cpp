@@ -4,9 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/cm_smc/cm_smc_compare.hpp"
@@ -19,13 +21,14 @@ json figures(const CmSmcScenario& s, const std::vector<CstrControllerRun>& runs,
   json figs = json::object();
   const fs::path data = dir / (s.name + "_runs.dat");
   {
-    std::ofstream f(data);
+    std::ostringstream f;
     const auto& t = runs.front().run.t;
     for (std::size_t k = 0; k < t.size(); ++k) {
       f << t[k] << ' ' << runs.front().run.z_ref[k];
       for (const auto& r : runs) f << ' ' << r.run.x1[k] << ' ' << r.run.u[k];
       f << '\n';
     }
+    write_text(data, f.str(), "--out");
   }
   const std::string q = fmt::format("'{}'", data.filename().string());
   std::string x1 = fmt::format("{} u 1:2 w l lw 2 lc rgb 'black' dt 2 t 'z_ref'", q), u;
@@ -41,10 +44,10 @@ json figures(const CmSmcScenario& s, const std::vector<CstrControllerRun>& runs,
   for (const auto& r : runs)
     if (r.controller == CstrController::kCmSmc) {
       const fs::path w = dir / (s.name + "_weights.dat");
-      std::ofstream f(w);
+      std::ostringstream f;
       for (std::size_t k = 0; k < r.run.t.size(); ++k)
         f << r.run.t[k] << ' ' << r.run.eta[k] << ' ' << r.run.gain[k] << ' ' << std::abs(r.run.sigma[k]) << '\n';
-      f.close();
+      write_text(w, f.str(), "--out");
       figs["weights"] = plot(dir, s.name + "_weights", fmt::format(
           "set title 'CM-SMC: eta, the gain k and |sigma| against the layer psi (like Fig. 4.6d)'\n"
           "set xlabel 't [min]'\nset logscale y\nset yrange [1e-4:*]\nset key outside right\n"
@@ -53,10 +56,10 @@ json figures(const CmSmcScenario& s, const std::vector<CstrControllerRun>& runs,
           w.filename().string(), s.experiment.cm.psi));
       // Theorem 6: each checked excursion's duration against its bound.
       const fs::path e = dir / (s.name + "_excursions.dat");
-      std::ofstream g(e);
+      std::ostringstream g;
       for (const auto& ex : r.run.excursions)
         if (ex.certified && !ex.ended_by_step && ex.in_box && ex.duration > 0) g << ex.bound << ' ' << ex.duration << '\n';
-      g.close();
+      write_text(e, g.str(), "--out");
       figs["excursions"] = plot(dir, s.name + "_excursions",
                                 "set title 'Theorem 6: return time of each checked excursion against its bound'\n"
                                 "set xlabel 'bound T [controller time unit]'\nset ylabel 't2 - t1'\nset logscale xy\n"

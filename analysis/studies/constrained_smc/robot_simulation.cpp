@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -164,14 +165,14 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
 }
 
 void write_trace_csv(const RunResult& r, const std::string& path) {
-  std::ofstream f = open_output(path, "--csv");
+  std::ostringstream f;
   f << "t_s,q1_rad,q2_rad,qd1_rad_s,qd2_rad_s,w1_rad,w2_rad,tau1_Nm,tau2_Nm,sigma_r1,sigma_r2,"
        "l1_rad_s,l2_rad_s,psi1,psi2\n";
   for (const auto& s : r.trace)
     f << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.q(0), s.q(1), s.qd(0),
                      s.qd(1), s.w(0), s.w(1), s.tau(0), s.tau(1), s.sigma_r(0), s.sigma_r(1),
                      s.l(0), s.l(1), s.psi(0), s.psi(1));
-  finish_output(f, path, "--csv");
+  write_text(path, f.str(), "--csv");
 }
 
 }  // namespace smcv::analysis

@@ -32,9 +32,13 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
     line.erase("stop_zone_events");
     return line;
   };
+  CampaignOptions keyed = o;   // the keys its summary reads back from each line
+  keyed.line_keys = {{"obstacle", nlohmann::json::value_t::string},
+                     {"collided", nlohmann::json::value_t::boolean},
+                     {"worst_collision_speed_m_s", nlohmann::json::value_t::number_float}};
   std::string engine;
   const auto lines = engine_lines(
-      o, batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
+      keyed, batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
       [&](const SafetyRunSetup& setup) { return simulate_safety(c, bounds, setup); },
       [&](std::span<const SafetyRunSetup> setups) { return simulate_safety_batch(c, bounds, setups); }, line_of, engine);
   nlohmann::json summary = summarize_campaign(c.name, lines, o);

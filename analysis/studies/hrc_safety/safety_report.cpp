@@ -6,9 +6,11 @@
 #include <iostream>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_falsify.hpp"
 #include "analysis/common/json_helpers.hpp"
@@ -33,7 +35,7 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
   const auto& f = s.safety;
   const fs::path data = dir / (name + ".dat");
   const double D = safety_graph(s).disk_radius;
-  std::ofstream out(data);
+  std::ostringstream out;
   auto block = [&](auto&& write) {
     write();
     out << "\n\n";
@@ -83,6 +85,7 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
     if (r.contact_points.empty()) out << "NaN NaN\n";
   });
   plots += fmt::format("'{}' i {} w p pt 6 ps 0.6 lc rgb 'black' t 'contact points', ", data.filename().string(), index++);
+  write_text(data, out.str(), "--out");
   return plot(dir, name, fmt::format(
       "set title '{}'\nset size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\nset object 1 circle at 0,0 size {} fs empty border lc rgb '#2ca02c'\n"

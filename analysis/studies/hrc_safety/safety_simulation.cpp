@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -273,14 +274,14 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
 }
 
 void write_safety_trace_csv(const SafetyRunResult& r, const std::string& path) {
-  std::ofstream f = open_output(path, "--csv");
+  std::ostringstream f;
   f << "t_s,q1_rad,q2_rad,qd1_rad_s,qd2_rad_s,w1_rad,w2_rad,tau1_Nm,tau2_Nm,psi1,psi2,x_oc_m,y_oc_m,"
        "l_rad_s,v_fastest_m_s,v_bound_m_s,in_stop_zone,contact\n";
   for (const auto& s : r.trace)
     f << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.q(0), s.q(1), s.qd(0),
                      s.qd(1), s.w(0), s.w(1), s.tau(0), s.tau(1), s.psi(0), s.psi(1), s.p_oc(0),
                      s.p_oc(1), s.l, s.v_fastest, s.v_bound, int(s.in_stop_zone), int(s.contact));
-  finish_output(f, path, "--csv");
+  write_text(path, f.str(), "--csv");
 }
 
 }  // namespace smcv::analysis

@@ -28,8 +28,8 @@ void require_work(const SafetyScenario& s, long long max_steps) {
 }
 
 // Every hypothesis is required; with --allow-unsafe the stop-zone size condition (5.228) may fail
-// (the negative control), loudly.
-void require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) {
+// (the negative control), loudly. Returns whether every hypothesis holds (else the command exits 2 after it ran).
+bool require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) {
   std::vector<core::Hypothesis> required;
   for (const auto& h : hs) {
     if (allow_unsafe && h.equation == std::string("(5.228)")) {
@@ -41,14 +41,15 @@ void require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) 
     required.push_back(h);
   }
   require_hypotheses(required);
+  return required.size() == hs.size() || core::all_hold(hs);
 }
 
 int cmd_bounds(const CommandOptions& o) {
   const auto s = load(o);
   const auto b = compute_safety_bounds(s);
   if (!o.json.empty()) write_json(safety_bounds_json(s, b), o.json);
-  require_safety(b.hypotheses, o.allow_unsafe);
-  if (o.json == "-") return 0;
+  const bool hold = require_safety(b.hypotheses, o.allow_unsafe);
+  if (o.json == "-") return unsafe_exit_code(0, hold);
   const auto& t = b.theorem;
   std::cout << fmt::format(
       "q'_M {:.6g} rad/s (5.230)  speed at collision <= {:.6g} m/s (5.229)\n"
@@ -57,7 +58,7 @@ int cmd_bounds(const CommandOptions& o) {
       t.qdot_M.value, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
       s.safety.b, t.er_M.value, t.v_max_admissible, t.v_max_binding);
   std::cout << psi_lines(s, b.psi);
-  return 0;
+  return unsafe_exit_code(0, hold);
 }
 
 int cmd_simulate(const CommandOptions& o) {
@@ -109,7 +110,7 @@ int cmd_falsify(const CommandOptions& o) {
   const int budget = falsify_budget(o);
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
-  require_safety(b.hypotheses, o.allow_unsafe);
+  const bool hold = require_safety(b.hypotheses, o.allow_unsafe);
   require_meaningful(coarse_safety_tolerances(b), c.dt, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(c.seed), o.algorithm, o.progress};
   const SafetyFalsification f = falsify_safety(b, c, so, !b.theorem.b_sufficient);
@@ -118,7 +119,7 @@ int cmd_falsify(const CommandOptions& o) {
   if (o.json != "-")
     std::cout << search_lines(fmt::format("search ({}, seed {}{})", so.algorithm, so.seed, f.negative_control ? ", negative control" : ""),
                               f.search, f.monte_carlo);
-  return falsify_exit_code(f.search, f.monte_carlo);
+  return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), hold);
 }
 
 }  // namespace

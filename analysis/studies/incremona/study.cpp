@@ -4,11 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
+#include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/incremona/incremona_scenario.hpp"
 #include "core/errors.hpp"
@@ -145,7 +147,7 @@ json figures(const IncremonaScenario& s, const LoopResult& inc, const LoopResult
   const double al = controllers::alpha_l(L);
   const std::string shape = s.name + "_domain.dat";
   {
-    std::ofstream f(dir / shape);
+    std::ostringstream f;
     // block 0: S_I's boundary (closed); block 1: the surface; blocks 2, 3: trajectories
     const int n = 200;
     for (int i = 0; i <= n; ++i) {
@@ -171,6 +173,7 @@ json figures(const IncremonaScenario& s, const LoopResult& inc, const LoopResult
       for (std::size_t k = 0; k < r.t.size(); ++k) f << r.s1[k] << ' ' << r.s2[k] << '\n';
       f << "\n\n";
     }
+    write_text(dir / shape, f.str(), "--out");
   }
   figs["domain"] = plot(dir, s.name + "_domain", fmt::format(
       "set title 'S_b, the domain of attraction S_I and trajectories from the corner (5.27) (like Fig. 5.2)'\n"
@@ -182,11 +185,12 @@ json figures(const IncremonaScenario& s, const LoopResult& inc, const LoopResult
       L.s1_lo, L.s1_hi, L.s2_lo, L.s2_hi, shape));
   const std::string traj = s.name + "_comparison.dat";
   {
-    std::ofstream f(dir / traj);
+    std::ostringstream f;
     for (const auto* r : {&inc, &a3}) {
       for (std::size_t k = 0; k < r->t.size(); ++k) f << r->t[k] << ' ' << r->s1[k] << ' ' << r->s2[k] << '\n';
       f << "\n\n";
     }
+    write_text(dir / traj, f.str(), "--out");
   }
   figs["comparison"] = plot(dir, s.name + "_comparison", fmt::format(
       "set title 'sigma_1 under Incremona (5.10)-(5.11) and Algorithm 3, same plant and start'\n"

@@ -2,9 +2,11 @@
 
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "analysis/common/output_files.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/model_free/compare.hpp"
@@ -21,12 +23,13 @@ const ControllerRun* find_run(const std::vector<ControllerRun>& runs, const std:
 
 // The data file of one set of columns, every sample (the runs have Ts = 1 s: 1500 rows).
 void write_columns(const fs::path& file, const std::vector<double>& t, const std::vector<const std::vector<double>*>& cols) {
-  std::ofstream f(file);
+  std::ostringstream f;
   for (std::size_t k = 0; k < t.size(); ++k) {
     f << t[k];
     for (const auto* c : cols) f << ' ' << (*c)[k];
     f << '\n';
   }
+  write_text(file, f.str(), "--out");
 }
 
 json figures(const ModelFreeScenario& s, const std::vector<ControllerRun>& runs, const fs::path& dir) {
@@ -69,11 +72,11 @@ json figures(const ModelFreeScenario& s, const std::vector<ControllerRun>& runs,
   const FreeRun& f = runs.front().result.free_run;
   if (!f.t.empty()) {
     const fs::path data = dir / (s.name + "_free_run.dat");
-    std::ofstream out(data);
+    std::string out;
     for (std::size_t k = 0; k < f.t.size(); ++k)
-      out << fmt::format("{} {} {} {} {} {} {}\n", f.t[k] / 60, f.plant[k](0), f.plant[k](1), f.plant[k](2),
+      out += fmt::format("{} {} {} {} {} {} {}\n", f.t[k] / 60, f.plant[k](0), f.plant[k](1), f.plant[k](2),
                          f.predicted[k](0), f.predicted[k](1), f.predicted[k](2));
-    out.close();
+    write_text(data, out, "--out");
     const std::string d = fmt::format("'{}'", data.filename().string());
     std::string p;
     for (int i = 0; i < 3; ++i)

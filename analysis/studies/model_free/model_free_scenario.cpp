@@ -92,6 +92,9 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
   require_non_negative("experiment.training_s", x.training_s, "(4.51)");
   x.run_s = e.number("run_s");
   require_positive("experiment.run_s", x.run_s, "(4.52)-(4.53)");
+  if (!(x.Ts <= x.run_s))   // the means of e^2 and u^2 need at least one sample of the run
+    throw InvalidParameter("experiment.Ts_s", x.Ts, fmt::format("must be <= experiment.run_s = {} (one sample at least)", x.run_s),
+                           "(4.5), (4.52)-(4.53)");
   const std::string reading = e.text("training_reading");
   if (reading == "every_second") x.reading = TrainingReading::kEverySecond;
   else if (reading == "blocks_of_333s") x.reading = TrainingReading::kBlocksOf333s;

@@ -1,6 +1,7 @@
 #include "analysis/studies/model_free/study.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -20,18 +21,27 @@ int cmd_compare(const CommandOptions& o) {
   const nlohmann::json j = compare_json(s, o.scenario, runs);
   if (!o.json.empty()) write_json(j, o.json);
   int code = 0;
-  for (const auto& c : j["controllers"])
+  for (const auto& c : j["controllers"]) {
     if (!c["identifier_healthy"].get<bool>()) {
       std::cerr << "smcverify: " << c["name"].get<std::string>() << ": the identifier lost positive definiteness\n";
       code = 1;
     }
+    if (!c["mean_e2"].is_number() || !std::isfinite(c["mean_e2"].get<double>()) || !c["mean_u2"].is_number() ||
+        !std::isfinite(c["mean_u2"].get<double>())) {   // never printed as a result
+      std::cerr << "smcverify: " << c["name"].get<std::string>() << ": mean e^2 or mean u^2 is not finite (the run diverged)\n";
+      code = 1;
+    }
+  }
   if (o.json == "-") return code;
   std::cout << fmt::format("{}: {} controllers ({})\n", s.name, runs.size(),
                            j["thesis_reference"]["status"].get<std::string>());
   for (const auto& c : j["controllers"]) {
-    std::string line = fmt::format("  {:<24} mean e^2 {:.6g} m^2  mean u^2 {:.6g} m^6/s^2  switchings {}",
-                                   c["name"].get<std::string>(), c["mean_e2"].get<double>(), c["mean_u2"].get<double>(),
-                                   c["switchings"].get<int>());
+    auto mean = [&](const char* key) {
+      const double v = c[key].is_number() ? c[key].get<double>() : NAN;
+      return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("not finite (diverged)");
+    };
+    std::string line = fmt::format("  {:<24} mean e^2 {} m^2  mean u^2 {} m^6/s^2  switchings {}",
+                                   c["name"].get<std::string>(), mean("mean_e2"), mean("mean_u2"), c["switchings"].get<int>());
     if (c.contains("max_constrained_output"))
       line += fmt::format("  max constrained output {:.5g} m (bound {:g})", c["max_constrained_output"].get<double>(),
                           c["constraint_max"].get<double>());

@@ -1,6 +1,7 @@
 #include "analysis/studies/siso_csmc/reach.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -11,7 +12,9 @@
 #include <fmt/format.h>
 
 #include "controllers/constrained_smc/csmc.hpp"
+#include "analysis/common/interrupt.hpp"
 #include "analysis/common/parallel_for.hpp"
+#include "analysis/common/progress.hpp"
 #include "analysis/studies/siso_csmc/siso_falsify.hpp"
 #include "core/errors.hpp"
 
@@ -34,19 +37,41 @@ bool Paving::contains(double er, double ydot) const {
   return false;
 }
 
-void cover(const StateBox& b, double h_er, double h_ydot, std::vector<std::pair<long long, long long>>& out) {
-  const auto i0 = static_cast<long long>(std::floor(b.er.lower() / h_er)), i1 = static_cast<long long>(std::floor(b.er.upper() / h_er));
-  const auto j0 = static_cast<long long>(std::floor(b.ydot.lower() / h_ydot)), j1 = static_cast<long long>(std::floor(b.ydot.upper() / h_ydot));
+bool cover(const StateBox& b, double h_er, double h_ydot, std::vector<std::pair<long long, long long>>& out, long long limit) {
+  const double fi0 = std::floor(b.er.lower() / h_er), fi1 = std::floor(b.er.upper() / h_er);
+  const double fj0 = std::floor(b.ydot.lower() / h_ydot), fj1 = std::floor(b.ydot.upper() / h_ydot);
+  constexpr double kIndexRange = 1e15;   // cell indices stay exact and far inside long long
+  for (double v : {fi0, fi1, fj0, fj1})
+    if (!(std::abs(v) < kIndexRange)) return false;
+  if ((fi1 - fi0 + 1) * (fj1 - fj0 + 1) > static_cast<double>(limit)) return false;
+  const auto i0 = static_cast<long long>(fi0), i1 = static_cast<long long>(fi1);
+  const auto j0 = static_cast<long long>(fj0), j1 = static_cast<long long>(fj1);
   for (long long i = i0; i <= i1; ++i)
     for (long long j = j0; j <= j1; ++j) out.emplace_back(i, j);
+  return true;
 }
 
-PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, const BoxMargin& margin, int threads) {
+double reach_memory_bound_bytes(const SisoScenario& s, int threads) {
+  constexpr double kCell = sizeof(std::pair<long long, long long>);
+  return kCell * static_cast<double>(s.max_boxes) * (10.0 + 5.0 * threads) + 1e3 * static_cast<double>(s.reach_steps);
+}
+
+PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, const BoxMargin& margin, int threads,
+                       long long max_cells) {
   // Chunks of cells, each with its own results, joined in chunk order: the same for any thread count.
   const std::size_t chunks = std::min<std::size_t>(p.cells.size(), 64);
   std::vector<PavingStep> part(chunks);
+  // Memory: finished chunks hold at most 8 max_cells cells in all, a running one at most 5 max_cells.
+  const auto limit = static_cast<std::size_t>(std::min<long long>(max_cells, 1LL << 40));
+  std::atomic<std::size_t> finished_cells{0};
   parallel_for(chunks, threads, [&](std::size_t c) {
     PavingStep& out = part[c];
+    auto& cells = out.next.cells;
+    auto compact = [&] {
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      return cells.size() <= limit && finished_cells.load() + cells.size() <= 8 * limit;
+    };
     out.margins.assign(steps, std::numeric_limits<double>::infinity());
     out.worst.resize(steps);
     for (std::size_t k = c * p.cells.size() / chunks; k < (c + 1) * p.cells.size() / chunks; ++k) {
@@ -64,12 +89,18 @@ PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, c
             const double mg = margin(x);
             if (mg < out.margins[m]) out.margins[m] = mg, out.worst[m] = x;
           }
-          cover(x, p.h_er, p.h_ydot, out.next.cells);
+          if (!cover(x, p.h_er, p.h_ydot, cells, max_cells) || (cells.size() > 4 * limit && !compact())) {
+            out.overflow = true;
+            return;
+          }
         }
     }
+    if (!compact()) out.overflow = true;
+    finished_cells += cells.size();
   });
   PavingStep joined{{p.h_er, p.h_ydot, {}}, std::vector<double>(steps, std::numeric_limits<double>::infinity()), std::vector<StateBox>(steps)};
   for (auto& c : part) {
+    joined.overflow |= c.overflow;
     joined.next.cells.insert(joined.next.cells.end(), c.next.cells.begin(), c.next.cells.end());
     for (int m = 0; m < steps; ++m)
       if (c.margins[m] < joined.margins[m]) joined.margins[m] = c.margins[m], joined.worst[m] = c.worst[m];
@@ -122,7 +153,7 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
   const BoxMap f = [&](const StateBox& x) { return loop.step(x); };
   Paving p{s.cell_er, s.cell_ydot, {}};
   const StateBox initial{Interval(s.initial.er_lo, s.initial.er_hi), Interval(s.initial.ydot_lo, s.initial.ydot_hi)};
-  cover(initial, s.cell_er, s.cell_ydot, p.cells);
+  const bool covered = cover(initial, s.cell_er, s.cell_ydot, p.cells, s.max_boxes);   // else: more than max_boxes cells
   std::sort(p.cells.begin(), p.cells.end());
   r.lower_bound_margin = margin_lower_bound(s.bound, initial);
   r.boxes = static_cast<long long>(p.cells.size());
@@ -130,11 +161,17 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
   if (o.on_step) o.on_step(0, p);
   const bool start_ok = r.lower_bound_margin >= -tol.value;
   if (!start_ok) r.failure = "constraint", r.failed_step = 0, r.failed_box = initial, r.failed_margin = r.lower_bound_margin;
+  if (start_ok && !covered) r.failure = "max_boxes";
   const BoxMargin margin = [&](const StateBox& x) { return margin_lower_bound(s.bound, x); };
+  Progress progress(o.progress);
   for (long long k = 0; start_ok && k < o.steps && r.failure.empty();) {
     const int m = static_cast<int>(std::min<long long>(s.snap_every, o.steps - k));
     r.box_maps += static_cast<long long>(p.cells.size()) * s.split * s.split * m;
-    PavingStep next = step_paving(p, s.split, m, f, margin, o.threads);
+    PavingStep next = step_paving(p, s.split, m, f, margin, o.threads, s.max_boxes);
+    if (next.overflow) {   // its images are not all mapped: none of its steps is proved
+      r.failure = "max_boxes";
+      break;
+    }
     for (int i = 0; i < m; ++i) {
       if (next.margins[i] < -tol.value) {
         r.failure = "constraint", r.failed_step = k + i + 1, r.failed_box = next.worst[i], r.failed_margin = next.margins[i];
@@ -153,10 +190,19 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
       r.failure = "max_boxes";
       break;
     }
-    if (o.progress)
-      std::cerr << fmt::format("\rreach: step {}/{}, {} boxes, margin >= {:.4g}   ", k, o.steps, p.cells.size(), r.lower_bound_margin);
+    if (interrupted()) {   // SIGINT / SIGTERM: stop at this step boundary, proved up to step k
+      r.failure = "interrupted";
+      break;
+    }
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    const double rate = static_cast<double>(k) / std::max(secs, 1e-9);
+    progress.update([&] {
+      return fmt::format("reach: step {}/{}, {} boxes, margin >= {:.4g}, {:.0f} steps/s, ETA {:.0f} s", k, o.steps,
+                         p.cells.size(), r.lower_bound_margin, rate, static_cast<double>(o.steps - k) / std::max(rate, 1e-9));
+    });
   }
-  if (o.progress) std::cerr << "\n";
+  progress.done(fmt::format("reach: {} of {} steps proved{}", r.steps_proved, o.steps,
+                            r.failure.empty() ? "" : " (" + r.failure + ")"));
   r.proved = r.failure.empty() && r.steps_proved == o.steps;
   if (!r.proved && r.failure == "constraint") {
     // Concrete trajectories from the initial box: the outward-steering adversary from 9 points, and

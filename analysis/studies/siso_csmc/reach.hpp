@@ -13,6 +13,7 @@
 // No packaged C++ reachability library exists in Debian (CORA is MATLAB, Flow* and JuliaReach are
 // not packaged): this is small, Boost.Interval based, and tested against exact images of linear maps.
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -36,19 +37,29 @@ struct Paving {
 using BoxMap = std::function<proofs_check::StateBox(const proofs_check::StateBox&)>;
 using BoxMargin = std::function<double(const proofs_check::StateBox&)>;
 
-// The cells of the grid that meet `b`.
-void cover(const proofs_check::StateBox& b, double h_er, double h_ydot, std::vector<std::pair<long long, long long>>& out);
+// Appends the cells of the grid that meet `b` and returns true; adds nothing and returns false when they
+// are more than `limit` (or `b` is not finite): a blown-up image never allocates its cover.
+bool cover(const proofs_check::StateBox& b, double h_er, double h_ydot, std::vector<std::pair<long long, long long>>& out,
+           long long limit = std::numeric_limits<long long>::max());
 
 // `steps` steps of the paving: every cell cut into split x split sub-boxes, each mapped `steps` times
 // as a box, and the cells the last images meet form the next paving (snapping to the grid only every
 // `steps` steps keeps the grid's rounding from adding a cell per step). margins[m] and worst[m]: the
 // least margin over the images of step m + 1 and the image box where it is.
+// `overflow`: the next paving would hold more than `max_cells` cells (the step stops there, its memory
+// bounded by a few times max_cells per thread).
 struct PavingStep {
   Paving next;
   std::vector<double> margins;
   std::vector<proofs_check::StateBox> worst;
+  bool overflow = false;
 };
-PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, const BoxMargin& margin, int threads = 1);
+PavingStep step_paving(const Paving& p, int split, int steps, const BoxMap& f, const BoxMargin& margin, int threads = 1,
+                       long long max_cells = std::numeric_limits<long long>::max());
+
+// The most memory a reach of `s` can hold, from the scenario alone: the current and the next paving at
+// reach.max_boxes cells and each thread's cover buffer (at most 4 max_boxes cells before it is compacted).
+double reach_memory_bound_bytes(const SisoScenario& s, int threads);
 
 struct ReachOptions {
   long long steps = 0;                                   // horizon N >= 1
@@ -67,7 +78,7 @@ struct ReachResult {
   double tolerance = 0;           // the constraint's a priori tolerance
   std::vector<double> step_margins;   // the certified lower bound of l(er) - |y'| at each step 0 .. steps_proved
   double seconds = 0;
-  std::string failure;            // empty if proved: "constraint" or "max_boxes"
+  std::string failure;            // empty if proved: "constraint", "max_boxes" or "interrupted" (SIGINT / SIGTERM)
   long long failed_step = -1;     // the step whose image box broke the constraint (0: the initial box)
   proofs_check::StateBox failed_box{};   // the image box at the failed step whose margin is below -tolerance
   double failed_margin = 0;

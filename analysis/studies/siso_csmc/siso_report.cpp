@@ -5,10 +5,12 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "analysis/common/json_helpers.hpp"
+#include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/siso_csmc/siso_campaign.hpp"
@@ -68,13 +70,14 @@ json figures(const SisoScenario& s, const SisoChecks& c, const Envelope& env, co
   const std::string env_file = s.name + "_envelope.dat";
   double er_lo = s.initial.er_lo, er_hi = s.initial.er_hi;
   {
-    std::ofstream f(dir / env_file);
+    std::ostringstream f;
     for (const auto& [i, js] : env.columns) {
       const double x0 = static_cast<double>(i) * s.cell_er;
       const double lo = static_cast<double>(js.first) * s.cell_ydot, hi = static_cast<double>(js.second + 1) * s.cell_ydot;
       f << fmt::format("{:.6g} {:.6g} {:.6g}\n{:.6g} {:.6g} {:.6g}\n", x0, lo, hi, x0 + s.cell_er, lo, hi);
       er_lo = std::min(er_lo, x0), er_hi = std::max(er_hi, x0 + s.cell_er);
     }
+    write_text(dir / env_file, f.str(), "--out");
   }
   std::vector<Series> series;
   Series upper{"+-l(er) (5.31)-(5.32)", "l lw 2 lc rgb 'black'", {}, {}}, lower{"", "l lw 2 lc rgb 'black'", {}, {}};

@@ -1,14 +1,21 @@
 #include "analysis/studies/siso_csmc/study.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/interrupt.hpp"
 #include "analysis/common/json_helpers.hpp"
+#include "analysis/common/output_files.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/siso_csmc/siso_campaign.hpp"
 #include "analysis/studies/siso_csmc/siso_falsify.hpp"
@@ -42,6 +49,15 @@ SisoChecks checks_of(const SisoScenario& s, const CommandOptions& o) {
   return c;
 }
 
+// Empty when the simulated horizon reaches tf (5.121); else why the claims after tf go unchecked, and the fix.
+std::string short_horizon(const SisoScenario& s, const SisoChecks& c) {
+  const double horizon = static_cast<double>(s.steps) * s.dt;
+  if (horizon >= c.bounds.tf.hi) return "";
+  return fmt::format("the horizon {:.4g} s (simulation.steps {} x dt {:.4g} s) ends before tf = {:.4g} s (5.121): raise "
+                     "simulation.steps to >= {:.0f}, or pass --allow-unchecked", horizon, s.steps, s.dt, c.bounds.tf.hi,
+                     std::ceil(c.bounds.tf.hi / s.dt));
+}
+
 void require_work(const SisoScenario& s, double runs, long long max_steps) {
   require_steps(fmt::format("simulation.steps = {} x {} runs", s.steps, runs), static_cast<double>(s.steps) * runs, max_steps);
 }
@@ -51,13 +67,16 @@ int cmd_bounds(const CommandOptions& o) {
   const SisoChecks c = siso_checks(s);
   if (!o.json.empty()) write_json(siso_bounds_json(s, c), o.json);
   require_hypotheses(c.bounds.hypotheses);
-  if (o.json == "-") return 0;
+  if (const std::string why = short_horizon(s, c); !why.empty())
+    std::cerr << "warning: the claims that apply after tf will not be checked by a simulation: " << why << "\n";
+  const bool hold = core::all_hold(plant_hypotheses(s));
+  if (o.json == "-") return unsafe_exit_code(0, hold);
   const auto& b = c.bounds;
   std::cout << fmt::format("{}: sigma_r_M {:.6g}  tau1 {:.4g} s  er_M {:.6g}  er_M* {:.6g}  tau2 {:.4g} s  tf {:.4g} s  |y'| <= {:.6g} after tf; "
                            "constraint tolerance {:.3g} ({})\n",
                            s.name, b.sigma_r_M.value, b.tau1.value, b.er_M.value, b.er_M_star.value, b.tau2.value, b.tf.value,
                            b.ydot_bound.value, c.constraint.value, c.constraint.rule);
-  return 0;
+  return unsafe_exit_code(0, hold);
 }
 
 int cmd_simulate(const CommandOptions& o) {
@@ -68,16 +87,14 @@ int cmd_simulate(const CommandOptions& o) {
   const SisoRun r = simulate_siso(s, c, x.start, x.disturbance, !o.csv.empty());
   if (!o.csv.empty()) {
     const std::string csv = write_siso_csv(s, r, x.disturbance);
-    std::ofstream f(o.csv);
-    if (!f) throw core::InvalidParameter(fmt::format("--csv {}: cannot write", o.csv));
-    f << csv;
+    write_text(o.csv, csv, "--csv");
   }
   if (!o.json.empty()) write_json(siso_run_json(r), o.json);
   if (o.json != "-") {
     std::cout << fmt::format("{}: run 0 of seed {} from er = {:.6g}, y' = {:.6g}\n", s.name, o.seed.value_or(s.seed), x.start.er, x.start.ydot);
     for (const auto& v : r.verdicts) std::cout << verdict_line(v, 30);
   }
-  return run_exit_code(r.assumptions_hold, r.passed);
+  return unsafe_exit_code(run_exit_code(r.assumptions_hold, r.passed), core::all_hold(plant_hypotheses(s)));
 }
 
 int cmd_verify(const CommandOptions& o) {
@@ -88,7 +105,8 @@ int cmd_verify(const CommandOptions& o) {
   campaign.identity = scenario_identity("siso_csmc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
   nlohmann::json summary = run_siso_campaign(s, c, campaign);
-  return finish_campaign(summary, o, campaign.seed);
+  if (const std::string why = short_horizon(s, c); !why.empty()) explain_unchecked(summary, why);
+  return unsafe_exit_code(finish_campaign(summary, o, campaign.seed), core::all_hold(plant_hypotheses(s)));
 }
 
 int cmd_falsify(const CommandOptions& o) {
@@ -101,7 +119,7 @@ int cmd_falsify(const CommandOptions& o) {
   const nlohmann::json j = siso_falsification_json(s, f);
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-") std::cout << search_lines(fmt::format("search ({}, seed {})", so.algorithm, so.seed), f.search, f.monte_carlo);
-  return falsify_exit_code(f.search, f.monte_carlo);
+  return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), core::all_hold(plant_hypotheses(s)));
 }
 
 constexpr long long kMaxReachSteps = 10000000;
@@ -113,12 +131,27 @@ int cmd_reach(const CommandOptions& o) {
     throw core::InvalidParameter("--steps", static_cast<double>(steps), fmt::format("must be in [1, {}]", kMaxReachSteps), "reach horizon");
   require_steps("reach --steps", static_cast<double>(steps), o.max_steps);
   const SisoChecks c = checks_of(s, o);
-  const ReachResult r = reach(s, c.constraint, {steps, 2, o.progress, nullptr});
+  constexpr int kThreads = 2;
+  const double memory = o.max_memory_bytes > 0 ? o.max_memory_bytes
+                        : 0.25 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  SisoScenario bounded = s;
+  bounded.reach_steps = steps;
+  if (const double need = reach_memory_bound_bytes(bounded, kThreads); need > memory)
+    throw core::InvalidParameter(fmt::format("reach.max_boxes = {}: the pavings may hold up to {:.3g} GB, above --max-memory "
+                                             "{:.3g} GB: lower reach.max_boxes (or coarsen reach.cell_er, reach.cell_ydot), "
+                                             "or raise --max-memory", s.max_boxes, need / 1e9, memory / 1e9));
+  watch_interrupts();
+  const ReachResult r = reach(s, c.constraint, {steps, kThreads, o.progress, nullptr});
   nlohmann::json j = reach_json(s, r);
   j["assumptions_hold"] = core::all_hold(plant_hypotheses(s));
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-") std::cout << reach_lines(j);
-  return r.proved ? 0 : 1;
+  if (r.failure == "interrupted") {
+    std::cerr << fmt::format("smcverify: interrupted: the constraint is proved up to step {} of {} (written above); exit {}\n",
+                             r.steps_proved, r.steps, kInterruptedExit);
+    return kInterruptedExit;
+  }
+  return unsafe_exit_code(r.proved ? 0 : 1, j["assumptions_hold"].get<bool>());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -99,11 +100,11 @@ int cmd_simulate(const CommandOptions& o) {
                              {"final_error", tr.error.back()}, {"settled_to_1e-3_at_s", below}});
   }
   if (!o.csv.empty()) {
-    auto f = open_output(o.csv, "--csv");
+    std::ostringstream f;
     f << "observer,t_s,error\n";
     for (const auto& tr : traces)
       for (std::size_t k = 0; k < tr.t.size(); ++k) f << '"' << tr.observer << "\"," << tr.t[k] << ',' << tr.error[k] << '\n';
-    finish_output(f, o.csv, "--csv");
+    write_text(o.csv, f.str(), "--csv");
   }
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-")

@@ -1,0 +1,116 @@
+// Claims from campaign lines (analysis/common/claims.hpp) and the checks on a line read back
+// (campaign_store.hpp): hand-built lines whose claims are known, a claim no run reached, the exit code.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "analysis/common/campaign_store.hpp"
+#include "analysis/common/claims.hpp"
+#include "analysis/common/command_output.hpp"
+#include "core/errors.hpp"
+
+using namespace smcv;
+using nlohmann::json;
+
+namespace {
+
+json verdict(const std::string& property, const std::string& outcome, double margin, double tol = 0.01,
+             double bound = 1, json ratio = 0.5) {
+  return {{"property", property}, {"outcome", outcome}, {"unit", "rad"}, {"margin", margin}, {"tolerance", tol},
+          {"tolerance_bound", bound}, {"worst_ratio", ratio}};
+}
+
+json line(int index, bool assumptions, json verdicts) {
+  bool violated = false;
+  for (const auto& v : verdicts) violated |= v["outcome"] == "violated";
+  return {{"index", index}, {"campaign", "c0"}, {"assumptions_hold", assumptions}, {"passed", assumptions && !violated},
+          {"verdicts", std::move(verdicts)}};
+}
+
+}  // namespace
+
+TEST(Claims, SplitEquation) {
+  const auto [statement, equation] = analysis::split_equation("|er| <= er_M after tf (5.118)");
+  EXPECT_EQ(statement, "|er| <= er_M after tf");
+  EXPECT_EQ(equation, "(5.118)");
+  EXPECT_EQ(analysis::split_equation("constraints (5.31)-(5.32)").second, "(5.31)-(5.32)");
+  EXPECT_EQ(analysis::split_equation("speed (m/s)").second, "");   // no digit after "(": no equation
+}
+
+// Three runs, three claims: A checked by all (worst margin -0.005 in run 2: within tolerance), B exceeded
+// in run 1, C reached by no run.
+TEST(Claims, AggregatesRunsAndNeverPassesAClaimNoRunChecked) {
+  std::map<int, json> lines;
+  lines[0] = line(0, true, {verdict("A (1.1)", "holds", 0.2), verdict("B (1.2)", "holds", 0.1, 0.01, 2, 0.25),
+                            verdict("C (1.3)", "not applicable", 0)});
+  lines[1] = line(1, true, {verdict("A (1.1)", "holds", 0.1), verdict("B (1.2)", "violated", -0.5, 0.01, 1.5, 1.5),
+                            verdict("C (1.3)", "not applicable", 0)});
+  lines[2] = line(2, true, {verdict("A (1.1)", "holds within tolerance", -0.005), verdict("B (1.2)", "holds", 0.3),
+                            verdict("C (1.3)", "not applicable", 0)});
+  const auto claims = analysis::campaign_claims(lines);
+  ASSERT_EQ(claims.size(), 3u);
+  EXPECT_EQ(claims[0].outcome, core::ClaimOutcome::kHoldsWithinTolerance);
+  EXPECT_EQ(claims[0].worst_margin, -0.005);
+  EXPECT_EQ(claims[0].worst_run, 2);
+  EXPECT_EQ(claims[0].runs_checked, 3);
+  EXPECT_EQ(claims[1].outcome, core::ClaimOutcome::kExceeded);
+  EXPECT_EQ(claims[1].worst_run, 1);
+  EXPECT_EQ(claims[1].bound, 1);          // the smallest bound seen
+  EXPECT_EQ(claims[1].worst_ratio, 1.5);  // the largest ratio seen
+  EXPECT_EQ(claims[2].outcome, core::ClaimOutcome::kNotChecked);
+  EXPECT_EQ(claims[2].runs_checked, 0);
+  EXPECT_EQ(claims[2].runs_unreached, 3);
+  EXPECT_EQ(analysis::not_checked(claims), 1);
+  // The JSON round trip keeps every field the renderings use.
+  const auto back = analysis::claims_from_json(analysis::claims_json(claims));
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[1].outcome, core::ClaimOutcome::kExceeded);
+  EXPECT_EQ(back[2].reason, claims[2].reason);
+  EXPECT_EQ(back[0].worst_margin, -0.005);
+  // Exit code: 2 for the unchecked claim (the exceeded one would give 1), 1 with --allow-unchecked.
+  json summary = {{"bound_violations", 1}, {"assumption_violations", 0}, {"claims_not_checked", 1}};
+  EXPECT_EQ(analysis::campaign_exit_code(summary, false), 2);
+  EXPECT_EQ(analysis::campaign_exit_code(summary, true), 1);
+  summary["bound_violations"] = 0;
+  EXPECT_EQ(analysis::campaign_exit_code(summary, true), 0);
+  // A claim reached only by runs whose assumptions failed verifies nothing either.
+  std::map<int, json> failed;
+  failed[0] = line(0, false, {verdict("A (1.1)", "assumption violated", 0.2)});
+  EXPECT_EQ(analysis::campaign_claims(failed)[0].outcome, core::ClaimOutcome::kAssumptionViolated);
+}
+
+TEST(Claims, ALineReadBackIsValidated) {
+  const std::vector<analysis::LineKey> none;
+  const json good = line(1, true, {verdict("A (1.1)", "holds", 0.2)});
+  EXPECT_NO_THROW(analysis::validate_run_line(good, "f:1", "c0", 4, none));
+  auto refused = [&](json l, const std::string& word) {
+    try {
+      analysis::validate_run_line(l, "f:7", "c0", 4, {{"collided", json::value_t::boolean}});
+      ADD_FAILURE() << "accepted: " << l.dump();
+    } catch (const core::InvalidParameter& e) {
+      EXPECT_NE(std::string(e.what()).find("f:7"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  json l = good;
+  l["collided"] = false;
+  EXPECT_NO_THROW(analysis::validate_run_line(l, "f:1", "c0", 4, {{"collided", json::value_t::boolean}}));
+  refused(good, "`collided` is missing");
+  l["verdicts"][0]["margin"] = -5;
+  refused(l, "contradicts `margin` = -5");
+  l = good, l["collided"] = false, l["index"] = 4;
+  refused(l, "[0, 4)");
+  l["index"] = -1;
+  refused(l, "[0, 4)");
+  l["index"] = 18446744073709551615ULL;
+  refused(l, "[0, 4)");
+  l = good, l["collided"] = false, l["passed"] = false;
+  refused(l, "`passed` = false contradicts");
+  l = good, l["collided"] = false, l["verdicts"][0]["outcome"] = "violated";
+  refused(l, "contradicts");   // violated with a margin >= 0
+  l = good, l["collided"] = false, l["assumptions_hold"] = false, l["passed"] = false;
+  refused(l, "whose `assumptions_hold` is false");
+  l = good, l["collided"] = false, l["verdicts"][0]["tolerance"] = "x";
+  refused(l, "`tolerance` = \"x\" must be a number");
+}
