@@ -8,6 +8,8 @@
 #include "analysis/common/campaign_store.hpp"
 #include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/junit.hpp"
+#include "analysis/common/method_check.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -113,4 +115,23 @@ TEST(Claims, ALineReadBackIsValidated) {
   refused(l, "whose `assumptions_hold` is false");
   l = good, l["collided"] = false, l["verdicts"][0]["tolerance"] = "x";
   refused(l, "`tolerance` = \"x\" must be a number");
+}
+
+// A Chapter 2 check is a claim too: no run checked is never a pass (exit 2), exceeded is 1.
+TEST(Claims, AMethodCheckNoRunCheckedIsNotAPass) {
+  analysis::MethodCheck c{"unit vector", "reaching time", "(2.39)", 0, 0, 0, ""};
+  EXPECT_EQ(analysis::claim_of(c).outcome, core::ClaimOutcome::kNotChecked);
+  const json none = json::array({analysis::to_json(c)});
+  EXPECT_EQ(analysis::checks_exit_code(none), 2);
+  const auto suite = analysis::junit_of_checks("x", none, 1);
+  ASSERT_EQ(suite.cases.size(), 1u);
+  EXPECT_TRUE(suite.cases[0].skipped);
+  EXPECT_FALSE(suite.cases[0].failed);
+  analysis::count(c, 0.5, 1, 0);
+  EXPECT_EQ(analysis::claim_of(c).outcome, core::ClaimOutcome::kHolds);
+  EXPECT_EQ(analysis::checks_exit_code(json::array({analysis::to_json(c)})), 0);
+  analysis::count(c, 1.5, 1, 0.1);
+  EXPECT_EQ(analysis::claim_of(c).outcome, core::ClaimOutcome::kExceeded);
+  EXPECT_EQ(analysis::checks_exit_code(json::array({analysis::to_json(c)})), 1);
+  EXPECT_EQ(analysis::method_check_from_json(analysis::to_json(c)).violations, 1);
 }

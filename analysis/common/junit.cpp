@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/claims.hpp"
+#include "analysis/common/method_check.hpp"
 #include "analysis/common/output_files.hpp"
 
 namespace smcv::analysis {
@@ -85,13 +86,15 @@ JunitSuite junit_of_campaign(const std::string& classname, const nlohmann::json&
 
 JunitSuite junit_of_checks(const std::string& classname, const nlohmann::json& checks, unsigned long long seed) {
   JunitSuite s{classname, {}};
-  for (const auto& c : checks) {
-    const int v = c.at("violations").get<int>();
-    s.cases.push_back({fmt::format("{}: {} {}", c.at("method").get<std::string>(), c.at("claim").get<std::string>(),
-                                   c.at("equation").get<std::string>()),
-                       classname, v > 0, false,
-                       fmt::format("{} of {} runs exceeded the bound; worst / bound {:.6g}; seed {}", v, c.at("runs").get<int>(),
-                                   c.at("worst_ratio").get<double>(), seed)});
+  for (const auto& j : checks) {
+    const MethodCheck m = method_check_from_json(j);
+    const core::Claim c = claim_of(m);
+    s.cases.push_back({c.id, classname, c.outcome == core::ClaimOutcome::kExceeded,
+                       c.outcome == core::ClaimOutcome::kNotChecked,
+                       c.outcome == core::ClaimOutcome::kNotChecked
+                           ? fmt::format("not checked: {}; seed {}", c.reason, seed)
+                           : fmt::format("{} of {} runs exceeded the bound; worst / bound {:.6g}; seed {}", m.violations,
+                                         m.runs, m.worst_ratio, seed)});
   }
   return s;
 }

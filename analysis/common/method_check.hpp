@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/records.hpp"
+
 namespace smcv::analysis {
 
 struct MethodCheck {
@@ -21,5 +23,15 @@ struct MethodCheck {
 void count(MethodCheck& c, double measured, double bound, double tolerance);
 
 nlohmann::json to_json(const MethodCheck& c);
+// Inverse of to_json (a section read back by the report); throws nlohmann's errors on a bad object.
+MethodCheck method_check_from_json(const nlohmann::json& j);
+
+// The claim a check states, typed: exceeded when a run violated it, holds when its runs did not, not
+// checked when no run checked it (never a pass).
+core::Claim claim_of(const MethodCheck& c);
+
+// The exit code of a list of checks (to_json's objects): 2 when a check was checked by no run, 1 when a
+// bound was exceeded, else 0; says which on stderr.
+int checks_exit_code(const nlohmann::json& checks);
 
 }  // namespace smcv::analysis

@@ -12,6 +12,7 @@
 #include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
+#include "analysis/common/method_check.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/scenario_file.hpp"
 #include "analysis/report/document.hpp"
@@ -57,11 +58,13 @@ void overview_rows(const json& j, bool certified, const std::string& prefix, std
       return;
     }
     if (j.contains("checks") && j["checks"].is_array() && !j["checks"].empty() && j["checks"][0].contains("violations")) {
-      for (const auto& c : j["checks"]) {
-        const int v = c["violations"].get<int>();
-        rows.push_back({prefix + c["method"].get<std::string>() + ": " + c["claim"].get<std::string>() + " " + c["equation"].get<std::string>(),
-                        "per run (its section)", fmt_num(c["worst_ratio"]), "-", std::to_string(c["runs"].get<int>()),
-                        v == 0 ? kHolds : fmt::format("{} ({} runs)", kExceeded, v)});
+      for (const auto& check : j["checks"]) {
+        const MethodCheck m = method_check_from_json(check);
+        const core::Claim c = claim_of(m);
+        rows.push_back({prefix + c.id, "per run (its section)", fmt_num(check["worst_ratio"]), "-", std::to_string(m.runs),
+                        c.outcome == core::ClaimOutcome::kNotChecked ? fmt::format("NOT CHECKED ✗ ({})", c.reason)
+                        : c.outcome == core::ClaimOutcome::kExceeded ? fmt::format("{} ({} runs)", kExceeded, m.violations)
+                                                                     : kHolds});
       }
       return;
     }

@@ -31,7 +31,7 @@ nlohmann::json run_checks(const SlidingMethodsScenario& s, unsigned long long se
     all.push_back(c);
   for (const auto& c : all) checks.push_back(to_json(c));
   bool passed = true;
-  for (const auto& c : checks) passed &= c["violations"].get<int>() == 0;
+  for (const auto& c : checks) passed &= c["violations"].get<int>() == 0 && c["runs"].get<int>() > 0;
   return {{"kind", "sliding_methods"}, {"scenario", s.name}, {"seed", seed}, {"runs_per_method", runs},
           {"checks", checks}, {"passed", passed}};
 }
@@ -52,11 +52,7 @@ int cmd_verify(const CommandOptions& o) {
                                c["worst_ratio"].get<double>(),
                                c["note"].get<std::string>().empty() ? "" : "; " + c["note"].get<std::string>());
   }
-  if (!j["passed"].get<bool>()) {
-    std::cerr << "smcverify: a Chapter 2 bound was exceeded\n";
-    return 1;
-  }
-  return 0;
+  return checks_exit_code(j["checks"]);
 }
 
 // The explicit/implicit comparison and its figure: chattering amplitude against dt, log-log.
@@ -126,7 +122,7 @@ Study sliding_methods_study() {
     figs["tightness"] = tightness_figure(c.fig_dir, sc.name, check_ratios(sec["checks"]), 1e-12);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
-    if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
+    exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };
   s.report_document = document;

@@ -54,7 +54,7 @@ nlohmann::json run_checks(const SlidingObserversScenario& s, unsigned long long 
   bool passed = true;
   for (const auto& c : all) {
     checks.push_back(to_json(c));
-    passed &= c.violations == 0;
+    passed &= c.violations == 0 && c.runs > 0;
   }
   return {{"kind", "sliding_observers"}, {"scenario", s.name}, {"seed", seed}, {"runs_per_observer", runs},
           {"checks", checks}, {"exponents", exponent_json(rows)}, {"passed", passed}};
@@ -80,11 +80,7 @@ int cmd_verify(const CommandOptions& o) {
                                r["euler_tau"].get<double>(), r["theory_noise"].get<double>(), r["measured_noise"].get<double>(),
                                r["euler_noise"].get<double>());
   }
-  if (!j["passed"].get<bool>()) {
-    std::cerr << "smcverify: a Section 2.2 claim was not met\n";
-    return 1;
-  }
-  return 0;
+  return checks_exit_code(j["checks"]);
 }
 
 // The named examples: final errors in JSON, every trace in --csv (observer, t, error).
@@ -199,7 +195,7 @@ Study sliding_observers_study() {
     figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
-    if (!sec["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
+    exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };
   s.report_document = document;
