@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev libfmt-dev libtbb-dev
   nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev libsdp-dev
-  clang libclang-rt-14-dev libomp-dev python3 python3-numpy chromium libopenmpi-dev openmpi-bin libxsimd-dev strace
+  clang libclang-rt-14-dev util-linux libomp-dev python3 python3-numpy chromium libopenmpi-dev openmpi-bin libxsimd-dev strace
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -115,3 +115,35 @@ TEST(ExitCodes, ReachStopsOnSigintWithItsPartialResult) {
   EXPECT_NE(text.find("\"failure\": \"interrupted\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"proved\": false"), std::string::npos) << text;
 }
+
+// A failed thread creation is caught before any work (exit 3 naming the cause), where libgomp would
+// abort inside the parallel region: 1000 threads' stacks do not fit in a 1 GB address space, 2 do.
+TEST(ExitCodes, ThreadsThatCannotStartAreNamed) {
+  const std::string s = kDir + "siso_constrained.yaml";
+  std::vector<std::string> limited{"prlimit", "--as=1000000000", SMCV_BINARY, "verify", s, "--runs", "2", "--quiet"};
+  auto with = [&](const char* threads) {
+    auto a = limited;
+    a.insert(a.end(), {"--threads", threads});
+    return run(a);
+  };
+  Result r = with("1000");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_TRUE(has(r, "cannot start 1000 worker threads")) << r.output;
+  r = with("2");
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = run(cli({"verify", s, "--runs", "2", "--quiet", "--threads", "1025"}));
+  EXPECT_EQ(r.code, 2) << r.output;   // above the cap: bad input, not an attempt
+}
+
+// Absurd work is refused from the scenario alone: a predictive controller with nc = 999 would solve a
+// dense QP in 1998 variables at each of 1500 steps.
+TEST(ExitCodes, AbsurdPredictiveWorkIsRefused) {
+  const fs::path big = variant("three_tank.yaml", "{type: PC, np: 70, nc: 69}", "{type: PC, np: 1000, nc: 999}", "exit_np");
+  const auto start = std::chrono::steady_clock::now();
+  const Result r = run(cli({"compare", big.string(), "--quiet"}));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "controllers[")) << r.output;
+  EXPECT_TRUE(has(r, "np = 1000, nc = 999")) << r.output;
+  EXPECT_TRUE(has(r, "above the limit")) << r.output;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
+}

@@ -20,6 +20,7 @@
 #include "analysis/common/campaign_store.hpp"
 #include "analysis/common/claims.hpp"
 #include "analysis/common/parallel_errors.hpp"
+#include "analysis/common/parallel_for.hpp"
 #include "analysis/common/progress.hpp"
 #include "core/errors.hpp"
 
@@ -86,6 +87,7 @@ std::map<int, nlohmann::json> run_lines(const CampaignOptions& o,
                                         int lanes, const std::string& engine) {
   std::map<int, nlohmann::json> done;
   const nlohmann::json manifest = manifest_of(o, engine);
+  require_threads(o.threads);   // before any work or file: libgomp aborts on a failed thread creation
   auto lines_of = [&](const std::vector<int>& indices) {   // the runs' lines, tied to this campaign
     std::vector<nlohmann::json> lines = run_batch(indices);
     for (std::size_t k = 0; k < indices.size(); ++k) {

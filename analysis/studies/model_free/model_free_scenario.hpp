@@ -31,6 +31,12 @@ ModelFreeScenario load_model_free_scenario(const std::string& path);
 // What the thesis values depend on (everything but names and texts), SI, unit-suffixed keys.
 nlohmann::json model_free_parameters(const ModelFreeScenario& s);
 
+// The work of one controller's run, from the scenario alone: per sampling step a dense QP in m nc
+// variables (O((m nc)^3)) and the prediction over np steps (O(np nc m r)); 0 for min-LS. The scenario
+// reader refuses a sum above kMaxPredictiveWork (the shipped scenario needs about 1e10).
+inline constexpr double kMaxPredictiveWork = 1e12;
+double predictive_work(const ModelFreeScenario& s, const ControllerSpec& c);
+
 // Sampling steps of the experiment (training and run), for the work limit.
 double model_free_steps(const ModelFreeScenario& s);
 
