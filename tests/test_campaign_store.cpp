@@ -365,3 +365,19 @@ TEST(CampaignStore, StrictOptions) {
   }
   EXPECT_EQ(run(cli({"verify", kSiso, "--runs", "2", "--quiet", "--seed", "9007199254740992", "--shard", "2/2"})).code, 0);
 }
+
+// Two report sections of the same name: each gets its own anchor and its own figure folder (the second
+// "<name>-2"), so neither overwrites the other's figures and each contents link finds its own section.
+TEST(CampaignStore, ReportSectionsOfTheSameNameStayApart) {
+  const fs::path dir = temp_dir("twice");
+  const std::string scenario = std::string(SMCV_SOURCE_DIR) + "/scenarios/cstr_cm_smc.yaml";
+  const Result r = run(cli({"report", scenario, scenario, "--runs", "2", "--quiet", "--out", dir.string()}));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string html = read(dir / "index.html");
+  EXPECT_NE(html.find("id='cstr_cm_smc'"), std::string::npos);
+  EXPECT_NE(html.find("id='cstr_cm_smc-2'"), std::string::npos);
+  EXPECT_NE(html.find("href='#cstr_cm_smc-2'"), std::string::npos);
+  ASSERT_TRUE(fs::is_directory(dir / "figures" / "cstr_cm_smc-2"));
+  EXPECT_TRUE(fs::exists(dir / "figures" / "cstr_cm_smc-2" / "cstr_cm_smc_tracking.svg"));
+  EXPECT_TRUE(fs::exists(dir / "figures" / "cstr_cm_smc_tracking.svg"));
+}
