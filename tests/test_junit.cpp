@@ -149,4 +149,13 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   EXPECT_NE(r.find("name=\"sliding_observers.sliding_observers\""), std::string::npos) << r;
   EXPECT_EQ(c.cases, 8 + 3);   // incremona's domain of attraction: its three claims
   EXPECT_NE(r.find("name=\"from S_I the trajectory keeps S_b (5.3)\""), std::string::npos) << r;
+  // The claims a section states outside campaigns are cases too, as in the report's overview: the CSTR
+  // section's Theorem 6 (return time and gain peak of CM-SMC), which held.
+  const std::string cm = dir + "junit_cm.xml";
+  ASSERT_EQ(run({"report", scen + "cstr_cm_smc.yaml", "--quiet", "--out", dir + "junit_cm", "--junit", cm}), 0);
+  const std::string t = read(cm);
+  c = check_structure(t);
+  EXPECT_EQ(c.cases, 2);
+  EXPECT_EQ(c.failures, 0);
+  EXPECT_NE(t.find("name=\"CM-SMC: return time to the layer (Theorem 6, (4.71)-(4.75))\""), std::string::npos) << t;
 }

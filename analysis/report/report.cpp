@@ -31,6 +31,8 @@ namespace {
 // the runs and a verdict mark.
 struct OverviewRow {
   std::string claim, bound, ratio, margin, runs, verdict;
+  bool failed = false;    // the claim failed (for a negative control: it was caught, as it must be)
+  bool skipped = false;   // not checked or not proved: never a pass
 };
 
 const char* kHolds = "holds ✓";
@@ -80,13 +82,15 @@ void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
   if (sec.contains("theorems"))
     for (const auto& t : sec["theorems"])
       rows.push_back({"Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "-",
-                      "-", t["measured"].get<std::string>(), "1 run", t["holds"].get<bool>() ? kHolds : kExceeded});
+                      "-", t["measured"].get<std::string>(), "1 run", t["holds"].get<bool>() ? kHolds : kExceeded,
+                      !t["holds"].get<bool>()});
   auto reach_row = [&](const json& r, const std::string& prefix) {
     const bool proved = r["proved"].get<bool>();
+    const bool refuted = !proved && r.contains("counterexample") && !r["counterexample"].is_null();
     rows.push_back({fmt::format("{}reachability: {} for every admissible Psi_k, Gamma_k", prefix, r["property"].get<std::string>()),
                     "-", "-", fmt::format("certified margin >= {:.4g} (tolerance {:.3g})", r["lower_bound_margin"].get<double>(), r["tolerance"].get<double>()),
                     fmt::format("{} of {} steps, {} boxes", r["steps_proved"].get<long long>(), r["steps"].get<long long>(), r["boxes"].get<long long>()),
-                    proved ? "proved ✓" : (r.contains("counterexample") && !r["counterexample"].is_null() ? kExceeded : "not proved")});
+                    proved ? "proved ✓" : refuted ? kExceeded : "not proved", refuted, !proved && !refuted});
   };
   if (sec.contains("reachability")) reach_row(sec["reachability"], "");
   if (sec.contains("negative_control") && sec["negative_control"].contains("reachability"))
@@ -96,7 +100,7 @@ void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
     rows.push_back({fmt::format("negative control: falsification ({}), {}", f["algorithm"].get<std::string>(), f["property"].get<std::string>()),
                     "-", "-", "robustness " + fmt_num(f["worst_robustness"]) + " (random runs " + fmt_num(f["monte_carlo"]["worst_robustness"]) + ")",
                     fmt::format("first violation: search {}, random {}", fmt_num(f["first_violation"]), fmt_num(f["monte_carlo"]["first_violation"])),
-                    f["first_violation"].is_null() ? kHolds : kExceeded});
+                    f["first_violation"].is_null() ? kHolds : kExceeded, !f["first_violation"].is_null()});
   }
   if (sec.contains("falsification")) {
     const json& f = sec["falsification"];
@@ -104,21 +108,23 @@ void section_claims(const json& sec, std::vector<OverviewRow>& rows) {
     rows.push_back({fmt::format("falsification ({}): the least robust run of the campaign box, {}", f["algorithm"].get<std::string>(),
                                 f["property"].get<std::string>()),
                     "-", "-", "robustness " + fmt_num(f["worst_robustness"]) + " (random runs " + fmt_num(f["monte_carlo"]["worst_robustness"]) + ")",
-                    std::to_string(f["simulations"].get<int>()), violated ? kExceeded : kHolds});
+                    std::to_string(f["simulations"].get<int>()), violated ? kExceeded : kHolds, violated});
   }
   if (sec.contains("controllers"))
     for (const auto& c : sec["controllers"]) {
       if (!c.contains("theorem6")) continue;
       const json& e = c["theorem6"];
       const std::string runs = fmt::format("{} of {} excursions checked", e["checked"].get<int>(), e["total"].get<int>());
-      const std::string verdict = e["checked"].get<int>() == 0   ? "not applicable (no excursion checked)"
-                                  : e["violated"].get<int>() > 0 ? fmt::format("{} ({})", kExceeded, e["violated"].get<int>())
-                                                                 : kHolds;
+      const bool unchecked = e["checked"].get<int>() == 0, violated = e["violated"].get<int>() > 0;
+      const std::string verdict = unchecked  ? "NOT CHECKED ✗ (no excursion checked)"
+                                  : violated ? fmt::format("{} ({})", kExceeded, e["violated"].get<int>())
+                                             : kHolds;
       const json& w = e["worst"];
       rows.push_back({c["name"].get<std::string>() + ": return time to the layer (Theorem 6, (4.71)-(4.75))",
-                      w.is_object() ? fmt_num(w["bound"]) + " s (worst case)" : "-", fmt_num(e["worst_duration_over_bound"]), "-", runs, verdict});
+                      w.is_object() ? fmt_num(w["bound"]) + " s (worst case)" : "-", fmt_num(e["worst_duration_over_bound"]), "-", runs, verdict,
+                      violated, unchecked});
       rows.push_back({c["name"].get<std::string>() + ": gain peak (Theorem 6)", w.is_object() ? fmt_num(w["gain_bound"]) + " (worst case)" : "-",
-                      fmt_num(e["worst_gain_over_bound"]), "-", runs, verdict});
+                      fmt_num(e["worst_gain_over_bound"]), "-", runs, verdict, violated, unchecked});
     }
 }
 
@@ -178,19 +184,30 @@ json document(const json& rep) {
 
 // Every campaign summary (an object with `claims` and `assumption_violations`) and every array of checks
 // (objects with `violations`) inside a section, as one suite named by its scenario.
-void collect_cases(const json& j, const std::string& classname, JunitSuite& suite) {
+// A negative control's campaign is one case: it passes when the control was caught (a claim exceeded or
+// its runs' assumptions violated, as the variant must make them), and fails when every claim held.
+void collect_cases(const json& j, const std::string& classname, JunitSuite& suite, bool negative = false) {
   if (j.is_object()) {
     if (j.contains("claims") && j.contains("assumption_violations") && j["claims"].is_array()) {
-      for (auto& c : junit_of_campaign(classname, j).cases) suite.cases.push_back(std::move(c));
+      if (!negative) {
+        for (auto& c : junit_of_campaign(classname, j).cases) suite.cases.push_back(std::move(c));
+        return;
+      }
+      bool caught = j["assumption_violations"].get<int>() > 0 || j["bound_violations"].get<int>() > 0;
+      for (const auto& c : claims_from_json(j["claims"])) caught |= c.outcome == core::ClaimOutcome::kExceeded;
+      suite.cases.push_back({"negative control: its campaign fails its claims", classname, !caught, false,
+                             fmt::format("{}: {} runs, {} bound violations, {} assumption violations; campaign seed {}",
+                                         caught ? "caught" : "NOT caught", j["runs"].get<int>(), j["bound_violations"].get<int>(),
+                                         j["assumption_violations"].get<int>(), j.value("seed", 0ULL))});
       return;
     }
     if (j.contains("checks") && j["checks"].is_array() && !j["checks"].empty() && j["checks"][0].contains("violations")) {
       for (auto& c : junit_of_checks(classname, j["checks"], j.value("seed", 0ULL)).cases) suite.cases.push_back(std::move(c));
       return;
     }
-    for (const auto& item : j.items()) collect_cases(item.value(), classname, suite);
+    for (const auto& item : j.items()) collect_cases(item.value(), classname, suite, negative || item.key() == "negative_control");
   } else if (j.is_array()) {
-    for (const auto& v : j) collect_cases(v, classname, suite);
+    for (const auto& v : j) collect_cases(v, classname, suite, negative);
   }
 }
 
@@ -209,6 +226,13 @@ JunitSuite junit_of_section(const json& sec) {
   const std::string name = sec.value("kind", std::string("section")) + "." + sec.value("scenario", sec.value("name", std::string("?")));
   JunitSuite suite{name, {}};
   collect_cases(sec, name, suite);
+  std::vector<OverviewRow> rows;   // the section's other claims, as the overview lists them
+  section_claims(sec, rows);
+  for (const auto& r : rows) {
+    const bool negative = r.claim.rfind("negative control: ", 0) == 0;
+    suite.cases.push_back({r.claim, name, negative ? !r.failed : r.failed, !negative && r.skipped,
+                           fmt::format("{}; {}; {}", r.verdict, r.margin, r.runs)});
+  }
   return suite;
 }
 
