@@ -84,7 +84,8 @@ std::vector<Claim> campaign_claims(const std::map<int, json>& lines) {
     } else {
       c.outcome = ClaimOutcome::kNotChecked;
       c.reason = c.runs_assumption_failed == 0
-                     ? fmt::format("no run reached it: all {} runs ended before it applied", c.runs_unreached)
+                     ? fmt::format("no run reached it: all {} runs ended before it applied or never met its condition",
+                                   c.runs_unreached)
                      : "no run with its assumptions held reached it";
     }
   }

@@ -115,7 +115,7 @@ int campaign_exit_code(const nlohmann::json& summary, bool allow_unchecked) {
                              not_applicable);
   if (unchecked > 0)
     std::cerr << fmt::format("smcverify: {} claim(s) were checked by no run (listed above as NOT CHECKED): a claim no "
-                             "run checked is not a pass; lengthen the simulated horizon so that the runs reach them{}\n",
+                             "run checked is not a pass; run more runs, or longer ones, so that some reach them{}\n",
                              unchecked, allow_unchecked ? " (--allow-unchecked: the exit code follows the rest)"
                                                         : ", or pass --allow-unchecked");
   if (not_applicable > 0 || (unchecked > 0 && !allow_unchecked)) return 2;
