@@ -6,6 +6,7 @@
 // closed standard output); strict --seed, --shard, --threads and paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -96,26 +97,34 @@ TEST(CampaignStore, StraceInjectionIsAvailable) {
   EXPECT_EQ(k.signal, SIGKILL) << k.output;   // the injection reaches the suite's binary
 }
 
-// A SIGKILL at each fdatasync of the appends (the lines of that batch are written, not yet synced)
-// and at each rename (the manifest, the final rewrite of runs.jsonl, summary.json): whatever the
-// instant, a resume completes the campaign to the reference, byte for byte, with every run the
-// killed process had finished.
-TEST(CampaignStore, AKillAtEverySyncAndRenameLeavesAResumableCampaign) {
+// A SIGKILL before each write, sync and rename of `verify` (strace's injection at the k-th call of the
+// main thread, k = 1, 2, ... until a run is no longer killed): the manifest, every appended batch of
+// lines, their syncs, the final rewrite of runs.jsonl, summary.json, standard output. Whatever the
+// instant, the lines left are lines of the uninterrupted campaign, and a resume completes it to the
+// reference byte for byte.
+TEST(CampaignStore, AKillAtEveryWriteSyncAndRenameLeavesAResumableCampaign) {
   const Reference& ref = reference();
-  const int syncs = static_cast<int>(lines_of(ref.runs).size());   // scalar engine: one batch per run
-  for (const std::string call : {"fdatasync", "rename"}) {
-    const int points = call == "fdatasync" ? syncs : 3;
-    for (int k = 1; k <= points; ++k) {
+  const auto ref_lines = lines_of(ref.runs);
+  int kills = 0;
+  for (const std::string call : {"write", "fdatasync", "fsync", "rename"}) {
+    for (int k = 1; k <= 100; ++k) {
       SCOPED_TRACE(call + " #" + std::to_string(k));
       const fs::path dir = temp_dir("kill");
       const Result killed = run(under_strace(kill_at(call, k), verify_args(dir, 6)));
-      ASSERT_EQ(killed.signal, SIGKILL) << killed.output;
+      if (killed.signal != SIGKILL) {   // past the last such call: it ran to its end
+        EXPECT_EQ(killed.code, 0) << killed.output;
+        EXPECT_GT(k, 1) << "no " << call << " call was injected";
+        break;
+      }
+      ++kills;
       const int kept = fs::exists(dir / "runs.jsonl") ? whole_lines(dir / "runs.jsonl") : 0;
-      if (call == "fdatasync") {
-        EXPECT_GE(kept, k - 1);   // every run synced before the kill is there
+      for (const auto& l : lines_of(read(dir / "runs.jsonl"))) {   // nothing but the campaign's own lines
+        if (l.ends_with('}')) {
+          EXPECT_NE(std::find(ref_lines.begin(), ref_lines.end(), l), ref_lines.end()) << l;
+        }
       }
       if (call == "rename" && k >= 2) {
-        EXPECT_EQ(kept, syncs);   // killed after the last run: none lost
+        EXPECT_EQ(kept, static_cast<int>(ref_lines.size()));   // killed after the last run: none lost
       }
       const Result resumed = run(cli(verify_args(dir, 6, {"--resume"})));
       ASSERT_EQ(resumed.code, 0) << resumed.output;
@@ -125,6 +134,7 @@ TEST(CampaignStore, AKillAtEverySyncAndRenameLeavesAResumableCampaign) {
         EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
     }
   }
+  EXPECT_GE(kills, 15);   // the manifest, six batches, the rewrite, the summary: written, synced, renamed
 }
 
 // A resume killed while it drops a torn last line (its atomic rewrite) keeps every whole line.

@@ -4,7 +4,8 @@
 //
 //   DIR/campaign.lock   held (flock) by the one process that writes DIR; it names that process
 //   DIR/manifest.json   what the campaign is (campaign_runner.cpp's manifest_of), written atomically
-//   DIR/runs.jsonl      one line per finished run, appended and fdatasync'ed batch by batch; the
+//   DIR/runs.jsonl      one line per finished run, written as its batch ends and fdatasync'ed at
+//                       least every 0.1 s (AppendFile); the
 //                       final rewrite in index order is atomic (temporary file, sync, rename)
 //   DIR/summary.json    the summary of the lines, written atomically by the command
 //

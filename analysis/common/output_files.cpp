@@ -98,7 +98,8 @@ void write_stdout(const std::string& text) {
                                              errno ? std::strerror(errno) : "stream error"));
 }
 
-AppendFile::AppendFile(const fs::path& path, const std::string& what) : path_(path), what_(what) {
+AppendFile::AppendFile(const fs::path& path, const std::string& what, std::chrono::milliseconds sync_period)
+    : path_(path), what_(what), period_(sync_period) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     if (errno == ELOOP) refuse_symlink(path, what);
@@ -107,11 +108,17 @@ AppendFile::AppendFile(const fs::path& path, const std::string& what) : path_(pa
 }
 
 AppendFile::~AppendFile() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  ::fdatasync(fd_);   // a failure here is not reported: the store's atomic rewrite follows (or a resume redoes it)
+  ::close(fd_);
 }
 
 void AppendFile::append(const std::string& text) {
-  if (!write_all(fd_, text) || ::fdatasync(fd_) != 0) fail(what_, path_, "writing failed", errno);
+  if (!write_all(fd_, text)) fail(what_, path_, "writing failed", errno);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - synced_ < period_) return;
+  if (::fdatasync(fd_) != 0) fail(what_, path_, "syncing failed", errno);
+  synced_ = now;
 }
 
 }  // namespace smcv::analysis

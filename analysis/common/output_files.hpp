@@ -4,6 +4,7 @@
 // the new one, never a part), nothing is written through a symlink, and a path that cannot be
 // created or written is bad input (core::InvalidParameter, exit 2) naming the path and the system's
 // reason, never a silent exit 0.
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -21,10 +22,13 @@ void write_text(const std::filesystem::path& path, const std::string& text, cons
 void write_stdout(const std::string& text);
 
 // An append-only file (a campaign's runs.jsonl): opened without following a symlink, created if
-// missing; every append is written whole and fdatasync'ed before it returns.
+// missing. Every append is written whole before it returns (a killed process loses none of it) and
+// fdatasync'ed when `sync_period` has passed since the last sync (a machine that fails loses at most
+// that much); the destructor syncs what is left.
 class AppendFile {
  public:
-  AppendFile(const std::filesystem::path& path, const std::string& what);
+  AppendFile(const std::filesystem::path& path, const std::string& what,
+             std::chrono::milliseconds sync_period = std::chrono::milliseconds(100));
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;
   ~AppendFile();
@@ -34,6 +38,8 @@ class AppendFile {
   std::filesystem::path path_;
   std::string what_;
   int fd_ = -1;
+  std::chrono::milliseconds period_;
+  std::chrono::steady_clock::time_point synced_{};
 };
 
 // Throws InvalidParameter naming `what` and the path when `path` is a symlink (outputs are never
