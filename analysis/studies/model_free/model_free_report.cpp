@@ -124,6 +124,7 @@ json figures(const ModelFreeScenario& s, const std::vector<ControllerRun>& runs,
 json model_free_section(const std::string& path, bool progress, const fs::path& fig_dir, long long max_steps) {
   const ModelFreeScenario s = load_model_free_scenario(path);
   require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), max_steps);
+  require_predictive_work(s);
   if (progress) std::cerr << "report: " << s.name << " (" << s.controllers.size() << " controllers)\n";
   const auto runs = run_controllers(s, 2, progress);
   json sec = compare_json(s, path, runs);

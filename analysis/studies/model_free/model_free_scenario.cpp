@@ -149,19 +149,6 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
                                          c.name));
     s.controllers.push_back(std::move(c));
   }
-  // Work before any run: refuse what would run for hours without a word.
-  double work = 0, largest = 0;
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < s.controllers.size(); ++i) {
-    const double w = predictive_work(s, s.controllers[i]);
-    work += w;
-    if (w > largest) largest = w, at = i;
-  }
-  if (work > kMaxPredictiveWork)
-    throw InvalidParameter(fmt::format("controllers[{}] (np = {}, nc = {}): the predictive controllers' work is about {:.2g} "
-                                       "(per run step (m nc)^3 + np nc m r, m = r = 2, over experiment.run_s / Ts_s steps), "
-                                       "above the limit {:.0e}: lower nc and np (4.29)", at, s.controllers[at].pc.np,
-                                       s.controllers[at].pc.nc, work, kMaxPredictiveWork));
   if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"], "thesis");
   check_thesis_block(s.thesis, "thesis");
   return s;
@@ -191,6 +178,21 @@ nlohmann::json model_free_parameters(const ModelFreeScenario& s) {
                           {"rank_tolerance", x.rank_tolerance}}},
           {"predictive", pred},
           {"controllers", c}};
+}
+
+void require_predictive_work(const ModelFreeScenario& s) {
+  double work = 0, largest = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < s.controllers.size(); ++i) {
+    const double w = predictive_work(s, s.controllers[i]);
+    work += w;
+    if (w > largest) largest = w, at = i;
+  }
+  if (work > kMaxPredictiveWork)
+    throw InvalidParameter(fmt::format("controllers[{}] (np = {}, nc = {}): the predictive controllers' work is about {:.2g} "
+                                       "(per run step (m nc)^3 + np nc m r, m = r = 2, over experiment.run_s / Ts_s steps), "
+                                       "above the limit {:.0e}: lower nc and np (4.29)", at, s.controllers[at].pc.np,
+                                       s.controllers[at].pc.nc, work, kMaxPredictiveWork));
 }
 
 double predictive_work(const ModelFreeScenario& s, const ControllerSpec& c) {

@@ -33,9 +33,11 @@ nlohmann::json model_free_parameters(const ModelFreeScenario& s);
 
 // The work of one controller's run, from the scenario alone: per sampling step a dense QP in m nc
 // variables (O((m nc)^3)) and the prediction over np steps (O(np nc m r)); 0 for min-LS. The scenario
-// reader refuses a sum above kMaxPredictiveWork (the shipped scenario needs about 1e10).
+// commands refuse a sum above kMaxPredictiveWork (the shipped scenario needs about 1e10) before any
+// run, after the step limit (require_predictive_work: core::InvalidParameter naming the largest).
 inline constexpr double kMaxPredictiveWork = 1e12;
 double predictive_work(const ModelFreeScenario& s, const ControllerSpec& c);
+void require_predictive_work(const ModelFreeScenario& s);
 
 // Sampling steps of the experiment (training and run), for the work limit.
 double model_free_steps(const ModelFreeScenario& s);

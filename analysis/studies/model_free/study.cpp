@@ -17,6 +17,7 @@ namespace {
 int cmd_compare(const CommandOptions& o) {
   const ModelFreeScenario s = load_model_free_scenario(o.scenario);
   require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), o.max_steps);
+  require_predictive_work(s);
   const auto runs = run_controllers(s, o.threads, o.progress);
   const nlohmann::json j = compare_json(s, o.scenario, runs);
   if (!o.json.empty()) write_json(j, o.json);
