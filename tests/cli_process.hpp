@@ -66,7 +66,9 @@ inline Result wait_for(pid_t pid, const std::filesystem::path& log) {
 
 // Runs `args` to its end.
 inline Result run(std::vector<std::string> args, Stdout out = Stdout::kCapture) {
-  const std::filesystem::path log = std::filesystem::path(::testing::TempDir()) / "smcv_cli_output.txt";
+  // One log per test process: ctest runs several test programs at once.
+  const std::filesystem::path log =
+      std::filesystem::path(::testing::TempDir()) / ("smcv_cli_output_" + std::to_string(getpid()) + ".txt");
   return wait_for(spawn(std::move(args), log, out), log);
 }
 

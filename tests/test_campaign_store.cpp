@@ -32,7 +32,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("smcv_store_" + name);
+  // Per process: ctest runs the tests of this file as separate processes, several at once.
+  const fs::path d = fs::path(::testing::TempDir()) / ("smcv_store_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
