@@ -1,4 +1,4 @@
-// Control-loop cost of the constrained SMC (issue 2 names). Setup stays out of the timed loops;
+// Control-loop cost of the constrained SMC (names as in DESIGN.md). Setup stays out of the timed loops;
 // inputs vary per iteration and results go through DoNotOptimize.
 #include <benchmark/benchmark.h>
 
@@ -180,7 +180,7 @@ static void BM_SimulateBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateBatch)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Falsification of A -> B at budget 200 (issue 15): ESCH's search (box and disturbance) and as many
+// Falsification of A -> B at budget 200: ESCH's search (box and disturbance) and as many
 // random runs, each run until er_M is reached + hold (run_to_tf off, as BM_SimulateAtoB).
 static void BM_FalsifyAtoB(benchmark::State& state) {
   analysis::Scenario s = analysis::load_scenario(kAtoB);

@@ -1,4 +1,4 @@
-// The batched engine (issue 13) against the scalar simulate() on seeded campaign runs of the three
+// The batched engine against the scalar simulate() on seeded campaign runs of the three
 // Section 5.1 robot scenarios: identical verdicts and reach events, margins and times within the
 // stated tolerance; results independent of how the runs are split; a lane mix-up is caught.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The batched safety engine (issue 13, Section 5.2) against simulate_safety() on seeded campaign runs of
+// The batched safety engine (Section 5.2) against simulate_safety() on seeded campaign runs of
 // Proposition 21, with the tolerance of tests/test_batched_engine.cpp; a broken variant (another
 // run's results) is caught. Label regression: 256 scalar safety runs are too slow for the sanitizer build.
 #include <gtest/gtest.h>

@@ -119,7 +119,7 @@ TEST(Campaign, ResumeKeepsFinishedRunsAndDropsATornLastLine) {
   EXPECT_EQ(analysis::run_campaign(s, fresh)["runs"], 3);
 }
 
-// A directory written for another campaign is refused, naming what differs (issue 9): it used to be
+// A directory written for another campaign is refused, naming what differs: it used to be
 // merged silently (Proposition 17 resumed into Proposition 16's directory reported 64 passed runs).
 TEST(Campaign, ResumeRefusesAnotherCampaignsDirectory) {
   analysis::Scenario s = atob();

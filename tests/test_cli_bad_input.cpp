@@ -101,7 +101,7 @@ TEST(CliBadInput, PsiMBelowCertifiedLowerBound) {
 TEST(CliBadInput, PsiMInsideBracketRunsButIsNotCertified) {
   const Result r = run_bounds(replace(base_scenario(), "Psi_M: 10", "Psi_M: 6.853"), "bracket");
   EXPECT_EQ(r.code, 0) << r.output;
-  // Per joint (issue 16): joint 1's sup |Psi_1| <= 6.856 is not certified below 6.853, joint 2's
+  // Per joint: joint 1's sup |Psi_1| <= 6.856 is not certified below 6.853, joint 2's
   // sup |Psi_2| <= 3.69 is.
   EXPECT_NE(r.output.find("sup |Psi_1| in [6.85"), std::string::npos) << r.output;
   const auto first = r.output.find("NOT certified");
@@ -110,7 +110,7 @@ TEST(CliBadInput, PsiMInsideBracketRunsButIsNotCertified) {
   EXPECT_LT(first, r.output.find("sup |Psi_2|")) << r.output;
 }
 
-// Safety scenarios (issue 3).
+// Safety scenarios.
 TEST(CliBadInput, SafetyScenarioIsAcceptedAndReportsTheSafetyKeys) {
   const Result r = run_bounds(base_scenario("prop21_safety.yaml"), "safety_ok", "--json -");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -148,7 +148,7 @@ TEST(CliBadInput, SafetyAndQuadraticBoundTogether) {
                   "both", {"constraints", "contour_graph", "(5.198)"});
 }
 
-// Filter studies (issue 4): parameter sets outside their domains, checked before any training.
+// Filter studies: parameter sets outside their domains, checked before any training.
 TEST(CliBadInput, FilterParametersOutsideTheirDomains) {
   const std::string base = base_scenario("cstr_filters.yaml");
   expect_rejected(replace(base, "filter: SVSF, phi1: 0.9999891", "filter: SVSF, phi1: 1.0"), "phi",
@@ -161,7 +161,7 @@ TEST(CliBadInput, FilterParametersOutsideTheirDomains) {
   expect_rejected(replace(base, "q12: -0.0001,", "q12: 5,"), "q", {"evaluate[0]", "ekf.Q", "semidefinite", "(3.111)"}, "tune");
   expect_rejected(replace(base, "sigma_T_K: 0.5", "sigma_T_K: 0"), "r", {"noise.sigma_T_K", "(3.104)", "positive definite"}, "tune");
 }
-// The study interface (issue 8): `kind:` picks the study, which says what it supports.
+// The study interface: `kind:` picks the study, which says what it supports.
 TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
   const Result r = run_bounds(base_scenario("cstr_filters.yaml"), "study_bounds");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -172,7 +172,7 @@ TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
   EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, report"), std::string::npos) << t.output;
 }
 
-// falsify (issue 15): a budget outside [1, 100000], an unknown algorithm, a study without it: exit 2.
+// falsify: a budget outside [1, 100000], an unknown algorithm, a study without it: exit 2.
 TEST(CliBadInput, FalsifyBudgetAlgorithmAndStudy) {
   const Result b = run_cli("falsify", base_scenario(), "falsify_budget", "--budget 0 --quiet");
   EXPECT_EQ(b.code, 2) << b.output;
@@ -186,7 +186,7 @@ TEST(CliBadInput, FalsifyBudgetAlgorithmAndStudy) {
   EXPECT_EQ(s.code, 2) << s.output;
   EXPECT_NE(s.output.find("does not support `smcverify falsify`"), std::string::npos) << s.output;
 }
-// siso_csmc and reach (issue 15): a plant beyond the law's (5.34) names the bound; reach --steps < 1, an
+// siso_csmc and reach: a plant beyond the law's (5.34) names the bound; reach --steps < 1, an
 // initial box outside the constraint, and a study without reach: exit 2.
 TEST(CliBadInput, SisoPlantStepsBoxAndStudy) {
   const std::string siso = base_scenario("siso_constrained.yaml");
@@ -231,7 +231,7 @@ TEST(CliBadInput, SafetyOptionsOnARobotScenario) {
   EXPECT_NE(r.output.find("--b-m: scenario prop16_A_to_B has no safety block"), std::string::npos) << r.output;
 }
 
-// Hardening (issue 9): scenario text never reaches a shell or leaves the output folder.
+// Hardening: scenario text never reaches a shell or leaves the output folder.
 TEST(CliBadInput, NamesThatWouldReachAShellOrLeaveTheOutputFolder) {
   const std::string marker = std::string(::testing::TempDir()) + "smcv_pwned";
   std::remove(marker.c_str());
@@ -363,7 +363,7 @@ TEST(CliBadInput, AbsurdWorkIsRejectedUpFront) {
 }
 
 // A hypothesis that fails because of a scenario value names the value and its key, and what would
-// satisfy it (issue 16's example: a 150 kg payload against Psi_M = 10).
+// satisfy it (a 150 kg payload against Psi_M = 10).
 TEST(CliBadInput, AFailedHypothesisNamesTheScenarioValueAndTheRemedy) {
   std::string heavy = replace(base_scenario(), "payload: {mass_kg: 0, pick_at: A}", "payload: {mass_kg: 150, pick_at: A}");
   heavy = replace(heavy, "payload_kg: [0, 100]", "payload_kg: [0, 150]");
@@ -416,7 +416,7 @@ TEST(CliBadInput, ChecksThatAreNotMeaningfulAtThisDtAreRefusedUnlessAccepted) {
   EXPECT_EQ(fine.output.find("meaningful"), std::string::npos) << fine.output;
 }
 
-// The example of issue 9: Proposition 17's scenario resumed into Proposition 16's campaign directory.
+// Proposition 17's scenario resumed into Proposition 16's campaign directory.
 TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
   const std::string dir = std::string(::testing::TempDir()) + "smcv_cli_resume";
   std::filesystem::remove_all(dir);
@@ -433,7 +433,7 @@ TEST(CliBadInput, ResumeIntoAnotherScenariosDirectory) {
   EXPECT_NE(other.output.find("belongs to another campaign (study:"), std::string::npos) << other.output;
 }
 
-// Issue 16: nothing lost silently. A write that fails exits 2 naming the path and the reason.
+// Nothing lost silently. A write that fails exits 2 naming the path and the reason.
 TEST(CliBadInput, FailedWritesExitTwoNamingThePath) {
   const Result json = run_bounds(base_scenario(), "write_json", "--json /nonexistent/dir/x.json");
   EXPECT_EQ(json.code, 2) << json.output;
@@ -448,7 +448,7 @@ TEST(CliBadInput, FailedWritesExitTwoNamingThePath) {
   EXPECT_NE(out.output.find("--out /proc/nope: cannot create the directory"), std::string::npos) << out.output;
 }
 
-// Issue 16: verify uses the scenario's campaign.seed unless --seed says otherwise, and says which.
+// Verify uses the scenario's campaign.seed unless --seed says otherwise, and says which.
 TEST(CliBadInput, VerifyUsesTheScenariosSeed) {
   const std::string fast = replace(base_scenario(), "run_to_tf: true", "run_to_tf: false");
   const Result own = run_cli("verify", fast, "seed_own", "--runs 1 --quiet --allow-unchecked --json -");
@@ -460,7 +460,7 @@ TEST(CliBadInput, VerifyUsesTheScenariosSeed) {
   EXPECT_NE(given.output.find("\"seed_source\": \"--seed\""), std::string::npos) << given.output;
 }
 
-// Issue 16: typos get help.
+// Typos get help.
 TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
   expect_rejected(replace(base_scenario(), "mu_alpha: 35", "mu_alhpa: 35"), "did_you_mean",
                   {"controller.mu_alhpa: unknown key, did you mean `mu_alpha`?"});
@@ -471,7 +471,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
   EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, falsify, reach, report"), std::string::npos) << sub.output;
 }
 
-// Issue 16: --budget 0 is not silently the full budget; a small budget warns and names the
+// `--budget 0` is not silently the full budget; a small budget warns and names the
 // scenario's own counts.
 TEST(CliBadInput, TuneBudgetZeroIsRejectedAndASmallOneWarns) {
   std::string small = replace(base_scenario("cstr_filters.yaml"), "models: 5", "models: 1");

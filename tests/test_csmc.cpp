@@ -128,7 +128,7 @@ TEST(AllocationCounter, SeesAnAllocationInsideALibrary) {
   EXPECT_GT(news.count(), 0) << s.size();
 }
 
-// Validation lives in the types (issue 9): a bound or contour graph that breaks its rules is refused
+// Validation lives in the types: a bound or contour graph that breaks its rules is refused
 // by the controller's constructor, and no default is a thesis example that would pass silently.
 TEST(Csmc, RobotControllerRefusesAnInvalidBound) {
   EXPECT_FALSE(core::all_hold(controllers::check(QuadraticBound{})));

@@ -1,4 +1,4 @@
-// The interval enclosures behind `smcverify reach` (issue 15, item 3): Algorithm 2's and 3's control
+// The interval enclosures behind `smcverify reach`: Algorithm 2's and 3's control
 // and the Euler step over a box contain every point evaluation of the controller (controllers/
 // constrained_smc/csmc.cpp) and every step of the loop under admissible Psi, Gamma; the paving encloses
 // the exact reachable sets of linear maps. Each test also runs a broken variant it must catch.

@@ -1,4 +1,4 @@
-// Explicit against implicit discretization (issue 11 item 6) of the MIMO relay, the unit-vector law
+// Explicit against implicit discretization of the MIMO relay, the unit-vector law
 // and super-twisting: the implicit form must remove the sample-to-sample chattering (amplitude ten
 // times smaller, no sign changes at the samples) at every dt, while the explicit one chatters with
 // an amplitude of order dt (first-order laws) or dt^2 (super-twisting) and changes sign every sample.

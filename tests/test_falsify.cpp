@@ -1,4 +1,4 @@
-// Falsification (issue 15, item 2) on Proposition 16's A -> B move and Proposition 21's safety scenario: the search finds the violation of a
+// Falsification on Proposition 16's A -> B move and Proposition 21's safety scenario: the search finds the violation of a
 // broken controller variant (bounds claimed for the scenario, runs simulated with an oversized gain),
 // none on the thesis scenario, and its numbers beside random sampling are printed.
 #include <gtest/gtest.h>
@@ -71,7 +71,7 @@ TEST(Falsify, TheUnitCubeSpansTheCampaignBox) {
   EXPECT_GT(c.q_halfwidth(0), 0);
 }
 
-// Section 5.2 (issue 15, item 2): the search over the campaign box and a pursuing obstacle finds nothing
+// Section 5.2: the search over the campaign box and a pursuing obstacle finds nothing
 // on Proposition 21's scenario and beats as many random runs there; with the stop zone below (5.228)
 // (the report's negative control, b = 0.4 m) it finds the violation at once, as random runs do.
 TEST(Falsify, SafetyFindsTheUndersizedStopZoneAndNothingOnProposition21) {

@@ -1,4 +1,4 @@
-// Rounding canary (issue 9, item 11): in this Release build the suite's intervals really round
+// Rounding canary: in this Release build the suite's intervals really round
 // outward, for operands known at compile time and for operands known only at run time. With Boost's
 // mode-switching policy (rounded_arith_std) these tests failed at -O3, with and without
 // -frounding-math: [1] / [3] came out as a point. Each enclosure is checked against the exact value with an

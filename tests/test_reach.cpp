@@ -1,4 +1,4 @@
-// Falsification and interval reachability of the SISO family (issue 15, items 2-4) on
+// Falsification and interval reachability of the SISO family on
 // scenarios/siso_constrained.yaml: reach proves the constraint (5.31)-(5.32) for its horizon and every
 // seeded campaign run and the falsification's least robust run lie in the computed reachable sets
 // (containment, as CORA checks it); the undersized-gain variant fails with a located box and a concrete

@@ -1,5 +1,5 @@
 // Step functions and closed forms against references written independently from the thesis's
-// equations (issue 9, item 10): component-wise loops and hand algebra instead of the library's Eigen
+// equations: component-wise loops and hand algebra instead of the library's Eigen
 // expressions, so that a bug shared by two library formulations (the EKF and the optimal-gain SVSF
 // share one prediction) is still seen.
 #include <gtest/gtest.h>

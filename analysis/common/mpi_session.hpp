@@ -1,5 +1,5 @@
 #pragma once
-// Campaigns across machines (issue 13, item 4): under `mpirun -n N smcverify verify ...` (or Slurm's
+// Campaigns across machines: under `mpirun -n N smcverify verify ...` (or Slurm's
 // srun) rank 0 coordinates the campaign of campaign_runner's run_lines (its directory, resume, the
 // lines in index order, the summary) and hands out chunks of run indices on request (dynamic
 // scheduling); ranks 1 .. N-1 compute them with their own threads and send the lines back. A rank

@@ -1,5 +1,5 @@
 #pragma once
-// Falsification's search (issue 15, item 2), shared by the studies: a packaged global optimizer
+// Falsification's search, shared by the studies: a packaged global optimizer
 // (NLopt) minimizes a run's robustness over a unit cube of parameters, stopping at the first
 // violation, and a Monte-Carlo comparison samples as many runs.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Per-pixel min/max decimation of the curves the report draws (issue 14): a figure shows a series
+// Per-pixel min/max decimation of the curves the report draws: a figure shows a series
 // through at most two points per pixel column, the ones holding that column's smallest and largest
 // value, so a peak or a dip that the full series has is still drawn at that width.
 #include <cstddef>

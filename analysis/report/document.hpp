@@ -1,6 +1,6 @@
 #pragma once
 // The report as a document of blocks (headings, paragraphs, tables, link lists, figure places),
-// kept in report.json; report.md and index.html are both rendered from those blocks (issue 14).
+// kept in report.json; report.md and index.html are both rendered from those blocks.
 #include <string>
 #include <utility>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Explicit or implicit time discretization of a discontinuous sliding-mode law (issue 11, beyond the
+// Explicit or implicit time discretization of a discontinuous sliding-mode law (beyond the
 // thesis). Explicit Euler evaluates sgn at the sampled sigma (the thesis's form, the default). The
 // implicit form (Acary and Brogliato 2010, "Implicit Euler numerical scheme and chattering-free
 // implementation of sliding mode systems", Systems & Control Letters 59) solves the one-step inclusion

@@ -17,7 +17,7 @@
 // M <= -eps I at both ends holds on the whole interval. The condition needs Gamma constant (unknown in
 // [Gamma_m, Gamma_M]); a state-dependent Gamma adds Gamma' u1 to z' and is outside it.
 //
-// Discretization (Beyond the thesis, issue 11 item 6): explicit Euler of (2.133)-(2.134) (the default),
+// Discretization (beyond the thesis): explicit Euler of (2.133)-(2.134) (the default),
 // or the implicit one-step inclusion (discretization.hpp) on the nominal sigma' = u: sigma+ = sigma + dt u, u1+ = u1 - dt alpha Sgn(sigma+),
 // u = -lambda |sigma+|^(1/2) sgn(sigma+) + u1+, solved in closed form in super_twisting.cpp. The
 // prediction omits Psi, so under a constant Psi the sampled sigma settles at dt Psi without oscillating

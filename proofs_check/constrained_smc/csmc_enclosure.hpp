@@ -1,6 +1,6 @@
 #pragma once
 // Interval enclosures of one constrained-SMC channel (Section 5.1.2-5.1.3) over a box of states, for
-// the reachability analysis of the sampled-data loop (issue 15, item 3): the control u of Algorithm 2
+// the reachability analysis of the sampled-data loop: the control u of Algorithm 2
 // or 3 for every (er, y') in the box, and the Euler step of y'' = Psi + Gamma u (5.33) for every
 // admissible Psi in [-Psi_M, Psi_M] and Gamma in [Gamma_m, Gamma_M] (5.34).
 //

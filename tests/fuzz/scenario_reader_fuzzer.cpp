@@ -1,4 +1,4 @@
-// libFuzzer target over every scenario reader (issue 9): the input is written to a scenario file and
+// libFuzzer target over every scenario reader: the input is written to a scenario file and
 // read the way the CLI reads it (the registry by `kind:`, then the study's reader, then the checks
 // that run before any work). Every rejection must be core::InvalidParameter (exit 2); any other
 // exception escapes and libFuzzer reports it, as it reports crashes, hangs and sanitizer findings.

@@ -1,5 +1,5 @@
 #pragma once
-// The batched engine of a robot campaign (issue 13): runs advanced together in SIMD lanes
+// The batched engine of a robot campaign: runs advanced together in SIMD lanes
 // (structure of arrays, 4 or 8 runs per vector by the instruction set found at run time), the
 // controller (5.161)-(5.165), the computed torque (5.152) and the dynamics (5.147) evaluated with
 // xsimd's vectorized sin, cos and pow; each lane keeps its own waypoint switching, payload pickup

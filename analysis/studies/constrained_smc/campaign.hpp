@@ -13,7 +13,7 @@ namespace smcv::analysis {
 // The random draw of run `index` (payload, friction, initial state inside the campaign box).
 RunSetup draw_run(const Scenario& campaign, unsigned long long seed, int index);
 
-// The summary JSON of DESIGN.md / issue 2: runs, passed, bound_violations,
+// The summary JSON of DESIGN.md: runs, passed, bound_violations,
 // assumption_violations, worst (per property), seed.
 nlohmann::json run_campaign(const Scenario& s, const CampaignOptions& options);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Falsification of a robot scenario (issue 15, item 2): the search of analysis/common/robustness_search
+// Falsification of a robot scenario: the search of analysis/common/robustness_search
 // over the campaign box, beside a Monte-Carlo campaign of as many runs (the campaign's own draws).
 #include <string>
 #include <vector>

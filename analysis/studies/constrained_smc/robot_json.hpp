@@ -1,5 +1,5 @@
 #pragma once
-// JSON forms of a robot scenario's bounds and runs: the keys CI consumers rely on (issue 2), SI units.
+// JSON forms of a robot scenario's bounds and runs: the keys CI consumers rely on, SI units.
 #include <nlohmann/json.hpp>
 
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The batched engine of a safety campaign (issue 13, Section 5.2): runs advanced together in SIMD lanes
+// The batched engine of a safety campaign (Section 5.2): runs advanced together in SIMD lanes
 // as the robot's (constrained_smc/batched_simulation.hpp), each lane with its own obstacle (its plan's
 // legs, pursuit of the nearest robot point), stop zone (5.199), Algorithm 4's set-point shifting,
 // contour graph (5.198), (5.217)-(5.218), contacts and waypoint task, all with masks. It gives

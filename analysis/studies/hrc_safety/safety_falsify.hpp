@@ -1,5 +1,5 @@
 #pragma once
-// Falsification of a safety scenario (issue 15, item 2): the search of analysis/common/robustness_search
+// Falsification of a safety scenario: the search of analysis/common/robustness_search
 // over the robot's campaign box and an obstacle that pursues the robot, beside as many campaign runs.
 //
 // Parameterization (the unit cube of kBoxDimensions + 5 dimensions): the robot's campaign box as for

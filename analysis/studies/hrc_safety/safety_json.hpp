@@ -1,5 +1,5 @@
 #pragma once
-// JSON forms of a safety scenario (issue 3): `bounds` output with the `safety` object, and one run.
+// JSON forms of a safety scenario: `bounds` output with the `safety` object, and one run.
 #include <nlohmann/json.hpp>
 
 #include "analysis/studies/hrc_safety/safety_scenario.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Interval reachability of the sampled-data loop of a SISO scenario (issue 15, item 3): the states
+// Interval reachability of the sampled-data loop of a SISO scenario: the states
 // reachable at every step for *every* admissible Psi_k in [-Psi_M, Psi_M] and Gamma_k in
 // [Gamma_m, Gamma_M] (5.34), from a box of initial states, over-approximated by a paving of grid cells.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Falsification of a SISO scenario (issue 15, item 2): the search of analysis/common/robustness_search
+// Falsification of a SISO scenario: the search of analysis/common/robustness_search
 // over the initial box and a piecewise-constant disturbance inside (5.34), beside as many campaign runs.
 //
 // Parameterization (the unit cube of 2 + 2 segments dimensions): the start (er, y') in the initial box;

@@ -1,5 +1,5 @@
 #pragma once
-// Beyond the thesis (issue 11 item 6): explicit against implicit discretization of the MIMO relay
+// Beyond the thesis: explicit against implicit discretization of the MIMO relay
 // (2.89)-(2.97), the unit-vector law (2.17)-(2.24) and super-twisting (2.133)-(2.134), each on one
 // fixed plant with a smooth matched disturbance inside the law's assumptions, sampled with a
 // zero-order hold at dt while the plant is integrated with 20 sub-steps per sample. Over the last
