@@ -314,9 +314,29 @@ TEST(CampaignStore, AClaimNoRunCheckedIsNeverAPass) {
   const std::string json = read(summary);
   EXPECT_NE(json.find("\"claims_not_checked\": 2"), std::string::npos) << json;
   EXPECT_NE(json.find("\"passed\": false"), std::string::npos) << json;
+  // The report of that scenario lists them as not checked too, in its overview and JUnit, and exits 2.
+  const fs::path rep = dir / "rep", rep_xml = dir / "rep.xml";
+  r = run(cli({"report", scenario.string(), "--runs", "4", "--quiet", "--out", rep.string(), "--junit", rep_xml.string()}));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "siso_constrained: sigma_r domain (5.95): not checked")) << r.output;
+  const std::string md = read(rep / "report.md");
+  EXPECT_NE(md.find("| sigma_r domain (5.95) | - | - | - | 0 of 4 runs, campaign seed 15 | not checked ✗ (the horizon 1 s"), std::string::npos) << md;
+  EXPECT_NE(read(rep_xml).find("skipped=\"2\""), std::string::npos) << read(rep_xml);
   r = run(cli({"verify", scenario.string(), "--runs", "4", "--quiet", "--allow-unchecked"}));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(has(r, "NOT CHECKED")) << r.output;   // still listed
+  // A robot move that ends at simulation.max_segment_s = 5 s, before its tf = 34.6 s: the claims after
+  // tf are not checked, with that key and the value that reaches them.
+  std::string robot = read(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
+  const std::string cut = "max_segment_s: 120";
+  ASSERT_NE(robot.find(cut), std::string::npos);
+  robot.replace(robot.find(cut), cut.size(), "max_segment_s: 5");
+  write(dir / "cut.yaml", robot);
+  r = run(cli({"verify", (dir / "cut.yaml").string(), "--runs", "2", "--quiet"}));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "|er| <= er_M after tf (5.118)")) << r.output;
+  EXPECT_TRUE(has(r, "A->B: tf = 34.65 s (5.121) exceeds simulation.max_segment_s = 5 s")) << r.output;
+  EXPECT_TRUE(has(r, "raise simulation.max_segment_s to >= 35")) << r.output;
   // The shipped horizon reaches every claim: 0, and no claim is listed as not checked.
   r = run(cli({"verify", kSiso, "--runs", "4", "--quiet"}));
   EXPECT_EQ(r.code, 0) << r.output;

@@ -1,7 +1,10 @@
 // Claims from campaign lines (analysis/common/claims.hpp) and the checks on a line read back
 // (campaign_store.hpp): hand-built lines whose claims are known, a claim no run reached, the exit code.
+// A report section's claims (section_claims.hpp): negative controls, not certified, falsification
+// whose every run failed its assumptions, the JSON read back, the exit code and JUnit made from them.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <string>
 
@@ -10,6 +13,8 @@
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/junit.hpp"
 #include "analysis/common/method_check.hpp"
+#include "analysis/common/robustness_search.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;
@@ -123,7 +128,7 @@ TEST(Claims, AMethodCheckNoRunCheckedIsNotAPass) {
   EXPECT_EQ(analysis::claim_of(c).outcome, core::ClaimOutcome::kNotChecked);
   const json none = json::array({analysis::to_json(c)});
   EXPECT_EQ(analysis::checks_exit_code(none), 2);
-  const auto suite = analysis::junit_of_checks("x", none, 1);
+  const auto suite = analysis::junit_of_claims("x", analysis::checks_section_claims(none, 1));
   ASSERT_EQ(suite.cases.size(), 1u);
   EXPECT_TRUE(suite.cases[0].skipped);
   EXPECT_FALSE(suite.cases[0].failed);
@@ -134,4 +139,81 @@ TEST(Claims, AMethodCheckNoRunCheckedIsNotAPass) {
   EXPECT_EQ(analysis::claim_of(c).outcome, core::ClaimOutcome::kExceeded);
   EXPECT_EQ(analysis::checks_exit_code(json::array({analysis::to_json(c)})), 1);
   EXPECT_EQ(analysis::method_check_from_json(analysis::to_json(c)).violations, 1);
+}
+
+// A section's claims: every outcome gives the exit code and JUnit case the README's table states, a
+// negative control passes only when caught, and the JSON the report reads back is the list written.
+TEST(SectionClaims, OutcomesExitCodesAndJunitFollowTheClaims) {
+  using analysis::SectionClaim;
+  using core::ClaimOutcome;
+  auto one = [](ClaimOutcome o, bool negative = false) {
+    SectionClaim c = analysis::decided_claim("x <= 1", "(9.9)", o, "measured", "1 run");
+    c.negative_control = negative;
+    return c;
+  };
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kHolds), one(ClaimOutcome::kHoldsWithinTolerance)}), 0);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kHolds), one(ClaimOutcome::kExceeded)}), 1);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kExceeded), one(ClaimOutcome::kNotChecked)}), 2);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kNotCertified)}), 2);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kAssumptionViolated)}), 2);
+  // A negative control: caught (exceeded, or its assumptions violated) passes; holding is a failure.
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kExceeded, true), one(ClaimOutcome::kAssumptionViolated, true)}), 0);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kHolds, true)}), 1);
+  EXPECT_EQ(analysis::claims_exit_code("s", {one(ClaimOutcome::kNotChecked, true)}), 1);
+
+  const std::vector<SectionClaim> list = {one(ClaimOutcome::kHolds), one(ClaimOutcome::kExceeded), one(ClaimOutcome::kNotChecked),
+                                          one(ClaimOutcome::kHolds, true), one(ClaimOutcome::kExceeded, true)};
+  const auto back = analysis::section_claims_from_json(analysis::section_claims_json(list));
+  ASSERT_EQ(back.size(), list.size());
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    EXPECT_EQ(back[k].claim.outcome, list[k].claim.outcome) << k;
+    EXPECT_EQ(back[k].negative_control, list[k].negative_control) << k;
+    EXPECT_EQ(back[k].claim.id, "x <= 1 (9.9)");
+    EXPECT_EQ(back[k].measured, "measured");
+  }
+  const auto suite = analysis::junit_of_claims("s", back);
+  const bool failed[] = {false, true, false, true, false}, skipped[] = {false, false, true, false, false};
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    EXPECT_EQ(suite.cases[k].failed, failed[k]) << k;
+    EXPECT_EQ(suite.cases[k].skipped, skipped[k]) << k;
+  }
+  EXPECT_EQ(suite.cases[3].name, "negative control: x <= 1 (9.9)");
+}
+
+// A campaign whose claims held on an uncertified supremum is not certified, never a pass; the
+// summary's assumption count is a claim of its own.
+TEST(SectionClaims, ACampaignOnAnUncertifiedBoundIsNotCertified) {
+  std::map<int, json> lines = {{0, line(0, true, {verdict("|er| <= er_M (5.118)", "holds", 0.2)})},
+                               {1, line(1, false, {verdict("|er| <= er_M (5.118)", "holds", 0.1)})}};
+  json summary = {{"runs", 2}, {"seed", 7}, {"assumption_violations", 1}, {"bound_violations", 0},
+                  {"claims", analysis::claims_json(analysis::campaign_claims(lines))}};
+  auto claims = analysis::campaign_section_claims(summary, true);
+  ASSERT_EQ(claims.size(), 2u);
+  EXPECT_EQ(claims[0].claim.outcome, core::ClaimOutcome::kHolds);
+  EXPECT_EQ(claims[0].checked_by, "1 of 2 runs, campaign seed 7");
+  EXPECT_EQ(claims[1].claim.outcome, core::ClaimOutcome::kAssumptionViolated);   // 1 of 2 runs
+  claims = analysis::campaign_section_claims(summary, false, "Psi_M below the certified sup");
+  EXPECT_EQ(claims[0].claim.outcome, core::ClaimOutcome::kNotCertified);
+  EXPECT_EQ(claims[0].claim.reason, "Psi_M below the certified sup");
+  EXPECT_TRUE(claims[0].skipped());
+  // The negative control of that campaign: an assumption violation counts as caught.
+  EXPECT_TRUE(analysis::negative_campaign_claim(summary).passes());
+  summary["assumption_violations"] = 0;
+  EXPECT_FALSE(analysis::negative_campaign_claim(summary).passes());
+}
+
+// A falsification whose every simulation had its assumptions fail verified nothing: not a pass.
+TEST(SectionClaims, AFalsificationOfRunsThatAllFailedTheirAssumptionsIsNotAPass) {
+  analysis::SearchResult search, random;
+  search.worst.value = random.worst.value = std::numeric_limits<double>::infinity();
+  search.simulations = random.simulations = 5;
+  auto c = analysis::falsification_claim("esch", "the box", search, random, 3);
+  EXPECT_EQ(c.claim.outcome, core::ClaimOutcome::kAssumptionViolated);
+  EXPECT_FALSE(c.passes());
+  random.worst.value = 0.25;
+  EXPECT_EQ(analysis::falsification_claim("esch", "the box", search, random, 3).claim.outcome, core::ClaimOutcome::kHolds);
+  random.first_violation = 2, random.worst.value = -0.1;
+  c = analysis::falsification_claim("esch", "the box", search, random, 3);
+  EXPECT_EQ(c.claim.outcome, core::ClaimOutcome::kExceeded);
+  EXPECT_EQ(c.checked_by, "5 + 5 simulations, seed 3");
 }

@@ -147,3 +147,23 @@ TEST(ExitCodes, AbsurdPredictiveWorkIsRefused) {
   EXPECT_TRUE(has(r, "above the limit")) << r.output;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
 }
+
+// report --out: a folder of another tool's files is refused before any work, and left as it was; an
+// earlier report's folder is written again.
+TEST(ExitCodes, ReportRefusesAFolderThatIsNotAReport) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("exit_foreign_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_file(dir / "notes.txt", "mine");
+  Result r = run(cli({"report", kDir + "siso_constrained.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "no report.json, so it is not a smcverify report folder")) << r.output;
+  EXPECT_EQ(read_file((dir / "notes.txt").string()), "mine");
+  EXPECT_FALSE(fs::exists(dir / "figures"));
+  fs::remove(dir / "notes.txt");
+  r = run(cli({"report", kDir + "incremona.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = run(cli({"report", kDir + "incremona.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));
+  EXPECT_EQ(r.code, 0) << r.output;   // its own earlier report
+  fs::remove_all(dir);
+}

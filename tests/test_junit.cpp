@@ -133,7 +133,7 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   const std::string x = read(bad);
   c = check_structure(x);
   EXPECT_GE(c.failures, 1);
-  EXPECT_NE(x.find("2 of 2 runs had their assumptions violated (they verify nothing); campaign seed"), std::string::npos) << x;
+  EXPECT_NE(x.find("2 of 2 runs had their assumptions violated (they verify nothing); 2 runs, campaign seed"), std::string::npos) << x;
   ASSERT_EQ(run({"verify", scen + "sliding_observers.yaml", "--runs", "2", "--junit", checks}), 0);
   c = check_structure(read(checks));
   EXPECT_EQ(c.cases, 8);
@@ -157,5 +157,5 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   c = check_structure(t);
   EXPECT_EQ(c.cases, 2);
   EXPECT_EQ(c.failures, 0);
-  EXPECT_NE(t.find("name=\"CM-SMC: return time to the layer (Theorem 6, (4.71)-(4.75))\""), std::string::npos) << t;
+  EXPECT_NE(t.find("name=\"CM-SMC: return time to the layer (Theorem 6) (4.71)-(4.75)\""), std::string::npos) << t;
 }

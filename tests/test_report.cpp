@@ -49,6 +49,21 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   EXPECT_EQ(md.str(), smcv::analysis::to_markdown(rep["document"]));
   EXPECT_EQ(html, smcv::analysis::to_html(rep["document"], rep));
   EXPECT_NE(md.str().find("| [prop16_A_to_B](#prop16_A_to_B) | \\|er\\| <= er_M after tf (5.118) |"), std::string::npos);
+  // The overview is the section's `claims` list, row for row: the campaign's six properties, its
+  // assumption claim and the falsification beside it.
+  const auto& claims = rep["scenarios"][0]["claims"];
+  EXPECT_EQ(claims.size(), 8u);
+  std::size_t rows = 0;
+  for (auto at = md.str().find("| [prop16_A_to_B](#prop16_A_to_B) |"); at != std::string::npos;
+       at = md.str().find("| [prop16_A_to_B](#prop16_A_to_B) |", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, claims.size());
+  for (const auto& c : claims) {
+    EXPECT_TRUE(c["passes"].get<bool>()) << c.dump();
+    std::string id = c["id"].get<std::string>();   // as Markdown escapes it
+    for (auto at = id.find('|'); at != std::string::npos; at = id.find('|', at + 2)) id.insert(at, "\\");
+    EXPECT_NE(md.str().find("| " + id + " |"), std::string::npos) << id;
+  }
   // Falsification beside the campaign: its random runs are the campaign's own draws, so their least
   // robust run is the campaign's worst robustness.
   const auto& fals = rep["scenarios"][0]["falsification"];

@@ -103,7 +103,7 @@ json claims_json(const std::vector<Claim>& claims) {
     j["unit"] = c.unit;
     j["outcome"] = core::to_string(c.outcome);
     j["bound"] = checked ? json(c.bound) : json(nullptr);
-    j["worst_ratio"] = checked ? ratio_json(c.worst_ratio) : json(nullptr);
+    j["worst_ratio"] = ratio_json(c.worst_ratio);   // null when no value / bound was seen
     j["worst_margin"] = checked ? json(c.worst_margin) : json(nullptr);
     j["tolerance"] = checked ? json(c.tolerance) : json(nullptr);
     j["worst_run"] = checked ? json(c.worst_run) : json(nullptr);

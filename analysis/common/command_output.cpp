@@ -9,6 +9,7 @@
 #include "analysis/common/junit.hpp"
 #include "analysis/common/monitor.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -87,7 +88,7 @@ int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned l
   summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");
-  if (!o.junit.empty()) write_junit({junit_of_campaign(summary.value("scenario", std::string("campaign")), summary)}, o.junit);
+  if (!o.junit.empty()) write_junit({junit_of_claims(summary.value("scenario", std::string("campaign")), campaign_section_claims(summary))}, o.junit);
   if (o.json != "-") {
     std::string text = fmt::format("seed {} ({}); {} runs: {} passed, {} bound violations, {} assumption violations; "
                                    "{} claims, {} not checked\n", seed, summary["seed_source"].get<std::string>(),

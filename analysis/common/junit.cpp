@@ -4,8 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "analysis/common/claims.hpp"
-#include "analysis/common/method_check.hpp"
 #include "analysis/common/output_files.hpp"
 
 namespace smcv::analysis {
@@ -62,41 +60,6 @@ std::string junit_xml(const std::vector<JunitSuite>& suites) {
 
 void write_junit(const std::vector<JunitSuite>& suites, const std::string& path) {
   write_text(path, junit_xml(suites), "--junit");
-}
-
-JunitSuite junit_of_campaign(const std::string& classname, const nlohmann::json& summary) {
-  JunitSuite s{classname, {}};
-  const auto seed = summary.value("seed", 0ULL);
-  for (const auto& c : claims_from_json(summary.at("claims"))) {
-    const bool failed = c.outcome == core::ClaimOutcome::kExceeded || c.outcome == core::ClaimOutcome::kAssumptionViolated;
-    const bool skipped = c.outcome == core::ClaimOutcome::kNotChecked || c.outcome == core::ClaimOutcome::kNotCertified;
-    const std::string message =
-        c.runs_checked == 0
-            ? fmt::format("{}: {}; campaign seed {}", core::to_string(c.outcome), c.reason, seed)
-            : fmt::format("{}: worst margin {:.6g} {} (tolerance {:.3g}) in run {} of campaign seed {}; checked by {} runs",
-                          core::to_string(c.outcome), c.worst_margin, c.unit, c.tolerance, c.worst_run, seed, c.runs_checked);
-    s.cases.push_back({c.id, classname, failed, skipped, message});
-  }
-  const int bad = summary.at("assumption_violations").get<int>();
-  s.cases.push_back({"assumptions hold in every run", classname, bad > 0, false,
-                     fmt::format("{} of {} runs had their assumptions violated (they verify nothing); campaign seed {}", bad,
-                                 summary.at("runs").get<int>(), seed)});
-  return s;
-}
-
-JunitSuite junit_of_checks(const std::string& classname, const nlohmann::json& checks, unsigned long long seed) {
-  JunitSuite s{classname, {}};
-  for (const auto& j : checks) {
-    const MethodCheck m = method_check_from_json(j);
-    const core::Claim c = claim_of(m);
-    s.cases.push_back({c.id, classname, c.outcome == core::ClaimOutcome::kExceeded,
-                       c.outcome == core::ClaimOutcome::kNotChecked,
-                       c.outcome == core::ClaimOutcome::kNotChecked
-                           ? fmt::format("not checked: {}; seed {}", c.reason, seed)
-                           : fmt::format("{} of {} runs exceeded the bound; worst / bound {:.6g}; seed {}", m.violations,
-                                         m.runs, m.worst_ratio, seed)});
-  }
-  return s;
 }
 
 }  // namespace smcv::analysis

@@ -29,10 +29,4 @@ std::string junit_xml(const std::vector<JunitSuite>& suites);
 // Writes it to `path` (checked like every output: exit 2 naming the path when it cannot be written).
 void write_junit(const std::vector<JunitSuite>& suites, const std::string& path);
 
-// A campaign summary (campaign_runner.hpp): one case per property (failed when its worst margin is
-// below minus its tolerance) and one for the assumptions (failed when a run's assumptions failed).
-JunitSuite junit_of_campaign(const std::string& classname, const nlohmann::json& summary);
-// Chapter 2's checks (method_check.hpp's JSON array): one case per check, failed when it has violations.
-JunitSuite junit_of_checks(const std::string& classname, const nlohmann::json& checks, unsigned long long seed);
-
 }  // namespace smcv::analysis

@@ -116,4 +116,19 @@ int falsify_exit_code(const SearchResult& search, const SearchResult& random) {
   return search.first_violation > 0 || random.first_violation > 0 ? 1 : 0;
 }
 
+SectionClaim falsification_claim(const std::string& algorithm, const std::string& box, const SearchResult& search,
+                                 const SearchResult& random, unsigned long long seed) {
+  const bool violated = search.first_violation > 0 || random.first_violation > 0;
+  const bool vacuous = !std::isfinite(search.worst.value) && !std::isfinite(random.worst.value);
+  auto first = [](const SearchResult& r) { return r.first_violation < 0 ? std::string("none") : std::to_string(r.first_violation); };
+  return decided_claim(fmt::format("falsification ({}): no run of {} exceeds a bound", algorithm, box), "",
+                       violated ? core::ClaimOutcome::kExceeded
+                       : vacuous ? core::ClaimOutcome::kAssumptionViolated
+                                 : core::ClaimOutcome::kHolds,
+                       fmt::format("least robust {:.4g} ({}), random runs {:.4g}; first violation: search {}, random {}",
+                                   search.worst.value, search.worst.property, random.worst.value, first(search), first(random)),
+                       fmt::format("{} + {} simulations, seed {}", search.simulations, random.simulations, seed),
+                       vacuous ? "every simulation had its assumptions violated: the search verified nothing" : "");
+}
+
 }  // namespace smcv::analysis

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/section_claims.hpp"
 #include "core/records.hpp"
 
 namespace smcv::analysis {
@@ -56,5 +57,12 @@ nlohmann::json search_json(const SearchResult& s);
 // runs) and its exit code: 1 if either found a violation, else 0.
 std::string search_lines(const std::string& search_title, const SearchResult& search, const SearchResult& random);
 int falsify_exit_code(const SearchResult& search, const SearchResult& random);
+
+// The claim a falsification states, "falsification (`algorithm`): no run of `box` exceeds a bound":
+// exceeded when the search or the random runs found a violation; assumption violated when no
+// simulation of either had its assumptions hold (they verify nothing); else holds (a search that found
+// nothing is evidence, not a proof).
+SectionClaim falsification_claim(const std::string& algorithm, const std::string& box, const SearchResult& search,
+                                 const SearchResult& random, unsigned long long seed);
 
 }  // namespace smcv::analysis

@@ -73,12 +73,12 @@ struct Study {
   std::string title;                    // thesis section, one line
   std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
   Command bounds, simulate, verify, tune, compare, falsify, reach;   // empty: not supported
-  // The report's section for one scenario file (its JSON carries `kind`); raises `exit_code`.
+  // The report's section for one scenario file: its JSON carries `kind` and `claims` (section_claims.hpp,
+  // every claim the section states: the overview, JUnit and the report's exit code come from them alone);
+  // raises `exit_code`.
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
   // The section's body (after its heading) as document blocks, from its JSON alone.
   std::function<void(const nlohmann::json& section, Document& doc)> report_document;
-  // The section's claims as JUnit cases; empty: every campaign summary and array of checks in it.
-  std::function<JunitSuite(const nlohmann::json& section)> report_junit;
 
   // The subcommands with a handler, in CLI order ("report" when it has a section).
   std::vector<std::string> subcommands() const;

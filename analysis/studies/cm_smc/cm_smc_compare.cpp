@@ -47,6 +47,27 @@ nlohmann::json theorem6_json(const CstrRun& r) {
           {"worst", worst_ex}};
 }
 
+std::vector<SectionClaim> theorem6_claims(const std::string& name, const nlohmann::json& e) {
+  const int checked = e.at("checked").get<int>(), violated = e.at("violated").get<int>();
+  const core::ClaimOutcome outcome = checked == 0  ? core::ClaimOutcome::kNotChecked
+                                     : violated > 0 ? core::ClaimOutcome::kExceeded
+                                                    : core::ClaimOutcome::kHolds;
+  const std::string runs = fmt::format("{} of {} excursions checked", checked, e.at("total").get<int>());
+  const std::string reason = checked == 0 ? "no excursion was checked (none certified, in its box and not ended by a reference step)" : "";
+  auto ratio = [](const nlohmann::json& r) { return r.is_null() ? std::string("-") : fmt::format("{:.4g}", r.get<double>()); };
+  std::vector<SectionClaim> out = {
+      decided_claim(name + ": return time to the layer (Theorem 6)", "(4.71)-(4.75)", outcome,
+                    fmt::format("{} excursions exceeded; worst duration / bound {}", violated, ratio(e.at("worst_duration_over_bound"))),
+                    runs, reason),
+      decided_claim(name + ": gain peak (Theorem 6)", "", outcome,
+                    fmt::format("{} excursions exceeded; worst gain / bound {}", violated, ratio(e.at("worst_gain_over_bound"))), runs,
+                    reason)};
+  const char* ratios[] = {"worst_duration_over_bound", "worst_gain_over_bound"};
+  for (int k = 0; k < 2; ++k)
+    if (!e.at(ratios[k]).is_null()) out[k].claim.worst_ratio = e.at(ratios[k]).get<double>();
+  return out;
+}
+
 nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, const std::vector<CstrControllerRun>& runs) {
   const CstrExperiment& x = s.experiment;
   const nlohmann::json parameters = cm_smc_parameters(path);

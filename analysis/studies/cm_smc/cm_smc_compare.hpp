@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/section_claims.hpp"
 #include "analysis/studies/cm_smc/cm_smc_scenario.hpp"
 
 namespace smcv::analysis {
@@ -25,6 +26,11 @@ std::vector<CstrControllerRun> run_cstr_controllers(const CstrExperiment& x, con
 // worst_duration_over_bound, worst {t1_min, duration, bound, sigma1, k1}}. A check is an
 // excursion with a bound (certified), not restarted by a reference step, whose state stayed in its box.
 nlohmann::json theorem6_json(const CstrRun& r);
+
+// Theorem 6's two claims for controller `name` from its theorem6_json: the return time to the layer
+// (4.71)-(4.75) and the gain peak; exceeded when an excursion broke either, not checked when none was
+// checked.
+std::vector<SectionClaim> theorem6_claims(const std::string& name, const nlohmann::json& theorem6);
 
 // {kind, scenario, file, parameters, thesis_reference, units, controllers: [{name, mean_e2, mean_u2,
 // switchings, switchings_fine, failed_solves, identifier_healthy, final_weight_change, thesis}],

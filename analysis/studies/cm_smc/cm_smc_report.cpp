@@ -79,6 +79,11 @@ json cm_smc_section(const std::string& path, bool progress, const fs::path& fig_
   json sec = cm_smc_json(s, path, runs);
   exit_code = std::max(exit_code, cm_smc_exit_code(sec));
   sec["description"] = s.description;
+  std::vector<SectionClaim> claims;
+  for (const auto& c : sec["controllers"])
+    if (c.contains("theorem6"))
+      for (auto& k : theorem6_claims(c["name"].get<std::string>(), c["theorem6"])) claims.push_back(std::move(k));
+  sec["claims"] = section_claims_json(claims);
   // The literal reading: the printed parameters in the model's own units (mol/l, minutes).
   CmSmcScenario literal = s;
   literal.experiment.concentration_scale = 1;

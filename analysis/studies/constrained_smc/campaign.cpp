@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "analysis/common/claims.hpp"
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "core/errors.hpp"
@@ -73,6 +74,7 @@ nlohmann::json run_campaign(const Scenario& c, const ScenarioBounds& bounds, con
       [&](const RunSetup& setup) { return simulate(c, bounds, setup); },
       [&](std::span<const RunSetup> setups) { return simulate_batch(c, bounds, setups); }, run_line, engine);
   nlohmann::json summary = summarize_campaign(c.name, lines, o);
+  if (const std::string why = short_moves(c, bounds); !why.empty()) explain_unchecked(summary, why);
   summary["engine"] = engine;   // as in the manifest
   return summary;
 }

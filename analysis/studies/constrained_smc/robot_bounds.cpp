@@ -38,6 +38,19 @@ std::string remedy(const std::string& id, const Scenario& s, int j, const proofs
 
 }  // namespace
 
+std::string short_moves(const Scenario& s, const ScenarioBounds& b) {
+  std::string out;
+  double longest = 0;
+  for (const auto& seg : b.segments)
+    if (seg.tf_max() > s.max_segment_s) {
+      out += fmt::format("{}{}->{}: tf = {:.4g} s", out.empty() ? "" : ", ", seg.from, seg.to, seg.tf_max());
+      longest = std::max(longest, seg.tf_max());
+    }
+  if (out.empty()) return "";
+  return fmt::format("{} (5.121) exceeds simulation.max_segment_s = {:.4g} s, where a move ends: raise simulation.max_segment_s to "
+                     ">= {:.4g}, or pass --allow-unchecked", out, s.max_segment_s, std::ceil(longest));
+}
+
 ScenarioBounds compute_bounds(const Scenario& s) {
   ScenarioBounds out;
   // Initial box of the first move, in (q, q').

@@ -36,6 +36,14 @@ struct ScenarioBounds {
 
 ScenarioBounds compute_bounds(const Scenario& s);
 
+// Empty when every move's tf (5.121) is within simulation.max_segment_s (a move ends there); else the
+// moves whose claims after tf no simulation reaches, and the fix.
+std::string short_moves(const Scenario& s, const ScenarioBounds& b);
+
+// Why a claim that held is not certified when psi_certified is false.
+inline constexpr const char* kPsiNotCertified =
+    "the assumed Psi_M is below the certified upper end of sup |Psi_j| over the operating box (5.156): raise Psi_M to it";
+
 // The tolerances of one Algorithm-3 channel with bound (5.151) at dt (a robot joint, the SISO loop).
 JointTolerances channel_tolerances(const controllers::CsmcParams& p, const controllers::QuadraticBound& bound,
                                    const proofs_check::JointBounds& jb, double dt);

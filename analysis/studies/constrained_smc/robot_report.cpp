@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/robustness_search.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/common/thesis_reference.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
@@ -138,6 +140,9 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   sec["campaign"] = campaign;
   const Falsification falsified = falsify(view_bounds, s, {runs, s.seed, "esch", false});
   sec["falsification"] = falsification_json(s, view_bounds, falsified);
+  std::vector<SectionClaim> claims = campaign_section_claims(campaign, b.psi_certified, kPsiNotCertified);
+  claims.push_back(falsification_claim(falsified.algorithm, "the campaign box", falsified.search, falsified.monte_carlo, s.seed));
+  sec["claims"] = section_claims_json(claims);
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
                         campaign_exit_code(campaign), falsified.search.first_violation > 0 ? 1 : 0});
 

@@ -30,12 +30,8 @@ int cmd_bounds(const CommandOptions& o) {
   const auto b = compute_bounds(s);
   if (!o.json.empty()) write_json(bounds_json(s, b), o.json);
   require_hypotheses(b.hypotheses);
-  for (const auto& seg : b.segments)   // a move ends at max_segment_s: a tf beyond it is never reached
-    if (seg.tf_max() > s.max_segment_s)
-      std::cerr << fmt::format("warning: {}->{}: tf = {:.4g} s (5.121) exceeds simulation.max_segment_s = {:.4g} s: the "
-                               "claims that apply after tf will not be checked by a simulation of this move; raise "
-                               "simulation.max_segment_s to >= {:.4g}\n", seg.from, seg.to, seg.tf_max(), s.max_segment_s,
-                               std::ceil(seg.tf_max()));
+  if (const std::string why = short_moves(s, b); !why.empty())
+    std::cerr << "warning: the claims that apply after tf will not be checked by a simulation: " << why << "\n";
   if (o.json == "-") return 0;
   for (const auto& seg : b.segments)
     for (int j = 0; j < 2; ++j) {

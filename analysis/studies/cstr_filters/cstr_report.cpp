@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/common/section_claims.hpp"
 #include "analysis/common/thesis_reference.hpp"
 #include "analysis/common/yaml_node.hpp"
 #include "analysis/report/report_parts.hpp"
@@ -123,11 +124,26 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
     sec["alt"] = study_json(alt, run_study(alt, stated.report_budget, 2, progress));
   }
   sec["budget"] = stated.report_budget;
-  for (const auto& t : sec["theorems"])
-    if (!t["holds"].get<bool>()) exit_code = std::max(exit_code, 1);
-  for (const char* reading : {"stated", "alt"})
-    if (sec.contains(reading) && !study_check_failures(sec[reading]["training"]).empty())
-      exit_code = std::max(exit_code, 1);   // Theorem 5: the start point is the RF filter; finite costs
+  std::vector<SectionClaim> claims;
+  for (const auto& t : sec["theorems"]) {
+    const bool holds = t["holds"].get<bool>();
+    if (!holds) exit_code = std::max(exit_code, 1);
+    claims.push_back(decided_claim("Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "",
+                                   holds ? core::ClaimOutcome::kHolds : core::ClaimOutcome::kExceeded, t["measured"].get<std::string>(),
+                                   fmt::format("1 run, test seed {}", stated.test_seed)));
+  }
+  for (const char* reading : {"stated", "alt"}) {
+    if (!sec.contains(reading)) continue;
+    // Theorem 5: the combined filter's search starts at the RF filter ((3.100)); every cost is finite.
+    const std::vector<std::string> failures = study_check_failures(sec[reading]["training"]);
+    if (!failures.empty()) exit_code = std::max(exit_code, 1);
+    std::string measured = failures.empty() ? "every training cost finite, the CA start reproduces J_RF" : failures.front();
+    if (failures.size() > 1) measured += fmt::format(" (and {} more)", failures.size() - 1);
+    claims.push_back(decided_claim(fmt::format("Theorem 5 ({} noise reading): the combined filter's start is the reformulated SVSF", reading),
+                                   "(3.100)", failures.empty() ? core::ClaimOutcome::kHolds : core::ClaimOutcome::kExceeded, measured,
+                                   fmt::format("{} training rows, training seed {}", sec[reading]["training"].size(), stated.training_seed)));
+  }
+  sec["claims"] = section_claims_json(claims);
   sec["figures"] = figures(stated, a, fig_dir);
   return sec;
 }

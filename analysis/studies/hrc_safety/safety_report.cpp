@@ -11,6 +11,9 @@
 #include <fmt/format.h>
 
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/robustness_search.hpp"
+#include "analysis/common/section_claims.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/hrc_safety/safety_campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_falsify.hpp"
 #include "analysis/common/json_helpers.hpp"
@@ -173,7 +176,18 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   const json campaign = run_safety_campaign(c, bc, o);
   sec["campaign"] = campaign;
   // The falsification beside it: as many searched runs (a pursuing obstacle, safety_falsify.hpp).
-  sec["falsification"] = safety_falsification_json(c, falsify_safety(bc, c, {runs, s.seed, "esch", false}, false));
+  const SafetyFalsification searched = falsify_safety(bc, c, {runs, s.seed, "esch", false}, false);
+  sec["falsification"] = safety_falsification_json(c, searched);
+  const std::string box = "the campaign box with pursuing obstacles";
+  std::vector<SectionClaim> claims = campaign_section_claims(campaign, bc.psi_certified, kPsiNotCertified);
+  const int above = campaign["collisions_above_bound"].get<int>();
+  claims.push_back(decided_claim("every collision slower than v_collision, without tolerance", "(5.229)",
+                                 above > 0 ? core::ClaimOutcome::kExceeded : core::ClaimOutcome::kHolds,
+                                 fmt::format("{} collisions, {} above {:.4g} m/s; worst {:.4g} m/s", campaign["collisions"].get<int>(),
+                                             above, campaign["v_collision_bound_m_s"].get<double>(),
+                                             campaign["worst_collision_speed_m_s"].get<double>()),
+                                 fmt::format("{} runs, campaign seed {}", campaign["runs"].get<int>(), s.seed)));
+  claims.push_back(falsification_claim(searched.algorithm, box, searched.search, searched.monte_carlo, s.seed));
   // The negative control below is an expected outcome and does not enter the exit code.
   exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
                         campaign_exit_code(campaign), campaign["collisions_above_bound"].get<int>() > 0 ? 1 : 0});
@@ -183,8 +197,13 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
     on.runs = std::max(8, runs / 2);
     const SafetyScenarioBounds bn = compute_safety_bounds(n);
     sec["negative_control"] = run_safety_campaign(n, bn, on);
-    sec["negative_control"]["falsification"] = safety_falsification_json(n, falsify_safety(bn, n, {on.runs, s.seed, "esch", false}, true));
+    const SafetyFalsification nf = falsify_safety(bn, n, {on.runs, s.seed, "esch", false}, true);
+    sec["negative_control"]["falsification"] = safety_falsification_json(n, nf);
+    claims.push_back(negative_campaign_claim(sec["negative_control"]));
+    claims.push_back(falsification_claim(nf.algorithm, box, nf.search, nf.monte_carlo, s.seed));
+    claims.back().negative_control = true;
   }
+  sec["claims"] = section_claims_json(claims);
 
   // One pursuit run of the campaign, replayed for its geometry.
   const auto& kinds = c.safety.campaign_paths;

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
-#include "analysis/common/junit.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/incremona/incremona_scenario.hpp"
@@ -75,16 +75,17 @@ json verify_json(const IncremonaScenario& s, unsigned long long seed, int runs) 
   return j;
 }
 
-// The S_I campaign's three claims as JUnit cases.
-JunitSuite junit_of_domain(const std::string& name, const json& d) {
+// The S_I campaign's three claims: exceeded when a run broke one.
+std::vector<SectionClaim> domain_claims(const json& d) {
   const auto seed = d["seed"].get<unsigned long long>();
   const int runs = d["runs"].get<int>();
-  auto one = [&](const char* claim, int bad, int of) {
-    return JunitCase{claim, name, bad > 0, false, fmt::format("{} of {} exceed it; seed {}", bad, of, seed)};
+  auto one = [&](const char* statement, const char* equation, int bad, int of, const char* what) {
+    return decided_claim(statement, equation, bad > 0 ? core::ClaimOutcome::kExceeded : core::ClaimOutcome::kHolds,
+                         fmt::format("{} of {} {} exceed it", bad, of, what), fmt::format("{} runs from S_I, seed {}", runs, seed));
   };
-  return {name, {one("from S_I the trajectory keeps S_b (5.3)", d["left_box"].get<int>(), runs),
-                 one("from S_I sigma converges", d["not_converged"].get<int>(), runs),
-                 one("(5.25)-(5.26), ordered, hold on every sample", d["band_violations"].get<int>(), d["band_checks"].get<int>())}};
+  return {one("from S_I the trajectory keeps S_b", "(5.3)", d["left_box"].get<int>(), runs, "runs"),
+          one("from S_I sigma converges", "", d["not_converged"].get<int>(), runs, "runs"),
+          one("(5.25)-(5.26), ordered, hold on every sample", "", d["band_violations"].get<int>(), d["band_checks"].get<int>(), "samples")};
 }
 
 void print_domain(const json& d) {
@@ -102,7 +103,7 @@ int cmd_verify(const CommandOptions& o) {
   require_steps("comparison.t_end / comparison.dt * runs", incremona_steps_per_run(s) * o.campaign.runs, o.max_steps);
   const json j = verify_json(s, o.seed.value_or(s.seed), o.campaign.runs);
   if (!o.json.empty()) write_json(j, o.json);
-  if (!o.junit.empty()) write_junit({junit_of_domain(s.name, j)}, o.junit);
+  if (!o.junit.empty()) write_junit({junit_of_claims(s.name, domain_claims(j))}, o.junit);
   if (o.json != "-") print_domain(j);
   if (!j["passed"].get<bool>()) {
     std::cerr << "smcverify: Incremona's law left S_b, did not converge, or broke (5.25)-(5.26) from S_I\n";
@@ -256,9 +257,6 @@ Study incremona_study() {
   st.title = "Section 5.1.1: Incremona et al.'s constrained SMC against Algorithm 3";
   st.builtin_scenarios = {"incremona.yaml"};
   st.verify = cmd_verify;
-  st.report_junit = [](const json& sec) {
-    return junit_of_domain("incremona." + sec["scenario"].get<std::string>(), sec["domain_of_attraction"]);
-  };
   st.compare = cmd_compare;
   st.report_section = [](const std::string& path, const ReportContext& ctx, int& exit_code) {
     const auto s = load_incremona_scenario(path);
@@ -272,6 +270,7 @@ Study incremona_study() {
     sec["box"] = {s.law.s1_lo, s.law.s1_hi, s.law.s2_lo, s.law.s2_hi};
     sec["domain_of_attraction"] = verify_json(s, s.seed, runs);
     if (!sec["domain_of_attraction"]["passed"].get<bool>()) exit_code = std::max(exit_code, 1);
+    sec["claims"] = section_claims_json(domain_claims(sec["domain_of_attraction"]));
     LoopResult inc, a3;
     sec["comparison"] = comparison(s, &inc, &a3);
     sec["figures"] = figures(s, inc, a3, ctx.fig_dir);

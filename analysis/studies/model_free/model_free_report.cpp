@@ -8,6 +8,7 @@
 
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/study.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/model_free/compare.hpp"
 
@@ -129,6 +130,14 @@ json model_free_section(const std::string& path, bool progress, const fs::path& 
   const auto runs = run_controllers(s, 2, progress);
   json sec = compare_json(s, path, runs);
   sec["description"] = s.description;
+  std::vector<SectionClaim> claims;   // the table compares with the thesis; the identifier's health is checked
+  for (const auto& c : sec["controllers"]) {
+    const bool healthy = c["identifier_healthy"].get<bool>();
+    claims.push_back(decided_claim(c["name"].get<std::string>() + ": the identifier's covariance stays positive definite",
+                                   "(4.10)-(4.14)", healthy ? core::ClaimOutcome::kHolds : core::ClaimOutcome::kExceeded,
+                                   healthy ? "positive definite at every update" : "lost positive definiteness", "1 run"));
+  }
+  sec["claims"] = section_claims_json(claims);
   sec["figures"] = figures(s, runs, fig_dir);
   return sec;
 }

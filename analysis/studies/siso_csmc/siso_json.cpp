@@ -1,5 +1,7 @@
 #include "analysis/studies/siso_csmc/siso_json.hpp"
 
+#include <fmt/format.h>
+
 #include "analysis/common/json_helpers.hpp"
 
 namespace smcv::analysis {
@@ -74,6 +76,34 @@ nlohmann::json reach_json(const SisoScenario& s, const ReachResult& r) {
                                            : nlohmann::json(nullptr);
   }
   return j;
+}
+
+namespace {
+
+std::string unproved_reason(const ReachResult& r) {
+  if (r.failure == "max_boxes")
+    return fmt::format("not proved: the enclosure needed more than reach.max_boxes cells after step {}; raise reach.max_boxes "
+                       "or refine reach.cell_er / reach.cell_ydot", r.steps_proved);
+  if (r.failure == "interrupted") return fmt::format("not proved: interrupted after step {} (proved up to it)", r.steps_proved);
+  return fmt::format("not proved: the enclosure crosses the constraint at step {} and no sampled run does; refine "
+                     "reach.cell_er / reach.cell_ydot", r.failed_step);
+}
+
+}  // namespace
+
+SectionClaim reach_claim(const ReachResult& r) {
+  const bool refuted = !r.proved && r.failure == "constraint" && r.counterexample;
+  SectionClaim c = decided_claim("reachability: |y'| <= l(er) + tolerance at every step for every admissible Psi_k, Gamma_k",
+                                 "(5.31)-(5.32)",
+                                 r.proved ? core::ClaimOutcome::kHolds
+                                 : refuted ? core::ClaimOutcome::kExceeded
+                                           : core::ClaimOutcome::kNotChecked,
+                                 fmt::format("certified margin >= {:.4g} (tolerance {:.3g})", r.lower_bound_margin, r.tolerance),
+                                 fmt::format("{} of {} steps, {} boxes", r.steps_proved, r.steps, r.boxes),
+                                 r.proved || refuted ? "" : unproved_reason(r));
+  c.claim.unit = "";
+  c.claim.worst_margin = r.lower_bound_margin, c.claim.tolerance = r.tolerance;
+  return c;
 }
 
 }  // namespace smcv::analysis

@@ -11,6 +11,8 @@
 
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/robustness_search.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/siso_csmc/siso_campaign.hpp"
@@ -126,15 +128,27 @@ json siso_section(const SisoScenario& s, const ReportContext& ctx, int& exit_cod
   CampaignOptions co;
   co.runs = ctx.runs, co.threads = 2, co.seed = s.seed, co.progress = false;
   sec["campaign"] = run_siso_campaign(s, c, co);
+  std::vector<SectionClaim> claims = campaign_section_claims(sec["campaign"]);
   const SearchOptions so{ctx.runs, s.seed, "esch", false};
-  sec["falsification"] = siso_falsification_json(s, falsify_siso(c, s, so));
+  const std::string box = "the initial box under piecewise-constant Psi, Gamma (5.34)";
+  const SisoFalsification f = falsify_siso(c, s, so);
+  sec["falsification"] = siso_falsification_json(s, f);
+  claims.push_back(falsification_claim(f.algorithm, box, f.search, f.monte_carlo, s.seed));
   Envelope env;
   const ReachResult r = reach(s, c.constraint, {s.reach_steps, 2, false, [&](long long, const Paving& p) { env.add(p); }});
   sec["reachability"] = reach_json(s, r);
+  claims.push_back(reach_claim(r));
   const SisoScenario weak = undersized_gain(s, kUndersizedGain);
+  const SisoFalsification wf = falsify_siso(c, weak, so);
+  const ReachResult wr = reach(weak, c.constraint, {s.reach_steps, 2, false, nullptr});
   sec["negative_control"] = {{"variant", fmt::format("the controller's gains divided by {:g} (its Gamma_m, Gamma_M x {:g}); the plant and the claims unchanged", kUndersizedGain, kUndersizedGain)},
-                             {"falsification", siso_falsification_json(weak, falsify_siso(c, weak, so))},
-                             {"reachability", reach_json(weak, reach(weak, c.constraint, {s.reach_steps, 2, false, nullptr}))}};
+                             {"falsification", siso_falsification_json(weak, wf)},
+                             {"reachability", reach_json(weak, wr)}};
+  for (SectionClaim n : {falsification_claim(wf.algorithm, box, wf.search, wf.monte_carlo, s.seed), reach_claim(wr)}) {
+    n.negative_control = true;
+    claims.push_back(std::move(n));
+  }
+  sec["claims"] = section_claims_json(claims);
   if (sec["campaign"]["bound_violations"].get<int>() > 0 || !r.proved) exit_code = std::max(exit_code, 1);
   sec["figures"] = figures(s, c, env, r, ctx.fig_dir);
   sec["figures"]["tightness"] = tightness_figure(ctx.fig_dir, s.name + "_tightness", campaign_ratios(sec["campaign"]), 1e-12);

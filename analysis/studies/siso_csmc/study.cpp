@@ -49,15 +49,6 @@ SisoChecks checks_of(const SisoScenario& s, const CommandOptions& o) {
   return c;
 }
 
-// Empty when the simulated horizon reaches tf (5.121); else why the claims after tf go unchecked, and the fix.
-std::string short_horizon(const SisoScenario& s, const SisoChecks& c) {
-  const double horizon = static_cast<double>(s.steps) * s.dt;
-  if (horizon >= c.bounds.tf.hi) return "";
-  return fmt::format("the horizon {:.4g} s (simulation.steps {} x dt {:.4g} s) ends before tf = {:.4g} s (5.121): raise "
-                     "simulation.steps to >= {:.0f}, or pass --allow-unchecked", horizon, s.steps, s.dt, c.bounds.tf.hi,
-                     std::ceil(c.bounds.tf.hi / s.dt));
-}
-
 void require_work(const SisoScenario& s, double runs, long long max_steps) {
   require_steps(fmt::format("simulation.steps = {} x {} runs", s.steps, runs), static_cast<double>(s.steps) * runs, max_steps);
 }
@@ -105,7 +96,6 @@ int cmd_verify(const CommandOptions& o) {
   campaign.identity = scenario_identity("siso_csmc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
   nlohmann::json summary = run_siso_campaign(s, c, campaign);
-  if (const std::string why = short_horizon(s, c); !why.empty()) explain_unchecked(summary, why);
   return unsafe_exit_code(finish_campaign(summary, o, campaign.seed), core::all_hold(plant_hypotheses(s)));
 }
 

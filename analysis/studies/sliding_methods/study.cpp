@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
-#include "analysis/common/junit.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/sliding_methods/discretization_comparison.hpp"
 #include "analysis/studies/sliding_methods/method_checks.hpp"
@@ -42,7 +42,7 @@ int cmd_verify(const CommandOptions& o) {
   const unsigned long long seed = o.seed.value_or(s.seed);
   const auto j = run_checks(s, seed, o.campaign.runs);
   if (!o.json.empty()) write_json(j, o.json);
-  if (!o.junit.empty()) write_junit({junit_of_checks(s.name, j["checks"], seed)}, o.junit);
+  if (!o.junit.empty()) write_junit({junit_of_claims(s.name, checks_section_claims(j["checks"], seed))}, o.junit);
   if (o.json != "-") {
     std::cout << fmt::format("{}: seed {}, {} runs per method\n", s.name, seed, o.campaign.runs);
     for (const auto& c : j["checks"])
@@ -122,6 +122,7 @@ Study sliding_methods_study() {
     figs["tightness"] = tightness_figure(c.fig_dir, sc.name, check_ratios(sec["checks"]), 1e-12);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
+    sec["claims"] = section_claims_json(checks_section_claims(sec["checks"], sc.seed));
     exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
-#include "analysis/common/junit.hpp"
+#include "analysis/common/section_claims.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
 #include "analysis/studies/sliding_observers/named_examples.hpp"
@@ -66,7 +66,7 @@ int cmd_verify(const CommandOptions& o) {
   const unsigned long long seed = o.seed.value_or(s.seed);
   const auto j = run_checks(s, seed, o.campaign.runs, o.progress);
   if (!o.json.empty()) write_json(j, o.json);
-  if (!o.junit.empty()) write_junit({junit_of_checks(s.name, j["checks"], seed)}, o.junit);
+  if (!o.junit.empty()) write_junit({junit_of_claims(s.name, checks_section_claims(j["checks"], seed))}, o.junit);
   if (o.json != "-") {
     std::cout << fmt::format("{}: seed {}, {} runs per observer\n", s.name, seed, o.campaign.runs);
     for (const auto& c : j["checks"])
@@ -195,6 +195,7 @@ Study sliding_observers_study() {
     figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
+    sec["claims"] = section_claims_json(checks_section_claims(sec["checks"], sc.seed));
     exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };
