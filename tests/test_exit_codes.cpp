@@ -149,7 +149,7 @@ TEST(ExitCodes, AbsurdPredictiveWorkIsRefused) {
 }
 
 // report --out: a folder of another tool's files is refused before any work, and left as it was; an
-// earlier report's folder is written again.
+// earlier report's folder is written again, also one a failed report left with only its figures/.
 TEST(ExitCodes, ReportRefusesAFolderThatIsNotAReport) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("exit_foreign_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -157,10 +157,11 @@ TEST(ExitCodes, ReportRefusesAFolderThatIsNotAReport) {
   write_file(dir / "notes.txt", "mine");
   Result r = run(cli({"report", kDir + "siso_constrained.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(has(r, "no report.json, so it is not a smcverify report folder")) << r.output;
+  EXPECT_TRUE(has(r, "holds notes.txt, which a report does not write: it is not a smcverify report folder")) << r.output;
   EXPECT_EQ(read_file((dir / "notes.txt").string()), "mine");
   EXPECT_FALSE(fs::exists(dir / "figures"));
   fs::remove(dir / "notes.txt");
+  fs::create_directories(dir / "figures");
   r = run(cli({"report", kDir + "incremona.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));
   EXPECT_EQ(r.code, 0) << r.output;
   r = run(cli({"report", kDir + "incremona.yaml", "--runs", "2", "--quiet", "--out", dir.string()}));

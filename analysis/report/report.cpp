@@ -96,6 +96,22 @@ json document(const json& rep) {
   return doc.blocks();
 }
 
+// A report folder holds only what a report writes (report.json, report.md, index.html, figures/ and
+// their temporary files); one holding anything else is another tool's, and nothing is written to it.
+void refuse_foreign_files(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name == "report.json" || name == "report.md" || name == "index.html" || name == "figures" ||
+                      (name.starts_with(".") && name.find(".tmp.") != std::string::npos);
+    if (!ours)
+      throw core::InvalidParameter(fmt::format("--out {}: holds {}, which a report does not write: it is not a smcverify "
+                                               "report folder; choose a new or empty folder (nothing was written)",
+                                               dir.string(), name));
+  }
+}
+
 // The scenario's `name:` when it is an identifier (the study's reader enforces that), else "": only a
 // checked identifier ever becomes a folder name.
 std::string declared_name(const std::string& path) {
@@ -122,11 +138,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
     for (const auto& study : studies())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
   const fs::path dir(out_dir), fig_dir = dir / "figures";
-  // A folder is written only when it is new, empty, or an earlier report (another tool's files are never replaced).
-  std::error_code ec;
-  if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !fs::exists(dir / "report.json", ec))
-    throw core::InvalidParameter(fmt::format("--out {}: holds files and no report.json, so it is not a smcverify report "
-                                             "folder: choose a new or empty folder (nothing was written)", dir.string()));
+  refuse_foreign_files(dir);
   make_output_dir(fig_dir, "--out");
   json rep = {{"notes",
                "Every bound is computed by the suite from the scenario's parameters (Ipopt roots, "
