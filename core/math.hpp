@@ -1,9 +1,27 @@
 #pragma once
-// Scalar helpers used by the sliding mode laws.
+// The scalar operations the laws and models are written with, for every scalar type they run on.
+//
+// A law or a model is written once, as a template on its scalar T, with the functions below: double
+// (here), xsimd batches of doubles, one lane per simulated run (core/simd_math.hpp), and the certified
+// interval type (proofs_check/common/interval.hpp). For double they are the plain functions; another
+// type provides ScalarOps<T> (its operations) and MaskOps<M> (any() over its comparison results), and
+// the templates below forward to them. Comparisons (a < b) give bool for double and a lane mask for
+// batches; select(mask, a, b) picks per lane, so a branch of a law is written as a select.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace smcv::core {
+
+template <class T>
+struct ScalarOps;   // specialized by each non-double scalar type
+template <class M>
+struct MaskOps;     // specialized by each non-bool mask type
+
+// A scalar type other than double that a law can run on.
+template <class T>
+concept Lanes = requires { typename ScalarOps<T>::Mask; };
 
 // sgn with sgn(0) = 0, as in the thesis' relay laws.
 constexpr double sgn(double a) { return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : 0.0); }
@@ -11,10 +29,45 @@ constexpr double sgn(double a) { return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : 0.0); 
 // Saturation (5.55): sgn(a) for |a| >= 1, a otherwise.
 constexpr double sat(double a) { return a >= 1.0 ? 1.0 : (a <= -1.0 ? -1.0 : a); }
 
+inline double abs(double a) { return std::abs(a); }
+inline double pow(double a, double p) { return std::pow(a, p); }
+inline double max(double a, double b) { return std::max(a, b); }
+inline double min(double a, double b) { return std::min(a, b); }
+inline double copysign(double a, double s) { return std::copysign(a, s); }
+inline double sqrt(double a) { return std::sqrt(a); }
+inline std::pair<double, double> sincos(double a) { return {std::sin(a), std::cos(a)}; }
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline bool any(bool m) { return m; }
+
+template <Lanes T>
+T sgn(const T& a) { return ScalarOps<T>::sgn(a); }
+template <Lanes T>
+T sat(const T& a) { return ScalarOps<T>::sat(a); }
+template <Lanes T>
+T abs(const T& a) { return ScalarOps<T>::abs(a); }
+template <Lanes T>
+T pow(const T& a, const T& p) { return ScalarOps<T>::pow(a, p); }
+template <Lanes T>
+T max(const T& a, const T& b) { return ScalarOps<T>::max(a, b); }
+template <Lanes T>
+T min(const T& a, const T& b) { return ScalarOps<T>::min(a, b); }
+template <Lanes T>
+T copysign(const T& a, const T& s) { return ScalarOps<T>::copysign(a, s); }
+template <Lanes T>
+T sqrt(const T& a) { return ScalarOps<T>::sqrt(a); }
+template <Lanes T>
+std::pair<T, T> sincos(const T& a) { return ScalarOps<T>::sincos(a); }   // {sin a, cos a}
+template <Lanes T>
+T select(const typename ScalarOps<T>::Mask& m, const T& a, const T& b) { return ScalarOps<T>::select(m, a, b); }
+template <class M>
+  requires requires(const M& m) { MaskOps<M>::any(m); }
+bool any(const M& m) { return MaskOps<M>::any(m); }
+
 constexpr double deg2rad(double deg) { return deg * std::numbers::pi / 180.0; }
 constexpr double rad2deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 // Signed power |a|^p sgn(a), the terminal term of (5.39).
-inline double signed_pow(double a, double p) { return sgn(a) * std::pow(std::abs(a), p); }
+template <class T>
+T signed_pow(const T& a, double p) { return sgn(a) * pow(abs(a), T(p)); }
 
 }  // namespace smcv::core

@@ -10,19 +10,6 @@ namespace smcv::plants {
 using core::Mat2;
 using core::Vec2;
 
-Vec2 friction(const TwoLinkParams& p, const Vec2& qd) {
-  return {p.fv * qd(0) + p.fs * core::sgn(qd(0)), p.fv * qd(1) + p.fs * core::sgn(qd(1))};
-}
-
-Vec2 acceleration(const TwoLinkParams& p, const JointTrig& t, const Vec2& qd, const Vec2& tau,
-                  double force_y) {
-  const Vec2 rhs = tau + payload_torque(p, t, force_y) - coriolis(p, t, qd) * qd - friction(p, qd) -
-                   gravity(p, t);
-  const Mat2 b = inertia(p, t);
-  const double det = b(0, 0) * b(1, 1) - b(0, 1) * b(1, 0);
-  return Vec2(b(1, 1) * rhs(0) - b(0, 1) * rhs(1), b(0, 0) * rhs(1) - b(1, 0) * rhs(0)) / det;
-}
-
 double energy(const TwoLinkParams& p, const Vec2& q, const Vec2& qd) {
   return 0.5 * qd.dot(inertia(p, q) * qd) + p.g1 * std::sin(q(0)) + p.g2 * std::sin(q(0) + q(1));
 }

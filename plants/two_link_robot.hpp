@@ -9,9 +9,11 @@
 // passes both tests; this model uses that corrected matrix.
 //
 // xi(q, Fy) is implemented with the sign printed in (5.147): +Fy [d1 cos q1 + d2 cos(q1+q2); ...].
+#include <array>
 #include <cmath>
 #include <optional>
 
+#include "core/math.hpp"
 #include "core/types.hpp"
 
 namespace smcv::plants {
@@ -35,32 +37,107 @@ constexpr double kGravity = 9.81;  // [m/s^2], Fy = m * 9.81 (Section 5.1.5)
 
 // The trigonometry of a configuration that every term of (5.147) and the computed torque (5.152)
 // share: cos q1, cos q2, sin q2, cos(q1 + q2). One evaluation per step serves controller and plant.
-struct JointTrig {
-  double c1, c2, s2, c12;
+template <class T>
+struct Trig {
+  T c1, c2, s2, c12;
 };
+using JointTrig = Trig<double>;
 inline JointTrig joint_trig(const core::Vec2& q) {
   return {std::cos(q(0)), std::cos(q(1)), std::sin(q(1)), std::cos(q(0) + q(1))};
 }
 
-// The terms of (5.147), each a free function of the configuration (given by its trigonometry).
+// cos and sin of both joints and of q1 + q2, from two sincos: the sum's by the addition theorems,
+// within an ulp or two of libm's value of the sum. The links' geometry (5.212)-(5.214) needs them all;
+// the dynamics take joints(). Generic in the scalar; the batched kernels evaluate it on their lanes.
+template <class T>
+struct LinkTrig {
+  T c1, s1, c2, s2, c12, s12;
+  Trig<T> joints() const { return {c1, c2, s2, c12}; }
+};
+template <class T>
+LinkTrig<T> link_trig(const T& q1, const T& q2) {
+  const auto [s1, c1] = core::sincos(q1);
+  const auto [s2, c2] = core::sincos(q2);
+  return {c1, s1, c2, s2, c1 * c2 - s1 * s2, s1 * c2 + c1 * s2};
+}
+
+// The terms of (5.147), written once for every scalar type T (double here, SIMD lanes in the batched
+// kernels; core/math.hpp): a joint vector is std::array<T, 2>, the symmetric B(q) its three entries.
+template <class T>
+using Joints = std::array<T, 2>;
+template <class T>
+struct Inertia {   // B(q) = [[b11, b12], [b12, b22]]
+  T b11, b12, b22;
+};
+template <class T>
+Inertia<T> inertia_of(const TwoLinkParams& p, const Trig<T>& t) {
+  return {T(p.b1) + T(p.b2) * t.c2, T(p.b3) + T(p.b4) * t.c2, T(p.b5)};
+}
+template <class T>
+Joints<T> inertia_times(const Inertia<T>& b, const Joints<T>& v) {   // B(q) v
+  return {b.b11 * v[0] + b.b12 * v[1], b.b12 * v[0] + b.b22 * v[1]};
+}
+// C(q, q') row by row; the (1,1) entry corrected, see above.
+template <class T>
+std::array<T, 4> coriolis_entries(const TwoLinkParams& p, const Trig<T>& t, const Joints<T>& qd) {
+  const T h = T(-p.c1) * t.s2;
+  return {h * qd[1], h * (qd[0] + qd[1]), -h * qd[0], T(0.0)};
+}
+template <class T>
+Joints<T> coriolis_times_qd(const TwoLinkParams& p, const Trig<T>& t, const Joints<T>& qd) {   // C(q, q') q'
+  const std::array<T, 4> c = coriolis_entries(p, t, qd);
+  return {c[0] * qd[0] + c[1] * qd[1], c[2] * qd[0] + c[3] * qd[1]};
+}
+template <class T>
+Joints<T> gravity_of(const TwoLinkParams& p, const Trig<T>& t) {                                 // g(q)
+  return {T(p.g1) * t.c1 + T(p.g2) * t.c12, T(p.g2) * t.c12};
+}
+template <class T>
+Joints<T> payload_torque_of(const TwoLinkParams& p, const Trig<T>& t, const T& force_y) {        // xi(q,Fy)
+  return {force_y * (T(p.d1) * t.c1 + T(p.d2) * t.c12), force_y * (T(p.d2) * t.c12)};
+}
+template <class T>
+Joints<T> friction_of(const T& fv, const T& fs, const Joints<T>& qd) {                            // ff(q')
+  return {fv * qd[0] + fs * core::sgn(qd[0]), fv * qd[1] + fs * core::sgn(qd[1])};
+}
+// q'' from (5.147) for the torque tau, with the viscous and static friction fv, fs: B(q) q'' = rhs
+// solved in closed form (B is 2 x 2 and SPD for Table 5.1, tested; det B > 0), never inverted.
+template <class T>
+Joints<T> acceleration_of(const TwoLinkParams& p, const Trig<T>& t, const Joints<T>& qd, const Joints<T>& tau,
+                          const T& force_y, const T& fv, const T& fs) {
+  const Joints<T> xi = payload_torque_of(p, t, force_y), cqd = coriolis_times_qd(p, t, qd);
+  const Joints<T> ff = friction_of(fv, fs, qd), g = gravity_of(p, t);
+  const T rhs0 = tau[0] + xi[0] - cqd[0] - ff[0] - g[0], rhs1 = tau[1] + xi[1] - cqd[1] - ff[1] - g[1];
+  const Inertia<T> b = inertia_of(p, t);
+  const T det = b.b11 * b.b22 - b.b12 * b.b12;
+  return {(b.b22 * rhs0 - b.b12 * rhs1) / det, (b.b11 * rhs1 - b.b12 * rhs0) / det};
+}
+
+// The same terms as Eigen matrices and vectors of doubles.
 inline core::Mat2 inertia(const TwoLinkParams& p, const JointTrig& t) {                    // B(q)
+  const Inertia<double> i = inertia_of(p, t);
   core::Mat2 b;
-  b << p.b1 + p.b2 * t.c2, p.b3 + p.b4 * t.c2, p.b3 + p.b4 * t.c2, p.b5;
+  b << i.b11, i.b12, i.b12, i.b22;
   return b;
 }
 inline core::Mat2 coriolis(const TwoLinkParams& p, const JointTrig& t, const core::Vec2& qd) {   // C(q,q')
-  const double h = -p.c1 * t.s2;
+  const std::array<double, 4> e = coriolis_entries(p, t, Joints<double>{qd(0), qd(1)});
   core::Mat2 c;
-  c << h * qd(1), h * (qd(0) + qd(1)), -h * qd(0), 0.0;   // (1,1) entry corrected, see above
+  c << e[0], e[1], e[2], e[3];
   return c;
 }
 inline core::Vec2 gravity(const TwoLinkParams& p, const JointTrig& t) {                    // g(q)
-  return {p.g1 * t.c1 + p.g2 * t.c12, p.g2 * t.c12};
+  const Joints<double> g = gravity_of(p, t);
+  return {g[0], g[1]};
 }
 inline core::Vec2 payload_torque(const TwoLinkParams& p, const JointTrig& t, double force_y) {   // xi(q,Fy)
-  return force_y * core::Vec2(p.d1 * t.c1 + p.d2 * t.c12, p.d2 * t.c12);
+  const Joints<double> xi = payload_torque_of(p, t, force_y);
+  return {xi[0], xi[1]};
 }
-core::Vec2 friction(const TwoLinkParams& p, const core::Vec2& qd);                        // ff(q')
+inline core::Vec2 friction(const TwoLinkParams& p, const core::Vec2& qd) {                 // ff(q')
+  const Joints<double> f = friction_of(p.fv, p.fs, Joints<double>{qd(0), qd(1)});
+  return {f[0], f[1]};
+}
 
 // The same terms at q.
 inline core::Mat2 inertia(const TwoLinkParams& p, const core::Vec2& q) { return inertia(p, joint_trig(q)); }
@@ -72,10 +149,12 @@ inline core::Vec2 payload_torque(const TwoLinkParams& p, const core::Vec2& q, do
   return payload_torque(p, joint_trig(q), force_y);
 }
 
-// q'' from (5.147) for the given torque: B(q) q'' = rhs solved in closed form (B is 2 x 2 and SPD
-// for Table 5.1, tested; det B > 0), never inverted as a matrix.
-core::Vec2 acceleration(const TwoLinkParams& p, const JointTrig& t, const core::Vec2& qd,
-                        const core::Vec2& tau, double force_y);
+// q'' from (5.147) for the given torque, with the friction of `p` (acceleration_of).
+inline core::Vec2 acceleration(const TwoLinkParams& p, const JointTrig& t, const core::Vec2& qd,
+                               const core::Vec2& tau, double force_y) {
+  const Joints<double> a = acceleration_of(p, t, Joints<double>{qd(0), qd(1)}, Joints<double>{tau(0), tau(1)}, force_y, p.fv, p.fs);
+  return {a[0], a[1]};
+}
 inline core::Vec2 acceleration(const TwoLinkParams& p, const core::Vec2& q, const core::Vec2& qd,
                                const core::Vec2& tau, double force_y) {
   return acceleration(p, joint_trig(q), qd, tau, force_y);

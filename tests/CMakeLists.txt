@@ -20,6 +20,8 @@ function(smcv_test name label)
 endfunction()
 
 smcv_test(test_core unit LINKS smcv::core)
+smcv_test(test_scalar_ops unit LINKS smcv::controllers_csmc)
+target_include_directories(test_scalar_ops SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 smcv_test(test_two_link_robot unit LINKS smcv::plants)
 smcv_test(test_csmc unit LINKS smcv::controllers_csmc)
 smcv_test(test_stop_zone unit LINKS smcv::proofs_safety)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/math.hpp"
 #include "core/records.hpp"
 
 namespace smcv::controllers {
@@ -15,10 +16,14 @@ struct QuadraticBound {
   double b_c = 0;                    // [rad/s], l at e = 0, > 0
   double c_c = 0;                    // [rad/s], the cap, >= b_c
 
-  double phi(double e) const { return a_c * e * e + b_c; }
-  double value(double e) const { return std::min(phi(e), c_c); }
+  // Generic in the scalar (core/math.hpp): double, and SIMD lanes in the batched kernels.
+  template <class T>
+  T phi(const T& e) const { return T(a_c) * e * e + T(b_c); }
+  template <class T>
+  T value(const T& e) const { return core::min(phi(e), T(c_c)); }
   // d l / dt along q' (5.166)-(5.167): dphi/dq q' = -2 a_c (w - q) q' while phi <= c_c, else 0.
-  double rate(double e, double qdot) const { return phi(e) <= c_c ? -2.0 * a_c * e * qdot : 0.0; }
+  template <class T>
+  T rate(const T& e, const T& qdot) const { return core::select(phi(e) <= T(c_c), T(-2.0 * a_c) * e * qdot, T(0.0)); }
   double max_value() const { return c_c; }
   double min_value() const { return b_c; }
 };
@@ -27,6 +32,7 @@ struct QuadraticBound {
 std::vector<core::Hypothesis> check(const QuadraticBound& b);
 
 // eta_ci = l_ci - eps_ci (5.165); its derivative equals that of l_ci.
-inline double eta_from_bound(double l, double eps_c) { return l - eps_c; }
+template <class T>
+T eta_from_bound(const T& l, double eps_c) { return l - T(eps_c); }
 
 }  // namespace smcv::controllers

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include "controllers/constrained_smc/csmc_laws.hpp"
-#include "core/math.hpp"
 
 namespace smcv::controllers {
 
@@ -61,33 +60,16 @@ Csmc::Csmc(const CsmcParams& params, CsmcVariant variant)
 }
 
 double Csmc::step(const CsmcInput& in) {
-  const CsmcParams& p = params_;
-  constexpr double s_c[2] = {+1.0, -1.0};
-  const TerminalPowers pw = terminal_powers(in.er, p.gamma, p.er_floor);
-  const double sr = sigma_r(in.er, in.ydot, alpha_, p.beta, pw);
-  const double gain = terminal_gain(p, alpha_, pw);
-  state_.sigma_r = sr;
-  for (int i = 0; i < 2; ++i) state_.sigma_c[i] = sigma_c(s_c[i], in.ydot, in.eta[i]);
-
-  // Branch selection of Algorithms 2 and 3: s_ci y' > eta_ci  <=>  sigma_ci > 0.
-  int active = -1;
-  for (int i = 0; i < 2; ++i)
-    if (state_.sigma_c[i] > 0.0) active = i;
-
-  const bool ideal = variant_ == CsmcVariant::kIdeal;
-  const double switching = ideal ? core::sgn(sr) : core::sat(sr / p.eps_r);
-  const double u_r = reaching_r(p, switching, sr, in.ydot, gain);   // (5.46) or (5.56)
-  double u = u_r;
-  if (active >= 0) {
-    const double sc = state_.sigma_c[active];
-    u = ideal ? reaching_c_ideal(p, active, s_c[active], sc, in.eta_dot[active], in.ydot, gain)   // (5.54)
-              : reaching_c_smoothed(p, active, s_c[active], sc, in.eta_dot[active], in.ydot, gain,
-                                    u_r);                                                          // (5.57)
-  }
-  state_.branch = active < 0 ? CsmcBranch::kTracking
-                             : (active == 0 ? CsmcBranch::kConstraint1 : CsmcBranch::kConstraint2);
-  state_.u = u;
-  return u;
+  const CsmcStep<double> out =
+      constrained_law(params_, alpha_, variant_ == CsmcVariant::kIdeal, in.er, in.ydot, in.eta, in.eta_dot);
+  state_.sigma_r = out.sigma_r;
+  state_.sigma_c = out.sigma_c;
+  // Branch selection of Algorithms 2 and 3: s_ci y' > eta_ci  <=>  sigma_ci > 0, the last one listed wins.
+  state_.branch = out.sigma_c[1] > 0.0   ? CsmcBranch::kConstraint2
+                  : out.sigma_c[0] > 0.0 ? CsmcBranch::kConstraint1
+                                         : CsmcBranch::kTracking;
+  state_.u = out.u;
+  return out.u;
 }
 
 }  // namespace smcv::controllers

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "core/math.hpp"
 #include "core/records.hpp"
-
 #include "core/types.hpp"
 
 namespace smcv::controllers {
@@ -29,17 +29,24 @@ struct ContourGraph {
   double m = 0;             // slope of phi in |p_oc| [rad/s per m], > 0 (5.198)
   double disk_radius = 0;   // d1 + d2 + b, the radius of the safety disk D (5.197), > 0
 
-  // phi of (5.198).
-  double phi(const core::Vec2& p) const { return l_low + m * (p.norm() - disk_radius); }
+  // Generic in the scalar (core/math.hpp), on p_oc = (x, y) and its velocity: double, SIMD lanes.
+  // phi of (5.198), at the distance r = |p_oc|.
+  template <class T>
+  T phi(const T& r) const { return T(l_low) + T(m) * (r - T(disk_radius)); }
   // l_ci,j (5.198): l_low inside D, phi outside, capped at l_high.
-  double value(const core::Vec2& p) const {
-    return p.norm() <= disk_radius ? l_low : std::min(phi(p), l_high);
+  template <class T>
+  T value(const T& x, const T& y) const {
+    const T r = core::sqrt(x * x + y * y);
+    return core::select(r <= T(disk_radius), T(l_low), core::min(phi(r), T(l_high)));
   }
   // d l_ci,j / dt (5.217)-(5.218): m (p . p') / |p| on the sloped part outside D, else 0.
-  double rate(const core::Vec2& p, const core::Vec2& p_dot) const {
-    const double r = p.norm();
-    return r > disk_radius && phi(p) <= l_high ? m * p.dot(p_dot) / r : 0.0;
+  template <class T>
+  T rate(const T& x, const T& y, const T& vx, const T& vy) const {
+    const T r = core::sqrt(x * x + y * y);
+    return core::select((r > T(disk_radius)) & (phi(r) <= T(l_high)), T(m) * (x * vx + y * vy) / r, T(0.0));
   }
+  double value(const core::Vec2& p) const { return value(p(0), p(1)); }
+  double rate(const core::Vec2& p, const core::Vec2& p_dot) const { return rate(p(0), p(1), p_dot(0), p_dot(1)); }
 };
 
 // The graph of a robot with links d1, d2 and a stop zone of size b: disk radius d1 + d2 + b (5.197).

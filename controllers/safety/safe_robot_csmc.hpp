@@ -11,6 +11,20 @@
 
 namespace smcv::controllers {
 
+// Algorithm 4's switch when p_oc enters or leaves S, generic in the scalar (core/math.hpp): on entry
+// w*_j <- w_j and w_j <- q_j, on leaving w_j <- w*_j. `outside` is 1 while IsOutside holds, else 0.
+template <class T, class Mask>
+void stop_zone_switch(const Mask& in_stop_zone, T& outside, plants::Joints<T>& w_star, plants::Joints<T>& w,
+                      const plants::Joints<T>& q) {
+  const auto is_out = outside != T(0.0);
+  const auto enter = is_out & in_stop_zone, leave = !is_out & !in_stop_zone;
+  for (int j = 0; j < 2; ++j) {
+    w_star[j] = core::select(enter, w[j], w_star[j]);
+    w[j] = core::select(enter, q[j], core::select(leave, w_star[j], w[j]));
+  }
+  outside = core::select(enter, T(0.0), core::select(leave, T(1.0), outside));
+}
+
 // Algorithm 4. IsOutside starts true and p_oc(t0) is assumed outside S. The set point variable w_j is
 // the supervisor's: the task assigns it (a new w outside a stop), Algorithm 4 stores it in w* and holds
 // q on entry, and restores w* on leaving, which stays the set point until the task assigns another. A
@@ -23,26 +37,21 @@ class StopSupervisor {
     if (!assigned_ || w != task_w_) {   // the task writes w_j
       assigned_ = true;
       task_w_ = w;
-      if (is_outside_) active_ = w;
+      if (is_outside()) active_ = {w(0), w(1)};
     }
-    if (is_outside_ && in_stop_zone) {
-      is_outside_ = false;
-      w_star_ = active_;   // w*_j <- w_j
-      active_ = q;         // w_j <- q_j
-    } else if (!is_outside_ && !in_stop_zone) {
-      is_outside_ = true;
-      active_ = w_star_;   // w_j <- w*_j
-    }
-    return active_;
+    stop_zone_switch(in_stop_zone, outside_, w_star_, active_, plants::Joints<double>{q(0), q(1)});
+    setpoint_ = {active_[0], active_[1]};
+    return setpoint_;
   }
-  bool is_outside() const { return is_outside_; }
-  const core::Vec2& stored_setpoint() const { return w_star_; }
+  bool is_outside() const { return outside_ != 0.0; }
+  core::Vec2 stored_setpoint() const { return {w_star_[0], w_star_[1]}; }
 
  private:
-  bool is_outside_ = true, assigned_ = false;
+  bool assigned_ = false;
+  double outside_ = 1.0;
   core::Vec2 task_w_ = core::Vec2::Zero();
-  core::Vec2 w_star_ = core::Vec2::Zero();
-  core::Vec2 active_ = core::Vec2::Zero();
+  plants::Joints<double> w_star_{0.0, 0.0}, active_{0.0, 0.0};
+  core::Vec2 setpoint_ = core::Vec2::Zero();
 };
 
 class SafeRobotCsmc {

@@ -114,24 +114,17 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   };
   for (std::size_t i = 0; i < N; ++i) load(i);
 
-  const controllers::CsmcParams& c0 = s.joints[0];
-  const controllers::CsmcParams& c1 = s.joints[1];
+  const std::array<double, 2> alpha{controllers::alpha(s.joints[0]), controllers::alpha(s.joints[1])};
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    const TrigLanes<B> trig = trig_lanes(q0, q1);   // shared by (5.152) and (5.147)
+    const plants::LinkTrig<B> trig = plants::link_trig(q0, q1);   // shared by (5.152) and (5.147)
     const B e0 = jl[0].w - q0, e1 = jl[1].w - q1;
     // The bound (5.151) and its rate (5.166) of each joint.
-    auto bound_of = [&](const B& e, const B& v, B& l, B& eta_dot) {
-      const B phi = B(s.bound.a_c) * e * e + B(s.bound.b_c);
-      l = xsimd::min(phi, B(s.bound.c_c));
-      eta_dot = xsimd::select(phi <= B(s.bound.c_c), B(-2.0 * s.bound.a_c) * e * v, B(0.0));
-    };
-    B l0, l1, ed0, ed1, sig0, sig1;
-    bound_of(e0, v0, l0, ed0);
-    bound_of(e1, v1, l1, ed1);
-    const B nu0 = practical_law<B, M>(c0, l0, ed0, e0, v0, sig0);
-    const B nu1 = practical_law<B, M>(c1, l1, ed1, e1, v1, sig1);
-    const auto [a0, a1] = robot_acceleration<B, M>(p, trig, v0, v1, nu0, nu1, fv, fs, force_y);
+    const B l0 = s.bound.value(e0), l1 = s.bound.value(e1);
+    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {e0, e1}, {v0, v1}, {l0, l1},
+                                                 {s.bound.rate(e0, v0), s.bound.rate(e1, v1)}, fv, fs, force_y);
+    const B nu0 = step.nu[0], nu1 = step.nu[1], sig0 = step.sigma_r[0], sig1 = step.sigma_r[1];
+    const B a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
     const B ts = t - start;

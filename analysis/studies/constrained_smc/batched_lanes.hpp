@@ -1,8 +1,9 @@
 #pragma once
 // What the batched kernels share (included by the per-ISA translation units only, compiled with
-// -ffp-contract=off): lane access for events, sgn / sat, the masked Worst monitor, Algorithm 3 of one
-// joint and the two-link robot's computed torque and dynamics on xsimd batches, each in the order
-// of operations of its scalar counterpart.
+// -ffp-contract=off): lane access for events, the masked Worst monitor and one step of the robot's
+// closed loop. The laws, the dynamics and the trigonometry are the library's own templates
+// (csmc_laws.hpp, computed_torque.hpp, two_link_robot.hpp) instantiated on xsimd batches
+// (core/simd_math.hpp), one lane per run.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -10,7 +11,10 @@
 #include <xsimd/xsimd.hpp>
 
 #include "analysis/common/monitor.hpp"
+#include "controllers/constrained_smc/computed_torque.hpp"
+#include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_laws.hpp"
+#include "core/simd_math.hpp"
 #include "plants/two_link_robot.hpp"
 
 namespace smcv::analysis::batched {
@@ -38,11 +42,6 @@ double lane(const B& v, std::size_t i) {
   v.store_aligned(a.data());
   return a[i];
 }
-
-template <class B>
-B sgn(const B& a) { return xsimd::select(a > B(0.0), B(1.0), xsimd::select(a < B(0.0), B(-1.0), B(0.0))); }
-template <class B>
-B sat(const B& a) { return xsimd::select(a >= B(1.0), B(1.0), xsimd::select(a <= B(-1.0), B(-1.0), a)); }   // (5.55)
 
 // Worst (monitor.hpp) over lanes: the masked lanes take the update. The tolerance at the worst margin
 // is kept as an index the kernel gives its tolerances (-1: none yet).
@@ -83,71 +82,34 @@ struct WorstLanes {
   }
 };
 
-// Algorithm 3 of one joint (Csmc::step, csmc_laws.hpp) over lanes with the bound l and its rate
-// eta_dot (eta_ci = l - eps_ci, (5.165), (5.216)): returns nu_j, sets sigma_r.
-template <class B, class M>
-[[gnu::always_inline]] inline B practical_law(const controllers::CsmcParams& p, const B& l, const B& eta_dot,
-                                              const B& e, const B& qd, B& sigma) {
-  const B eta0 = l - B(p.eps_c[0]), eta1 = l - B(p.eps_c[1]);
-  // terminal_powers(): one pow for |er|^gamma and max(|er|, er_floor)^(gamma - 1).
-  const B a = xsimd::abs(e);
-  const B g = xsimd::pow(xsimd::max(a, B(p.er_floor)), B(p.gamma - 1.0));
-  B sp = xsimd::copysign(a * g, e);
-  const M tiny = a < B(p.er_floor);
-  if (xsimd::any(tiny)) sp = xsimd::select(tiny, sgn(e) * xsimd::pow(a, B(p.gamma)), sp);
-  const double alpha = controllers::alpha(p);
-  sigma = qd - B(alpha) * e - B(p.beta) * sp;                 // (5.39)
-  const B gain = B(alpha) + B(p.beta * p.gamma) * g;
-  const B sc0 = -eta0 + qd, sc1 = -eta1 - qd;                  // (5.35)
-  const B sw = sat(sigma / B(p.eps_r));
-  const B k = B(controllers::reaching_constant(p, p.mu_r));
-  const B abs_qd = xsimd::abs(qd);
-  const B speed_m = gain / B(p.Gamma_m) * abs_qd;
-  const M same = qd * sgn(sigma) >= B(0.0);
-  const B u_r = xsimd::select(same, -sw * (k + speed_m), -sw * (k - gain / B(p.Gamma_M) * abs_qd));   // (5.56)
-  const B rate = xsimd::abs(eta_dot) / B(p.Gamma_m);
-  auto constraint = [&](int i, double s_ci, const B& sc) {      // (5.57)
-    const B s = B(s_ci) * sat(sc / B(p.eps_c[i]));
-    return u_r - s * (B(controllers::reaching_constant(p, p.mu_c[i])) + rate + s * u_r + speed_m);
-  };
-  B u = u_r;
-  u = xsimd::select(sc0 > B(0.0), constraint(0, +1.0, sc0), u);
-  u = xsimd::select(sc1 > B(0.0), constraint(1, -1.0, sc1), u);   // the last active branch wins, as Csmc::step
-  return u;
-}
-
-// joint_trig(q) over lanes, with sin(q1) and sin(q1 + q2) for the links (5.212)-(5.214); cos and sin
-// of q1 + q2 by the addition theorems (within an ulp or two of libm's of the sum, as the others are).
+// One step of the robot's closed loop over lanes, as RobotCsmc::step, SafeRobotCsmc::step and the
+// plant do it for one run: Algorithm 3 per joint (constrained_law) on eta_ci = l_j - eps_ci, (5.165),
+// (5.216), with the bound's rate l_dot_j; the computed torque (5.152) on the nominal model and the true
+// robot's accelerations (5.147) under it, with the lanes' friction and payload force (the links,
+// inertias and gravity of `p`: nominal = truth).
 template <class B>
-struct TrigLanes {
-  B c1, s1, c2, s2, c12, s12;
+struct LoopStep {
+  std::array<B, 2> nu, sigma_r, qdd;
 };
 template <class B>
-[[gnu::always_inline]] inline TrigLanes<B> trig_lanes(const B& q1, const B& q2) {
-  const auto [s1, c1] = xsimd::sincos(q1);
-  const auto [s2, c2] = xsimd::sincos(q2);
-  return {c1, s1, c2, s2, c1 * c2 - s1 * s2, s1 * c2 + c1 * s2};
-}
-
-// The joint accelerations of the true robot (5.147) under the computed torque (5.152) of nu on the
-// nominal model, as computed_torque() and plants::acceleration() (closed-form 2 x 2 solve): the
-// links, inertias and gravity of `p` (nominal = truth), the lanes' friction fv, fs and payload force.
-template <class B, class M>
-[[gnu::always_inline]] inline std::array<B, 2> robot_acceleration(const plants::TwoLinkParams& p, const TrigLanes<B>& t,
-                                                                  const B& v0, const B& v1, const B& nu0, const B& nu1,
-                                                                  const B& fv, const B& fs, const B& force_y) {
-  const B h = B(-p.c1) * t.s2;                        // C(q, q') q'
-  const B cqd0 = h * v1 * v0 + h * (v0 + v1) * v1;
-  const B cqd1 = -h * v0 * v0 + B(0.0) * v1;
-  const B g0 = B(p.g1) * t.c1 + B(p.g2) * t.c12, g1 = B(p.g2) * t.c12;
-  const B b00 = B(p.b1) + B(p.b2) * t.c2, b01 = B(p.b3) + B(p.b4) * t.c2, b11 = B(p.b5);
-  const B tau0 = cqd0 + g0 + (b00 * nu0 + b01 * nu1);   // (5.152)
-  const B tau1 = cqd1 + g1 + (b01 * nu0 + b11 * nu1);
-  const B xi0 = force_y * (B(p.d1) * t.c1 + B(p.d2) * t.c12), xi1 = force_y * (B(p.d2) * t.c12);
-  const B ff0 = fv * v0 + fs * sgn(v0), ff1 = fv * v1 + fs * sgn(v1);
-  const B rhs0 = tau0 + xi0 - cqd0 - ff0 - g0, rhs1 = tau1 + xi1 - cqd1 - ff1 - g1;
-  const B det = b00 * b11 - b01 * b01;
-  return {(b11 * rhs0 - b01 * rhs1) / det, (b00 * rhs1 - b01 * rhs0) / det};
+[[gnu::always_inline]] inline LoopStep<B> closed_loop_step(const std::array<controllers::CsmcParams, 2>& joints,
+                                                           const std::array<double, 2>& alpha, const plants::TwoLinkParams& p,
+                                                           const plants::LinkTrig<B>& trig, const std::array<B, 2>& e,
+                                                           const std::array<B, 2>& qd, const std::array<B, 2>& l,
+                                                           const std::array<B, 2>& l_dot, const B& fv, const B& fs,
+                                                           const B& force_y) {
+  LoopStep<B> out;
+  for (int j = 0; j < 2; ++j) {
+    const auto& c = joints[j];
+    const auto step = controllers::constrained_law<B>(
+        c, alpha[j], false, e[j], qd[j], {controllers::eta_from_bound(l[j], c.eps_c[0]), controllers::eta_from_bound(l[j], c.eps_c[1])},
+        {l_dot[j], l_dot[j]});
+    out.nu[j] = step.u, out.sigma_r[j] = step.sigma_r;
+  }
+  const plants::Trig<B> t = trig.joints();
+  const plants::Joints<B> tau = controllers::computed_torque<B>(p, t, qd, out.nu);
+  out.qdd = plants::acceleration_of<B>(p, t, qd, tau, force_y, fv, fs);
+  return out;
 }
 
 }  // namespace smcv::analysis::batched

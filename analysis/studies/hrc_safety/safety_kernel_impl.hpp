@@ -9,6 +9,7 @@
 
 #include "analysis/studies/constrained_smc/batched_lanes.hpp"
 #include "analysis/studies/hrc_safety/safety_kernel.hpp"
+#include "controllers/safety/safe_robot_csmc.hpp"
 #include "controllers/safety/safety_geometry.hpp"
 
 namespace smcv::analysis::batched {
@@ -65,7 +66,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
 
   B q0(0.0), q1(0.0), v0(0.0), v1(0.0), t(0.0), fv(0.0), fs(0.0), force_y(0.0), live(0.0);
   B w0(0.0), w1(0.0), last(0.0);                     // the task's waypoint, whether it is the last one
-  B act0(0.0), act1(0.0), star0(0.0), star1(0.0), outside(1.0);   // Algorithm 4: w_j, w*_j, IsOutside
+  plants::Joints<B> act{B(0.0), B(0.0)}, star{B(0.0), B(0.0)};   // Algorithm 4: w_j, w*_j
+  B outside(1.0);                                                  // IsOutside
   B was_in(0.0), entry_t(0.0), inside_since(-1.0), max_v_oc(0.0), psi0(0.0), psi1(0.0);
   B px(0.0), py(0.0), finished(1.0), last_leg(0.0), kind(0.0), to_x(0.0), to_y(0.0), link(2.0), speed(0.0);
   B duration(0.0), leg_time(0.0);
@@ -86,7 +88,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     SafetyLaneRun& r = lanes[i];
     const core::Vec2 w = s.waypoints[r.target].q;
     set_lane(w0, i, w(0)), set_lane(w1, i, w(1)), set_lane(last, i, r.target + 1 == s.waypoints.size());
-    if (lane(outside, i) != 0.0) set_lane(act0, i, w(0)), set_lane(act1, i, w(1));
+    if (lane(outside, i) != 0.0) set_lane(act[0], i, w(0)), set_lane(act[1], i, w(1));
     if (!s.pick_at.empty() && s.waypoints[r.target - 1].name == s.pick_at)
       set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
   };
@@ -134,9 +136,10 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   const B ok_q0(tol.qdot[0].meaningful()), ok_q1(tol.qdot[1].meaningful());
   const B ok_speed(tol.speed.meaningful()), ok_exact(tol.exact_speed.meaningful());
   const B v_col(th.v_collision.hi), qdot_M(th.qdot_M.hi), tau(th.tau.hi);
+  const std::array<double, 2> alpha{controllers::alpha(s.joints[0]), controllers::alpha(s.joints[1])};
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    const TrigLanes<B> trig = trig_lanes(q0, q1);   // links (5.212)-(5.214), (5.152) and (5.147)
+    const plants::LinkTrig<B> trig = plants::link_trig(q0, q1);   // links (5.212)-(5.214), (5.152) and (5.147)
     const Point<B> base{B(0.0), B(0.0)}, elbow{B(d1) * trig.c1, B(d1) * trig.s1};
     const Point<B> tip{elbow.x + B(d2) * trig.c12, elbow.y + B(d2) * trig.s12};
     const Point<B> pos{px, py};
@@ -162,20 +165,11 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | ((!go_to) & timed_out));
     // SafeRobotCsmc::step: S (5.199), Algorithm 4, the contour graph (5.198), (5.217)-(5.218), Algorithm 3.
     const M in_s = distance <= B(f.b);
-    const M enter = (outside != B(0.0)) & in_s, leave = (outside == B(0.0)) & !in_s;
-    star0 = xsimd::select(enter, act0, star0), star1 = xsimd::select(enter, act1, star1);
-    act0 = xsimd::select(enter, q0, xsimd::select(leave, star0, act0));
-    act1 = xsimd::select(enter, q1, xsimd::select(leave, star1, act1));
-    outside = xsimd::select(enter, B(0.0), xsimd::select(leave, B(1.0), outside));
-    const B r = xsimd::sqrt(px * px + py * py);
-    const B phi = B(graph.l_low) + B(graph.m) * (r - B(graph.disk_radius));
-    const B l = xsimd::select(r <= B(graph.disk_radius), B(graph.l_low), xsimd::min(phi, B(graph.l_high)));
-    const B l_dot = xsimd::select((r > B(graph.disk_radius)) & (phi <= B(graph.l_high)),
-                                  B(graph.m) * (px * vx + py * vy) / r, B(0.0));
-    B sig0, sig1;
-    const B nu0 = practical_law<B, M>(s.joints[0], l, l_dot, act0 - q0, v0, sig0);
-    const B nu1 = practical_law<B, M>(s.joints[1], l, l_dot, act1 - q1, v1, sig1);
-    const auto [a0, a1] = robot_acceleration<B, M>(p, trig, v0, v1, nu0, nu1, fv, fs, force_y);
+    controllers::stop_zone_switch(in_s, outside, star, act, plants::Joints<B>{q0, q1});   // Algorithm 4
+    const B l = graph.value(px, py), l_dot = graph.rate(px, py, vx, vy);   // (5.198), (5.217)-(5.218)
+    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {act[0] - q0, act[1] - q1}, {v0, v1}, {l, l},
+                                                 {l_dot, l_dot}, fv, fs, force_y);
+    const B nu0 = step.nu[0], nu1 = step.nu[1], a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
     // The monitors of simulate_safety().
