@@ -49,6 +49,7 @@ smcv_test(test_discretization unit LINKS smcv::study_sliding_methods)
 smcv_test(test_cli_bad_input unit)
 smcv_test(test_junit unit LINKS smcv::analysis_common)
 smcv_test(test_claims unit LINKS smcv::analysis_common)
+smcv_test(test_registry unit LINKS smcv::studies)
 smcv_test(test_progress unit LINKS smcv::analysis_common)
 add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign_store regression TIMEOUT 900)
@@ -91,7 +92,7 @@ add_test(NAME report_in_browser
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.cmake)
 set_tests_properties(report_in_browser PROPERTIES LABELS regression TIMEOUT 900)
 
-# MPI (issue 13, item 4): the campaign across 3 ranks equals the threaded one, also resumed; so does tune.
+# MPI: the campaign across 3 ranks equals the threaded one, also resumed; so does tune.
 if(SMCV_WITH_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi_campaign_matches_threads
            COMMAND ${CMAKE_COMMAND} -DSMCVERIFY=$<TARGET_FILE:smcverify> -DMPIEXEC=${MPIEXEC_EXECUTABLE}

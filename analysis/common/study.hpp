@@ -73,6 +73,10 @@ struct Study {
   std::string title;                    // thesis section, one line
   std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
   Command bounds, simulate, verify, tune, compare, falsify, reach;   // empty: not supported
+  // Reads a scenario file and runs every check that comes before work (the work limit `max_steps`
+  // included), as each subcommand does; throws core::InvalidParameter on any bad input. The fuzzer
+  // calls it for every registered study.
+  std::function<void(const std::string& path, long long max_steps)> validate;
   // The report's section for one scenario file: its JSON carries `kind` and `claims` (section_claims.hpp,
   // every claim the section states: the overview, JUnit and the report's exit code come from them alone);
   // raises `exit_code`.

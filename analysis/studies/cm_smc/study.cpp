@@ -44,6 +44,9 @@ int cmd_compare(const CommandOptions& o) {
 Study cm_smc_study() {
   Study s;
   s.kind = "cm_smc";
+  s.validate = [](const std::string& path, long long max_steps) {
+    require_steps("timing (training_min + run_min) * 60 / Ts_s * substeps", cm_smc_steps(load_cm_smc_scenario(path)), max_steps);
+  };
   s.title = "Chapter 4, Section 4.2: chattering-mitigated SMC, A-SMC, Huang and PC on the CSTR";
   s.builtin_scenarios = {"cstr_cm_smc.yaml"};
   s.compare = cmd_compare;

@@ -75,6 +75,11 @@ int cmd_tune(const CommandOptions& o) {
 Study cstr_filters_study() {
   Study s;
   s.kind = "cstr_filters";
+  s.validate = [](const std::string& path, long long max_steps) {
+    const CstrStudy s = load_cstr_study(path);
+    require_work(s, max_steps);
+    if (s.alt_sigma_CA > 0) with_alt_reading(s);
+  };
   s.title = "Chapter 3: SVSF, EKF and the combined filter on the CSTR";
   s.builtin_scenarios = {"cstr_filters.yaml"};
   s.tune = cmd_tune;

@@ -127,6 +127,11 @@ int cmd_falsify(const CommandOptions& o) {
 Study hrc_safety_study() {
   Study s;
   s.kind = "hrc_safety";
+  s.validate = [](const std::string& path, long long max_steps) {
+    const SafetyScenario sc = load_safety_scenario(path);
+    require_work(sc, max_steps);
+    with_stop_zone_size(sc, 2 * sc.safety.b);   // --b-m and the negative control build this view
+  };
   s.title = "Section 5.2: human-robot safety concept";
   s.builtin_scenarios = {"prop21_safety.yaml"};
   s.bounds = cmd_bounds;

@@ -254,6 +254,10 @@ void document(const json& sec, Document& doc) {
 Study incremona_study() {
   Study st;
   st.kind = "incremona";
+  st.validate = [](const std::string& path, long long max_steps) {
+    const auto s = load_incremona_scenario(path);
+    require_steps("comparison.t_end / comparison.dt * runs", incremona_steps_per_run(s) * s.runs, max_steps);
+  };
   st.title = "Section 5.1.1: Incremona et al.'s constrained SMC against Algorithm 3";
   st.builtin_scenarios = {"incremona.yaml"};
   st.verify = cmd_verify;

@@ -60,6 +60,11 @@ int cmd_compare(const CommandOptions& o) {
 Study model_free_study() {
   Study s;
   s.kind = "model_free";
+  s.validate = [](const std::string& path, long long max_steps) {
+    const ModelFreeScenario s = load_model_free_scenario(path);
+    require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), max_steps);
+    require_predictive_work(s);
+  };
   s.title = "Chapter 4, Section 4.1: NARX identification, min-LS and predictive control on the three-tank system";
   s.builtin_scenarios = {"three_tank.yaml"};
   s.compare = cmd_compare;

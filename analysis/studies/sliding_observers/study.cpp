@@ -180,6 +180,7 @@ void document(const nlohmann::json& sec, Document& doc) {
 Study sliding_observers_study() {
   Study s;
   s.kind = "sliding_observers";
+  s.validate = [](const std::string& path, long long max_steps) { load_sliding_observers_scenario(path, max_steps); };
   s.title = "Chapter 2, Section 2.2: sliding-mode observers and Levant's differentiator";
   s.builtin_scenarios = {"sliding_observers.yaml"};
   s.verify = cmd_verify;
