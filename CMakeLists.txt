@@ -19,7 +19,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
-# xsimd (Debian libxsimd-dev): the batched campaign engine's vectors and sin, cos, pow (issue 13).
+# xsimd (Debian libxsimd-dev): the batched campaign engine's vectors and sin, cos, pow.
 find_package(xsimd 8 REQUIRED)
 # MPI (Debian libopenmpi-dev): campaigns across ranks under mpirun / srun; optional, on when found.
 find_package(MPI COMPONENTS CXX QUIET)
@@ -57,7 +57,7 @@ function(smcv_library name)
   install(TARGETS smcv_${name} EXPORT smcverifyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-# The batched engines' kernels of `target` (issue 13): one source compiled for AVX2, one for AVX-512,
+# The batched engines' kernels of `target`: one source compiled for AVX2, one for AVX-512,
 # chosen at run time (analysis/studies/constrained_smc/batched_dispatch.hpp); no contraction into FMA,
 # so that their sums and products round as the scalar engine's. xsimd's avx512bw is F + CD + DQ + BW
 # (Skylake-SP and later; xsimd 8.1 declares avx512cd's registers only with BW): DQ converts double <->

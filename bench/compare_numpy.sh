@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The batched campaign engine against the numpy baseline in one go (issue 13): A -> B, 4096 runs over
+# The batched campaign engine against the numpy baseline in one go: A -> B, 4096 runs over
 # 0.5 s (5000 steps each), BM_CampaignBatched on 1 and 2 threads, then the baseline on one core.
 # Prints both costs per run-step and their ratio. Usage: bench/compare_numpy.sh [BASELINE.py]
 # (default ../shared/baselines/csmc_campaign_numpy.py beside the checkout); needs a built Release tree

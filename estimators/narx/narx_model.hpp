@@ -2,7 +2,7 @@
 // The local linear model of Section 4.1.1, (4.1)-(4.8), (4.18)-(4.21): y_{k+1} = Z_k p_k with
 // p_k = [y_k .. y_{k-ny+1}, u_k .. u_{k-nu+1}, 1] and Z_k = [A_k N_k B_k b_k].
 //
-// Dimensions follow the thesis's examples, not its prose (../shared/spec/INDEX.md): n = r ny + m nu + 1
+// Dimensions follow the thesis's examples, not its prose (a known ambiguity of 4.1.1): n = r ny + m nu + 1
 // regressor entries and zeta = vec(Z) in R^{r n} (33 for the three-tank system, r = 3, m = 2,
 // ny = nu = 2; 18 for the CSTR, r = 2, m = 1, ny = 3, nu = 2). The prose's n = r(ny + 1) + m(nu + 1) + 1
 // counts one more delay of each; the examples' vectors do not fit it.

@@ -1,4 +1,4 @@
-# mpi_campaign_matches_threads (issue 13, item 4): `mpirun --oversubscribe -n 3 smcverify verify` writes
+# mpi_campaign_matches_threads: `mpirun --oversubscribe -n 3 smcverify verify` writes
 # the same runs.jsonl and summary.json as the threaded run of the same seed; a campaign cut short (the
 # lines of a rank that died lost) and continued with --resume under MPI ends the same too.
 # -DSMCVERIFY, -DMPIEXEC, -DSCENARIO, -DOUT. Programs run with argument vectors (execute_process).

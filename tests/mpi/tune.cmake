@@ -1,4 +1,4 @@
-# mpi_tune_matches_threads (issue 13, item 4): `mpirun --oversubscribe -n 3 smcverify tune` distributes the
+# mpi_tune_matches_threads: `mpirun --oversubscribe -n 3 smcverify tune` distributes the
 # (training model, filter) optimizations over the ranks and writes the JSON of the threaded run, but for
 # the wall times ("seconds", "total_training_s"). The comparison must see a change of the work: budget 3
 # against budget 2 differs. -DSMCVERIFY, -DMPIEXEC, -DSCENARIO, -DOUT; programs run with argument vectors.
