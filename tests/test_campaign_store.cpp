@@ -240,7 +240,7 @@ TEST(CampaignStore, OutputsThatCollideAreRefused) {
 }
 
 // A campaign line is believed only when it is whole and consistent: each edit below exits 2 naming the
-// file, the line and the key; none exits 3 or 0.
+// file, the line and the key; none exits 3 or 0. A consistent line that exceeds a bound exits 1.
 TEST(CampaignStore, EditedLinesAreRefusedNamingFileAndLine) {
   const Reference& ref = reference();
   const auto lines = lines_of(ref.runs);
@@ -283,6 +283,17 @@ TEST(CampaignStore, EditedLinesAreRefusedNamingFileAndLine) {
     EXPECT_TRUE(has(r, "runs.jsonl:2")) << r.output;
     EXPECT_TRUE(has(r, c.word)) << r.output;
   }
+  // A consistent line whose bound was exceeded is believed: the campaign exits 1, the claim exceeded.
+  std::string exceeded = edit(1, margin, "\"margin\":-5");
+  exceeded = std::regex_replace(exceeded, std::regex("\"outcome\":\"[^\"]*\""), "\"outcome\":\"violated\"",
+                                std::regex_constants::format_first_only);
+  exceeded = std::regex_replace(exceeded, std::regex("\"passed\":true"), "\"passed\":false");
+  const fs::path dir = temp_dir("exceeded");
+  ASSERT_EQ(run(cli(verify_args(dir, 6))).code, 0);
+  write(dir / "runs.jsonl", lines[0] + "\n" + exceeded + "\n" + lines[2] + "\n");
+  const Result r = run(cli(verify_args(dir, 6, {"--resume"})));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(has(r, "EXCEEDED")) << r.output;
 }
 
 // siso_constrained with 1000 steps: the horizon (1 s) ends before tf (6.85 s), so (5.95) and (5.118)

@@ -62,3 +62,14 @@ TEST(IntervalRounding, RuntimeOperandsRoundOutward) {
   EXPECT_GE(std::fma(a, b, -m.lower()), 0.0);   // exact a b >= lo
   EXPECT_LE(std::fma(a, b, -m.upper()), 0.0);   // exact a b <= hi
 }
+
+// certified(): the enclosure is the interval formulation's, never widened to fit the double value; a
+// value outside it (a formula that disagrees with its interval twin) is an internal error.
+TEST(IntervalRounding, ACertifiedValueOutsideItsEnclosureIsAnError) {
+  const auto c = smcv::proofs_check::certified(2.5, Interval(2.0, 3.0));
+  EXPECT_EQ(c.lo, 2.0);
+  EXPECT_EQ(c.hi, 3.0);
+  EXPECT_THROW(smcv::proofs_check::certified(1.0, Interval(2.0, 3.0)), std::logic_error);
+  EXPECT_THROW(smcv::proofs_check::certified(3.5, Interval(2.0, 3.0)), std::logic_error);
+  EXPECT_THROW(smcv::proofs_check::certified(std::nan(""), Interval(2.0, 3.0)), std::logic_error);
+}

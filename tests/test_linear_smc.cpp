@@ -209,3 +209,44 @@ TEST(LinearSmc, IntegralTrackingReachesFollows255AndItsBrokenVariantsAreCaught) 
   EXPECT_THROW(controllers::IntegralTrackingSmc({A, B, C, Eigen::VectorXcd::Constant(3, -1.0), -Eigen::MatrixXd::Identity(1, 1), 0.5, 0.2}),
                core::InvalidParameter);
 }
+
+// (2.27) in the form the proof of (2.39) needs, Upsilon^T P2 + P2 Upsilon = -I: for the non-symmetric
+// Upsilon = [[-1, 10], [0, -1]] dV/dt = sigma^T (Upsilon^T P2 + P2 Upsilon) sigma is -|sigma|^2 and the
+// reaching time stays below (2.39) under a matched disturbance pushing V up. With the P2 of the equation
+// as printed, Upsilon P2 + P2 Upsilon^T = -I, that matrix is indefinite (eigenvalues near -256 and
+// +254): V can grow on the surface's way, and (2.39) does not follow.
+TEST(LinearSmc, ANonSymmetricUpsilonGetsThePositiveP2OfTheProof) {
+  MatrixXd U(2, 2);
+  U << -1, 10, 0, -1;
+  const auto printed = design::solve_lyapunov(U, MatrixXd::Identity(2, 2));
+  ASSERT_TRUE(printed.status.ok);
+  const MatrixXd Xp = 0.5 * (printed.X + printed.X.transpose());
+  const Eigen::VectorXd rate = Eigen::SelfAdjointEigenSolver<MatrixXd>(U.transpose() * Xp + Xp * U).eigenvalues();
+  EXPECT_LT(rate.minCoeff(), -100);
+  EXPECT_GT(rate.maxCoeff(), 100);
+  core::Rng rng = core::make_rng(kSeed, 27);
+  for (int trial = 0; trial < 6; ++trial) {
+    const MatrixXd A = random(rng, 4, 4), B = random(rng, 4, 2);
+    const MatrixXd S = controllers::sliding_surface_by_poles(controllers::regular_form(A, B), real_poles(rng, 2));
+    controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, 0, controllers::Discretization::explicit_euler, 0});
+    const MatrixXd& P2 = c.P2();
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(P2).eigenvalues().minCoeff(), 0) << trial;
+    EXPECT_LT((U.transpose() * P2 + P2 * U + MatrixXd::Identity(2, 2)).norm(), 1e-9) << trial;
+    VectorXd x = random(rng, 4, 1);
+    const double bound = c.reaching_time_bound(x), dt = 1e-4;
+    ASSERT_TRUE(std::isfinite(bound)) << trial;
+    const MatrixXd SB = S * B;
+    const double band = 20 * dt * (SB.norm() * 0.5 + c.ks()) * std::sqrt(P2.norm());   // one Euler step's band, a priori
+    double t = 0, reached = -1;
+    while (t < 2 * bound + 1 && reached < 0) {
+      const VectorXd u = c.step(x);
+      const VectorXd dir = SB.transpose() * P2 * c.sigma();   // xi_M = 0.5 along the direction raising V
+      const VectorXd xi = dir.norm() > 0 ? VectorXd(0.5 * dir / dir.norm()) : VectorXd::Zero(2);
+      x += dt * (A * x + B * (u + xi));
+      t += dt;
+      if (std::sqrt(c.lyapunov(S * x)) <= band) reached = t;
+    }
+    EXPECT_GT(reached, 0) << trial;
+    EXPECT_LE(reached, bound + 2 * dt) << trial << ": reached at " << reached << " s, (2.39) gives " << bound << " s";
+  }
+}

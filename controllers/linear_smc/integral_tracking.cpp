@@ -65,7 +65,8 @@ IntegralTrackingSmc::IntegralTrackingSmc(const IntegralTrackingParams& p) : p_(p
   S1N1_ = M * N1_;
   const Eigen::MatrixXd B2 = rf.B_bar.bottomRows(m);
   B2_inv_ = B2.inverse();
-  const auto lyap = design::solve_lyapunov(p.Upsilon, Eigen::MatrixXd::Identity(m, m));   // (2.27)
+  // (2.27) as the proof of (2.39) uses it, Upsilon^T P2 + P2 Upsilon = -I (printed transposed).
+  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   lambda_min_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P2_).eigenvalues().minCoeff();

@@ -104,7 +104,9 @@ UnitVectorSmc::UnitVectorSmc(const UnitVectorParams& p) : p_(p) {
   const Eigen::MatrixXd SB = p.S * p.B;
   SB_inv_ = SB.inverse();
   Kl_ = SB_inv_ * (p.S * p.A - p.Upsilon * p.S);                       // (2.18)
-  const auto lyap = design::solve_lyapunov(p.Upsilon, Eigen::MatrixXd::Identity(m, m));   // (2.27)
+  // (2.27) as the proof of (2.39) uses it, Upsilon^T P2 + P2 Upsilon = -I (printed: Upsilon P2 + P2 Upsilon^T,
+  // the same for a symmetric Upsilon; for another one the printed P2 can be indefinite).
+  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P2_);
@@ -195,7 +197,8 @@ IntegralSmc::IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0) 
   const long n = p.A.rows(), m = p.B.cols();
   const Eigen::MatrixXd GB = p.G * p.B;
   GB_inv_ = GB.inverse();
-  const auto lyap = design::solve_lyapunov(p.Upsilon, Eigen::MatrixXd::Identity(m, m));   // (2.112)
+  // (2.112) as the reaching argument uses it, Upsilon^T P2 + P2 Upsilon = -I (printed transposed, see (2.27)).
+  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.112): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   ks_ = GB.norm() * p.xi_M + p.gamma;   // (2.113)

@@ -5,7 +5,8 @@
 //   the sliding surface sigma = S x with S = S2 [M  I] T (S2 = I), z2 = -M z1 (2.8)-(2.9), chosen by
 //   pole placement of (A11, A12) (2.10) or by the LQR problem (2.11)-(2.16);
 //   u = u_l + u_nl, u_l = -(SB)^-1 (SA - Upsilon S) x (2.18), u_nl = -(SB)^-1 k_s phi(P2, sigma) (2.23)-(2.24),
-//   with Upsilon P2 + P2 Upsilon^T = -I (2.27) and k_s >= ||SB|| xi_M + gamma (2.25);
+//   with Upsilon^T P2 + P2 Upsilon = -I ((2.27) prints it transposed; the proof of (2.39) needs this form)
+//   and k_s >= ||SB|| xi_M + gamma (2.25);
 //   reaching time t_r <= sqrt(V(t0)) / (gamma sqrt(lambda_min(P2))), V = sigma^T P2 sigma (2.39).
 // With a boundary layer delta > 0 (Section 2.1.4), phi = P2 sigma / delta while ||P2 sigma|| < delta
 // (2.119) and the unit vector outside (2.120). (2.118) writes the layer as sigma^T P2 sigma < delta^2 / 2

@@ -1,10 +1,13 @@
 #pragma once
 // Boost.Interval with a rounding policy that needs no rounding-mode changes (OutwardRounding below),
 // and outward-widened elementary functions: glibc's pow/sin/cos are accurate to < 1 ulp, so widening
-// each end by 4 ulps gives rigorous enclosures (DESIGN.md, "Theorem calculators").
+// each end by 4 ulps gives rigorous enclosures.
 #include <boost/numeric/interval.hpp>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "core/records.hpp"
 
@@ -122,9 +125,14 @@ inline Interval sin_enc(const Interval& x) {
 
 inline Interval sqrt2_enc() { return boost::numeric::sqrt(Interval(2.0)); }
 
-// A double value with its enclosure, the enclosure widened to contain the value.
+// A double value with its enclosure, computed by two formulations (the double one and the interval
+// one). A value outside its enclosure means they disagree: that is an internal error (exit 3), never
+// widened over, so a wrong formula cannot hide inside its own enclosure.
 inline core::Certified certified(double value, const Interval& enc) {
-  return {value, std::min(enc.lower(), value), std::max(enc.upper(), value)};
+  if (!(enc.lower() <= value && value <= enc.upper()))
+    throw std::logic_error(fmt::format("a bound's value {} lies outside its certified enclosure [{}, {}]: its double and "
+                                       "interval formulations disagree (an internal error)", value, enc.lower(), enc.upper()));
+  return {value, enc.lower(), enc.upper()};
 }
 
 }  // namespace smcv::proofs_check
