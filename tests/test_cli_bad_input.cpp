@@ -615,6 +615,20 @@ TEST(CliBadInput, IncremonaNamesItsRulesAndComparesTheTwoControllers) {
 // Section 2.2's study: an unobservable pair, a failed matching condition, an infeasible LMI, an unstable
 // invariant zero, differentiator parameters out of range: each exits 2 naming the rank, zero, solver
 // status or field; simulate runs the named examples.
+// simulate's settling line says when an error stays below 1e-3 of its start, and says so when it never
+// does within the run (Utkin ends at 1.9e-3 of its start): never a time it did not reach.
+TEST(CliBadInput, SlidingObserversSettlingIsStatedOnlyWhenReached) {
+  const Result r = run_command("simulate " + std::string(SMCV_SOURCE_DIR) + "/scenarios/sliding_observers.yaml");
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto line = [&](const std::string& who) {
+    const auto at = r.output.find(who);
+    return at == std::string::npos ? std::string() : r.output.substr(at, r.output.find('\n', at) - at);
+  };
+  EXPECT_NE(line("Utkin").find("not below 1e-3 of its start by the run's end"), std::string::npos) << r.output;
+  EXPECT_NE(line("Edwards-Spurgeon").find("below 1e-3 of its start from t = "), std::string::npos) << r.output;
+  EXPECT_EQ(line("Edwards-Spurgeon").find("not below"), std::string::npos) << r.output;
+}
+
 TEST(CliBadInput, SlidingObserversNameTheConditionThatFailed) {
   const std::string s = base_scenario("sliding_observers.yaml");
   Result r = run_cli("simulate", replace(s, "C: [[1, 0, 0], [0, 0, 1]]", "C: [[0, 1, 0], [0, 0, 1]]"), "so_unobs", "");

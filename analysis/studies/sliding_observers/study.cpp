@@ -89,11 +89,13 @@ int cmd_simulate(const CommandOptions& o) {
   const auto traces = named_example_traces(s.system, s.observers, 10, o.csv.empty() ? 1000 : 10);
   nlohmann::json j = {{"kind", "sliding_observers"}, {"examples", nlohmann::json::array()}};
   for (const auto& tr : traces) {
-    double below = -1;   // the last time the error was above 1e-3 of its start (its settling)
+    // The first sample from which the error stays below 1e-3 of its start; null when the run ends above it.
+    std::size_t from = 0;
     for (std::size_t k = 0; k < tr.t.size(); ++k)
-      if (tr.error[k] > 1e-3 * tr.error.front()) below = tr.t[k];
+      if (!(tr.error[k] <= 1e-3 * tr.error.front())) from = k + 1;
     j["examples"].push_back({{"observer", tr.observer}, {"dt", tr.dt}, {"initial_error", tr.error.front()},
-                             {"final_error", tr.error.back()}, {"settled_to_1e-3_at_s", below}});
+                             {"final_error", tr.error.back()}, {"end_s", tr.t.back()},
+                             {"settled_to_1e-3_at_s", from < tr.t.size() ? nlohmann::json(tr.t[from]) : nlohmann::json(nullptr)}});
   }
   if (!o.csv.empty()) {
     std::ostringstream f;
@@ -104,10 +106,13 @@ int cmd_simulate(const CommandOptions& o) {
   }
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-")
-    for (const auto& e : j["examples"])
-      std::cout << fmt::format("{:<38} error {:.3g} -> {:.3g}, below 1e-3 of its start from t = {:.3g} s\n",
-                               e["observer"].get<std::string>(), e["initial_error"].get<double>(),
-                               e["final_error"].get<double>(), e["settled_to_1e-3_at_s"].get<double>());
+    for (const auto& e : j["examples"]) {
+      const auto& at = e["settled_to_1e-3_at_s"];
+      std::cout << fmt::format("{:<38} error {:.3g} -> {:.3g}, {}\n", e["observer"].get<std::string>(),
+                               e["initial_error"].get<double>(), e["final_error"].get<double>(),
+                               at.is_null() ? fmt::format("not below 1e-3 of its start by the run's end, t = {:.3g} s", e["end_s"].get<double>())
+                                            : fmt::format("below 1e-3 of its start from t = {:.3g} s on", at.get<double>()));
+    }
   return 0;
 }
 
