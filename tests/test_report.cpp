@@ -60,8 +60,8 @@ TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   EXPECT_EQ(rows, claims.size());
   for (const auto& c : claims) {
     EXPECT_TRUE(c["passes"].get<bool>()) << c.dump();
-    std::string id = c["id"].get<std::string>();   // as Markdown escapes it
-    for (auto at = id.find('|'); at != std::string::npos; at = id.find('|', at + 2)) id.insert(at, "\\");
+    std::string id;   // as Markdown escapes it
+    for (const char ch : c["id"].get<std::string>()) id += ch == '|' ? std::string("\\|") : std::string(1, ch);
     EXPECT_NE(md.str().find("| " + id + " |"), std::string::npos) << id;
   }
   // Falsification beside the campaign: its random runs are the campaign's own draws, so their least

@@ -78,8 +78,8 @@ struct Study {
   // calls it for every registered study.
   std::function<void(const std::string& path, long long max_steps)> validate;
   // The report's section for one scenario file: its JSON carries `kind` and `claims` (section_claims.hpp,
-  // every claim the section states: the overview, JUnit and the report's exit code come from them alone);
-  // raises `exit_code`.
+  // every claim the section states: the overview, JUnit and the report's exit code come from them);
+  // raises `exit_code` only for what is not a claim (a failed hypothesis, the nominal run).
   std::function<nlohmann::json(const std::string& path, const ReportContext& ctx, int& exit_code)> report_section;
   // The section's body (after its heading) as document blocks, from its JSON alone.
   std::function<void(const nlohmann::json& section, Document& doc)> report_document;

@@ -143,8 +143,8 @@ json robot_section(const Scenario& s, int runs, bool progress, const fs::path& f
   std::vector<SectionClaim> claims = campaign_section_claims(campaign, b.psi_certified, kPsiNotCertified);
   claims.push_back(falsification_claim(falsified.algorithm, "the campaign box", falsified.search, falsified.monte_carlo, s.seed));
   sec["claims"] = section_claims_json(claims);
-  exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
-                        campaign_exit_code(campaign), falsified.search.first_violation > 0 ? 1 : 0});
+  // The campaign's and the falsification's exit code come from the section's claims (write_report).
+  exit_code = std::max(exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()));
 
   json rows = json::array();
   for (std::size_t k = 0; k < b.segments.size(); ++k) {

@@ -108,7 +108,7 @@ json cstr_parameters(const std::string& path) {
   return parameters;
 }
 
-json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir, int& exit_code) {
+json cstr_section(const std::string& path, bool progress, const fs::path& fig_dir) {
   const CstrStudy stated = load_cstr_study(path);
   json sec = {{"kind", "cstr_filters"}, {"scenario", stated.name}, {"description", stated.description}, {"cstr_section", true}};
   const json parameters = cstr_parameters(path);
@@ -127,7 +127,6 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
   std::vector<SectionClaim> claims;
   for (const auto& t : sec["theorems"]) {
     const bool holds = t["holds"].get<bool>();
-    if (!holds) exit_code = std::max(exit_code, 1);
     claims.push_back(decided_claim("Theorem " + t["theorem"].get<std::string>() + ": " + t["check"].get<std::string>(), "",
                                    holds ? core::ClaimOutcome::kHolds : core::ClaimOutcome::kExceeded, t["measured"].get<std::string>(),
                                    fmt::format("1 run, test seed {}", stated.test_seed)));
@@ -136,7 +135,6 @@ json cstr_section(const std::string& path, bool progress, const fs::path& fig_di
     if (!sec.contains(reading)) continue;
     // Theorem 5: the combined filter's search starts at the RF filter ((3.100)); every cost is finite.
     const std::vector<std::string> failures = study_check_failures(sec[reading]["training"]);
-    if (!failures.empty()) exit_code = std::max(exit_code, 1);
     std::string measured = failures.empty() ? "every training cost finite, the CA start reproduces J_RF" : failures.front();
     if (failures.size() > 1) measured += fmt::format(" (and {} more)", failures.size() - 1);
     claims.push_back(decided_claim(fmt::format("Theorem 5 ({} noise reading): the combined filter's start is the reformulated SVSF", reading),

@@ -16,8 +16,8 @@ namespace smcv::analysis {
 // the scenario file's content but its name, description and thesis block.
 nlohmann::json cstr_parameters(const std::string& path);
 
-nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir,
-                            int& exit_code);
+// The report's section; its claims (theorem checks, Theorem 5) give the report's exit code.
+nlohmann::json cstr_section(const std::string& path, bool progress, const std::filesystem::path& fig_dir);
 void cstr_document(const nlohmann::json& sec, Document& doc);
 
 }  // namespace smcv::analysis

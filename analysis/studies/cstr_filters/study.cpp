@@ -83,9 +83,9 @@ Study cstr_filters_study() {
   s.title = "Chapter 3: SVSF, EKF and the combined filter on the CSTR";
   s.builtin_scenarios = {"cstr_filters.yaml"};
   s.tune = cmd_tune;
-  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+  s.report_section = [](const std::string& path, const ReportContext& c, int&) {
     require_work(load_cstr_study(path), c.max_steps);
-    return cstr_section(path, c.progress, c.fig_dir, exit_code);
+    return cstr_section(path, c.progress, c.fig_dir);
   };
   s.report_document = cstr_document;
   return s;

@@ -188,9 +188,8 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
                                              campaign["worst_collision_speed_m_s"].get<double>()),
                                  fmt::format("{} runs, campaign seed {}", campaign["runs"].get<int>(), s.seed)));
   claims.push_back(falsification_claim(searched.algorithm, box, searched.search, searched.monte_carlo, s.seed));
-  // The negative control below is an expected outcome and does not enter the exit code.
-  exit_code = std::max({exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()),
-                        campaign_exit_code(campaign), campaign["collisions_above_bound"].get<int>() > 0 ? 1 : 0});
+  // The campaign's, the collisions' and the falsification's exit code come from the section's claims.
+  exit_code = std::max(exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()));
   if (s.safety.negative_control_b > 0) {
     const SafetyScenario n = with_stop_zone_size(c, s.safety.negative_control_b);
     CampaignOptions on = o;

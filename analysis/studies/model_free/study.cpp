@@ -68,11 +68,8 @@ Study model_free_study() {
   s.title = "Chapter 4, Section 4.1: NARX identification, min-LS and predictive control on the three-tank system";
   s.builtin_scenarios = {"three_tank.yaml"};
   s.compare = cmd_compare;
-  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
-    auto sec = model_free_section(path, c.progress, c.fig_dir, c.max_steps);
-    for (const auto& ctrl : sec["controllers"])
-      if (!ctrl["identifier_healthy"].get<bool>()) exit_code = std::max(exit_code, 1);
-    return sec;
+  s.report_section = [](const std::string& path, const ReportContext& c, int&) {   // its claims give the exit code
+    return model_free_section(path, c.progress, c.fig_dir, c.max_steps);
   };
   s.report_document = model_free_document;
   return s;

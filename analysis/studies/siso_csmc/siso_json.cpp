@@ -93,17 +93,14 @@ std::string unproved_reason(const ReachResult& r) {
 
 SectionClaim reach_claim(const ReachResult& r) {
   const bool refuted = !r.proved && r.failure == "constraint" && r.counterexample;
-  SectionClaim c = decided_claim("reachability: |y'| <= l(er) + tolerance at every step for every admissible Psi_k, Gamma_k",
-                                 "(5.31)-(5.32)",
-                                 r.proved ? core::ClaimOutcome::kHolds
-                                 : refuted ? core::ClaimOutcome::kExceeded
-                                           : core::ClaimOutcome::kNotChecked,
-                                 fmt::format("certified margin >= {:.4g} (tolerance {:.3g})", r.lower_bound_margin, r.tolerance),
-                                 fmt::format("{} of {} steps, {} boxes", r.steps_proved, r.steps, r.boxes),
-                                 r.proved || refuted ? "" : unproved_reason(r));
-  c.claim.unit = "";
-  c.claim.worst_margin = r.lower_bound_margin, c.claim.tolerance = r.tolerance;
-  return c;
+  return decided_claim("reachability: |y'| <= l(er) + tolerance at every step for every admissible Psi_k, Gamma_k",
+                       "(5.31)-(5.32)",
+                       r.proved ? core::ClaimOutcome::kHolds
+                       : refuted ? core::ClaimOutcome::kExceeded
+                                 : core::ClaimOutcome::kNotChecked,
+                       fmt::format("certified margin >= {:.4g} (tolerance {:.3g})", r.lower_bound_margin, r.tolerance),
+                       fmt::format("{} of {} steps, {} boxes", r.steps_proved, r.steps, r.boxes),
+                       r.proved || refuted ? "" : unproved_reason(r));
 }
 
 }  // namespace smcv::analysis

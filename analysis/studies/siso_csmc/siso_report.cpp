@@ -119,7 +119,7 @@ json figures(const SisoScenario& s, const SisoChecks& c, const Envelope& env, co
 
 }  // namespace
 
-json siso_section(const SisoScenario& s, const ReportContext& ctx, int& exit_code) {
+json siso_section(const SisoScenario& s, const ReportContext& ctx) {
   const SisoChecks c = siso_checks(s);
   core::require_all(c.bounds.hypotheses);
   json sec = siso_bounds_json(s, c);
@@ -149,7 +149,6 @@ json siso_section(const SisoScenario& s, const ReportContext& ctx, int& exit_cod
     claims.push_back(std::move(n));
   }
   sec["claims"] = section_claims_json(claims);
-  if (sec["campaign"]["bound_violations"].get<int>() > 0 || !r.proved) exit_code = std::max(exit_code, 1);
   sec["figures"] = figures(s, c, env, r, ctx.fig_dir);
   sec["figures"]["tightness"] = tightness_figure(ctx.fig_dir, s.name + "_tightness", campaign_ratios(sec["campaign"]), 1e-12);
   return sec;

@@ -20,7 +20,9 @@ std::string write_siso_csv(const SisoScenario& s, const SisoRun& r, const SisoDi
 // What reach prints, from its JSON.
 std::string reach_lines(const nlohmann::json& r);
 
-nlohmann::json siso_section(const SisoScenario& s, const ReportContext& ctx, int& exit_code);
+// The report's section: campaign, falsification, reachability, negative control; its claims give the
+// report's exit code.
+nlohmann::json siso_section(const SisoScenario& s, const ReportContext& ctx);
 void siso_document(const nlohmann::json& sec, Document& doc);
 
 }  // namespace smcv::analysis

@@ -157,10 +157,10 @@ Study siso_csmc_study() {
   st.verify = cmd_verify;
   st.falsify = cmd_falsify;
   st.reach = cmd_reach;
-  st.report_section = [](const std::string& path, const ReportContext& ctx, int& exit_code) {
+  st.report_section = [](const std::string& path, const ReportContext& ctx, int&) {
     const SisoScenario s = load_siso_scenario(path);
     require_work(s, 2.0 * ctx.runs + 9, ctx.max_steps);
-    return siso_section(s, ctx, exit_code);
+    return siso_section(s, ctx);
   };
   st.report_document = siso_document;
   return st;

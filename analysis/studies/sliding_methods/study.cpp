@@ -114,7 +114,7 @@ Study sliding_methods_study() {
   s.title = "Chapter 2: sliding-mode methods with their bounds checked";
   s.builtin_scenarios = {"sliding_methods.yaml"};
   s.verify = cmd_verify;
-  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+  s.report_section = [](const std::string& path, const ReportContext& c, int&) {
     const auto sc = load_sliding_methods_scenario(path);
     if (c.progress) std::cerr << "report: " << sc.name << " (" << std::max(1, std::min(c.runs, sc.runs)) << " runs per method)\n";
     auto sec = run_checks(sc, sc.seed, std::max(1, std::min(c.runs, sc.runs)));
@@ -124,7 +124,6 @@ Study sliding_methods_study() {
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
     sec["claims"] = section_claims_json(checks_section_claims(sec["checks"], sc.seed));
-    exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };
   s.report_document = document;

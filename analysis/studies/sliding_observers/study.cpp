@@ -190,7 +190,7 @@ Study sliding_observers_study() {
   s.builtin_scenarios = {"sliding_observers.yaml"};
   s.verify = cmd_verify;
   s.simulate = cmd_simulate;
-  s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
+  s.report_section = [](const std::string& path, const ReportContext& c, int&) {
     const auto sc = load_sliding_observers_scenario(path, c.max_steps);
     const int runs = std::max(1, std::min(c.runs, sc.runs));
     if (c.progress) std::cerr << "report: " << sc.name << " (" << runs << " runs per observer)\n";
@@ -202,7 +202,6 @@ Study sliding_observers_study() {
     sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
     sec["figures"] = figs;
     sec["claims"] = section_claims_json(checks_section_claims(sec["checks"], sc.seed));
-    exit_code = std::max(exit_code, checks_exit_code(sec["checks"]));
     return sec;
   };
   s.report_document = document;
