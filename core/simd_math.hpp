@@ -18,6 +18,7 @@ struct ScalarOps<xsimd::batch<double, Arch>> {
   static B sgn(const B& a) { return xsimd::select(a > B(0.0), B(1.0), xsimd::select(a < B(0.0), B(-1.0), B(0.0))); }
   static B sat(const B& a) { return xsimd::select(a >= B(1.0), B(1.0), xsimd::select(a <= B(-1.0), B(-1.0), a)); }   // (5.55)
   static B abs(const B& a) { return xsimd::abs(a); }
+  static B square(const B& a) { return a * a; }
   static B pow(const B& a, const B& p) { return xsimd::pow(a, p); }
   static B max(const B& a, const B& b) { return xsimd::max(a, b); }
   static B min(const B& a, const B& b) { return xsimd::min(a, b); }

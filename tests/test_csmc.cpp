@@ -40,7 +40,7 @@ TEST(CsmcLaws, SmoothedConstraintLawEqualsIdealOutsideTheBoundaryLayer) {   // (
       const double sigma_c = 2 * kP.eps_c[0];
       const double u_r = reaching_r(kP, core::sgn(0.5), 0.5, ydot, gain);
       EXPECT_NEAR(reaching_c_smoothed(kP, 0, s, sigma_c, 0.7, ydot, gain, u_r),
-                  reaching_c_ideal(kP, 0, s, sigma_c, 0.7, ydot, gain), 1e-9);
+                  reaching_c_ideal(kP, 0, s, 0.7, ydot, gain), 1e-9);
     }
 }
 

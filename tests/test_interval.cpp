@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "proofs_check/common/interval.hpp"
 
@@ -72,4 +74,22 @@ TEST(IntervalRounding, ACertifiedValueOutsideItsEnclosureIsAnError) {
   EXPECT_THROW(smcv::proofs_check::certified(1.0, Interval(2.0, 3.0)), std::logic_error);
   EXPECT_THROW(smcv::proofs_check::certified(3.5, Interval(2.0, 3.0)), std::logic_error);
   EXPECT_THROW(smcv::proofs_check::certified(std::nan(""), Interval(2.0, 3.0)), std::logic_error);
+}
+
+// next_down / next_up are std::nextafter toward -inf / +inf at every kind of double: zeros, subnormals,
+// the smallest normals, powers of two (where the spacing changes), the largest finite values, infinities.
+TEST(IntervalRounding, NeighboursAreNextafters) {
+  using smcv::proofs_check::next_down;
+  using smcv::proofs_check::next_up;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs{0.0, -0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                         std::numeric_limits<double>::max(), inf, 1.0, 0.5, 2.0, 1e-310, 0.1, 3.0, 1e300};
+  for (std::size_t i = 0, n = xs.size(); i < n; ++i) xs.push_back(-xs[i]);
+  for (double x : xs) {
+    EXPECT_EQ(next_down(x), std::nextafter(x, -inf)) << x;
+    EXPECT_EQ(next_up(x), std::nextafter(x, inf)) << x;
+  }
+  EXPECT_TRUE(std::isnan(next_up(std::nan(""))));
+  // Below a power of two the spacing is half the spacing above it.
+  EXPECT_EQ(1.0 - next_down(1.0), 0.5 * (next_up(1.0) - 1.0));
 }

@@ -16,9 +16,9 @@ struct QuadraticBound {
   double b_c = 0;                    // [rad/s], l at e = 0, > 0
   double c_c = 0;                    // [rad/s], the cap, >= b_c
 
-  // Generic in the scalar (core/math.hpp): double, and SIMD lanes in the batched kernels.
+  // Generic in the scalar (core/math.hpp): double, SIMD lanes in the batched kernels, intervals in reach.
   template <class T>
-  T phi(const T& e) const { return T(a_c) * e * e + T(b_c); }
+  T phi(const T& e) const { return T(a_c) * core::square(e) + T(b_c); }
   template <class T>
   T value(const T& e) const { return core::min(phi(e), T(c_c)); }
   // d l / dt along q' (5.166)-(5.167): dphi/dq q' = -2 a_c (w - q) q' while phi <= c_c, else 0.

@@ -1,7 +1,8 @@
 #pragma once
 // The constrained SMC of Section 5.1.2-5.1.3, written once for every scalar type it runs on (double
-// in Csmc::step and the theorem calculators, SIMD lanes in the batched campaign kernels; see
-// core/math.hpp): the closed-form pieces and Algorithms 2 and 3 of one channel.
+// in Csmc::step and the theorem calculators, SIMD lanes in the batched campaign kernels, certified
+// intervals in the SISO reachability; see core/math.hpp): the closed-form pieces and Algorithms 2 and 3
+// of one channel.
 #include <array>
 #include <numbers>
 
@@ -12,6 +13,7 @@ namespace smcv::controllers {
 
 // The two powers of er the law needs, from one pow: |er|^gamma sgn(er) of (5.39) and
 // max(|er|, er_floor)^(gamma-1) of the gain below; above the floor |er|^gamma = |er| |er|^(gamma-1).
+// Intervals take both directly (|er| g loses to the dependency problem on a set).
 template <class T>
 struct TerminalPowers {
   T signed_pow;   // |er|^gamma sgn(er)
@@ -21,10 +23,14 @@ template <class T>
 TerminalPowers<T> terminal_powers(const T& er, double gamma, double er_floor) {
   const T a = core::abs(er);
   const T g = core::pow(core::max(a, T(er_floor)), T(gamma - 1.0));
-  T sp = core::copysign(a * g, er);
-  const auto tiny = a < T(er_floor);
-  if (core::any(tiny)) sp = core::select(tiny, core::signed_pow(er, gamma), sp);
-  return {sp, g};
+  if constexpr (core::SetValued<T>) {
+    return {core::signed_pow(er, gamma), g};
+  } else {
+    T sp = core::copysign(a * g, er);
+    const auto tiny = a < T(er_floor);
+    if (core::any(tiny)) sp = core::select(tiny, core::signed_pow(er, gamma), sp);
+    return {sp, g};
+  }
 }
 
 // sigma_r = -er' - alpha er - beta |er|^gamma sgn(er), with er' = -y_r' (5.39), (5.40).
@@ -64,21 +70,24 @@ T reaching_r(const CsmcParams& p, const T& s, const T& sigma, const T& ydot, con
                       -s * (k - gain / T(p.Gamma_M) * speed));
 }
 
-// Ideal constraint law (5.54) of constraint i (0: c1, 1: c2).
+// Ideal constraint law (5.54) of constraint i (0: c1, 1: c2) on its branch sigma_ci > 0, where
+// sgn(sigma_ci) = 1.
 template <class T>
-T reaching_c_ideal(const CsmcParams& p, int i, double s_ci, const T& sigma_ci, const T& eta_dot, const T& ydot,
-                   const T& gain) {
-  return -(T(s_ci) * core::sgn(sigma_ci)) *
+T reaching_c_ideal(const CsmcParams& p, int i, double s_ci, const T& eta_dot, const T& ydot, const T& gain) {
+  return -T(s_ci) *
          (T(reaching_constant(p, p.mu_c[i])) + core::abs(eta_dot) / T(p.Gamma_m) + gain / T(p.Gamma_m) * core::abs(ydot));
 }
 
-// Smoothed constraint law (5.57) of constraint i, built on the smoothed u*_r of (5.56).
+// Smoothed constraint law (5.57) of constraint i, built on the smoothed u*_r of (5.56):
+// u*_r - s (K + |eta'|/Gamma_m + s u*_r + gain |y'|/Gamma_m) with s = s_ci sat(sigma_ci / eps_ci), written
+// u*_r (1 - s^2) - s (K + ...), where s appears once in each term (an interval evaluation stays tight).
+// It is taken where sigma_ci > 0 (core::where_positive).
 template <class T>
 T reaching_c_smoothed(const CsmcParams& p, int i, double s_ci, const T& sigma_ci, const T& eta_dot, const T& ydot,
                       const T& gain, const T& u_r_star) {
-  const T s = T(s_ci) * core::sat(sigma_ci / T(p.eps_c[i]));
-  return u_r_star - s * (T(reaching_constant(p, p.mu_c[i])) + core::abs(eta_dot) / T(p.Gamma_m) + s * u_r_star +
-                         gain / T(p.Gamma_m) * core::abs(ydot));
+  const T s = T(s_ci) * core::sat(core::where_positive(sigma_ci) / T(p.eps_c[i]));
+  return u_r_star * (T(1.0) - core::square(s)) -
+         s * (T(reaching_constant(p, p.mu_c[i])) + core::abs(eta_dot) / T(p.Gamma_m) + gain / T(p.Gamma_m) * core::abs(ydot));
 }
 
 // One step of Algorithm 2 (ideal: sgn, (5.46), (5.54)) or Algorithm 3 (practical: sat, (5.56),
@@ -103,7 +112,7 @@ CsmcStep<T> constrained_law(const CsmcParams& p, double alpha, bool ideal, const
     const auto active = out.sigma_c[i] > T(0.0);
     if (!core::any(active)) continue;
     out.u = core::select(active,
-                         ideal ? reaching_c_ideal(p, i, s_c[i], out.sigma_c[i], eta_dot[i], ydot, gain)                 // (5.54)
+                         ideal ? reaching_c_ideal(p, i, s_c[i], eta_dot[i], ydot, gain)                                 // (5.54)
                                : reaching_c_smoothed(p, i, s_c[i], out.sigma_c[i], eta_dot[i], ydot, gain, u_r),   // (5.57)
                          out.u);
   }

@@ -17,7 +17,7 @@ template <class T, class Mask>
 void stop_zone_switch(const Mask& in_stop_zone, T& outside, plants::Joints<T>& w_star, plants::Joints<T>& w,
                       const plants::Joints<T>& q) {
   const auto is_out = outside != T(0.0);
-  const auto enter = is_out & in_stop_zone, leave = !is_out & !in_stop_zone;
+  const auto enter = is_out & in_stop_zone, leave = (!is_out) & (!in_stop_zone);
   for (int j = 0; j < 2; ++j) {
     w_star[j] = core::select(enter, w[j], w_star[j]);
     w[j] = core::select(enter, q[j], core::select(leave, w_star[j], w[j]));

@@ -2,8 +2,10 @@
 // Boost.Interval with a rounding policy that needs no rounding-mode changes (OutwardRounding below),
 // and outward-widened elementary functions: glibc's pow/sin/cos are accurate to < 1 ulp, so widening
 // each end by 4 ulps gives rigorous enclosures.
+#include <bit>
 #include <boost/numeric/interval.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -15,12 +17,22 @@ namespace smcv::proofs_check {
 
 namespace bi = boost::numeric::interval_lib;
 
+// The neighbouring doubles, as std::nextafter toward -inf / +inf (same results, tested), without the
+// library call: every inexact operation of an enclosure takes one.
+inline double next_down(double x) {
+  if (std::isnan(x) || x == -std::numeric_limits<double>::infinity()) return x;
+  if (x == 0) return -std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? bits - 1 : bits + 1);
+}
+inline double next_up(double x) { return -next_down(-x); }
+
 inline double down(double x, int ulps = 4) {
-  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
+  for (int i = 0; i < ulps; ++i) x = next_down(x);
   return x;
 }
 inline double up(double x, int ulps = 4) {
-  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < ulps; ++i) x = next_up(x);
   return x;
 }
 

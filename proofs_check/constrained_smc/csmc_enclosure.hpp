@@ -4,9 +4,11 @@
 // or 3 for every (er, y') in the box, and the Euler step of y'' = Psi + Gamma u (5.33) for every
 // admissible Psi in [-Psi_M, Psi_M] and Gamma in [Gamma_m, Gamma_M] (5.34).
 //
-// The switching logic is handled by cases: every branch that some state of the box can take (tracking,
-// constraint c1 (5.31), constraint c2 (5.32); the two cases of (5.46)/(5.56) by y' sgn(sigma_r)) is
-// evaluated on the box and the results are joined.
+// The law is the controller's own (controllers/constrained_smc/csmc_laws.hpp, constrained_law),
+// evaluated on IntervalJet (proofs_check/common/interval_jet.hpp): every branch that some state of the
+// box takes (tracking, constraint c1 (5.31), constraint c2 (5.32); the two cases of (5.46)/(5.56) by
+// y' sgn(sigma_r)) is evaluated on the box and the results are joined. Its constants are the doubles the
+// controller computes, so the enclosure is that of the controller as implemented.
 //
 // The Euler step is enclosed twice and the two are intersected: by the natural interval extension, and
 // by the mean-value form y'+(x) in y'+(c) + grad y'+(X) (x - c) around the box's centre c, with the
@@ -18,8 +20,8 @@
 // changes sign, and a box around er = 0 (|er|^gamma has no bounded derivative there), use the natural
 // extension alone.
 #include "controllers/constrained_smc/constraint_bounds.hpp"
-#include "controllers/constrained_smc/csmc_params.hpp"
-#include "proofs_check/common/interval.hpp"
+#include "controllers/constrained_smc/csmc_laws.hpp"
+#include "proofs_check/common/interval_jet.hpp"
 
 namespace smcv::proofs_check {
 
@@ -38,7 +40,7 @@ Interval bound_enclosure(const controllers::QuadraticBound& b, const Interval& e
 
 // The loop of one channel: Algorithm 3 (ideal = false) or Algorithm 2 (ideal = true) with the
 // constraint bounds l_c1 = l_c2 = `bound`, eta_ci = l - eps_ci (5.165), eta_ci' = l' (5.166), on a
-// plant of `plant`, sampled at dt. The constants of the laws are enclosed once.
+// plant of `plant`, sampled at dt.
 class LoopEnclosure {
  public:
   LoopEnclosure(const controllers::CsmcParams& p, bool ideal, const controllers::QuadraticBound& bound,
@@ -51,15 +53,19 @@ class LoopEnclosure {
   // The natural interval extension of step() alone (no mean-value form).
   StateBox natural_step(const StateBox& x) const;
 
-  struct Constants {
-    controllers::CsmcParams p;
-    controllers::QuadraticBound bound;
-    bool ideal = false;
-    Interval alpha, k_r, k_c[2], inv_Gamma_m, inv_Gamma_M, eps_r, eps_c[2], psi, gamma, dt;
-  };
 
  private:
-  Constants c_;
+  // constrained_law with eta_ci = l - eps_ci, eta_ci' = l', on the box.
+  template <int N>
+  controllers::CsmcStep<IntervalJet<N>> law(const IntervalJet<N>& er, const IntervalJet<N>& ydot) const;
+  // Whether the mean-value form applies on the box (see above), from the natural extension's step.
+  bool lipschitz_on(const StateBox& x, const controllers::CsmcStep<IntervalJet<0>>& natural) const;
+
+  controllers::CsmcParams p_;
+  controllers::QuadraticBound bound_;
+  bool ideal_ = false;
+  double alpha_ = 0;                 // (5.41), as the controller computes it
+  Interval psi_, gamma_, dt_;        // (5.34) and the sampling period
 };
 
 }  // namespace smcv::proofs_check
