@@ -76,6 +76,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(plants)
+add_subdirectory(numerics)
 add_subdirectory(controllers)
 add_subdirectory(estimators)
 add_subdirectory(proofs_check)
@@ -93,7 +94,7 @@ endforeach()
 # config so that find_package(smcverify) gives smcv::<target> to a downstream project.
 install(TARGETS smcverify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${SMCV_SCENARIOS} scenarios/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/smcverify/scenarios)
-install(DIRECTORY core plants controllers estimators proofs_check analysis
+install(DIRECTORY core plants numerics controllers estimators proofs_check analysis
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/smcverify FILES_MATCHING PATTERN "*.hpp")
 include(CMakePackageConfigHelpers)
 set(SMCV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/smcverify)

@@ -42,7 +42,7 @@
 #include "estimators/sliding_observers/levant_differentiator.hpp"
 #include "estimators/sliding_observers/utkin_observer.hpp"
 #include "estimators/sliding_observers/walcott_zak.hpp"
-#include "proofs_check/common/ipopt_problem.hpp"
+#include "numerics/ipopt_problem.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
 
@@ -442,7 +442,7 @@ static void BM_PredictiveStepIpopt(benchmark::State& state) {
     const Eigen::MatrixXd& G = s.ctrl.G();
     const Eigen::VectorXd& d = s.ctrl.d();
     const int n = static_cast<int>(d.size());
-    proofs_check::DenseNlp nlp;
+    numerics::DenseNlp nlp;
     nlp.x_lower.assign(n, 0.0);
     nlp.x_upper.assign(n, 1e-4);
     nlp.x_start.assign(n, 0.0);
@@ -453,7 +453,7 @@ static void BM_PredictiveStepIpopt(benchmark::State& state) {
     nlp.gradient = [&](const double* x, double* g) {
       Eigen::Map<Eigen::VectorXd>(g, n) = G * Eigen::Map<const Eigen::VectorXd>(x, n) + d;
     };
-    benchmark::DoNotOptimize(proofs_check::solve_with_ipopt(nlp, 1e-10).objective);
+    benchmark::DoNotOptimize(numerics::solve_with_ipopt(nlp, 1e-10).objective);
   }
 }
 BENCHMARK(BM_PredictiveStepIpopt)->Arg(20)->Arg(60)->Unit(benchmark::kMicrosecond);
@@ -492,7 +492,7 @@ BENCHMARK(BM_HuangAsmcStep);
 // Section 2.1.1: the unit-vector law (2.17)-(2.24), n = 4 states, m = 2 inputs; Arg 1: the implicit
 // form (a Newton solve for ||P2 sigma+|| each step).
 static void BM_UnitVectorSmcStep(benchmark::State& state) {
-  const auto d = state.range(0) ? controllers::Discretization::implicit : controllers::Discretization::explicit_euler;
+  const auto d = state.range(0) ? numerics::Discretization::implicit : numerics::Discretization::explicit_euler;
   core::Rng rng = core::make_rng(7, 0);
   Eigen::MatrixXd A(4, 4), B(4, 2);
   for (int i = 0; i < 4; ++i)
@@ -507,7 +507,7 @@ static void BM_UnitVectorSmcStep(benchmark::State& state) {
     x(0) = -x(0);
     benchmark::DoNotOptimize(c.step(x).data());
   }
-  state.SetLabel(controllers::to_string(d));
+  state.SetLabel(numerics::to_string(d));
 }
 BENCHMARK(BM_UnitVectorSmcStep)->Arg(0)->Arg(1);
 
@@ -548,7 +548,7 @@ BENCHMARK(BM_IntegralSmcStep);
 
 // Section 2.1.2: the MIMO relay (2.89)-(2.97), m = 3, gains solved every step; Arg 1: implicit.
 static void BM_MimoRelayStep(benchmark::State& state) {
-  const auto d = state.range(0) ? controllers::Discretization::implicit : controllers::Discretization::explicit_euler;
+  const auto d = state.range(0) ? numerics::Discretization::implicit : numerics::Discretization::explicit_euler;
   const Eigen::MatrixXd D = 0.2 * Eigen::MatrixXd::Ones(3, 3);
   controllers::MimoRelaySmc c({Eigen::MatrixXd::Identity(3, 3) * 2, D, Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(3),
                             d, 1e-3});
@@ -558,20 +558,20 @@ static void BM_MimoRelayStep(benchmark::State& state) {
     s(0) = -s(0);
     benchmark::DoNotOptimize(c.step(s, a, rho).data());
   }
-  state.SetLabel(controllers::to_string(d));
+  state.SetLabel(numerics::to_string(d));
 }
 BENCHMARK(BM_MimoRelayStep)->Arg(0)->Arg(1);
 
 // Section 2.1.5: the super-twisting law (2.133)-(2.134), explicit Euler and the implicit one-step inclusion.
 static void BM_SuperTwistingStep(benchmark::State& state) {
-  const auto d = state.range(0) ? controllers::Discretization::implicit : controllers::Discretization::explicit_euler;
+  const auto d = state.range(0) ? numerics::Discretization::implicit : numerics::Discretization::explicit_euler;
   controllers::SuperTwisting c({6, 4, d});
   double sigma = 0.3;
   for (auto _ : state) {
     sigma = -0.999 * sigma;
     benchmark::DoNotOptimize(c.step(sigma, 1e-3));
   }
-  state.SetLabel(controllers::to_string(d));
+  state.SetLabel(numerics::to_string(d));
 }
 BENCHMARK(BM_SuperTwistingStep)->Arg(0)->Arg(1);
 
@@ -693,7 +693,7 @@ static void BM_LevantDifferentiatorStep(benchmark::State& state) {
   const auto variant = state.range(1);
   estimators::LevantDifferentiator d({n, 1, estimators::levant_2003_lambdas(),
                                       variant == 2 ? estimators::DifferentiatorForm::non_recursive : estimators::DifferentiatorForm::recursive,
-                                      variant == 2 ? controllers::Discretization::implicit : controllers::Discretization::explicit_euler,
+                                      variant == 2 ? numerics::Discretization::implicit : numerics::Discretization::explicit_euler,
                                       variant == 1});
   d.reset(0);
   double t = 0;

@@ -12,15 +12,11 @@ smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/pre
 smcv_library(controllers_adaptive_smc
   SOURCES adaptive_smc/cm_smc.cpp adaptive_smc/plestan_asmc.cpp adaptive_smc/huang_asmc.cpp adaptive_smc/edwards_shtessel.cpp
   DEPS smcv::core Eigen3::Eigen fmt::fmt)
-# Chapter 2's control-design numerics: the SLICOT wrapper (Lyapunov, Riccati, pole placement, zeros).
-smcv_library(control_design SOURCES design/slicot.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS SLICOT::SLICOT)
-# Section 2.2.1's LMIs (the Walcott-Zak observer): the CSDP wrapper.
-smcv_library(control_lmi SOURCES design/sdp.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt PRIVATE_DEPS CSDP::CSDP)
 # Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control.
-smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp linear_smc/integral_tracking.cpp DEPS smcv::control_design)
+smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp linear_smc/integral_tracking.cpp DEPS smcv::numerics_slicot)
 # Section 2.1.6: the fast terminal sliding manifold, the terminal chain for r = 3, their convergence times.
 smcv_library(controllers_terminal_smc SOURCES terminal_smc/fast_terminal.cpp terminal_smc/terminal_chain.cpp DEPS smcv::core fmt::fmt)
 # Section 2.1.2: the nonlinear MIMO relay controller with gains from (I - D) k = z.
 smcv_library(controllers_relay_smc SOURCES relay_smc/mimo_relay.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt)
 # Section 2.1.5: the super-twisting controller, its Lyapunov gain condition and convergence time.
-smcv_library(controllers_higher_order_smc SOURCES higher_order_smc/super_twisting.cpp DEPS smcv::control_design)
+smcv_library(controllers_higher_order_smc SOURCES higher_order_smc/super_twisting.cpp DEPS smcv::numerics_slicot)

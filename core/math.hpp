@@ -3,7 +3,7 @@
 //
 // A law or a model is written once, as a template on its scalar T, with the functions below: double
 // (here), xsimd batches of doubles, one lane per simulated run (core/simd_math.hpp), and the certified
-// interval type (proofs_check/common/interval_jet.hpp). For double they are the plain functions; another
+// interval type (numerics/interval_jet.hpp). For double they are the plain functions; another
 // type provides ScalarOps<T> (its operations) and MaskOps<M> (any() over its comparison results), and
 // the templates below forward to them. Comparisons (a < b) give bool for double and a lane mask for
 // batches; select(mask, a, b) picks per lane, so a branch of a law is written as a select.

@@ -10,4 +10,4 @@ smcv_library(estimators_narx SOURCES narx/narx_model.cpp narx/narx_identifier.cp
 smcv_library(estimators_sliding_observers
   SOURCES sliding_observers/output_coordinates.cpp sliding_observers/utkin_observer.cpp sliding_observers/walcott_zak.cpp
           sliding_observers/edwards_spurgeon.cpp sliding_observers/levant_differentiator.cpp sliding_observers/barbot_observer.cpp
-  DEPS smcv::control_design smcv::control_lmi)
+  DEPS smcv::numerics_slicot smcv::numerics_sdp)

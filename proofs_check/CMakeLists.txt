@@ -1,7 +1,6 @@
 # Theorem calculators by topic. Ipopt is private to the root and maximum solvers; CGAL (header-only,
 # heavy) to stop_zone_exact.cpp, the only translation unit that includes it.
-smcv_library(proofs_common SOURCES common/ipopt_problem.cpp common/terminal_root.cpp
-  DEPS smcv::core Boost::boost fmt::fmt PRIVATE_DEPS PkgConfig::IPOPT)
+smcv_library(proofs_common SOURCES common/terminal_root.cpp DEPS smcv::numerics)
 smcv_library(proofs_csmc SOURCES constrained_smc/csmc_bounds.cpp constrained_smc/psi_bound.cpp
   constrained_smc/sampling_tolerance.cpp constrained_smc/incremona_bounds.cpp
   constrained_smc/csmc_enclosure.cpp
@@ -12,7 +11,7 @@ smcv_library(proofs_filters SOURCES filters/filter_theorems.cpp
   DEPS smcv::estimators_svsf smcv::estimators_kalman smcv::estimators_combined)
 smcv_library(proofs_model_free SOURCES model_free/cm_smc_bounds.cpp DEPS smcv::proofs_common smcv::plants)
 # -frounding-math: no calculator code may assume round-to-nearest at compile time. The enclosures do
-# not depend on it: their rounding policy (common/interval.hpp) never changes the rounding mode, because
+# not depend on it: their rounding policy (numerics/interval.hpp) never changes the rounding mode, because
 # with Boost's mode-switching policy GCC 12 at -O3 returned [1]/[3] as a point even with this flag
 # (GCC bug 34678; tests/test_interval.cpp is the canary).
 foreach(target proofs_common proofs_csmc proofs_safety proofs_model_free)

@@ -13,7 +13,7 @@
 #include "core/random.hpp"
 
 using namespace smcv;
-using proofs_check::Interval;
+using numerics::Interval;
 using proofs_check::StateBox;
 
 namespace {

@@ -10,17 +10,17 @@
 #include "analysis/studies/sliding_methods/discretization_comparison.hpp"
 
 using namespace smcv;
-using controllers::Discretization;
+using numerics::Discretization;
 
 TEST(Discretization, ImplicitRemovesTheChatteringExplicitShowsItsOrder) {
-  const analysis::SuperTwistingFamily sta{{6, 4, Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
+  const analysis::SuperTwistingFamily sta{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
   const auto rows = analysis::compare_discretizations(sta);
   ASSERT_EQ(rows.size(), 18u);
   std::map<std::pair<std::string, double>, analysis::DiscretizationRow> exp, imp;
   for (const auto& r : rows) {
     std::printf("%-24s %-9s dt %.0e amplitude %.3e sign changes/s %8.1f sup|sigma| %.3e\n", r.law.c_str(),
-                controllers::to_string(r.discretization), r.dt, r.amplitude, r.sign_changes_per_s, r.sup_sigma);
-    (r.discretization == Discretization::implicit ? imp : exp)[{r.law, r.dt}] = r;
+                numerics::to_string(r.discretization), r.dt, r.amplitude, r.sign_changes_per_s, r.sup_sigma);
+    (r.discretization == numerics::Discretization::implicit ? imp : exp)[{r.law, r.dt}] = r;
   }
   for (const auto& [key, e] : exp) {
     const auto& i = imp.at(key);

@@ -9,9 +9,9 @@
 #include <limits>
 #include <vector>
 
-#include "proofs_check/common/interval.hpp"
+#include "proofs_check/common/certified.hpp"
 
-using smcv::proofs_check::Interval;
+using smcv::numerics::Interval;
 
 namespace {
 
@@ -38,7 +38,7 @@ TEST(IntervalRounding, ConstantOperandsRoundOutward) {
   const Interval sum = Interval(0.1) + Interval(0.2);
   EXPECT_LT(sum.lower(), sum.upper());
   expect_encloses_sum(sum, 0.1, 0.2);
-  const Interval r2 = smcv::proofs_check::sqrt2_enc();
+  const Interval r2 = smcv::numerics::sqrt2_enc();
   EXPECT_LT(std::fma(r2.lower(), r2.lower(), -2.0), 0.0);
   EXPECT_GT(std::fma(r2.upper(), r2.upper(), -2.0), 0.0);
 }
@@ -79,8 +79,8 @@ TEST(IntervalRounding, ACertifiedValueOutsideItsEnclosureIsAnError) {
 // next_down / next_up are std::nextafter toward -inf / +inf at every kind of double: zeros, subnormals,
 // the smallest normals, powers of two (where the spacing changes), the largest finite values, infinities.
 TEST(IntervalRounding, NeighboursAreNextafters) {
-  using smcv::proofs_check::next_down;
-  using smcv::proofs_check::next_up;
+  using smcv::numerics::next_down;
+  using smcv::numerics::next_up;
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> xs{0.0, -0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
                          std::numeric_limits<double>::max(), inf, 1.0, 0.5, 2.0, 1e-310, 0.1, 3.0, 1e300};

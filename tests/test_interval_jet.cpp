@@ -11,13 +11,13 @@
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_laws.hpp"
 #include "core/random.hpp"
-#include "proofs_check/common/interval_jet.hpp"
+#include "numerics/interval_jet.hpp"
 
 using namespace smcv;
-using proofs_check::Interval;
-using J0 = proofs_check::IntervalJet<0>;
-using J1 = proofs_check::IntervalJet<1>;
-using J2 = proofs_check::IntervalJet<2>;
+using numerics::Interval;
+using J0 = numerics::IntervalJet<0>;
+using J1 = numerics::IntervalJet<1>;
+using J2 = numerics::IntervalJet<2>;
 
 namespace {
 

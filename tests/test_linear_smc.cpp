@@ -14,7 +14,7 @@
 
 #include "allocation_counter.hpp"
 #include "analysis/studies/sliding_methods/method_checks.hpp"
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "controllers/linear_smc/integral_tracking.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
 #include "core/errors.hpp"
@@ -56,7 +56,7 @@ double surface_cost(const MatrixXd& M, const controllers::RegularForm& rf, const
   MatrixXd E(r + m, r);
   E << MatrixXd::Identity(r, r), -M;
   const MatrixXd W = E.transpose() * (rf.T * Q * rf.T.transpose()) * E;
-  const auto s = design::solve_lyapunov(Acl.transpose(), 0.5 * (W + W.transpose()));
+  const auto s = numerics::solve_lyapunov(Acl.transpose(), 0.5 * (W + W.transpose()));
   return s.status.ok ? s.X.trace() : 1e300;
 }
 
@@ -117,9 +117,9 @@ TEST(LinearSmc, StepDoesNotAllocate) {
   const MatrixXd A = random(rng, 4, 4), B = random(rng, 4, 2);
   const auto rf = controllers::regular_form(A, B);
   controllers::UnitVectorSmc c({A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, 2)),
-                                -MatrixXd::Identity(2, 2), 0.5, 0.2, 0, controllers::Discretization::explicit_euler, 0});
+                                -MatrixXd::Identity(2, 2), 0.5, 0.2, 0, numerics::Discretization::explicit_euler, 0});
   controllers::UnitVectorSmc ci({A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, 2)),
-                                 -MatrixXd::Identity(2, 2), 0.5, 0.2, 0, controllers::Discretization::implicit, 1e-3});
+                                 -MatrixXd::Identity(2, 2), 0.5, 0.2, 0, numerics::Discretization::implicit, 1e-3});
   const VectorXd x = random(rng, 4, 1), u0 = random(rng, 2, 1);
   controllers::IntegralSmc ismc({A, B, B.transpose(), -MatrixXd::Identity(2, 2), 0.5, 0.2}, x);
   const smcv_test::AllocationCounter news;
@@ -166,8 +166,8 @@ TEST(LinearSmc, ImplicitUnitVectorSolvesItsOneStepInclusion) {
     MatrixXd U = -MatrixXd::Identity(2, 2) * core::uniform(rng, 0.5, 2);
     U(0, 1) = core::uniform(rng, -1, 1);   // a non-symmetric Upsilon: P2 not a multiple of I
     const double dt = 1e-2;
-    controllers::UnitVectorSmc imp({A, B, S, U, 0.5, 0.2, 0, controllers::Discretization::implicit, dt});
-    controllers::UnitVectorSmc exp({A, B, S, U, 0.5, 0.2, 0, controllers::Discretization::explicit_euler, 0});
+    controllers::UnitVectorSmc imp({A, B, S, U, 0.5, 0.2, 0, numerics::Discretization::implicit, dt});
+    controllers::UnitVectorSmc exp({A, B, S, U, 0.5, 0.2, 0, numerics::Discretization::explicit_euler, 0});
     const VectorXd x = random(rng, 4, 1) * (trial % 2 ? 1.0 : 1e-3);
     const VectorXd du = imp.step(x) - exp.step(x);
     const VectorXd sigma = S * x, Ps = exp.P2() * sigma;
@@ -218,7 +218,7 @@ TEST(LinearSmc, IntegralTrackingReachesFollows255AndItsBrokenVariantsAreCaught) 
 TEST(LinearSmc, ANonSymmetricUpsilonGetsThePositiveP2OfTheProof) {
   MatrixXd U(2, 2);
   U << -1, 10, 0, -1;
-  const auto printed = design::solve_lyapunov(U, MatrixXd::Identity(2, 2));
+  const auto printed = numerics::solve_lyapunov(U, MatrixXd::Identity(2, 2));
   ASSERT_TRUE(printed.status.ok);
   const MatrixXd Xp = 0.5 * (printed.X + printed.X.transpose());
   const Eigen::VectorXd rate = Eigen::SelfAdjointEigenSolver<MatrixXd>(U.transpose() * Xp + Xp * U).eigenvalues();
@@ -228,7 +228,7 @@ TEST(LinearSmc, ANonSymmetricUpsilonGetsThePositiveP2OfTheProof) {
   for (int trial = 0; trial < 6; ++trial) {
     const MatrixXd A = random(rng, 4, 4), B = random(rng, 4, 2);
     const MatrixXd S = controllers::sliding_surface_by_poles(controllers::regular_form(A, B), real_poles(rng, 2));
-    controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, 0, controllers::Discretization::explicit_euler, 0});
+    controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, 0, numerics::Discretization::explicit_euler, 0});
     const MatrixXd& P2 = c.P2();
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(P2).eigenvalues().minCoeff(), 0) << trial;
     EXPECT_LT((U.transpose() * P2 + P2 * U + MatrixXd::Identity(2, 2)).norm(), 1e-9) << trial;

@@ -47,7 +47,7 @@ TEST(MimoRelay, RejectsADWithoutANonNegativeSolutionAndStepsDoNotAllocate) {
   EXPECT_THROW(controllers::MimoRelaySmc({I2, (MatrixXd(2, 2) << 0.1, -0.2, 0.1, 0.1).finished(), one, one}),
                core::InvalidParameter);   // a negative D_ij
   EXPECT_THROW(controllers::MimoRelaySmc({MatrixXd::Zero(2, 2), 0.1 * I2, one, one}), core::InvalidParameter);
-  controllers::MimoRelaySmc c({I2, 0.2 * MatrixXd::Ones(2, 2), one, one, controllers::Discretization::explicit_euler, 0});
+  controllers::MimoRelaySmc c({I2, 0.2 * MatrixXd::Ones(2, 2), one, one, numerics::Discretization::explicit_euler, 0});
   const VectorXd s = (VectorXd(2) << 0.3, -0.1).finished(), a = (VectorXd(2) << 1, 2).finished(), r = VectorXd::Zero(2);
   const smcv_test::AllocationCounter news;
   double sum = 0;

@@ -15,7 +15,7 @@
 #include "core/random.hpp"
 #include "estimators/narx/narx_identifier.hpp"
 #include "plants/three_tank.hpp"
-#include "proofs_check/common/ipopt_problem.hpp"
+#include "numerics/ipopt_problem.hpp"
 #include "tests/allocation_counter.hpp"
 
 using namespace smcv;
@@ -452,7 +452,7 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
     const MatrixXd& G = ctrl.G();
     const VectorXd& d = ctrl.d();
     const int n = static_cast<int>(d.size());
-    proofs_check::DenseNlp nlp;
+    numerics::DenseNlp nlp;
     nlp.x_lower.assign(n, -limit);
     nlp.x_upper.assign(n, limit);
     nlp.x_start.assign(n, 0.0);
@@ -463,7 +463,7 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
     nlp.gradient = [&](const double* x, double* g) {
       Eigen::Map<VectorXd>(g, n) = G * Eigen::Map<const VectorXd>(x, n) + d;
     };
-    const auto ip = proofs_check::solve_with_ipopt(nlp, 1e-12);
+    const auto ip = numerics::solve_with_ipopt(nlp, 1e-12);
     ASSERT_TRUE(ip.converged) << ip.message;
     const VectorXd u_ip = Eigen::Map<const VectorXd>(ip.x.data(), n);
     const VectorXd& u_al = ctrl.solution();
@@ -520,7 +520,7 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
     auto objective = [&](const VectorXd& x) {
       return 0.5 * x.head(nu).dot(G * x.head(nu)) + d.dot(x.head(nu)) + 0.5 * w * x.tail(ns).squaredNorm();
     };
-    proofs_check::DenseNlp nlp;
+    numerics::DenseNlp nlp;
     nlp.x_lower.assign(n, 0.0);
     nlp.x_upper.assign(n, 1e20);
     for (int i = 0; i < nu; ++i) nlp.x_lower[i] = -3, nlp.x_upper[i] = 3;
@@ -543,7 +543,7 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
       for (int r = 0; r < ns; ++r)
         for (int c = 0; c < n; ++c) jac[r * n + c] = c < nu ? A(r, c) : (c - nu == r ? -1.0 : 0.0);
     };
-    const auto ip = proofs_check::solve_with_ipopt(nlp, 1e-12);
+    const auto ip = numerics::solve_with_ipopt(nlp, 1e-12);
     ASSERT_TRUE(ip.converged) << ip.message;
     VectorXd x_al(n);
     x_al << ctrl.solution(), ctrl.slacks();

@@ -56,7 +56,7 @@ TEST(LevantDifferentiator, GainsMatchThePublishedNonRecursiveTable) {
 TEST(LevantDifferentiator, BadParametersAreRefused) {
   using estimators::DifferentiatorForm;
   const auto lambda = estimators::levant_2003_lambdas();
-  const auto ex = controllers::Discretization::explicit_euler, im = controllers::Discretization::implicit;
+  const auto ex = numerics::Discretization::explicit_euler, im = numerics::Discretization::implicit;
   for (int order : {0, 6, -1}) EXPECT_THROW(estimators::LevantDifferentiator({order, 1, lambda, DifferentiatorForm::recursive, ex}), core::InvalidParameter);
   for (double L : {0.0, -1.0, std::nan("")}) EXPECT_THROW(estimators::LevantDifferentiator({2, L, lambda, DifferentiatorForm::recursive, ex}), core::InvalidParameter);
   auto bad = lambda;
@@ -101,7 +101,7 @@ TEST(LevantDifferentiator, ImplicitStepLandsOnTheSampleAndChattersLess) {
     }
   // The implicit step's first output at e = 0: a constant signal stays exactly at the origin.
   estimators::LevantDifferentiator d({3, 1, estimators::levant_2003_lambdas(), estimators::DifferentiatorForm::non_recursive,
-                                      controllers::Discretization::implicit});
+                                      numerics::Discretization::implicit});
   d.reset(2.0);
   for (int k = 0; k < 100; ++k) d.step(2.0, 0.01);
   EXPECT_DOUBLE_EQ(d.z()[0], 2.0);
@@ -240,7 +240,7 @@ TEST(SlidingObservers, StepsDoNotAllocate) {
   poles << -2, -3;
   estimators::EdwardsSpurgeonObserver es({m.A, m.B, m.B, m.C, poles, VectorXd(), 2, 0.01});
   estimators::LevantDifferentiator lev({5, 1, estimators::levant_2003_lambdas(), estimators::DifferentiatorForm::non_recursive,
-                                        controllers::Discretization::implicit});
+                                        numerics::Discretization::implicit});
   estimators::BarbotObserver barbot({2, {40, 20}, 0.01}, [](int i, const estimators::TriangularState& z, double u) {
     return i == 0 ? 0.0 : (1 - z[0] * z[0]) * z[1] - z[0] + u;
   });

@@ -15,12 +15,12 @@
 #include "core/math.hpp"
 
 using namespace smcv;
-using controllers::Discretization;
+using numerics::Discretization;
 
 namespace {
 
 constexpr unsigned long long kSeed = 2117;
-const analysis::SuperTwistingFamily kFamily{{6, 4, Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
+const analysis::SuperTwistingFamily kFamily{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
 
 }  // namespace
 
@@ -38,20 +38,20 @@ TEST(SuperTwisting, ConvergesWithinTheCertificateAndASteeperDisturbanceIsCaught)
 
 TEST(SuperTwisting, CertificateRefusesGainsBelowTheDisturbanceSlope) {
   const controllers::SuperTwistingPlantBounds b{1.0, 1.0, 2.0};
-  EXPECT_TRUE(controllers::certify_super_twisting({8, 4, Discretization::explicit_euler}, b).holds);
+  EXPECT_TRUE(controllers::certify_super_twisting({8, 4, numerics::Discretization::explicit_euler}, b).holds);
   // Gamma alpha = 1.8 < L = 2: no gain lambda can help; a certificate that ignored rho would pass it.
   for (double lambda : {1.0, 10.0, 100.0})
-    EXPECT_FALSE(controllers::certify_super_twisting({lambda, 1.8, Discretization::explicit_euler}, b).holds) << lambda;
+    EXPECT_FALSE(controllers::certify_super_twisting({lambda, 1.8, numerics::Discretization::explicit_euler}, b).holds) << lambda;
   // Gamma_M large: the interval end that the condition fails at must be seen.
-  EXPECT_FALSE(controllers::certify_super_twisting({8, 4, Discretization::explicit_euler}, {1.0, 400.0, 2.0}).holds);
-  EXPECT_THROW(controllers::certify_super_twisting({8, 4, Discretization::explicit_euler}, {1.0, 0.5, 2.0}),
+  EXPECT_FALSE(controllers::certify_super_twisting({8, 4, numerics::Discretization::explicit_euler}, {1.0, 400.0, 2.0}).holds);
+  EXPECT_THROW(controllers::certify_super_twisting({8, 4, numerics::Discretization::explicit_euler}, {1.0, 0.5, 2.0}),
                core::InvalidParameter);
-  EXPECT_THROW(controllers::SuperTwisting({-1, 4, Discretization::explicit_euler}), core::InvalidParameter);
+  EXPECT_THROW(controllers::SuperTwisting({-1, 4, numerics::Discretization::explicit_euler}), core::InvalidParameter);
 }
 
 TEST(SuperTwisting, UnperturbedConvergenceTimeIsBelowTheBound) {
   // L = 0, Gamma = 1: the bound must exceed the simulated time, and not by orders of magnitude.
-  const controllers::SuperTwistingParams p{3, 2, Discretization::explicit_euler};
+  const controllers::SuperTwistingParams p{3, 2, numerics::Discretization::explicit_euler};
   const auto cert = controllers::certify_super_twisting(p, {1, 1, 0});
   ASSERT_TRUE(cert.holds);
   for (double sigma0 : {0.1, 1.0, 4.0}) {
@@ -72,7 +72,7 @@ TEST(SuperTwisting, ImplicitStepSettlesWithoutChatteringWhereExplicitChatters) {
   // sigma' = psi + u with a constant psi: the implicit law settles to a constant sampled sigma = dt psi
   // (its one-step prediction omits psi) with u1 = -psi and no oscillation; explicit Euler keeps
   // oscillating with an amplitude of order dt^2 alpha.
-  for (auto d : {Discretization::explicit_euler, Discretization::implicit}) {
+  for (auto d : {numerics::Discretization::explicit_euler, numerics::Discretization::implicit}) {
     controllers::SuperTwisting c({3, 2, d});
     const double dt = 1e-2, psi = 0.7;
     double sigma = 1, lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -80,8 +80,8 @@ TEST(SuperTwisting, ImplicitStepSettlesWithoutChatteringWhereExplicitChatters) {
       sigma += dt * (psi + c.step(sigma, dt));
       if (k > 1500) lo = std::min(lo, sigma), hi = std::max(hi, sigma);
     }
-    std::printf("%s: tail sigma in [%.4g, %.4g], u1 %.6f\n", controllers::to_string(d), lo, hi, c.u1());
-    if (d == Discretization::implicit) {
+    std::printf("%s: tail sigma in [%.4g, %.4g], u1 %.6f\n", numerics::to_string(d), lo, hi, c.u1());
+    if (d == numerics::Discretization::implicit) {
       EXPECT_LT(hi - lo, 1e-12);
       EXPECT_NEAR(hi, dt * psi, 1e-12);
       EXPECT_NEAR(c.u1(), -psi, 1e-9);
@@ -92,7 +92,7 @@ TEST(SuperTwisting, ImplicitStepSettlesWithoutChatteringWhereExplicitChatters) {
 }
 
 TEST(SuperTwisting, StepDoesNotAllocate) {
-  controllers::SuperTwisting c({3, 2, Discretization::implicit});
+  controllers::SuperTwisting c({3, 2, numerics::Discretization::implicit});
   double sigma = 0.3, u = 0;
   const smcv_test::AllocationCounter news;
   for (int k = 0; k < 100; ++k) u += c.step(sigma *= 0.9, 1e-3);

@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "core/errors.hpp"
 #include "core/math.hpp"
 
@@ -69,7 +69,7 @@ SuperTwisting::SuperTwisting(const SuperTwistingParams& p, double u1_0) : p_(p),
 }
 
 double SuperTwisting::step(double sigma, double dt) {
-  if (p_.discretization == Discretization::explicit_euler) {
+  if (p_.discretization == numerics::Discretization::explicit_euler) {
     const double u = -p_.lambda * std::sqrt(std::abs(sigma)) * core::sgn(sigma) + u1_;   // (2.133)
     u1_ -= dt * p_.alpha * core::sgn(sigma);                            // (2.134)
     return u;
@@ -99,7 +99,7 @@ SuperTwistingCertificate certify_super_twisting(const SuperTwistingParams& p, co
   best.eps = -HUGE_VAL;
   for (double gamma_ref : {b.gamma_m, 0.5 * (b.gamma_m + b.gamma_M), b.gamma_M})
     for (double q : {1e-2, 1e-1, 0.3, 1.0, 3.0, 10.0, 1e2}) {
-      const auto lyap = design::solve_lyapunov(zeta_matrix(p, gamma_ref).transpose(), Eigen::Vector2d(1, q).asDiagonal().toDenseMatrix());
+      const auto lyap = numerics::solve_lyapunov(zeta_matrix(p, gamma_ref).transpose(), Eigen::Vector2d(1, q).asDiagonal().toDenseMatrix());
       if (!lyap.status.ok) continue;
       Eigen::Matrix2d P = 0.5 * (lyap.X + lyap.X.transpose());
       P /= lambda_max(P);

@@ -27,14 +27,14 @@
 
 #include <Eigen/Core>
 
-#include "controllers/discretization/discretization.hpp"
+#include "numerics/discretization.hpp"
 #include "core/records.hpp"
 
 namespace smcv::controllers {
 
 struct SuperTwistingParams {
   double lambda = 0, alpha = 0;   // (2.133)-(2.134), > 0
-  Discretization discretization = Discretization::explicit_euler;
+  numerics::Discretization discretization = numerics::Discretization::explicit_euler;
 };
 
 // lambda > 0, alpha > 0 (2.133)-(2.134).

@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
 #include "core/errors.hpp"
 
@@ -22,7 +22,7 @@ std::vector<core::Hypothesis> check(const IntegralTrackingParams& p) {
                                                p.B.rows(), m, p.Cr.rows(), p.Cr.cols(), p.Upsilon.rows(), p.Upsilon.cols(),
                                                p.poles.size())}};
   if (!shapes) return h;
-  const auto zeros = design::invariant_zeros(p.A, p.B, p.Cr, Eigen::MatrixXd::Zero(m, m));
+  const auto zeros = numerics::invariant_zeros(p.A, p.B, p.Cr, Eigen::MatrixXd::Zero(m, m));
   double nearest = HUGE_VAL;
   for (long i = 0; i < zeros.zeros.size(); ++i) nearest = std::min(nearest, std::abs(zeros.zeros(i)));
   h.push_back({"no invariant zero at the origin", "(2.55), Edwards and Spurgeon Lemma 4.1",
@@ -52,7 +52,7 @@ IntegralTrackingSmc::IntegralTrackingSmc(const IntegralTrackingParams& p) : p_(p
   // zeta1 = (mu, z1) in R^n, zeta2 = z2 in R^m (2.50).
   const Eigen::MatrixXd A11 = As.topLeftCorner(n, n);
   A12s_ = As.topRightCorner(n, m);
-  const auto placed = design::place_poles(A11, A12s_, p.poles);
+  const auto placed = numerics::place_poles(A11, A12s_, p.poles);
   if (!placed.status.ok)
     throw core::InvalidParameter(fmt::format("integral tracking (2.55): (A*11, A*12) is not controllable: {}", placed.status.what));
   const Eigen::MatrixXd M = -placed.F;   // A*11 - A*12 M = A*11 + A*12 F
@@ -66,7 +66,7 @@ IntegralTrackingSmc::IntegralTrackingSmc(const IntegralTrackingParams& p) : p_(p
   const Eigen::MatrixXd B2 = rf.B_bar.bottomRows(m);
   B2_inv_ = B2.inverse();
   // (2.27) as the proof of (2.39) uses it, Upsilon^T P2 + P2 Upsilon = -I (printed transposed).
-  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
+  const auto lyap = numerics::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   lambda_min_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P2_).eigenvalues().minCoeff();

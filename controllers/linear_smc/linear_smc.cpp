@@ -7,7 +7,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::controllers {
@@ -51,7 +51,7 @@ Eigen::MatrixXd sliding_surface_by_poles(const RegularForm& rf, const Eigen::Vec
     if (!(poles(i).real() < 0))
       throw core::InvalidParameter(fmt::format("sliding surface (2.10): pole {} = {}{:+}i is not in the open left half plane",
                                                i, poles(i).real(), poles(i).imag()));
-  const auto placed = design::place_poles(rf.A_bar.topLeftCorner(r, r), rf.A_bar.topRightCorner(r, m), poles);
+  const auto placed = numerics::place_poles(rf.A_bar.topLeftCorner(r, r), rf.A_bar.topRightCorner(r, m), poles);
   if (!placed.status.ok)
     throw core::InvalidParameter(fmt::format("sliding surface (2.10): (A11, A12) is not controllable: {} (Edwards and "
                                              "Spurgeon, Proposition 3.3)", placed.status.what));
@@ -71,7 +71,7 @@ Eigen::MatrixXd sliding_surface_by_lqr(const RegularForm& rf, const Eigen::Matri
   const Eigen::MatrixXd A12 = rf.A_bar.topRightCorner(r, m);
   const Eigen::MatrixXd Qh = Q11 - Q12 * Q22i * Q12.transpose();                         // (2.12)
   const Eigen::MatrixXd Ah = rf.A_bar.topLeftCorner(r, r) - A12 * Q22i * Q12.transpose();  // (2.14)
-  const auto care = design::solve_care(Ah, A12, 0.5 * (Qh + Qh.transpose()), Q22);
+  const auto care = numerics::solve_care(Ah, A12, 0.5 * (Qh + Qh.transpose()), Q22);
   if (!care.status.ok)
     throw core::InvalidParameter(fmt::format("LQR surface (2.16): {} ((A^, A12) must be controllable)", care.status.what));
   const Eigen::MatrixXd M = Q22i * (A12.transpose() * care.X + Q12.transpose());          // (2.13), (2.16) in (2.9)
@@ -94,7 +94,7 @@ std::vector<core::Hypothesis> check(const UnitVectorParams& p) {
           {"gamma > 0", "(2.25)", std::isfinite(p.gamma) && p.gamma > 0, fmt::format("gamma = {}", p.gamma)},
           {"delta >= 0", "(2.119)", std::isfinite(p.delta) && p.delta >= 0, fmt::format("delta = {}", p.delta)},
           {"implicit: delta = 0 and dt > 0", "(2.23)",
-           p.discretization == Discretization::explicit_euler || (p.delta == 0 && std::isfinite(p.dt) && p.dt > 0),
+           p.discretization == numerics::Discretization::explicit_euler || (p.delta == 0 && std::isfinite(p.dt) && p.dt > 0),
            fmt::format("delta = {}, dt = {}: the implicit form replaces the layer and needs the sample time", p.delta, p.dt)}};
 }
 
@@ -106,7 +106,7 @@ UnitVectorSmc::UnitVectorSmc(const UnitVectorParams& p) : p_(p) {
   Kl_ = SB_inv_ * (p.S * p.A - p.Upsilon * p.S);                       // (2.18)
   // (2.27) as the proof of (2.39) uses it, Upsilon^T P2 + P2 Upsilon = -I (printed: Upsilon P2 + P2 Upsilon^T,
   // the same for a symmetric Upsilon; for another one the printed P2 can be indefinite).
-  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
+  const auto lyap = numerics::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P2_);
@@ -153,7 +153,7 @@ const Eigen::VectorXd& UnitVectorSmc::step(const Eigen::VectorXd& x) {
   Psigma_.noalias() = P2_ * sigma_;
   const double norm = Psigma_.norm();
   u_.noalias() = -Kl_ * x;
-  if (p_.discretization == Discretization::implicit) {
+  if (p_.discretization == numerics::Discretization::implicit) {
     w_ = sigma_;
     w_.noalias() += p_.dt * p_.Upsilon * sigma_;
     implicit_unit_vector();
@@ -198,7 +198,7 @@ IntegralSmc::IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0) 
   const Eigen::MatrixXd GB = p.G * p.B;
   GB_inv_ = GB.inverse();
   // (2.112) as the reaching argument uses it, Upsilon^T P2 + P2 Upsilon = -I (printed transposed, see (2.27)).
-  const auto lyap = design::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
+  const auto lyap = numerics::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.112): " + lyap.status.what);
   P2_ = 0.5 * (lyap.X + lyap.X.transpose());
   ks_ = GB.norm() * p.xi_M + p.gamma;   // (2.113)

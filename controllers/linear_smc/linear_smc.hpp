@@ -20,12 +20,12 @@
 // nu at sigma+ (the unit ball if sigma+ = 0): nu = w / (dt k_s) if ||w|| <= dt k_s; otherwise, with
 // P2 = V diag(l) V^T and w~ = V^T w, r = ||P2 sigma+|| is the root of sum_i (l_i w~_i / (r + dt k_s l_i))^2 = 1
 // (safeguarded Newton on g^(-1/2) - 1, bracketed in (0, ||P2 w||]) and nu~_i = l_i w~_i / (r + dt k_s l_i).
-// The numerics are SLICOT's (controllers/design/slicot.hpp).
+// The numerics are SLICOT's (numerics/slicot.hpp).
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "controllers/discretization/discretization.hpp"
+#include "numerics/discretization.hpp"
 #include "core/records.hpp"
 
 namespace smcv::controllers {
@@ -51,7 +51,7 @@ struct UnitVectorParams {
   double xi_M = 0;              // (2.26), >= 0
   double gamma = 0;             // (2.25), > 0: k_s = ||SB|| xi_M + gamma
   double delta = 0;             // boundary layer (2.119), >= 0; 0: the discontinuous law
-  Discretization discretization = Discretization::explicit_euler;   // implicit needs delta = 0
+  numerics::Discretization discretization = numerics::Discretization::explicit_euler;   // implicit needs delta = 0
   double dt = 0;                // the sample time, > 0 for the implicit form
 };
 

@@ -33,7 +33,7 @@ std::vector<core::Hypothesis> check(const MimoRelayParams& p) {
            "(I - D) k = z must have a non-negative solution for every non-negative z"},
           {"a_M >= 0", "(2.85)", shapes && (p.a_M.array() >= 0).all(), "every a_M,i must be >= 0"},
           {"mu > 0", "(2.82)", shapes && (p.mu.array() > 0).all(), "every mu_i must be > 0"},
-          {"dt > 0 for the implicit form", "(2.91)", p.discretization == Discretization::explicit_euler || (std::isfinite(p.dt) && p.dt > 0),
+          {"dt > 0 for the implicit form", "(2.91)", p.discretization == numerics::Discretization::explicit_euler || (std::isfinite(p.dt) && p.dt > 0),
            fmt::format("dt = {}: the implicit relay needs the sample time", p.dt)}};
 }
 
@@ -51,8 +51,8 @@ const Eigen::VectorXd& MimoRelaySmc::step(const Eigen::VectorXd& sigma, const Ei
   z_.noalias() = p_.D * v_.cwiseAbs();
   z_ += p_.a_M + p_.mu / std::numbers::sqrt2;   // (2.97)
   k_.noalias() = IminusD_inv_ * z_;             // (2.96)
-  if (p_.discretization == Discretization::implicit)
-    for (long i = 0; i < v_.size(); ++i) v_(i) += implicit_relay(sigma(i) - p_.dt * rho(i), k_(i), p_.dt);
+  if (p_.discretization == numerics::Discretization::implicit)
+    for (long i = 0; i < v_.size(); ++i) v_(i) += numerics::implicit_relay(sigma(i) - p_.dt * rho(i), k_(i), p_.dt);
   else
     for (long i = 0; i < v_.size(); ++i) v_(i) += k_(i) * core::sgn(sigma(i));   // (2.91)
   u_.noalias() = -B_inv_ * v_;                  // (2.89)

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "controllers/discretization/discretization.hpp"
+#include "numerics/discretization.hpp"
 #include "core/records.hpp"
 
 namespace smcv::controllers {
@@ -24,7 +24,7 @@ struct MimoRelayParams {
   Eigen::MatrixXd D;            // m x m, D_ij >= 0, D_ii < 1, spectral radius < 1 (2.87)-(2.88)
   Eigen::VectorXd a_M;          // (2.85), >= 0
   Eigen::VectorXd mu;           // (2.82), > 0
-  Discretization discretization = Discretization::explicit_euler;
+  numerics::Discretization discretization = numerics::Discretization::explicit_euler;
   double dt = 0;                // the sample time, > 0 for the implicit form
 };
 

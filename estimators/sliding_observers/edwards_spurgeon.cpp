@@ -7,7 +7,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "core/errors.hpp"
 #include "estimators/sliding_observers/output_coordinates.hpp"
 
@@ -34,7 +34,7 @@ std::vector<core::Hypothesis> check(const EdwardsSpurgeonParams& p) {
   const int rank_cm = numerical_rank(p.C * p.M);
   h.push_back({"rank(CM) = q", "(2.173)", rank_cm == q,
                fmt::format("rank(C M) = {}, must be q = {} (the uncertainty must reach the outputs at relative degree one)", rank_cm, q)});
-  const auto z = design::invariant_zeros(p.A, p.M, p.C, MatrixXd::Zero(pp, q));
+  const auto z = numerics::invariant_zeros(p.A, p.M, p.C, MatrixXd::Zero(pp, q));
   std::string zeros;
   bool stable = z.status.ok;
   for (long i = 0; i < z.zeros.size(); ++i) {
@@ -80,12 +80,12 @@ EdwardsSpurgeonObserver::EdwardsSpurgeonObserver(const EdwardsSpurgeonParams& p)
   if (pp > q) {
     const MatrixXd A11 = Ab.topLeftCorner(k, k), A211 = Ab.block(k, 0, pp - q, k);
     if (p.e1_poles.size()) {
-      const auto placed = design::place_poles(A11.transpose(), A211.transpose(), p.e1_poles.cast<std::complex<double>>());
+      const auto placed = numerics::place_poles(A11.transpose(), A211.transpose(), p.e1_poles.cast<std::complex<double>>());
       if (!placed.status.ok)
         throw core::InvalidParameter(fmt::format("e1_poles: {}: {} (2.176)", placed.status.routine, placed.status.what));
       L.leftCols(pp - q) = placed.F.transpose();
     } else {
-      const auto care = design::solve_care(A11.transpose(), A211.transpose(), MatrixXd::Identity(k, k),
+      const auto care = numerics::solve_care(A11.transpose(), A211.transpose(), MatrixXd::Identity(k, k),
                                            MatrixXd::Identity(pp - q, pp - q));
       if (!care.status.ok)
         throw core::InvalidParameter(fmt::format("invariant zeros stable: {}: {} (2.176)", care.status.routine, care.status.what));
@@ -104,8 +104,8 @@ EdwardsSpurgeonObserver::EdwardsSpurgeonObserver(const EdwardsSpurgeonParams& p)
   gn.bottomRows(pp) = MatrixXd::Identity(pp, pp);
   Gl_ = Tinv * gl * R_;   // acting on y~ = R^T e_y: (2.177) written for C T^-1 = [0 I]
   Gn_ = Tinv * gn;
-  const auto l2 = design::solve_lyapunov(As22, MatrixXd::Identity(pp, pp));   // (2.178)
-  const auto l1 = design::solve_lyapunov(A_bar_.topLeftCorner(k, k).transpose(), MatrixXd::Identity(k, k));
+  const auto l2 = numerics::solve_lyapunov(As22, MatrixXd::Identity(pp, pp));   // (2.178)
+  const auto l1 = numerics::solve_lyapunov(A_bar_.topLeftCorner(k, k).transpose(), MatrixXd::Identity(k, k));
   if (!l2.status.ok || !l1.status.ok)
     throw core::InvalidParameter(fmt::format("poles: SB03MD: {} (2.178)", l2.status.ok ? l1.status.what : l2.status.what));
   P2_ = l2.X;

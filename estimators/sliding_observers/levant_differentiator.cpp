@@ -41,9 +41,9 @@ std::vector<core::Hypothesis> check(const LevantParams& p) {
                  fmt::format("lambda_{} = {}, must be finite and > 0", i, v)});
   }
   h.push_back({"discretization", "(2.185)-(2.188)",
-               p.discretization == controllers::Discretization::explicit_euler || p.form == DifferentiatorForm::non_recursive,
+               p.discretization == numerics::Discretization::explicit_euler || p.form == DifferentiatorForm::non_recursive,
                "the implicit discretization solves the non-recursive form's one-step inclusion: form must be non-recursive"});
-  h.push_back({"taylor_terms", "(2.185)-(2.188)", !(p.taylor_terms && p.discretization == controllers::Discretization::implicit),
+  h.push_back({"taylor_terms", "(2.185)-(2.188)", !(p.taylor_terms && p.discretization == numerics::Discretization::implicit),
                "Taylor terms belong to the explicit discretization: with implicit, taylor_terms must be false"});
   return h;
 }
@@ -71,7 +71,7 @@ void LevantDifferentiator::reset(double y0) {
 }
 
 const DifferentiatorState& LevantDifferentiator::step(double y, double tau) {
-  if (p_.discretization == controllers::Discretization::implicit) step_implicit(y, tau);
+  if (p_.discretization == numerics::Discretization::implicit) step_implicit(y, tau);
   else if (p_.form == DifferentiatorForm::recursive) step_recursive(y, tau);
   else step_non_recursive(y, tau);
   return z_;

@@ -35,7 +35,7 @@
 #include <array>
 #include <vector>
 
-#include "controllers/discretization/discretization.hpp"
+#include "numerics/discretization.hpp"
 #include "core/records.hpp"
 
 namespace smcv::estimators {
@@ -51,7 +51,7 @@ struct LevantParams {
   double L = 0;                           // the Lipschitz constant of y^(n) (2.184), > 0
   DifferentiatorState lambda{};           // lambda_0..lambda_n of (2.185)-(2.188), > 0 (entries above n unused)
   DifferentiatorForm form = DifferentiatorForm::recursive;
-  controllers::Discretization discretization = controllers::Discretization::explicit_euler;   // implicit: non-recursive only
+  numerics::Discretization discretization = numerics::Discretization::explicit_euler;   // implicit: non-recursive only
   bool taylor_terms = false;              // explicit only: Livne and Levant (2014)'s terms (see above)
 };
 
@@ -76,7 +76,7 @@ class LevantDifferentiator {
   const DifferentiatorState& z() const { return z_; }
   int order() const { return p_.order; }
   // The time of the returned estimate after the sample's: tau for explicit, 0 for implicit.
-  double estimate_lead(double tau) const { return p_.discretization == controllers::Discretization::implicit ? 0.0 : tau; }
+  double estimate_lead(double tau) const { return p_.discretization == numerics::Discretization::implicit ? 0.0 : tau; }
 
  private:
   void step_recursive(double y, double tau);

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "core/errors.hpp"
 #include "estimators/sliding_observers/output_coordinates.hpp"
 
@@ -37,7 +37,7 @@ UtkinObserver::UtkinObserver(const UtkinParams& p) : p_(p) {
   const MatrixXd A11 = Ac.topLeftCorner(k, k);
   A21_ = Ac.bottomLeftCorner(m, k);
   A22_ = Ac.bottomRightCorner(m, m);
-  const auto placed = design::place_poles(A11.transpose(), A21_.transpose(), p.poles);
+  const auto placed = numerics::place_poles(A11.transpose(), A21_.transpose(), p.poles);
   if (!placed.status.ok)
     throw core::InvalidParameter(fmt::format("poles: {}: {} (2.161)", placed.status.routine, placed.status.what));
   L_ = placed.F.transpose();
@@ -45,7 +45,7 @@ UtkinObserver::UtkinObserver(const UtkinParams& p) : p_(p) {
   MatrixXd stacked(n, m);
   stacked << L_, -MatrixXd::Identity(m, m);
   G_ = T_inv_ * stacked;
-  const auto lyap = design::solve_lyapunov(A_s_.transpose(), MatrixXd::Identity(k, k));
+  const auto lyap = numerics::solve_lyapunov(A_s_.transpose(), MatrixXd::Identity(k, k));
   if (!lyap.status.ok)
     throw core::InvalidParameter(fmt::format("poles: {}: {} (2.161)", lyap.status.routine, lyap.status.what));
   P_s_ = lyap.X;

@@ -8,7 +8,7 @@
 #include <Eigen/SVD>
 #include <fmt/format.h>
 
-#include "controllers/design/sdp.hpp"
+#include "numerics/sdp.hpp"
 #include "core/errors.hpp"
 #include "estimators/sliding_observers/output_coordinates.hpp"
 
@@ -77,7 +77,7 @@ WalcottZakDesign design_walcott_zak(const WalcottZakParams& p) {
   // -(A^T P + P A - C^T Y^T - Y C) - I >= 0; [w I, Y; Y^T, I] >= 0 (||Y||^2 <= w).
   const long d = static_cast<long>(basis.size()), ny = n * q, k = d + ny + 2;
   const MatrixXd Zn = MatrixXd::Zero(n, n), Zb = MatrixXd::Zero(n + q, n + q);
-  design::LmiBlock lower{-I, {}, false}, upper{Zn, {}, false}, lyapunov{-I, {}, false}, gain{Zb, {}, false};
+  numerics::LmiBlock lower{-I, {}, false}, upper{Zn, {}, false}, lyapunov{-I, {}, false}, gain{Zb, {}, false};
   gain.F0.bottomRightCorner(q, q) = MatrixXd::Identity(q, q);
   for (long j = 0; j < d; ++j) {
     const MatrixXd& E = basis[static_cast<std::size_t>(j)];
@@ -105,7 +105,7 @@ WalcottZakDesign design_walcott_zak(const WalcottZakParams& p) {
   Eigen::VectorXd c = Eigen::VectorXd::Zero(k);
   c(k - 2) = 1;      // minimize s (the condition number of P, which sets the envelope's rate)
   c(k - 1) = 1e-3;   // and, lightly, ||G|| through ||Y||
-  const auto r = design::solve_lmi({lower, upper, lyapunov, gain}, c);
+  const auto r = numerics::solve_lmi({lower, upper, lyapunov, gain}, c);
 
   WalcottZakDesign out;
   out.csdp_code = r.code;

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "proofs_check/common/ipopt_problem.hpp"
+#include "numerics/ipopt_problem.hpp"
 
 namespace smcv::proofs_check {
 
@@ -15,7 +15,7 @@ core::Certified solve_terminal_equation(const Interval& alpha_enc, double beta, 
   const double alpha = boost::numeric::median(alpha_enc);
   if (!(c.lower() > 0)) throw std::runtime_error(fmt::format("bound equation: c = {} must be > 0", rhs));
   // Feasibility problem: one variable, one equality; objective 0. The root lies in (0, c/alpha].
-  DenseNlp nlp;
+  numerics::DenseNlp nlp;
   nlp.x_lower = {0.0};
   nlp.x_upper = {rhs / alpha};
   nlp.x_start = {0.5 * rhs / alpha};
@@ -29,7 +29,7 @@ core::Certified solve_terminal_equation(const Interval& alpha_enc, double beta, 
   nlp.jacobian = [=](const double* x, double* j) {
     j[0] = alpha + beta * gamma * std::pow(std::max(x[0], 1e-300), gamma - 1.0);
   };
-  const IpoptSummary s = solve_with_ipopt(nlp, 1e-14);
+  const numerics::IpoptSummary s = numerics::solve_with_ipopt(nlp, 1e-14);
   if (!s.converged || s.x.empty())
     throw std::runtime_error(fmt::format("bound equation {} e + {} e^{} = {}: {}", alpha, beta,
                                          gamma, rhs, s.message));

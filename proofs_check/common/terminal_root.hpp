@@ -3,7 +3,7 @@
 // solved with Ipopt and certified by Boost.Interval. The left side is strictly increasing on
 // e >= 0, so [lo, hi] with F([lo]) < c < F([hi]) (interval evaluations) encloses the unique root.
 #include "core/records.hpp"
-#include "proofs_check/common/interval.hpp"
+#include "proofs_check/common/certified.hpp"
 
 namespace smcv::proofs_check {
 

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "controllers/constrained_smc/csmc_laws.hpp"
-#include "proofs_check/common/interval.hpp"
+#include "proofs_check/common/certified.hpp"
 #include "proofs_check/common/terminal_root.hpp"
 
 namespace smcv::proofs_check {

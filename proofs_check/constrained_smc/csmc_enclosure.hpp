@@ -5,7 +5,7 @@
 // admissible Psi in [-Psi_M, Psi_M] and Gamma in [Gamma_m, Gamma_M] (5.34).
 //
 // The law is the controller's own (controllers/constrained_smc/csmc_laws.hpp, constrained_law),
-// evaluated on IntervalJet (proofs_check/common/interval_jet.hpp): every branch that some state of the
+// evaluated on IntervalJet (numerics/interval_jet.hpp): every branch that some state of the
 // box takes (tracking, constraint c1 (5.31), constraint c2 (5.32); the two cases of (5.46)/(5.56) by
 // y' sgn(sigma_r)) is evaluated on the box and the results are joined. Its constants are the doubles the
 // controller computes, so the enclosure is that of the controller as implemented.
@@ -21,9 +21,12 @@
 // extension alone.
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_laws.hpp"
-#include "proofs_check/common/interval_jet.hpp"
+#include "numerics/interval_jet.hpp"
+#include "proofs_check/common/certified.hpp"
 
 namespace smcv::proofs_check {
+
+using numerics::IntervalJet;
 
 // A box of states of one channel: er = w - y_r (5.40) and y_r'.
 struct StateBox {

@@ -5,8 +5,8 @@
 #include <queue>
 
 #include "core/math.hpp"
-#include "proofs_check/common/interval.hpp"
-#include "proofs_check/common/ipopt_problem.hpp"
+#include "proofs_check/common/certified.hpp"
+#include "numerics/ipopt_problem.hpp"
 
 namespace smcv::proofs_check {
 
@@ -55,7 +55,7 @@ double ipopt_lower(const plants::TwoLinkParams& p, int j, const OperatingBox& bo
                       : std::array<double, 2>{-box.qdot_max, 0.0};
   };
   const auto r1 = range(o.s1), r2 = range(o.s2);
-  DenseNlp nlp;
+  numerics::DenseNlp nlp;
   nlp.x_lower = {box.q1[0], box.q2[0], r1[0], r2[0], box.mass_kg[0], box.fv[0], box.fs[0]};
   nlp.x_upper = {box.q1[1], box.q2[1], r1[1], r2[1], box.mass_kg[1], box.fv[1], box.fs[1]};
   nlp.x_start.assign(arg.begin(), arg.end());
@@ -74,7 +74,7 @@ double ipopt_lower(const plants::TwoLinkParams& p, int j, const OperatingBox& bo
       g[i] = (f(hi.data()) - f(lo.data())) / 2e-6;
     }
   };
-  const IpoptSummary s = solve_with_ipopt(nlp, 1e-10);
+  const numerics::IpoptSummary s = numerics::solve_with_ipopt(nlp, 1e-10);
   const double incumbent = std::abs(psi(p, j, arg));
   if (s.x.size() != 7) return incumbent;
   Point x;

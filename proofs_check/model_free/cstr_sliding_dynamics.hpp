@@ -7,7 +7,7 @@
 // from the drift f~ and gain g of (4.76) (plants/cstr.hpp), and the Jacobian entry
 //   dPhi2/dx2 = df~1/dx2 = -k0 x1 E/(R x2^2) exp(-E/(R x2))                   (4.92)-(4.93)
 // whose sign decides (4.87) and the rank of dPhi/dx. Written once for a scalar type T: double for
-// the loop's monitors, proofs_check::Interval for the enclosures (exp enclosed outward). The model's
+// the loop's monitors, numerics::Interval for the enclosures (exp enclosed outward). The model's
 // time unit is the minute; `per_minute` is the controller's time units per minute (1: minutes, 60:
 // seconds), so that v and m are the derivatives of sigma in the controller's time (lambda per that unit).
 // (4.80) is printed with a grouping that does not follow from (4.76); these are the Lie derivatives
@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "plants/cstr.hpp"
-#include "proofs_check/common/interval.hpp"
+#include "proofs_check/common/certified.hpp"
 
 namespace smcv::proofs_check {
 

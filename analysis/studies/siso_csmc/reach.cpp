@@ -20,7 +20,7 @@
 
 namespace smcv::analysis {
 
-using proofs_check::Interval;
+using numerics::Interval;
 using proofs_check::StateBox;
 
 proofs_check::StateBox Paving::box(std::size_t k) const {
@@ -118,7 +118,7 @@ constexpr int kCounterexampleDraws = 64;
 // inf l(er) - sup |y'| over a box: a certified lower bound of the constraint's margin there.
 double margin_lower_bound(const controllers::QuadraticBound& b, const StateBox& x) {
   const double speed = std::max(-x.ydot.lower(), x.ydot.upper());
-  return proofs_check::OutwardRounding().sub_down(proofs_check::bound_enclosure(b, x.er).lower(), speed);
+  return numerics::OutwardRounding().sub_down(proofs_check::bound_enclosure(b, x.er).lower(), speed);
 }
 
 // A run from `start` whose Psi and Gamma at step k are plant(k, y', u): its first step beyond the

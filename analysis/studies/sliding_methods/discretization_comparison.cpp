@@ -10,7 +10,7 @@
 
 namespace smcv::analysis {
 
-using controllers::Discretization;
+using numerics::Discretization;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -100,7 +100,7 @@ DiscretizationRow super_twisting(const SuperTwistingFamily& f, Discretization d,
 
 std::vector<DiscretizationRow> compare_discretizations(const SuperTwistingFamily& sta) {
   std::vector<DiscretizationRow> rows;
-  for (auto d : {Discretization::explicit_euler, Discretization::implicit})
+  for (auto d : {numerics::Discretization::explicit_euler, numerics::Discretization::implicit})
     for (double dt : {1e-4, 1e-3, 1e-2}) {
       rows.push_back(relay(d, dt));
       rows.push_back(unit_vector(d, dt));
@@ -111,7 +111,7 @@ std::vector<DiscretizationRow> compare_discretizations(const SuperTwistingFamily
 }
 
 nlohmann::json to_json(const DiscretizationRow& r) {
-  return {{"law", r.law}, {"discretization", controllers::to_string(r.discretization)}, {"dt", r.dt},
+  return {{"law", r.law}, {"discretization", numerics::to_string(r.discretization)}, {"dt", r.dt},
           {"amplitude", r.amplitude}, {"sign_changes_per_s", r.sign_changes_per_s}, {"sup_sigma", r.sup_sigma}};
 }
 

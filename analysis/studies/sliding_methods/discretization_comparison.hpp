@@ -17,7 +17,7 @@ namespace smcv::analysis {
 
 struct DiscretizationRow {
   std::string law;                 // "MIMO relay (2.89)"
-  controllers::Discretization discretization;
+  numerics::Discretization discretization;
   double dt = 0;
   double amplitude = 0;            // max |sigma_1(k+1) - sigma_1(k)| / 2 over the tail
   double sign_changes_per_s = 0;   // of sigma_1 at the samples

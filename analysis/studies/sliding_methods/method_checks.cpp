@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "controllers/adaptive_smc/edwards_shtessel.hpp"
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 #include "controllers/linear_smc/integral_tracking.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
 #include "controllers/relay_smc/mimo_relay.hpp"
@@ -59,7 +59,7 @@ MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
     const auto rf = controllers::regular_form(A, B);
     controllers::UnitVectorParams p{A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m)),
                                     -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), 0.5, 0.2, 0,
-                                    controllers::Discretization::explicit_euler, 0};
+                                    numerics::Discretization::explicit_euler, 0};
     controllers::UnitVectorSmc c(p);
     VectorXd x = 2 * random(rng, n, 1);
     const double bound = c.reaching_time_bound(x), dt = 2e-4;
@@ -161,7 +161,7 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
     const VectorXd x0 = 2 * random(rng, n, 1);
     double sup_tail = 0, bound = 0;
     for (double delta : {0.05, 0.0}) {
-      controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta, controllers::Discretization::explicit_euler, 0});
+      controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta, numerics::Discretization::explicit_euler, 0});
       const double t_end = c.reaching_time_bound(x0) + 3, dt = 2e-4;
       VectorXd x = x0;
       double prev = 0;
@@ -190,7 +190,7 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) 
   for (int run = 0; run < runs; ++run) {
     const int n = 4, m = 2;
     const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
-    const auto lqr = design::solve_care(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
+    const auto lqr = numerics::solve_care(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
     if (!lqr.status.ok) continue;   // the nominal law needs a stabilizable pair
     const MatrixXd G = B.transpose();
     const VectorXd x0 = 2 * random(rng, n, 1);
@@ -226,7 +226,7 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
     const MatrixXd B = (MatrixXd::Identity(m, m) + Delta) * Bn;
     const MatrixXd A0 = random(rng, m, m, -3, 3);
     const VectorXd a_M = random(rng, m, 1, 0.2, 1), mu = random(rng, m, 1, 0.5, 2);
-    controllers::MimoRelayParams p{Bn, D, a_M, mu, controllers::Discretization::explicit_euler, 0};
+    controllers::MimoRelayParams p{Bn, D, a_M, mu, numerics::Discretization::explicit_euler, 0};
     if (ignore_coupling) p.D = D.diagonal().asDiagonal();
     controllers::MimoRelaySmc ctrl(p);
     VectorXd s = random(rng, m, 1, -2, 2);

@@ -33,7 +33,7 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   const Node st = top.child("super_twisting");
   st.allow({"lambda", "alpha", "gamma_m", "gamma_M", "psi_dot_M"});
   auto& f = s.super_twisting;
-  f.params = {st.number("lambda"), st.number("alpha"), controllers::Discretization::explicit_euler};
+  f.params = {st.number("lambda"), st.number("alpha"), numerics::Discretization::explicit_euler};
   f.bounds = {st.number("gamma_m"), st.number("gamma_M"), st.number("psi_dot_M")};
   if (!(f.params.lambda > 0)) throw core::InvalidParameter("super_twisting.lambda", f.params.lambda, "must be > 0", "(2.133)");
   if (!(f.params.alpha > 0)) throw core::InvalidParameter("super_twisting.alpha", f.params.alpha, "must be > 0", "(2.134)");

@@ -37,7 +37,7 @@ MultiSine draw_signal(int order, double L, unsigned long long seed, int run) {
 }  // namespace
 
 AccuracyRun run_differentiator(int order, const DifferentiatorSetting& s, estimators::DifferentiatorForm form,
-                               controllers::Discretization d, double tau, double eps, unsigned long long seed, int run,
+                               numerics::Discretization d, double tau, double eps, unsigned long long seed, int run,
                                double lambda0_scale, bool taylor_terms) {
   auto lambda = s.lambda;
   lambda[0] *= lambda0_scale;
@@ -83,10 +83,10 @@ std::vector<ExponentRow> measure_exponents(const DifferentiatorSetting& s, unsig
     std::array<std::vector<AccuracyRun>, 2> by_tau, by_noise;   // [plain Euler, Taylor terms]
     for (int taylor = 0; taylor < 2; ++taylor) {
       for (double tau : s.taus)
-        by_tau[taylor].push_back(run_differentiator(n, s, DifferentiatorForm::recursive, controllers::Discretization::explicit_euler,
+        by_tau[taylor].push_back(run_differentiator(n, s, DifferentiatorForm::recursive, numerics::Discretization::explicit_euler,
                                                     tau, 0, seed, 0, lambda0_scale, taylor == 1));
       for (double eps : s.noises)
-        by_noise[taylor].push_back(run_differentiator(n, s, DifferentiatorForm::recursive, controllers::Discretization::explicit_euler,
+        by_noise[taylor].push_back(run_differentiator(n, s, DifferentiatorForm::recursive, numerics::Discretization::explicit_euler,
                                                       s.noise_tau, eps, seed, 0, lambda0_scale, taylor == 1));
     }
     auto fit = [&](const std::vector<AccuracyRun>& runs, const std::vector<double>& x, int i) {
@@ -104,10 +104,10 @@ std::vector<ExponentRow> measure_exponents(const DifferentiatorSetting& s, unsig
 std::vector<DiscretizationRow> compare_differentiator_discretizations(const DifferentiatorSetting& s, unsigned long long seed) {
   std::vector<DiscretizationRow> rows;
   for (int n : {2, 4})
-    for (auto d : {controllers::Discretization::explicit_euler, controllers::Discretization::implicit})
+    for (auto d : {numerics::Discretization::explicit_euler, numerics::Discretization::implicit})
       for (double tau : s.taus) {
         const auto r = run_differentiator(n, s, estimators::DifferentiatorForm::non_recursive, d, tau, 0, seed, 0);
-        rows.push_back({n, controllers::to_string(d), tau, r.error, r.chattering});
+        rows.push_back({n, numerics::to_string(d), tau, r.error, r.chattering});
       }
   return rows;
 }

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "analysis/common/method_check.hpp"
-#include "controllers/discretization/discretization.hpp"
+#include "numerics/discretization.hpp"
 #include "estimators/sliding_observers/levant_differentiator.hpp"
 
 namespace smcv::analysis {
@@ -36,7 +36,7 @@ struct AccuracyRun {
 // One run of order n with the given form, discretization, tau and noise (the signal drawn from `seed`, `run`).
 // `lambda0_scale` multiplies lambda_0 (1: Levant's; < 1/1.25 the last equation cannot follow f^(n+1)).
 AccuracyRun run_differentiator(int order, const DifferentiatorSetting& s, estimators::DifferentiatorForm form,
-                               controllers::Discretization d, double tau, double eps, unsigned long long seed, int run,
+                               numerics::Discretization d, double tau, double eps, unsigned long long seed, int run,
                                double lambda0_scale = 1, bool taylor_terms = false);
 
 struct ExponentRow {

@@ -98,7 +98,7 @@ std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std:
     const double tau = 1e-4;
     ErrorTrace tr{"Levant n = 3 (sin 0.5t + cos 0.5t)", tau, {}, {}};
     estimators::LevantDifferentiator d({3, 1.0, estimators::levant_2003_lambdas(), estimators::DifferentiatorForm::recursive,
-                                        controllers::Discretization::explicit_euler});
+                                        numerics::Discretization::explicit_euler});
     auto f = [](int j, double t) {
       const double w = std::pow(0.5, j);
       return w * (std::sin(0.5 * t + j * M_PI / 2) + std::cos(0.5 * t + j * M_PI / 2));

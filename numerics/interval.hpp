@@ -7,13 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
 
-#include <fmt/format.h>
-
-#include "core/records.hpp"
-
-namespace smcv::proofs_check {
+namespace smcv::numerics {
 
 namespace bi = boost::numeric::interval_lib;
 
@@ -137,14 +132,4 @@ inline Interval sin_enc(const Interval& x) {
 
 inline Interval sqrt2_enc() { return boost::numeric::sqrt(Interval(2.0)); }
 
-// A double value with its enclosure, computed by two formulations (the double one and the interval
-// one). A value outside its enclosure means they disagree: that is an internal error (exit 3), never
-// widened over, so a wrong formula cannot hide inside its own enclosure.
-inline core::Certified certified(double value, const Interval& enc) {
-  if (!(enc.lower() <= value && value <= enc.upper()))
-    throw std::logic_error(fmt::format("a bound's value {} lies outside its certified enclosure [{}, {}]: its double and "
-                                       "interval formulations disagree (an internal error)", value, enc.lower(), enc.upper()));
-  return {value, enc.lower(), enc.upper()};
-}
-
-}  // namespace smcv::proofs_check
+}  // namespace smcv::numerics

@@ -1,4 +1,4 @@
-#include "controllers/design/sdp.hpp"
+#include "numerics/sdp.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +14,7 @@ extern "C" {
 #include <csdp/declarations.h>
 }
 
-namespace smcv::design {
+namespace smcv::numerics {
 
 namespace {
 
@@ -155,4 +155,4 @@ SdpResult solve_lmi(const std::vector<LmiBlock>& blocks, const Eigen::VectorXd& 
   return r;
 }
 
-}  // namespace smcv::design
+}  // namespace smcv::numerics

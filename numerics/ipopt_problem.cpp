@@ -1,11 +1,11 @@
-#include "proofs_check/common/ipopt_problem.hpp"
+#include "numerics/ipopt_problem.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
 #include <fmt/format.h>
 
-namespace smcv::proofs_check {
+namespace smcv::numerics {
 
 namespace {
 
@@ -92,4 +92,4 @@ IpoptSummary solve_with_ipopt(const DenseNlp& nlp, double tolerance) {
   return summary;
 }
 
-}  // namespace smcv::proofs_check
+}  // namespace smcv::numerics

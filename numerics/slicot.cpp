@@ -1,4 +1,4 @@
-#include "controllers/design/slicot.hpp"
+#include "numerics/slicot.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -36,7 +36,7 @@ void ab08nd_(const char* equil, const int* n, const int* m, const int* p, const 
              const int* ldwork, int* info, std::size_t);
 }
 
-namespace smcv::design {
+namespace smcv::numerics {
 
 namespace {
 
@@ -190,4 +190,4 @@ InvariantZeros invariant_zeros(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   return r;
 }
 
-}  // namespace smcv::design
+}  // namespace smcv::numerics

@@ -8,7 +8,7 @@
 // a projection: inside |sigma| <= k dt the law lands on sigma+ = 0 instead of overshooting it.
 #include <algorithm>
 
-namespace smcv::controllers {
+namespace smcv::numerics {
 
 enum class Discretization { explicit_euler, implicit };
 
@@ -17,4 +17,4 @@ inline const char* to_string(Discretization d) { return d == Discretization::imp
 // theta of the implicit relay for the predicted sigma (the one-step inclusion above).
 inline double implicit_relay(double sigma, double k, double dt) { return std::clamp(sigma / dt, -k, k); }
 
-}  // namespace smcv::controllers
+}  // namespace smcv::numerics

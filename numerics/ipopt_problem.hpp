@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace smcv::proofs_check {
+namespace smcv::numerics {
 
 struct DenseNlp {
   std::vector<double> x_lower, x_upper, x_start;
@@ -27,4 +27,4 @@ struct IpoptSummary {
 
 IpoptSummary solve_with_ipopt(const DenseNlp& nlp, double tolerance = 1e-12);
 
-}  // namespace smcv::proofs_check
+}  // namespace smcv::numerics

@@ -15,9 +15,9 @@
 #include <cmath>
 
 #include "core/math.hpp"
-#include "proofs_check/common/interval.hpp"
+#include "numerics/interval.hpp"
 
-namespace smcv::proofs_check {
+namespace smcv::numerics {
 
 // The outcome of a comparison over a box.
 struct Tri {
@@ -133,42 +133,42 @@ Tri operator>(const IntervalJet<N>& a, const IntervalJet<N>& b) { return b < a; 
 template <int N>
 Tri operator>=(const IntervalJet<N>& a, const IntervalJet<N>& b) { return b <= a; }
 
-}  // namespace smcv::proofs_check
+}  // namespace smcv::numerics
 
 namespace smcv::core {
 
 template <int N>
-struct ScalarOps<proofs_check::IntervalJet<N>> {
-  using J = proofs_check::IntervalJet<N>;
-  using Interval = proofs_check::Interval;
-  using Mask = proofs_check::Tri;
+struct ScalarOps<numerics::IntervalJet<N>> {
+  using J = numerics::IntervalJet<N>;
+  using Interval = numerics::Interval;
+  using Mask = numerics::Tri;
   static constexpr bool kSetValued = true;
 
   static J sgn(const J& a) {   // monotone, sgn(0) = 0; slope 0 (valid where the sign is fixed)
     auto f = [](double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); };
-    return proofs_check::jet_detail::chain(Interval(f(a.v.lower()), f(a.v.upper())), Interval(0.0), a);
+    return numerics::jet_detail::chain(Interval(f(a.v.lower()), f(a.v.upper())), Interval(0.0), a);
   }
   static J sat(const J& a) {   // (5.55), monotone
     const Interval v(std::clamp(a.v.lower(), -1.0, 1.0), std::clamp(a.v.upper(), -1.0, 1.0));
     const bool inside = a.v.lower() > -1 && a.v.upper() < 1, outside = a.v.lower() >= 1 || a.v.upper() <= -1;
-    return proofs_check::jet_detail::chain(v, proofs_check::jet_detail::kink(inside, outside, Interval(1.0)), a);
+    return numerics::jet_detail::chain(v, numerics::jet_detail::kink(inside, outside, Interval(1.0)), a);
   }
   static J abs(const J& a) {
     const Interval s = a.v.lower() >= 0 ? Interval(1.0) : a.v.upper() <= 0 ? Interval(-1.0) : Interval(-1.0, 1.0);
-    return proofs_check::jet_detail::chain(boost::numeric::abs(a.v), s, a);
+    return numerics::jet_detail::chain(boost::numeric::abs(a.v), s, a);
   }
-  static J square(const J& a) { return proofs_check::jet_detail::chain(boost::numeric::square(a.v), Interval(2.0) * a.v, a); }
+  static J square(const J& a) { return numerics::jet_detail::chain(boost::numeric::square(a.v), Interval(2.0) * a.v, a); }
   // a^p for a >= 0 and a constant p: the laws raise only |.| or a max with a positive floor.
   static J pow(const J& a, const J& p) {
     const double q = p.v.lower();
-    return proofs_check::jet_detail::chain(proofs_check::jet_detail::pow_nonneg(a.v, q),
-                                           N == 0 ? Interval(0.0) : Interval(q) * proofs_check::jet_detail::pow_nonneg(a.v, q - 1.0), a);
+    return numerics::jet_detail::chain(numerics::jet_detail::pow_nonneg(a.v, q),
+                                           N == 0 ? Interval(0.0) : Interval(q) * numerics::jet_detail::pow_nonneg(a.v, q - 1.0), a);
   }
   // |a|^p sgn(a), p > 0, monotone; its slope p |a|^(p-1) only on boxes that exclude 0.
   static J signed_pow(const J& a, double p) {
-    return proofs_check::jet_detail::chain(
-        proofs_check::jet_detail::signed_pow(a.v, p),
-        N == 0 ? Interval(0.0) : Interval(p) * proofs_check::jet_detail::pow_nonneg(boost::numeric::abs(a.v), p - 1.0), a);
+    return numerics::jet_detail::chain(
+        numerics::jet_detail::signed_pow(a.v, p),
+        N == 0 ? Interval(0.0) : Interval(p) * numerics::jet_detail::pow_nonneg(boost::numeric::abs(a.v), p - 1.0), a);
   }
   static J where_positive(const J& a) {
     J r = a;
@@ -178,27 +178,27 @@ struct ScalarOps<proofs_check::IntervalJet<N>> {
   static J max(const J& a, const J& b) {
     if (a.v.lower() > b.v.upper()) return a;
     if (b.v.lower() > a.v.upper()) return b;
-    J r = proofs_check::jet_detail::join(a, b);
+    J r = numerics::jet_detail::join(a, b);
     r.v = boost::numeric::max(a.v, b.v);
     return r;
   }
   static J min(const J& a, const J& b) {
     if (a.v.upper() < b.v.lower()) return a;
     if (b.v.upper() < a.v.lower()) return b;
-    J r = proofs_check::jet_detail::join(a, b);
+    J r = numerics::jet_detail::join(a, b);
     r.v = boost::numeric::min(a.v, b.v);
     return r;
   }
   static J select(const Mask& m, const J& a, const J& b) {
     if (m.certainly) return a;
     if (!m.possibly) return b;
-    return proofs_check::jet_detail::join(a, b);
+    return numerics::jet_detail::join(a, b);
   }
 };
 
 template <>
-struct MaskOps<proofs_check::Tri> {
-  static bool any(const proofs_check::Tri& m) { return m.possibly; }
+struct MaskOps<numerics::Tri> {
+  static bool any(const numerics::Tri& m) { return m.possibly; }
 };
 
 }  // namespace smcv::core

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-namespace smcv::design {
+namespace smcv::numerics {
 
 struct LmiBlock {
   Eigen::MatrixXd F0;                  // size s x s, symmetric
@@ -33,4 +33,4 @@ struct SdpResult {
 // Throws core::InvalidParameter on inconsistent sizes or non-finite data.
 SdpResult solve_lmi(const std::vector<LmiBlock>& blocks, const Eigen::VectorXd& c);
 
-}  // namespace smcv::design
+}  // namespace smcv::numerics

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-namespace smcv::design {
+namespace smcv::numerics {
 
 struct SlicotStatus {
   bool ok = false;
@@ -57,4 +57,4 @@ struct InvariantZeros {
 InvariantZeros invariant_zeros(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                                const Eigen::MatrixXd& D);
 
-}  // namespace smcv::design
+}  // namespace smcv::numerics
