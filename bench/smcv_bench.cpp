@@ -11,11 +11,11 @@
 #include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
-#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+#include "analysis/studies/constrained_smc/simulation.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "controllers/constrained_smc/incremona.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
-#include "analysis/studies/cm_smc/cm_smc_scenario.hpp"
+#include "analysis/studies/cm_smc/scenario.hpp"
 #include "analysis/studies/model_free/compare.hpp"
 #include "controllers/adaptive_smc/cm_smc.hpp"
 #include "controllers/adaptive_smc/edwards_shtessel.hpp"
@@ -31,8 +31,8 @@
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
-#include "analysis/studies/hrc_safety/safety_campaign.hpp"
-#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "analysis/studies/hrc_safety/campaign.hpp"
+#include "analysis/studies/hrc_safety/simulation.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
@@ -43,6 +43,7 @@
 #include "estimators/sliding_observers/utkin_observer.hpp"
 #include "estimators/sliding_observers/walcott_zak.hpp"
 #include "numerics/ipopt_problem.hpp"
+#include "plants/cstr_filter_model.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
 
@@ -292,7 +293,7 @@ const core::Mat2 kR = core::Vec2(6.4e-7, 0.25).asDiagonal();
 
 static void BM_SvsfStep(benchmark::State& state) {   // (3.12)-(3.16)
   const CstrSteps data;
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   estimators::SvsfParams p;
   p.phi = {0.5, 0.5};
   p.psi = {4, 6};
@@ -308,7 +309,7 @@ BENCHMARK(BM_SvsfStep);
 
 static void BM_EkfStep(benchmark::State& state) {   // (3.110)-(3.111), H = I
   const CstrSteps data;
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   estimators::Ekf f(model, {0.49, -1e-4, 0.011}, kR, kR);
   f.reset(data.y[0], kR);
   std::size_t k = 0;
@@ -321,7 +322,7 @@ BENCHMARK(BM_EkfStep);
 
 static void BM_CombinedStep(benchmark::State& state) {   // (3.79)-(3.85); arg: window N, O(1) in N
   const CstrSteps data;
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   estimators::CombinedParams p;
   p.N = static_cast<int>(state.range(0));
   p.psi = {3e5, 3e5};

@@ -18,6 +18,11 @@
 
 namespace smcv::plants {
 
+// The robot's state: joint angles q and velocities q' [rad, rad/s].
+struct RobotState {
+  core::Vec2 q, qd;
+};
+
 struct TwoLinkParams {   // Table 5.1
   double b1 = 131.5;     // inertia [kg m^2/rad]
   double b2 = 6.0;

@@ -9,7 +9,7 @@
 
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
-#include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/studies/hrc_safety/campaign.hpp"
 
 using namespace smcv;
 

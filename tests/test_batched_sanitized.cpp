@@ -11,7 +11,7 @@
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
-#include "analysis/studies/hrc_safety/safety_campaign.hpp"
+#include "analysis/studies/hrc_safety/campaign.hpp"
 
 using namespace smcv;
 

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
-#include "analysis/studies/constrained_smc/robot_json.hpp"
+#include "analysis/studies/constrained_smc/results_json.hpp"
 #include "core/math.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/psi_bound.hpp"

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "analysis/studies/siso_csmc/reach.hpp"
-#include "analysis/studies/siso_csmc/siso_scenario.hpp"
+#include "analysis/studies/siso_csmc/scenario.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "core/random.hpp"
 

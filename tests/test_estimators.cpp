@@ -3,6 +3,7 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
+#include "plants/cstr_filter_model.hpp"
 #include "tests/allocation_counter.hpp"
 
 #include <cmath>
@@ -219,7 +220,7 @@ TEST(Theorem4, CombinedFilterErrorBoundsUnderBoundedNoise) {
   // (3.88) through (3.90): outside the layer the estimate must be the measurement (Theta = 0).
   std::printf("seed %llu\n", kSeed);
   const auto truth = plants::cstr_real();
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   const Vec2 b(2e-3, 1.0);
   const double a = b.norm();
   const Mat2 R = (Mat2() << b(0) * b(0) / 3, 0, 0, b(1) * b(1) / 3).finished();   // uniform noise variance
@@ -327,7 +328,7 @@ TEST(CombinedFilter, PsdRepairClosedFormAgreesWithTheGeneralPath) {
 }
 
 TEST(Filters, ParameterDomainsAreEnforcedWithFieldNames) {
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   auto message = [](auto&& make) {
     try {
       make();
@@ -407,7 +408,7 @@ TEST(Filters, EkfStaysHealthyOverALongMismatchedRun) {
   std::printf("seed %llu\n", kSeed);
   core::Rng rng = core::make_rng(kSeed, 11);
   std::normal_distribution<double> n01;
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal());
+  const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   for (const estimators::EkfParams q : {estimators::EkfParams{1e-3, 0, 1e-2}, estimators::EkfParams{3.2e-7, -1.5e-5, 0.35}}) {
     estimators::Ekf ekf(model, q, kR, kR);
     Vec2 x = plants::cstr_x0();
@@ -430,9 +431,9 @@ TEST(Filters, OwnTheirModel) {
   estimators::SvsfParams p;
   p.phi = {0.0, 0.0};
   p.psi = {0.5, 0.5};
-  auto make = [&] { return estimators::Svsf(std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal()), p); };
+  auto make = [&] { return estimators::Svsf(std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal()), p); };
   estimators::Svsf svsf = make();
-  estimators::Svsf reference(std::make_shared<const estimators::CstrFilterModel>(plants::cstr_nominal()), p);
+  estimators::Svsf reference(std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal()), p);
   svsf.reset(Vec2(0.5, 350));
   reference.reset(Vec2(0.5, 350));
   for (int k = 0; k < 3; ++k) EXPECT_EQ(svsf.step(0.1, Vec2(0.5, 351)), reference.step(0.1, Vec2(0.5, 351)));

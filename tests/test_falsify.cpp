@@ -8,7 +8,7 @@
 #include <string>
 
 #include "analysis/studies/constrained_smc/falsify.hpp"
-#include "analysis/studies/hrc_safety/safety_falsify.hpp"
+#include "analysis/studies/hrc_safety/falsify.hpp"
 #include "core/errors.hpp"
 
 using namespace smcv;

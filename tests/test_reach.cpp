@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "analysis/studies/siso_csmc/reach.hpp"
-#include "analysis/studies/siso_csmc/siso_falsify.hpp"
-#include "analysis/studies/siso_csmc/siso_report.hpp"
+#include "analysis/studies/siso_csmc/falsify.hpp"
+#include "analysis/studies/siso_csmc/report.hpp"
 
 using namespace smcv;
 

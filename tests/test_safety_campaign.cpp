@@ -2,8 +2,8 @@
 // adversarial obstacle paths with b = 1.75 m, and the negative control with an undersized b.
 #include <gtest/gtest.h>
 
-#include "analysis/studies/hrc_safety/safety_campaign.hpp"
-#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "analysis/studies/hrc_safety/campaign.hpp"
+#include "analysis/studies/hrc_safety/simulation.hpp"
 #include "core/math.hpp"
 
 using namespace smcv;

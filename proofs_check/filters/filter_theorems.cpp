@@ -8,6 +8,7 @@
 
 #include "core/random.hpp"
 #include "estimators/svsf/svsf.hpp"
+#include "plants/cstr_filter_model.hpp"
 
 namespace smcv::proofs_check {
 
@@ -24,7 +25,7 @@ TheoremCheck row(const char* theorem, const std::string& check, const std::strin
 
 std::vector<TheoremCheck> filter_theorem_checks(const FilterTheoremSetting& st) {
   const Mat2& R = st.R;
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(st.nominal);
+  const auto model = std::make_shared<const plants::CstrFilterModel>(st.nominal);
   const plants::CstrDataset& d = st.data;
   std::vector<TheoremCheck> rows;
 

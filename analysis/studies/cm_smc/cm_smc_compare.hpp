@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/common/section_claims.hpp"
-#include "analysis/studies/cm_smc/cm_smc_scenario.hpp"
+#include "analysis/studies/cm_smc/scenario.hpp"
 
 namespace smcv::analysis {
 

@@ -6,7 +6,7 @@
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/studies/cm_smc/cm_smc_compare.hpp"
-#include "analysis/studies/cm_smc/cm_smc_report.hpp"
+#include "analysis/studies/cm_smc/report.hpp"
 
 namespace smcv::analysis {
 

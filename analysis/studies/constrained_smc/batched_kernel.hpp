@@ -7,7 +7,7 @@
 
 #include <xsimd/xsimd.hpp>
 
-#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+#include "analysis/studies/constrained_smc/simulation.hpp"
 
 namespace smcv::analysis {
 

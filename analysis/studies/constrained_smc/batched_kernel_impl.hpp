@@ -68,7 +68,7 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     const core::Vec2 w = s.waypoints[r.move + 1].q;
     if (!s.pick_at.empty() && s.waypoints[r.move].name == s.pick_at)
       set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
-    const RobotState x{{lane(q0, i), lane(q1, i)}, {lane(v0, i), lane(v1, i)}};
+    const plants::RobotState x{{lane(q0, i), lane(q1, i)}, {lane(v0, i), lane(v1, i)}};
     const std::string outside = initial_box_violation(s, sb, w, x);
     r.initial_ok &= outside.empty();
     r.detail += outside;

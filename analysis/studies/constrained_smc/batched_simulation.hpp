@@ -15,7 +15,7 @@
 
 #include "analysis/common/campaign_runner.hpp"
 
-#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+#include "analysis/studies/constrained_smc/simulation.hpp"
 
 namespace smcv::analysis {
 

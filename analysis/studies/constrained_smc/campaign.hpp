@@ -5,7 +5,7 @@
 
 #include "analysis/common/campaign_runner.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
-#include "analysis/studies/constrained_smc/robot_simulation.hpp"
+#include "analysis/studies/constrained_smc/simulation.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 
 namespace smcv::analysis {

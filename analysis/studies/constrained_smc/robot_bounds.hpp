@@ -14,7 +14,7 @@
 namespace smcv::analysis {
 
 // Per joint and move, the discretization tolerance of each monitored property of simulate()
-// (robot_simulation.hpp), from the rate bounds of proofs_check/constrained_smc/sampling_tolerance.hpp.
+// (simulation.hpp), from the rate bounds of proofs_check/constrained_smc/sampling_tolerance.hpp.
 struct JointTolerances {
   Tolerance constraint, sigma_domain, sigma_rate, er, ydot;
 };

@@ -63,7 +63,7 @@ Scenario load_scenario(const std::string& path);
 const std::set<std::string>& robot_task_keys();
 Scenario read_robot_task(const Node& top);
 
-// The most sampling steps one run can take: every move runs at most max_segment_s (robot_simulation).
+// The most sampling steps one run can take: every move runs at most max_segment_s (simulation.cpp).
 double steps_per_run(const Scenario& s);
 
 // The scenario as a campaign sees it: initial box widened by the perturbation.

@@ -8,8 +8,8 @@
 #include "analysis/common/command_output.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/falsify.hpp"
-#include "analysis/studies/constrained_smc/robot_json.hpp"
-#include "analysis/studies/constrained_smc/robot_report.hpp"
+#include "analysis/studies/constrained_smc/results_json.hpp"
+#include "analysis/studies/constrained_smc/report.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {

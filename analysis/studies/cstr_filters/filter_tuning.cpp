@@ -17,6 +17,7 @@
 #include "analysis/common/parallel_errors.hpp"
 #include "analysis/common/progress.hpp"
 #include "core/random.hpp"
+#include "plants/cstr_filter_model.hpp"
 
 namespace smcv::analysis {
 
@@ -43,7 +44,7 @@ double run(Filter& f, Reset&& reset, const plants::CstrDataset& d, bool include_
 
 double filter_cost(const FilterSetting& f, const plants::CstrDataset& d, const plants::CstrParams& nominal, const Mat2& R,
                    bool include_k0, std::vector<Vec2>* est) {
-  const auto model = std::make_shared<const estimators::CstrFilterModel>(nominal);
+  const auto model = std::make_shared<const plants::CstrFilterModel>(nominal);
   double J = 0;
   switch (f.kind) {
     case FilterKind::kEkf: {
@@ -236,7 +237,7 @@ StudyResult run_study(const CstrStudy& st, int budget, int threads, bool progres
     } catch (const std::exception&) {   // roundoff or forced stop: the best point seen stands
     }
     if (job.kind == FilterKind::kCa) {
-      const auto model = std::make_shared<const estimators::CstrFilterModel>(nominal);
+      const auto model = std::make_shared<const plants::CstrFilterModel>(nominal);
       estimators::CombinedFilter ca(model, r.best.ca, R, R);
       run(ca, [&](auto& x, const Vec2& y0) { x.reset(y0, R); }, d, false, nullptr);
       r.exceedings = ca.exceedings();

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/studies/cstr_filters/cstr_scenario.hpp"
+#include "analysis/studies/cstr_filters/scenario.hpp"
 #include "plants/cstr.hpp"
 #include "plants/cstr_dataset.hpp"
 

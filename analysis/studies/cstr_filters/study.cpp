@@ -9,7 +9,7 @@
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/thesis_reference.hpp"
-#include "analysis/studies/cstr_filters/cstr_report.hpp"
+#include "analysis/studies/cstr_filters/report.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "core/errors.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/studies/hrc_safety/safety_scenario.hpp"
+#include "analysis/studies/hrc_safety/scenario.hpp"
 #include "controllers/safety/safety_geometry.hpp"
 #include "core/random.hpp"
 

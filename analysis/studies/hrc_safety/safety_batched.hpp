@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "analysis/studies/hrc_safety/simulation.hpp"
 
 namespace smcv::analysis {
 

@@ -5,7 +5,7 @@
 
 #include <xsimd/xsimd.hpp>
 
-#include "analysis/studies/hrc_safety/safety_simulation.hpp"
+#include "analysis/studies/hrc_safety/simulation.hpp"
 
 namespace smcv::analysis {
 

@@ -6,10 +6,10 @@
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
-#include "analysis/studies/hrc_safety/safety_campaign.hpp"
-#include "analysis/studies/hrc_safety/safety_falsify.hpp"
-#include "analysis/studies/hrc_safety/safety_json.hpp"
-#include "analysis/studies/hrc_safety/safety_report.hpp"
+#include "analysis/studies/hrc_safety/campaign.hpp"
+#include "analysis/studies/hrc_safety/falsify.hpp"
+#include "analysis/studies/hrc_safety/results_json.hpp"
+#include "analysis/studies/hrc_safety/report.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -104,7 +104,7 @@ int cmd_verify(const CommandOptions& o) {
 }
 
 // Falsification over the campaign box and a pursuing obstacle; with --allow-unsafe and a stop zone below
-// (5.228) the search is the negative control (safety_falsify.hpp).
+// (5.228) the search is the negative control (falsify.hpp).
 int cmd_falsify(const CommandOptions& o) {
   const auto c = campaign_view(load(o));
   const int budget = falsify_budget(o);

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/studies/model_free/model_free_scenario.hpp"
+#include "analysis/studies/model_free/scenario.hpp"
 
 namespace smcv::analysis {
 

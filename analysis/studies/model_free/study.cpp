@@ -8,7 +8,7 @@
 
 #include "analysis/common/command_output.hpp"
 #include "analysis/studies/model_free/compare.hpp"
-#include "analysis/studies/model_free/model_free_report.hpp"
+#include "analysis/studies/model_free/report.hpp"
 
 namespace smcv::analysis {
 

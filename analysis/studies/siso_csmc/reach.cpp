@@ -15,7 +15,7 @@
 #include "analysis/common/interrupt.hpp"
 #include "analysis/common/parallel_for.hpp"
 #include "analysis/common/progress.hpp"
-#include "analysis/studies/siso_csmc/siso_falsify.hpp"
+#include "analysis/studies/siso_csmc/falsify.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {

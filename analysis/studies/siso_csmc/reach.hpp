@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "analysis/common/monitor.hpp"
-#include "analysis/studies/siso_csmc/siso_loop.hpp"
+#include "analysis/studies/siso_csmc/simulation.hpp"
 #include "proofs_check/constrained_smc/csmc_enclosure.hpp"
 
 namespace smcv::analysis {

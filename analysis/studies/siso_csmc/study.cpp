@@ -17,10 +17,10 @@
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
-#include "analysis/studies/siso_csmc/siso_campaign.hpp"
-#include "analysis/studies/siso_csmc/siso_falsify.hpp"
-#include "analysis/studies/siso_csmc/siso_json.hpp"
-#include "analysis/studies/siso_csmc/siso_report.hpp"
+#include "analysis/studies/siso_csmc/campaign.hpp"
+#include "analysis/studies/siso_csmc/falsify.hpp"
+#include "analysis/studies/siso_csmc/results_json.hpp"
+#include "analysis/studies/siso_csmc/report.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {

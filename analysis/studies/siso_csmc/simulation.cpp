@@ -1,0 +1,79 @@
+#include "analysis/studies/siso_csmc/simulation.hpp"
+
+#include <cmath>
+
+#include "controllers/constrained_smc/csmc.hpp"
+#include "analysis/studies/constrained_smc/robot_bounds.hpp"
+
+namespace smcv::analysis {
+
+SisoChecks siso_checks(const SisoScenario& s) {
+  SisoChecks c;
+  c.bounds = proofs_check::theorem14(siso_problem(s));
+  c.assumed = {s.params.Psi_M, s.params.Gamma_m, s.params.Gamma_M};
+  const JointTolerances t = channel_tolerances(s.params, s.bound, c.bounds, s.dt);   // as the robot's joints
+  c.constraint = t.constraint, c.sigma_domain = t.sigma_domain, c.er = t.er;
+  return c;
+}
+
+SisoDisturbance draw_disturbance(const SisoScenario& s, core::Rng& rng) {
+  SisoDisturbance d;
+  d.hold_steps = s.hold_steps;
+  const long long levels = (s.steps + s.hold_steps - 1) / s.hold_steps + 1;
+  const bool at_bounds = core::uniform(rng, 0, 1) < 0.5;
+  for (long long k = 0; k < levels; ++k) {
+    const double a = core::uniform(rng, 0, 1), b = core::uniform(rng, 0, 1);
+    if (at_bounds) {
+      d.psi.push_back(a < 0.5 ? -s.plant.Psi_M : s.plant.Psi_M);
+      d.gamma.push_back(b < 0.5 ? s.plant.Gamma_m : s.plant.Gamma_M);
+    } else {
+      d.psi.push_back(s.plant.Psi_M * (2 * a - 1));
+      d.gamma.push_back(s.plant.Gamma_m + b * (s.plant.Gamma_M - s.plant.Gamma_m));
+    }
+  }
+  return d;
+}
+
+SisoRun simulate_siso(const SisoScenario& s, const SisoChecks& c, const SisoStart& start, const SisoDisturbance& d,
+                      bool trace) {
+  controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
+  const auto& jb = c.bounds;
+  Worst constraint, sigma_domain, er_domain;
+  SisoRun r;
+  double er = start.er, yd = start.ydot;
+  if (trace) r.er.reserve(s.steps + 1), r.ydot.reserve(s.steps + 1), r.sigma_r.reserve(s.steps + 1);
+  for (long long k = 0; k <= s.steps; ++k) {
+    const double t = static_cast<double>(k) * s.dt;
+    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
+    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+    const double sigma = ctrl.state().sigma_r;
+    constraint.update(l, std::abs(yd), t, c.constraint);                                      // Theorem 8, (5.31)-(5.32)
+    if (t >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, std::abs(sigma), t, c.sigma_domain);   // Theorem 12, (5.95)
+    if (t >= jb.tf.hi) er_domain.update(jb.er_M.hi, std::abs(er), t, c.er);                   // Theorem 14, (5.118)
+    if (trace) r.er.push_back(er), r.ydot.push_back(yd), r.sigma_r.push_back(sigma);
+    if (k == s.steps) break;
+    const double psi = d.psi_at(k), gamma = d.gamma_at(k);
+    if (r.assumptions_hold && (std::abs(psi) > c.assumed.Psi_M || gamma < c.assumed.Gamma_m || gamma > c.assumed.Gamma_M)) {
+      r.assumptions_hold = false;
+      r.assumption_detail = fmt::format("(5.34): Psi = {:.4g}, Gamma = {:.4g} at t = {:.4g} outside |Psi| <= {:g}, "
+                                        "Gamma in [{:g}, {:g}]", psi, gamma, t, c.assumed.Psi_M, c.assumed.Gamma_m, c.assumed.Gamma_M);
+    }
+    const double accel = psi + gamma * u;   // (5.33)
+    er -= s.dt * yd;                        // er' = -y_r' (w constant)
+    yd += s.dt * accel;
+  }
+  const bool start_inside = start.er >= s.initial.er_lo && start.er <= s.initial.er_hi &&
+                            start.ydot >= s.initial.ydot_lo && start.ydot <= s.initial.ydot_hi;
+  if (!start_inside && r.assumptions_hold) {
+    r.assumptions_hold = false;
+    r.assumption_detail = fmt::format("(5.146): the start ({:.6g}, {:.6g}) is outside the initial box", start.er, start.ydot);
+  }
+  r.verdicts = {verdict("constraints (5.31)-(5.32)", "y/s", constraint, r.assumptions_hold, r.assumption_detail),
+                verdict("sigma_r domain (5.95)", "y/s", sigma_domain, r.assumptions_hold, r.assumption_detail),
+                verdict("|er| <= er_M (5.118)", "y", er_domain, r.assumptions_hold, r.assumption_detail)};
+  r.passed = r.assumptions_hold;
+  for (const auto& v : r.verdicts) r.passed &= v.outcome != core::Outcome::kViolated;
+  return r;
+}
+
+}  // namespace smcv::analysis
