@@ -230,7 +230,7 @@ BENCHMARK(BM_StopZoneFast);
 
 static void BM_SafetySupervisorStep(benchmark::State& state) {   // Algorithm 4 + contour graph + Alg. 3 x2 + (5.152)
   const analysis::SafetyScenario s = analysis::load_safety_scenario(kProp21);   // Tables 5.4-5.5
-  controllers::SafeRobotCsmc ctrl(s.joints, s.safety.contour, s.safety.b, s.robot);
+  controllers::SafeRobotCsmc ctrl(s.task.joints, s.safety.contour, s.safety.b, s.task.robot);
   const core::Vec2 w(2.6828, 1.6125), qd(0.05, -0.04), v(0, -1);
   core::Vec2 q(0.4627, -0.8957), obstacle(-0.5, 4.0);
   for (auto _ : state) {
@@ -266,7 +266,7 @@ static void BM_SafetyRunsBatched(benchmark::State& state) {
       for (const auto& u : setups) results.push_back(analysis::simulate_safety(s, b, u));
     }
     steps = 0;
-    for (const auto& r : results) steps += std::round(r.end_s / s.dt);
+    for (const auto& r : results) steps += std::round(r.end_s / s.task.dt);
   }
   state.counters["ns_per_run_step"] = benchmark::Counter(steps * static_cast<double>(state.iterations()) * 1e-9,
                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

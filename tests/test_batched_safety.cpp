@@ -69,7 +69,7 @@ TEST(BatchedEngine, SafetyAgreesWithTheScalarEngineOn256SeededRuns) {
   EXPECT_GT(collisions, 0);   // the comparison covers contacts and stops
   EXPECT_GT(entries, 0);
   for (const auto& isa : isas) {
-    const Difference d = compare(scalar, analysis::simulate_safety_batch(s, bounds, setups, isa.name), s.dt);
+    const Difference d = compare(scalar, analysis::simulate_safety_batch(s, bounds, setups, isa.name), s.task.dt);
     std::printf("%s: outcomes differing %d, runs whose stop events / contacts / path / end differ %d / %d / %d / %d, "
                 "max |d margin| / tolerance %.3g, max |d collision speed| %.3g m/s\n",
                 isa.name, d.outcomes, d.events, d.contacts, d.path, d.ends, d.margin, d.speed);
@@ -100,7 +100,7 @@ TEST(BatchedEngine, SafetyComparisonCatchesTheWrongRunsAndSplitsAgree) {
     for (std::size_t k = 0; k < all[i].verdicts.size(); ++k)
       EXPECT_EQ(all[i].verdicts[k].margin, head[i].verdicts[k].margin) << "run " << i;
   std::rotate(setups.begin(), setups.begin() + 1, setups.end());
-  const Difference d = compare(scalar, analysis::simulate_safety_batch(s, bounds, setups), s.dt);
+  const Difference d = compare(scalar, analysis::simulate_safety_batch(s, bounds, setups), s.task.dt);
   std::printf("rotated by one run: outcomes differing %d, max |d margin| / tolerance %.3g\n", d.outcomes, d.margin);
   EXPECT_GT(d.margin, 1e-6);
 }

@@ -22,7 +22,7 @@ namespace smcv::analysis {
 // Whether the batched engine runs this scenario here: the Euler step (the thesis' integrator) on a
 // machine with AVX2 at least; RK4 scenarios run scalar. Setups with a disturbance (falsify) are not
 // campaign runs and run scalar too.
-bool batch_supports(const Scenario& s);   // a SafetyScenario is one too
+bool batch_supports(const Scenario& s);   // a SafetyScenario passes its task
 // Throws core::InvalidParameter naming why the batched engine does not run `s` (rk4, no AVX2).
 void require_batch_support(const Scenario& s);
 

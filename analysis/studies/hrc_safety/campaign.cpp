@@ -11,10 +11,10 @@
 namespace smcv::analysis {
 
 SafetyRunSetup draw_safety_run(const SafetyScenario& c, unsigned long long seed, int index) {
-  const RunSetup base = draw_run(c, seed, index);
+  const RunSetup base = draw_run(c.task, seed, index);
   const auto& kinds = c.safety.campaign_paths;
   core::Rng rng = core::make_rng(core::mix_seed(seed, 0x5afe), static_cast<std::uint64_t>(index));
-  const auto links = controllers::robot_links(c.robot.d1, c.robot.d2, base.q0);
+  const auto links = controllers::robot_links(c.task.robot.d1, c.task.robot.d2, base.q0);
   return {base.truth, base.payload_kg, base.q0, base.qd0,
           random_plan(c.safety, safety_graph(c).disk_radius, kinds[static_cast<std::size_t>(index) % kinds.size()], links, rng)};
 }
@@ -38,10 +38,10 @@ nlohmann::json run_safety_campaign(const SafetyScenario& c, const SafetyScenario
                      {"worst_collision_speed_m_s", nlohmann::json::value_t::number_float}};
   std::string engine;
   const auto lines = engine_lines(
-      keyed, batch_supports(c), [&](int index) { return draw_safety_run(c, o.seed, index); },
+      keyed, batch_supports(c.task), [&](int index) { return draw_safety_run(c, o.seed, index); },
       [&](const SafetyRunSetup& setup) { return simulate_safety(c, bounds, setup); },
       [&](std::span<const SafetyRunSetup> setups) { return simulate_safety_batch(c, bounds, setups); }, line_of, engine);
-  nlohmann::json summary = summarize_campaign(c.name, lines, o);
+  nlohmann::json summary = summarize_campaign(c.task.name, lines, o);
   int collisions = 0, above = 0;
   double worst_speed = 0;
   nlohmann::json by_kind = nlohmann::json::object();

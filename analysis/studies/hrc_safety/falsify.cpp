@@ -14,7 +14,7 @@ int safety_dimensions() { return kBoxDimensions + 5; }
 
 SafetyRunSetup safety_setup_at(const SafetyScenario& c, const std::vector<double>& u) {
   const std::vector<double> robot(u.begin(), u.begin() + kBoxDimensions);
-  const RunSetup base = setup_at(c, robot);
+  const RunSetup base = setup_at(c.task, robot);
   const double* o = u.data() + kBoxDimensions;
   auto polar = [](double r, double a) { return core::Vec2(r * std::cos(a), r * std::sin(a)); };
   const double D = safety_graph(c).disk_radius, v = c.safety.v_max;
@@ -75,7 +75,7 @@ nlohmann::json safety_falsification_json(const SafetyScenario& c, const SafetyFa
                      {"pursuit_s", legs[1].duration_s}, {"pursuit_speed_m_s", legs[1].speed}};
   j["algorithm"] = f.algorithm;
   j["parameterization"] = "the campaign box and an obstacle pursuing the robot (start angle, dwell, pursuit time and speed, exit)";
-  j["scenario"] = c.name;
+  j["scenario"] = c.task.name;
   j["b_m"] = c.safety.b;
   j["negative_control"] = f.negative_control;
   j["monte_carlo"] = search_json(f.monte_carlo);

@@ -44,22 +44,22 @@ std::string geometry_figure(const SafetyScenario& s, const SafetyRunResult& r, c
     out << "\n\n";
   };
   std::vector<StopEvent> events = r.events;
-  if (events.empty()) events.push_back({0, true, s.waypoints[0].q, f.obstacle_start});
+  if (events.empty()) events.push_back({0, true, s.task.waypoints[0].q, f.obstacle_start});
   if (events.size() > 2) events.resize(2);
   int index = 0;
   std::string plots;
-  for (const auto* w : {&s.waypoints.front(), &s.waypoints.back()}) {
-    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, w->q);
+  for (const auto* w : {&s.task.waypoints.front(), &s.task.waypoints.back()}) {
+    const auto links = controllers::robot_links(s.task.robot.d1, s.task.robot.d2, w->q);
     block([&] { out << "0 0\n" << links.elbow.transpose() << "\n" << links.tip.transpose() << "\n"; });
     plots += fmt::format("'{}' i {} w lp lw 1 pt 6 lc rgb '#999999' t 'robot at WP-{}', ", data.filename().string(), index++, w->name);
   }
   const char* colors[] = {"#1f77b4", "#d62728"};
   for (std::size_t k = 0; k < events.size(); ++k) {
     const auto& e = events[k];
-    const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, e.q);
+    const auto links = controllers::robot_links(s.task.robot.d1, s.task.robot.d2, e.q);
     block([&] { out << "0 0\n" << links.elbow.transpose() << "\n" << links.tip.transpose() << "\n"; });
     block([&] {
-      for (const auto& p : proofs_check::ExactStopZone(s.robot.d1, s.robot.d2, f.b, e.q).outline(0.02))
+      for (const auto& p : proofs_check::ExactStopZone(s.task.robot.d1, s.task.robot.d2, f.b, e.q).outline(0.02))
         out << p.transpose() << "\n";
     });
     block([&] {
@@ -107,9 +107,9 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
   const double t_end = tr.empty() ? 0 : tr.back().t;
   auto level = [&](std::string title, std::string style, double v) { return Series{std::move(title), std::move(style), {0, t_end}, {v, v}}; };
   json figs = json::object();
-  figs["geometry"] = geometry_figure(s, nominal, dir, s.name + "_geometry",
+  figs["geometry"] = geometry_figure(s, nominal, dir, s.task.name + "_geometry",
                                      "Nominal run: obstacle enters and leaves the stop zone (like Figs. 5.11-5.12)");
-  figs["geometry_adversarial"] = geometry_figure(s, adversarial, dir, s.name + "_geometry_pursuit",
+  figs["geometry_adversarial"] = geometry_figure(s, adversarial, dir, s.task.name + "_geometry_pursuit",
                                                  "Campaign run with a pursuing obstacle: contact points");
   const double vb = b.theorem.v_collision.hi;
   const std::vector<Series> speed{
@@ -117,10 +117,10 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
       column("max|dq_j/dt|(d1+2d2)", "l dt 2", [](const SafetyTraceSample& x) { return x.v_bound; }),
       level(fmt::format("q_{{M}}(d1+2d2) = {:.4g} m/s (5.229)", vb), "l lw 2 lc rgb 'red'", vb),
       column("p_{oc} in S", "l lc rgb '#aaaaaa'", [](const SafetyTraceSample& x) { return x.in_stop_zone ? 0.5 : 0.0; })};
-  figs["speed"] = plot(dir, s.name + "_speed",
+  figs["speed"] = plot(dir, s.task.name + "_speed",
       "set title 'Fastest robot point: exact (5.273), its bound (5.274), q_{M}(d1+2d2) (5.229) (like Fig. 5.14)'\n"
       "set xlabel 't [s]'\nset ylabel 'm/s'\nset logscale y\nset format y '10^{%L}'\nset yrange [1e-6:1]\nset key below\nplot " +
-      series_data(dir, s.name + "_speed.dat", speed, 1e-12) + "\n");
+      series_data(dir, s.task.name + "_speed.dat", speed, 1e-12) + "\n");
   for (int j = 0; j < 2; ++j) {
     const std::string J = std::to_string(j + 1);
     const std::vector<Series> joint{
@@ -129,17 +129,17 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
         column("-l_c2", "l lc rgb 'red'", [](const SafetyTraceSample& x) { return -x.l; }),
         column("q" + J + " [rad]", "l dt 2 axes x1y2", [j](const SafetyTraceSample& x) { return x.q(j); }),
         column("w" + J + " after Algorithm 4 [rad]", "l dt 3 axes x1y2", [j](const SafetyTraceSample& x) { return x.w(j); })};
-    figs["joint" + J] = plot(dir, s.name + "_joint" + J,
+    figs["joint" + J] = plot(dir, s.task.name + "_joint" + J,
         "set title 'Joint " + J + ": velocity against the contour-graph bounds, set point (like Fig. 5.13)'\n"
         "set xlabel 't [s]'\nset ylabel 'rad/s'\nset y2label 'rad'\nset y2tics\nset key below\nplot " +
-        series_data(dir, s.name + "_joint" + J + ".dat", joint) + "\n");
+        series_data(dir, s.task.name + "_joint" + J + ".dat", joint) + "\n");
   }
   const std::vector<Series> psi{
       column("max_j |Psi_j|", "l lw 1.5", [](const SafetyTraceSample& x) { return std::max(std::abs(x.psi(0)), std::abs(x.psi(1))); }),
-      level("Psi_M", "l dt 2 lw 2 lc rgb 'red'", s.joints[0].Psi_M),
+      level("Psi_M", "l dt 2 lw 2 lc rgb 'red'", s.task.joints[0].Psi_M),
       level("certified sup |Psi_1|", "l dt 3 lc rgb '#555555'", b.psi.upper[0])};
-  figs["psi"] = plot(dir, s.name + "_psi", "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\n"
-                     "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nset key below\nplot " + series_data(dir, s.name + "_psi.dat", psi) + "\n");
+  figs["psi"] = plot(dir, s.task.name + "_psi", "set title 'max_j |Psi_j| against Psi_M and the certified sup (like Fig. 5.15b)'\n"
+                     "set xlabel 't [s]'\nset ylabel 'rad/s^2'\nset key below\nplot " + series_data(dir, s.task.name + "_psi.dat", psi) + "\n");
   return figs;
 }
 
@@ -147,9 +147,9 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
 
 json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::path& fig_dir, int& exit_code,
                     Engine engine) {
-  if (progress) std::cerr << "report: " << s.name << "\n";
+  if (progress) std::cerr << "report: " << s.task.name << "\n";
   const SafetyScenarioBounds b = compute_safety_bounds(s);
-  json sec = {{"kind", "hrc_safety"}, {"scenario", s.name}, {"description", s.description}, {"safety_section", true},
+  json sec = {{"kind", "hrc_safety"}, {"scenario", s.task.name}, {"description", s.task.description}, {"safety_section", true},
               {"bounds", safety_bounds_json(s, b)}};
   if (!core::all_hold(b.hypotheses)) {
     sec["error"] = "hypotheses violated: see bounds.hypotheses";
@@ -170,13 +170,13 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
   CampaignOptions o;
   o.runs = runs;
   o.threads = 2;
-  o.seed = s.seed;
+  o.seed = s.task.seed;
   o.progress = progress;
   o.engine = engine;
   const json campaign = run_safety_campaign(c, bc, o);
   sec["campaign"] = campaign;
   // The falsification beside it: as many searched runs (a pursuing obstacle, falsify.hpp).
-  const SafetyFalsification searched = falsify_safety(bc, c, {runs, s.seed, "esch", false}, false);
+  const SafetyFalsification searched = falsify_safety(bc, c, {runs, s.task.seed, "esch", false}, false);
   sec["falsification"] = safety_falsification_json(c, searched);
   const std::string box = "the campaign box with pursuing obstacles";
   std::vector<SectionClaim> claims = campaign_section_claims(campaign, bc.psi_certified, kPsiNotCertified);
@@ -186,8 +186,8 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
                                  fmt::format("{} collisions, {} above {:.4g} m/s; worst {:.4g} m/s", campaign["collisions"].get<int>(),
                                              above, campaign["v_collision_bound_m_s"].get<double>(),
                                              campaign["worst_collision_speed_m_s"].get<double>()),
-                                 fmt::format("{} runs, campaign seed {}", campaign["runs"].get<int>(), s.seed)));
-  claims.push_back(falsification_claim(searched.algorithm, box, searched.search, searched.monte_carlo, s.seed));
+                                 fmt::format("{} runs, campaign seed {}", campaign["runs"].get<int>(), s.task.seed)));
+  claims.push_back(falsification_claim(searched.algorithm, box, searched.search, searched.monte_carlo, s.task.seed));
   // The campaign's, the collisions' and the falsification's exit code come from the section's claims.
   exit_code = std::max(exit_code, run_exit_code(nominal.assumptions_hold, nominal.passed()));
   if (s.safety.negative_control_b > 0) {
@@ -196,10 +196,10 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
     on.runs = std::max(8, runs / 2);
     const SafetyScenarioBounds bn = compute_safety_bounds(n);
     sec["negative_control"] = run_safety_campaign(n, bn, on);
-    const SafetyFalsification nf = falsify_safety(bn, n, {on.runs, s.seed, "esch", false}, true);
+    const SafetyFalsification nf = falsify_safety(bn, n, {on.runs, s.task.seed, "esch", false}, true);
     sec["negative_control"]["falsification"] = safety_falsification_json(n, nf);
     claims.push_back(negative_campaign_claim(sec["negative_control"]));
-    claims.push_back(falsification_claim(nf.algorithm, box, nf.search, nf.monte_carlo, s.seed));
+    claims.push_back(falsification_claim(nf.algorithm, box, nf.search, nf.monte_carlo, s.task.seed));
     claims.back().negative_control = true;
   }
   sec["claims"] = section_claims_json(claims);
@@ -213,12 +213,12 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
 
   const auto& t = b.theorem;
   const double deg = std::numbers::pi / 180;   // the thesis prints degrees; the suite reports radians
-  const json th = thesis_reference(s.thesis, sec["bounds"]["parameters"]["bounds"]).effective();
+  const json th = thesis_reference(s.task.thesis, sec["bounds"]["parameters"]["bounds"]).effective();
   json rows = json::array();
   const auto& f = s.safety;
   rows.push_back(row("m v_oc,M, bound of |eta_dot_ci| (5.266)", "rad/s^2", t.eta_dot_bound,
                      {t.eta_dot_bound, t.eta_dot_bound, t.eta_dot_bound}, th, "eta_dot_bound", 1));
-  const double eta_low = f.contour.l_low - controllers::eps_c_max(s.joints[0]);
+  const double eta_low = f.contour.l_low - controllers::eps_c_max(s.task.joints[0]);
   rows.push_back(row("l_low - eps_c, floor of eta_ci (5.267)", "rad/s", eta_low, {eta_low, eta_low, eta_low}, th, "eta_low", 1));
   rows.push_back(row("q'_M (5.230), (5.268)", "rad/s", t.qdot_M.value, t.qdot_M, th, "qdot_M_deg_s", deg));
   rows.push_back(row("speed bound at collision q'_M (d1 + 2 d2) (5.229), (5.269)", "m/s", t.v_collision.value,
@@ -239,7 +239,7 @@ json safety_section(const SafetyScenario& s, int runs, bool progress, const fs::
                      t.v_max_admissible, {t.v_max_admissible, t.v_max_admissible, t.v_max_admissible}, nullptr, "", 1));
   sec["comparison"] = rows;
   sec["figures"] = figures(s, b, nominal, adversarial, fig_dir);
-  sec["figures"]["tightness"] = tightness_figure(fig_dir, s.name, campaign_ratios(campaign), 1e-12);
+  sec["figures"]["tightness"] = tightness_figure(fig_dir, s.task.name, campaign_ratios(campaign), 1e-12);
   return sec;
 }
 

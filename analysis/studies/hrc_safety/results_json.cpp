@@ -9,12 +9,12 @@
 namespace smcv::analysis {
 
 nlohmann::json safety_parameters(const SafetyScenario& s) {
-  nlohmann::json p = robot_parameters(s);
+  nlohmann::json p = robot_parameters(s.task);
   p["bounds"].erase("constraints");   // the contour graph replaces (5.151)
   const auto& f = s.safety;
   p["bounds"]["safety"] = {{"l_high_rad_s", f.contour.l_high}, {"l_low_rad_s", f.contour.l_low},
                            {"m_rad_s_per_m", f.contour.m}, {"b_m", f.b}, {"obstacle_radius_m", f.ro},
-                           {"v_oc_M_m_s", f.v_max}, {"d1_m", s.robot.d1}, {"d2_m", s.robot.d2}};
+                           {"v_oc_M_m_s", f.v_max}, {"d1_m", s.task.robot.d1}, {"d2_m", s.task.robot.d2}};
   p["run"]["safety"] = {{"max_time_s", f.max_time_s}, {"campaign_paths", f.campaign_paths}};
   return p;
 }
@@ -22,11 +22,11 @@ nlohmann::json safety_parameters(const SafetyScenario& s) {
 nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioBounds& b) {
   const auto& t = b.theorem;
   const nlohmann::json parameters = safety_parameters(s);
-  const ThesisReference ref = thesis_reference(s.thesis, parameters["bounds"]);
+  const ThesisReference ref = thesis_reference(s.task.thesis, parameters["bounds"]);
   // The thesis's values in the suite's units (SI, radians), when they belong to these parameters.
   nlohmann::json thesis = ref.applies ? nlohmann::json::object() : ref.effective();
   const double deg = std::numbers::pi / 180;
-  const nlohmann::json th = ref.applies ? s.thesis : nlohmann::json::object();
+  const nlohmann::json th = ref.applies ? s.task.thesis : nlohmann::json::object();
   auto copy = [&](const char* from, const char* to, double scale) {
     if (th.contains(from)) thesis[to] = th[from].get<double>() * scale;
   };
@@ -71,15 +71,15 @@ nlohmann::json safety_bounds_json(const SafetyScenario& s, const SafetyScenarioB
                      {"er_M_rad", certified_json(t.er_M)}}},
       {"joints", joints},
       {"thesis", thesis}};
-  return {{"scenario", s.name},
+  return {{"scenario", s.task.name},
           {"parameters", parameters},
           {"thesis_reference", ref.summary()},
           {"hypotheses", hypotheses_json(b.hypotheses)},
           {"safety", safety},
-          {"psi_bound", psi_json(s, b.psi)},
+          {"psi_bound", psi_json(s.task, b.psi)},
           {"psi_certified", b.psi_certified},
-          {"waypoints", waypoints_json(s)},
-          {"thesis", s.thesis}};
+          {"waypoints", waypoints_json(s.task)},
+          {"thesis", s.task.thesis}};
 }
 
 nlohmann::json safety_run_json(const SafetyRunResult& r) {

@@ -8,7 +8,7 @@ namespace smcv::analysis {
 
 std::vector<SafetyRunResult> simulate_safety_batch(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
                                                    std::span<const SafetyRunSetup> setups, const std::string& isa) {
-  require_batch_support(s);
+  require_batch_support(s.task);
   std::vector<SafetyRunResult> results(setups.size());
   run_batch_kernel(isa, SafetyKernel{}, s, bounds, setups, std::span<SafetyRunResult>(results));
   return results;

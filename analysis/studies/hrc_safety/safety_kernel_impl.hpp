@@ -58,9 +58,9 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   const SafetySpec& f = s.safety;
   const auto& th = bounds.theorem;
   const SafetyTolerances& tol = bounds.tolerances;
-  const plants::TwoLinkParams& p = s.robot;   // nominal model = the truth's links, inertias, gravity
+  const plants::TwoLinkParams& p = s.task.robot;   // nominal model = the truth's links, inertias, gravity
   const controllers::ContourGraph graph = safety_graph(s);
-  const double d1 = p.d1, d2 = p.d2, dt = s.dt;
+  const double d1 = p.d1, d2 = p.d2, dt = s.task.dt;
   const long path_every = std::max(1L, std::lround(0.05 / dt));
   const double er_M0 = th.joints[0].er_M.value, er_M1 = th.joints[1].er_M.value;
 
@@ -86,10 +86,10 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   };
   auto set_target = [&](std::size_t i) {   // the task writes w_j (Algorithm 4: kept while stopped)
     SafetyLaneRun& r = lanes[i];
-    const core::Vec2 w = s.waypoints[r.target].q;
-    set_lane(w0, i, w(0)), set_lane(w1, i, w(1)), set_lane(last, i, r.target + 1 == s.waypoints.size());
+    const core::Vec2 w = s.task.waypoints[r.target].q;
+    set_lane(w0, i, w(0)), set_lane(w1, i, w(1)), set_lane(last, i, r.target + 1 == s.task.waypoints.size());
     if (lane(outside, i) != 0.0) set_lane(act[0], i, w(0)), set_lane(act[1], i, w(1));
-    if (!s.pick_at.empty() && s.waypoints[r.target - 1].name == s.pick_at)
+    if (!s.task.pick_at.empty() && s.task.waypoints[r.target - 1].name == s.task.pick_at)
       set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
   };
   auto finish = [&](std::size_t i) {
@@ -136,7 +136,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   const B ok_q0(tol.qdot[0].meaningful()), ok_q1(tol.qdot[1].meaningful());
   const B ok_speed(tol.speed.meaningful()), ok_exact(tol.exact_speed.meaningful());
   const B v_col(th.v_collision.hi), qdot_M(th.qdot_M.hi), tau(th.tau.hi);
-  const std::array<double, 2> alpha{controllers::alpha(s.joints[0]), controllers::alpha(s.joints[1])};
+  const std::array<double, 2> alpha{controllers::alpha(s.task.joints[0]), controllers::alpha(s.task.joints[1])};
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
     const plants::LinkTrig<B> trig = plants::link_trig(q0, q1);   // links (5.212)-(5.214), (5.152) and (5.147)
@@ -167,7 +167,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M in_s = distance <= B(f.b);
     controllers::stop_zone_switch(in_s, outside, star, act, plants::Joints<B>{q0, q1});   // Algorithm 4
     const B l = graph.value(px, py), l_dot = graph.rate(px, py, vx, vy);   // (5.198), (5.217)-(5.218)
-    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {act[0] - q0, act[1] - q1}, {v0, v1}, {l, l},
+    const LoopStep<B> step = closed_loop_step<B>(s.task.joints, alpha, p, trig, {act[0] - q0, act[1] - q1}, {v0, v1}, {l, l},
                                                  {l_dot, l_dot}, fv, fs, force_y);
     const B nu0 = step.nu[0], nu1 = step.nu[1], a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
@@ -235,7 +235,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M inside = (!in_s) & (xsimd::abs(w0 - q0) <= B(er_M0)) & (xsimd::abs(w1 - q1) <= B(er_M1));
     inside_since = xsimd::select(on, xsimd::select(inside, xsimd::select(inside_since < B(0.0), t, inside_since), B(-1.0)),
                                  inside_since);
-    const M held = on & (inside_since >= B(0.0)) & (t - inside_since >= B(s.hold_s));
+    const M held = on & (inside_since >= B(0.0)) & (t - inside_since >= B(s.task.hold_s));
     const M next_waypoint = held & (last == B(0.0));
     const M leg_ends = on & leg_done;
     const M gone = (finished != B(0.0)) | (leg_ends & (last_leg != B(0.0)));   // obstacle.finished() after move

@@ -78,19 +78,19 @@ SafetySpec read_safety(const Node& n) {
 
 // Algorithm 4 assumes p_oc(t0) outside S.
 void check_obstacle_start(const SafetyScenario& s) {
-  const auto links = controllers::robot_links(s.robot.d1, s.robot.d2, s.waypoints[0].q);
+  const auto links = controllers::robot_links(s.task.robot.d1, s.task.robot.d2, s.task.waypoints[0].q);
   const double d = controllers::distance_to_robot(links, s.safety.obstacle_start);
   if (!(d > s.safety.b))
     throw InvalidParameter("safety.obstacle.start_m", d,
                            fmt::format("distance to the robot at {} must exceed b = {} m: p_oc(t0) "
-                                       "must lie outside the stop zone", s.waypoints[0].name, s.safety.b),
+                                       "must lie outside the stop zone", s.task.waypoints[0].name, s.safety.b),
                            "Algorithm 4");
 }
 
 }  // namespace
 
 controllers::ContourGraph safety_graph(const SafetyScenario& s) {
-  return controllers::contour_graph(s.safety.contour, s.robot.d1, s.robot.d2, s.safety.b);
+  return controllers::contour_graph(s.safety.contour, s.task.robot.d1, s.task.robot.d2, s.safety.b);
 }
 
 SafetyScenario with_stop_zone_size(SafetyScenario s, double b) {
@@ -110,17 +110,17 @@ SafetyScenario load_safety_scenario(const std::string& path) {
   keys.insert("safety");
   top.allow(keys);
   SafetyScenario s;
-  static_cast<Scenario&>(s) = read_robot_task(top);
+  s.task = read_robot_task(top);
   s.safety = read_safety(top.child("safety"));
   check_obstacle_start(s);
   return s;
 }
 
-double safety_steps_per_run(const SafetyScenario& s) { return std::ceil(s.safety.max_time_s / s.dt); }
+double safety_steps_per_run(const SafetyScenario& s) { return std::ceil(s.safety.max_time_s / s.task.dt); }
 
 SafetyScenario campaign_view(const SafetyScenario& s) {
   SafetyScenario c = s;
-  static_cast<Scenario&>(c) = campaign_view(static_cast<const Scenario&>(s));   // the robot task's view
+  c.task = campaign_view(s.task);   // the robot task's view
   return c;
 }
 

@@ -31,7 +31,9 @@ struct SafetySpec {
   double negative_control_b = 0;     // the report's undersized stop zone [m] (0: none)
 };
 
-struct SafetyScenario : Scenario {
+// The robot task (its `bound` unused: the contour graph replaces (5.151)) and the safety concept.
+struct SafetyScenario {
+  Scenario task;
   SafetySpec safety;
 };
 

@@ -27,11 +27,11 @@ namespace {
 SafetyTolerances safety_tolerances(const SafetyScenario& s, const proofs_check::SafetyBounds& th) {
   using namespace proofs_check;
   const SafetySpec& f = s.safety;
-  const double dt = s.dt, eta_dot = th.eta_dot_bound, reach = th.point_speed.claimed;   // m v_oc,M; d1 + 2 d2
+  const double dt = s.task.dt, eta_dot = th.eta_dot_bound, reach = th.point_speed.claimed;   // m v_oc,M; d1 + 2 d2
   SafetyTolerances t;
   double qdot_tol = 0;
   for (int j = 0; j < 2; ++j) {
-    const controllers::CsmcParams& p = s.joints[j];
+    const controllers::CsmcParams& p = s.task.joints[j];
     // Moving: the sigma_r band (5.233) under l <= l_high, as for the robot study. Stopped: |y'| <= q'_M
     // from entry + tau with any error. The contour graph's range [l_low, l_high] as a constant bound.
     const controllers::QuadraticBound below_l_high{0, f.contour.l_high, f.contour.l_high};
@@ -54,7 +54,7 @@ std::string safety_remedy(const core::Hypothesis& h, const SafetyScenario& s, co
   const SafetySpec& f = s.safety;
   const double deg = 180 / std::numbers::pi;
   auto has = [&](const char* text) { return h.id.find(text) != std::string::npos; };
-  const auto& p = s.joints[h.id.rfind("joint 2", 0) == 0 ? 1 : 0];   // per-joint ids start "joint N:"
+  const auto& p = s.task.joints[h.id.rfind("joint 2", 0) == 0 ? 1 : 0];   // per-joint ids start "joint N:"
   if (h.equation == std::string("(5.228)"))
     return fmt::format("safety.b_m >= {:.6g} m, or a slower obstacle (safety.obstacle.v_max_m_s <= {:.6g} for this b) "
                        "or a smaller safety.contour_graph.l_low_deg_s", t.b_required.hi, t.v_max_admissible);
@@ -75,21 +75,21 @@ std::string safety_remedy(const core::Hypothesis& h, const SafetyScenario& s, co
 SafetyScenarioBounds compute_safety_bounds(const SafetyScenario& s) {
   const SafetySpec& f = s.safety;
   proofs_check::SafetyProblem pr;
-  pr.joints = s.joints;
-  for (int j = 0; j < 2; ++j) pr.mu_e[j] = s.mu_e_fraction[j] * s.joints[j].eta_m * std::numbers::sqrt2;
+  pr.joints = s.task.joints;
+  for (int j = 0; j < 2; ++j) pr.mu_e[j] = s.task.mu_e_fraction[j] * s.task.joints[j].eta_m * std::numbers::sqrt2;
   pr.contour = f.contour;
-  pr.d1 = s.robot.d1;
-  pr.d2 = s.robot.d2;
+  pr.d1 = s.task.robot.d1;
+  pr.d2 = s.task.robot.d2;
   pr.b = f.b;
   pr.ro = f.ro;
   pr.v_max = f.v_max;
-  pr.qdot0_max = s.qdot_halfwidth.maxCoeff();
+  pr.qdot0_max = s.task.qdot_halfwidth.maxCoeff();
   SafetyScenarioBounds out;
   out.theorem = proofs_check::theorem20(pr);
   out.hypotheses = out.theorem.hypotheses;
   for (auto& h : out.hypotheses) h.remedy = safety_remedy(h, s, out.theorem);
   // Theorem 8 keeps |q_j'| <= l_high, the largest value of the contour graph.
-  PsiCheck psi = psi_check(s, f.contour.l_high);
+  PsiCheck psi = psi_check(s.task, f.contour.l_high);
   out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
   out.psi = psi.bracket;
   out.psi_box = psi.box;
@@ -113,7 +113,7 @@ std::vector<std::string> coarse_safety_tolerances(const SafetyScenarioBounds& b)
 }
 
 SafetyRunSetup nominal_safety_setup(const SafetyScenario& s) {
-  return {s.robot, s.payload_kg, s.waypoints[0].q, Vec2::Zero(), scripted_plan(s.safety)};
+  return {s.task.robot, s.task.payload_kg, s.task.waypoints[0].q, Vec2::Zero(), scripted_plan(s.safety)};
 }
 
 bool SafetyRunResult::passed() const {
@@ -126,7 +126,7 @@ std::string safety_initial_violation(const SafetyScenario& s, const SafetyScenar
                                      const Vec2& qd0, const Vec2& p_oc0) {
   const SafetySpec& f = s.safety;
   std::string detail;
-  if (controllers::in_stop_zone(controllers::robot_links(s.robot.d1, s.robot.d2, q0), p_oc0, f.b))
+  if (controllers::in_stop_zone(controllers::robot_links(s.task.robot.d1, s.task.robot.d2, q0), p_oc0, f.b))
     detail += "p_oc(t0) lies in S (Algorithm 4); ";
   if (qd0.cwiseAbs().maxCoeff() > f.contour.l_low) detail += "|q'(t0)| > l_low, (5.222) not shown; ";
   if (!bounds.theorem.b_sufficient)
@@ -140,16 +140,16 @@ void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& boun
   const Vec2 er_M(th.joints[0].er_M.value, th.joints[1].er_M.value);
   out.end_s = t;
   if (obstacle_finished) {
-    const Vec2 e = (s.waypoints.back().q - q).cwiseAbs();
+    const Vec2 e = (s.task.waypoints.back().q - q).cwiseAbs();
     // Exact: the run ends once the error has stayed inside for hold_s.
     const int j = er_M(0) - e(0) <= er_M(1) - e(1) ? 0 : 1;   // the joint nearer its bound
     m.final_reach.update(er_M(j), e(j), t, {0, er_M.minCoeff(), "0: exact"});
   }
   for (int j = 0; j < 2; ++j)
-    if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
+    if (out.max_abs_psi(j) > s.task.joints[j].Psi_M) {
       out.assumptions_hold = false;
       detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1, out.max_abs_psi(j),
-                            s.joints[j].Psi_M);
+                            s.task.joints[j].Psi_M);
     }
   if (max_v_oc > s.safety.v_max * (1 + 1e-12)) {
     out.assumptions_hold = false;
@@ -175,9 +175,9 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   const SafetySpec& f = s.safety;
   const auto& th = bounds.theorem;
   const SafetyTolerances& tol = bounds.tolerances;
-  const double d1 = s.robot.d1, d2 = s.robot.d2, dt = s.dt;
+  const double d1 = s.task.robot.d1, d2 = s.task.robot.d2, dt = s.task.dt;
   SafetyRunResult out;
-  controllers::SafeRobotCsmc ctrl(s.joints, f.contour, f.b, s.robot);   // nominal model: B, C, g
+  controllers::SafeRobotCsmc ctrl(s.task.joints, f.contour, f.b, s.task.robot);   // nominal model: B, C, g
   ObstacleMotion obstacle(setup.obstacle);
   plants::RobotState x{setup.q0, setup.qd0};
   double force_y = 0;
@@ -199,8 +199,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
 
   double t = 0;
   for (long step = 0; t < f.max_time_s; ++step) {
-    const Vec2 w = s.waypoints[target].q;
-    if (!s.pick_at.empty() && s.waypoints[target - 1].name == s.pick_at)
+    const Vec2 w = s.task.waypoints[target].q;
+    if (!s.task.pick_at.empty() && s.task.waypoints[target - 1].name == s.task.pick_at)
       force_y = setup.payload_kg * plants::kGravity;
     const controllers::RobotLinks links = controllers::robot_links(d1, d2, x.q);
     obstacle.choose_velocity(dt, links);
@@ -247,7 +247,7 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
     if (step % std::max(1L, std::lround(0.05 / dt)) == 0) out.obstacle_path.push_back(p);
 
-    integrate_step(x, qdd, dt, s.rk4, [&](const plants::RobotState& y) { return accel(y, tau); });
+    integrate_step(x, qdd, dt, s.task.rk4, [&](const plants::RobotState& y) { return accel(y, tau); });
     obstacle.move(dt);
     t += dt;
 
@@ -256,8 +256,8 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
     const bool inside = !ctrl.in_stop_zone() && ((w - x.q).cwiseAbs().array() <= er_M.array()).all();
     if (!inside) inside_since = -1;
     else if (inside_since < 0) inside_since = t;
-    const bool last = target + 1 == s.waypoints.size();
-    if (inside_since >= 0 && t - inside_since >= s.hold_s) {
+    const bool last = target + 1 == s.task.waypoints.size();
+    if (inside_since >= 0 && t - inside_since >= s.task.hold_s) {
       if (!last) {
         ++target;
         inside_since = -1;

@@ -23,7 +23,7 @@ SafetyScenario load(const CommandOptions& o) {
 }
 
 void require_work(const SafetyScenario& s, long long max_steps) {
-  require_steps(fmt::format("simulation.dt_s = {} with safety.max_time_s = {}", s.dt, s.safety.max_time_s),
+  require_steps(fmt::format("simulation.dt_s = {} with safety.max_time_s = {}", s.task.dt, s.safety.max_time_s),
                 safety_steps_per_run(s), max_steps);
 }
 
@@ -57,7 +57,7 @@ int cmd_bounds(const CommandOptions& o) {
       "er_M {:.6g} rad (5.236)  largest admissible v_oc,M for this b {:.6g} m/s, limited by {}\n",
       t.qdot_M.value, t.v_collision.value, t.tau.value, t.tau_proof.value, t.b_required.value,
       s.safety.b, t.er_M.value, t.v_max_admissible, t.v_max_binding);
-  std::cout << psi_lines(s, b.psi);
+  std::cout << psi_lines(s.task, b.psi);
   return unsafe_exit_code(0, hold);
 }
 
@@ -66,7 +66,7 @@ int cmd_simulate(const CommandOptions& o) {
   require_work(s, o.max_steps);
   const auto b = compute_safety_bounds(s);
   require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), s.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_safety_tolerances(b), s.task.dt, o.accept_coarse_dt);
   const auto r = simulate_safety(s, b, nominal_safety_setup(s), o.csv.empty() ? 0 : 20);
   if (!o.csv.empty()) write_safety_trace_csv(r, o.csv);
   if (!o.json.empty()) write_json(safety_run_json(r), o.json);
@@ -85,12 +85,12 @@ int cmd_verify(const CommandOptions& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), c.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_safety_tolerances(b), c.task.dt, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("hrc_safety", o.scenario);
   campaign.identity["b_m"] = c.safety.b;
   campaign.identity["allow_unsafe"] = o.allow_unsafe;
-  campaign.seed = o.seed.value_or(c.seed);
+  campaign.seed = o.seed.value_or(c.task.seed);
   nlohmann::json summary = run_safety_campaign(c, b, campaign);
   const int code = finish_campaign(summary, o, campaign.seed);
   if (o.json != "-")
@@ -111,8 +111,8 @@ int cmd_falsify(const CommandOptions& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   const bool hold = require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), c.dt, o.accept_coarse_dt);
-  const SearchOptions so{budget, o.seed.value_or(c.seed), o.algorithm, o.progress};
+  require_meaningful(coarse_safety_tolerances(b), c.task.dt, o.accept_coarse_dt);
+  const SearchOptions so{budget, o.seed.value_or(c.task.seed), o.algorithm, o.progress};
   const SafetyFalsification f = falsify_safety(b, c, so, !b.theorem.b_sufficient);
   const nlohmann::json j = safety_falsification_json(c, f);
   if (!o.json.empty()) write_json(j, o.json);
