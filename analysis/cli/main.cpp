@@ -1,4 +1,4 @@
-// smcverify: bounds | simulate | verify | tune | compare | falsify | reach | report (DESIGN.md, "The CLI"). Each scenario file's
+// smcverify: bounds | simulate | verify | tune | compare | falsify | reach | report. Each scenario file's
 // `kind:` names its study; the study registry says which subcommands it supports.
 // Exit codes: 0 all holds, 1 a bound was exceeded, 2 bad input or violated hypothesis,
 // 3 internal error.
@@ -96,92 +96,99 @@ int main(int argc, char** argv) {
   CLI::App app{"smcverify: sliding mode control, bounds certified and verified"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("smcverify ") + SMCV_VERSION);
-  analysis::CommandOptions o;
-  std::string shard, seed, max_memory, out_dir = "out/report", scenario_dir;
+  analysis::BoundsArgs bo;
+  analysis::SimulateArgs so;
+  analysis::VerifyArgs vo;
+  analysis::TuneArgs to;
+  analysis::CompareArgs co;
+  analysis::FalsifyArgs fo;
+  analysis::ReachArgs ro;
+  std::string shard, verify_seed, falsify_seed, max_memory, out_dir = "out/report", scenario_dir, report_junit;
   std::vector<std::string> scenarios;
   bool quiet = false;
   int report_runs = 32;
+  long long report_max_steps = analysis::kDefaultMaxSteps;
+  analysis::Engine report_engine = analysis::Engine::kBatched;
   const char* unsafe_help = "safety scenarios: run although b violates (5.228) (negative control)";
   const char* b_help = "safety scenarios: stop-zone size b [m] instead of the scenario's safety.b_m";
+  const char* steps_help = "largest number of sampling steps one simulated run may take";
+  const char* coarse_help = "run although a check's discretization tolerance exceeds the bound it checks at this dt";
 
   auto* bounds = app.add_subcommand("bounds", "theorem bounds only, no simulation");
-  bounds->add_option("scenario", o.scenario, "scenario YAML")->required();
-  bounds->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
-  bounds->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
-  bounds->add_option("--b-m", o.b_m, b_help);
+  bounds->add_option("scenario", bo.scenario, "scenario YAML")->required();
+  bounds->add_option("--json", bo.json, "write JSON to FILE ('-' for stdout)");
+  bounds->add_flag("--allow-unsafe", bo.allow_unsafe, unsafe_help);
+  bounds->add_option("--b-m", bo.b_m, b_help);
 
   auto* simulate = app.add_subcommand("simulate", "one run, its trace and its verdicts");
-  simulate->add_option("scenario", o.scenario, "scenario YAML")->required();
-  simulate->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
-  simulate->add_option("--csv", o.csv, "write the trace as CSV");
-  simulate->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
-  simulate->add_option("--b-m", o.b_m, b_help);
+  simulate->add_option("scenario", so.scenario, "scenario YAML")->required();
+  simulate->add_option("--json", so.json, "write JSON to FILE ('-' for stdout)");
+  simulate->add_option("--csv", so.csv, "write the trace as CSV");
+  simulate->add_flag("--allow-unsafe", so.allow_unsafe, unsafe_help);
+  simulate->add_option("--b-m", so.b_m, b_help);
+  simulate->add_option("--max-steps", so.max_steps, steps_help)->check(CLI::PositiveNumber);
+  simulate->add_flag("--accept-coarse-dt", so.accept_coarse_dt, coarse_help);
 
   auto* verify = app.add_subcommand("verify", "Monte-Carlo campaign against the bounds");
-  verify->add_option("scenario", o.scenario, "scenario YAML")->required();
-  verify->add_option("--runs", o.campaign.runs, "number of runs")->required();
-  verify->add_option("--threads", o.campaign.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
-  verify->add_option("--seed", seed, "campaign seed (default: the scenario's campaign.seed)");
+  verify->add_option("scenario", vo.scenario, "scenario YAML")->required();
+  verify->add_option("--runs", vo.campaign.runs, "number of runs")->required();
+  verify->add_option("--threads", vo.campaign.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
+  verify->add_option("--seed", verify_seed, "campaign seed (default: the scenario's campaign.seed)");
   verify->add_option("--shard", shard, "K/N, K counted from 1: the runs k with k mod N = K - 1");
-  verify->add_option("--out", o.campaign.out_dir, "directory for runs.jsonl and summary.json");
-  verify->add_flag("--resume", o.campaign.resume, "continue the campaign of DIR (its manifest must match)");
-  verify->add_flag("--force", o.campaign.force, "start over although DIR holds a campaign");
-  verify->add_option("--json", o.json, "write the summary JSON to FILE ('-' for stdout)");
-  verify->add_option("--junit", o.junit, "write JUnit XML to FILE (one test case per claim or property)");
+  verify->add_option("--out", vo.campaign.out_dir, "directory for runs.jsonl and summary.json");
+  verify->add_flag("--resume", vo.campaign.resume, "continue the campaign of DIR (its manifest must match)");
+  verify->add_flag("--force", vo.campaign.force, "start over although DIR holds a campaign");
+  verify->add_option("--json", vo.json, "write the summary JSON to FILE ('-' for stdout)");
+  verify->add_option("--junit", vo.junit, "write JUnit XML to FILE (one test case per claim or property)");
   verify->add_flag("--quiet", quiet, "no progress on stderr");
-  verify->add_flag("--allow-unchecked", o.allow_unchecked,
+  verify->add_flag("--allow-unchecked", vo.allow_unchecked,
                    "exit by the other claims although a claim was checked by no run (it is still listed as not checked)");
-  verify->add_flag("--allow-unsafe", o.allow_unsafe, unsafe_help);
-  verify->add_option("--b-m", o.b_m, b_help);
+  verify->add_flag("--allow-unsafe", vo.allow_unsafe, unsafe_help);
+  verify->add_option("--b-m", vo.b_m, b_help);
+  verify->add_option("--max-steps", vo.max_steps, steps_help)->check(CLI::PositiveNumber);
+  verify->add_flag("--accept-coarse-dt", vo.accept_coarse_dt, coarse_help);
+
   const std::map<std::string, analysis::Engine> engines{{"batched", analysis::Engine::kBatched},
                                                         {"scalar", analysis::Engine::kScalar}};
   const char* engine_help = "robot campaigns: batched (SIMD lanes, the default) or scalar (one run at a time)";
-  verify->add_option("--engine", o.campaign.engine, engine_help)->transform(CLI::CheckedTransformer(engines));
-
-  const char* steps_help = "largest number of sampling steps one simulated run may take";
-  for (auto* sub : {simulate, verify}) {
-    sub->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
-    sub->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
-                  "run although a check's discretization tolerance exceeds the bound it checks at this dt");
-  }
+  verify->add_option("--engine", vo.campaign.engine, engine_help)->transform(CLI::CheckedTransformer(engines));
 
   auto* tune = app.add_subcommand("tune", "Chapter 3: train EKF, SVSF and the combined filter, then test them");
-  tune->add_option("scenario", o.scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
-  tune->add_option("--budget", o.budget, "evaluations per filter and training model (default: the scenario's)");
-  tune->add_option("--threads", o.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
-  tune->add_option("--noise-reading", o.noise_reading, "stated: sigma_CA of (3.104); alt: noise.alt_sigma_CA_mol_l");
-  tune->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  tune->add_option("scenario", to.scenario, "filter study YAML (scenarios/cstr_filters.yaml)")->required();
+  tune->add_option("--budget", to.budget, "evaluations per filter and training model (default: the scenario's)");
+  tune->add_option("--threads", to.threads, "worker threads")->check(CLI::Range(1, kMaxThreads));
+  tune->add_option("--noise-reading", to.noise_reading, "stated: sigma_CA of (3.104); alt: noise.alt_sigma_CA_mol_l");
+  tune->add_option("--json", to.json, "write JSON to FILE ('-' for stdout)");
   tune->add_flag("--quiet", quiet, "no progress on stderr");
-  tune->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+  tune->add_option("--max-steps", to.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   auto* compare = app.add_subcommand("compare", "Chapter 4: every controller of the scenario on the same plant and references");
-  compare->add_option("scenario", o.scenario, "model-free study YAML (scenarios/three_tank.yaml)")->required();
-  compare->add_option("--threads", o.threads, "worker threads (one controller each)")->check(CLI::Range(1, kMaxThreads));
-  compare->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  compare->add_option("scenario", co.scenario, "model-free study YAML (scenarios/three_tank.yaml)")->required();
+  compare->add_option("--threads", co.threads, "worker threads (one controller each)")->check(CLI::Range(1, kMaxThreads));
+  compare->add_option("--json", co.json, "write JSON to FILE ('-' for stdout)");
   compare->add_flag("--quiet", quiet, "no progress on stderr");
-  compare->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
+  compare->add_option("--max-steps", co.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   auto* falsify = app.add_subcommand("falsify", "search the campaign box for the run closest to breaking a claim (NLopt), beside as many random runs");
-  falsify->add_option("scenario", o.scenario, "scenario YAML")->required();
-  falsify->add_option("--budget", o.budget, "simulations of the search (and of the Monte-Carlo comparison)")->required();
-  falsify->add_option("--seed", seed, "the search's and the random runs' seed (default: the scenario's campaign.seed)");
-  falsify->add_option("--algorithm", o.algorithm, "NLopt global algorithm: isres, crs2, direct_l, esch");
-  falsify->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  falsify->add_option("scenario", fo.scenario, "scenario YAML")->required();
+  falsify->add_option("--budget", fo.budget, "simulations of the search (and of the Monte-Carlo comparison)")->required();
+  falsify->add_option("--seed", falsify_seed, "the search's and the random runs' seed (default: the scenario's campaign.seed)");
+  falsify->add_option("--algorithm", fo.algorithm, "NLopt global algorithm: isres, crs2, direct_l, esch");
+  falsify->add_option("--json", fo.json, "write JSON to FILE ('-' for stdout)");
   falsify->add_flag("--quiet", quiet, "no progress on stderr");
-  falsify->add_flag("--allow-unsafe", o.allow_unsafe, "safety scenarios: search although b violates (5.228) (negative control)");
-  falsify->add_option("--b-m", o.b_m, b_help);
-  falsify->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
-  falsify->add_flag("--accept-coarse-dt", o.accept_coarse_dt,
-                    "run although a check's discretization tolerance exceeds the bound it checks at this dt");
+  falsify->add_flag("--allow-unsafe", fo.allow_unsafe, "safety scenarios: search although b violates (5.228) (negative control)");
+  falsify->add_option("--b-m", fo.b_m, b_help);
+  falsify->add_option("--max-steps", fo.max_steps, steps_help)->check(CLI::PositiveNumber);
+  falsify->add_flag("--accept-coarse-dt", fo.accept_coarse_dt, coarse_help);
 
   auto* reach = app.add_subcommand("reach", "interval reachability of the sampled loop: prove the constraint for every admissible disturbance");
-  reach->add_option("scenario", o.scenario, "siso_csmc scenario YAML")->required();
-  reach->add_option("--steps", o.steps, "horizon in sampling steps (default: the scenario's simulation.steps)");
-  reach->add_option("--json", o.json, "write JSON to FILE ('-' for stdout)");
+  reach->add_option("scenario", ro.scenario, "siso_csmc scenario YAML")->required();
+  reach->add_option("--steps", ro.steps, "horizon in sampling steps (default: the scenario's simulation.steps)");
+  reach->add_option("--json", ro.json, "write JSON to FILE ('-' for stdout)");
   reach->add_flag("--quiet", quiet, "no progress on stderr");
   reach->add_option("--max-memory", max_memory, "refuse a reach whose pavings may need more (bytes, or with K, M, G; "
                     "default: a quarter of this machine's memory)");
-  reach->add_flag("--allow-unsafe", o.allow_unsafe, "run although the plant's bounds exceed the law's (5.34) (a variant the claims do not cover)");
+  reach->add_flag("--allow-unsafe", ro.allow_unsafe, "run although the plant's bounds exceed the law's (5.34) (a variant the claims do not cover)");
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
@@ -189,9 +196,9 @@ int main(int argc, char** argv) {
   report->add_option("--runs", report_runs, "campaign runs per scenario");
   report->add_option("--scenarios", scenario_dir, "folder of the built-in scenarios (default: beside the executable)");
   report->add_flag("--quiet", quiet, "no progress on stderr");
-  report->add_option("--junit", o.junit, "also write JUnit XML to FILE (each section's campaign properties and checks)");
-  report->add_option("--max-steps", o.max_steps, steps_help)->check(CLI::PositiveNumber);
-  report->add_option("--engine", o.campaign.engine, engine_help)->transform(CLI::CheckedTransformer(engines));
+  report->add_option("--junit", report_junit, "also write JUnit XML to FILE (each section's campaign properties and checks)");
+  report->add_option("--max-steps", report_max_steps, steps_help)->check(CLI::PositiveNumber);
+  report->add_option("--engine", report_engine, engine_help)->transform(CLI::CheckedTransformer(engines));
 
   try {
     app.parse(argc, argv);
@@ -203,45 +210,64 @@ int main(int argc, char** argv) {
                  "--shard K/N counts K from 1\n";
     return 2;
   }
-  o.progress = o.campaign.progress = !quiet;
+  for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro})
+    c->progress = !quiet;
+  vo.campaign.progress = !quiet;
   int code = 3;
   try {
-    o.seed = parse_seed(seed);
-    o.max_memory_bytes = parse_memory(max_memory);
+    vo.seed = parse_seed(verify_seed);
+    fo.seed = parse_seed(falsify_seed);
+    ro.max_memory_bytes = parse_memory(max_memory);
     for (auto* sub : app.get_subcommands())
       for (const auto* opt : sub->get_options())
         if (opt->count() > 0 && opt->get_type_size() != 0 && !opt->results().empty() && opt->results().front().empty())
           throw core::InvalidParameter(fmt::format("{}: an empty value (a path or a value is needed)", opt->get_name()));
-    if (*verify && o.campaign.resume && o.campaign.out_dir.empty())
+    if (*verify && vo.campaign.resume && vo.campaign.out_dir.empty())
       throw core::InvalidParameter("--resume: needs --out DIR (the campaign directory to continue)");
-    if (*verify && o.campaign.resume && o.campaign.force)
+    if (*verify && vo.campaign.resume && vo.campaign.force)
       throw core::InvalidParameter("--resume and --force: choose one (continue, or start over)");
     if (analysis::mpi_size() > 1 && !*verify && !*tune)
       throw core::InvalidParameter("under mpirun / srun only `smcverify verify` and `smcverify tune` distribute their "
                                    "work over the ranks");
+    // The subcommand's scenario and outputs: no output may be an input or another output.
     std::vector<std::pair<std::string, std::filesystem::path>> outputs, inputs;
     auto output = [&](const char* what, const std::string& path) {
       if (!path.empty() && path != "-") outputs.emplace_back(what, path);
     };
-    output("--json", o.json);
-    output("--junit", o.junit);
-    output("--csv", o.csv);
-    if (!o.scenario.empty()) inputs.emplace_back("scenario", o.scenario);
+    for (const auto& [sub, args] : std::initializer_list<std::pair<CLI::App*, const analysis::CommonArgs*>>{
+             {bounds, &bo}, {simulate, &so}, {verify, &vo}, {tune, &to}, {compare, &co}, {falsify, &fo}, {reach, &ro}})
+      if (*sub) {
+        output("--json", args->json);
+        inputs.emplace_back("scenario", args->scenario);
+      }
+    if (*simulate) output("--csv", so.csv);
+    if (*verify) output("--junit", vo.junit);
+    if (*report) output("--junit", report_junit);
     for (const auto& f : scenarios) inputs.emplace_back("scenario", f);
-    if (*verify && !o.campaign.out_dir.empty())
-      for (const auto& f : analysis::campaign_files(o.campaign.out_dir)) output("--out", f.string());
+    if (*verify && !vo.campaign.out_dir.empty())
+      for (const auto& f : analysis::campaign_files(vo.campaign.out_dir)) output("--out", f.string());
     if (*report)
       for (const char* f : {"report.json", "report.md", "index.html"}) output("--out", (std::filesystem::path(out_dir) / f).string());
     require_distinct(outputs, inputs);
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
-      code = analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, o.max_steps, o.junit, o.campaign.engine);
+      code = analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, report_max_steps, report_junit, report_engine);
     }
-    for (const auto* sub : {bounds, simulate, verify, tune, compare, falsify, reach})
-      if (*sub) {
-        if (sub == verify) parse_shard(shard, o.campaign);
-        code = analysis::study_of_file(o.scenario).command(sub->get_name())(o);
-      }
+    // The study of the scenario's kind runs the subcommand, or names the ones it supports.
+    auto run = [](const auto& args, auto handler, const char* name) {
+      const analysis::Study& st = analysis::study_of_file(args.scenario);
+      return st.command(st.*handler, name)(args);
+    };
+    if (*bounds) code = run(bo, &analysis::Study::bounds, "bounds");
+    if (*simulate) code = run(so, &analysis::Study::simulate, "simulate");
+    if (*verify) {
+      parse_shard(shard, vo.campaign);
+      code = run(vo, &analysis::Study::verify, "verify");
+    }
+    if (*tune) code = run(to, &analysis::Study::tune, "tune");
+    if (*compare) code = run(co, &analysis::Study::compare, "compare");
+    if (*falsify) code = run(fo, &analysis::Study::falsify, "falsify");
+    if (*reach) code = run(ro, &analysis::Study::reach, "reach");
     analysis::write_stdout("");   // everything printed reached standard output, or exit 2 naming it
     return code;
   } catch (const analysis::MpiWorkerFinished&) {   // an MPI worker whose chunks are done: rank 0 reports

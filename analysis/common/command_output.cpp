@@ -84,7 +84,7 @@ std::string claim_line(const core::Claim& c) {
                      c.runs_checked + c.runs_unreached + c.runs_assumption_failed, c.id);
 }
 
-int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed) {
+int finish_campaign(nlohmann::json& summary, const VerifyArgs& o, unsigned long long seed) {
   summary["seed_source"] = o.seed ? "--seed" : "campaign.seed";
   if (!o.json.empty()) write_json(summary, o.json);
   if (!o.campaign.out_dir.empty()) write_json(summary, o.campaign.out_dir + "/summary.json");

@@ -37,7 +37,7 @@ int run_exit_code(bool assumptions_hold, bool passed);
 
 // What verify does with a campaign summary: records where the seed came from, writes the JSON
 // (--json, DIR/summary.json), prints the count line, and returns campaign_exit_code.
-int finish_campaign(nlohmann::json& summary, const CommandOptions& o, unsigned long long seed);
+int finish_campaign(nlohmann::json& summary, const VerifyArgs& o, unsigned long long seed);
 
 // The exit code of a command that --allow-unsafe let run although a hypothesis failed: 2 (it verifies
 // nothing, whatever its results), said on stderr; `code` otherwise.

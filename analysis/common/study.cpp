@@ -14,7 +14,7 @@ void require_steps(const std::string& fields, double steps, long long max_steps)
                                              "(raise it with --max-steps)", fields, steps, max_steps));
 }
 
-void require_in_memory_campaign(const CommandOptions& o, const std::string& kind, const char* what) {
+void require_in_memory_campaign(const VerifyArgs& o, const std::string& kind, const char* what) {
   if (mpi_size() > 1)
     throw core::InvalidParameter(fmt::format("kind: '{}' runs its campaigns in memory: run it without mpirun", kind));
   if (!o.campaign.out_dir.empty() || o.campaign.shard_count != 1 || o.campaign.resume || o.campaign.force)
@@ -24,7 +24,7 @@ void require_in_memory_campaign(const CommandOptions& o, const std::string& kind
     throw core::InvalidParameter("--runs", o.campaign.runs, "must be in [1, 10000]", what);
 }
 
-int falsify_budget(const CommandOptions& o) {
+int falsify_budget(const FalsifyArgs& o) {
   if (!o.budget || *o.budget < 1 || *o.budget > kMaxFalsifyBudget)
     throw core::InvalidParameter("--budget", o.budget.value_or(0), fmt::format("must be in [1, {}]", kMaxFalsifyBudget),
                                  "simulations of the search");
@@ -33,23 +33,18 @@ int falsify_budget(const CommandOptions& o) {
 
 std::vector<std::string> Study::subcommands() const {
   std::vector<std::string> out;
-  for (const auto& [name, handler] : {std::pair{"bounds", &bounds}, std::pair{"simulate", &simulate},
-                                      std::pair{"verify", &verify}, std::pair{"tune", &tune},
-                                      std::pair{"compare", &compare}, std::pair{"falsify", &falsify},
-                                      std::pair{"reach", &reach}})
-    if (*handler) out.emplace_back(name);
+  for (const auto& [name, has] : {std::pair{"bounds", bool(bounds)}, std::pair{"simulate", bool(simulate)},
+                                  std::pair{"verify", bool(verify)}, std::pair{"tune", bool(tune)},
+                                  std::pair{"compare", bool(compare)}, std::pair{"falsify", bool(falsify)},
+                                  std::pair{"reach", bool(reach)}})
+    if (has) out.emplace_back(name);
   if (report_section) out.emplace_back("report");
   return out;
 }
 
-const Study::Command& Study::command(const std::string& name) const {
-  const Command* c = name == "bounds" ? &bounds : name == "simulate" ? &simulate
-                   : name == "verify" ? &verify : name == "tune" ? &tune : name == "compare" ? &compare
-                   : name == "falsify" ? &falsify : name == "reach" ? &reach : nullptr;
-  if (c == nullptr || !*c)
-    throw core::InvalidParameter(fmt::format("kind: '{}' does not support `smcverify {}` (it supports: {})", kind,
-                                             name, fmt::join(subcommands(), ", ")));
-  return *c;
+void Study::refuse(const std::string& name) const {
+  throw core::InvalidParameter(fmt::format("kind: '{}' does not support `smcverify {}` (it supports: {})", kind, name,
+                                           fmt::join(subcommands(), ", ")));
 }
 
 }  // namespace smcv::analysis

@@ -23,38 +23,65 @@ inline constexpr long long kDefaultMaxSteps = 100000000;
 // step count when `steps` exceeds `max_steps`.
 void require_steps(const std::string& fields, double steps, long long max_steps);
 
-struct CommandOptions;
+// What the command line gave, one struct per subcommand; each holds the flags its subcommand takes.
+struct CommonArgs {
+  std::string scenario;                 // the scenario file
+  std::string json;                     // --json FILE, "-" for stdout
+  bool progress = true;                 // not --quiet
+  long long max_steps = kDefaultMaxSteps;   // --max-steps: sampling steps one simulated run may take
+};
+// --b-m: a safety scenario's stop-zone size instead of safety.b_m; --allow-unsafe: run although b
+// violates (5.228) (a safety scenario) or the plant's bounds exceed the law's (5.34) (a SISO scenario),
+// a variant the claims do not cover.
+struct BoundsArgs : CommonArgs {
+  std::optional<double> b_m;
+  bool allow_unsafe = false;
+};
+struct SimulateArgs : CommonArgs {
+  std::string csv;                      // --csv FILE
+  std::optional<double> b_m;
+  bool allow_unsafe = false;
+  bool accept_coarse_dt = false;        // run checks whose tolerance exceeds the bound
+};
+struct VerifyArgs : CommonArgs {
+  std::string junit;                    // --junit FILE: JUnit XML (junit.hpp)
+  CampaignOptions campaign;             // --runs, --threads, --shard, --out, --resume, --force, --engine
+  std::optional<unsigned long long> seed;   // --seed; default: the scenario's campaign.seed
+  bool allow_unchecked = false;         // a claim no run checked does not make it exit 2
+  std::optional<double> b_m;
+  bool allow_unsafe = false;
+  bool accept_coarse_dt = false;
+};
+struct TuneArgs : CommonArgs {
+  std::optional<int> budget;            // >= 1; absent: the scenario's budgets
+  int threads = 2;
+  std::string noise_reading = "stated"; // stated | alt
+};
+struct CompareArgs : CommonArgs {
+  int threads = 2;
+};
+struct FalsifyArgs : CommonArgs {
+  std::optional<int> budget;            // required (falsify_budget)
+  std::optional<unsigned long long> seed;
+  std::string algorithm = "esch";
+  std::optional<double> b_m;
+  bool allow_unsafe = false;
+  bool accept_coarse_dt = false;
+};
+struct ReachArgs : CommonArgs {
+  std::optional<long long> steps;       // >= 1; absent: the scenario's horizon
+  double max_memory_bytes = 0;          // 0: a quarter of the machine's memory
+  bool allow_unsafe = false;
+};
 
 // For a study whose verify runs its campaign in memory: refuses --out, --shard, --resume and --force
 // (naming `kind`) and a --runs outside [1, 10000] (naming `what` the runs are).
-void require_in_memory_campaign(const CommandOptions& o, const std::string& kind, const char* what);
+void require_in_memory_campaign(const VerifyArgs& o, const std::string& kind, const char* what);
 
 // falsify --budget: required, in [1, kMaxFalsifyBudget] (each simulation is a whole run), else
 // core::InvalidParameter naming it.
 inline constexpr int kMaxFalsifyBudget = 100000;
-int falsify_budget(const CommandOptions& o);
-
-// What the command line gave, for every subcommand; each study reads the fields it uses.
-struct CommandOptions {
-  std::string scenario;                 // the scenario file
-  std::string json;                     // --json FILE, "-" for stdout
-  std::string junit;                    // verify --junit FILE: JUnit XML (junit.hpp)
-  std::string csv;                      // simulate --csv FILE
-  std::optional<double> b_m;            // --b-m: stop-zone size instead of safety.b_m
-  bool allow_unsafe = false;            // --allow-unsafe: run although (5.228) fails
-  bool accept_coarse_dt = false;        // --accept-coarse-dt: run checks whose tolerance exceeds the bound
-  bool allow_unchecked = false;         // verify --allow-unchecked: a claim no run checked does not make it exit 2
-  CampaignOptions campaign;             // verify --runs, --threads, --shard, --out, --resume, --force
-  std::optional<unsigned long long> seed;   // verify --seed; default: the scenario's campaign.seed
-  std::optional<int> budget;            // tune --budget, >= 1; absent: the scenario's budgets; falsify --budget
-  std::optional<long long> steps;       // reach --steps, >= 1; absent: the scenario's horizon
-  double max_memory_bytes = 0;          // reach --max-memory; 0: a quarter of the machine's memory
-  std::string algorithm = "esch";       // falsify --algorithm
-  int threads = 2;                      // tune --threads, compare --threads
-  std::string noise_reading = "stated"; // tune --noise-reading stated|alt
-  bool progress = true;                 // not --quiet
-  long long max_steps = kDefaultMaxSteps;   // --max-steps: sampling steps one simulated run may take
-};
+int falsify_budget(const FalsifyArgs& o);
 
 // What a report section needs besides its scenario file.
 struct ReportContext {
@@ -68,11 +95,19 @@ struct ReportContext {
 class Document;   // analysis/report/document.hpp
 
 struct Study {
-  using Command = std::function<int(const CommandOptions&)>;   // returns the exit code
+  template <class Args>
+  using Command = std::function<int(const Args&)>;   // returns the exit code
   std::string kind;                     // the scenario files' `kind:`
   std::string title;                    // thesis section, one line
   std::vector<std::string> builtin_scenarios;   // file names in the scenario folder, in report order
-  Command bounds, simulate, verify, tune, compare, falsify, reach;   // empty: not supported
+  // Empty: not supported.
+  Command<BoundsArgs> bounds;
+  Command<SimulateArgs> simulate;
+  Command<VerifyArgs> verify;
+  Command<TuneArgs> tune;
+  Command<CompareArgs> compare;
+  Command<FalsifyArgs> falsify;
+  Command<ReachArgs> reach;
   // Reads a scenario file and runs every check that comes before work (the work limit `max_steps`
   // included), as each subcommand does; throws core::InvalidParameter on any bad input. The fuzzer
   // calls it for every registered study.
@@ -86,8 +121,14 @@ struct Study {
 
   // The subcommands with a handler, in CLI order ("report" when it has a section).
   std::vector<std::string> subcommands() const;
-  // The handler of a subcommand; throws core::InvalidParameter naming the ones it supports.
-  const Command& command(const std::string& name) const;
+  // `handler`, the study's handler of subcommand `name`; throws core::InvalidParameter naming the
+  // subcommands it supports when it has none.
+  template <class Args>
+  const Command<Args>& command(const Command<Args>& handler, const std::string& name) const {
+    if (!handler) refuse(name);
+    return handler;
+  }
+  [[noreturn]] void refuse(const std::string& name) const;
 };
 
 }  // namespace smcv::analysis

@@ -12,7 +12,7 @@ namespace smcv::analysis {
 
 namespace {
 
-int cmd_compare(const CommandOptions& o) {
+int cmd_compare(const CompareArgs& o) {
   const CmSmcScenario s = load_cm_smc_scenario(o.scenario);
   require_steps("timing (training_min + run_min) * 60 / Ts_s * substeps", cm_smc_steps(s), o.max_steps);
   const auto runs = run_cstr_controllers(s.experiment, s.controllers, o.threads);

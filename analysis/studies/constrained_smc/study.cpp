@@ -17,7 +17,9 @@ namespace smcv::analysis {
 namespace {
 
 // --b-m and --allow-unsafe belong to the safety study.
-Scenario load(const CommandOptions& o) {
+// Every subcommand of a robot scenario takes --b-m and --allow-unsafe, which only safety scenarios use.
+template <class Args>
+Scenario load(const Args& o) {
   const Scenario s = load_scenario(o.scenario);
   if (o.b_m) throw core::InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
   if (o.allow_unsafe)
@@ -25,7 +27,7 @@ Scenario load(const CommandOptions& o) {
   return s;
 }
 
-int cmd_bounds(const CommandOptions& o) {
+int cmd_bounds(const BoundsArgs& o) {
   const auto s = load(o);
   const auto b = compute_bounds(s);
   if (!o.json.empty()) write_json(bounds_json(s, b), o.json);
@@ -52,7 +54,7 @@ void require_work(const Scenario& s, long long max_steps) {
                 steps_per_run(s), max_steps);
 }
 
-int cmd_simulate(const CommandOptions& o) {
+int cmd_simulate(const SimulateArgs& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
   const auto b = compute_bounds(s);
@@ -72,7 +74,7 @@ int cmd_simulate(const CommandOptions& o) {
   return run_exit_code(r.assumptions_hold, r.passed());
 }
 
-int cmd_verify(const CommandOptions& o) {
+int cmd_verify(const VerifyArgs& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
   CampaignOptions campaign = o.campaign;
@@ -86,7 +88,7 @@ int cmd_verify(const CommandOptions& o) {
   return finish_campaign(summary, o, campaign.seed);
 }
 
-int cmd_falsify(const CommandOptions& o) {
+int cmd_falsify(const FalsifyArgs& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
   const int budget = falsify_budget(o);

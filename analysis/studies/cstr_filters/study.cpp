@@ -28,7 +28,7 @@ void require_work(const CstrStudy& st, long long max_steps) {
                 std::max(st.training_span_min, st.test_span_min) * 600, max_steps);
 }
 
-int cmd_tune(const CommandOptions& o) {
+int cmd_tune(const TuneArgs& o) {
   if (o.budget && *o.budget < 1)
     throw core::InvalidParameter("--budget", *o.budget, "must be >= 1 (leave it out for the scenario's budgets)",
                                  "(3.96)");

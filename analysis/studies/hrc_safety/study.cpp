@@ -17,7 +17,8 @@ namespace smcv::analysis {
 namespace {
 
 // The scenario, with the stop-zone size overridden by --b-m when given.
-SafetyScenario load(const CommandOptions& o) {
+template <class Args>
+SafetyScenario load(const Args& o) {
   const auto s = load_safety_scenario(o.scenario);
   return o.b_m ? with_stop_zone_size(s, *o.b_m) : s;
 }
@@ -44,7 +45,7 @@ bool require_safety(const std::vector<core::Hypothesis>& hs, bool allow_unsafe) 
   return required.size() == hs.size() || core::all_hold(hs);
 }
 
-int cmd_bounds(const CommandOptions& o) {
+int cmd_bounds(const BoundsArgs& o) {
   const auto s = load(o);
   const auto b = compute_safety_bounds(s);
   if (!o.json.empty()) write_json(safety_bounds_json(s, b), o.json);
@@ -61,7 +62,7 @@ int cmd_bounds(const CommandOptions& o) {
   return unsafe_exit_code(0, hold);
 }
 
-int cmd_simulate(const CommandOptions& o) {
+int cmd_simulate(const SimulateArgs& o) {
   const auto s = load(o);
   require_work(s, o.max_steps);
   const auto b = compute_safety_bounds(s);
@@ -80,7 +81,7 @@ int cmd_simulate(const CommandOptions& o) {
   return run_exit_code(r.assumptions_hold, r.passed());
 }
 
-int cmd_verify(const CommandOptions& o) {
+int cmd_verify(const VerifyArgs& o) {
   const auto c = campaign_view(load(o));
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
@@ -105,7 +106,7 @@ int cmd_verify(const CommandOptions& o) {
 
 // Falsification over the campaign box and a pursuing obstacle; with --allow-unsafe and a stop zone below
 // (5.228) the search is the negative control (falsify.hpp).
-int cmd_falsify(const CommandOptions& o) {
+int cmd_falsify(const FalsifyArgs& o) {
   const auto c = campaign_view(load(o));
   const int budget = falsify_budget(o);
   require_work(c, o.max_steps);

@@ -30,7 +30,7 @@ void print_domain(const json& d) {
                            d["boundary_stuck"].get<int>(), d["boundary_runs"].get<int>());
 }
 
-int cmd_verify(const CommandOptions& o) {
+int cmd_verify(const VerifyArgs& o) {
   require_in_memory_campaign(o, "incremona", "domain-of-attraction runs");
   const auto s = load_incremona_scenario(o.scenario);
   require_steps("comparison.t_end / comparison.dt * runs", incremona_steps_per_run(s) * o.campaign.runs, o.max_steps);
@@ -45,7 +45,7 @@ int cmd_verify(const CommandOptions& o) {
   return 0;
 }
 
-int cmd_compare(const CommandOptions& o) {
+int cmd_compare(const CompareArgs& o) {
   const auto s = load_incremona_scenario(o.scenario);
   require_steps("comparison.t_end / comparison.dt * 8 runs", incremona_steps_per_run(s) * 8, o.max_steps);
   json j = incremona_comparison(s, nullptr, nullptr);

@@ -14,7 +14,7 @@ namespace smcv::analysis {
 
 namespace {
 
-int cmd_compare(const CommandOptions& o) {
+int cmd_compare(const CompareArgs& o) {
   const ModelFreeScenario s = load_model_free_scenario(o.scenario);
   require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), o.max_steps);
   require_predictive_work(s);

@@ -27,14 +27,14 @@ namespace smcv::analysis {
 
 namespace {
 
-SisoScenario load(const CommandOptions& o) {
-  const SisoScenario s = load_siso_scenario(o.scenario, o.allow_unsafe);
-  if (o.b_m) throw core::InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
+SisoScenario load(const std::string& path, bool allow_unsafe, const std::optional<double>& b_m = std::nullopt) {
+  const SisoScenario s = load_siso_scenario(path, allow_unsafe);
+  if (b_m) throw core::InvalidParameter(fmt::format("--b-m: scenario {} has no safety block", s.name));
   return s;
 }
 
 // The claims' hypotheses (Theorems 8-14, Corollary 15) and the dt checks, before any run.
-SisoChecks checks_of(const SisoScenario& s, const CommandOptions& o) {
+SisoChecks checks_of(const SisoScenario& s, bool accept_coarse_dt) {
   SisoChecks c = siso_checks(s);
   require_hypotheses(c.bounds.hypotheses);
   if (!c.bounds.in_domain_of_attraction)
@@ -45,7 +45,7 @@ SisoChecks checks_of(const SisoScenario& s, const CommandOptions& o) {
   for (const auto& [name, t] : {std::pair{"constraints (5.31)-(5.32)", &c.constraint}, std::pair{"sigma_r domain (5.95)", &c.sigma_domain},
                                 std::pair{"|er| <= er_M (5.118)", &c.er}})
     if (!t->meaningful()) coarse.push_back(coarse_line(name, "y/s", *t));
-  require_meaningful(coarse, s.dt, o.accept_coarse_dt);
+  require_meaningful(coarse, s.dt, accept_coarse_dt);
   return c;
 }
 
@@ -53,8 +53,8 @@ void require_work(const SisoScenario& s, double runs, long long max_steps) {
   require_steps(fmt::format("simulation.steps = {} x {} runs", s.steps, runs), static_cast<double>(s.steps) * runs, max_steps);
 }
 
-int cmd_bounds(const CommandOptions& o) {
-  const SisoScenario s = load(o);
+int cmd_bounds(const BoundsArgs& o) {
+  const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   const SisoChecks c = siso_checks(s);
   if (!o.json.empty()) write_json(siso_bounds_json(s, c), o.json);
   require_hypotheses(c.bounds.hypotheses);
@@ -70,11 +70,11 @@ int cmd_bounds(const CommandOptions& o) {
   return unsafe_exit_code(0, hold);
 }
 
-int cmd_simulate(const CommandOptions& o) {
-  const SisoScenario s = load(o);
+int cmd_simulate(const SimulateArgs& o) {
+  const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   require_work(s, 1, o.max_steps);
-  const SisoChecks c = checks_of(s, o);
-  const SisoSetup x = draw_siso_run(s, o.seed.value_or(s.seed), 0);
+  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
+  const SisoSetup x = draw_siso_run(s, s.seed, 0);
   const SisoRun r = simulate_siso(s, c, x.start, x.disturbance, !o.csv.empty());
   if (!o.csv.empty()) {
     const std::string csv = write_siso_csv(s, r, x.disturbance);
@@ -82,16 +82,16 @@ int cmd_simulate(const CommandOptions& o) {
   }
   if (!o.json.empty()) write_json(siso_run_json(r), o.json);
   if (o.json != "-") {
-    std::cout << fmt::format("{}: run 0 of seed {} from er = {:.6g}, y' = {:.6g}\n", s.name, o.seed.value_or(s.seed), x.start.er, x.start.ydot);
+    std::cout << fmt::format("{}: run 0 of seed {} from er = {:.6g}, y' = {:.6g}\n", s.name, s.seed, x.start.er, x.start.ydot);
     for (const auto& v : r.verdicts) std::cout << verdict_line(v, 30);
   }
   return unsafe_exit_code(run_exit_code(r.assumptions_hold, r.passed), core::all_hold(plant_hypotheses(s)));
 }
 
-int cmd_verify(const CommandOptions& o) {
-  const SisoScenario s = load(o);
+int cmd_verify(const VerifyArgs& o) {
+  const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   require_work(s, o.campaign.runs, o.max_steps);
-  const SisoChecks c = checks_of(s, o);
+  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("siso_csmc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
@@ -99,11 +99,11 @@ int cmd_verify(const CommandOptions& o) {
   return unsafe_exit_code(finish_campaign(summary, o, campaign.seed), core::all_hold(plant_hypotheses(s)));
 }
 
-int cmd_falsify(const CommandOptions& o) {
-  const SisoScenario s = load(o);
+int cmd_falsify(const FalsifyArgs& o) {
+  const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   const int budget = falsify_budget(o);
   require_work(s, 2.0 * budget, o.max_steps);
-  const SisoChecks c = checks_of(s, o);
+  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const SisoFalsification f = falsify_siso(c, s, so);
   const nlohmann::json j = siso_falsification_json(s, f);
@@ -114,13 +114,13 @@ int cmd_falsify(const CommandOptions& o) {
 
 constexpr long long kMaxReachSteps = 10000000;
 
-int cmd_reach(const CommandOptions& o) {
-  const SisoScenario s = load(o);
+int cmd_reach(const ReachArgs& o) {
+  const SisoScenario s = load(o.scenario, o.allow_unsafe);
   const long long steps = o.steps.value_or(s.reach_steps);
   if (steps < 1 || steps > kMaxReachSteps)
     throw core::InvalidParameter("--steps", static_cast<double>(steps), fmt::format("must be in [1, {}]", kMaxReachSteps), "reach horizon");
   require_steps("reach --steps", static_cast<double>(steps), o.max_steps);
-  const SisoChecks c = checks_of(s, o);
+  const SisoChecks c = checks_of(s, false);   // reach takes no --accept-coarse-dt
   constexpr int kThreads = 2;
   const double memory = o.max_memory_bytes > 0 ? o.max_memory_bytes
                         : 0.25 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));

@@ -19,7 +19,7 @@
 namespace smcv::analysis {
 
 namespace {
-int cmd_verify(const CommandOptions& o) {
+int cmd_verify(const VerifyArgs& o) {
   require_in_memory_campaign(o, "sliding_methods", "runs per method");
   const auto s = load_sliding_methods_scenario(o.scenario);
   const unsigned long long seed = o.seed.value_or(s.seed);

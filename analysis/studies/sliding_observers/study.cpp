@@ -20,7 +20,7 @@
 namespace smcv::analysis {
 
 namespace {
-int cmd_verify(const CommandOptions& o) {
+int cmd_verify(const VerifyArgs& o) {
   require_in_memory_campaign(o, "sliding_observers", "runs per observer");
   const auto s = load_sliding_observers_scenario(o.scenario, o.max_steps);
   const unsigned long long seed = o.seed.value_or(s.seed);
@@ -44,7 +44,7 @@ int cmd_verify(const CommandOptions& o) {
 }
 
 // The named examples: final errors in JSON, every trace in --csv (observer, t, error).
-int cmd_simulate(const CommandOptions& o) {
+int cmd_simulate(const SimulateArgs& o) {
   const auto s = load_sliding_observers_scenario(o.scenario, o.max_steps);
   const auto traces = named_example_traces(s.system, s.observers, 10, o.csv.empty() ? 1000 : 10);
   nlohmann::json j = {{"kind", "sliding_observers"}, {"examples", nlohmann::json::array()}};
