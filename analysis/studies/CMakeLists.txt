@@ -1,12 +1,15 @@
-add_subdirectory(constrained_smc)
-add_subdirectory(hrc_safety)
-add_subdirectory(cstr_filters)
-add_subdirectory(model_free)
-add_subdirectory(cm_smc)
-add_subdirectory(sliding_methods)
-add_subdirectory(sliding_observers)
-add_subdirectory(incremona)
-add_subdirectory(siso_csmc)
-# The registry: one line per study in registry.cpp.
-smcv_library(studies SOURCES registry.cpp
-  DEPS smcv::study_constrained_smc smcv::study_hrc_safety smcv::study_cstr_filters smcv::study_model_free smcv::study_cm_smc smcv::study_sliding_methods smcv::study_sliding_observers smcv::study_incremona smcv::study_siso_csmc)
+# Every folder here with a CMakeLists.txt is a study: it defines the target study_<folder>, which the
+# registry (one line per study in registry.cpp) links.
+file(GLOB study_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(study_targets)
+foreach(dir ${study_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    get_filename_component(kind ${dir} NAME)
+    add_subdirectory(${kind})
+    if(NOT TARGET smcv::study_${kind})
+      message(FATAL_ERROR "analysis/studies/${kind}: its CMakeLists.txt must define the target study_${kind}")
+    endif()
+    list(APPEND study_targets smcv::study_${kind})
+  endif()
+endforeach()
+smcv_library(studies SOURCES registry.cpp DEPS ${study_targets})
