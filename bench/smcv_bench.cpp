@@ -129,7 +129,7 @@ static void BM_Campaign(benchmark::State& state) {   // runs per second, 1 and 2
 }
 BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A -> B campaigns over the numpy baseline's horizon (../shared/baselines/csmc_campaign_numpy.py RUNS 0.5):
+// A -> B campaigns over the numpy baseline's horizon (bench/csmc_campaign_numpy.py RUNS 0.5):
 // every run stops after 0.5 s = 5000 steps. Args: threads, engine (1 batched, 0 scalar), runs. Counter
 // ns_per_run_step = wall time / (runs x steps), the campaign machinery (draws, JSON lines) included.
 static void BM_CampaignBatched(benchmark::State& state) {
