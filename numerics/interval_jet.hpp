@@ -45,20 +45,6 @@ struct IntervalJet {
 
 namespace jet_detail {
 
-// glibc's pow is accurate to < 1 ulp; interval.hpp widens its results by 4 ulps with nextafter. Here,
-// in the reachability loop's hot path, by |v| 2^-49 instead: at least 7.5 ulps of a normal number after
-// the subtraction's own rounding (ulp(v) <= |v| 2^-52), nextafter below 2^-1000.
-inline double wide_down(double v) { return std::abs(v) > 0x1p-1000 ? v - std::abs(v) * 0x1p-49 : down(v); }
-inline double wide_up(double v) { return std::abs(v) > 0x1p-1000 ? v + std::abs(v) * 0x1p-49 : up(v); }
-inline Interval pow_nonneg(const Interval& x, double p) {   // x >= 0
-  const double a = std::pow(std::max(x.lower(), 0.0), p), b = std::pow(x.upper(), p);
-  return p >= 0 ? Interval(wide_down(a), wide_up(b)) : Interval(wide_down(b), wide_up(a));
-}
-inline Interval signed_pow(const Interval& x, double p) {   // |x|^p sgn(x), p > 0: increasing
-  auto f = [p](double v) { return v >= 0 ? std::pow(v, p) : -std::pow(-v, p); };
-  return Interval(wide_down(f(x.lower())), wide_up(f(x.upper())));
-}
-
 // The enclosure of the slope of a function that has slope `inside` on part of the box and 0 on the
 // rest: `inside` where every point has it, 0 where none has, their hull otherwise.
 inline Interval kink(bool all, bool none, const Interval& inside) {
@@ -161,14 +147,14 @@ struct ScalarOps<numerics::IntervalJet<N>> {
   // a^p for a >= 0 and a constant p: the laws raise only |.| or a max with a positive floor.
   static J pow(const J& a, const J& p) {
     const double q = p.v.lower();
-    return numerics::jet_detail::chain(numerics::jet_detail::pow_nonneg(a.v, q),
-                                           N == 0 ? Interval(0.0) : Interval(q) * numerics::jet_detail::pow_nonneg(a.v, q - 1.0), a);
+    return numerics::jet_detail::chain(numerics::pow_nonneg(a.v, q),
+                                           N == 0 ? Interval(0.0) : Interval(q) * numerics::pow_nonneg(a.v, q - 1.0), a);
   }
   // |a|^p sgn(a), p > 0, monotone; its slope p |a|^(p-1) only on boxes that exclude 0.
   static J signed_pow(const J& a, double p) {
     return numerics::jet_detail::chain(
-        numerics::jet_detail::signed_pow(a.v, p),
-        N == 0 ? Interval(0.0) : Interval(p) * numerics::jet_detail::pow_nonneg(boost::numeric::abs(a.v), p - 1.0), a);
+        numerics::signed_pow(a.v, p),
+        N == 0 ? Interval(0.0) : Interval(p) * numerics::pow_nonneg(boost::numeric::abs(a.v), p - 1.0), a);
   }
   static J where_positive(const J& a) {
     J r = a;
