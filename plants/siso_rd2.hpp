@@ -7,12 +7,18 @@
 
 namespace smcv::plants {
 
+// (5.33): y'' = Psi + Gamma u, for any scalar type (double in runs, intervals in the reachability).
+template <class T>
+T siso_acceleration(const T& psi, const T& gamma, const T& u) {
+  return psi + gamma * u;
+}
+
 struct SisoRd2 {
   std::function<double(double t, double y, double yd)> psi;
   std::function<double(double t, double y, double yd)> gamma;
 
   double acceleration(double t, double y, double yd, double u) const {
-    return psi(t, y, yd) + gamma(t, y, yd) * u;
+    return siso_acceleration(psi(t, y, yd), gamma(t, y, yd), u);
   }
 };
 

@@ -22,6 +22,9 @@ namespace smcv::plants {
 struct RobotState {
   core::Vec2 q, qd;
 };
+// (q, q') as a vector, for the integration rules (analysis/common/sampled_loop.hpp).
+inline RobotState operator+(const RobotState& a, const RobotState& b) { return {a.q + b.q, a.qd + b.qd}; }
+inline RobotState operator*(double h, const RobotState& a) { return {h * a.q, h * a.qd}; }
 
 struct TwoLinkParams {   // Table 5.1
   double b1 = 131.5;     // inertia [kg m^2/rad]

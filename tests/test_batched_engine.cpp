@@ -133,7 +133,7 @@ TEST(BatchedEngine, RefusesWhatItDoesNotRun) {
   setups[1].disturbance = {core::Vec2(0.1, 0.1)};
   setups[1].disturbance_hold_s = 1;
   EXPECT_THROW(analysis::simulate_batch(c, bounds, setups), core::InvalidParameter);
-  c.rk4 = true;
+  c.integration = analysis::Integration::kRk4;
   EXPECT_FALSE(analysis::batch_supports(c));
   EXPECT_THROW(analysis::simulate_batch(c, bounds, std::span(setups).first(1)), core::InvalidParameter);
 }

@@ -1,5 +1,7 @@
 #include "proofs_check/constrained_smc/csmc_enclosure.hpp"
 
+#include "plants/siso_rd2.hpp"
+
 namespace smcv::proofs_check {
 
 namespace {
@@ -38,19 +40,19 @@ bool LoopEnclosure::lipschitz_on(const StateBox& x, const controllers::CsmcStep<
 Interval LoopEnclosure::control(const StateBox& x) const { return law(Point(x.er, {}), Point(x.ydot, {})).u.v; }
 
 StateBox LoopEnclosure::natural_step(const StateBox& x) const {
-  const Interval accel = psi_ + gamma_ * control(x);   // (5.33)
+  const Interval accel = plants::siso_acceleration(psi_, gamma_, control(x));   // (5.33)
   return {x.er - dt_ * x.ydot, x.ydot + dt_ * accel};
 }
 
 StateBox LoopEnclosure::step(const StateBox& x) const {
   const auto natural = law(Point(x.er, {}), Point(x.ydot, {}));
-  StateBox out{x.er - dt_ * x.ydot, x.ydot + dt_ * (psi_ + gamma_ * natural.u.v)};
+  StateBox out{x.er - dt_ * x.ydot, x.ydot + dt_ * plants::siso_acceleration(psi_, gamma_, natural.u.v)};
   if (!lipschitz_on(x, natural)) return out;
   // Mean-value form of y'+ around the centre, with the gradient of u over the box.
   const Interval ce(median(x.er)), cy(median(x.ydot));
   const Interval u_c = law(Point(ce, {}), Point(cy, {})).u.v;
   const IntervalJet<2> u = law(IntervalJet<2>::variable(x.er, 0), IntervalJet<2>::variable(x.ydot, 1)).u;
-  const Interval centre = cy + dt_ * (psi_ + gamma_ * u_c);
+  const Interval centre = cy + dt_ * plants::siso_acceleration(psi_, gamma_, u_c);
   const Interval mean_value = centre + dt_ * gamma_ * u.d[0] * (x.er - ce) + (Interval(1.0) + dt_ * gamma_ * u.d[1]) * (x.ydot - cy);
   out.ydot = intersect(out.ydot, mean_value);
   return out;

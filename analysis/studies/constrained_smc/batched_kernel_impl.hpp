@@ -1,6 +1,6 @@
 #pragma once
 // The robot kernel's definition, included by the per-ISA translation units only. Each step does for
-// all lanes what simulate() does for one run, in its order of operations (batched_lanes.hpp): the
+// all lanes what simulate() does for one run, in its order of operations (robot_lanes.hpp): the
 // results differ from the scalar engine's only through xsimd's sin, cos and pow (a few ulp from libm).
 #include <array>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "analysis/studies/constrained_smc/batched_kernel.hpp"
-#include "analysis/studies/constrained_smc/batched_lanes.hpp"
+#include "analysis/studies/constrained_smc/robot_lanes.hpp"
 
 namespace smcv::analysis::batched {
 
@@ -34,7 +34,6 @@ struct JointLanes {
 
 // Per-lane bookkeeping of the events (scalar; a move ends every few thousand steps).
 struct LaneRun {
-  long run = -1;            // index into setups, -1: the lane is idle
   std::size_t move = 0;
   SegmentResult segment;
   RunResult result;
@@ -53,23 +52,23 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   const double dt = s.dt;
   const std::size_t n_moves = std::min(bounds.segments.size(), s.waypoints.size() - 1);
 
-  B q0(0.0), q1(0.0), v0(0.0), v1(0.0), t(0.0), fv(0.0), fs(0.0), force_y(0.0), start(0.0), reached(-1.0);
+  RobotLanes<B> x{B(0.0), B(0.0), B(0.0), B(0.0)};
+  B t(0.0), fv(0.0), fs(0.0), force_y(0.0), start(0.0), reached(-1.0);
   B tf_max(0.0), live(0.0), psi0(0.0), psi1(0.0);
   JointLanes<B> jl[2];
   WorstLanes<B, M> constraint, domain, rate, er, ydot;
-  std::array<LaneRun, N> lanes;
-  std::size_t next = 0;
+  lanes::LaneScheduler<N, LaneRun> scheduler(setups.size());
 
   auto begin_move = [&](std::size_t i) {
-    LaneRun& r = lanes[i];
+    LaneRun& r = scheduler.book(i);
     const SegmentBounds& sb = bounds.segments[r.move];
     const double now = lane(t, i);
     r.segment = {sb.from, sb.to, now, -1, now};
     const core::Vec2 w = s.waypoints[r.move + 1].q;
     if (!s.pick_at.empty() && s.waypoints[r.move].name == s.pick_at)
-      set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
-    const plants::RobotState x{{lane(q0, i), lane(q1, i)}, {lane(v0, i), lane(v1, i)}};
-    const std::string outside = initial_box_violation(s, sb, w, x);
+      set_lane(force_y, i, setups[scheduler.run(i)].payload_kg * plants::kGravity);
+    const plants::RobotState xi{{lane(x.q0, i), lane(x.q1, i)}, {lane(x.v0, i), lane(x.v1, i)}};
+    const std::string outside = initial_box_violation(s, sb, w, xi);
     r.initial_ok &= outside.empty();
     r.detail += outside;
     for (int j = 0; j < 2; ++j)
@@ -78,7 +77,7 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     set_lane(start, i, now), set_lane(reached, i, -1.0), set_lane(tf_max, i, sb.tf_max());
   };
   auto finish = [&](std::size_t i) {
-    LaneRun& r = lanes[i];
+    LaneRun& r = scheduler.book(i);
     RunResult& out = r.result;
     out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
     // Index 2 * move + joint: the tolerances of that move and joint.
@@ -92,37 +91,30 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
                         rate.worst(i, of(&JointTolerances::sigma_rate)), er.worst(i, of(&JointTolerances::er)),
                         ydot.worst(i, of(&JointTolerances::ydot)), r.reached};
     finish_run(s, m, r.initial_ok, std::move(r.detail), out);
-    results[static_cast<std::size_t>(r.run)] = std::move(out);
+    results[scheduler.run(i)] = std::move(out);
   };
-  auto load = [&](std::size_t i) {   // the next run into lane i, or the lane goes idle
-    while (true) {
-      if (next >= setups.size()) {
-        lanes[i].run = -1;
-        set_lane(live, i, 0.0);
-        return;
-      }
-      const RunSetup& u = setups[next];
-      lanes[i] = LaneRun{};
-      lanes[i].run = static_cast<long>(next++);
-      set_lane(q0, i, u.q0(0)), set_lane(q1, i, u.q0(1)), set_lane(v0, i, u.qd0(0)), set_lane(v1, i, u.qd0(1));
-      set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
-      set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
-      for (auto* w : {&constraint, &domain, &rate, &er, &ydot}) w->reset(i);
-      if (n_moves > 0) return begin_move(i);
-      finish(i);   // nothing to simulate: simulate() gives the verdicts of an empty run
-    }
+  auto start_run = [&](std::size_t i, std::size_t run) {   // false: nothing to simulate
+    const RunSetup& u = setups[run];
+    set_lane(x.q0, i, u.q0(0)), set_lane(x.q1, i, u.q0(1)), set_lane(x.v0, i, u.qd0(0)), set_lane(x.v1, i, u.qd0(1));
+    set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
+    set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
+    for (auto* w : {&constraint, &domain, &rate, &er, &ydot}) w->reset(i);
+    if (n_moves > 0) return begin_move(i), true;
+    finish(i);   // simulate() gives the verdicts of an empty run
+    return false;
   };
-  for (std::size_t i = 0; i < N; ++i) load(i);
+  auto idle = [&](std::size_t i) { set_lane(live, i, 0.0); };
+  scheduler.fill(start_run, idle);
 
   const std::array<double, 2> alpha{controllers::alpha(s.joints[0]), controllers::alpha(s.joints[1])};
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    const plants::LinkTrig<B> trig = plants::link_trig(q0, q1);   // shared by (5.152) and (5.147)
-    const B e0 = jl[0].w - q0, e1 = jl[1].w - q1;
+    const plants::LinkTrig<B> trig = plants::link_trig(x.q0, x.q1);   // shared by (5.152) and (5.147)
+    const B e0 = jl[0].w - x.q0, e1 = jl[1].w - x.q1;
     // The bound (5.151) and its rate (5.166) of each joint.
     const B l0 = s.bound.value(e0), l1 = s.bound.value(e1);
-    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {e0, e1}, {v0, v1}, {l0, l1},
-                                                 {s.bound.rate(e0, v0), s.bound.rate(e1, v1)}, fv, fs, force_y);
+    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {e0, e1}, {x.v0, x.v1}, {l0, l1},
+                                                 {s.bound.rate(e0, x.v0), s.bound.rate(e1, x.v1)}, fv, fs, force_y);
     const B nu0 = step.nu[0], nu1 = step.nu[1], sig0 = step.sigma_r[0], sig1 = step.sigma_r[1];
     const B a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
@@ -138,37 +130,28 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
       er.update(after_tf, j.er_M_hi, xsimd::abs(e), t, j.tol_index, j.tol_er, j.ok_er);
       ydot.update(after_tf, j.ydot_hi, abs_v, t, j.tol_index, j.tol_ydot, j.ok_ydot);
     };
-    monitor(jl[0], e0, v0, l0, sig0);
-    monitor(jl[1], e1, v1, l1, sig1);
-    // Euler with the torque held (integrator.hpp).
-    q0 = xsimd::select(on, q0 + B(dt) * v0, q0);
-    q1 = xsimd::select(on, q1 + B(dt) * v1, q1);
-    v0 = xsimd::select(on, v0 + B(dt) * a0, v0);
-    v1 = xsimd::select(on, v1 + B(dt) * a1, v1);
+    monitor(jl[0], e0, x.v0, l0, sig0);
+    monitor(jl[1], e1, x.v1, l1, sig1);
+    // One interval with the torque held (sampled_loop.hpp's Euler).
+    x = select(on, euler_step(x, RobotLanes<B>{x.v0, x.v1, a0, a1}, dt), x);
     t = xsimd::select(on, t + B(dt), t);
     const B ts_after = t - start;
-    const M inside = (xsimd::abs(jl[0].w - q0) <= jl[0].er_M_value) & (xsimd::abs(jl[1].w - q1) <= jl[1].er_M_value);
+    const M inside = (xsimd::abs(jl[0].w - x.q0) <= jl[0].er_M_value) & (xsimd::abs(jl[1].w - x.q1) <= jl[1].er_M_value);
     reached = xsimd::select(on & inside & (reached < B(0.0)), t, reached);
     const M held = (reached >= B(0.0)) & (t >= reached + B(s.hold_s));
     const M to_tf = s.run_to_tf ? M(ts_after >= tf_max + B(s.hold_s)) : M(true);
     const M ends = on & ((held & to_tf) | (ts_after >= B(s.max_segment_s)));
-    if (!xsimd::any(ends)) continue;
-    const B ending = xsimd::select(ends, B(1.0), B(0.0));
-    for (std::size_t i = 0; i < N; ++i) {
-      if (lane(ending, i) == 0.0) continue;
-      LaneRun& r = lanes[i];
+    lanes::for_each_lane(ends, [&](std::size_t i) {
+      LaneRun& r = scheduler.book(i);
       const double now = lane(t, i), at = lane(reached, i), tf = lane(tf_max, i);
       r.segment.reached_at_s = at;
       r.segment.end_s = now;
       r.reached.update(tf, at < 0 ? kInf : at - r.segment.start_s, now, {dt, tf, "dt"});   // known to one dt
       r.result.segments.push_back(r.segment);
-      if (++r.move < n_moves) {
-        begin_move(i);
-      } else {
-        finish(i);
-        load(i);
-      }
-    }
+      if (++r.move < n_moves) return begin_move(i);
+      finish(i);
+      scheduler.refill(i, start_run, idle);
+    });
   }
 }
 

@@ -8,7 +8,7 @@
 
 namespace smcv::analysis {
 
-bool batch_supports(const Scenario& s) { return !s.rk4 && !available_batch_isas().empty(); }
+bool batch_supports(const Scenario& s) { return s.integration == Integration::kEuler && !available_batch_isas().empty(); }
 
 std::vector<BatchIsa> available_batch_isas() {
   // xsimd::dispatch's rule: a kernel runs if this machine's best instruction set (cpuid) reaches its version.
@@ -22,7 +22,7 @@ std::vector<BatchIsa> available_batch_isas() {
 }
 
 void require_batch_support(const Scenario& s) {
-  if (s.rk4)
+  if (s.integration != Integration::kEuler)
     throw core::InvalidParameter(fmt::format("--engine batched: {} integrates with rk4; the batched engine runs the "
                                              "Euler step only (--engine scalar runs it)", s.name));
   if (available_batch_isas().empty())

@@ -35,7 +35,7 @@ nlohmann::json robot_parameters(const Scenario& s) {
           {"run",
            {{"robot", {{"fv", s.robot.fv}, {"fs", s.robot.fs}, {"d1_m", s.robot.d1}, {"d2_m", s.robot.d2}}},
             {"payload", {{"mass_kg", s.payload_kg}, {"pick_at", s.pick_at}}},
-            {"simulation", {{"dt_s", s.dt}, {"integrator", s.rk4 ? "rk4" : "euler"}, {"hold_s", s.hold_s},
+            {"simulation", {{"dt_s", s.dt}, {"integrator", to_string(s.integration)}, {"hold_s", s.hold_s},
                             {"run_to_tf", s.run_to_tf}, {"max_segment_s", s.max_segment_s}}},
             {"campaign", {{"payload_kg", s.payload_range}, {"fv", s.fv_range}, {"fs", s.fs_range},
                           {"q0_perturb_rad", s.q0_perturb}, {"seed", s.seed}}}}}};

@@ -140,7 +140,7 @@ Scenario read_robot_task(const Node& top) {
     const auto integ = sim.text("integrator");
     if (integ != "euler" && integ != "rk4")
       throw InvalidParameter(fmt::format("simulation.integrator: '{}' must be euler or rk4", integ));
-    s.rk4 = integ == "rk4";
+    s.integration = integ == "rk4" ? Integration::kRk4 : Integration::kEuler;
   }
   s.hold_s = sim.number_or("hold_s", s.hold_s);
   require_non_negative("simulation.hold_s", s.hold_s);

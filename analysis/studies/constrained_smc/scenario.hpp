@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "analysis/common/yaml_node.hpp"
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_params.hpp"
@@ -39,7 +40,7 @@ struct Scenario {
   core::Vec2 q_halfwidth = core::Vec2::Zero();       // initial box around the first waypoint [rad]
   core::Vec2 qdot_halfwidth = core::Vec2::Zero();    // |q'(t0)| <= [rad/s]
   double dt = 1e-4;                             // sampling time [s]
-  bool rk4 = false;                             // integrator: Euler (thesis) or RK4
+  Integration integration = Integration::kEuler;   // Euler (thesis) or RK4
   double hold_s = 0.5;                          // time kept after reaching before moving on
   bool run_to_tf = true;                        // extend every segment to its guaranteed tf
   double max_segment_s = 120;

@@ -12,7 +12,7 @@
 
 #include "controllers/constrained_smc/csmc_laws.hpp"
 #include "analysis/common/monitor.hpp"
-#include "analysis/common/integrator.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
 
 namespace smcv::analysis {
@@ -96,9 +96,11 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     const auto k = static_cast<std::size_t>(std::max(0.0, time / setup.disturbance_hold_s));
     return setup.disturbance[std::min(k, setup.disturbance.size() - 1)];
   };
-  auto accel = [&](const plants::RobotState& p, const Vec2& tau) -> Vec2 {
-    return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y) + d;
+  // The true robot (5.147) under the held torque, with the interval's disturbance.
+  auto field = [&](const plants::RobotState& y, const Vec2& tau) -> plants::RobotState {
+    return {y.qd, plants::acceleration(setup.truth, y.q, y.qd, tau, force_y) + d};
   };
+  const SampledLoop loop{dt, s.integration};
 
   const std::size_t n_seg = std::min(bounds.segments.size(), s.waypoints.size() - 1);
   for (std::size_t k = 0; k < n_seg; ++k) {
@@ -111,47 +113,51 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
     initial_ok &= outside.empty();
     assumption_detail += outside;
     const double tf_max = sb.tf_max();
-    while (true) {
-      const plants::JointTrig trig = plants::joint_trig(x.q);   // shared by (5.152) and (5.147)
-      const Vec2 tau = ctrl.step(x.q, x.qd, w, trig);
-      d = disturbance_at(t);
-      const Vec2 qdd = plants::acceleration(setup.truth, trig, x.qd, tau, force_y) + d;
-      const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
-      const double ts = t - seg.start_s;
+    // The controller samples (q, q'); its torque is held over the interval.
+    auto control = [&](long, double time, const plants::RobotState& y) -> Sample<Vec2, plants::RobotState> {
+      const plants::JointTrig trig = plants::joint_trig(y.q);   // shared by (5.152) and (5.147)
+      const Vec2 tau = ctrl.step(y.q, y.qd, w, trig);
+      d = disturbance_at(time);
+      return {tau, {y.qd, plants::acceleration(setup.truth, trig, y.qd, tau, force_y) + d}};
+    };
+    auto observe = [&](long, double time, const plants::RobotState& y, const Sample<Vec2, plants::RobotState>& u) {
+      const Vec2 psi = u.rate.qd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
+      const double ts = time - seg.start_s;
       for (int j = 0; j < 2; ++j) {
         const auto& jb = sb.joints[j];
         const auto& tol = sb.tolerances[j];
         const auto& cs = ctrl.joint(j).state();
-        const double e = w(j) - x.q(j);
+        const double e = w(j) - y.q(j);
         const double l = s.bound.value(e);
-        constraint.update(l, std::abs(x.qd(j)), t, tol.constraint);
+        constraint.update(l, std::abs(y.qd(j)), time, tol.constraint);
         out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
         const double abs_sigma = std::abs(cs.sigma_r);
-        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, abs_sigma, t, tol.sigma_domain);
+        if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, abs_sigma, time, tol.sigma_domain);
         if (abs_sigma > jb.sigma_r_domain)   // (5.94) with t1 = t0 of this move
-          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts, abs_sigma, t, tol.sigma_rate);
+          sigma_rate.update(jb.sigma_r_M.hi - jb.rho.lo * ts, abs_sigma, time, tol.sigma_rate);
         if (ts >= jb.tf.hi) {
-          er_domain.update(jb.er_M.hi, std::abs(e), t, tol.er);
-          ydot_bound.update(jb.ydot_bound.hi, std::abs(x.qd(j)), t, tol.ydot);
+          er_domain.update(jb.er_M.hi, std::abs(e), time, tol.er);
+          ydot_bound.update(jb.ydot_bound.hi, std::abs(y.qd(j)), time, tol.ydot);
         }
       }
       if (trace_every > 0 && step % trace_every == 0) {
-        out.trace.push_back({t, x.q, x.qd, w, tau,
+        out.trace.push_back({time, y.q, y.qd, w, u.input,
                              Vec2(ctrl.joint(0).state().sigma_r, ctrl.joint(1).state().sigma_r),
-                             Vec2(s.bound.value(w(0) - x.q(0)), s.bound.value(w(1) - x.q(1))), psi});
+                             Vec2(s.bound.value(w(0) - y.q(0)), s.bound.value(w(1) - y.q(1))), psi});
       }
-      // Integrate one sampling interval with the torque held.
-      integrate_step(x, qdd, dt, s.rk4, [&](const plants::RobotState& y) { return accel(y, tau); });
-      t += dt;
       ++step;
-      const double ts_after = t - seg.start_s;
-      const bool inside = std::abs(w(0) - x.q(0)) <= sb.joints[0].er_M.value &&
-                          std::abs(w(1) - x.q(1)) <= sb.joints[1].er_M.value;
-      if (inside && seg.reached_at_s < 0) seg.reached_at_s = t;
-      const bool held = seg.reached_at_s >= 0 && t >= seg.reached_at_s + s.hold_s;
-      if (held && (!s.run_to_tf || ts_after >= tf_max + s.hold_s)) break;
-      if (ts_after >= s.max_segment_s) break;
-    }
+    };
+    // The move ends once both joints have stayed within er_M for hold_s (and, with run_to_tf, tf has
+    // passed), or at max_segment_s.
+    auto event = [&](long, double time, const plants::RobotState& y) {
+      const double ts_after = time - seg.start_s;
+      const bool inside = std::abs(w(0) - y.q(0)) <= sb.joints[0].er_M.value &&
+                          std::abs(w(1) - y.q(1)) <= sb.joints[1].er_M.value;
+      if (inside && seg.reached_at_s < 0) seg.reached_at_s = time;
+      const bool held = seg.reached_at_s >= 0 && time >= seg.reached_at_s + s.hold_s;
+      return (held && (!s.run_to_tf || ts_after >= tf_max + s.hold_s)) || ts_after >= s.max_segment_s;
+    };
+    run_sampled(x, t, loop, control, field, observe, event);
     seg.end_s = t;
     // The reach time is known to one sampling interval.
     reached.update(tf_max, seg.reached_at_s < 0 ? kInf : seg.reached_at_s - seg.start_s, t,

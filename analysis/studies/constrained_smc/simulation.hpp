@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/common/integrator.hpp"
+#include "plants/two_link_robot.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/scenario.hpp"
 #include "core/records.hpp"

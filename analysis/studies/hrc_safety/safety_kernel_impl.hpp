@@ -1,20 +1,21 @@
 #pragma once
 // The safety kernel's definition, included by the per-ISA translation units only. Each step does for
-// all lanes what simulate_safety() does for one run, in its order of operations (batched_lanes.hpp);
+// all lanes what simulate_safety() does for one run, in its order of operations (robot_lanes.hpp);
 // the rare events (entering or leaving S, a contact, a leg or waypoint done, a run's end) are handled
 // lane by lane with the scalar code.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
-#include "analysis/studies/constrained_smc/batched_lanes.hpp"
+#include "analysis/studies/constrained_smc/robot_lanes.hpp"
 #include "analysis/studies/hrc_safety/safety_kernel.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "controllers/safety/safety_geometry.hpp"
 
 namespace smcv::analysis::batched {
 
-// The point of segment [a, b] closest to p, as closest_parameter() (safety_geometry.hpp), over lanes.
+// The point of segment [a, b] closest to p, as closest_parameter() (safety_geometry.hpp), over scheduler.
 template <class B>
 struct Point {
   B x, y;
@@ -41,7 +42,6 @@ enum : int { kGoTo = 0, kPursue = 1, kAlongLink = 2, kDwell = 3 };   // LegKind 
 
 // Per-lane bookkeeping of the events (scalar).
 struct SafetyLaneRun {
-  long run = -1;                 // index into setups, -1: the lane is idle
   std::size_t target = 1;        // the task's waypoint
   std::size_t leg = 0;           // the obstacle's leg
   long steps = 0;                // steps taken
@@ -64,7 +64,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   const long path_every = std::max(1L, std::lround(0.05 / dt));
   const double er_M0 = th.joints[0].er_M.value, er_M1 = th.joints[1].er_M.value;
 
-  B q0(0.0), q1(0.0), v0(0.0), v1(0.0), t(0.0), fv(0.0), fs(0.0), force_y(0.0), live(0.0);
+  RobotLanes<B> x{B(0.0), B(0.0), B(0.0), B(0.0)};
+  B t(0.0), fv(0.0), fs(0.0), force_y(0.0), live(0.0);
   B w0(0.0), w1(0.0), last(0.0);                     // the task's waypoint, whether it is the last one
   plants::Joints<B> act{B(0.0), B(0.0)}, star{B(0.0), B(0.0)};   // Algorithm 4: w_j, w*_j
   B outside(1.0);                                                  // IsOutside
@@ -72,28 +73,28 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   B px(0.0), py(0.0), finished(1.0), last_leg(0.0), kind(0.0), to_x(0.0), to_y(0.0), link(2.0), speed(0.0);
   B duration(0.0), leg_time(0.0);
   WorstLanes<B, M> constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed;
-  std::array<SafetyLaneRun, N> lanes;
-  std::size_t next = 0;
+  lanes::LaneScheduler<N, SafetyLaneRun> scheduler(setups.size());
 
   auto set_leg = [&](std::size_t i) {   // the obstacle's current leg into lane i, or finished
-    const auto& legs = setups[static_cast<std::size_t>(lanes[i].run)].obstacle.legs;
+    const SafetyLaneRun& r = scheduler.book(i);
+    const auto& legs = setups[scheduler.run(i)].obstacle.legs;
     set_lane(leg_time, i, 0.0);
-    if (lanes[i].leg >= legs.size()) return set_lane(finished, i, 1.0);
-    const MotionLeg& g = legs[lanes[i].leg];
+    if (r.leg >= legs.size()) return set_lane(finished, i, 1.0);
+    const MotionLeg& g = legs[r.leg];
     set_lane(finished, i, 0.0), set_lane(kind, i, static_cast<double>(static_cast<int>(g.kind)));
     set_lane(to_x, i, g.to(0)), set_lane(to_y, i, g.to(1)), set_lane(link, i, g.link);
-    set_lane(speed, i, g.speed), set_lane(duration, i, g.duration_s), set_lane(last_leg, i, lanes[i].leg + 1 == legs.size());
+    set_lane(speed, i, g.speed), set_lane(duration, i, g.duration_s), set_lane(last_leg, i, r.leg + 1 == legs.size());
   };
   auto set_target = [&](std::size_t i) {   // the task writes w_j (Algorithm 4: kept while stopped)
-    SafetyLaneRun& r = lanes[i];
+    SafetyLaneRun& r = scheduler.book(i);
     const core::Vec2 w = s.task.waypoints[r.target].q;
     set_lane(w0, i, w(0)), set_lane(w1, i, w(1)), set_lane(last, i, r.target + 1 == s.task.waypoints.size());
     if (lane(outside, i) != 0.0) set_lane(act[0], i, w(0)), set_lane(act[1], i, w(1));
     if (!s.task.pick_at.empty() && s.task.waypoints[r.target - 1].name == s.task.pick_at)
-      set_lane(force_y, i, setups[static_cast<std::size_t>(r.run)].payload_kg * plants::kGravity);
+      set_lane(force_y, i, setups[scheduler.run(i)].payload_kg * plants::kGravity);
   };
   auto finish = [&](std::size_t i) {
-    SafetyLaneRun& r = lanes[i];
+    SafetyLaneRun& r = scheduler.book(i);
     SafetyRunResult& out = r.result;
     const double now = lane(t, i);
     out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
@@ -105,21 +106,16 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
                            contact.worst(i, speed_tol), contact_qdot.worst(i, qdot), dwell_qdot.worst(i, qdot),
                            dwell_speed.worst(i, speed_tol), exact_speed.worst(i, [&](int) { return tol.exact_speed; }),
                            {}};
-    finish_safety_run(s, bounds, m, lane(max_v_oc, i), lane(finished, i) != 0.0, {lane(q0, i), lane(q1, i)}, now,
+    finish_safety_run(s, bounds, m, lane(max_v_oc, i), lane(finished, i) != 0.0, {lane(x.q0, i), lane(x.q1, i)}, now,
                       std::move(r.detail), out);
-    results[static_cast<std::size_t>(r.run)] = std::move(out);
+    results[scheduler.run(i)] = std::move(out);
   };
-  auto load = [&](std::size_t i) {   // the next run into lane i, or the lane goes idle
-    if (next >= setups.size()) {
-      lanes[i].run = -1;
-      return set_lane(live, i, 0.0);
-    }
-    const SafetyRunSetup& u = setups[next];
-    lanes[i] = SafetyLaneRun{};
-    lanes[i].run = static_cast<long>(next++);
-    lanes[i].detail = safety_initial_violation(s, bounds, u.q0, u.qd0, u.obstacle.start);
-    lanes[i].result.assumptions_hold = lanes[i].detail.empty();
-    set_lane(q0, i, u.q0(0)), set_lane(q1, i, u.q0(1)), set_lane(v0, i, u.qd0(0)), set_lane(v1, i, u.qd0(1));
+  auto start_run = [&](std::size_t i, std::size_t run) {
+    const SafetyRunSetup& u = setups[run];
+    SafetyLaneRun& r = scheduler.book(i);
+    r.detail = safety_initial_violation(s, bounds, u.q0, u.qd0, u.obstacle.start);
+    r.result.assumptions_hold = r.detail.empty();
+    set_lane(x.q0, i, u.q0(0)), set_lane(x.q1, i, u.q0(1)), set_lane(x.v0, i, u.qd0(0)), set_lane(x.v1, i, u.qd0(1));
     set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
     set_lane(outside, i, 1.0), set_lane(was_in, i, 0.0), set_lane(entry_t, i, 0.0), set_lane(inside_since, i, -1.0);
     set_lane(max_v_oc, i, 0.0), set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
@@ -127,8 +123,10 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     for (auto* w : {&constraint, &contact, &contact_qdot, &dwell_qdot, &dwell_speed, &exact_speed}) w->reset(i);
     set_leg(i);
     set_target(i);
+    return true;
   };
-  for (std::size_t i = 0; i < N; ++i) load(i);
+  auto idle = [&](std::size_t i) { set_lane(live, i, 0.0); };
+  scheduler.fill(start_run, idle);
 
   const B tol_c0(tol.constraint[0].value), tol_c1(tol.constraint[1].value), tol_q0(tol.qdot[0].value);
   const B tol_q1(tol.qdot[1].value), tol_speed(tol.speed.value), tol_exact(tol.exact_speed.value);
@@ -139,7 +137,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   const std::array<double, 2> alpha{controllers::alpha(s.task.joints[0]), controllers::alpha(s.task.joints[1])};
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    const plants::LinkTrig<B> trig = plants::link_trig(q0, q1);   // links (5.212)-(5.214), (5.152) and (5.147)
+    const plants::LinkTrig<B> trig = plants::link_trig(x.q0, x.q1);   // links (5.212)-(5.214), (5.152) and (5.147)
     const Point<B> base{B(0.0), B(0.0)}, elbow{B(d1) * trig.c1, B(d1) * trig.s1};
     const Point<B> tip{elbow.x + B(d2) * trig.c12, elbow.y + B(d2) * trig.s12};
     const Point<B> pos{px, py};
@@ -165,9 +163,9 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | ((!go_to) & timed_out));
     // SafeRobotCsmc::step: S (5.199), Algorithm 4, the contour graph (5.198), (5.217)-(5.218), Algorithm 3.
     const M in_s = distance <= B(f.b);
-    controllers::stop_zone_switch(in_s, outside, star, act, plants::Joints<B>{q0, q1});   // Algorithm 4
+    controllers::stop_zone_switch(in_s, outside, star, act, plants::Joints<B>{x.q0, x.q1});   // Algorithm 4
     const B l = graph.value(px, py), l_dot = graph.rate(px, py, vx, vy);   // (5.198), (5.217)-(5.218)
-    const LoopStep<B> step = closed_loop_step<B>(s.task.joints, alpha, p, trig, {act[0] - q0, act[1] - q1}, {v0, v1}, {l, l},
+    const LoopStep<B> step = closed_loop_step<B>(s.task.joints, alpha, p, trig, {act[0] - x.q0, act[1] - x.q1}, {x.v0, x.v1}, {l, l},
                                                  {l_dot, l_dot}, fv, fs, force_y);
     const B nu0 = step.nu[0], nu1 = step.nu[1], a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
@@ -175,7 +173,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     // The monitors of simulate_safety().
     const B in_now = xsimd::select(in_s, B(1.0), B(0.0));
     const M toggled = on & (in_now != was_in);
-    const B abs0 = xsimd::abs(v0), abs1 = xsimd::abs(v1);
+    const B abs0 = xsimd::abs(x.v0), abs1 = xsimd::abs(x.v1);
     const B qd_max = xsimd::max(abs0, abs1);
     const M j0 = abs0 >= abs1;   // j_max = 0
     const B j_max = xsimd::select(j0, B(0.0), B(1.0));
@@ -183,8 +181,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     constraint.update(on, l, abs0, t, B(0.0), tol_c0, ok_c0);   // (5.223)
     constraint.update(on, l, abs1, t, B(1.0), tol_c1, ok_c1);
     max_v_oc = xsimd::select(on, xsimd::max(max_v_oc, xsimd::sqrt(vx * vx + vy * vy)), max_v_oc);
-    const B s12 = v0 + v1;   // fastest_point_speed: the elbow or the tip (link2_point_speed at d2)
-    const B v2 = B(d1 * d1) * v0 * v0 + B(d2 * d2) * s12 * s12 + B(2.0 * d1 * d2) * v0 * s12 * trig.c2;
+    const B s12 = x.v0 + x.v1;   // fastest_point_speed: the elbow or the tip (link2_point_speed at d2)
+    const B v2 = B(d1 * d1) * x.v0 * x.v0 + B(d2 * d2) * s12 * s12 + B(2.0 * d1 * d2) * x.v0 * s12 * trig.c2;
     const B v_fast = xsimd::max(B(d1) * abs0, xsimd::sqrt(xsimd::max(v2, B(0.0))));
     const B v_bound = qd_max * B(d1 + 2.0 * d2);
     exact_speed.update(on, v_bound, v_fast, t, B(0.0), tol_exact, ok_exact);   // (5.264)
@@ -198,41 +196,40 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     dwell_speed.update(dwelling, v_col, v_fast, t, B(0.0), tol_speed, ok_speed);
     // Rare per-lane work: S entered or left, a contact (its exact speed and point), the obstacle path.
     const bool any_toggle = xsimd::any(toggled), any_touch = xsimd::any(touching);
+    const std::uint64_t toggles = any_toggle ? lanes::lane_bits(toggled) : 0;
+    const std::uint64_t touches = any_touch ? lanes::lane_bits(touching) : 0;
     for (std::size_t i = 0; i < N; ++i) {
-      SafetyLaneRun& run = lanes[i];
-      if (run.run < 0) continue;
+      if (!scheduler.busy(i)) continue;
+      SafetyLaneRun& run = scheduler.book(i);
       SafetyRunResult& out = run.result;
-      if (any_toggle && lane(xsimd::select(toggled, B(1.0), B(0.0)), i) != 0.0) {
+      if ((toggles >> i) & 1) {
         const bool entry = lane(in_now, i) != 0.0;
         const double now = lane(t, i);
-        out.events.push_back({now, entry, {lane(q0, i), lane(q1, i)}, {lane(px, i), lane(py, i)}});
+        out.events.push_back({now, entry, {lane(x.q0, i), lane(x.q1, i)}, {lane(px, i), lane(py, i)}});
         if (!entry) out.longest_stay_s = std::max(out.longest_stay_s, now - lane(entry_t, i));
       }
-      if (any_touch && lane(xsimd::select(touching, B(1.0), B(0.0)), i) != 0.0) {
-        const core::Vec2 q{lane(q0, i), lane(q1, i)}, qd{lane(v0, i), lane(v1, i)}, o{lane(px, i), lane(py, i)};
+      if ((touches >> i) & 1) {
+        const core::Vec2 q{lane(x.q0, i), lane(x.q1, i)}, qd{lane(x.v0, i), lane(x.v1, i)}, o{lane(px, i), lane(py, i)};
         out.collided = true;
         out.worst_collision_speed =
             std::max(out.worst_collision_speed, controllers::fastest_contact_speed(d1, d2, q, qd, o, f.ro));
         if (out.contact_points.size() < 4000 && run.steps % 20 == 0)
           out.contact_points.push_back({lane(nearest.x, i), lane(nearest.y, i)});
       }
-      if (lane(xsimd::select(on, B(1.0), B(0.0)), i) != 0.0 && run.steps % path_every == 0)
+      if (run.steps % path_every == 0)
         out.obstacle_path.push_back({lane(px, i), lane(py, i)});
     }
     entry_t = entry_now;
     was_in = xsimd::select(on, in_now, was_in);
-    // Euler with the torque held (integrator.hpp); ObstacleMotion::move.
-    q0 = xsimd::select(on, q0 + B(dt) * v0, q0);
-    q1 = xsimd::select(on, q1 + B(dt) * v1, q1);
-    v0 = xsimd::select(on, v0 + B(dt) * a0, v0);
-    v1 = xsimd::select(on, v1 + B(dt) * a1, v1);
+    // One interval with the torque held (sampled_loop.hpp's Euler); ObstacleMotion::move.
+    x = select(on, euler_step(x, RobotLanes<B>{x.v0, x.v1, a0, a1}, dt), x);
     px = xsimd::select(on, px + vx * B(dt), px);
     py = xsimd::select(on, py + vy * B(dt), py);
     leg_time = xsimd::select(on & (finished == B(0.0)), leg_time + B(dt), leg_time);
     t = xsimd::select(on, t + B(dt), t);
     // The task: each waypoint within er_M (5.239) for hold_s (paused while stopped), the last one once
     // the obstacle has left.
-    const M inside = (!in_s) & (xsimd::abs(w0 - q0) <= B(er_M0)) & (xsimd::abs(w1 - q1) <= B(er_M1));
+    const M inside = (!in_s) & (xsimd::abs(w0 - x.q0) <= B(er_M0)) & (xsimd::abs(w1 - x.q1) <= B(er_M1));
     inside_since = xsimd::select(on, xsimd::select(inside, xsimd::select(inside_since < B(0.0), t, inside_since), B(-1.0)),
                                  inside_since);
     const M held = on & (inside_since >= B(0.0)) & (t - inside_since >= B(s.task.hold_s));
@@ -242,21 +239,19 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M done = held & (last != B(0.0)) & gone & !in_s;
     const M out_of_time = on & !done & (t >= B(f.max_time_s));   // simulate_safety's loop condition
     for (std::size_t i = 0; i < N; ++i)
-      if (lanes[i].run >= 0) ++lanes[i].steps;
-    if (!xsimd::any(leg_ends | next_waypoint | done | out_of_time)) continue;
-    const B leg_end = xsimd::select(leg_ends, B(1.0), B(0.0)), to_next = xsimd::select(next_waypoint, B(1.0), B(0.0));
-    const B run_ends = xsimd::select(done | out_of_time, B(1.0), B(0.0));
-    for (std::size_t i = 0; i < N; ++i) {
-      SafetyLaneRun& run = lanes[i];
-      if (run.run < 0) continue;
-      if (lane(leg_end, i) != 0.0) ++run.leg, set_leg(i);
-      if (lane(to_next, i) != 0.0) {
+      if (scheduler.busy(i)) ++scheduler.book(i).steps;
+    const M run_ends = done | out_of_time;
+    lanes::for_each_lane(leg_ends | next_waypoint | run_ends, [&](std::size_t i) {
+      SafetyLaneRun& run = scheduler.book(i);
+      const std::uint64_t bit = std::uint64_t{1} << i;
+      if (lanes::lane_bits(leg_ends) & bit) ++run.leg, set_leg(i);
+      if (lanes::lane_bits(next_waypoint) & bit) {
         ++run.target;
         set_lane(inside_since, i, -1.0);
         set_target(i);
       }
-      if (lane(run_ends, i) != 0.0) finish(i), load(i);
-    }
+      if (lanes::lane_bits(run_ends) & bit) finish(i), scheduler.refill(i, start_run, idle);
+    });
   }
 }
 

@@ -12,7 +12,7 @@
 #include "analysis/common/output_files.hpp"
 
 #include "analysis/common/monitor.hpp"
-#include "analysis/common/integrator.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
 #include "proofs_check/constrained_smc/sampling_tolerance.hpp"
@@ -181,8 +181,9 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   ObstacleMotion obstacle(setup.obstacle);
   plants::RobotState x{setup.q0, setup.qd0};
   double force_y = 0;
-  auto accel = [&](const plants::RobotState& p, const Vec2& tau) {
-    return plants::acceleration(setup.truth, p.q, p.qd, tau, force_y);
+  // The true robot (5.147) under the held torque.
+  auto field = [&](const plants::RobotState& y, const Vec2& tau) -> plants::RobotState {
+    return {y.qd, plants::acceleration(setup.truth, y.q, y.qd, tau, force_y)};
   };
 
   Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed;   // SafetyMonitors' order
@@ -197,39 +198,43 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
   detail = safety_initial_violation(s, bounds, x.q, x.qd, obstacle.position());
   out.assumptions_hold = detail.empty();
 
-  double t = 0;
-  for (long step = 0; t < f.max_time_s; ++step) {
-    const Vec2 w = s.task.waypoints[target].q;
+  Vec2 w = s.task.waypoints[target].q, p, pv;   // the task's waypoint; the obstacle's position and velocity
+  controllers::RobotLinks links;
+  // The obstacle chooses its velocity for the interval, then the controller samples (q, q', p_oc, v_oc).
+  auto control = [&](long, double, const plants::RobotState& y) -> Sample<Vec2, plants::RobotState> {
+    w = s.task.waypoints[target].q;
     if (!s.task.pick_at.empty() && s.task.waypoints[target - 1].name == s.task.pick_at)
       force_y = setup.payload_kg * plants::kGravity;
-    const controllers::RobotLinks links = controllers::robot_links(d1, d2, x.q);
+    links = controllers::robot_links(d1, d2, y.q);
     obstacle.choose_velocity(dt, links);
-    const Vec2 p = obstacle.position(), pv = obstacle.velocity();
-    const plants::JointTrig trig = plants::joint_trig(x.q);   // shared by (5.152) and (5.147)
-    const Vec2 tau = ctrl.step(x.q, x.qd, w, p, pv, trig);
-    const Vec2 qdd = plants::acceleration(setup.truth, trig, x.qd, tau, force_y);
-    const Vec2 psi = qdd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
+    p = obstacle.position(), pv = obstacle.velocity();
+    const plants::JointTrig trig = plants::joint_trig(y.q);   // shared by (5.152) and (5.147)
+    const Vec2 tau = ctrl.step(y.q, y.qd, w, p, pv, trig);
+    return {tau, {y.qd, plants::acceleration(setup.truth, trig, y.qd, tau, force_y)}};
+  };
+  auto observe = [&](long step, double t, const plants::RobotState& y, const Sample<Vec2, plants::RobotState>& u) {
+    const Vec2 psi = u.rate.qd - ctrl.nu();   // Gamma_j = 1 (5.154)-(5.155)
     const bool in_s = ctrl.in_stop_zone();
     if (in_s != was_in) {
-      out.events.push_back({t, in_s, x.q, p});
+      out.events.push_back({t, in_s, y.q, p});
       if (in_s) entry_t = t;
       else out.longest_stay_s = std::max(out.longest_stay_s, t - entry_t);
       was_in = in_s;
     }
-    const double qd_max = x.qd.cwiseAbs().maxCoeff();
-    const int j_max = std::abs(x.qd(0)) >= std::abs(x.qd(1)) ? 0 : 1;
+    const double qd_max = y.qd.cwiseAbs().maxCoeff();
+    const int j_max = std::abs(y.qd(0)) >= std::abs(y.qd(1)) ? 0 : 1;
     const double l = ctrl.bound();
     for (int j = 0; j < 2; ++j) {
-      constraint.update(l, std::abs(x.qd(j)), t, tol.constraint[j]);   // (5.223)
+      constraint.update(l, std::abs(y.qd(j)), t, tol.constraint[j]);   // (5.223)
       out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
     }
     max_v_oc = std::max(max_v_oc, pv.norm());
-    const double v_fast = controllers::fastest_point_speed(d1, d2, x.q, x.qd);
-    const double v_bound = controllers::point_speed_bound(d1, d2, x.qd);
+    const double v_fast = controllers::fastest_point_speed(d1, d2, y.q, y.qd);
+    const double v_bound = controllers::point_speed_bound(d1, d2, y.qd);
     exact_speed.update(v_bound, v_fast, t, tol.exact_speed);   // (5.264)
     const bool touching = controllers::touches(links, p, f.ro);
     if (touching) {
-      const double v = controllers::fastest_contact_speed(d1, d2, x.q, x.qd, p, f.ro);
+      const double v = controllers::fastest_contact_speed(d1, d2, y.q, y.qd, p, f.ro);
       out.collided = true;
       out.worst_collision_speed = std::max(out.worst_collision_speed, v);
       // (5.229) for the colliding points, and Proposition 21's stronger reading: while any point
@@ -244,16 +249,15 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
       dwell_speed.update(th.v_collision.hi, v_fast, t, tol.speed);
     }
     if (trace_every > 0 && step % trace_every == 0)
-      out.trace.push_back({t, x.q, x.qd, ctrl.setpoint(), tau, psi, p, l, v_fast, v_bound, in_s, touching});
+      out.trace.push_back({t, y.q, y.qd, ctrl.setpoint(), u.input, psi, p, l, v_fast, v_bound, in_s, touching});
     if (step % std::max(1L, std::lround(0.05 / dt)) == 0) out.obstacle_path.push_back(p);
-
-    integrate_step(x, qdd, dt, s.task.rk4, [&](const plants::RobotState& y) { return accel(y, tau); });
+  };
+  // The obstacle moves over the interval. The task: each waypoint within er_M (5.239) for hold_s, the
+  // last one once the obstacle is gone; paused while the robot is stopped (Algorithm 4 holds q; the
+  // waypoint is not being approached). The run ends there, or at max_time_s.
+  auto event = [&](long, double t, const plants::RobotState& y) {
     obstacle.move(dt);
-    t += dt;
-
-    // The task: each waypoint within er_M (5.239) for hold_s, the last one once the obstacle is gone.
-    // Paused while the robot is stopped (Algorithm 4 holds q; the waypoint is not being approached).
-    const bool inside = !ctrl.in_stop_zone() && ((w - x.q).cwiseAbs().array() <= er_M.array()).all();
+    const bool inside = !ctrl.in_stop_zone() && ((w - y.q).cwiseAbs().array() <= er_M.array()).all();
     if (!inside) inside_since = -1;
     else if (inside_since < 0) inside_since = t;
     const bool last = target + 1 == s.task.waypoints.size();
@@ -262,10 +266,14 @@ SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBou
         ++target;
         inside_since = -1;
       } else if (obstacle.finished() && !ctrl.in_stop_zone()) {
-        break;
+        return true;
       }
     }
-  }
+    return t >= f.max_time_s;
+  };
+  double t = 0;
+  if (t < f.max_time_s)
+    run_sampled(x, t, {dt, s.task.integration}, control, field, observe, event);
   if (was_in) out.longest_stay_s = std::max(out.longest_stay_s, t - entry_t);
   out.reached_at_s = inside_since;
   finish_safety_run(s, bounds, {constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, {}},

@@ -11,10 +11,10 @@
 
 #include <fmt/format.h>
 
-#include "controllers/constrained_smc/csmc.hpp"
 #include "analysis/common/interrupt.hpp"
 #include "analysis/common/parallel_for.hpp"
 #include "analysis/common/progress.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "analysis/studies/siso_csmc/falsify.hpp"
 #include "core/errors.hpp"
 
@@ -127,18 +127,28 @@ using PlantChoice = std::function<std::pair<double, double>(long long k, double 
 long long first_excess(const SisoScenario& s, long long steps, double tol, const SisoStart& start, const PlantChoice& plant,
                        double& margin) {
   controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
-  double er = start.er, yd = start.ydot;
-  for (long long k = 0; k <= steps; ++k) {
-    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
-    margin = l - std::abs(yd);
-    if (margin < -tol) return k;
-    if (k == steps) break;
-    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
-    const auto [psi, gamma] = plant(k, yd, u);
-    er -= s.dt * yd;
-    yd += s.dt * (psi + gamma * u);
-  }
-  return -1;
+  auto excess = [&](const core::Vec2& x) {   // the constraint's margin at x beyond its tolerance
+    margin = s.bound.value(x(0)) - std::abs(x(1));
+    return margin < -tol;
+  };
+  core::Vec2 x{start.er, start.ydot};
+  if (excess(x)) return 0;
+  if (steps == 0) return -1;
+  auto control = [&](long k, double, const core::Vec2& y) -> Sample<SisoHeld, core::Vec2> {
+    const double u = siso_input(ctrl, s, y);
+    const auto [psi, gamma] = plant(k, y(1), u);
+    const SisoHeld h{u, psi, gamma};
+    return {h, siso_field(y, h)};
+  };
+  long long at = -1;
+  auto event = [&](long k, double, const core::Vec2& y) {
+    if (excess(y)) at = k;
+    return at >= 0 || k == steps;
+  };
+  double t = 0;
+  run_sampled(x, t, {s.dt}, control, siso_field, [](long, double, const core::Vec2&, const Sample<SisoHeld, core::Vec2>&) {},
+              event);
+  return at;
 }
 
 }  // namespace

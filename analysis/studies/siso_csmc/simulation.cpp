@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "controllers/constrained_smc/csmc.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
+#include "plants/siso_rd2.hpp"
 
 namespace smcv::analysis {
 
@@ -34,34 +35,46 @@ SisoDisturbance draw_disturbance(const SisoScenario& s, core::Rng& rng) {
   return d;
 }
 
+core::Vec2 siso_field(const core::Vec2& x, const SisoHeld& h) {
+  return {-x(1), plants::siso_acceleration(h.psi, h.gamma, h.u)};
+}
+
+double siso_input(controllers::Csmc& ctrl, const SisoScenario& s, const core::Vec2& x) {
+  const double l = s.bound.value(x(0)), l_dot = s.bound.rate(x(0), x(1));
+  return ctrl.step({x(0), x(1), {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+}
+
 SisoRun simulate_siso(const SisoScenario& s, const SisoChecks& c, const SisoStart& start, const SisoDisturbance& d,
                       bool trace) {
   controllers::Csmc ctrl(s.params, s.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical);
   const auto& jb = c.bounds;
   Worst constraint, sigma_domain, er_domain;
   SisoRun r;
-  double er = start.er, yd = start.ydot;
   if (trace) r.er.reserve(s.steps + 1), r.ydot.reserve(s.steps + 1), r.sigma_r.reserve(s.steps + 1);
-  for (long long k = 0; k <= s.steps; ++k) {
-    const double t = static_cast<double>(k) * s.dt;
-    const double l = s.bound.value(er), l_dot = s.bound.rate(er, yd);
-    const double u = ctrl.step({er, yd, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
-    const double sigma = ctrl.state().sigma_r;
-    constraint.update(l, std::abs(yd), t, c.constraint);                                      // Theorem 8, (5.31)-(5.32)
+  // The state (er, y_r'); held over each interval: the input and the drawn Psi and Gamma.
+  auto control = [&](long k, double, const core::Vec2& x) -> Sample<SisoHeld, core::Vec2> {
+    const SisoHeld h{siso_input(ctrl, s, x), d.psi_at(k), d.gamma_at(k)};
+    return {h, siso_field(x, h)};
+  };
+  auto observe = [&](long k, double, const core::Vec2& x, const Sample<SisoHeld, core::Vec2>& held) {
+    const double t = static_cast<double>(k) * s.dt;   // the instants as the scenario counts them, k dt
+    const double er = x(0), yd = x(1), sigma = ctrl.state().sigma_r;
+    constraint.update(s.bound.value(er), std::abs(yd), t, c.constraint);                      // Theorem 8, (5.31)-(5.32)
     if (t >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, std::abs(sigma), t, c.sigma_domain);   // Theorem 12, (5.95)
     if (t >= jb.tf.hi) er_domain.update(jb.er_M.hi, std::abs(er), t, c.er);                   // Theorem 14, (5.118)
     if (trace) r.er.push_back(er), r.ydot.push_back(yd), r.sigma_r.push_back(sigma);
-    if (k == s.steps) break;
-    const double psi = d.psi_at(k), gamma = d.gamma_at(k);
+    if (k == s.steps) return;   // the last instant is observed, not integrated
+    const double psi = held.input.psi, gamma = held.input.gamma;
     if (r.assumptions_hold && (std::abs(psi) > c.assumed.Psi_M || gamma < c.assumed.Gamma_m || gamma > c.assumed.Gamma_M)) {
       r.assumptions_hold = false;
       r.assumption_detail = fmt::format("(5.34): Psi = {:.4g}, Gamma = {:.4g} at t = {:.4g} outside |Psi| <= {:g}, "
                                         "Gamma in [{:g}, {:g}]", psi, gamma, t, c.assumed.Psi_M, c.assumed.Gamma_m, c.assumed.Gamma_M);
     }
-    const double accel = psi + gamma * u;   // (5.33)
-    er -= s.dt * yd;                        // er' = -y_r' (w constant)
-    yd += s.dt * accel;
-  }
+  };
+  core::Vec2 x{start.er, start.ydot};
+  double t = 0;
+  run_sampled(x, t, {s.dt, Integration::kEuler, static_cast<long>(s.steps)}, control, siso_field, observe,
+              [](long, double, const core::Vec2&) { return false; });
   const bool start_inside = start.er >= s.initial.er_lo && start.er <= s.initial.er_hi &&
                             start.ydot >= s.initial.ydot_lo && start.ydot <= s.initial.ydot_hi;
   if (!start_inside && r.assumptions_hold) {

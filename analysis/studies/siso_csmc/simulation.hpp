@@ -6,8 +6,10 @@
 
 #include "analysis/common/monitor.hpp"
 #include "analysis/studies/siso_csmc/scenario.hpp"
+#include "controllers/constrained_smc/csmc.hpp"
 #include "core/random.hpp"
 #include "core/records.hpp"
+#include "core/types.hpp"
 
 namespace smcv::analysis {
 
@@ -33,6 +35,15 @@ struct SisoDisturbance {
 // A campaign run's disturbance: levels uniform in the scenario's plant bounds, or (half of the runs)
 // at the bounds (Psi = +-Psi_M, Gamma in {Gamma_m, Gamma_M}), one level per hold_steps of the horizon.
 SisoDisturbance draw_disturbance(const SisoScenario& s, core::Rng& rng);
+
+// Held over one sampling interval of a SISO run: the controller's u and the plant's Psi and Gamma.
+struct SisoHeld {
+  double u = 0, psi = 0, gamma = 0;
+};
+// The loop's field in the state (er, y'): er' = -y' (w constant) and (5.33).
+core::Vec2 siso_field(const core::Vec2& x, const SisoHeld& h);
+// Algorithm 2 or 3's u at the state (er, y'), on eta_ci = l - eps_ci of the bound (5.151) and its rate (5.166).
+double siso_input(controllers::Csmc& ctrl, const SisoScenario& s, const core::Vec2& x);
 
 struct SisoStart {
   double er = 0, ydot = 0;

@@ -1,23 +1,19 @@
 #pragma once
-// What the batched kernels share (included by the per-ISA translation units only, compiled with
-// -ffp-contract=off): lane access for events, the masked Worst monitor and one step of the robot's
-// closed loop. The laws, the dynamics and the trigonometry are the library's own templates
-// (csmc_laws.hpp, computed_torque.hpp, two_link_robot.hpp) instantiated on xsimd batches
-// (core/simd_math.hpp), one lane per run.
+// SIMD lanes of runs (included by the batched kernels' translation units only, compiled per instruction
+// set with -ffp-contract=off): one lane per simulated run, lane access for the rare per-run events, the
+// masked Worst monitor, and the lane scheduler that hands the runs of a batch to the lanes.
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstddef>
 #include <limits>
 
 #include <xsimd/xsimd.hpp>
 
 #include "analysis/common/monitor.hpp"
-#include "controllers/constrained_smc/computed_torque.hpp"
-#include "controllers/constrained_smc/constraint_bounds.hpp"
-#include "controllers/constrained_smc/csmc_laws.hpp"
-#include "core/simd_math.hpp"
-#include "plants/two_link_robot.hpp"
 
-namespace smcv::analysis::batched {
+namespace smcv::analysis::lanes {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -82,34 +78,61 @@ struct WorstLanes {
   }
 };
 
-// One step of the robot's closed loop over lanes, as RobotCsmc::step, SafeRobotCsmc::step and the
-// plant do it for one run: Algorithm 3 per joint (constrained_law) on eta_ci = l_j - eps_ci, (5.165),
-// (5.216), with the bound's rate l_dot_j; the computed torque (5.152) on the nominal model and the true
-// robot's accelerations (5.147) under it, with the lanes' friction and payload force (the links,
-// inertias and gravity of `p`: nominal = truth).
-template <class B>
-struct LoopStep {
-  std::array<B, 2> nu, sigma_r, qdd;
-};
-template <class B>
-[[gnu::always_inline]] inline LoopStep<B> closed_loop_step(const std::array<controllers::CsmcParams, 2>& joints,
-                                                           const std::array<double, 2>& alpha, const plants::TwoLinkParams& p,
-                                                           const plants::LinkTrig<B>& trig, const std::array<B, 2>& e,
-                                                           const std::array<B, 2>& qd, const std::array<B, 2>& l,
-                                                           const std::array<B, 2>& l_dot, const B& fv, const B& fs,
-                                                           const B& force_y) {
-  LoopStep<B> out;
-  for (int j = 0; j < 2; ++j) {
-    const auto& c = joints[j];
-    const auto step = controllers::constrained_law<B>(
-        c, alpha[j], false, e[j], qd[j], {controllers::eta_from_bound(l[j], c.eps_c[0]), controllers::eta_from_bound(l[j], c.eps_c[1])},
-        {l_dot[j], l_dot[j]});
-    out.nu[j] = step.u, out.sigma_r[j] = step.sigma_r;
-  }
-  const plants::Trig<B> t = trig.joints();
-  const plants::Joints<B> tau = controllers::computed_torque<B>(p, t, qd, out.nu);
-  out.qdd = plants::acceleration_of<B>(p, t, qd, tau, force_y, fv, fs);
-  return out;
+// The lanes set in `mask`, as bits (lane i is bit i).
+template <class M>
+std::uint64_t lane_bits(const M& mask) {
+  std::array<bool, M::size> set;
+  mask.store_unaligned(set.data());
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < M::size; ++i) bits |= std::uint64_t{set[i]} << i;
+  return bits;
 }
 
-}  // namespace smcv::analysis::batched
+// f(i) for every lane i set in `mask`, in lane order.
+template <class M, class F>
+void for_each_lane(const M& mask, F&& f) {
+  if (!xsimd::any(mask)) return;   // most steps: no lane has an event
+  for (std::uint64_t bits = lane_bits(mask); bits != 0; bits &= bits - 1)
+    f(static_cast<std::size_t>(std::countr_zero(bits)));
+}
+
+// Which run each of N lanes holds. Runs 0, 1, ... are handed out in order; a lane whose run has ended
+// takes the next one, and goes idle once none is left. Each busy lane carries its run's bookkeeping
+// `Book` (events, partial results), reset when it takes a run. A run's result depends on its setup
+// alone, not on its lane or on the other runs in the batch.
+template <std::size_t N, class Book>
+class LaneScheduler {
+ public:
+  explicit LaneScheduler(std::size_t runs) : runs_(runs) { run_.fill(kIdle); }
+
+  // Lane i takes the next run: start(i, run) loads it and returns whether it is under way (false: the
+  // run ended at once and its result is final, so the lane takes the following one). With no run
+  // left, idle(i).
+  template <class Start, class Idle>
+  void refill(std::size_t i, Start&& start, Idle&& idle) {
+    while (next_ < runs_) {
+      run_[i] = next_++;
+      book_[i] = Book{};
+      if (start(i, run_[i])) return;
+    }
+    run_[i] = kIdle;
+    idle(i);
+  }
+  // Every lane takes its first run.
+  template <class Start, class Idle>
+  void fill(Start&& start, Idle&& idle) {
+    for (std::size_t i = 0; i < N; ++i) refill(i, start, idle);
+  }
+
+  bool busy(std::size_t i) const { return run_[i] != kIdle; }
+  std::size_t run(std::size_t i) const { return run_[i]; }
+  Book& book(std::size_t i) { return book_[i]; }
+
+ private:
+  static constexpr std::size_t kIdle = std::numeric_limits<std::size_t>::max();
+  std::size_t runs_, next_ = 0;
+  std::array<std::size_t, N> run_;
+  std::array<Book, N> book_{};
+};
+
+}  // namespace smcv::analysis::lanes
