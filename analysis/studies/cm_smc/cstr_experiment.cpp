@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
 
@@ -44,12 +45,10 @@ double cstr_training_input(const CstrExperiment& x, double t_s) {
 
 namespace {
 
-core::Vec2 rk4(const plants::CstrParams& p, const core::Vec2& x, double u, double h) {
-  const core::Vec2 k1 = plants::cstr_rates(p, x, u);
-  const core::Vec2 k2 = plants::cstr_rates(p, x + 0.5 * h * k1, u);
-  const core::Vec2 k3 = plants::cstr_rates(p, x + 0.5 * h * k2, u);
-  const core::Vec2 k4 = plants::cstr_rates(p, x + h * k3, u);
-  return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+// One fine step h of the CSTR (3.102) with u held: RK4 (sampled_loop.hpp).
+core::Vec2 cstr_rk4_step(const plants::CstrParams& p, const core::Vec2& x, double u, double h) {
+  auto field = [&](const core::Vec2& y) -> core::Vec2 { return plants::cstr_rates(p, y, u); };
+  return rk4_step(x, field(x), h, field);
 }
 
 bool in_box(const proofs_check::CstrBox& b, const core::Vec2& x) {
@@ -91,7 +90,7 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
   for (long k = 0; k < n_train; ++k) {
     const double ut = cstr_training_input(x, k * x.Ts_s);
     advance(xs, [&](int, core::Vec2& s) {
-      s = rk4(x.plant, s, ut, h);
+      s = cstr_rk4_step(x.plant, s, ut, h);
       return ut;
     });
   }
@@ -177,7 +176,7 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
       }
       z_prev = zr;
       prev_x1 = s(0);
-      s = rk4(x.plant, s, ui, h);
+      s = cstr_rk4_step(x.plant, s, ui, h);
       return ui;
     });
   }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
+#include "core/types.hpp"
 #include "proofs_check/constrained_smc/incremona_bounds.hpp"
 
 namespace smcv::analysis {
@@ -40,29 +42,38 @@ double acceleration(const LoopSetup& s, double t, double u) {
 template <class Law, class Segment>
 LoopResult simulate(const LoopSetup& s, int trace_every, Law law, Segment segment) {
   LoopResult r;
-  double s1 = s.s1_0, s2 = s.s2_0, prev_u = 0, t = 0;
+  double prev_u = 0, t = 0;
   const double ah = controllers::alpha_h(s.plant);
   const double b2 = 20 * ah * s.dt, b1 = 20 * ah * s.dt * s.dt;   // the band a sampled 2-sliding law keeps
-  long k = 0;
-  for (; t < s.t_end; ++k) {
-    const double hi2 = s2_hi_at(s, t);
-    const double u = law(t, s1, s2, hi2);
+  // (s1, s2): s1' = s2, s2' = the plant's acceleration at the sample, held with u over the interval.
+  struct Held {
+    double u, a;
+  };
+  auto field = [](const core::Vec2& x, const Held& h) -> core::Vec2 { return {x(1), h.a}; };
+  auto control = [&](long, double time, const core::Vec2& x) -> Sample<Held, core::Vec2> {
+    const double u = law(time, x(0), x(1), s2_hi_at(s, time));
+    const Held h{u, acceleration(s, time, u)};
+    return {h, field(x, h)};
+  };
+  auto observe = [&](long k, double time, const core::Vec2& x, const Sample<Held, core::Vec2>& held) {
+    const double s1 = x(0), s2 = x(1), hi2 = s2_hi_at(s, time), u = held.input.u;
     r.switchings += u * prev_u < 0;
     if (u != 0) prev_u = u;
     r.mean_e2 += s1 * s1, r.mean_u2 += u * u;
     r.max_s1_excess = std::max({r.max_s1_excess, s1 - s.plant.s1_hi, s.plant.s1_lo - s1});
     r.max_s2_excess = std::max({r.max_s2_excess, s2 - hi2, s.plant.s2_lo - s2});
     r.entered_box |= s1 >= s.plant.s1_lo && s1 <= s.plant.s1_hi && s2 >= s.plant.s2_lo && s2 <= hi2;
-    if (r.converged_at < 0 && std::abs(s1) <= b1 && std::abs(s2) <= b2) r.converged_at = t;
-    if (trace_every > 0 && k % trace_every == 0) r.t.push_back(t), r.s1.push_back(s1), r.s2.push_back(s2);
+    if (r.converged_at < 0 && std::abs(s1) <= b1 && std::abs(s2) <= b2) r.converged_at = time;
+    if (trace_every > 0 && k % trace_every == 0) r.t.push_back(time), r.s1.push_back(s1), r.s2.push_back(s2);
     segment(s1, s2, r);
-    const double a = acceleration(s, t, u);
-    s1 += s.dt * s2;
-    s2 += s.dt * a;
-    t += s.dt;
-  }
+  };
+  core::Vec2 x{s.s1_0, s.s2_0};
+  long k = 0;
+  if (t < s.t_end)
+    k = run_sampled(x, t, {s.dt}, control, field, observe,
+                    [&](long, double time, const core::Vec2&) { return time >= s.t_end; }).intervals;
   r.mean_e2 /= static_cast<double>(k), r.mean_u2 /= static_cast<double>(k);
-  r.final_s1 = s1;
+  r.final_s1 = x(0);
   return r;
 }
 

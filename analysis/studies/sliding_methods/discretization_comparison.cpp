@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
 #include "controllers/relay_smc/mimo_relay.hpp"
 
@@ -31,6 +32,36 @@ struct Tail {
   }
 };
 
+// The controller samples every dt and its output is held over kSubsteps Euler steps of the plant
+// (h = dt / kSubsteps), whose disturbance varies within the interval (held over each sub-step): the
+// sampled-data loop at h with the law evaluated at every kSubsteps-th instant. `law(x)` gives u,
+// `rate(t, x, u)` the plant's x' with the disturbance at t; the tail sees x after each sampling interval
+// of the controller.
+template <class State, class Input, class Law, class Rate>
+Tail run_sampled_by(State& x, double dt, Law&& law, Rate&& rate, auto&& observed) {
+  const double h = dt / kSubsteps;
+  Tail tail;
+  Input u{};
+  double held_t = 0;   // the sub-step's time, its disturbance held over it
+  auto field = [&](const State& y, const Input& v) -> State { return rate(held_t, y, v); };
+  auto control = [&](long k, double, const State& y) -> Sample<Input, State> {
+    const long outer = k / kSubsteps;
+    const int j = static_cast<int>(k % kSubsteps);
+    if (j == 0) u = law(y);
+    held_t = outer * dt + j * h;
+    return {u, field(y, u)};
+  };
+  auto event = [&](long k, double, const State& y) {
+    if (k % kSubsteps != 0) return false;
+    const long done = k / kSubsteps;   // sampling intervals of the controller completed
+    if (done * dt > kEnd - kTail) tail.add(observed(y));
+    return done * dt >= kEnd;
+  };
+  double t = 0;
+  run_sampled(x, t, {h}, control, field, [](long, double, const State&, const Sample<Input, State>&) {}, event);
+  return tail;
+}
+
 DiscretizationRow row(const char* law, Discretization d, double dt, const Tail& t) {
   return {law, d, dt, 0.5 * t.jump, static_cast<double>(t.sign_changes) / kTail, t.sup};
 }
@@ -45,17 +76,13 @@ DiscretizationRow relay(Discretization d, double dt) {
   controllers::MimoRelaySmc c({Bn, MatrixXd::Constant(2, 2, 0.2), VectorXd::Ones(2), VectorXd::Ones(2), d, dt});
   VectorXd s(2), rho = VectorXd::Zero(2), dist(2);
   s << 1, -1;
-  Tail tail;
-  const double h = dt / kSubsteps;
-  for (long k = 0; k * dt < kEnd; ++k) {
-    const VectorXd u = c.step(s, A0 * s, rho);
-    for (int j = 0; j < kSubsteps; ++j) {
-      const double t = k * dt + j * h;
-      dist << 0.5 * (std::sin(t) + 0.8), 0.5 * (std::cos(1.3 * t) + 0.8);
-      s += h * (A0 * s + dist + B * u);
-    }
-    if ((k + 1) * dt > kEnd - kTail) tail.add(s);
-  }
+  const Tail tail = run_sampled_by<VectorXd, VectorXd>(
+      s, dt, [&](const VectorXd& y) -> VectorXd { return c.step(y, A0 * y, rho); },
+      [&](double t, const VectorXd& y, const VectorXd& u) -> VectorXd {
+        dist << 0.5 * (std::sin(t) + 0.8), 0.5 * (std::cos(1.3 * t) + 0.8);
+        return A0 * y + dist + B * u;
+      },
+      [](const VectorXd& y) { return y; });
   return row("MIMO relay (2.89)", d, dt, tail);
 }
 
@@ -68,17 +95,13 @@ DiscretizationRow unit_vector(Discretization d, double dt) {
   const MatrixXd S = controllers::sliding_surface_by_poles(rf, (Eigen::VectorXcd(2) << -1.0, -2.0).finished());
   controllers::UnitVectorSmc c({A, B, S, -MatrixXd::Identity(2, 2), 0.5, 0.2, 0, d, dt});
   VectorXd x = VectorXd::Constant(4, 0.5), xi(2);
-  Tail tail;
-  const double h = dt / kSubsteps;
-  for (long k = 0; k * dt < kEnd; ++k) {
-    const VectorXd u = c.step(x);
-    for (int j = 0; j < kSubsteps; ++j) {
-      const double t = k * dt + j * h;
-      xi << 0.2 * (std::sin(t) + 0.5), 0.2 * (std::cos(t) + 0.5);
-      x += h * (A * x + B * (u + xi));
-    }
-    if ((k + 1) * dt > kEnd - kTail) tail.add(S * x);
-  }
+  const Tail tail = run_sampled_by<VectorXd, VectorXd>(
+      x, dt, [&](const VectorXd& y) -> VectorXd { return c.step(y); },
+      [&](double t, const VectorXd& y, const VectorXd& u) -> VectorXd {
+        xi << 0.2 * (std::sin(t) + 0.5), 0.2 * (std::cos(t) + 0.5);
+        return A * y + B * (u + xi);
+      },
+      [&](const VectorXd& y) -> VectorXd { return S * y; });
   return row("unit vector (2.23)", d, dt, tail);
 }
 
@@ -86,13 +109,10 @@ DiscretizationRow unit_vector(Discretization d, double dt) {
 DiscretizationRow super_twisting(const SuperTwistingFamily& f, Discretization d, double dt) {
   controllers::SuperTwisting c({f.params.lambda, f.params.alpha, d});
   VectorXd s = VectorXd::Constant(1, 1.0);
-  Tail tail;
-  const double h = dt / kSubsteps;
-  for (long k = 0; k * dt < kEnd; ++k) {
-    const double u = c.step(s(0), dt);
-    for (int j = 0; j < kSubsteps; ++j) s(0) += h * (0.5 * (1 + std::sin(k * dt + j * h)) + u);
-    if ((k + 1) * dt > kEnd - kTail) tail.add(s);
-  }
+  const Tail tail = run_sampled_by<VectorXd, double>(
+      s, dt, [&](const VectorXd& y) { return c.step(y(0), dt); },
+      [](double t, const VectorXd&, double u) -> VectorXd { return VectorXd::Constant(1, 0.5 * (1 + std::sin(t)) + u); },
+      [](const VectorXd& y) { return y; });
   return row("super-twisting (2.133)", d, dt, tail);
 }
 

@@ -15,6 +15,7 @@
 #include "controllers/terminal_smc/fast_terminal.hpp"
 #include "controllers/terminal_smc/terminal_chain.hpp"
 #include "controllers/constrained_smc/computed_torque.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "plants/two_link_robot.hpp"
@@ -40,6 +41,16 @@ VectorXcd real_poles(core::Rng& rng, int k) {
   for (int i = 0; i < k; ++i) p(i) = -core::uniform(rng, 0.5, 3);
   return p;
 }
+
+// The synthetic plants' x' = A x + B v, v the held input plus the matched disturbance (sampled_loop.hpp).
+VectorXd linear_field(const MatrixXd& A, const MatrixXd& B, const VectorXd& x, const VectorXd& v) {
+  return A * x + B * v;
+}
+auto field_of(const MatrixXd& A, const MatrixXd& B) {
+  return [&A, &B](const VectorXd& x, const VectorXd& v) -> VectorXd { return linear_field(A, B, x, v); };
+}
+// Runs whose claim is read at their events only.
+constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
 
 // A unit vector turning slowly with t, for the unmatched broken variant.
 VectorXd random_direction(int n, int run, double t) {
@@ -68,20 +79,23 @@ MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
     // priori, from dt and the gains); the time to that band is below the time to sigma = 0.
     const double band = 20 * dt * (SB.norm() * scale * p.xi_M + c.ks()) * std::sqrt(c.P2().norm());
     double t = 0, reached = -1;
-    while (t < 3 * bound + 1 && reached < 0) {
-      const VectorXd& u = c.step(x);
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
+      const VectorXd& u = c.step(y);
       VectorXd xi(m);
       if (run % 2 == 0) {   // adversarial: along (SB)^T P2 sigma, pushing V up
         const VectorXd dir = SB.transpose() * c.P2() * c.sigma();
         xi = dir.norm() > 0 ? VectorXd(scale * p.xi_M * dir / dir.norm()) : VectorXd::Zero(m);
       } else {
-        xi << std::sin(3 * t + run), std::cos(3 * t + run);
+        xi << std::sin(3 * time + run), std::cos(3 * time + run);
         xi *= scale * p.xi_M;
       }
-      x += dt * (A * x + B * (u + xi));
-      t += dt;
-      if (std::sqrt(c.lyapunov(p.S * x)) <= band) reached = t;
-    }
+      const VectorXd v = u + xi;
+      return {v, linear_field(A, B, y, v)};
+    };
+    run_sampled(x, t, {dt}, control, field_of(A, B), no_monitor, [&](long, double time, const VectorXd& y) {
+      if (std::sqrt(c.lyapunov(p.S * y)) <= band) reached = time;
+      return reached >= 0 || time >= 3 * bound + 1;
+    });
     count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
   }
   return out;
@@ -114,31 +128,43 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
     const double inv_bound = 2 * kappa * c.A12_star().norm() * (band / std::sqrt(lmin)) / slowest;
     double t = 0, reached = -1, dev = 0;
     VectorXd nominal(n);
-    for (; t < t_end; t += dt) {
-      const VectorXd& u = c.step(x, w, dt);
+    struct Held {
+      VectorXd v, unmatched;   // the input plus the matched disturbance; the unmatched disturbance
+    };
+    auto field = [&](const VectorXd& y, const Held& h) -> VectorXd {
+      return unmatched ? VectorXd(A * y + B * h.v + h.unmatched) : linear_field(A, B, y, h.v);
+    };
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<Held, VectorXd> {
+      const VectorXd& u = c.step(y, w, dt);
       VectorXd xi(m);
       if (run % 2 == 0) {   // adversarial along (S2 B~2)^T P2 sigma, as for the unit vector
         const VectorXd dir = c.P2() * c.sigma();
         xi = dir.norm() > 0 ? VectorXd(scale * p.xi_M * dir / dir.norm()) : VectorXd::Zero(m);
       } else {
-        xi << std::sin(3 * t + run), std::cos(2 * t + run);
+        xi << std::sin(3 * time + run), std::cos(2 * time + run);
         xi *= scale * p.xi_M / std::sqrt(2.0);
       }
+      // The broken variant: the same disturbance outside the range of B, which (2.10) does not cover.
+      const Held h = unmatched ? Held{u, (MatrixXd::Identity(n, n) - B * (B.transpose() * B).inverse() * B.transpose()) *
+                                             random_direction(n, run, time) * xi.norm()}
+                               : Held{u + xi, VectorXd()};
+      return {h, field(y, h)};
+    };
+    auto observe = [&](long, double time, const VectorXd&, const Sample<Held, VectorXd>&) {
       if (reached < 0 && std::sqrt(c.lyapunov(c.sigma())) <= band) {
-        reached = t;
+        reached = time;
         nominal = c.zeta().head(n);
       }
       if (reached >= 0) {
         dev = std::max(dev, (c.zeta().head(n) - nominal).norm());
         nominal += dt * (c.sliding_matrix() * nominal + c.N1() * w);   // (2.55)
       }
-      if (unmatched)   // the broken variant: the same disturbance outside the range of B, which (2.10) does not cover
-        x += dt * (A * x + B * u + (MatrixXd::Identity(n, n) - B * (B.transpose() * B).inverse() * B.transpose()) *
-                                       random_direction(n, run, t) * xi.norm());
-      else
-        x += dt * (A * x + B * (u + xi));
-      w += dt * (-2.0 * (w - wc));   // (2.44), Phi = -2 I
-    }
+    };
+    auto event = [&](long, double time, const VectorXd&) {
+      w += dt * (-2.0 * (w - wc));   // the reference filter (2.44), Phi = -2 I
+      return time >= t_end;
+    };
+    if (t < t_end) run_sampled(x, t, {dt}, control, field, observe, event);
     count(reach, reached < 0 ? 1e9 : reached, bound, 2 * dt);
     if (reached >= 0) count(inv, dev, inv_bound, 0);
     else count(inv, 1e9, inv_bound, 0);
@@ -164,17 +190,24 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
       controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta, numerics::Discretization::explicit_euler, 0});
       const double t_end = c.reaching_time_bound(x0) + 3, dt = 2e-4;
       VectorXd x = x0;
-      double prev = 0;
+      double t = 0, prev = 0, sampled_at = 0;
       long switches = 0;
-      for (double t = 0; t < t_end; t += dt) {
-        const VectorXd& u = c.step(x);
+      auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
+        const VectorXd& u = c.step(y);
         switches += u(0) * prev < 0;
         prev = u(0);
         VectorXd xi(m);
-        xi << std::sin(7 * t + run), std::cos(7 * t + run);
-        x += dt * (A * x + B * (u + scale * 0.5 * xi));
-        if (delta > 0 && t > t_end - 1) sup_tail = std::max(sup_tail, (S * x).norm());
-      }
+        xi << std::sin(7 * time + run), std::cos(7 * time + run);
+        const VectorXd v = u + scale * 0.5 * xi;
+        sampled_at = time;
+        return {v, linear_field(A, B, y, v)};
+      };
+      // The tail: the last second of samples, each read at the end of its interval.
+      auto event = [&](long, double time, const VectorXd& y) {
+        if (delta > 0 && sampled_at > t_end - 1) sup_tail = std::max(sup_tail, (S * y).norm());
+        return time >= t_end;
+      };
+      if (t < t_end) run_sampled(x, t, {dt}, control, field_of(A, B), no_monitor, event);
       (delta > 0 ? with_layer : without) += switches;
       if (delta > 0) bound = c.ultimate_sigma_bound();
     }
@@ -197,16 +230,19 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) 
     controllers::IntegralSmc c({A, B, G, -MatrixXd::Identity(m, m), 0.5, 0.2}, x0);
     const double dt = 2e-4, band = 2 * dt * (c.ks() + (G * B).norm() * scale * 0.5);
     VectorXd x = x0;
-    double sup = 0;
-    for (double t = 0; t < 5; t += dt) {
-      const VectorXd u0 = -lqr.K * x;
-      const VectorXd& u = c.step(x, u0, dt);
+    double t = 0, sup = 0;
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
+      const VectorXd u0 = -lqr.K * y;
+      const VectorXd& u = c.step(y, u0, dt);
       sup = std::max(sup, c.sigma().norm());
       VectorXd xi(m);
-      xi << std::sin(2 * t + run), std::cos(3 * t);
+      xi << std::sin(2 * time + run), std::cos(3 * time);
       xi *= scale * 0.5 / std::sqrt(2.0);
-      x += dt * (A * x + B * (u + xi));
-    }
+      const VectorXd v = u + xi;
+      return {v, linear_field(A, B, y, v)};
+    };
+    run_sampled(x, t, {dt}, control, field_of(A, B), no_monitor,
+                [](long, double time, const VectorXd&) { return time >= 5; });
     count(out, sup, band, 0);
   }
   return out;
@@ -235,16 +271,28 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
     VectorXd reached = VectorXd::Constant(m, -1), bound(m);
     for (int i = 0; i < m; ++i) bound(i) = controllers::relay_reaching_time_bound(s0(i), mu(i));
     const double t_end = 1.5 * bound.maxCoeff() + 0.1;
-    for (double t = 0; t < t_end; t += dt) {
-      const VectorXd a_nom = A0 * s;
-      const VectorXd& u = ctrl.step(s, a_nom, rho);
+    // sigma' = a + B u (2.68) with a = A0 sigma + d, |d_i| <= a_M,i, the disturbance held over the interval.
+    struct Held {
+      VectorXd d, u;
+    };
+    auto field = [&](const VectorXd& y, const Held& h) -> VectorXd { return A0 * y + h.d + B * h.u; };
+    double t = 0, sampled_at = 0;
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<Held, VectorXd> {
+      const VectorXd a_nom = A0 * y;
+      const VectorXd& u = ctrl.step(y, a_nom, rho);
       nonnegative &= (ctrl.gains().array() >= 0).all();
       VectorXd d(m);
-      for (int i = 0; i < m; ++i) d(i) = a_M(i) * (run % 2 ? core::sgn(s(i)) : std::sin(9 * t + i));
-      s += dt * (a_nom + d + B * u);
+      for (int i = 0; i < m; ++i) d(i) = a_M(i) * (run % 2 ? core::sgn(y(i)) : std::sin(9 * time + i));
+      sampled_at = time;
+      return {{d, u}, a_nom + d + B * u};
+    };
+    // Reached: the band 1e-3, a priori >> dt k, at the end of the interval sampled at `sampled_at`.
+    auto event = [&](long, double time, const VectorXd& y) {
       for (int i = 0; i < m; ++i)
-        if (reached(i) < 0 && std::abs(s(i)) <= 1e-3) reached(i) = t;   // the band 1e-3, a priori >> dt k
-    }
+        if (reached(i) < 0 && std::abs(y(i)) <= 1e-3) reached(i) = sampled_at;
+      return time >= t_end;
+    };
+    if (t < t_end) run_sampled(s, t, {dt}, control, field, no_monitor, event);
     for (int i = 0; i < m; ++i) count(out, reached(i) < 0 ? 1e9 : reached(i), bound(i), 2 * dt);
   }
   out.note = nonnegative ? "gains non-negative in every step (Frobenius-Perron)" : "a negative gain occurred";
@@ -263,21 +311,26 @@ MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_ter
     const double eta = p.k - psi_M;
     controllers::FtsmParams law = p;
     if (flip_terminal_term) law.beta = -p.beta;
-    double e = core::uniform(rng, -2, 2), v = core::uniform(rng, -1, 1);
+    const double e = core::uniform(rng, -2, 2), v = core::uniform(rng, -1, 1);
     const double sigma0 = controllers::ftsm_sigma(p, e, v);
     // While reaching, |sigma| <= |sigma0| and e' = sigma - alpha e - beta |e|^gamma sgn(e), so
     // |e| <= max(|e0|, |sigma0| / alpha): the start of (2.142), a priori.
     const double tr = controllers::relay_reaching_time(sigma0, eta);
     const double bound = tr + controllers::ftsm_convergence_time(p, std::max(std::abs(e), std::abs(sigma0) / p.alpha));
     double t = 0, reached = -1;
-    while (t < 3 * bound + 1 && reached < 0) {   // e'' = u + d, u cancels the known part of (2.140)
-      const double d = run % 2 ? psi_M * std::sin(5 * t + run) : psi_M * core::sgn(controllers::ftsm_sigma(law, e, v));
-      const double u = -controllers::ftsm_sigma_rate_known(law, e, v) - law.k * core::sgn(controllers::ftsm_sigma(law, e, v));
-      v += dt * (u + d);
-      e += dt * v;
-      t += dt;
-      if (std::abs(e) <= 1e-3) reached = t;   // the band 1e-3, a priori
-    }
+    // (e, e'): e'' = u + d, u cancels the known part of (2.140); d held over the interval.
+    auto field = [](const core::Vec2& y, double u_plus_d) -> core::Vec2 { return {y(1), u_plus_d}; };
+    auto control = [&](long, double time, const core::Vec2& y) -> Sample<double, core::Vec2> {
+      const double e_k = y(0), v_k = y(1);
+      const double d = run % 2 ? psi_M * std::sin(5 * time + run) : psi_M * core::sgn(controllers::ftsm_sigma(law, e_k, v_k));
+      const double u = -controllers::ftsm_sigma_rate_known(law, e_k, v_k) - law.k * core::sgn(controllers::ftsm_sigma(law, e_k, v_k));
+      return {u + d, field(y, u + d)};
+    };
+    core::Vec2 x{e, v};
+    run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const core::Vec2& y) {
+      if (std::abs(y(0)) <= 1e-3) reached = time;   // the band 1e-3, a priori
+      return reached >= 0 || time >= 3 * bound + 1;
+    });
     count(out, reached < 0 ? 1e9 : reached, bound, 10 * dt);
   }
   return out;
@@ -317,20 +370,28 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
     }
     const double t_end = 3 * std::max(bound[0], bound[1]) + 1;
     bool in_box = true;
-    for (double t = 0; t < t_end && (reached[0] < 0 || reached[1] < 0); t += dt) {
+    // The true robot (5.147) under the held torque of the computed torque (5.152) with nu_j the FTSM law.
+    auto field = [&](const plants::RobotState& y, const core::Vec2& tau) -> plants::RobotState {
+      return {y.qd, plants::acceleration(truth, y.q, y.qd, tau, force_y)};
+    };
+    auto control = [&](long, double, const plants::RobotState& y) -> Sample<core::Vec2, plants::RobotState> {
       core::Vec2 nu;
       for (int j = 0; j < 2; ++j) {
-        const double e = q(j) - w(j);
-        nu(j) = -controllers::ftsm_sigma_rate_known(law[j], e, qd(j)) - law[j].k * core::sgn(controllers::ftsm_sigma(law[j], e, qd(j)));
+        const double e = y.q(j) - w(j);
+        nu(j) = -controllers::ftsm_sigma_rate_known(law[j], e, y.qd(j)) - law[j].k * core::sgn(controllers::ftsm_sigma(law[j], e, y.qd(j)));
       }
-      const core::Vec2 tau = controllers::computed_torque(nominal, q, qd, nu);
-      const core::Vec2 qdd = plants::acceleration(truth, q, qd, tau, force_y);
-      q += dt * qd;
-      qd += dt * qdd;
-      in_box &= std::abs(qd(0)) <= box.qdot_max && std::abs(qd(1)) <= box.qdot_max;
+      const core::Vec2 tau = controllers::computed_torque(nominal, y.q, y.qd, nu);
+      return {tau, field(y, tau)};
+    };
+    auto event = [&](long, double time, const plants::RobotState& y) {
+      in_box &= std::abs(y.qd(0)) <= box.qdot_max && std::abs(y.qd(1)) <= box.qdot_max;
       for (int j = 0; j < 2; ++j)
-        if (reached[j] < 0 && std::abs(q(j) - w(j)) <= 1e-3) reached[j] = t + dt;   // the band 1e-3 rad, a priori
-    }
+        if (reached[j] < 0 && std::abs(y.q(j) - w(j)) <= 1e-3) reached[j] = time;   // the band 1e-3 rad, a priori
+      return time >= t_end || (reached[0] >= 0 && reached[1] >= 0);
+    };
+    plants::RobotState x{q, qd};
+    double t = 0;
+    if (t < t_end) run_sampled(x, t, {dt}, control, field, no_monitor, event);
     if (!in_box) {
       ++left_box;   // sup |Psi_j| does not hold outside the box: this run verifies nothing
       continue;
@@ -359,20 +420,23 @@ MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_
     p.floor = 1e-9;
     controllers::TerminalChainParams law = p;
     law.k = gain_scale * p.k;
-    double e = core::uniform(rng, -1, 1), e1 = core::uniform(rng, -1, 1), e2 = core::uniform(rng, -1, 1);
+    const double e = core::uniform(rng, -1, 1), e1 = core::uniform(rng, -1, 1), e2 = core::uniform(rng, -1, 1);
     const double bound = controllers::terminal_chain_time_bound(p, e, e1, e2, eta);
     double t = 0, reached = -1;
-    while (t < 3 * bound + 1 && reached < 0) {   // e^(3) = u + d, u cancels the known part of sigma1'
-      const auto s = controllers::terminal_chain(law, e, e1, e2);
+    // (e, e', e''): e^(3) = u + d, u cancels the known part of sigma1'; d held over the interval.
+    auto field = [](const Eigen::Vector3d& y, double u_plus_d) -> Eigen::Vector3d { return {y(1), y(2), u_plus_d}; };
+    auto control = [&](long, double time, const Eigen::Vector3d& y) -> Sample<double, Eigen::Vector3d> {
+      const auto s = controllers::terminal_chain(law, y(0), y(1), y(2));
       const double u = -s.sigma1_rate_known - law.k * core::sgn(s.sigma1);
-      const double d = run % 2 ? psi_M * std::sin(4 * t + run) : psi_M * core::sgn(s.sigma1);
+      const double d = run % 2 ? psi_M * std::sin(4 * time + run) : psi_M * core::sgn(s.sigma1);
       sup_u = std::max(sup_u, std::abs(u));
-      e += dt * e1;
-      e1 += dt * e2;
-      e2 += dt * (u + d);
-      t += dt;
-      if (std::abs(e) <= 1e-3 && std::abs(e1) <= 1e-2) reached = t;   // the band, a priori
-    }
+      return {u + d, field(y, u + d)};
+    };
+    Eigen::Vector3d x{e, e1, e2};
+    run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const Eigen::Vector3d& y) {
+      if (std::abs(y(0)) <= 1e-3 && std::abs(y(1)) <= 1e-2) reached = time;   // the band, a priori
+      return reached >= 0 || time >= 3 * bound + 1;
+    });
     count(out, reached < 0 ? 1e9 : reached, bound, 10 * dt);
   }
   out.note = fmt::format("sup |u| = {:.3g} (the singular factors of sigma1' near e = 0, floored at 1e-9)", sup_u);
@@ -402,19 +466,29 @@ MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho
     // and over the second half the gain stays inside, above ||Psi|| (2.158), with the sliding mode kept.
     double last_out = 0, worst = 0;
     bool lost = false, assumption = true, literal = true;
-    for (double t = 0; t < t_end; t += dt) {
-      psi << c(0) + a(0) * std::sin(w1 * t + phase), c(1) + a(1) * std::cos(w2 * t + phase);
-      const VectorXd& u = ctrl.step(sigma, dt);
-      sigma += dt * (psi + u);
+    // sigma' = Psi + u, Psi(t) held over the interval.
+    auto field = [](const VectorXd&, const VectorXd& psi_plus_u) -> VectorXd { return psi_plus_u; };
+    double t = 0, sampled_at = 0;
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
+      psi << c(0) + a(0) * std::sin(w1 * time + phase), c(1) + a(1) * std::cos(w2 * time + phase);
+      const VectorXd& u = ctrl.step(y, dt);
+      sampled_at = time;
+      const VectorXd v = psi + u;
+      return {v, v};
+    };
+    // Read at the end of each interval, with the time it was sampled at.
+    auto event = [&](long, double time, const VectorXd& y) {
       const double delta = ctrl.delta(), khat = ctrl.u_eq_estimate().norm() / p.alpha;
-      if (std::abs(delta) > p.eps / 2 || sigma.norm() > band) last_out = t;
-      if (t >= t_end / 2) {
+      if (std::abs(delta) > p.eps / 2 || y.norm() > band) last_out = sampled_at;
+      if (sampled_at >= t_end / 2) {
         worst = std::max(worst, std::abs(delta) / (p.eps / 2));
-        lost |= ctrl.gain() <= psi.norm() || sigma.norm() > band;   // (2.158) and the sliding mode
-        assumption &= khat - p.eps / 2 > psi.norm();               // (2.154)
-        literal &= std::abs(ctrl.gain() - khat) <= p.eps / 2;       // (2.157) as printed
+        lost |= ctrl.gain() <= psi.norm() || y.norm() > band;   // (2.158) and the sliding mode
+        assumption &= khat - p.eps / 2 > psi.norm();           // (2.154)
+        literal &= std::abs(ctrl.gain() - khat) <= p.eps / 2;   // (2.157) as printed
       }
-    }
+      return time >= t_end;
+    };
+    run_sampled(sigma, t, {dt}, control, field, no_monitor, event);
     settle = std::max(settle, last_out);
     if (!assumption) {
       ++assumption_failed;   // verifies nothing: not counted as a pass
@@ -439,21 +513,28 @@ MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperT
   const double dt = 1e-5, L = f.bounds.psi_dot_M;
   for (int run = 0; run < runs; ++run) {
     const double gamma = core::uniform(rng, f.bounds.gamma_m, f.bounds.gamma_M), phase = core::uniform(rng, 0, 6.3);
-    double sigma = core::uniform(rng, -2, 2), psi = core::uniform(rng, -1, 1);
+    const double sigma = core::uniform(rng, -2, 2), psi = core::uniform(rng, -1, 1);
     controllers::SuperTwisting c(f.params);
     const double bound = controllers::super_twisting_convergence_time(cert, sigma, psi + gamma * c.u1());
     // Reached: sigma and z = Psi + Gamma u1 within what a few Euler steps of (2.133)-(2.134) open around
     // the origin (a priori, from dt and the gains): |sigma| <= 50 K dt^2, |z| <= 50 K dt.
     const double K = gamma * gamma * f.params.lambda * f.params.lambda + gamma * f.params.alpha + scale * L;
     double t = 0, reached = -1;
-    while (t < 3 * bound + 1 && reached < 0) {
-      const double u = c.step(sigma, dt);
-      const double psi_dot = run % 2 == 0 ? scale * L * core::sgn(sigma) : scale * L * std::cos(3 * t + phase);
-      sigma += dt * (psi + gamma * u);
-      psi += dt * psi_dot;
-      t += dt;
-      if (std::abs(sigma) <= 50 * K * dt * dt && std::abs(psi + gamma * c.u1()) <= 50 * K * dt) reached = t;
-    }
+    // (sigma, Psi): sigma' = Psi + Gamma u (2.132), Psi' = psi_dot with |psi_dot| <= L; u and psi_dot held.
+    struct Held {
+      double u, psi_dot;
+    };
+    auto field = [gamma](const core::Vec2& y, const Held& h) -> core::Vec2 { return {y(1) + gamma * h.u, h.psi_dot}; };
+    auto control = [&](long, double time, const core::Vec2& y) -> Sample<Held, core::Vec2> {
+      const double u = c.step(y(0), dt);
+      const double psi_dot = run % 2 == 0 ? scale * L * core::sgn(y(0)) : scale * L * std::cos(3 * time + phase);
+      return {{u, psi_dot}, field(y, {u, psi_dot})};
+    };
+    core::Vec2 x{sigma, psi};
+    run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const core::Vec2& y) {
+      if (std::abs(y(0)) <= 50 * K * dt * dt && std::abs(y(1) + gamma * c.u1()) <= 50 * K * dt) reached = time;
+      return reached >= 0 || time >= 3 * bound + 1;
+    });
     count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
   }
   out.note = fmt::format("certificate eps = {:.3g}, tau = {:.3g}", cert.eps, cert.tau);

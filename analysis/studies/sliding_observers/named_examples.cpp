@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "estimators/sliding_observers/barbot_observer.hpp"
 #include "estimators/sliding_observers/edwards_spurgeon.hpp"
 #include "estimators/sliding_observers/levant_differentiator.hpp"
@@ -28,18 +29,29 @@ ErrorTrace run_linear(const std::string& name, const ObservedSystem& m, const Ma
   VectorXd x = VectorXd::Zero(n), u(m.B.cols()), xi(M.cols());
   x(0) = 0.5;
   obs.reset(x + VectorXd::Constant(n, 0.5));
-  for (long k = 0; k * dt < t_end; ++k) {
-    const double t = k * dt;
+  // u and xi held over the interval; the observer samples y = C x.
+  struct Held {
+    VectorXd u, xi;
+  };
+  auto field = [&](const VectorXd& y, const Held& h) -> VectorXd { return m.A * y + m.B * h.u + M * h.xi; };
+  double sampled_at = 0;
+  auto control = [&](long k, double, const VectorXd& y) -> Sample<Held, VectorXd> {
+    const double t = k * dt;   // the instants counted, t_k = k dt
     for (long j = 0; j < u.size(); ++j) u(j) = 2 * std::sin(1.3 * t + j);
     for (long j = 0; j < xi.size(); ++j) xi(j) = xi_amplitude * std::sin(3 * t + j);
-    const VectorXd y = m.C * x;
-    obs.step(u, y, dt);
-    x += dt * (m.A * x + m.B * u + M * xi);
-    if (k % every == 0) {
-      tr.t.push_back(t + dt);
-      tr.error.push_back((obs.x_hat() - x).norm());
+    obs.step(u, m.C * y, dt);
+    sampled_at = t;
+    return {{u, xi}, field(y, {u, xi})};
+  };
+  auto event = [&](long k, double, const VectorXd& y) {   // the error at the end of every `every`-th interval
+    if ((k - 1) % every == 0) {
+      tr.t.push_back(sampled_at + dt);
+      tr.error.push_back((obs.x_hat() - y).norm());
     }
-  }
+    return k * dt >= t_end;
+  };
+  double t = 0;
+  if (t_end > 0) run_sampled(x, t, {dt}, control, field, [](long, double, const VectorXd&, const Sample<Held, VectorXd>&) {}, event);
   return tr;
 }
 
@@ -79,19 +91,27 @@ std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std:
       return i == 0 ? 0.0 : (1 - z[0] * z[0]) * z[1] - z[0] + u;
     };
     estimators::BarbotObserver obs({2, {40, 20}, 0.01}, row);
-    estimators::TriangularState z{2, 1}, zh{2, 0};   // an initial error of 1 in zeta_2
+    const estimators::TriangularState zh{2, 0};   // an initial error of 1 in zeta_2
     obs.reset(zh);
-    for (long k = 0; k * dt < t_end; ++k) {
+    // The oscillator (zeta1, zeta2) under u held over the interval; the observer samples zeta1.
+    auto field = [&](const Eigen::Vector2d& z, double u) -> Eigen::Vector2d { return {z(1), row(1, {z(0), z(1)}, u)}; };
+    auto control = [&](long k, double, const Eigen::Vector2d& z) -> Sample<double, Eigen::Vector2d> {
       const double u = 0.5 * std::sin(k * dt);
-      obs.step(z[0], u, dt);
-      const double d0 = z[1], d1 = row(1, z, u);
-      z[0] += dt * d0;
-      z[1] += dt * d1;
-      if (k % every == 0) {
-        tr.t.push_back((k + 1) * dt);
-        tr.error.push_back(std::hypot(obs.zeta_hat()[0] - z[0], obs.zeta_hat()[1] - z[1]));
+      obs.step(z(0), u, dt);
+      return {u, field(z, u)};
+    };
+    auto event = [&](long k, double, const Eigen::Vector2d& z) {
+      if ((k - 1) % every == 0) {
+        tr.t.push_back(k * dt);
+        tr.error.push_back(std::hypot(obs.zeta_hat()[0] - z(0), obs.zeta_hat()[1] - z(1)));
       }
-    }
+      return k * dt >= t_end;
+    };
+    Eigen::Vector2d z{2, 1};
+    double t = 0;
+    if (t_end > 0)
+      run_sampled(z, t, {dt}, control, field, [](long, double, const Eigen::Vector2d&, const Sample<double, Eigen::Vector2d>&) {},
+                  event);
     out.push_back(tr);
   }
   {

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
+#include "analysis/common/sampled_loop.hpp"
 #include "core/random.hpp"
 #include "estimators/sliding_observers/barbot_observer.hpp"
 #include "estimators/sliding_observers/edwards_spurgeon.hpp"
@@ -41,6 +42,20 @@ ObservedSystem linear_test(core::Rng& rng, int run, const ObservedSystem& named)
   t.A -= (top + core::uniform(rng, 0.1, 0.5)) * MatrixXd::Identity(4, 4);
   return t;
 }
+
+// The observed plant x' = A x + B u + G d under the held input u and disturbance d (sampled_loop.hpp), with
+// the observer beside it sampling y = C x. The instants are counted, t_k = k dt.
+struct Held {
+  VectorXd u, d;
+};
+auto plant_field(const ObservedSystem& s, const MatrixXd& G) {
+  return [&s, &G](const VectorXd& x, const Held& h) -> VectorXd { return s.A * x + s.B * h.u + G * h.d; };
+}
+// Plants with a matched disturbance, B (u + xi): the input plus xi held as one.
+auto matched_field(const ObservedSystem& s) {
+  return [&s](const VectorXd& x, const VectorXd& v) -> VectorXd { return s.A * x + s.B * v; };
+}
+constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
 
 // The known input: one smooth signal per channel.
 void input(double t, int run, VectorXd& u) {
@@ -95,19 +110,23 @@ std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long 
     const double forced = c < 1 ? dt * spectral(S * E) * yband_norm / (1 - c) : HUGE_VAL;
     double zeta_P = (S * e.head(k)).norm(), worst_band = 0, worst_env = 0;
     VectorXd u(s.B.cols());
-    for (long step = 0; step * dt < t_end; ++step) {
-      const double t = step * dt;
-      input(t, run, u);
-      const VectorXd y = s.C * x;
-      obs.step(u, y, dt);
-      x += dt * (s.A * x + s.B * u);
-      const VectorXd ec = obs.T() * (obs.x_hat() - x);
+    const auto field = matched_field(s);
+    auto control = [&](long step, double, const VectorXd& xk) -> Sample<VectorXd, VectorXd> {
+      input(step * dt, run, u);
+      obs.step(u, s.C * xk, dt);
+      return {u, field(xk, u)};
+    };
+    auto event = [&](long step, double, const VectorXd& xk) {   // at t_k = step dt, after the interval
+      const VectorXd ec = obs.T() * (obs.x_hat() - xk);
       worst_band = std::max(worst_band, ec.tail(p).cwiseAbs().maxCoeff() / yband);
       zeta_P *= c;
       const double bound = (zeta_P + forced) / std::sqrt(lmin) + obs.L().norm() * yband_norm;
       worst_env = std::max(worst_env, ec.head(k).norm() / bound);
-      if ((step + 1) * dt >= t_end) worst_final = std::max(worst_final, ec.head(k).norm());
-    }
+      if (step * dt >= t_end) worst_final = std::max(worst_final, ec.head(k).norm());
+      return step * dt >= t_end;
+    };
+    double t = 0;
+    run_sampled(x, t, {dt}, control, field, no_monitor, event);
     count(band, worst_band, 1, 0);
     count(env, worst_env, 1, 0);
   }
@@ -144,17 +163,26 @@ MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long se
     const VectorXd off_range = (MatrixXd::Identity(n, n) - s.B * (s.B.transpose() * s.B).inverse() * s.B.transpose()) * random_unit(rng, n);
     double worst = 0;
     VectorXd u(s.B.cols()), xi(s.B.cols());
-    for (long step = 0; step * dt < t_end; ++step) {
+    // The broken variant: a disturbance outside the range of B, which (2.164) does not cover.
+    const auto field = [&](const VectorXd& xk, const Held& h) -> VectorXd {
+      return unmatched ? VectorXd(s.A * xk + s.B * h.u + off_range * h.d(0)) : matched_field(s)(xk, h.u);
+    };
+    auto control = [&](long step, double, const VectorXd& xk) -> Sample<Held, VectorXd> {
       const double t = step * dt;
       input(t, run, u);
-      const VectorXd y = s.C * x;
+      const VectorXd y = s.C * xk;
       // Even runs adversarial: xi = -xi_M F y~ / ||F y~||, against nu (2.165).
       disturbance(d.F * (s.C * obs.x_hat() - y), run % 2 == 0, xi_M, t, xi);
       obs.step(u, y, dt);
-      if (unmatched) x += dt * (s.A * x + s.B * u + off_range * (xi_M + 0.5 * xi.norm()));
-      else x += dt * (s.A * x + s.B * (u + xi));
-      worst = std::max(worst, (obs.x_hat() - x).norm() / envelope.at(V0, step + 1));
-    }
+      const Held h = unmatched ? Held{u, VectorXd::Constant(1, xi_M + 0.5 * xi.norm())} : Held{u + xi, VectorXd()};
+      return {h, field(xk, h)};
+    };
+    auto event = [&](long step, double, const VectorXd& xk) {
+      worst = std::max(worst, (obs.x_hat() - xk).norm() / envelope.at(V0, step));
+      return step * dt >= t_end;
+    };
+    double t = 0;
+    run_sampled(x, t, {dt}, control, field, no_monitor, event);
     count(out, worst, 1, 0);
   }
   out.note = fmt::format("run 0: {}; P, G, F from CSDP (largest condition bound s = {:.3g}); {} of {} systems infeasible",
@@ -197,18 +225,26 @@ MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long lo
     const double band = 20 * dt * (par.rho * obs.M_norm() + 2 * xi_M * spectral(M)) * std::sqrt(spectral(obs.P2()));
     double reached = -1;
     VectorXd u(s.B.cols()), xi(M.cols());
-    for (long step = 0; step * dt < t_end && reached < 0; ++step) {
+    const auto field = plant_field(s, M);
+    double sampled_at = 0;
+    auto control = [&](long step, double, const VectorXd& xk) -> Sample<Held, VectorXd> {
       const double t = step * dt;
       input(t, run, u);
-      const VectorXd y = s.C * x;
-      const VectorXd ey = obs.T().bottomRows(p) * (obs.x_hat() - x);
+      const VectorXd y = s.C * xk;
+      const VectorXd ey = obs.T().bottomRows(p) * (obs.x_hat() - xk);
       // Even runs adversarial: xi against M2c^T P2 e_y, raising V2.
       disturbance(obs.M2c().transpose() * obs.P2() * ey, run % 2 == 0, xi_M, t, xi);
       obs.step(u, y, dt);
-      x += dt * (s.A * x + s.B * u + M * xi);
-      const VectorXd ey1 = obs.T().bottomRows(p) * (obs.x_hat() - x);
-      if (std::sqrt(ey1.dot(obs.P2() * ey1)) <= band) reached = t + dt;
-    }
+      sampled_at = t;
+      return {{u, xi}, field(xk, {u, xi})};
+    };
+    auto event = [&](long step, double, const VectorXd& xk) {
+      const VectorXd ey1 = obs.T().bottomRows(p) * (obs.x_hat() - xk);
+      if (std::sqrt(ey1.dot(obs.P2() * ey1)) <= band) reached = sampled_at + dt;
+      return reached >= 0 || step * dt >= t_end;
+    };
+    double t = 0;
+    if (t_end > 0) run_sampled(x, t, {dt}, control, field, no_monitor, event);
     count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
   }
   out.note = fmt::format("run 0: {}; rho from ||A21|| sup||e1|| + ||M2c|| xi_M, "
@@ -243,23 +279,28 @@ MethodCheck check_fault_reconstruction(const ObservedSystem& named, unsigned lon
     obs.reset(x);   // x~(t0) = 0: the fault is what the observer must find
     double worst = 0;
     VectorXd u(s.B.cols()), xi(M.cols());
-    for (long step = 0; step * dt < 5 * segment; ++step) {
-      const double t = step * dt;
-      if (step % static_cast<long>(segment / dt) == 0) {   // a new fault, ||xi|| <= xi_M
+    const auto field = plant_field(s, M);
+    const long per_segment = static_cast<long>(segment / dt);
+    auto control = [&](long step, double, const VectorXd& xk) -> Sample<Held, VectorXd> {
+      if (step % per_segment == 0) {   // a new fault, ||xi|| <= xi_M
         xi = random(rng, M.cols(), 1);
         xi *= core::uniform(rng, 0, xi_M) / xi.norm();
       }
-      input(t, run, u);
-      const VectorXd y = s.C * x;
-      obs.step(u, y, dt);
-      x += dt * (s.A * x + s.B * u + M * xi);
-      if ((step + 1) % static_cast<long>(segment / dt) == 0) {   // the segment's last sample
-        const VectorXd e1 = (obs.T() * (obs.x_hat() - x)).head(n - p);
+      input(step * dt, run, u);
+      obs.step(u, s.C * xk, dt);
+      return {{u, xi}, field(xk, {u, xi})};
+    };
+    auto event = [&](long step, double, const VectorXd& xk) {
+      if (step % per_segment == 0) {   // after the segment's last sample
+        const VectorXd e1 = (obs.T() * (obs.x_hat() - xk)).head(n - p);
         const double err = (obs.xi_hat() - xi).norm();
         worst = std::max(worst, err / (2 * nominal.reconstruction_bound(xi_M, e1.norm())));
         worst_abs = std::max(worst_abs, err);
       }
-    }
+      return step * dt >= 5 * segment;
+    };
+    double t = 0;
+    run_sampled(x, t, {dt}, control, field, no_monitor, event);
     count(out, worst, 1, 0);
   }
   out.note = fmt::format("run 0: {}; delta = 0.001, faults ||xi|| <= 1, 5 segments of 2 s; worst ||xi^ - xi|| = {:.2g}; {} of {} "
@@ -318,17 +359,32 @@ MethodCheck check_barbot(unsigned long long seed, int runs, double gain_scale) {
     std::vector<estimators::TriangularState> traj(static_cast<std::size_t>(steps) + 1);
     double B = 0;
     traj[0] = z;
-    for (long s = 0; s < steps; ++s) {
-      const double u = 0.5 * std::sin(s * dt);
-      estimators::TriangularState dz{};
-      for (int i = 0; i < n; ++i)
-        dz[static_cast<std::size_t>(i)] = sys.row(i, z, u) + (i + 1 < n ? z[static_cast<std::size_t>(i) + 1] : 0.0);
-      for (int i = 0; i < n; ++i) {
-        z[static_cast<std::size_t>(i)] += dt * dz[static_cast<std::size_t>(i)];
-        B = std::max({B, std::abs(z[static_cast<std::size_t>(i)]), std::abs(dz[static_cast<std::size_t>(i)])});
-      }
-      traj[static_cast<std::size_t>(s) + 1] = z;
-    }
+    // zeta_i' = zeta_(i+1) + row_i(zeta, u), u held over the interval.
+    auto as_state = [n](const VectorXd& y) {
+      estimators::TriangularState a{};
+      for (int i = 0; i < n; ++i) a[static_cast<std::size_t>(i)] = y(i);
+      return a;
+    };
+    auto field = [&](const VectorXd& y, double u) -> VectorXd {
+      const estimators::TriangularState a = as_state(y);
+      VectorXd dz(n);
+      for (int i = 0; i < n; ++i) dz(i) = sys.row(i, a, u) + (i + 1 < n ? y(i + 1) : 0.0);
+      return dz;
+    };
+    VectorXd rate;
+    auto control = [&](long k, double, const VectorXd& y) -> Sample<double, VectorXd> {
+      const double u = 0.5 * std::sin(k * dt);
+      rate = field(y, u);
+      return {u, rate};
+    };
+    auto event = [&](long k, double, const VectorXd& y) {
+      for (int i = 0; i < n; ++i) B = std::max({B, std::abs(y(i)), std::abs(rate(i))});
+      traj[static_cast<std::size_t>(k)] = as_state(y);
+      return k == steps;
+    };
+    VectorXd zv = Eigen::Map<const VectorXd>(z.data(), n);
+    double t = 0;
+    if (steps > 0) run_sampled(zv, t, {dt}, control, field, no_monitor, event);
     estimators::BarbotParams par{n, {}, tf};
     for (int i = 0; i < n; ++i) par.lambda[static_cast<std::size_t>(i)] = gain_scale * 4 * (B + 1) * (n - i);
     estimators::BarbotObserver obs(par, sys.row);
