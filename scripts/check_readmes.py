@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks that the folder READMEs describe the tree (issue 8): in a git checkout, the files git tracks or
+"""Checks that the folder READMEs describe the tree: in a git checkout, the files git tracks or
 would add (ignored ones, such as node_modules/, are not part of it).
 
   check_readmes.py ROOT          every folder has a README.md naming each of its files and subfolders,

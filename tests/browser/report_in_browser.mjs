@@ -1,4 +1,4 @@
-// Opens a generated bound report in Debian's Chromium, as a new user would (issue 14, item 4):
+// Opens a generated bound report in Debian's Chromium, as a new user would:
 //   node report_in_browser.mjs REPORT_DIR [MAX_BYTES]
 // Fails (exit 1, one line per fault) on a console error or page error, any request other than the
 // page itself, a figure without a bounding box, a figure count that differs from report.json, a
