@@ -357,7 +357,7 @@ BENCHMARK(BM_FilterCostEvaluation)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMil
 // Chapter 4, Section 4.1: the three-tank model's 33 weights (r = 3, m = 2, ny = nu = 2), alpha, beta,
 // P_0 of Section 4.1.3; the data cycle through a pool drawn once.
 static void BM_NarxIdentifierUpdate(benchmark::State& state) {   // (4.10)-(4.15), Joseph form
-  const estimators::NarxShape shape{3, 2, 2, 2};
+  const plants::NarxShape shape{3, 2, 2, 2};
   estimators::NarxIdentifier id(shape, {0.001, 0.01, 1e10, 1.0});
   core::Rng rng = core::make_rng(4, 0);
   std::vector<Eigen::VectorXd> ps(256, Eigen::VectorXd(shape.n())), ys(256, Eigen::VectorXd(3));
@@ -375,12 +375,12 @@ static void BM_NarxIdentifierUpdate(benchmark::State& state) {   // (4.10)-(4.15
 BENCHMARK(BM_NarxIdentifierUpdate);
 
 static void BM_MinLsStep(benchmark::State& state) {   // (4.24)-(4.28): SVD of the 2 x 2 L N_k
-  const estimators::NarxShape shape{3, 2, 2, 2};
+  const plants::NarxShape shape{3, 2, 2, 2};
   core::Rng rng = core::make_rng(5, 0);
   Eigen::MatrixXd Z(3, shape.n());
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < shape.n(); ++j) Z(i, j) = core::uniform(rng, -1, 1);
-  estimators::NarxRegressor h(shape);
+  plants::NarxRegressor h(shape);
   h.reset(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2));
   const Eigen::MatrixXd L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
   controllers::MinLsController ctrl(shape, {L, 1e-10});
@@ -393,9 +393,9 @@ namespace {
 
 // A three-tank predictive controller (np, nc = np - 1, the limits (4.50)) on random weights Z.
 struct PredictiveSetup {
-  estimators::NarxShape shape{3, 2, 2, 2};
+  plants::NarxShape shape{3, 2, 2, 2};
   Eigen::MatrixXd Z;
-  estimators::NarxRegressor h{shape};
+  plants::NarxRegressor h{shape};
   controllers::PredictiveController ctrl;
   Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
 };
@@ -415,8 +415,8 @@ controllers::PredictiveParams three_tank_pc(int np, controllers::QpAlgorithm alg
 }
 
 PredictiveSetup predictive_setup(int np, controllers::QpAlgorithm algorithm) {
-  const estimators::NarxShape shape{3, 2, 2, 2};
-  PredictiveSetup s{shape, Eigen::MatrixXd(3, shape.n()), estimators::NarxRegressor(shape),
+  const plants::NarxShape shape{3, 2, 2, 2};
+  PredictiveSetup s{shape, Eigen::MatrixXd(3, shape.n()), plants::NarxRegressor(shape),
                     controllers::PredictiveController(shape, three_tank_pc(np, algorithm))};
   core::Rng rng = core::make_rng(6, 0);
   for (int i = 0; i < 3; ++i)

@@ -6,7 +6,7 @@ smcv_library(controllers_safety DEPS smcv::controllers_csmc)
 # Section 4.1.2: model-free control on the identified local model: min-norm least squares and the
 # predictive controller (ALGLIB minqp, private to predictive.cpp).
 smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/predictive.cpp
-  DEPS smcv::estimators_narx fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)
+  DEPS smcv::plants fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)
 # Section 4.2: the chattering-mitigated SMC (Algorithm 1) and the adaptive SMC baselines of Table 4.3;
 # Section 2.1.7: Edwards-Shtessel.
 smcv_library(controllers_adaptive_smc

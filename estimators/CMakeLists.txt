@@ -4,7 +4,7 @@ smcv_library(estimators_svsf SOURCES svsf/svsf.cpp DEPS smcv::estimators_common)
 smcv_library(estimators_kalman SOURCES kalman/ekf.cpp DEPS smcv::estimators_common)
 smcv_library(estimators_combined SOURCES combined/combined_filter.cpp DEPS smcv::estimators_common)
 # Chapter 4: the local linear (NARX) model, its state-space form and its Kalman-filter identification.
-smcv_library(estimators_narx SOURCES narx/narx_model.cpp narx/narx_identifier.cpp DEPS smcv::estimators_common)
+smcv_library(estimators_narx SOURCES narx/narx_identifier.cpp DEPS smcv::estimators_common smcv::plants)
 # Chapter 2, Section 2.2: the sliding-mode observers (Utkin, Walcott-Zak with CSDP, Edwards-Spurgeon
 # with SLICOT), Levant's differentiator and Barbot's triangular observer.
 smcv_library(estimators_sliding_observers

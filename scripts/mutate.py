@@ -84,7 +84,7 @@ MUTATIONS = [
     # Chapter 4 and the a priori tolerances (added with them).
     ("plants/three_tank.cpp", "const double Q10 = flow(p.gamma2, p.Sn, h1);", "const double Q10 = flow(p.gamma1, p.Sn, h1);",
      "(4.49) outflow of tank 1 on gamma1"),
-    ("estimators/narx/narx_model.cpp", "if (nb > 0) out.B.block(ny, 0, m, m).setIdentity();", "",
+    ("plants/narx_model.cpp", "if (nb > 0) out.B.block(ny, 0, m, m).setIdentity();", "",
      "(4.20) u_k not entering the input delays"),
     ("estimators/narx/narx_identifier.cpp", "P_.noalias() += params_.beta * (Kt_.transpose() * Kt_);", "",
      "(4.14) Joseph form without K R K^T"),

@@ -34,7 +34,7 @@ smcv_test(test_interval_jet property LINKS smcv::numerics smcv::controllers_csmc
 smcv_test(test_references unit LINKS smcv::controllers_csmc smcv::estimators_svsf smcv::estimators_kalman smcv::estimators_combined)
 smcv_test(test_property_siso property LINKS smcv::proofs_csmc)
 smcv_test(test_sampling_tolerance unit LINKS smcv::proofs_csmc)
-smcv_test(test_model_free property LINKS smcv::controllers_model_free smcv::plants smcv::proofs_common)
+smcv_test(test_model_free property LINKS smcv::controllers_model_free smcv::estimators_narx smcv::plants smcv::proofs_common)
 smcv_test(test_three_tank_experiment regression LINKS smcv::study_model_free)
 smcv_test(test_cstr_cm_smc regression LINKS smcv::study_cm_smc)
 smcv_test(test_adaptive_smc property LINKS smcv::controllers_adaptive_smc smcv::proofs_model_free)

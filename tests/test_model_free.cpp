@@ -30,7 +30,7 @@ plants::ThreeTankParams table41() {   // Table 4.1
   return {0.0154, 5e-5, 0.6, 1e-4, 0.22, 0.28, 0.27};
 }
 
-const estimators::NarxShape kThreeTank{3, 2, 2, 2};   // Section 4.1.3: all levels, two pumps, ny = nu = 2
+const plants::NarxShape kThreeTank{3, 2, 2, 2};   // Section 4.1.3: all levels, two pumps, ny = nu = 2
 
 MatrixXd random_matrix(core::Rng& rng, int rows, int cols, double scale) {
   MatrixXd M(rows, cols);
@@ -66,20 +66,20 @@ TEST(ThreeTank, RatesMatchAHandComputedStateAndConserveWater) {
 TEST(Narx, DimensionsFollowTheExamples) {
   EXPECT_EQ(kThreeTank.n(), 11);
   EXPECT_EQ(kThreeTank.weights(), 33);                          // zeta_0 = 1 in R^33 (Section 4.1.3)
-  EXPECT_EQ((estimators::NarxShape{2, 1, 3, 2}.weights()), 18);  // zeta_0 = 1 in R^18 (Section 4.2.3)
-  EXPECT_FALSE(core::all_hold(estimators::check(estimators::NarxShape{3, 2, 2, 1})));   // nu >= 2 (4.1)
-  EXPECT_FALSE(core::all_hold(estimators::check(estimators::NarxShape{0, 2, 2, 2})));
+  EXPECT_EQ((plants::NarxShape{2, 1, 3, 2}.weights()), 18);  // zeta_0 = 1 in R^18 (Section 4.2.3)
+  EXPECT_FALSE(core::all_hold(plants::check(plants::NarxShape{3, 2, 2, 1})));   // nu >= 2 (4.1)
+  EXPECT_FALSE(core::all_hold(plants::check(plants::NarxShape{0, 2, 2, 2})));
 }
 
 TEST(Narx, RegressorAndStateSpaceReproduceTheOneStepPrediction) {
   core::Rng rng = core::make_rng(kSeed, 1);
-  for (const estimators::NarxShape s : {kThreeTank, estimators::NarxShape{2, 1, 3, 2}, estimators::NarxShape{1, 3, 1, 4}}) {
+  for (const plants::NarxShape s : {kThreeTank, plants::NarxShape{2, 1, 3, 2}, plants::NarxShape{1, 3, 1, 4}}) {
     const MatrixXd Z = random_matrix(rng, s.r, s.n(), 0.3);
-    estimators::NarxRegressor h(s);
+    plants::NarxRegressor h(s);
     h.reset(random_vector(rng, s.r, 1), random_vector(rng, s.m, 1));
     for (int k = 0; k < 3; ++k) h.advance(random_vector(rng, s.r, 1), random_vector(rng, s.m, 1));
-    const auto ss = estimators::narx_state_space(s, Z);
-    VectorXd x = estimators::narx_state(h, Z.col(s.n() - 1));
+    const auto ss = plants::narx_state_space(s, Z);
+    VectorXd x = plants::narx_state(h, Z.col(s.n() - 1));
     VectorXd p(s.n());
     for (int k = 0; k < 5; ++k) {
       const VectorXd u = random_vector(rng, s.m, 1);
@@ -93,7 +93,7 @@ TEST(Narx, RegressorAndStateSpaceReproduceTheOneStepPrediction) {
       const VectorXd y_ss = ss.C * x;                      // (4.21)
       EXPECT_LT((y_direct - y_ss).norm(), 1e-12 * (1 + y_direct.norm())) << "shape r=" << s.r << " step " << k;
       h.advance(y_direct, u);
-      EXPECT_LT((estimators::narx_state(h, Z.col(s.n() - 1)) - x).norm(), 1e-12 * (1 + x.norm()));
+      EXPECT_LT((plants::narx_state(h, Z.col(s.n() - 1)) - x).norm(), 1e-12 * (1 + x.norm()));
     }
   }
 }
@@ -103,7 +103,7 @@ TEST(Narx, RegressorAndStateSpaceReproduceTheOneStepPrediction) {
 // written here with H = p^T kron I_r formed explicitly.
 TEST(NarxIdentifier, EqualsTheBatchWeightedLeastSquaresSolution) {
   core::Rng rng = core::make_rng(kSeed, 2);
-  const estimators::NarxShape s{2, 1, 2, 2};
+  const plants::NarxShape s{2, 1, 2, 2};
   const estimators::NarxKalmanParams kp{0.0, 0.01, 100.0, 1.0};
   estimators::NarxIdentifier id(s, kp);
   const int N = s.weights();
@@ -127,7 +127,7 @@ TEST(NarxIdentifier, LearnsANoiseFreeLinearSystemAndReportsItsWeightChange) {
   core::Rng rng = core::make_rng(kSeed, 3);
   const MatrixXd Z_true = random_matrix(rng, kThreeTank.r, kThreeTank.n(), 0.2);
   estimators::NarxIdentifier id(kThreeTank, {0.0, 0.01, 1e10, 1.0});   // P_0, zeta_0 of Section 4.1.3
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
   VectorXd p(kThreeTank.n()), y(3);
   double last_change = 0;
@@ -195,8 +195,8 @@ TEST(NarxIdentifier, ReportsBadDataInsteadOfPropagatingIt) {
 
 TEST(MinLs, IsTheMinimumNormLeastSquaresSolution) {
   core::Rng rng = core::make_rng(kSeed, 5);
-  const estimators::NarxShape s{3, 3, 1, 2};
-  estimators::NarxRegressor h(s);
+  const plants::NarxShape s{3, 3, 1, 2};
+  plants::NarxRegressor h(s);
   h.reset(random_vector(rng, 3, 1), random_vector(rng, 3, 1));
   const MatrixXd L = (MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();   // z = (y1, y2) (4.22)
   controllers::MinLsController ctrl(s, {L, 1e-10});
@@ -223,7 +223,7 @@ TEST(MinLs, IsTheMinimumNormLeastSquaresSolution) {
 TEST(ModelFree, IdentifierUpdateAndMinLsStepDoNotAllocate) {
   core::Rng rng = core::make_rng(kSeed, 6);
   estimators::NarxIdentifier id(kThreeTank, {0.001, 0.01, 1e10, 1.0});
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
   const MatrixXd L = (MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
   controllers::MinLsController ctrl(kThreeTank, {L, 1e-10});
@@ -265,7 +265,7 @@ controllers::PredictiveParams small_pc(int np, int nc, controllers::QpAlgorithm 
 TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
   core::Rng rng = core::make_rng(kSeed, 7);
   const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
   h.advance(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
   const VectorXd z_ref = random_vector(rng, 2, 1);
@@ -280,7 +280,7 @@ TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
     const VectorXd useq = random_vector(rng, 2 * nc, 1);
     const VectorXd e = ctrl.prediction_free() * ctrl.augmented_state() + ctrl.prediction_forced() * useq;
     const VectorXd f = ctrl.constraint_free() * ctrl.augmented_state() + ctrl.constraint_forced() * useq;
-    estimators::NarxRegressor sim = h;
+    plants::NarxRegressor sim = h;
     VectorXd p(kThreeTank.n());
     const MatrixXd L = small_pc(8, nc, controllers::QpAlgorithm::kDenseIpm, 10).L;
     for (int i = 0; i < 8; ++i) {
@@ -301,7 +301,7 @@ TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
 TEST(Predictive, SolutionsMeetTheKktConditionsOfTheBoxQp) {
   core::Rng rng = core::make_rng(kSeed, 8);
   const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
   const VectorXd z_ref = random_vector(rng, 2, 2);
   for (auto algorithm : {controllers::QpAlgorithm::kQuickQp, controllers::QpAlgorithm::kBleic,
@@ -346,7 +346,7 @@ TEST(Predictive, SolutionsMeetTheKktConditionsOfTheBoxQp) {
 TEST(Predictive, SlacksAreTheViolationsAndShrinkWithTheirWeight) {
   core::Rng rng = core::make_rng(kSeed, 10);
   const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
   const VectorXd z_ref = random_vector(rng, 2, 2);
   auto violation = [&](const controllers::PredictiveController& c, const VectorXd& f_max) -> VectorXd {
@@ -424,7 +424,7 @@ TEST(Predictive, BadParametersAndAFailedSolve) {
   rejected(pc);                                          // QuickQP takes no linear constraints
   // Non-finite weights: the solve fails, the fallback input is applied and the status says why.
   controllers::PredictiveController ctrl(kThreeTank, small_pc(5, 4, QpAlgorithm::kDenseIpm, 1));
-  estimators::NarxRegressor h(kThreeTank);
+  plants::NarxRegressor h(kThreeTank);
   h.reset(VectorXd::Zero(3), VectorXd::Zero(2));
   MatrixXd Z = MatrixXd::Zero(3, kThreeTank.n());
   Z(0, 0) = std::nan("");
@@ -443,7 +443,7 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
   double worst_objective = 0, worst_x = 0, worst_kkt_alglib = 0, worst_kkt_ipopt = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.3);
-    estimators::NarxRegressor h(kThreeTank);
+    plants::NarxRegressor h(kThreeTank);
     h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
     const double limit = core::uniform(rng, 0.05, 2);
     controllers::PredictiveController ctrl(kThreeTank, small_pc(20, 19, controllers::QpAlgorithm::kBleic, limit));
@@ -497,7 +497,7 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
   double worst = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
-    estimators::NarxRegressor h(kThreeTank);
+    plants::NarxRegressor h(kThreeTank);
     h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
     const VectorXd z_ref = random_vector(rng, 2, 2);
     auto pc = small_pc(10, 9, controllers::QpAlgorithm::kBleic, 3);

@@ -9,7 +9,7 @@
 
 namespace smcv::controllers {
 
-std::vector<core::Hypothesis> check(const MinLsParams& p, const estimators::NarxShape& shape) {
+std::vector<core::Hypothesis> check(const MinLsParams& p, const plants::NarxShape& shape) {
   return {{"L is l x r, l >= 1", "(4.22)", p.L.rows() >= 1 && p.L.cols() == shape.r,
            fmt::format("L is {}x{}, the model has r = {} outputs", p.L.rows(), p.L.cols(), shape.r)},
           {"L finite", "(4.22)", p.L.allFinite(), "L has a non-finite entry"},
@@ -18,11 +18,11 @@ std::vector<core::Hypothesis> check(const MinLsParams& p, const estimators::Narx
            fmt::format("rank_tolerance = {}, relative to the largest singular value", p.rank_tolerance)}};
 }
 
-MinLsController::MinLsController(const estimators::NarxShape& shape, const MinLsParams& params)
+MinLsController::MinLsController(const plants::NarxShape& shape, const MinLsParams& params)
     : shape_(shape),
       params_(params),
       svd_(std::max<Eigen::Index>(params.L.rows(), 1), std::max(shape.m, 1), Eigen::ComputeThinU | Eigen::ComputeThinV) {
-  core::require_all(estimators::check(shape));
+  core::require_all(plants::check(shape));
   core::require_all(check(params, shape));
   const int l = static_cast<int>(params.L.rows()), m = shape.m;
   p0_.resize(shape.n());
@@ -35,7 +35,7 @@ MinLsController::MinLsController(const estimators::NarxShape& shape, const MinLs
 }
 
 const Eigen::VectorXd& MinLsController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,
-                                             const estimators::NarxRegressor& history,
+                                             const plants::NarxRegressor& history,
                                              const Eigen::VectorXd& z_ref_next) {
   // A ybar + B ubar + b: the prediction (4.18) with u_k = 0.
   history.regressor(zero_u_, p0_);

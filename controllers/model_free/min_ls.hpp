@@ -12,7 +12,7 @@
 #include <Eigen/SVD>
 
 #include "core/records.hpp"
-#include "estimators/narx/narx_model.hpp"
+#include "plants/narx_model.hpp"
 
 namespace smcv::controllers {
 
@@ -22,20 +22,20 @@ struct MinLsParams {
 };
 
 // L is l x r with 1 <= l, finite; 0 < rank_tolerance < 1.
-std::vector<core::Hypothesis> check(const MinLsParams& p, const estimators::NarxShape& shape);
+std::vector<core::Hypothesis> check(const MinLsParams& p, const plants::NarxShape& shape);
 
 class MinLsController {
  public:
-  MinLsController(const estimators::NarxShape& shape, const MinLsParams& params);   // throws InvalidParameter
+  MinLsController(const plants::NarxShape& shape, const MinLsParams& params);   // throws InvalidParameter
 
   // u_k for the reference z_ref,k+1, the identified weights Z (r x n, (4.5)) and the history; no
   // allocation, no exceptions.
-  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::MatrixXd>& Z, const estimators::NarxRegressor& history,
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::MatrixXd>& Z, const plants::NarxRegressor& history,
                               const Eigen::VectorXd& z_ref_next);
   int rank() const { return rank_; }
 
  private:
-  estimators::NarxShape shape_;
+  plants::NarxShape shape_;
   MinLsParams params_;
   Eigen::VectorXd p0_, free_, c_, u_, zero_u_, w_;
   Eigen::MatrixXd LN_;

@@ -29,7 +29,7 @@ std::optional<QpAlgorithm> qp_algorithm_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators::NarxShape& s) {
+std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::NarxShape& s) {
   const long l = p.L.rows();
   auto symmetric = [](const Eigen::MatrixXd& M) {
     return M.rows() == M.cols() && M.allFinite() && (M - M.transpose()).norm() <= 1e-12 * (1 + M.norm());
@@ -81,9 +81,9 @@ struct PredictiveController::Solver {
 PredictiveController::~PredictiveController() = default;
 PredictiveController::PredictiveController(PredictiveController&&) noexcept = default;
 
-PredictiveController::PredictiveController(const estimators::NarxShape& shape, const PredictiveParams& params)
+PredictiveController::PredictiveController(const plants::NarxShape& shape, const PredictiveParams& params)
     : shape_(shape), p_(params), solver_(std::make_unique<Solver>()) {
-  core::require_all(estimators::check(shape));
+  core::require_all(plants::check(shape));
   core::require_all(check(params, shape));
   const int nx = shape.state(), l = static_cast<int>(params.L.rows()), nt = nx + l, m = shape.m;
   const int np = params.np, nc = params.nc, nv = m * nc;
@@ -157,16 +157,16 @@ void PredictiveController::fill_prediction(const Eigen::MatrixXd& C_out, Eigen::
 }
 
 const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,
-                                                  const estimators::NarxRegressor& history,
+                                                  const plants::NarxRegressor& history,
                                                   const Eigen::VectorXd& z_ref) {
   const int nx = shape_.state(), l = static_cast<int>(p_.L.rows()), m = shape_.m;
   const int np = p_.np, nc = p_.nc, nv = m * nc;
   // (4.20)-(4.21) from Z, augmented with the reference (4.36)-(4.37).
-  estimators::fill_narx_state_space(shape_, Z, ss_);
+  plants::fill_narx_state_space(shape_, Z, ss_);
   At_.topLeftCorner(nx, nx) = ss_.A;
   Bt_.topRows(nx) = ss_.B;
   Ct_.leftCols(nx).noalias() = p_.L * ss_.C;
-  estimators::fill_narx_state(history, Z.col(shape_.n() - 1), xt_.head(nx));
+  plants::fill_narx_state(history, Z.col(shape_.n() - 1), xt_.head(nx));
   xt_.tail(l) = z_ref;
   // Q = [C~; C~ A~; ...; C~ A~^(np-1)] and T M (4.38)-(4.39), (4.42).
   fill_prediction(Ct_, Qm_, TM_);

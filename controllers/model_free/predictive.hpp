@@ -24,7 +24,7 @@
 #include <Eigen/Core>
 
 #include "core/records.hpp"
-#include "estimators/narx/narx_model.hpp"
+#include "plants/narx_model.hpp"
 
 namespace smcv::controllers {
 
@@ -49,7 +49,7 @@ struct PredictiveParams {
 };
 
 // Every rule above, each naming its field; np * m <= 10^4 variables.
-std::vector<core::Hypothesis> check(const PredictiveParams& p, const estimators::NarxShape& shape);
+std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::NarxShape& shape);
 
 struct QpStatus {
   bool ok = true;
@@ -60,12 +60,12 @@ struct QpStatus {
 
 class PredictiveController {
  public:
-  PredictiveController(const estimators::NarxShape& shape, const PredictiveParams& params);   // throws InvalidParameter
+  PredictiveController(const plants::NarxShape& shape, const PredictiveParams& params);   // throws InvalidParameter
   ~PredictiveController();
   PredictiveController(PredictiveController&&) noexcept;
 
   // u*_k for the reference z_ref (held over the horizon), the weights Z and the history; no exceptions.
-  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::MatrixXd>& Z, const estimators::NarxRegressor& history,
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::MatrixXd>& Z, const plants::NarxRegressor& history,
                               const Eigen::VectorXd& z_ref);
   const QpStatus& status() const { return status_; }
   // The last QP and its solution, for tests and reports.
@@ -87,9 +87,9 @@ class PredictiveController {
   // Q_out = [C; C A; ...; C A^(np-1)] and the move-blocked T_out M of (4.38)-(4.42) for the output
   // matrix C_out on the augmented state.
   void fill_prediction(const Eigen::MatrixXd& C_out, Eigen::MatrixXd& Q_out, Eigen::MatrixXd& TM_out);
-  estimators::NarxShape shape_;
+  plants::NarxShape shape_;
   PredictiveParams p_;
-  estimators::NarxStateSpace ss_;
+  plants::NarxStateSpace ss_;
   Eigen::MatrixXd At_, Bt_, Ct_, Qm_, TM_, CAB_, QTM_, G_;
   Eigen::MatrixXd Cf_, Qf_, TMf_;     // output constraints (empty when none is active)
   Eigen::VectorXd xt_, d_, u_all_, u_, nu_, bf_;

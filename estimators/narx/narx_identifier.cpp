@@ -19,7 +19,7 @@ std::vector<core::Hypothesis> check(const NarxKalmanParams& p) {
           {"zeta0 finite", "(4.10)", std::isfinite(p.zeta0), fmt::format("zeta0 = {}", p.zeta0)}};
 }
 
-NarxIdentifier::NarxIdentifier(const NarxShape& shape, const NarxKalmanParams& params)
+NarxIdentifier::NarxIdentifier(const plants::NarxShape& shape, const NarxKalmanParams& params)
     : shape_(shape), params_(params), llt_(std::max(shape.r, 1)) {   // sized in place: a copied LLT
                                                                     // reads its unset info flag (UBSan)
   core::require_all(check(shape));

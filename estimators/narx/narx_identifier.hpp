@@ -16,7 +16,7 @@
 
 #include "core/records.hpp"
 #include "estimators/common/filter_model.hpp"
-#include "estimators/narx/narx_model.hpp"
+#include "plants/narx_model.hpp"
 
 namespace smcv::estimators {
 
@@ -34,7 +34,7 @@ std::vector<core::Hypothesis> check(const NarxKalmanParams& p);
 class NarxIdentifier {
  public:
   // Throws core::InvalidParameter naming the rule (check() of shape and params).
-  NarxIdentifier(const NarxShape& shape, const NarxKalmanParams& params);
+  NarxIdentifier(const plants::NarxShape& shape, const NarxKalmanParams& params);
 
   // One update with the data {y_{k+1}, p_k} of (4.16); no allocation, no exceptions.
   void update(const Eigen::VectorXd& p, const Eigen::VectorXd& y_next);
@@ -47,10 +47,10 @@ class NarxIdentifier {
   double weight_change() const { return weight_change_; }           // ||Delta Z_k||_F of the last update (4.54)
   const FilterHealth& health() const { return health_; }
   long updates() const { return k_; }
-  const NarxShape& shape() const { return shape_; }
+  const plants::NarxShape& shape() const { return shape_; }
 
  private:
-  NarxShape shape_;
+  plants::NarxShape shape_;
   NarxKalmanParams params_;
   Eigen::VectorXd zeta_, e_, dzeta_;
   Eigen::MatrixXd P_, A_, HP_, Kt_, AHt_, S_;

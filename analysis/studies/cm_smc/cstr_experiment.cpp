@@ -68,7 +68,7 @@ class Algorithm1 final : public SlidingLaw {
 
 CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
   estimators::NarxIdentifier id(x.shape, x.kalman);
-  estimators::NarxRegressor history(x.shape);
+  plants::NarxRegressor history(x.shape);
   Eigen::VectorXd p(x.shape.n()), y(2), u(1);
   const double Ts = x.Ts_s / 60.0, h = Ts / x.substeps;   // [min]
   // One sampling interval: `substep(j, x)` applies its input over h, advances x and returns the input;

@@ -45,7 +45,7 @@ struct ReferenceStep {
 struct CstrExperiment {
   plants::CstrParams plant;
   core::Vec2 x0;
-  estimators::NarxShape shape;
+  plants::NarxShape shape;
   estimators::NarxKalmanParams kalman;
   controllers::PredictiveParams pc;    // np, nc, L = [1 0], Q_cont, R_cont, |u| <= u_max
   controllers::CmSmcParams cm;

@@ -11,7 +11,7 @@
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report_parts.hpp"
-#include "analysis/studies/cm_smc/cm_smc_compare.hpp"
+#include "analysis/studies/cm_smc/compare.hpp"
 
 namespace smcv::analysis {
 

@@ -53,7 +53,7 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
   const Node id = top.child("identification");
   id.allow({"ny", "nu", "alpha", "beta", "P0", "zeta0"});
   x.shape = {2, 1, static_cast<int>(id.integer("ny", 1, 100, "(4.5)")), static_cast<int>(id.integer("nu", 1, 100, "(4.5)"))};
-  require_hypotheses_at("identification", estimators::check(x.shape));
+  require_hypotheses_at("identification", plants::check(x.shape));
   x.kalman = {id.number("alpha"), id.number("beta"), id.number("P0"), id.number("zeta0")};
   require_hypotheses_at("identification", estimators::check(x.kalman));
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
-#include "analysis/studies/cm_smc/cm_smc_compare.hpp"
+#include "analysis/studies/cm_smc/compare.hpp"
 #include "analysis/studies/cm_smc/report.hpp"
 
 namespace smcv::analysis {

@@ -2,4 +2,4 @@
 # reader, `smcverify compare` and the report section.
 smcv_library(study_model_free
   SOURCES three_tank_experiment.cpp scenario.cpp compare.cpp report.cpp study.cpp
-  DEPS smcv::controllers_model_free smcv::plants smcv::analysis_common smcv::report_parts)
+  DEPS smcv::controllers_model_free smcv::estimators_narx smcv::plants smcv::analysis_common smcv::report_parts)

@@ -75,7 +75,7 @@ nlohmann::json compare_json(const ModelFreeScenario& s, const std::string& path,
   const ExperimentResult& first = runs.front().result;
   const auto& sh = s.experiment.shape;
   nlohmann::json id{{"weights", sh.weights()},
-                    {"regressor", estimators::describe(sh)},
+                    {"regressor", plants::describe(sh)},
                     {"run_of", runs.front().spec.name},
                     {"final_weight_change", first.final_weight_change}};
   if (!first.free_run.t.empty())

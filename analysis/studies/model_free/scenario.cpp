@@ -24,7 +24,7 @@ controllers::QpAlgorithm read_solver(const Node& n, const std::string& key) {
 }
 
 ControllerSpec read_controller(const Node& n, const controllers::PredictiveParams& shared,
-                               const estimators::NarxShape& shape) {
+                               const plants::NarxShape& shape) {
   const std::string type = n.text("type");
   ControllerSpec c;
   if (type == "min-LS") {
@@ -80,7 +80,7 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
   x.shape = {static_cast<int>(id.integer("r", 3, 3, "(4.43)-(4.45): the three levels")),
              static_cast<int>(id.integer("m", 2, 2, "(4.43)-(4.45): the two pumps")),
              static_cast<int>(id.integer("ny", 1, 100, "(4.5)")), static_cast<int>(id.integer("nu", 1, 100, "(4.5)"))};
-  require_hypotheses_at("identification", estimators::check(x.shape));
+  require_hypotheses_at("identification", plants::check(x.shape));
   x.kalman = {id.number("alpha"), id.number("beta"), id.number("P0"), id.number("zeta0")};
   require_hypotheses_at("identification", estimators::check(x.kalman));
 

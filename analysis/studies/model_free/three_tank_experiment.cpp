@@ -23,7 +23,7 @@ Eigen::Vector2d three_tank_reference(double t) {
 namespace {
 
 // Fig. 4.4a: from step k0 of the run, the frozen model fed its own outputs and the loop's inputs.
-FreeRun free_run(const ThreeTankExperiment& x, const Eigen::MatrixXd& Z, estimators::NarxRegressor history,
+FreeRun free_run(const ThreeTankExperiment& x, const Eigen::MatrixXd& Z, plants::NarxRegressor history,
                  const ExperimentResult& r, long k0) {
   FreeRun f;
   const long n = std::min<long>(std::lround(x.free_run_span_s / x.Ts), static_cast<long>(r.t.size()) - k0);
@@ -50,7 +50,7 @@ FreeRun free_run(const ThreeTankExperiment& x, const Eigen::MatrixXd& Z, estimat
 template <class Control, class Failed>
 ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Failed&& failed) {
   estimators::NarxIdentifier id(x.shape, x.kalman);
-  estimators::NarxRegressor history(x.shape);
+  plants::NarxRegressor history(x.shape);
   Eigen::VectorXd p(x.shape.n()), y(3), u(2);
   auto start = [&] {
     y.setZero();                                   // empty tanks
@@ -77,7 +77,7 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
   const long n_run = std::lround(x.run_s / x.Ts);
   const long k_free = x.free_run_span_s > 0 ? std::lround(x.free_run_start_s / x.Ts) : -1;
   Eigen::MatrixXd Z_frozen;
-  estimators::NarxRegressor free_history(x.shape);
+  plants::NarxRegressor free_history(x.shape);
   double su = 0, se = 0;
   Eigen::Vector2d u_prev = Eigen::Vector2d::Zero();
   for (long k = 0; k < n_run; ++k) {

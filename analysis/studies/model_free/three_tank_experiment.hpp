@@ -26,7 +26,7 @@ enum class TrainingReading { kEverySecond, kBlocksOf333s };
 
 struct ThreeTankExperiment {
   plants::ThreeTankParams plant;
-  estimators::NarxShape shape;
+  plants::NarxShape shape;
   estimators::NarxKalmanParams kalman;
   Eigen::MatrixXd L;                 // z = L y (4.22): h1, h2
   double rank_tolerance = 0;         // of the min-LS SVD (4.26)

@@ -1,4 +1,4 @@
-#include "analysis/studies/cm_smc/cm_smc_compare.hpp"
+#include "analysis/studies/cm_smc/compare.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -99,7 +99,7 @@ nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, cons
   out["controllers"] = list;
   const auto& sh = x.shape;
   out["identification"] = {{"weights", sh.weights()},
-                           {"regressor", estimators::describe(sh)},
+                           {"regressor", plants::describe(sh)},
                            {"run_of", display_name(x, runs.front().controller)},
                            {"final_weight_change", runs.front().run.final_weight_change}};
   const auto b = sliding_bounds(x);

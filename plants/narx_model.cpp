@@ -1,10 +1,10 @@
-#include "estimators/narx/narx_model.hpp"
+#include "plants/narx_model.hpp"
 
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
 
-namespace smcv::estimators {
+namespace smcv::plants {
 
 std::string describe(const NarxShape& s) {
   return fmt::format("p = [y_k .. y_k-{}; u_k .. u_k-{}; 1], {} entries (r = {}, m = {}, ny = {}, nu = {})", s.ny - 1,
@@ -90,4 +90,4 @@ Eigen::VectorXd narx_state(const NarxRegressor& h, const Eigen::VectorXd& b) {
   return x;
 }
 
-}  // namespace smcv::estimators
+}  // namespace smcv::plants

@@ -12,7 +12,7 @@
 
 #include "core/records.hpp"
 
-namespace smcv::estimators {
+namespace smcv::plants {
 
 struct NarxShape {
   int r = 0;    // outputs
@@ -60,4 +60,4 @@ void fill_narx_state(const NarxRegressor& h, const Eigen::Ref<const Eigen::Vecto
 // The state of (4.19) for a regressor's history and bias b.
 Eigen::VectorXd narx_state(const NarxRegressor& h, const Eigen::VectorXd& b);
 
-}  // namespace smcv::estimators
+}  // namespace smcv::plants
