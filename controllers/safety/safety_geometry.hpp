@@ -1,7 +1,10 @@
 #pragma once
-// Double-precision geometry of the safety concept (Section 5.2.1) for the control loop: the robot
-// set R (5.211)-(5.215) as two link segments, the obstacle O (5.194), the safety disk D (5.197),
-// the stop zone S (5.199)-(5.210), and the speeds of robot points (5.251)-(5.264).
+// Geometry of the safety concept (Section 5.2.1) for the control loop: the robot set R
+// (5.211)-(5.215) as two link segments, the obstacle O (5.194), the safety disk D (5.197), the stop
+// zone S (5.199)-(5.210), and the speeds of robot points (5.251)-(5.264). What the loop evaluates
+// every step (the nearest point of R, the distance (5.211), the point speeds) is written once for a
+// generic scalar (double for a run, SIMD lanes for the batched safety kernel) on `Planar<T>` points;
+// the Eigen functions below are its double instances.
 //
 // S is the union of the disks S1, S3, S5 around the joints and the end effector and the rectangles
 // S2, S4 along the links; S1 u S2 u S3 is the set of points within b of link 1 and S3 u S4 u S5 that
@@ -10,9 +13,75 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.hpp"
 #include "core/types.hpp"
 
 namespace smcv::controllers {
+
+// A point of the plane, for any scalar type.
+template <class T>
+struct Planar {
+  T x, y;
+};
+
+// Parameter in [0, 1] of the point of segment [a, b] closest to p (0 for a degenerate segment).
+template <class T>
+T closest_parameter(const Planar<T>& p, const Planar<T>& a, const Planar<T>& b) {
+  const T abx = b.x - a.x, aby = b.y - a.y;
+  const T len2 = abx * abx + aby * aby;
+  const T t = ((p.x - a.x) * abx + (p.y - a.y) * aby) / len2;
+  const T clamped = core::select(t < T(0.0), T(0.0), core::select(T(1.0) < t, T(1.0), t));
+  return core::select(len2 > T(0.0), clamped, T(0.0));
+}
+template <class T>
+Planar<T> on_segment(const Planar<T>& a, const Planar<T>& b, const T& t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+template <class T>
+T squared_distance(const Planar<T>& a, const Planar<T>& p) {
+  const T dx = a.x - p.x, dy = a.y - p.y;
+  return dx * dx + dy * dy;
+}
+
+// The point of R = [0, elbow] u [elbow, tip] nearest p and its distance (5.211).
+template <class T>
+struct Nearest {
+  Planar<T> point;
+  T distance;
+};
+template <class T>
+Nearest<T> nearest_on_links(const Planar<T>& elbow, const Planar<T>& tip, const Planar<T>& p) {
+  const Planar<T> base{T(0.0), T(0.0)};
+  const Planar<T> near1 = on_segment(base, elbow, closest_parameter(p, base, elbow));
+  const Planar<T> near2 = on_segment(elbow, tip, closest_parameter(p, elbow, tip));
+  const T dd1 = squared_distance(near1, p), dd2 = squared_distance(near2, p);
+  const auto first = dd1 <= dd2;
+  return {{core::select(first, near1.x, near2.x), core::select(first, near1.y, near2.y)},
+          core::min(core::sqrt(dd1), core::sqrt(dd2))};
+}
+
+// Speed of the point alpha2 along link 2, the square root of (5.260), with cos q2 given.
+template <class T>
+T link2_point_speed(double d1, double alpha2, const T& cos_q2, const T& qd1, const T& qd2) {
+  const T s = qd1 + qd2;
+  const T v2 = T(d1 * d1) * qd1 * qd1 + T(alpha2 * alpha2) * s * s + T(2.0 * d1 * alpha2) * qd1 * s * cos_q2;
+  return core::sqrt(core::max(v2, T(0.0)));
+}
+
+// max over R of the point speed (5.273), exactly: along link 1 it is alpha1 |q1'| (5.255), largest
+// at the elbow; along link 2 (5.260) is a convex quadratic in alpha2, largest at an end.
+template <class T>
+T fastest_point_speed(double d1, double d2, const T& cos_q2, const T& qd1, const T& qd2) {
+  return core::max(T(d1) * core::abs(qd1), link2_point_speed(d1, d2, cos_q2, qd1, qd2));
+}
+
+// The bound (5.264) / (5.274): max_j |q_j'| (d1 + 2 d2).
+template <class T>
+T point_speed_bound(double d1, double d2, const T& qd1, const T& qd2) {
+  return core::max(core::abs(qd1), core::abs(qd2)) * T(d1 + 2.0 * d2);
+}
+
+inline Planar<double> planar(const core::Vec2& v) { return {v(0), v(1)}; }
 
 // The two links of R for the configuration q: joint J1 at the origin, the elbow, the end effector.
 struct RobotLinks {
@@ -25,28 +94,15 @@ inline RobotLinks robot_links(double d1, double d2, const core::Vec2& q) {
   return {elbow, elbow + core::Vec2(d2 * std::cos(q(0) + q(1)), d2 * std::sin(q(0) + q(1)))};  // (5.214)
 }
 
-// Parameter in [0, 1] of the point of segment [a, b] closest to p.
-inline double closest_parameter(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
-  const core::Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  return len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-}
-
-inline double distance_to_segment(const core::Vec2& p, const core::Vec2& a, const core::Vec2& b) {
-  return (a + closest_parameter(p, a, b) * (b - a) - p).norm();
-}
-
 // Distance from p to R (5.211).
 inline double distance_to_robot(const RobotLinks& r, const core::Vec2& p) {
-  return std::min(distance_to_segment(p, core::Vec2::Zero(), r.elbow),
-                  distance_to_segment(p, r.elbow, r.tip));
+  return nearest_on_links(planar(r.elbow), planar(r.tip), planar(p)).distance;
 }
 
 // The point of R closest to p.
 inline core::Vec2 nearest_robot_point(const RobotLinks& r, const core::Vec2& p) {
-  const core::Vec2 a = closest_parameter(p, core::Vec2::Zero(), r.elbow) * r.elbow;
-  const core::Vec2 b = r.elbow + closest_parameter(p, r.elbow, r.tip) * (r.tip - r.elbow);
-  return (a - p).squaredNorm() <= (b - p).squaredNorm() ? a : b;
+  const Planar<double> n = nearest_on_links(planar(r.elbow), planar(r.tip), planar(p)).point;
+  return {n.x, n.y};
 }
 
 // p in S (5.199): within b of link 1 (S1 u S2 u S3) or of link 2 (S3 u S4 u S5). Closed set.
@@ -64,23 +120,14 @@ inline bool touches(const RobotLinks& r, const core::Vec2& p, double ro) {
   return distance_to_robot(r, p) <= ro;
 }
 
-// Speed of the point alpha2 along link 2, the square root of (5.260).
 inline double link2_point_speed(double d1, double alpha2, double q2, const core::Vec2& qd) {
-  const double s = qd(0) + qd(1);
-  const double v2 = d1 * d1 * qd(0) * qd(0) + alpha2 * alpha2 * s * s +
-                    2.0 * d1 * alpha2 * qd(0) * s * std::cos(q2);
-  return std::sqrt(std::max(v2, 0.0));
+  return link2_point_speed(d1, alpha2, std::cos(q2), qd(0), qd(1));
 }
-
-// max over R of the point speed (5.273), exactly: along link 1 it is alpha1 |q1'| (5.255), largest
-// at the elbow; along link 2 (5.260) is a convex quadratic in alpha2, largest at an end.
 inline double fastest_point_speed(double d1, double d2, const core::Vec2& q, const core::Vec2& qd) {
-  return std::max(d1 * std::abs(qd(0)), link2_point_speed(d1, d2, q(1), qd));
+  return fastest_point_speed(d1, d2, std::cos(q(1)), qd(0), qd(1));
 }
-
-// The bound (5.264) / (5.274): max_j |q_j'| (d1 + 2 d2).
 inline double point_speed_bound(double d1, double d2, const core::Vec2& qd) {
-  return std::max(std::abs(qd(0)), std::abs(qd(1))) * (d1 + 2.0 * d2);
+  return point_speed_bound(d1, d2, qd(0), qd(1));
 }
 
 // The fastest robot point inside O, or a negative value when O does not touch R. The points of a

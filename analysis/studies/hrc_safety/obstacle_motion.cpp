@@ -67,14 +67,9 @@ void ObstacleMotion::choose_velocity(double dt, const controllers::RobotLinks& r
   const MotionLeg& leg = plan_.legs[leg_];
   // Towards `target` at `speed`, stopping on it rather than overshooting.
   auto head_for = [&](const Vec2& target) {
-    const Vec2 d = target - p_;
-    const double dist = d.norm();
-    if (dist <= leg.speed * dt) {
-      v_ = d / dt;
-      return true;
-    }
-    v_ = d * (leg.speed / dist);
-    return false;
+    const Approach<double> a = approach(controllers::planar(p_), controllers::planar(target), leg.speed, dt);
+    v_ = {a.v.x, a.v.y};
+    return a.arrives;
   };
   const bool timed_out = leg_time_ + dt >= leg.duration_s;
   switch (leg.kind) {

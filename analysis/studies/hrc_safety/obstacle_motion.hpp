@@ -13,6 +13,22 @@
 
 namespace smcv::analysis {
 
+// One interval dt towards `target` at `speed`, stopping on it rather than overshooting: the velocity
+// and whether it arrives, for any scalar type (a run, the batched safety kernel's lanes).
+template <class T>
+struct Approach {
+  controllers::Planar<T> v;
+  decltype(T() <= T()) arrives;
+};
+template <class T>
+Approach<T> approach(const controllers::Planar<T>& p, const controllers::Planar<T>& target, const T& speed, double dt) {
+  const T dx = target.x - p.x, dy = target.y - p.y;
+  const T dist = core::sqrt(dx * dx + dy * dy);
+  const auto arrives = dist <= speed * T(dt);
+  return {{core::select(arrives, dx / T(dt), dx * (speed / dist)), core::select(arrives, dy / T(dt), dy * (speed / dist))},
+          arrives};
+}
+
 enum class LegKind { kGoTo, kPursue, kAlongLink, kDwell };
 
 struct MotionLeg {

@@ -1,8 +1,10 @@
 #pragma once
 // The safety kernel's definition, included by the per-ISA translation units only. Each step does for
-// all lanes what simulate_safety() does for one run, in its order of operations (robot_lanes.hpp);
-// the rare events (entering or leaving S, a contact, a leg or waypoint done, a run's end) are handled
-// lane by lane with the scalar code.
+// all lanes what simulate_safety() does for one run, in its order of operations, with the library's
+// templates on lanes: the robot's closed loop (robot_lanes.hpp), Algorithm 4's switch, the geometry
+// and point speeds (safety_geometry.hpp), the contour graph, the obstacle's approach rule
+// (obstacle_motion.hpp). The rare events (entering or leaving S, a contact, a leg or waypoint done,
+// a run's end) are handled lane by lane with the scalar code.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -15,28 +17,7 @@
 
 namespace smcv::analysis::batched {
 
-// The point of segment [a, b] closest to p, as closest_parameter() (safety_geometry.hpp), over scheduler.
-template <class B>
-struct Point {
-  B x, y;
-};
-template <class B>
-B closest_parameter(const Point<B>& p, const Point<B>& a, const Point<B>& b) {
-  const B abx = b.x - a.x, aby = b.y - a.y;
-  const B len2 = abx * abx + aby * aby;
-  const B t = ((p.x - a.x) * abx + (p.y - a.y) * aby) / len2;
-  const B clamped = xsimd::select(t < B(0.0), B(0.0), xsimd::select(B(1.0) < t, B(1.0), t));
-  return xsimd::select(len2 > B(0.0), clamped, B(0.0));
-}
-template <class B>
-Point<B> on_segment(const Point<B>& a, const Point<B>& b, const B& t) {
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-}
-template <class B>
-B squared_distance(const Point<B>& a, const Point<B>& p) {
-  const B dx = a.x - p.x, dy = a.y - p.y;
-  return dx * dx + dy * dy;
-}
+using controllers::Planar;
 
 enum : int { kGoTo = 0, kPursue = 1, kAlongLink = 2, kDwell = 3 };   // LegKind as lane codes
 
@@ -138,27 +119,21 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
     const plants::LinkTrig<B> trig = plants::link_trig(x.q0, x.q1);   // links (5.212)-(5.214), (5.152) and (5.147)
-    const Point<B> base{B(0.0), B(0.0)}, elbow{B(d1) * trig.c1, B(d1) * trig.s1};
-    const Point<B> tip{elbow.x + B(d2) * trig.c12, elbow.y + B(d2) * trig.s12};
-    const Point<B> pos{px, py};
+    const Planar<B> elbow{B(d1) * trig.c1, B(d1) * trig.s1};
+    const Planar<B> tip{elbow.x + B(d2) * trig.c12, elbow.y + B(d2) * trig.s12};
     // The robot point nearest p_oc (the pursuit's target, the contact point) and the distance (5.211).
-    const Point<B> near1 = on_segment(base, elbow, closest_parameter(pos, base, elbow));
-    const Point<B> near2 = on_segment(elbow, tip, closest_parameter(pos, elbow, tip));
-    const B dd1 = squared_distance(near1, pos), dd2 = squared_distance(near2, pos);
-    const M first = dd1 <= dd2;
-    const Point<B> nearest{xsimd::select(first, near1.x, near2.x), xsimd::select(first, near1.y, near2.y)};
-    const B distance = xsimd::min(xsimd::sqrt(dd1), xsimd::sqrt(dd2));
+    const controllers::Nearest<B> near = controllers::nearest_on_links(elbow, tip, Planar<B>{px, py});
+    const Planar<B>& nearest = near.point;
+    const B& distance = near.distance;
     // ObstacleMotion::choose_velocity: towards the leg's target at its speed, stopping on it.
     const M go_to = kind == B(kGoTo), pursue = kind == B(kPursue), along = kind == B(kAlongLink);
     const M link1 = link == B(1.0);
     const B tx = xsimd::select(go_to, to_x, xsimd::select(pursue, nearest.x, xsimd::select(link1, elbow.x, tip.x)));
     const B ty = xsimd::select(go_to, to_y, xsimd::select(pursue, nearest.y, xsimd::select(link1, elbow.y, tip.y)));
-    const B dx = tx - px, dy = ty - py;
-    const B dist = xsimd::sqrt(dx * dx + dy * dy);
-    const M arrive = dist <= speed * B(dt);
+    const Approach<B> head = approach(Planar<B>{px, py}, Planar<B>{tx, ty}, speed, dt);
+    const M arrive = head.arrives;
     const M moving = (go_to | pursue | along) & (finished == B(0.0));
-    const B vx = xsimd::select(moving, xsimd::select(arrive, dx / B(dt), dx * (speed / dist)), B(0.0));
-    const B vy = xsimd::select(moving, xsimd::select(arrive, dy / B(dt), dy * (speed / dist)), B(0.0));
+    const B vx = xsimd::select(moving, head.v.x, B(0.0)), vy = xsimd::select(moving, head.v.y, B(0.0));
     const M timed_out = leg_time + B(dt) >= duration;
     const M leg_done = (finished == B(0.0)) & ((go_to & arrive) | ((!go_to) & timed_out));
     // SafeRobotCsmc::step: S (5.199), Algorithm 4, the contour graph (5.198), (5.217)-(5.218), Algorithm 3.
@@ -181,10 +156,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     constraint.update(on, l, abs0, t, B(0.0), tol_c0, ok_c0);   // (5.223)
     constraint.update(on, l, abs1, t, B(1.0), tol_c1, ok_c1);
     max_v_oc = xsimd::select(on, xsimd::max(max_v_oc, xsimd::sqrt(vx * vx + vy * vy)), max_v_oc);
-    const B s12 = x.v0 + x.v1;   // fastest_point_speed: the elbow or the tip (link2_point_speed at d2)
-    const B v2 = B(d1 * d1) * x.v0 * x.v0 + B(d2 * d2) * s12 * s12 + B(2.0 * d1 * d2) * x.v0 * s12 * trig.c2;
-    const B v_fast = xsimd::max(B(d1) * abs0, xsimd::sqrt(xsimd::max(v2, B(0.0))));
-    const B v_bound = qd_max * B(d1 + 2.0 * d2);
+    const B v_fast = controllers::fastest_point_speed(d1, d2, trig.c2, x.v0, x.v1);   // (5.273)
+    const B v_bound = controllers::point_speed_bound(d1, d2, x.v0, x.v1);
     exact_speed.update(on, v_bound, v_fast, t, B(0.0), tol_exact, ok_exact);   // (5.264)
     const M touching = on & (distance <= B(f.ro));
     contact.update(touching, v_col, v_fast, t, B(0.0), tol_speed, ok_speed);   // (5.229)
