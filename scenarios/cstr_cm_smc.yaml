@@ -23,6 +23,7 @@ predictive:                     # (4.29)-(4.42)
   u_max_K: 50                   # |Delta Tc| <= 50 K, every controller's input limit
   solver: bleic
   tolerance: 1.0e-10
+  reference: current            # z_ref,k in the augmented state (4.36), as printed; next: z_ref,k+1
 cm_smc: {psi: 0.5, p: 1, xi: 10, kappa: 10, k0: 20}            # (4.89)
 a_smc: {eps1: 1, k1bar: 10, k3bar: 2, tau1: 100, k0: 20, gamma0: 0}   # Appendix C
 huang: {kappa: 10, k0: 20}      # (4.66) with Algorithm 1's kappa and k(t0), never reset
@@ -51,7 +52,7 @@ theorem6:
   excursion_radius_x2_K: 4
 controllers: [CM-SMC, A-SMC, Huang-ASMC, PC]
 thesis:
-  parameters_fnv1a: "b7505c320ac0074b"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
+  parameters_fnv1a: "85e609febab8519d"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
   table_4_3:                    # int e^2 / Tsim, int u^2 / Tsim, switchings (Tsim = 15 min)
     CM-SMC: {int_e2: 584.61, int_u2: 327.18, switchings: 28}
     A-SMC: {int_e2: 623.59, int_u2: 742.45, switchings: 257}

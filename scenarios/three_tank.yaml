@@ -24,8 +24,10 @@ experiment:
   training_s: 5000              # (4.51)
   training_reading: every_second   # "t mod 333 is even" with t in whole seconds; blocks_of_333s: the other reading
   run_s: 1500                   # (4.52)-(4.53)
+  samples: zero_to_end          # Table 4.2's means over t = 0 ... 1500 (N = 1501); after_each_step: the 1500 after each step
+  pc_reference: current         # z_ref,k in the predictive controller's augmented state (4.36), as printed; next: z_ref,k+1
   controlled_outputs: [1, 2]    # z = (h1, h2)
-  rank_tolerance: 1.0e-10       # min-LS: singular values below tol * s_max count as zero (4.26)
+  rank_tolerance: 4.4e-16       # min-LS: singular values below tol * s_max count as zero (4.26); the rank as defined, to machine precision (2 eps)
   free_run: {start_s: 600, span_s: 900}   # Fig. 4.4a: from 10 min for 15 min
 predictive:                     # (4.29)-(4.42)
   Q_cont: 1                     # Q = I
@@ -47,7 +49,7 @@ controllers:
   - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}}     # Fig. 4.5b
   - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}}   # Fig. 4.5c
 thesis:
-  parameters_fnv1a: "534f861ca528dff1"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
+  parameters_fnv1a: "5bac48fd6dae194f"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
   table_4_2:                    # mean u^2 [m^6/s^2], mean e^2 [m^2]
     min-LS: {mean_u2_m6_s2: 2.7332569e-9, mean_e2_m2: 0.0032333}
     PC np=10: {mean_u2_m6_s2: 2.7643026e-9, mean_e2_m2: 0.0032186}

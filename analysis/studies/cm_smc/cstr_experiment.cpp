@@ -118,8 +118,8 @@ CstrRun run_loop(const CstrExperiment& x, CstrController c, SlidingLaw* law) {
     const double t_k = k * Ts;
     double u_star = 0;
     if (pc) {
-      const Eigen::VectorXd z_next = Eigen::VectorXd::Constant(1, c_scale * cstr_reference(x, t_k + Ts));
-      u_star = pc->step(id.Z(), history, z_next)(0);
+      const Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(1, c_scale * cstr_reference(x, t_k + x.pc_ahead * Ts));   // (4.36)
+      u_star = pc->step(id.Z(), history, z_ref)(0);
       r.failed_solves += !pc->status().ok;
     }
     advance(xs, [&](int j, core::Vec2& s) {

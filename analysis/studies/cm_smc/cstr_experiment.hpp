@@ -48,6 +48,7 @@ struct CstrExperiment {
   plants::NarxShape shape;
   estimators::NarxKalmanParams kalman;
   controllers::PredictiveParams pc;    // np, nc, L = [1 0], Q_cont, R_cont, |u| <= u_max
+  int pc_ahead = 0;                    // the reference in (4.36): z_ref,k+pc_ahead (0: z_ref,k as printed)
   controllers::CmSmcParams cm;
   controllers::PlestanAsmcParams asmc;
   controllers::HuangAsmcParams huang;

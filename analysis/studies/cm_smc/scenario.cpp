@@ -68,7 +68,7 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
   else throw InvalidParameter(fmt::format("units.time: '{}' must be min or s", time));
 
   const Node pr = top.child("predictive");
-  pr.allow({"np", "nc", "Q_cont", "R_cont", "u_max_K", "solver", "tolerance"});
+  pr.allow({"np", "nc", "Q_cont", "R_cont", "u_max_K", "solver", "tolerance", "reference"});
   x.pc.np = static_cast<int>(pr.integer("np", 1, 10000, "(4.29)"));
   x.pc.nc = static_cast<int>(pr.integer("nc", 1, 10000, "(4.29)"));
   x.pc.L = (Eigen::MatrixXd(1, 2) << 1, 0).finished();   // z = x1 (4.78)
@@ -88,6 +88,11 @@ CmSmcScenario load_cm_smc_scenario(const std::string& path) {
                                        solver));
   x.pc.algorithm = *algorithm;
   x.pc.tolerance = pr.number("tolerance");
+  const std::string reference = pr.text("reference");
+  if (reference == "current") x.pc_ahead = 0;
+  else if (reference == "next") x.pc_ahead = 1;
+  else throw InvalidParameter(fmt::format("predictive.reference: '{}' must be current (z_ref,k in the augmented state (4.36), "
+                                          "as printed) or next (z_ref,k+1)", reference));
   require_hypotheses_at("predictive", controllers::check(x.pc, x.shape));
 
   const Node cm = top.child("cm_smc");

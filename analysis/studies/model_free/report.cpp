@@ -144,8 +144,14 @@ json model_free_section(const std::string& path, bool progress, const fs::path& 
 
 void model_free_document(const json& sec, Document& doc) {
   parameters_table(doc, sec["parameters"], sec["thesis_reference"]);
-  doc.paragraph("Table 4.2 analog: each controller's closed loop of (4.52)-(4.53) after the training (4.51); means over "
-                "the run's samples, e taken after each step (e_k+1 = z_ref - L y_k+1).");
+  const json& experiment = sec["parameters"]["experiment"];
+  doc.paragraph(fmt::format(
+      "Table 4.2 analog: each controller's closed loop of (4.52)-(4.53) after the training (4.51); means over {}; the "
+      "predictive controller's augmented state (4.36) carries {}.",
+      experiment["samples"] == "zero_to_end" ? "the samples t = 0 ... run_s (N = run_s / Ts + 1, e_k = z_ref,k - L y_k), as the "
+                                        "thesis counts them"
+                                      : "the N = run_s / Ts samples after each step (e_k+1 = z_ref,k+1 - L y_k+1)",
+      experiment["pc_reference"] == "current" ? "z_ref,k, as printed" : "z_ref,k+1 (the printed form has z_ref,k)"));
   doc.table({"controller", "mean u^2 [m^6/s^2]", "thesis", "diff", "mean e^2 [m^2]", "thesis", "diff", "switchings",
              "max h3 [m]", "failed solves", "time [s]"});
   for (const auto& c : sec["controllers"]) {
@@ -173,9 +179,10 @@ void model_free_document(const json& sec, Document& doc) {
                               id["free_run"]["start_s"].get<double>(), id["run_of"].get<std::string>(),
                               id["free_run"]["span_s"].get<double>(), fmt_num(id["free_run"]["rms_error_m"]),
                               fmt_num(id["free_run"]["max_error_m"])));
-  doc.paragraph("Differences named: the thesis does not say whether e is taken before or after each step, how min-LS "
-                "meets the limits (4.50) (here: clamped), nor which reading of (4.51) it trained with (here: the scenario's "
-                "training_reading; every_second alternates the pumps each second, blocks_of_333s runs them for 333 s). "
+  doc.paragraph("Differences named: the thesis does not say how min-LS meets the limits (4.50) (here: clamped), nor "
+                "which reading of (4.51) it trained with (here: the scenario's training_reading; every_second alternates the "
+                "pumps each second, blocks_of_333s runs them for 333 s); min-LS's rank (4.26) is counted to the scenario's "
+                "rank_tolerance (machine precision as printed; 1e-10 cuts it on steps where both pumps are driven alike). "
                 "Fig. 4.5 is given as curves only: the max h3 column is this suite's reading of it. A solve that fails "
                 "applies the fallback input (pumps off) and is counted.");
   doc.figures(sec["scenario"]);

@@ -85,7 +85,8 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
   require_hypotheses_at("identification", estimators::check(x.kalman));
 
   const Node e = top.child("experiment");
-  e.allow({"Ts_s", "training_s", "training_reading", "run_s", "controlled_outputs", "rank_tolerance", "free_run"});
+  e.allow({"Ts_s", "training_s", "training_reading", "run_s", "samples", "pc_reference", "controlled_outputs", "rank_tolerance",
+           "free_run"});
   x.Ts = e.number("Ts_s");
   require_positive("experiment.Ts_s", x.Ts, "(4.5): the sampling time");
   x.training_s = e.number("training_s");
@@ -100,6 +101,16 @@ ModelFreeScenario load_model_free_scenario(const std::string& path) {
   else if (reading == "blocks_of_333s") x.reading = TrainingReading::kBlocksOf333s;
   else throw InvalidParameter(fmt::format("experiment.training_reading: '{}' must be every_second or blocks_of_333s "
                                           "(the two readings of (4.51))", reading));
+  const std::string samples = e.text("samples");
+  if (samples == "zero_to_end") x.samples = RunSamples::kZeroToEnd;
+  else if (samples == "after_each_step") x.samples = RunSamples::kAfterEachStep;
+  else throw InvalidParameter(fmt::format("experiment.samples: '{}' must be zero_to_end (t = 0 ... run_s, as Table 4.2 counts "
+                                          "them) or after_each_step (the run_s / Ts_s samples after each step)", samples));
+  const std::string pc_reference = e.text("pc_reference");
+  if (pc_reference == "current") x.pc_reference = PredictiveReference::kCurrent;
+  else if (pc_reference == "next") x.pc_reference = PredictiveReference::kNext;
+  else throw InvalidParameter(fmt::format("experiment.pc_reference: '{}' must be current (z_ref,k in the augmented state "
+                                          "(4.36), as printed) or next (z_ref,k+1)", pc_reference));
   const auto outs = e.pair("controlled_outputs");
   x.L = Eigen::MatrixXd::Zero(2, x.shape.r);
   for (int i = 0; i < 2; ++i) {
@@ -175,6 +186,8 @@ nlohmann::json model_free_parameters(const ModelFreeScenario& s) {
           {"experiment", {{"Ts_s", x.Ts}, {"training_s", x.training_s}, {"run_s", x.run_s},
                           {"training_reading", x.reading == TrainingReading::kEverySecond ? "every_second"
                                                                                            : "blocks_of_333s"},
+                          {"samples", x.samples == RunSamples::kZeroToEnd ? "zero_to_end" : "after_each_step"},
+                          {"pc_reference", x.pc_reference == PredictiveReference::kCurrent ? "current" : "next"},
                           {"rank_tolerance", x.rank_tolerance}}},
           {"predictive", pred},
           {"controllers", c}};

@@ -45,10 +45,10 @@ FreeRun free_run(const ThreeTankExperiment& x, const Eigen::MatrixXd& Z, plants:
   return f;
 }
 
-// Training, then the closed loop with `control(Z, history, z_ref_next)` returning u_k; `failed()`
-// tells whether this step's input is a fallback.
-template <class Control, class Failed>
-ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Failed&& failed) {
+// Training, then the closed loop with `control(Z, history, z_ref)` returning u_k for the reference
+// `reference_at(k)` gives at step k; `failed()` tells whether this step's input is a fallback.
+template <class Reference, class Control, class Failed>
+ExperimentResult run_loop(const ThreeTankExperiment& x, Reference&& reference_at, Control&& control, Failed&& failed) {
   estimators::NarxIdentifier id(x.shape, x.kalman);
   plants::NarxRegressor history(x.shape);
   Eigen::VectorXd p(x.shape.n()), y(3), u(2);
@@ -74,7 +74,11 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
   }
   ExperimentResult r;
   start();
-  const long n_run = std::lround(x.run_s / x.Ts);
+  const long n_steps = std::lround(x.run_s / x.Ts);
+  // t = 0 ... run_s: the sample at run_s is the last one counted (its input is computed, applied to
+  // nothing counted after it); after each step: e_k+1 for k = 0 .. n_steps - 1.
+  const bool from_zero = x.samples == RunSamples::kZeroToEnd;
+  const long n_run = from_zero ? n_steps + 1 : n_steps;
   const long k_free = x.free_run_span_s > 0 ? std::lround(x.free_run_start_s / x.Ts) : -1;
   Eigen::MatrixXd Z_frozen;
   plants::NarxRegressor free_history(x.shape);
@@ -86,11 +90,11 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
       free_history = history;
     }
     const double t_next = (k + 1) * x.Ts;
-    const Eigen::VectorXd z_ref = three_tank_reference(t_next);
-    u = control(id.Z(), history, z_ref);
+    const Eigen::Vector2d e_k = three_tank_reference(k * x.Ts) - x.L * y;   // at the sample, before the step
+    u = control(id.Z(), history, reference_at(k));
     r.failed_solves += failed();
     advance();
-    const Eigen::Vector2d e = z_ref - x.L * y;
+    const Eigen::Vector2d e = from_zero ? e_k : Eigen::Vector2d(three_tank_reference(t_next) - x.L * y);
     su += u.squaredNorm();
     se += e.squaredNorm();
     for (int i = 0; i < 2; ++i) r.switchings += u(i) * u_prev(i) < 0;
@@ -116,14 +120,18 @@ ExperimentResult run_loop(const ThreeTankExperiment& x, Control&& control, Faile
 
 ExperimentResult run_min_ls(const ThreeTankExperiment& x) {
   controllers::MinLsController ctrl(x.shape, {x.L, x.rank_tolerance});
+  // (4.28): u_k steers y_k+1 to z_ref,k+1.
   return run_loop(
-      x, [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); }, [] { return false; });
+      x, [&](long k) { return three_tank_reference((k + 1) * x.Ts); },
+      [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); }, [] { return false; });
 }
 
 ExperimentResult run_predictive(const ThreeTankExperiment& x, const controllers::PredictiveParams& pc) {
   controllers::PredictiveController ctrl(x.shape, pc);
+  const long ahead = x.pc_reference == PredictiveReference::kCurrent ? 0 : 1;   // (4.36): z_ref,k as printed
   return run_loop(
-      x, [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); },
+      x, [&](long k) { return three_tank_reference((k + ahead) * x.Ts); },
+      [&](const auto& Z, const auto& h, const auto& z_ref) { return ctrl.step(Z, h, z_ref); },
       [&] { return !ctrl.status().ok; });
 }
 

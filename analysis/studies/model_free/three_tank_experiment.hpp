@@ -3,7 +3,12 @@
 // the input (4.51) from empty tanks, then the min-LS controller (4.28) tracks the references
 // (4.52)-(4.53) for run_s from empty tanks again, the model still adapting online; Euler at Ts, the
 // inflows limited by (4.50). The figures of merit of Table 4.2 are means over the run's N samples:
-// mean u^2 = sum |u_k|^2 / N [m^6/s^2] and mean e^2 = sum |z_ref,k - L y_k|^2 / N [m^2].
+// mean u^2 = sum |u_k|^2 / N [m^6/s^2] and mean e^2 = sum |z_ref,k - L y_k|^2 / N [m^2], with the
+// samples t_k = 0, Ts, ..., run_s (N = run_s / Ts + 1, the thesis's t = 0 ... 1500) or, the other
+// reading, the N = run_s / Ts samples after each step (e_k+1 = z_ref,k+1 - L y_k+1).
+//
+// The predictive controller's augmented state (4.36) carries z_ref,k, as printed; the other reading
+// holds z_ref,k+1 over the horizon (the reference min-LS (4.28) steers y_k+1 to).
 //
 // The free-run test of Fig. 4.4a: at free_run_start_s of the run the weights are frozen and the model
 // is fed its own outputs (with the inputs the loop applied) for free_run_span_s; the prediction error
@@ -24,6 +29,11 @@ namespace smcv::analysis {
 // (floor(t / 333)), they run for 333 s and stop for 333 s.
 enum class TrainingReading { kEverySecond, kBlocksOf333s };
 
+// Which samples Table 4.2's means run over (see above).
+enum class RunSamples { kZeroToEnd, kAfterEachStep };
+// The reference in the predictive controller's augmented state (4.36).
+enum class PredictiveReference { kCurrent, kNext };
+
 struct ThreeTankExperiment {
   plants::ThreeTankParams plant;
   plants::NarxShape shape;
@@ -34,6 +44,8 @@ struct ThreeTankExperiment {
   double training_s = 0;             // [s]
   double run_s = 0;                  // [s]
   TrainingReading reading = TrainingReading::kEverySecond;
+  RunSamples samples = RunSamples::kZeroToEnd;
+  PredictiveReference pc_reference = PredictiveReference::kCurrent;
   double free_run_start_s = 0;       // [s] into the run; span 0: no free-run test
   double free_run_span_s = 0;        // [s]
 };
@@ -65,6 +77,7 @@ double training_inflow(double t, TrainingReading reading);
 Eigen::Vector2d three_tank_reference(double t);
 
 // The run with the min-LS controller (4.28), or with the predictive controller (4.40) of `pc`.
+// (Both as the scenario's readings say: its samples, and the predictive controller's reference.)
 ExperimentResult run_min_ls(const ThreeTankExperiment& x);
 ExperimentResult run_predictive(const ThreeTankExperiment& x, const controllers::PredictiveParams& pc);
 
