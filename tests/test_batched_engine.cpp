@@ -55,7 +55,7 @@ Difference compare(const std::vector<analysis::RunResult>& a, const std::vector<
 
 }  // namespace
 
-// The stated tolerance (README, "Batched engine"): xsimd's sin, cos and pow differ from glibc's by a few
+// The stated tolerance (docs/cli.md, the batched engine): xsimd's sin, cos and pow differ from glibc's by a few
 // ulp (measured: sin, cos 1, pow 2 on [1e-12, 3], 7 near 1e-12), cos(q1 + q2) comes from the addition
 // theorem, every other operation rounds as in the scalar code (-ffp-contract=off). Inside the boundary
 // layers the loop is Lipschitz with a per-step factor 1 + dt L, so a relative difference of ~1e-15

@@ -141,7 +141,7 @@ TEST(Claims, AMethodCheckNoRunCheckedIsNotAPass) {
   EXPECT_EQ(analysis::method_check_from_json(analysis::to_json(c)).violations, 1);
 }
 
-// A section's claims: every outcome gives the exit code and JUnit case the README's table states, a
+// A section's claims: every outcome gives the exit code and JUnit case docs/cli.md's table states, a
 // negative control passes only when caught, and the JSON the report reads back is the list written.
 TEST(SectionClaims, OutcomesExitCodesAndJunitFollowTheClaims) {
   using analysis::SectionClaim;

@@ -1,4 +1,4 @@
-// One exit contract for every subcommand (README, "Exit codes"): a table of subcommand x (good input,
+// One exit contract for every subcommand (docs/cli.md, exit codes): a table of subcommand x (good input,
 // bad input, a violated hypothesis, the same with --allow-unsafe). --allow-unsafe lets a command run;
 // it never turns a failed hypothesis into 0. Also: reach's budgets before work and its SIGINT stop.
 #include <gtest/gtest.h>
