@@ -49,6 +49,16 @@ VectorXd linear_field(const MatrixXd& A, const MatrixXd& B, const VectorXd& x, c
 auto field_of(const MatrixXd& A, const MatrixXd& B) {
   return [&A, &B](const VectorXd& x, const VectorXd& v) -> VectorXd { return linear_field(A, B, x, v); };
 }
+// Convergence is the start of the final stay inside a band: a crossing during the reaching phase does
+// not count. `since` is the time of the last entry, -1 while outside.
+struct FinalStay {
+  double since = -1;
+  void at(double time, bool inside) {
+    if (!inside) since = -1;
+    else if (since < 0) since = time;
+  }
+};
+
 // Runs whose claim is read at their events only.
 constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
 
@@ -317,7 +327,8 @@ MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_ter
     // |e| <= max(|e0|, |sigma0| / alpha): the start of (2.142), a priori.
     const double tr = controllers::relay_reaching_time(sigma0, eta);
     const double bound = tr + controllers::ftsm_convergence_time(p, std::max(std::abs(e), std::abs(sigma0) / p.alpha));
-    double t = 0, reached = -1;
+    double t = 0;
+    FinalStay reached;
     // (e, e'): e'' = u + d, u cancels the known part of (2.140); d held over the interval.
     auto field = [](const core::Vec2& y, double u_plus_d) -> core::Vec2 { return {y(1), u_plus_d}; };
     auto control = [&](long, double time, const core::Vec2& y) -> Sample<double, core::Vec2> {
@@ -328,10 +339,10 @@ MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_ter
     };
     core::Vec2 x{e, v};
     run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const core::Vec2& y) {
-      if (std::abs(y(0)) <= 1e-3) reached = time;   // the band 1e-3, a priori
-      return reached >= 0 || time >= 3 * bound + 1;
+      reached.at(time, std::abs(y(0)) <= 1e-3);   // the band 1e-3, a priori
+      return time >= 3 * bound + 1;
     });
-    count(out, reached < 0 ? 1e9 : reached, bound, 10 * dt);
+    count(out, reached.since < 0 ? 1e9 : reached.since, bound, 10 * dt);
   }
   return out;
 }
@@ -359,7 +370,8 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
     core::Vec2 q(core::uniform(rng, -3, 3), core::uniform(rng, -3, 3)), qd = core::Vec2::Zero();
     const core::Vec2 w = q + core::Vec2(core::uniform(rng, -0.3, 0.3), core::uniform(rng, -0.3, 0.3));
     std::array<controllers::FtsmParams, 2> p, law;
-    std::array<double, 2> bound{}, reached{-1, -1};
+    std::array<double, 2> bound{};
+    std::array<FinalStay, 2> reached;
     for (int j = 0; j < 2; ++j) {
       p[j] = {2.0, 1.0, 0.7, bracket.upper[j] + eta, 1e-9};   // k >= Psi_M,j + eta (2.141), Gamma = 1
       law[j] = p[j];
@@ -385,9 +397,8 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
     };
     auto event = [&](long, double time, const plants::RobotState& y) {
       in_box &= std::abs(y.qd(0)) <= box.qdot_max && std::abs(y.qd(1)) <= box.qdot_max;
-      for (int j = 0; j < 2; ++j)
-        if (reached[j] < 0 && std::abs(y.q(j) - w(j)) <= 1e-3) reached[j] = time;   // the band 1e-3 rad, a priori
-      return time >= t_end || (reached[0] >= 0 && reached[1] >= 0);
+      for (int j = 0; j < 2; ++j) reached[j].at(time, std::abs(y.q(j) - w(j)) <= 1e-3);   // the band 1e-3 rad, a priori
+      return time >= t_end;
     };
     plants::RobotState x{q, qd};
     double t = 0;
@@ -396,7 +407,7 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
       ++left_box;   // sup |Psi_j| does not hold outside the box: this run verifies nothing
       continue;
     }
-    for (int j = 0; j < 2; ++j) count(out, reached[j] < 0 ? 1e9 : reached[j], bound[j], 10 * dt);
+    for (int j = 0; j < 2; ++j) count(out, reached[j].since < 0 ? 1e9 : reached[j].since, bound[j], 10 * dt);
   }
   out.note = fmt::format("sup |Psi_j| certified <= {:.4g} / {:.4g} (Chapter 5's bracket); {} runs left |q'| <= {} rad/s "
                          "(not counted)", bracket.upper[0], bracket.upper[1], left_box, box.qdot_max);
@@ -422,7 +433,8 @@ MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_
     law.k = gain_scale * p.k;
     const double e = core::uniform(rng, -1, 1), e1 = core::uniform(rng, -1, 1), e2 = core::uniform(rng, -1, 1);
     const double bound = controllers::terminal_chain_time_bound(p, e, e1, e2, eta);
-    double t = 0, reached = -1;
+    double t = 0;
+    FinalStay reached;
     // (e, e', e''): e^(3) = u + d, u cancels the known part of sigma1'; d held over the interval.
     auto field = [](const Eigen::Vector3d& y, double u_plus_d) -> Eigen::Vector3d { return {y(1), y(2), u_plus_d}; };
     auto control = [&](long, double time, const Eigen::Vector3d& y) -> Sample<double, Eigen::Vector3d> {
@@ -434,10 +446,10 @@ MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_
     };
     Eigen::Vector3d x{e, e1, e2};
     run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const Eigen::Vector3d& y) {
-      if (std::abs(y(0)) <= 1e-3 && std::abs(y(1)) <= 1e-2) reached = time;   // the band, a priori
-      return reached >= 0 || time >= 3 * bound + 1;
+      reached.at(time, std::abs(y(0)) <= 1e-3 && std::abs(y(1)) <= 1e-2);   // the band, a priori
+      return time >= 3 * bound + 1;
     });
-    count(out, reached < 0 ? 1e9 : reached, bound, 10 * dt);
+    count(out, reached.since < 0 ? 1e9 : reached.since, bound, 10 * dt);
   }
   out.note = fmt::format("sup |u| = {:.3g} (the singular factors of sigma1' near e = 0, floored at 1e-9)", sup_u);
   return out;
@@ -519,7 +531,8 @@ MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperT
     // Reached: sigma and z = Psi + Gamma u1 within what a few Euler steps of (2.133)-(2.134) open around
     // the origin (a priori, from dt and the gains): |sigma| <= 50 K dt^2, |z| <= 50 K dt.
     const double K = gamma * gamma * f.params.lambda * f.params.lambda + gamma * f.params.alpha + scale * L;
-    double t = 0, reached = -1;
+    double t = 0;
+    FinalStay reached;
     // (sigma, Psi): sigma' = Psi + Gamma u (2.132), Psi' = psi_dot with |psi_dot| <= L; u and psi_dot held.
     struct Held {
       double u, psi_dot;
@@ -532,10 +545,10 @@ MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperT
     };
     core::Vec2 x{sigma, psi};
     run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const core::Vec2& y) {
-      if (std::abs(y(0)) <= 50 * K * dt * dt && std::abs(y(1) + gamma * c.u1()) <= 50 * K * dt) reached = time;
-      return reached >= 0 || time >= 3 * bound + 1;
+      reached.at(time, std::abs(y(0)) <= 50 * K * dt * dt && std::abs(y(1) + gamma * c.u1()) <= 50 * K * dt);
+      return time >= 3 * bound + 1;
     });
-    count(out, reached < 0 ? 1e9 : reached, bound, 2 * dt);
+    count(out, reached.since < 0 ? 1e9 : reached.since, bound, 2 * dt);
   }
   out.note = fmt::format("certificate eps = {:.3g}, tau = {:.3g}", cert.eps, cert.tau);
   return out;

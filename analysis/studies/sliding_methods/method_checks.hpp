@@ -17,6 +17,8 @@
 // `scale` is the uncertainty the plant sees over the one the design assumes: 1 is the theorem's
 // setting; the tests also run a broken variant (scale > 1, the coupling ignored, the terminal term's
 // sign flipped) that the same check must catch. Tolerances come from dt and the gains before the run.
+// A convergence time (fast terminal, terminal chain, super-twisting) is the start of the final stay in
+// its band over the run's horizon (3 bound + 1), so a crossing during the reaching phase does not count.
 #include <array>
 #include <string>
 #include <vector>
