@@ -188,11 +188,14 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
   core::Rng rng = core::make_rng(seed, 4);
   MethodCheck out{"boundary layer (2.119)-(2.120)", "ultimate bound on ||sigma||", "(2.119)", 0, 0, 0, ""};
   long with_layer = 0, without = 0;
+  int left_b = 0;          // runs whose tail leaves the thesis's domain B (2.118)
+  double worst_b = 0;      // sup over the tails of sigma^T P2 sigma / (delta^2 / 2)
   for (int run = 0; run < runs; ++run) {
     const int n = 4, m = 2;
     const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
     const auto rf = controllers::regular_form(A, B);
     const MatrixXd S = controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m));
+    double sup_b = 0;
     const MatrixXd U = -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2);
     const VectorXd x0 = 2 * random(rng, n, 1);
     double sup_tail = 0, bound = 0;
@@ -214,7 +217,10 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
       };
       // The tail: the last second of samples, each read at the end of its interval.
       auto event = [&](long, double time, const VectorXd& y) {
-        if (delta > 0 && sampled_at > t_end - 1) sup_tail = std::max(sup_tail, (S * y).norm());
+        if (delta > 0 && sampled_at > t_end - 1) {
+          sup_tail = std::max(sup_tail, (S * y).norm());
+          sup_b = std::max(sup_b, c.lyapunov(S * y) / (delta * delta / 2));   // (2.118): B is V < delta^2 / 2
+        }
         return time >= t_end;
       };
       if (t < t_end) run_sampled(x, t, {dt}, control, field_of(A, B), no_monitor, event);
@@ -222,8 +228,14 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
       if (delta > 0) bound = c.ultimate_sigma_bound();
     }
     count(out, sup_tail, bound, 1e-6);
+    left_b += sup_b >= 1;
+    worst_b = std::max(worst_b, sup_b);
   }
-  out.note = fmt::format("sign changes of u1: {} with the layer, {} without", with_layer, without);
+  out.note = fmt::format("sign changes of u1: {} with the layer, {} without; the thesis's domain B (2.118), "
+                         "sigma^T P2 sigma < delta^2 / 2, is left in the tail of {} of {} runs (worst {:.3g} x its level): "
+                         "(2.119)'s switch at ||P2 sigma|| = delta is not B's boundary, and B is not kept under these admissible "
+                         "disturbances; the bound checked is the one derived from the switch",
+                         with_layer, without, left_b, runs, worst_b);
   return out;
 }
 
