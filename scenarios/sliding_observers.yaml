@@ -20,4 +20,4 @@ differentiator:                 # Levant (2003)'s differentiator on multi-sines 
   taus: [0.02, 0.01, 0.005, 0.0025]       # sampling steps of the tau exponent (no noise; smaller ones reach round-off at n = 5)
   noises: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4] # noise bounds of the eps exponent, sampled at noise_tau
   noise_tau: 0.0001
-  exponent_tolerance: 0.25      # |fitted - theory| allowed per fitted exponent
+  exponent_tolerance: 0.25      # |fitted - theory| allowed per fitted exponent, relative below 1: 0.25 x min(1, exponent)

@@ -117,15 +117,21 @@ std::vector<MethodCheck> check_exponents(const std::vector<ExponentRow>& rows, d
                   "(2.185)-(2.188)", 0, 0, 0, ""};
   MethodCheck noise{"Levant differentiator (2.185)-(2.188)", "accuracy exponent in eps: (n+1-i)/(n+1) (Taylor terms)",
                     "(2.185)-(2.188)", 0, 0, 0, ""};
+  // The allowed deviation is the tolerance, relative below an exponent of 1: tolerance x min(1, exponent),
+  // so that a small exponent ((n+1-i)/(n+1) = 1/6 at n = 5, i = 5) is not allowed to come out as zero.
+  auto allowed = [tolerance](double theory) { return tolerance * std::min(1.0, theory); };
   double worst_tau = 0, worst_noise = 0;
   for (const auto& r : rows) {
-    count(tau, std::abs(r.measured_tau - r.theory_tau), tolerance, 0);
-    count(noise, std::abs(r.measured_noise - r.theory_noise), tolerance, 0);
-    worst_tau = std::max(worst_tau, std::abs(r.measured_tau - r.theory_tau));
-    worst_noise = std::max(worst_noise, std::abs(r.measured_noise - r.theory_noise));
+    const double d_tau = std::abs(r.measured_tau - r.theory_tau), d_noise = std::abs(r.measured_noise - r.theory_noise);
+    count(tau, d_tau, allowed(r.theory_tau), 0);
+    count(noise, d_noise, allowed(r.theory_noise), 0);
+    worst_tau = std::max(worst_tau, d_tau / allowed(r.theory_tau));
+    worst_noise = std::max(worst_noise, d_noise / allowed(r.theory_noise));
   }
-  tau.note = fmt::format("fitted over the scenario's taus, |fitted - theory| <= {:.2g} (tolerance {:g})", worst_tau, tolerance);
-  noise.note = fmt::format("fitted over the scenario's noise bounds, |fitted - theory| <= {:.2g} (tolerance {:g})", worst_noise, tolerance);
+  tau.note = fmt::format("fitted over the scenario's taus, |fitted - theory| <= {:.2g} x its allowance (tolerance {:g} "
+                         "x min(1, exponent))", worst_tau, tolerance);
+  noise.note = fmt::format("fitted over the scenario's noise bounds, |fitted - theory| <= {:.2g} x its allowance (tolerance "
+                           "{:g} x min(1, exponent))", worst_noise, tolerance);
   return {tau, noise};
 }
 
