@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "core/math.hpp"
 #include "core/random.hpp"
@@ -67,6 +68,7 @@ TEST(CstrCmSmc, Table43UnderTheSiReading) {
   EXPECT_TRUE(bounds.m_positive) << "(4.87) on the operating box";
   EXPECT_TRUE(bounds.full_rank) << "(4.93) on the operating box";
   const double thesis_e2[] = {584.61, 623.59, 605.90}, thesis_u2[] = {327.18, 742.45, 564.23};
+  std::vector<analysis::CstrRun> runs;
   int i = 0;
   for (auto c : {analysis::CstrController::kCmSmc, analysis::CstrController::kAsmc, analysis::CstrController::kPredictive}) {
     const auto r = analysis::run_cstr(x, c);
@@ -76,8 +78,16 @@ TEST(CstrCmSmc, Table43UnderTheSiReading) {
     EXPECT_TRUE(r.identifier_healthy);
     EXPECT_EQ(r.failed_solves, 0);
     EXPECT_NEAR(r.mean_e2, thesis_e2[i], 0.10 * thesis_e2[i]);   // the scale of Table 4.3, within 10 %
+    runs.push_back(r);
     ++i;
   }
+  // Section 4.2's point, Table 4.3's orderings: CM-SMC spends less input energy and switches less than
+  // both A-SMC and the predictive controller.
+  const analysis::CstrRun &cm_smc = runs[0], &asmc = runs[1], &pc = runs[2];
+  EXPECT_LT(cm_smc.mean_u2, asmc.mean_u2);
+  EXPECT_LT(cm_smc.mean_u2, pc.mean_u2);
+  EXPECT_LT(cm_smc.switchings_sampled, asmc.switchings_sampled);
+  EXPECT_LT(cm_smc.switchings_sampled, pc.switchings_sampled);
   const auto huang = analysis::run_cstr(x, analysis::CstrController::kHuang);
   const auto cm = analysis::run_cstr(x, analysis::CstrController::kCmSmc);
   std::printf("Huang-ASMC int u^2/T %.2f, switchings %d; CM-SMC %.2f, %d\n", huang.mean_u2, huang.switchings_sampled,
