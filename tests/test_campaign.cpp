@@ -1,4 +1,4 @@
-// Robot campaigns on the A -> B task: no bound violation in 128 runs (payload 0-100 kg, fv 0-0.4,
+// Robot campaigns on the A -> B task (and Proposition 17's B -> C): no bound violation in 128 runs (payload 0-100 kg, fv 0-0.4,
 // fs 0-0.8, initial angles perturbed by up to 0.5 deg); results independent of threads; an
 // interrupted campaign resumes to the same summary.
 #include <gtest/gtest.h>
@@ -57,6 +57,29 @@ TEST(Campaign, AtoBHasNoBoundViolationIn128Runs) {
   const auto joints = analysis::compute_bounds(atob()).segments[0].joints;
   EXPECT_GE(er["worst_ratio"].get<double>(),
             1 - er["worst_margin"].get<double>() / std::max(joints[0].er_M.hi, joints[1].er_M.hi) - 1e-12);
+}
+
+// Proposition 17 (B -> C with the payload picked at B): 128 seeded runs, every claim checked by every
+// run and none exceeded, assumptions holding in all.
+TEST(Campaign, BtoCHasNoBoundViolationIn128Runs) {
+  analysis::CampaignOptions o;
+  o.runs = 128;
+  o.threads = 2;
+  o.seed = 17;
+  o.progress = false;
+  const auto summary =
+      analysis::run_campaign(analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop17_B_to_C.yaml"), o);
+  std::printf("seed %llu: %s\n", o.seed, summary.dump().c_str());
+  EXPECT_EQ(summary["runs"], 128);
+  EXPECT_EQ(summary["bound_violations"], 0);
+  EXPECT_EQ(summary["assumption_violations"], 0);
+  EXPECT_EQ(summary["claims_not_checked"], 0);
+  EXPECT_EQ(summary["passed"], true);
+  EXPECT_EQ(summary["claims"].size(), 6u);
+  for (const auto& c : summary["claims"]) {
+    EXPECT_EQ(c["runs_checked"], 128) << c["id"];
+    EXPECT_EQ(c["outcome"].get<std::string>().rfind("holds", 0), 0u) << c["id"];
+  }
 }
 
 TEST(Campaign, SerialAndParallelGiveIdenticalSummaries) {
