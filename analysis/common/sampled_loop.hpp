@@ -65,10 +65,10 @@ struct LoopEnd {
 // and, unless k is the horizon (its instant is sampled and observed, not integrated):
 //   x <- hold_step(x, s.rate, dt, integration, field(., s.input)),  t += dt (accumulated);
 //   event(k + 1, t, x)       the scenario's events at the new instant; true ends the run there.
-// Flattened: the phases are inlined into one loop body (kept out of line, the safety run's monitors
-// cost 9 % of its step).
+// The loop is not flattened (that would inline Eigen into every check: 2.5 min to compile Chapter 2's);
+// a hot caller is (simulate_safety: its monitors kept out of line cost 9 % of the step).
 template <class State, class Control, class Field, class Observe, class Event>
-[[gnu::flatten]] LoopEnd run_sampled(State& x, double& t, const SampledLoop& loop, Control&& control, Field&& field,
+LoopEnd run_sampled(State& x, double& t, const SampledLoop& loop, Control&& control, Field&& field,
                     Observe&& observe, Event&& event) {
   for (long k = 0;; ++k) {
     const auto s = control(k, t, x);

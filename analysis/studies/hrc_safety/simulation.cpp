@@ -170,7 +170,8 @@ void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& boun
       v("|w_j - q_j| <= er_M reached once the obstacle has left (5.239)", "rad", m.final_reach)};
 }
 
-SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
+// Flattened: the loop's phases inlined into one body (out of line they cost 9 % of the step).
+[[gnu::flatten]] SafetyRunResult simulate_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds,
                                 const SafetyRunSetup& setup, int trace_every) {
   const SafetySpec& f = s.safety;
   const auto& th = bounds.theorem;
