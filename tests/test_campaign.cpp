@@ -18,16 +18,21 @@ namespace {
 analysis::Scenario atob() {
   return analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
 }
+// A campaign of `runs` seeded runs on two threads, quietly.
+analysis::CampaignOptions campaign_options(int runs, unsigned long long seed) {
+  analysis::CampaignOptions o;
+  o.runs = runs;
+  o.threads = 2;
+  o.seed = seed;
+  o.progress = false;
+  return o;
+}
 }  // namespace
 
 // 128 runs: the batched engine's (2 threads, 0.65 s for 32) at about the time the scalar engine took
 // for the former 32 (1.46 s).
 TEST(Campaign, AtoBHasNoBoundViolationIn128Runs) {
-  analysis::CampaignOptions o;
-  o.runs = 128;
-  o.threads = 2;
-  o.seed = 16;
-  o.progress = false;
+  const analysis::CampaignOptions o = campaign_options(128, 16);
   const auto summary = analysis::run_campaign(atob(), o);
   std::printf("seed %llu: %s\n", o.seed, summary.dump().c_str());
   EXPECT_EQ(summary["runs"], 128);
@@ -62,11 +67,7 @@ TEST(Campaign, AtoBHasNoBoundViolationIn128Runs) {
 // Proposition 17 (B -> C with the payload picked at B): 128 seeded runs, every claim checked by every
 // run and none exceeded, assumptions holding in all.
 TEST(Campaign, BtoCHasNoBoundViolationIn128Runs) {
-  analysis::CampaignOptions o;
-  o.runs = 128;
-  o.threads = 2;
-  o.seed = 17;
-  o.progress = false;
+  const analysis::CampaignOptions o = campaign_options(128, 17);
   const auto summary =
       analysis::run_campaign(analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/prop17_B_to_C.yaml"), o);
   std::printf("seed %llu: %s\n", o.seed, summary.dump().c_str());

@@ -114,17 +114,7 @@ TEST(ThreeTankExperiment, PredictiveAgainstTable42) {
 TEST(ThreeTankExperiment, SoftConstraintOnH3Fig45) {
   double max_h3[2] = {0, 0};
   for (int i = 0; i < 2; ++i) {
-    controllers::PredictiveParams pc;
-    pc.np = 60;
-    pc.nc = 59;
-    pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
-    pc.Q_cont = Eigen::MatrixXd::Identity(2, 2);
-    pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
-    pc.u_min = Eigen::VectorXd::Zero(2);
-    pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
-    pc.fallback_u = Eigen::VectorXd::Zero(2);
-    pc.algorithm = controllers::QpAlgorithm::kBleic;
-    pc.tolerance = 1e-12;
+    controllers::PredictiveParams pc = table42_pc(5);   // np = 60, nc = 59
     pc.F = (Eigen::MatrixXd(1, 3) << 0, 0, 1).finished();
     pc.f_max = Eigen::VectorXd::Constant(1, 0.3);
     pc.slack_weight = i == 0 ? 0.0 : 100.0;
