@@ -45,6 +45,9 @@ struct Sample {
   State rate;
 };
 
+// The monitors of a run whose claims are read at its events only.
+inline constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
+
 // The timing of a run: the sampling interval, the integration rule and the most intervals it takes
 // (unbounded: the events end the run).
 struct SampledLoop {

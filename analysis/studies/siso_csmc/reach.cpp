@@ -146,8 +146,7 @@ long long first_excess(const SisoScenario& s, long long steps, double tol, const
     return at >= 0 || k == steps;
   };
   double t = 0;
-  run_sampled(x, t, {s.dt}, control, siso_field, [](long, double, const core::Vec2&, const Sample<SisoHeld, core::Vec2>&) {},
-              event);
+  run_sampled(x, t, {s.dt}, control, siso_field, no_monitor, event);
   return at;
 }
 

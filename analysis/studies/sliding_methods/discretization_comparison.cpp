@@ -58,7 +58,7 @@ Tail run_sampled_by(State& x, double dt, Law&& law, Rate&& rate, auto&& observed
     return done * dt >= kEnd;
   };
   double t = 0;
-  run_sampled(x, t, {h}, control, field, [](long, double, const State&, const Sample<Input, State>&) {}, event);
+  run_sampled(x, t, {h}, control, field, no_monitor, event);
   return tail;
 }
 

@@ -59,8 +59,6 @@ struct FinalStay {
   }
 };
 
-// Runs whose claim is read at their events only.
-constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
 
 // A unit vector turning slowly with t, for the unmatched broken variant.
 VectorXd random_direction(int n, int run, double t) {

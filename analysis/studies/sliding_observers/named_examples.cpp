@@ -51,7 +51,7 @@ ErrorTrace run_linear(const std::string& name, const ObservedSystem& m, const Ma
     return k * dt >= t_end;
   };
   double t = 0;
-  if (t_end > 0) run_sampled(x, t, {dt}, control, field, [](long, double, const VectorXd&, const Sample<Held, VectorXd>&) {}, event);
+  if (t_end > 0) run_sampled(x, t, {dt}, control, field, no_monitor, event);
   return tr;
 }
 
@@ -110,8 +110,7 @@ std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std:
     Eigen::Vector2d z{2, 1};
     double t = 0;
     if (t_end > 0)
-      run_sampled(z, t, {dt}, control, field, [](long, double, const Eigen::Vector2d&, const Sample<double, Eigen::Vector2d>&) {},
-                  event);
+      run_sampled(z, t, {dt}, control, field, no_monitor, event);
     out.push_back(tr);
   }
   {

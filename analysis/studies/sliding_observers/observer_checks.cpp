@@ -55,7 +55,6 @@ auto plant_field(const ObservedSystem& s, const MatrixXd& G) {
 auto matched_field(const ObservedSystem& s) {
   return [&s](const VectorXd& x, const VectorXd& v) -> VectorXd { return s.A * x + s.B * v; };
 }
-constexpr auto no_monitor = [](long, double, const auto&, const auto&) {};
 
 // The known input: one smooth signal per channel.
 void input(double t, int run, VectorXd& u) {
