@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 60
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: deps configure build report test test-release sanitize fuzz bench clean
+.PHONY: deps configure build report test test-release sanitize fuzz bench scenario-docs clean
 
 deps:
 	@bash scripts/deps.sh
@@ -47,6 +47,11 @@ bench: build
 	mkdir -p out/bench
 	$(BUILD)/bench/smcv_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=out/bench/smcv_bench.json --benchmark_out_format=json
+
+# The scenario reference docs/scenarios/KIND.md, generated from the parameter declarations.
+scenario-docs: build
+	for kind in $$($(BUILD)/smcverify schema --kinds); do \
+	  $(BUILD)/smcverify schema $$kind --markdown > docs/scenarios/$$kind.md || exit 1; done
 
 clean:
 	rm -rf build out

@@ -70,13 +70,13 @@ TEST(CliBadInput, MuCBelowMuR) {
   expect_rejected(replace(base_scenario(), "mu_c: 75", "mu_c: 50"), "muc", {"mu_c1 = 50", "mu_r = 75", "Theorem 12"});
   // Per constraint (Section 5.1.2): [c1, c2], each checked; a list of another length is refused.
   expect_rejected(replace(base_scenario(), "mu_c: 75", "mu_c: [80, 50]"), "muc2", {"mu_c2 = 50", "mu_r = 75", "Theorem 12"});
-  expect_rejected(replace(base_scenario(), "mu_c: 75", "mu_c: [80]"), "muc3", {"mu_c", "a number (both constraints) or a list [c1, c2]"});
+  expect_rejected(replace(base_scenario(), "mu_c: 75", "mu_c: [80]"), "muc3", {"controller.mu_c", "a number (for both) or a list [mu_c1, mu_c2]"});
   EXPECT_EQ(run_bounds(replace(base_scenario(), "mu_c: 75", "mu_c: [75, 90]"), "muc_ok").code, 0);
 }
 TEST(CliBadInput, NonPositiveWidth) {
   expect_rejected(replace(base_scenario(), "eps_r: 0.007", "eps_r: -0.007"), "eps", {"eps_r = -0.007", "> 0", "(5.56)"});
-  expect_rejected(replace(base_scenario(), "eps_c: 0.007", "eps_c: 0"), "epsc", {"eps_c1 = 0", "(5.57)"});
-  expect_rejected(replace(base_scenario(), "eps_c: 0.007", "eps_c: [0.007, -1]"), "epsc2", {"eps_c2 = -1", "(5.57)"});
+  expect_rejected(replace(base_scenario(), "eps_c: 0.007", "eps_c: 0"), "epsc", {"controller.eps_c = 0 y/s", "must be > 0", "(5.57)"});
+  expect_rejected(replace(base_scenario(), "eps_c: 0.007", "eps_c: [0.007, -1]"), "epsc2", {"controller.eps_c[1] = -1 y/s", "must be > 0", "(5.57)"});
 }
 TEST(CliBadInput, EtaMNotBelowMinEta) {
   expect_rejected(replace(base_scenario(), "eta_m: 0.166", "eta_m: 0.17"), "etam", {"eta_m = 0.17", "b_c - eps_c", "(5.37)"});
@@ -152,11 +152,11 @@ TEST(CliBadInput, SafetyAndQuadraticBoundTogether) {
 TEST(CliBadInput, FilterParametersOutsideTheirDomains) {
   const std::string base = base_scenario("cstr_filters.yaml");
   expect_rejected(replace(base, "filter: SVSF, phi1: 0.9999891", "filter: SVSF, phi1: 1.0"), "phi",
-                  {"evaluate[1]", "svsf.phi1 = 1", "[0, 1)", "(3.9)"}, "tune");
-  expect_rejected(replace(base, "psi1: 4.0112549", "psi1: -4"), "svsf_psi", {"evaluate[1]", "svsf.psi1 = -4", "> 0", "(3.17)"}, "tune");
+                  {"evaluate[1].phi1 = 1", "in [0, 1)", "(3.9)"}, "tune");
+  expect_rejected(replace(base, "psi1: 4.0112549", "psi1: -4"), "svsf_psi", {"evaluate[1].psi1 = -4", "> 0", "(3.17)"}, "tune");
   expect_rejected(replace(base, "alpha_bar: 0.19405, beta_bar: 0.000121", "alpha_bar: 0.9, beta_bar: 0.2"), "ab",
                   {"evaluate[2]", "alpha_bar + beta_bar = 1.1", "(3.64)"}, "tune");
-  expect_rejected(replace(base, "N: 293", "N: 0"), "n", {"evaluate[2]", "ca.N = 0", "(3.53)"}, "tune");
+  expect_rejected(replace(base, "N: 293", "N: 0"), "n", {"evaluate[2].N = 0", "integer in [1, 2147483647]", "(3.53)"}, "tune");
   expect_rejected(replace(base, "N: 293", "N: 2.5"), "n_int", {"evaluate[2].N", "integer", "(3.53)"}, "tune");
   expect_rejected(replace(base, "q12: -0.0001,", "q12: 5,"), "q", {"evaluate[0]", "ekf.Q", "semidefinite", "(3.111)"}, "tune");
   expect_rejected(replace(base, "sigma_T_K: 0.5", "sigma_T_K: 0"), "r", {"noise.sigma_T_K", "(3.104)", "positive definite"}, "tune");
@@ -496,11 +496,11 @@ TEST(CliBadInput, ModelFreeParametersOutsideTheirDomains) {
   rejected("{type: PC, np: 10, nc: 9}", "{type: PC, np: 10, nc: 10}", "mf_nc", {"controllers[1]", "nc < np", "nc = 10", "(4.29)"});
   rejected("{type: PC, np: 10, nc: 9}", "{type: PC, np: 0, nc: 9}", "mf_np", {"controllers[1].np = 0", "[1, 10000]", "(4.29)"});
   rejected("slack_weight: 5}", "slack_weight: -5}", "mf_w", {"slack_weight", "-5", ">= 0", "(B.4)"});
-  rejected("P0: 1.0e10", "P0: 0", "mf_p0", {"identification", "p0 = 0", "positive definite", "(4.14)"});
+  rejected("P0: 1.0e10", "P0: 0", "mf_p0", {"identification.P0 = 0", "positive definite", "(4.14)"});
   rejected("beta: 0.01", "beta: -0.01", "mf_beta", {"identification", "beta", "(4.17)"});
   rejected("R_cont: 1 ", "R_cont: 0 ", "mf_r", {"predictive.R_cont = 0", "> 0", "(4.29)"});
   rejected("Q_cont: 1 ", "Q_cont: -1 ", "mf_q", {"predictive.Q_cont = -1", ">= 0", "(4.29)"});
-  rejected("Q_max_m3_s: 1.0e-4", "Q_max_m3_s: -1.0e-4", "mf_qmax", {"plant", "Q_max = -0.0001", "> 0", "Table 4.1"});
+  rejected("Q_max_m3_s: 1.0e-4", "Q_max_m3_s: -1.0e-4", "mf_qmax", {"plant.Q_max_m3_s = -0.0001 m^3/s", "> 0", "Table 4.1"});
   rejected("{type: PC, np: 20, nc: 19}", "{type: PC, np: 10, nc: 9}", "mf_dup", {"controllers[2]", "PC np=10", "twice"});
   rejected("{type: min-LS}", "{type: LQR}", "mf_type", {"controllers[0].type", "LQR", "min-LS or PC"});
   rejected("solver: bleic", "solver: simplex", "mf_solver", {"predictive.solver", "simplex", "bleic"});
@@ -546,7 +546,7 @@ TEST(CliBadInput, CmSmcParametersOutsideTheirDomains) {
   rejected("xi: 10,", "xi: 0,", "cm_xi", {"cm_smc", "xi = 0", "(4.68)"});
   rejected("nc: 19", "nc: 20", "cm_nc", {"predictive", "nc < np", "(4.29)"});
   rejected("R_cont: 0.001", "R_cont: 0", "cm_r", {"predictive.R_cont = 0", "> 0", "(4.29)"});
-  rejected("P0: 1.0e10", "P0: -1", "cm_p0", {"identification", "p0 = -1", "(4.14)"});
+  rejected("P0: 1.0e10", "P0: -1", "cm_p0", {"identification.P0 = -1", "(4.14)"});
   rejected("u_max_K: 50", "u_max_K: -50", "cm_umax", {"predictive.u_max_K = -50", "> 0", "(4.76)"});
   rejected("lambda: 0.05", "lambda: 0", "cm_lambda", {"sliding.lambda = 0", "(4.82)"});
   rejected("concentration: mol/m3", "concentration: ppm", "cm_unit", {"units.concentration", "ppm", "mol/l or mol/m3"});
@@ -577,13 +577,13 @@ TEST(CliBadInput, SlidingMethodsRefusesCampaignFilesAndBadRuns) {
     EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
   r = run_cli("verify", replace(s, "gamma_M: 1.25", "gamma_M: 0.5"), "sm_gam", "--runs 2");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("super_twisting.gamma_M = 0.5. Violated rule: must be >= super_twisting.gamma_m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("super_twisting.gamma_M = 0.5: must be >= super_twisting.gamma_m = 0.8 (2.132)"), std::string::npos) << r.output;
   r = run_cli("verify", replace(s, "ftsm_gamma: [0.5, 0.9]", "ftsm_gamma: [0.5, 1.2]"), "sm_ftsm", "--runs 2");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("terminal.ftsm_gamma = [0.5, 1.2]: must lie inside (0, 1) ((2.138))"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("terminal.ftsm_gamma[1] = 1.2: must be in (0, 1) (2.138)"), std::string::npos) << r.output;
   r = run_cli("verify", replace(s, "chain_gamma0: [0.7, 0.95]", "chain_gamma0: [0.6, 0.95]"), "sm_chain", "--runs 2");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("terminal.chain_gamma0 = [0.6, 0.95]: must lie inside ((r - 1) / r, 1)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("terminal.chain_gamma0[0] = 0.6: must be in (2/3, 1) (2.144)"), std::string::npos) << r.output;
   r = run_cli("verify", s, "sm_ok", "--runs 2 --json -");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"equation\": \"(2.39)\""), std::string::npos) << r.output;
@@ -650,7 +650,7 @@ TEST(CliBadInput, SlidingObserversNameTheConditionThatFailed) {
   r = run_cli("simulate", replace(nmp, "observers: [utkin, walcott_zak, edwards_spurgeon]", "observers: [edwards_spurgeon]"), "so_zero", "");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("invariant zeros of (A, M, C): {1"), std::string::npos) << r.output;
-  expect_rejected(replace(s, "orders: [1, 2, 3, 4, 5]", "orders: [1, 6]"), "so_order", {"differentiator.orders[1]", "1..5"}, "simulate");
+  expect_rejected(replace(s, "orders: [1, 2, 3, 4, 5]", "orders: [1, 6]"), "so_order", {"differentiator.orders[1] = 6", "in [1, 5]", "(2.185)-(2.188)"}, "simulate");
   expect_rejected(replace(s, "  L: 1 ", "  L: 0 "), "so_L", {"differentiator.L", "(2.184)"}, "simulate");
   expect_rejected(replace(s, "lambda: [1.1, 1.5, 2, 3, 5, 8]", "lambda: [1.1, -1.5, 2, 3, 5, 8]"), "so_lambda", {"differentiator.lambda[1]", "> 0"}, "simulate");
   expect_rejected(replace(s, "taus: [0.02, 0.01", "taus: [0.01, 0.01"), "so_taus", {"differentiator.taus", "distinct"}, "simulate");

@@ -20,6 +20,7 @@
 #include "analysis/common/mpi_session.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/common/yaml_node.hpp"
+#include "analysis/common/schema_docs.hpp"
 #include "analysis/common/study.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/studies/registry.hpp"
@@ -200,6 +201,13 @@ int main(int argc, char** argv) {
   report->add_option("--max-steps", report_max_steps, steps_help)->check(CLI::PositiveNumber);
   report->add_option("--engine", report_engine, engine_help)->transform(CLI::CheckedTransformer(engines));
 
+  std::string schema_kind;
+  bool schema_markdown = false, schema_kinds = false;
+  auto* schema = app.add_subcommand("schema", "the scenario keys of a study, as a JSON Schema (or the Markdown reference)");
+  schema->add_option("kind", schema_kind, "the study's kind (the `kind:` of its scenario files)");
+  schema->add_flag("--markdown", schema_markdown, "the scenario reference page (docs/scenarios/KIND.md) instead");
+  schema->add_flag("--kinds", schema_kinds, "list the kinds, one per line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {   // --help, --version
@@ -249,6 +257,19 @@ int main(int argc, char** argv) {
     if (*report)
       for (const char* f : {"report.json", "report.md", "index.html"}) output("--out", (std::filesystem::path(out_dir) / f).string());
     require_distinct(outputs, inputs);
+    if (*schema && schema_kinds) {
+      std::string kinds;
+      for (const auto& st : analysis::studies()) kinds += st.kind + "\n";
+      analysis::write_stdout(kinds);
+      code = 0;
+    } else if (*schema) {
+      if (schema_kind.empty()) throw core::InvalidParameter("schema: needs a KIND (smcverify schema --kinds lists them)");
+      const analysis::Study& st = analysis::study_of_kind(schema_kind);
+      analysis::write_stdout(schema_markdown
+                                 ? analysis::schema::markdown(st.schema(), st.kind, st.title, st.builtin_scenarios)
+                                 : analysis::schema::json_schema(st.schema(), st.kind).dump(2) + "\n");
+      code = 0;
+    }
     if (*report) {
       const std::string dir = scenarios.empty() ? analysis::builtin_scenario_dir(scenario_dir) : scenario_dir;
       code = analysis::write_report(scenarios, out_dir, report_runs, !quiet, dir, report_max_steps, report_junit, report_engine);

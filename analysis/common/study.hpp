@@ -12,6 +12,7 @@
 
 #include "analysis/common/campaign_runner.hpp"
 #include "analysis/common/junit.hpp"
+#include "analysis/common/scenario_schema.hpp"
 
 namespace smcv::analysis {
 
@@ -112,6 +113,8 @@ struct Study {
   // included), as each subcommand does; throws core::InvalidParameter on any bad input. The fuzzer
   // calls it for every registered study.
   std::function<void(const std::string& path, long long max_steps)> validate;
+  // Every key of the study's scenario files, declared once (`smcverify schema`, docs/scenarios/).
+  std::function<const schema::Section&()> schema;
   // The report's section for one scenario file: its JSON carries `kind` and `claims` (section_claims.hpp,
   // every claim the section states: the overview, JUnit and the report's exit code come from them);
   // raises `exit_code` only for what is not a claim (a failed hypothesis, the nominal run).

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/cm_smc/cstr_experiment.hpp"
 
 namespace smcv::analysis {
@@ -20,6 +21,7 @@ struct CmSmcScenario {
   nlohmann::json thesis;
 };
 
+const schema::Section& cm_smc_schema();
 CmSmcScenario load_cm_smc_scenario(const std::string& path);
 nlohmann::json cm_smc_parameters(const std::string& path);   // the file's parameters (no names, no thesis)
 double cm_smc_steps(const CmSmcScenario& s);                 // fine steps of training and run

@@ -44,6 +44,7 @@ int cmd_compare(const CompareArgs& o) {
 Study cm_smc_study() {
   Study s;
   s.kind = "cm_smc";
+  s.schema = cm_smc_schema;
   s.validate = [](const std::string& path, long long max_steps) {
     require_steps("timing (training_min + run_min) * 60 / Ts_s * substeps", cm_smc_steps(load_cm_smc_scenario(path)), max_steps);
   };

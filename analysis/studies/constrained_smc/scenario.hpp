@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/common/sampled_loop.hpp"
-#include "analysis/common/yaml_node.hpp"
+#include "analysis/common/scenario_schema.hpp"
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_params.hpp"
 #include "core/types.hpp"
@@ -51,18 +51,25 @@ struct Scenario {
   nlohmann::json thesis;                        // the thesis's values, for the report only
 };
 
-// A `controller:` block: the Table 5.3 fields (kCsmcFields, per-constraint kCsmcConstraintFields) and
-// mu_e_fraction (mu_e = fraction eta_m sqrt2, (5.102)); every structural rule of check() names the field.
-std::pair<controllers::CsmcParams, double> read_controller(const Node& n);
+// The Table 5.3 fields of a `controller:` block (Algorithms 2-3), in the units of the controlled
+// output y (rad for the robot's joints); without Psi_M, Gamma_m, Gamma_M when `plant_bounds` is false
+// (a study that takes them from its plant block).
+std::vector<schema::Field> csmc_fields(bool plant_bounds);
+// mu_e_fraction: mu_e = fraction eta_m sqrt2 (5.102).
+schema::Field mu_e_fraction_field();
+// The declared Table 5.3 fields of `n` into CsmcParams (kCsmcFields binds names to members); the
+// undeclared ones keep their value in `p`. Every structural rule of check() names the block.
+controllers::CsmcParams read_csmc(const schema::Reader& n, controllers::CsmcParams p = {});
 
 // A `kind: constrained_smc` file: the robot task and the bound (5.151) of `constraints:`.
+const schema::Section& constrained_smc_schema();
 Scenario load_scenario(const std::string& path);
 
-// The top-level keys every two-link robot scenario shares (kind, robot, waypoints, payload, controller,
-// initial, simulation, campaign, thesis, ...), and their reader: a study's own reader allows these plus
-// its own keys, calls read_robot_task, then reads its own blocks.
-const std::set<std::string>& robot_task_keys();
-Scenario read_robot_task(const Node& top);
+// The top-level keys every two-link robot scenario shares (robot, waypoints, payload, controller,
+// initial, simulation, campaign, thesis), and their reader: a study's own top level declares these
+// plus its own keys, calls read_robot_task, then reads its own blocks.
+std::vector<schema::Field> robot_task_fields();
+Scenario read_robot_task(const schema::Reader& top);
 
 // The most sampling steps one run can take: every move runs at most max_segment_s (simulation.cpp).
 double steps_per_run(const Scenario& s);

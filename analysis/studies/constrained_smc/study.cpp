@@ -108,6 +108,7 @@ int cmd_falsify(const FalsifyArgs& o) {
 Study constrained_smc_study() {
   Study s;
   s.kind = "constrained_smc";
+  s.schema = constrained_smc_schema;
   s.validate = [](const std::string& path, long long max_steps) { require_work(load_scenario(path), max_steps); };
   s.title = "Section 5.1: constrained SMC on the two-link robot";
   s.builtin_scenarios = {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"};

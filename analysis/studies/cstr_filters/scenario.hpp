@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/cstr_filters/filter_setting.hpp"
 #include "core/types.hpp"
 
@@ -37,6 +38,7 @@ struct CstrStudy {
   core::Mat2 R() const { return core::Vec2(sigma_CA * sigma_CA, sigma_T * sigma_T).asDiagonal(); }
 };
 
+const schema::Section& cstr_filters_schema();
 CstrStudy load_cstr_study(const std::string& path);
 
 // The same study under the alternative reading of sigma_CA (noise.alt_sigma_CA_mol_l).

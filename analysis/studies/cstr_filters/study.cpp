@@ -75,6 +75,7 @@ int cmd_tune(const TuneArgs& o) {
 Study cstr_filters_study() {
   Study s;
   s.kind = "cstr_filters";
+  s.schema = cstr_filters_schema;
   s.validate = [](const std::string& path, long long max_steps) {
     const CstrStudy s = load_cstr_study(path);
     require_work(s, max_steps);

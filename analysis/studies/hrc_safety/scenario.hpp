@@ -41,6 +41,7 @@ struct SafetyScenario {
 controllers::ContourGraph safety_graph(const SafetyScenario& s);
 
 // A `kind: hrc_safety` file.
+const schema::Section& hrc_safety_schema();
 SafetyScenario load_safety_scenario(const std::string& path);
 
 // The scenario with another stop-zone size b (the safety disk follows, (5.197)).

@@ -128,6 +128,7 @@ int cmd_falsify(const FalsifyArgs& o) {
 Study hrc_safety_study() {
   Study s;
   s.kind = "hrc_safety";
+  s.schema = hrc_safety_schema;
   s.validate = [](const std::string& path, long long max_steps) {
     const SafetyScenario sc = load_safety_scenario(path);
     require_work(sc, max_steps);

@@ -5,6 +5,7 @@
 // dt, duration and the moving velocity bound, and the domain-of-attraction campaign. Unknown keys are errors.
 #include <string>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/incremona/incremona_runs.hpp"
 
 namespace smcv::analysis {
@@ -20,6 +21,7 @@ struct IncremonaScenario {
   int runs = 0;
 };
 
+const schema::Section& incremona_schema();
 IncremonaScenario load_incremona_scenario(const std::string& path);
 
 // Sampling steps of one run: t_end / dt.

@@ -78,6 +78,7 @@ int cmd_compare(const CompareArgs& o) {
 Study incremona_study() {
   Study st;
   st.kind = "incremona";
+  st.schema = incremona_schema;
   st.validate = [](const std::string& path, long long max_steps) {
     const auto s = load_incremona_scenario(path);
     require_steps("comparison.t_end / comparison.dt * runs", incremona_steps_per_run(s) * s.runs, max_steps);

@@ -11,157 +11,202 @@ namespace smcv::analysis {
 
 using core::InvalidParameter;
 
+using namespace schema;
+
+std::vector<Field> identifier_fields() {
+  return {integer("ny", 1, 100, "past outputs in the regressor p", "(4.5)"),
+          integer("nu", 1, 100, "past inputs in the regressor p", "(4.5)"),
+          number("alpha", "", "the weights' random-walk variance alpha I", "(4.17)").at_least(0),
+          number("beta", "", "the output noise variance beta I", "(4.17)").above(0),
+          number("P0", "", "the initial covariance P0 = p0 I, positive definite", "(4.14)").above(0),
+          number("zeta0", "", "every initial weight", "(4.10)")};
+}
+
+std::vector<Field> qp_fields() {
+  return {number("Q_cont", "", "the tracking weight Q = Q_cont I (positive semi-definite)", "(4.29)").at_least(0),
+          number("R_cont", "", "the input weight R = R_cont I (positive definite)", "(4.29)").above(0),
+          choice("solver", {"quickqp", "bleic", "denseaul", "denseipm"}, "ALGLIB minqp's algorithm for the QP", "(4.40)"),
+          number("tolerance", "", "the QP solver's stopping tolerance", "(4.40)").above(0)};
+}
+
+Field horizon_field(const char* key, const char* meaning) { return integer(key, 1, 10000, meaning, "(4.29)"); }
+
 namespace {
 
 // At most this many controllers per scenario (each is one closed-loop experiment).
-constexpr long long kMaxControllers = 64;
+constexpr std::size_t kMaxControllers = 64;
 
-controllers::QpAlgorithm read_solver(const Node& n, const std::string& key) {
-  const std::string v = n.text(key);
-  if (auto a = controllers::qp_algorithm_named(v)) return *a;
-  throw InvalidParameter(fmt::format("{}.{}: '{}' must be quickqp, bleic, denseaul or denseipm (ALGLIB minqp)",
-                                     n.path(), key, v));
+const Section& constraint_section() {
+  static const Section s{"the soft output constraint F y <= f_max with slack weight W = w I (Appendix B)", {
+      integer("output", 1, 3, "the constrained level h_i", "(4.55)"),
+      number("max_m", "m", "its bound", "(4.55)"),
+      number("slack_weight", "", "the slack's weight w", "(B.4)").at_least(0)}};
+  return s;
 }
 
-ControllerSpec read_controller(const Node& n, const controllers::PredictiveParams& shared,
+const Section& controller_section() {
+  static const Section s{"one controller of the comparison", {
+      choice("type", {"min-LS", "PC"}, "min-LS (4.28) or the predictive controller (4.40)", "Section 4.1"),
+      horizon_field("np", "prediction horizon").when({"PC"}),
+      horizon_field("nc", "control horizon").when({"PC"}),
+      section("constraint", constraint_section(), "a soft output constraint").optional("none").when({"PC"})},
+      "type", {"each controller at most once"}};
+  return s;
+}
+
+ControllerSpec read_controller(const Reader& n, const controllers::PredictiveParams& shared,
                                const plants::NarxShape& shape) {
-  const std::string type = n.text("type");
   ControllerSpec c;
-  if (type == "min-LS") {
-    n.allow({"type"});
+  if (n.text("type") == "min-LS") {
+    n.done();
     c.type = ControllerSpec::Type::kMinLs;
     c.name = "min-LS";
     return c;
   }
-  if (type != "PC")
-    throw InvalidParameter(fmt::format("{}.type: '{}' must be min-LS or PC", n.path(), type));
-  n.allow({"type", "np", "nc", "constraint"});
   c.type = ControllerSpec::Type::kPredictive;
   c.pc = shared;
-  c.pc.np = static_cast<int>(n.integer("np", 1, 10000, "(4.29)"));
-  c.pc.nc = static_cast<int>(n.integer("nc", 1, 10000, "(4.29)"));
+  c.pc.np = static_cast<int>(n.integer("np"));
+  c.pc.nc = static_cast<int>(n.integer("nc"));
   c.name = fmt::format("PC np={}", c.pc.np);
   if (n.has("constraint")) {
-    const Node k = n.child("constraint");
-    k.allow({"output", "max_m", "slack_weight"});
-    const int out = static_cast<int>(k.integer("output", 1, shape.r, "(4.55)"));
+    const Reader k = n.child("constraint");
+    const int out = static_cast<int>(k.integer("output"));
+    if (out > shape.r) k.fail("output", out, fmt::format("be <= r = {}", shape.r));
     c.pc.F = Eigen::MatrixXd::Zero(1, shape.r);
     c.pc.F(0, out - 1) = 1;
     c.pc.f_max = Eigen::VectorXd::Constant(1, k.number("max_m"));
     c.pc.slack_weight = k.number("slack_weight");
-    require_non_negative(k.path() + ".slack_weight", c.pc.slack_weight, "(B.4): W = w I must be >= 0");
+    k.done();
     c.name += fmt::format(" h{}<={:g} w={:g}", out, c.pc.f_max(0), c.pc.slack_weight);
   }
+  n.done();
   require_hypotheses_at(n.path(), controllers::check(c.pc, shape));
   return c;
 }
 
 }  // namespace
 
+const schema::Section& model_free_schema() {
+  static const Section plant{"the three-tank system of Table 4.1", {
+      number("SA_m2", "m^2", "cross-section of each tank", "Table 4.1").above(0),
+      number("Sn_m2", "m^2", "cross-section of the connecting pipes", "Table 4.1").above(0),
+      number("h_max_m", "m", "height of the tanks", "Table 4.1").above(0),
+      number("Q_max_m3_s", "m^3/s", "the pumps' largest flow: each inflow is clamped to [0, Q_max]", "Table 4.1, (4.50)").above(0),
+      number("gamma1", "", "outflow coefficient of pipe 1", "Table 4.1").above(0),
+      number("gamma2", "", "outflow coefficient of pipe 2", "Table 4.1").above(0),
+      number("gamma3", "", "outflow coefficient of pipe 3", "Table 4.1").above(0)}};
+  static const Section identification = [] {
+    Section s{"the local model's regressor and the Kalman identifier's weights", {
+        integer("r", 3, 3, "outputs of the local model: the three levels", "(4.43)-(4.45)"),
+        integer("m", 2, 2, "inputs of the local model: the two pumps", "(4.43)-(4.45)")}};
+    for (auto& f : identifier_fields()) s.fields.push_back(std::move(f));
+    return s;
+  }();
+  static const Section free_run{"the free run of Fig. 4.4a (the identified model alone)", {
+      number("start_s", "s", "its start", "Fig. 4.4a").at_least(0).rule("start_s + span_s <= run_s"),
+      number("span_s", "s", "its length", "Fig. 4.4a").above(0)}};
+  static const Section experiment{"the experiment's timing and the choices the thesis leaves open", {
+      number("Ts_s", "s", "sampling time", "(4.5)").above(0).rule("<= run_s"),
+      number("training_s", "s", "length of the training before the run", "(4.51)").at_least(0),
+      choice("training_reading", {"every_second", "blocks_of_333s"}, "the two readings of the training input (4.51)", "(4.51)"),
+      number("run_s", "s", "length of the controlled run", "(4.52)-(4.53)").above(0),
+      choice("samples", {"zero_to_end", "after_each_step"},
+             "the samples the means run over: t = 0 ... run_s (as Table 4.2 counts them) or the run_s / Ts_s after each step",
+             "Table 4.2"),
+      choice("pc_reference", {"current", "next"}, "z_ref,k in the augmented state (as printed) or z_ref,k+1", "(4.36)"),
+      numbers("controlled_outputs", 2, 2, "", "the two levels the controllers track (indices 1..r)", "(4.22)")
+          .at_least(1).of("first, second"),
+      number("rank_tolerance", "", "min-LS's rank tolerance (the thesis gives none)", "(4.28)").at_least(0),
+      section("free_run", free_run, "the free run").optional("none")}};
+  static const Section predictive = [] {
+    Section s{"the predictive controllers' shared weights, solver and input limit", qp_fields()};
+    s.fields.push_back(number("u_max_m3_s", "m^3/s", "the controller's input limit u in [0, u_max] (the pumps clamp at "
+                              "plant.Q_max_m3_s)", "(4.50)").above(0).optional("plant.Q_max_m3_s"));
+    return s;
+  }();
+  static const Section top = top_level("model_free", "Chapter 4, Section 4.1: the model-free predictive controller "
+                                       "and min-LS on the online-identified local model of the three-tank system", {
+      section("plant", plant, "the plant (Table 4.1)"),
+      section("identification", identification, "the identifier (4.5)-(4.17)"),
+      section("experiment", experiment, "the experiment (4.51)-(4.53)"),
+      section("predictive", predictive, "the predictive controllers (4.29)-(4.40)"),
+      section_list("controllers", controller_section(), 1, kMaxControllers, "the controllers compared"),
+      free("thesis", "the thesis's printed values, shown beside the suite's").optional("none")});
+  return top;
+}
+
 ModelFreeScenario load_model_free_scenario(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  require_kind(root, path, "model_free");
-  const Node top(root, "");
-  top.allow({"kind", "format_version", "name", "description", "plant", "identification", "experiment", "predictive",
-             "controllers", "thesis"});
+  const Reader top = open_scenario(root, path, "model_free", model_free_schema());
   ModelFreeScenario s;
-  s.name = require_identifier("name", top.text("name"));
-  if (top.has("description")) s.description = top.text("description");
+  s.name = top.text("name");
+  s.description = top.text_or("description", "");
   ThreeTankExperiment& x = s.experiment;
 
-  const Node plant = top.child("plant");
-  plant.allow({"SA_m2", "Sn_m2", "h_max_m", "Q_max_m3_s", "gamma1", "gamma2", "gamma3"});
+  const Reader plant = top.child("plant");
   x.plant = {plant.number("SA_m2"),  plant.number("Sn_m2"),  plant.number("h_max_m"), plant.number("Q_max_m3_s"),
              plant.number("gamma1"), plant.number("gamma2"), plant.number("gamma3")};
+  plant.done();
   require_hypotheses_at("plant", plants::check(x.plant));
 
-  const Node id = top.child("identification");
-  id.allow({"r", "m", "ny", "nu", "alpha", "beta", "P0", "zeta0"});
-  x.shape = {static_cast<int>(id.integer("r", 3, 3, "(4.43)-(4.45): the three levels")),
-             static_cast<int>(id.integer("m", 2, 2, "(4.43)-(4.45): the two pumps")),
-             static_cast<int>(id.integer("ny", 1, 100, "(4.5)")), static_cast<int>(id.integer("nu", 1, 100, "(4.5)"))};
+  const Reader id = top.child("identification");
+  x.shape = {static_cast<int>(id.integer("r")), static_cast<int>(id.integer("m")), static_cast<int>(id.integer("ny")),
+             static_cast<int>(id.integer("nu"))};
   require_hypotheses_at("identification", plants::check(x.shape));
   x.kalman = {id.number("alpha"), id.number("beta"), id.number("P0"), id.number("zeta0")};
+  id.done();
   require_hypotheses_at("identification", estimators::check(x.kalman));
 
-  const Node e = top.child("experiment");
-  e.allow({"Ts_s", "training_s", "training_reading", "run_s", "samples", "pc_reference", "controlled_outputs", "rank_tolerance",
-           "free_run"});
+  const Reader e = top.child("experiment");
   x.Ts = e.number("Ts_s");
-  require_positive("experiment.Ts_s", x.Ts, "(4.5): the sampling time");
   x.training_s = e.number("training_s");
-  require_non_negative("experiment.training_s", x.training_s, "(4.51)");
   x.run_s = e.number("run_s");
-  require_positive("experiment.run_s", x.run_s, "(4.52)-(4.53)");
   if (!(x.Ts <= x.run_s))   // the means of e^2 and u^2 need at least one sample of the run
-    throw InvalidParameter("experiment.Ts_s", x.Ts, fmt::format("must be <= experiment.run_s = {} (one sample at least)", x.run_s),
-                           "(4.5), (4.52)-(4.53)");
-  const std::string reading = e.text("training_reading");
-  if (reading == "every_second") x.reading = TrainingReading::kEverySecond;
-  else if (reading == "blocks_of_333s") x.reading = TrainingReading::kBlocksOf333s;
-  else throw InvalidParameter(fmt::format("experiment.training_reading: '{}' must be every_second or blocks_of_333s "
-                                          "(the two readings of (4.51))", reading));
-  const std::string samples = e.text("samples");
-  if (samples == "zero_to_end") x.samples = RunSamples::kZeroToEnd;
-  else if (samples == "after_each_step") x.samples = RunSamples::kAfterEachStep;
-  else throw InvalidParameter(fmt::format("experiment.samples: '{}' must be zero_to_end (t = 0 ... run_s, as Table 4.2 counts "
-                                          "them) or after_each_step (the run_s / Ts_s samples after each step)", samples));
-  const std::string pc_reference = e.text("pc_reference");
-  if (pc_reference == "current") x.pc_reference = PredictiveReference::kCurrent;
-  else if (pc_reference == "next") x.pc_reference = PredictiveReference::kNext;
-  else throw InvalidParameter(fmt::format("experiment.pc_reference: '{}' must be current (z_ref,k in the augmented state "
-                                          "(4.36), as printed) or next (z_ref,k+1)", pc_reference));
+    e.fail("Ts_s", x.Ts, fmt::format("be <= experiment.run_s = {} s (one sample at least)", x.run_s), "(4.5), (4.52)-(4.53)");
+  x.reading = e.text("training_reading") == "every_second" ? TrainingReading::kEverySecond : TrainingReading::kBlocksOf333s;
+  x.samples = e.text("samples") == "zero_to_end" ? RunSamples::kZeroToEnd : RunSamples::kAfterEachStep;
+  x.pc_reference = e.text("pc_reference") == "current" ? PredictiveReference::kCurrent : PredictiveReference::kNext;
   const auto outs = e.pair("controlled_outputs");
   x.L = Eigen::MatrixXd::Zero(2, x.shape.r);
   for (int i = 0; i < 2; ++i) {
-    if (outs[i] != std::floor(outs[i]) || outs[i] < 1 || outs[i] > x.shape.r)
-      throw InvalidParameter(fmt::format("experiment.controlled_outputs[{}]", i), outs[i],
-                             fmt::format("must be an output index in 1..{}", x.shape.r), "(4.22)");
+    if (outs[i] != std::floor(outs[i]) || outs[i] > x.shape.r)
+      e.fail("controlled_outputs", outs[i], fmt::format("list output indices in 1..{} (entry {})", x.shape.r, i));
     x.L(i, static_cast<int>(outs[i]) - 1) = 1;
   }
   x.rank_tolerance = e.number("rank_tolerance");
   require_hypotheses_at("experiment", controllers::check(controllers::MinLsParams{x.L, x.rank_tolerance}, x.shape));
   if (e.has("free_run")) {
-    const Node f = e.child("free_run");
-    f.allow({"start_s", "span_s"});
+    const Reader f = e.child("free_run");
     x.free_run_start_s = f.number("start_s");
     x.free_run_span_s = f.number("span_s");
-    require_non_negative("experiment.free_run.start_s", x.free_run_start_s, "Fig. 4.4a");
-    require_positive("experiment.free_run.span_s", x.free_run_span_s, "Fig. 4.4a");
     if (!(x.free_run_start_s + x.free_run_span_s <= x.run_s))
-      throw InvalidParameter("experiment.free_run.start_s", x.free_run_start_s,
-                             fmt::format("start_s + span_s must be <= run_s = {}", x.run_s), "Fig. 4.4a");
+      f.fail("start_s", x.free_run_start_s, fmt::format("satisfy start_s + span_s <= run_s = {} s", x.run_s));
+    f.done();
   }
+  e.done();
 
-  const Node p = top.child("predictive");
-  p.allow({"Q_cont", "R_cont", "solver", "tolerance"});
+  const Reader p = top.child("predictive");
   controllers::PredictiveParams shared;
   shared.L = x.L;
-  const double q = p.number("Q_cont"), r = p.number("R_cont");
-  require_non_negative("predictive.Q_cont", q, "(4.29): Q = Q_cont I must be positive semi-definite");
-  require_positive("predictive.R_cont", r, "(4.29): R = R_cont I must be positive definite");
-  shared.Q_cont = q * Eigen::MatrixXd::Identity(2, 2);
-  shared.R_cont = r * Eigen::MatrixXd::Identity(x.shape.m, x.shape.m);
+  shared.Q_cont = p.number("Q_cont") * Eigen::MatrixXd::Identity(2, 2);
+  shared.R_cont = p.number("R_cont") * Eigen::MatrixXd::Identity(x.shape.m, x.shape.m);
   shared.u_min = Eigen::VectorXd::Zero(x.shape.m);                    // (4.50)
-  shared.u_max = Eigen::VectorXd::Constant(x.shape.m, x.plant.Q_max);
+  shared.u_max = Eigen::VectorXd::Constant(x.shape.m, p.number_or("u_max_m3_s", x.plant.Q_max));
   shared.fallback_u = Eigen::VectorXd::Zero(x.shape.m);               // pumps off: the tanks only drain
-  shared.algorithm = read_solver(p, "solver");
+  shared.algorithm = *controllers::qp_algorithm_named(p.text("solver"));
   shared.tolerance = p.number("tolerance");
-  require_positive("predictive.tolerance", shared.tolerance, "(4.40)");
+  p.done();
 
-  const Node list = top.child("controllers");
-  if (!list.raw().IsSequence() || list.raw().size() == 0 || list.raw().size() > kMaxControllers)
-    throw InvalidParameter(fmt::format("controllers: must be a list of 1 to {} controllers", kMaxControllers));
   std::set<std::string> names;
-  for (std::size_t i = 0; i < list.raw().size(); ++i) {
-    auto c = read_controller(Node(list.raw()[i], fmt::format("controllers[{}]", i)), shared, x.shape);
-    if (!names.insert(c.name).second)
-      throw InvalidParameter(fmt::format("controllers[{}]: '{}' is listed twice (each controller at most once)", i,
-                                         c.name));
-    s.controllers.push_back(std::move(c));
+  for (const Reader& c : top.items("controllers")) {
+    auto spec = read_controller(c, shared, x.shape);
+    if (!names.insert(spec.name).second)
+      throw InvalidParameter(fmt::format("{}: '{}' is listed twice (each controller at most once)", c.path(), spec.name));
+    s.controllers.push_back(std::move(spec));
   }
-  if (top.has("thesis")) s.thesis = yaml_to_json(root["thesis"], "thesis");
+  s.thesis = top.free("thesis");
   check_thesis_block(s.thesis, "thesis");
+  top.done();
   return s;
 }
 
@@ -174,7 +219,7 @@ nlohmann::json model_free_parameters(const ModelFreeScenario& s) {
   for (const auto& k : s.controllers)
     if (k.type == ControllerSpec::Type::kPredictive) {
       pred = {{"Q_cont", k.pc.Q_cont(0, 0)}, {"R_cont", k.pc.R_cont(0, 0)}, {"solver", to_string(k.pc.algorithm)},
-              {"tolerance", k.pc.tolerance}};
+              {"tolerance", k.pc.tolerance}, {"u_max_m3_s", k.pc.u_max(0)}};
       break;
     }
   return {{"plant", {{"SA_m2", x.plant.SA}, {"Sn_m2", x.plant.Sn}, {"h_max_m", x.plant.h_max},

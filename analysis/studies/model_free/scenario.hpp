@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/model_free/three_tank_experiment.hpp"
 
 namespace smcv::analysis {
@@ -26,6 +27,13 @@ struct ModelFreeScenario {
   nlohmann::json thesis;
 };
 
+// The declarations the CSTR study shares: the identifier's regressor and weights (4.5)-(4.17), the
+// predictive controller's weights and solver (4.29)-(4.40), and its horizons.
+std::vector<schema::Field> identifier_fields();
+std::vector<schema::Field> qp_fields();
+schema::Field horizon_field(const char* key, const char* meaning);
+
+const schema::Section& model_free_schema();
 ModelFreeScenario load_model_free_scenario(const std::string& path);
 
 // What the thesis values depend on (everything but names and texts), SI, unit-suffixed keys.

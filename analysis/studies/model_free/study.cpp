@@ -60,6 +60,7 @@ int cmd_compare(const CompareArgs& o) {
 Study model_free_study() {
   Study s;
   s.kind = "model_free";
+  s.schema = model_free_schema;
   s.validate = [](const std::string& path, long long max_steps) {
     const ModelFreeScenario s = load_model_free_scenario(path);
     require_steps("experiment.training_s + experiment.run_s over experiment.Ts_s", model_free_steps(s), max_steps);

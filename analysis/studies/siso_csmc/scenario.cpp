@@ -44,42 +44,81 @@ proofs_check::JointProblem siso_problem(const SisoScenario& s) {
   return pr;
 }
 
+const schema::Section& siso_csmc_schema() {
+  using namespace schema;
+  static const Section controller = [] {
+    Section c{"the constrained SMC of Section 5.1.3, Table 5.3 names; y is the plant's output", {}, "",
+              {"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)"}};
+    c.fields.push_back(integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical)", "Section 5.1.3"));
+    for (auto& f : csmc_fields(true)) c.fields.push_back(std::move(f));
+    c.fields.push_back(mu_e_fraction_field());
+    return c;
+  }();
+  static const Section constraints{"the velocity bound l(er) = min(a_c er^2 + b_c, c_c)", {
+      number("a_c", "1/(y s)", "curvature of the bound", "(5.151)").at_least(0),
+      number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
+      number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")}};
+  static const Section plant{"what the plant y'' = Psi + Gamma u may do: every admissible Psi, Gamma", {
+      number("Psi_M", "y/s^2", "bound of |Psi|", "(5.34)").at_least(0).rule("<= controller.Psi_M (else --allow-unsafe)"),
+      number("Gamma_m", "", "lower bound of Gamma", "(5.34)").above(0).rule(">= controller.Gamma_m"),
+      number("Gamma_M", "", "upper bound of Gamma", "(5.34)").rule(">= Gamma_m, <= controller.Gamma_M")}};
+  static const Section initial{"the box of initial states", {
+      range("er", "y", "initial tracking error er", "(5.33)"),
+      range("ydot", "y/s", "initial output rate y'", "(5.33)")}};
+  static const Section simulation{"the sampled-data Euler loop", {
+      number("dt", "s", "sampling time", "sampled-data loop").above(0),
+      integer("steps", 1, 100000000, "sampling steps of the horizon", "simulation"),
+      integer("hold_steps", 1, 100000000, "steps a drawn disturbance level holds", "simulation")}};
+  static const Section campaign{"the campaign", {
+      integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")}};
+  static const Section falsify{"the falsification search", {
+      integer("segments", 1, 64, "piecewise-constant disturbance levels searched", "falsification")}};
+  static const Section reach{"the interval reachability of the sampled loop", {
+      integer("steps", 1, 10000000, "reach horizon in sampling steps", "reachability"),
+      number("cell_er", "y", "the paving's grid in er", "reachability").above(0),
+      number("cell_ydot", "y/s", "the paving's grid in y'", "reachability").above(0),
+      integer("split", 1, 16, "sub-boxes per cell side", "reachability"),
+      integer("snap_every", 1, 1000, "steps between two coverings by the grid", "reachability"),
+      integer("max_boxes", 1, 10000000, "cells one step may hold", "reachability")}};
+  static const Section top = top_level("siso_csmc", "Section 5.1.2: the relative-degree-two SISO family y'' = Psi + "
+                                       "Gamma u under Algorithm 2 or 3, its campaign, falsification and reachability", {
+      section("controller", controller, "the law"),
+      section("constraints", constraints, "the bound (5.151)"),
+      section("plant", plant, "the plant class (5.34)"),
+      section("initial", initial, "the initial box"),
+      section("simulation", simulation, "the loop"),
+      section("campaign", campaign, "the campaign"),
+      section("falsify", falsify, "the falsification"),
+      section("reach", reach, "the reachability")});
+  return top;
+}
+
 SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe) {
-  const Node top(load_yaml_file(path), "");
-  require_kind(top.raw(), path, "siso_csmc");
-  top.allow({"kind", "format_version", "name", "description", "controller", "constraints", "plant", "initial",
-             "simulation", "campaign", "falsify", "reach"});
+  const YAML::Node root = load_yaml_file(path);
+  const schema::Reader top = schema::open_scenario(root, path, "siso_csmc", siso_csmc_schema());
   SisoScenario s;
-  s.name = require_identifier("name", top.text("name"));
-  s.description = top.has("description") ? top.text("description") : "";
+  s.name = top.text("name");
+  s.description = top.text_or("description", "");
   {
-    const Node c = top.child("controller");
-    std::set<std::string> keys = {"mu_e_fraction", "algorithm"};
-    for (const auto& f : controllers::kCsmcFields) keys.insert(f.first);
-    for (const auto& f : controllers::kCsmcConstraintFields) keys.insert(f.first);
-    c.allow(keys);
-    const long long algorithm = c.integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical), Section 5.1.3");
-    s.ideal = algorithm == 2;
-    // read_controller allows only its own keys: hand it the block without `algorithm`.
-    YAML::Node rest = YAML::Clone(c.raw());
-    rest.remove("algorithm");
-    std::tie(s.params, s.mu_e_fraction) = read_controller(Node(rest, "controller"));
+    const auto c = top.child("controller");
+    s.ideal = c.integer("algorithm") == 2;
+    s.params = read_csmc(c);
+    s.mu_e_fraction = c.number("mu_e_fraction");
+    c.done();
   }
   {
-    const Node c = top.child("constraints");
-    c.allow({"a_c", "b_c", "c_c"});
+    const auto c = top.child("constraints");
     s.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
     for (const auto& h : controllers::check(s.bound))
       if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
+    c.done();
   }
   {
-    const Node c = top.child("plant");
-    c.allow({"Psi_M", "Gamma_m", "Gamma_M"});
+    const auto c = top.child("plant");
     s.plant = {c.number("Psi_M"), c.number("Gamma_m"), c.number("Gamma_M")};
-    require_non_negative("plant.Psi_M", s.plant.Psi_M, "(5.34)");
-    require_positive("plant.Gamma_m", s.plant.Gamma_m, "(5.34)");
     if (!(s.plant.Gamma_m <= s.plant.Gamma_M))
-      throw InvalidParameter("plant.Gamma_M", s.plant.Gamma_M, fmt::format("must be >= plant.Gamma_m = {}", s.plant.Gamma_m), "(5.34)");
+      c.fail("Gamma_M", s.plant.Gamma_M, fmt::format("be >= plant.Gamma_m = {}", s.plant.Gamma_m));
+    c.done();
     if (!allow_unsafe)
       for (const auto& h : plant_hypotheses(s))
         if (!h.holds)
@@ -87,41 +126,39 @@ SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe) {
                                              h.detail, h.equation));
   }
   {
-    const Node c = top.child("initial");
-    c.allow({"er", "ydot"});
+    const auto c = top.child("initial");
     const Range er = c.range("er"), yd = c.range("ydot");
     s.initial = {er[0], er[1], yd[0], yd[1]};
+    c.done();
   }
   {
-    const Node c = top.child("simulation");
-    c.allow({"dt", "steps", "hold_steps"});
+    const auto c = top.child("simulation");
     s.dt = c.number("dt");
-    require_positive("simulation.dt", s.dt, "sampling time of the Euler loop");
-    s.steps = c.integer("steps", 1, 100000000, "sampling steps of the horizon");
-    s.hold_steps = static_cast<int>(c.integer("hold_steps", 1, 100000000, "steps a drawn disturbance holds"));
+    s.steps = c.integer("steps");
+    s.hold_steps = static_cast<int>(c.integer("hold_steps"));
+    c.done();
   }
   {
-    const Node c = top.child("campaign");
-    c.allow({"seed"});
-    s.seed = static_cast<unsigned long long>(c.integer("seed", 0, 4294967295LL, "campaign seed"));
+    const auto c = top.child("campaign");
+    s.seed = static_cast<unsigned long long>(c.integer("seed"));
+    c.done();
   }
   {
-    const Node c = top.child("falsify");
-    c.allow({"segments"});
-    s.segments = static_cast<int>(c.integer("segments", 1, 64, "piecewise-constant disturbance levels searched"));
+    const auto c = top.child("falsify");
+    s.segments = static_cast<int>(c.integer("segments"));
+    c.done();
   }
   {
-    const Node c = top.child("reach");
-    c.allow({"steps", "cell_er", "cell_ydot", "split", "snap_every", "max_boxes"});
-    s.reach_steps = c.integer("steps", 1, 10000000, "reach horizon in sampling steps");
+    const auto c = top.child("reach");
+    s.reach_steps = c.integer("steps");
     s.cell_er = c.number("cell_er");
     s.cell_ydot = c.number("cell_ydot");
-    require_positive("reach.cell_er", s.cell_er, "grid of the paving");
-    require_positive("reach.cell_ydot", s.cell_ydot, "grid of the paving");
-    s.split = static_cast<int>(c.integer("split", 1, 16, "sub-boxes per cell side"));
-    s.snap_every = static_cast<int>(c.integer("snap_every", 1, 1000, "steps between two coverings by the grid"));
-    s.max_boxes = c.integer("max_boxes", 1, 10000000, "cells one step may hold");
+    s.split = static_cast<int>(c.integer("split"));
+    s.snap_every = static_cast<int>(c.integer("snap_every"));
+    s.max_boxes = c.integer("max_boxes");
+    c.done();
   }
+  top.done();
   return s;
 }
 

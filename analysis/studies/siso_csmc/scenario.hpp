@@ -6,6 +6,7 @@
 // reachability analysis.
 #include <string>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "controllers/constrained_smc/constraint_bounds.hpp"
 #include "controllers/constrained_smc/csmc_params.hpp"
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
@@ -35,6 +36,7 @@ struct SisoScenario {
 
 // Unknown or missing keys, NaN, non-positive widths, a plant beyond the controller's (5.34) without
 // `allow_unsafe`: core::InvalidParameter naming the field.
+const schema::Section& siso_csmc_schema();
 SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe = false);
 
 // The plant's bounds inside the law's (5.34): |Psi| <= Psi_M, [Gamma_m, Gamma_M] within the law's.

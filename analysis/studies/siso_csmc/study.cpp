@@ -149,6 +149,7 @@ int cmd_reach(const ReachArgs& o) {
 Study siso_csmc_study() {
   Study st;
   st.kind = "siso_csmc";
+  st.schema = siso_csmc_schema;
   st.validate = [](const std::string& path, long long max_steps) { require_work(load_siso_scenario(path), 1, max_steps); };
   st.title = "Section 5.1.2: the relative-degree-two SISO family, falsification and interval reachability";
   st.builtin_scenarios = {"siso_constrained.yaml", "siso_ideal.yaml"};

@@ -7,41 +7,56 @@
 
 namespace smcv::analysis {
 
+const schema::Section& sliding_methods_schema() {
+  using namespace schema;
+  static const Section campaign{"the seeded random test systems of every method", {
+      integer("seed", 0, kMaxSeed, "seed of the test systems, initial states and disturbances", "campaign"),
+      integer("runs", 1, 10000, "runs per method (the report uses min(--runs, runs))", "campaign")}};
+  static const Section terminal{"exponent ranges of the random terminal families, drawn per run", {
+      range("ftsm_gamma", "", "exponent of the fast terminal manifold", "(2.138)").above(0).below(1),
+      range("chain_gamma0", "", "exponent gamma_0 of the terminal chain, r = 3: inside ((r-1)/r, 1)", "(2.144)")
+          .above(2.0 / 3, "2/3").below(1),
+      range("chain_gamma1", "", "exponent gamma_1 of the terminal chain, r = 3: inside ((r-2)/(r-1), 1)", "(2.144)")
+          .above(0.5, "1/2").below(1)}};
+  static const Section super_twisting{"the super-twisting algorithm and the plant class it is certified on", {
+      number("lambda", "", "gain lambda of the square-root term", "(2.133)").above(0),
+      number("alpha", "", "gain alpha of the integral term", "(2.134)").above(0),
+      number("gamma_m", "", "lower bound of the unknown input gain Gamma", "(2.132)").above(0),
+      number("gamma_M", "", "upper bound of the unknown input gain Gamma", "(2.132)").rule(">= gamma_m"),
+      number("psi_dot_M", "", "bound of |Psi'|, the derivative of the matched uncertainty", "(2.132)").at_least(0)},
+      "", {"the Lyapunov certificate of Moreno and Osorio (2012) holds for (lambda, alpha) on the class "
+           "(gamma_m, gamma_M, psi_dot_M), checked at load (2.132)-(2.134)"}};
+  static const Section top = top_level("sliding_methods", "Chapter 2's sliding mode methods, each with its section's "
+                                       "bound checked on seeded random test systems", {
+      section("campaign", campaign, "the seeded runs"),
+      section("terminal", terminal, "the terminal sliding families (2.138), (2.144)"),
+      section("super_twisting", super_twisting, "the super-twisting family (2.132)-(2.134)")});
+  return top;
+}
+
 SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  require_kind(root, path, "sliding_methods");
-  const Node top(root, "");
-  top.allow({"kind", "format_version", "name", "description", "campaign", "terminal", "super_twisting"});
+  const schema::Reader top = schema::open_scenario(root, path, "sliding_methods", sliding_methods_schema());
   SlidingMethodsScenario s;
-  s.name = require_identifier("name", top.text("name"));
-  if (top.has("description")) s.description = top.text("description");
-  const Node c = top.child("campaign");
-  c.allow({"seed", "runs"});
-  s.seed = static_cast<unsigned long long>(c.integer("seed", 0, kMaxSeed));
-  s.runs = static_cast<int>(c.integer("runs", 1, 10000, "runs per method"));
-  const Node tm = top.child("terminal");
-  tm.allow({"ftsm_gamma", "chain_gamma0", "chain_gamma1"});
-  auto exponents = [&](const char* key, double lo, const char* rule, const char* eq) {
-    const Range r = tm.range(key);
-    if (!(r[0] > lo && r[1] < 1))
-      throw core::InvalidParameter(fmt::format("terminal.{} = [{}, {}]: must lie inside {} ({})", key, r[0], r[1], rule, eq));
-    return r;
-  };
-  s.terminal.ftsm_gamma = exponents("ftsm_gamma", 0, "(0, 1)", "(2.138)");
-  s.terminal.chain_gamma0 = exponents("chain_gamma0", 2.0 / 3, "((r - 1) / r, 1) = (2/3, 1) for r = 3", "(2.144)");
-  s.terminal.chain_gamma1 = exponents("chain_gamma1", 0.5, "((r - 2) / (r - 1), 1) = (1/2, 1) for r = 3", "(2.144)");
-  const Node st = top.child("super_twisting");
-  st.allow({"lambda", "alpha", "gamma_m", "gamma_M", "psi_dot_M"});
+  s.name = top.text("name");
+  s.description = top.text_or("description", "");
+  const auto c = top.child("campaign");
+  s.seed = static_cast<unsigned long long>(c.integer("seed"));
+  s.runs = static_cast<int>(c.integer("runs"));
+  c.done();
+  const auto tm = top.child("terminal");
+  s.terminal.ftsm_gamma = tm.range("ftsm_gamma");
+  s.terminal.chain_gamma0 = tm.range("chain_gamma0");
+  s.terminal.chain_gamma1 = tm.range("chain_gamma1");
+  tm.done();
+  const auto st = top.child("super_twisting");
   auto& f = s.super_twisting;
   f.params = {st.number("lambda"), st.number("alpha"), numerics::Discretization::explicit_euler};
   f.bounds = {st.number("gamma_m"), st.number("gamma_M"), st.number("psi_dot_M")};
-  if (!(f.params.lambda > 0)) throw core::InvalidParameter("super_twisting.lambda", f.params.lambda, "must be > 0", "(2.133)");
-  if (!(f.params.alpha > 0)) throw core::InvalidParameter("super_twisting.alpha", f.params.alpha, "must be > 0", "(2.134)");
-  if (!(f.bounds.gamma_m > 0)) throw core::InvalidParameter("super_twisting.gamma_m", f.bounds.gamma_m, "must be > 0", "(2.132)");
   if (!(f.bounds.gamma_M >= f.bounds.gamma_m))
-    throw core::InvalidParameter("super_twisting.gamma_M", f.bounds.gamma_M, "must be >= super_twisting.gamma_m", "(2.132)");
-  if (!(f.bounds.psi_dot_M >= 0))
-    throw core::InvalidParameter("super_twisting.psi_dot_M", f.bounds.psi_dot_M, "must be >= 0 (the bound on |Psi'|)", "(2.132)");
+    st.fail("gamma_M", f.bounds.gamma_M, fmt::format("be >= super_twisting.gamma_m = {}", f.bounds.gamma_m));
+  st.done();
+  top.done();
   auto cert = controllers::certify_super_twisting(f.params, f.bounds);
   cert.hypothesis.remedy = "raise super_twisting.alpha above super_twisting.psi_dot_M / super_twisting.gamma_m, and super_twisting.lambda with it";
   core::require_all({cert.hypothesis});

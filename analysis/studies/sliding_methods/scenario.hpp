@@ -4,6 +4,7 @@
 // condition is checked at load (exit 2 naming the margin when it fails). Unknown keys are errors.
 #include <string>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/sliding_methods/method_checks.hpp"
 
 namespace smcv::analysis {
@@ -15,6 +16,9 @@ struct SlidingMethodsScenario {
   SuperTwistingFamily super_twisting;
   TerminalFamilies terminal;
 };
+
+// The declaration of every key (docs/scenarios/sliding_methods.md is generated from it).
+const schema::Section& sliding_methods_schema();
 
 SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path);
 

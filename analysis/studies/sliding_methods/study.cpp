@@ -44,6 +44,7 @@ Study sliding_methods_study() {
   Study s;
   s.kind = "sliding_methods";
   s.validate = [](const std::string& path, long long) { load_sliding_methods_scenario(path); };
+  s.schema = sliding_methods_schema;
   s.title = "Chapter 2: sliding-mode methods with their bounds checked";
   s.builtin_scenarios = {"sliding_methods.yaml"};
   s.verify = cmd_verify;

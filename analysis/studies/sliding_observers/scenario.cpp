@@ -17,32 +17,11 @@ namespace smcv::analysis {
 
 namespace {
 
-// A matrix written as a list of rows of numbers, every row as long as the first.
-Eigen::MatrixXd matrix(const Node& parent, const std::string& key) {
-  const Node c = parent.child(key);
-  const YAML::Node& rows = c.raw();
-  if (!rows.IsSequence() || rows.size() == 0 || rows.size() > 20)
-    throw core::InvalidParameter(fmt::format("{}: must be a list of 1 to 20 rows (each a list of numbers)", c.path()));
-  Eigen::MatrixXd M;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (!rows[i].IsSequence() || rows[i].size() == 0 || rows[i].size() > 20)
-      throw core::InvalidParameter(fmt::format("{}[{}]: must be a list of 1 to 20 numbers", c.path(), i));
-    if (i == 0) M.resize(static_cast<long>(rows.size()), static_cast<long>(rows[0].size()));
-    if (static_cast<long>(rows[i].size()) != M.cols())
-      throw core::InvalidParameter(fmt::format("{}[{}]: has {} entries, row 0 has {} (a matrix's rows have one length)", c.path(),
-                                               i, rows[i].size(), M.cols()));
-    for (std::size_t j = 0; j < rows[i].size(); ++j) {
-      const std::string where = fmt::format("{}[{}][{}]", c.path(), i, j);
-      double v = 0;
-      try {
-        v = rows[i][j].as<double>();
-      } catch (const YAML::Exception&) {
-        throw core::InvalidParameter(fmt::format("{}: not a number", where));
-      }
-      core::require_finite(where, v, "(2.159)-(2.160)");
-      M(static_cast<long>(i), static_cast<long>(j)) = v;
-    }
-  }
+Eigen::MatrixXd matrix(const schema::Reader& parent, const std::string& key) {
+  const auto rows = parent.matrix(key);
+  Eigen::MatrixXd M(static_cast<long>(rows.size()), static_cast<long>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows[i].size(); ++j) M(static_cast<long>(i), static_cast<long>(j)) = rows[i][j];
   return M;
 }
 
@@ -68,77 +47,89 @@ void require_observers_exist(const ObservedSystem& s, const std::vector<std::str
 
 }  // namespace
 
+const schema::Section& sliding_observers_schema() {
+  using namespace schema;
+  static const Section campaign{"the seeded random test systems of every observer", {
+      integer("seed", 0, kMaxSeed, "seed of the test systems, initial states and faults", "campaign"),
+      integer("runs", 1, 10000, "runs per observer (the report uses min(--runs, runs))", "campaign")}};
+  static const Section system{"run 0 of every linear observer's check and simulate's example: x' = A x + B u + M xi, y = C x", {
+      text("name", "names the system in outputs"),
+      matrix("A", 20, "the state matrix", "(2.159)"),
+      matrix("B", 20, "the input matrix", "(2.159)"),
+      matrix("C", 20, "the output matrix", "(2.160)"),
+      matrix("M", 20, "the fault or disturbance matrix", "(2.173)").optional("B")},
+      "", {"every listed observer's existence conditions hold for (A, B, C, M), checked at load (2.159)-(2.178)"}};
+  static const Section differentiator{"Levant (2003)'s differentiator on multi-sines with |f^(n+1)| <= L", {
+      numbers("orders", 1, estimators::kMaxDifferentiatorOrder, "", "the differentiation orders n checked", "(2.185)-(2.188)")
+          .at_least(1).at_most(estimators::kMaxDifferentiatorOrder)
+          .rule("distinct integers"),
+      number("L", "", "the Lipschitz constant of f^(n)", "(2.184)").above(0),
+      numbers("lambda", 6, 6, "", "lambda_0 ... lambda_5", "(2.185)-(2.188)").above(0)
+          .optional("Levant (2003): 1.1, 1.5, 2, 3, 5, 8"),
+      number("t_end_s", "s", "length of each run", "simulation").above(0),
+      numbers("taus", 2, 12, "s", "sampling steps of the tau exponent's fit (no noise)", "(2.189)").above(0)
+          .rule("distinct"),
+      numbers("noises", 2, 12, "", "noise bounds of the eps exponent's fit, sampled at noise_tau", "(2.189)").above(0)
+          .rule("distinct"),
+      number("noise_tau", "s", "sampling step of the noise runs", "(2.189)").above(0),
+      number("exponent_tolerance", "", "|fitted - theory| allowed per exponent, relative below 1: tolerance x min(1, exponent)",
+             "(2.189)").above(0)},
+      "", {"t_end_s / min(taus, noise_tau) <= --max-steps"}};
+  static const Section top = top_level("sliding_observers", "Chapter 2, Section 2.2: the sliding mode observers and "
+                                       "Levant's differentiator, each checked on seeded random test systems", {
+      section("campaign", campaign, "the seeded runs"),
+      section("system", system, "the named example"),
+      choice_list("observers", {"utkin", "walcott_zak", "edwards_spurgeon"}, 1, 3, "the linear observers checked",
+                  "Section 2.2"),
+      section("differentiator", differentiator, "the differentiator (2.184)-(2.189)")});
+  return top;
+}
+
 SlidingObserversScenario load_sliding_observers_scenario(const std::string& path, long long max_steps) {
   const YAML::Node root = load_yaml_file(path);
-  require_kind(root, path, "sliding_observers");
-  const Node top(root, "");
-  top.allow({"kind", "format_version", "name", "description", "campaign", "system", "observers", "differentiator"});
+  const schema::Reader top = schema::open_scenario(root, path, "sliding_observers", sliding_observers_schema());
   SlidingObserversScenario s;
-  s.name = require_identifier("name", top.text("name"));
-  if (top.has("description")) s.description = top.text("description");
-  const Node c = top.child("campaign");
-  c.allow({"seed", "runs"});
-  s.seed = static_cast<unsigned long long>(c.integer("seed", 0, kMaxSeed));
-  s.runs = static_cast<int>(c.integer("runs", 1, 10000, "runs per observer"));
-  const Node sys = top.child("system");
-  sys.allow({"name", "A", "B", "C", "M"});
+  s.name = top.text("name");
+  s.description = top.text_or("description", "");
+  const auto c = top.child("campaign");
+  s.seed = static_cast<unsigned long long>(c.integer("seed"));
+  s.runs = static_cast<int>(c.integer("runs"));
+  c.done();
+  const auto sys = top.child("system");
   s.system = {sys.text("name"), matrix(sys, "A"), matrix(sys, "B"), matrix(sys, "C"), Eigen::MatrixXd()};
   s.system.M = sys.has("M") ? matrix(sys, "M") : s.system.B;
-  const Node obs = top.child("observers");
-  if (!obs.raw().IsSequence() || obs.raw().size() == 0 || obs.raw().size() > 3)
-    throw core::InvalidParameter("observers: must be a list of 1 to 3 of utkin, walcott_zak, edwards_spurgeon");
-  for (std::size_t i = 0; i < obs.raw().size(); ++i) {
-    const std::string name = scalar_text(obs.raw()[i], fmt::format("observers[{}]", i), "an observer name");
-    if (name != "utkin" && name != "walcott_zak" && name != "edwards_spurgeon")
-      throw core::InvalidParameter(fmt::format("observers[{}]: '{}' is not a linear observer (allowed: utkin, walcott_zak, edwards_spurgeon)", i, name));
-    if (std::find(s.observers.begin(), s.observers.end(), name) != s.observers.end())
-      throw core::InvalidParameter(fmt::format("observers[{}]: '{}' is listed twice", i, name));
-    s.observers.push_back(name);
-  }
+  sys.done();
+  s.observers = top.choice_list("observers");
   require_observers_exist(s.system, s.observers);
-  const Node d = top.child("differentiator");
-  d.allow({"orders", "L", "lambda", "t_end_s", "taus", "noises", "noise_tau", "exponent_tolerance"});
+  const auto d = top.child("differentiator");
   auto& f = s.differentiator;
-  const auto orders = d.numbers("orders", 1, 5);
+  const auto orders = d.numbers("orders");
   f.orders.clear();
   for (std::size_t i = 0; i < orders.size(); ++i) {
-    if (orders[i] != std::floor(orders[i]) || orders[i] < 1 || orders[i] > estimators::kMaxDifferentiatorOrder)
-      throw core::InvalidParameter(fmt::format("differentiator.orders[{}]", i), orders[i], "must be an integer in 1..5", "(2.185)-(2.188)");
+    if (orders[i] != std::floor(orders[i]))
+      d.fail("orders", orders[i], fmt::format("list integers (entry {})", i));
     if (std::find(f.orders.begin(), f.orders.end(), static_cast<int>(orders[i])) != f.orders.end())
-      throw core::InvalidParameter(fmt::format("differentiator.orders[{}]", i), orders[i], "is listed twice", "(2.185)-(2.188)");
+      d.fail("orders", orders[i], fmt::format("list each order once (entry {} repeats it)", i));
     f.orders.push_back(static_cast<int>(orders[i]));
   }
   if (d.has("lambda")) {
-    const auto l = d.numbers("lambda", 6, 6);
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      if (!(l[i] > 0))
-        throw core::InvalidParameter(fmt::format("differentiator.lambda[{}]", i), l[i], "must be > 0", "(2.185)-(2.188)");
-      f.lambda[i] = l[i];
-    }
+    const auto l = d.numbers("lambda");
+    for (std::size_t i = 0; i < l.size(); ++i) f.lambda[i] = l[i];
   }
   f.L = d.number("L");
-  if (!(f.L > 0)) throw core::InvalidParameter("differentiator.L", f.L, "must be > 0 (the Lipschitz constant of f^(n))", "(2.184)");
   f.t_end = d.number("t_end_s");
-  if (!(f.t_end > 0)) throw core::InvalidParameter("differentiator.t_end_s", f.t_end, "must be > 0", "scenario format");
-  auto steps = [&](const std::vector<double>& v, const char* key) {
-    std::set<double> distinct;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!(v[i] > 0))
-        throw core::InvalidParameter(fmt::format("differentiator.{}[{}]", key, i), v[i], "must be > 0", "(2.185)-(2.188)");
-      distinct.insert(v[i]);
-    }
-    if (distinct.size() != v.size())
-      throw core::InvalidParameter(fmt::format("differentiator.{}: values must be distinct (a fitted slope needs them)", key));
+  auto distinct = [&](const std::vector<double>& v, const char* key) {
+    if (std::set<double>(v.begin(), v.end()).size() != v.size())
+      d.fail(key, "values must be distinct (a fitted slope needs them)");
   };
-  f.taus = d.numbers("taus", 2, 12);
-  steps(f.taus, "taus");
-  f.noises = d.numbers("noises", 2, 12);
-  steps(f.noises, "noises");
+  f.taus = d.numbers("taus");
+  distinct(f.taus, "taus");
+  f.noises = d.numbers("noises");
+  distinct(f.noises, "noises");
   f.noise_tau = d.number("noise_tau");
-  steps({f.noise_tau}, "noise_tau");
   s.exponent_tolerance = d.number("exponent_tolerance");
-  if (!(s.exponent_tolerance > 0))
-    throw core::InvalidParameter("differentiator.exponent_tolerance", s.exponent_tolerance, "must be > 0", "scenario format");
+  d.done();
+  top.done();
   const double smallest = std::min(*std::min_element(f.taus.begin(), f.taus.end()), f.noise_tau);
   require_steps("differentiator.t_end_s / the smallest of differentiator.taus and differentiator.noise_tau", f.t_end / smallest, max_steps);
   return s;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/common/scenario_schema.hpp"
 #include "analysis/studies/sliding_observers/differentiator_accuracy.hpp"
 #include "analysis/studies/sliding_observers/observer_checks.hpp"
 
@@ -24,6 +25,7 @@ struct SlidingObserversScenario {
   double exponent_tolerance = 0;   // |fitted - theory| allowed for a fitted exponent, > 0
 };
 
+const schema::Section& sliding_observers_schema();
 SlidingObserversScenario load_sliding_observers_scenario(const std::string& path, long long max_steps);
 
 }  // namespace smcv::analysis

@@ -81,6 +81,7 @@ int cmd_simulate(const SimulateArgs& o) {
 Study sliding_observers_study() {
   Study s;
   s.kind = "sliding_observers";
+  s.schema = sliding_observers_schema;
   s.validate = [](const std::string& path, long long max_steps) { load_sliding_observers_scenario(path, max_steps); };
   s.title = "Chapter 2, Section 2.2: sliding-mode observers and Levant's differentiator";
   s.builtin_scenarios = {"sliding_observers.yaml"};
