@@ -8,6 +8,11 @@ if(CCACHE_PROGRAM)
 endif()
 include(GNUInstallDirs)
 
+# The tests and benchmarks (GoogleTest, Google Benchmark, Python, Node.js for the browser test); off,
+# the libraries and smcverify build with their own dependencies alone. Declared before CGAL, whose
+# CGAL_add_test.cmake declares the same option with OFF.
+option(BUILD_TESTING "build the tests and the benchmarks" ON)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
@@ -24,8 +29,10 @@ find_package(xsimd 8 REQUIRED)
 # MPI (Debian libopenmpi-dev): campaigns across ranks under mpirun / srun; optional, on when found.
 find_package(MPI COMPONENTS CXX QUIET)
 option(SMCV_WITH_MPI "distribute verify campaigns over MPI ranks" ${MPI_CXX_FOUND})
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(ALGLIB REQUIRED)   # cmake/FindALGLIB.cmake
 find_package(SLICOT REQUIRED)   # cmake/FindSLICOT.cmake
@@ -105,6 +112,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cm
 install(FILES ${PROJECT_BINARY_DIR}/smcverifyConfig.cmake ${PROJECT_BINARY_DIR}/smcverifyConfigVersion.cmake
               cmake/FindALGLIB.cmake cmake/FindSLICOT.cmake cmake/FindCSDP.cmake DESTINATION ${SMCV_CMAKE_DIR})
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

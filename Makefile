@@ -8,10 +8,14 @@ FUZZ_SECONDS ?= 60
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: deps configure build report test test-release sanitize fuzz bench scenario-docs clean
+.PHONY: deps test-deps configure build report test sanitize fuzz bench scenario-docs cli-docs clean
 
 deps:
 	@bash scripts/deps.sh
+
+# The test suite's extra: the browser test's npm package (into tests/browser/node_modules, ignored by git).
+test-deps:
+	@bash scripts/deps.sh --browser
 
 configure: deps
 	@test -f $(BUILD)/build.ninja || cmake --preset $(PRESET)
@@ -22,11 +26,9 @@ build: configure
 report: build
 	$(BUILD)/smcverify report --out out/report
 
-# Everything CI runs: the Release suite (all labels but slow), the unit and property suites under
-# ASan + UBSan, and the scenario-reader fuzzer for FUZZ_SECONDS.
-test: test-release sanitize fuzz
-
-test-release: build
+# The test suite: the Release build's ctest, all labels but slow. CI (.ci/run) runs it, then the
+# unit and property suites under ASan + UBSan (sanitize) and the scenario-reader fuzzer (fuzz).
+test: test-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow
 
 sanitize: deps
@@ -52,6 +54,10 @@ bench: build
 scenario-docs: build
 	for kind in $$($(BUILD)/smcverify schema --kinds); do \
 	  $(BUILD)/smcverify schema $$kind --markdown > docs/scenarios/$$kind.md || exit 1; done
+
+# The command-line reference docs/cli-reference.md, generated from the program's --help.
+cli-docs: build
+	python3 scripts/cli_reference.py $(BUILD)/smcverify docs/cli-reference.md
 
 clean:
 	rm -rf build out

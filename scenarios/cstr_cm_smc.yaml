@@ -52,8 +52,9 @@ theorem6:
   excursion_radius_x2_K: 4
 controllers: [CM-SMC, A-SMC, Huang-ASMC, PC]
 thesis:
-  parameters_fnv1a: "85e609febab8519d"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
+  # Each row names the parameters its values belong to: the hash of what that row depends on
+  # (smcverify compare --json: controllers[].parameters_fnv1a); a row whose parameters differ is not compared.
   table_4_3:                    # int e^2 / Tsim, int u^2 / Tsim, switchings (Tsim = 15 min)
-    CM-SMC: {int_e2: 584.61, int_u2: 327.18, switchings: 28}
-    A-SMC: {int_e2: 623.59, int_u2: 742.45, switchings: 257}
-    PC np=20: {int_e2: 605.90, int_u2: 564.23, switchings: 62}
+    CM-SMC: {int_e2: 584.61, int_u2: 327.18, switchings: 28, parameters_fnv1a: "4a315ec5a67acf96"}
+    A-SMC: {int_e2: 623.59, int_u2: 742.45, switchings: 257, parameters_fnv1a: "06ea0ece0f0661ad"}
+    PC np=20: {int_e2: 605.90, int_u2: 564.23, switchings: 62, parameters_fnv1a: "40d2cf882d67eef8"}

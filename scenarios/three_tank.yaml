@@ -49,15 +49,16 @@ controllers:
   - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}}     # Fig. 4.5b
   - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}}   # Fig. 4.5c
 thesis:
-  parameters_fnv1a: "5bac48fd6dae194f"   # the parameters these values belong to (smcverify compare --json: thesis_reference)
+  # Each row names the parameters its values belong to: the hash of what that row depends on
+  # (smcverify compare --json: controllers[].parameters_fnv1a); a row whose parameters differ is not compared.
   table_4_2:                    # mean u^2 [m^6/s^2], mean e^2 [m^2]
-    min-LS: {mean_u2_m6_s2: 2.7332569e-9, mean_e2_m2: 0.0032333}
-    PC np=10: {mean_u2_m6_s2: 2.7643026e-9, mean_e2_m2: 0.0032186}
-    PC np=20: {mean_u2_m6_s2: 2.7650868e-9, mean_e2_m2: 0.0032099}
-    PC np=30: {mean_u2_m6_s2: 2.7655725e-9, mean_e2_m2: 0.0032064}
-    PC np=40: {mean_u2_m6_s2: 2.7665269e-9, mean_e2_m2: 0.0032047}
-    PC np=50: {mean_u2_m6_s2: 2.7666369e-9, mean_e2_m2: 0.0032041}
-    PC np=60: {mean_u2_m6_s2: 2.7669043e-9, mean_e2_m2: 0.0032039}
-    PC np=70: {mean_u2_m6_s2: 2.7672953e-9, mean_e2_m2: 0.0032039}
-    PC np=80: {mean_u2_m6_s2: 2.7743995e-9, mean_e2_m2: 0.0032062}
-    PC np=90: {mean_u2_m6_s2: 2.7746371e-9, mean_e2_m2: 0.0032063}
+    min-LS: {mean_u2_m6_s2: 2.7332569e-9, mean_e2_m2: 0.0032333, parameters_fnv1a: "d19777241877a334"}
+    PC np=10: {mean_u2_m6_s2: 2.7643026e-9, mean_e2_m2: 0.0032186, parameters_fnv1a: "0ffe6380cd56bdc8"}
+    PC np=20: {mean_u2_m6_s2: 2.7650868e-9, mean_e2_m2: 0.0032099, parameters_fnv1a: "5b8923d3c4d38f0e"}
+    PC np=30: {mean_u2_m6_s2: 2.7655725e-9, mean_e2_m2: 0.0032064, parameters_fnv1a: "d7d2800e6c20bf80"}
+    PC np=40: {mean_u2_m6_s2: 2.7665269e-9, mean_e2_m2: 0.0032047, parameters_fnv1a: "639ae11a48535ec6"}
+    PC np=50: {mean_u2_m6_s2: 2.7666369e-9, mean_e2_m2: 0.0032041, parameters_fnv1a: "f04c7c7937ce6654"}
+    PC np=60: {mean_u2_m6_s2: 2.7669043e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "b124f103d4eef9ce"}
+    PC np=70: {mean_u2_m6_s2: 2.7672953e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "1ded180d9153b240"}
+    PC np=80: {mean_u2_m6_s2: 2.7743995e-9, mean_e2_m2: 0.0032062, parameters_fnv1a: "58f2e300ed59f806"}
+    PC np=90: {mean_u2_m6_s2: 2.7746371e-9, mean_e2_m2: 0.0032063, parameters_fnv1a: "fb6bde48c409946c"}

@@ -59,6 +59,8 @@ add_dependencies(test_cli_bad_input smcverify)
 smcv_test(test_campaign_store regression TIMEOUT 900)
 add_dependencies(test_campaign_store smcverify)
 smcv_test(test_exit_codes regression)
+smcv_test(test_thesis_rows regression LINKS nlohmann_json::nlohmann_json)
+add_dependencies(test_thesis_rows smcverify)
 add_dependencies(test_exit_codes smcverify)
 smcv_test(test_campaign regression LINKS smcv::study_constrained_smc)
 smcv_test(test_batched_engine regression LINKS smcv::study_constrained_smc)
@@ -87,6 +89,26 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME readmes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME readmes_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_readmes.py --self-test)
 set_tests_properties(readmes readmes_self_test PROPERTIES LABELS unit)
+add_test(NAME cli_reference COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/cli_reference.py
+                                    $<TARGET_FILE:smcverify> --check ${PROJECT_SOURCE_DIR}/docs/cli-reference.md)
+set_tests_properties(cli_reference PROPERTIES LABELS unit)
+
+# The shipped scenarios against the JSON Schema of `smcverify schema`, by an independent validator
+# (Debian's python3-jsonschema; the first interpreter that has it and PyYAML).
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  execute_process(COMMAND ${candidate} -c "import jsonschema, yaml" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+  if(missing EQUAL 0)
+    set(SMCV_SCHEMA_PYTHON ${candidate})
+    break()
+  endif()
+endforeach()
+if(NOT SMCV_SCHEMA_PYTHON)
+  message(FATAL_ERROR "no Python with jsonschema and yaml: install python3-jsonschema python3-yaml (scripts/deps.sh)")
+endif()
+add_test(NAME scenarios_json_schema
+         COMMAND ${SMCV_SCHEMA_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/validate_scenarios.py $<TARGET_FILE:smcverify>
+                 ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(scenarios_json_schema PROPERTIES LABELS unit)
 
 # The default report opened in Debian's Chromium through playwright-core (tests/browser/README.md).
 find_program(SMCV_NODE node REQUIRED)

@@ -468,7 +468,17 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
                   {":12: tab characters are not allowed in YAML indentation"});
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, simulate, verify, tune, compare, falsify, reach, report"), std::string::npos) << sub.output;
+  EXPECT_NE(sub.output.find("'simulat' is not a subcommand, did you mean `simulate`?"), std::string::npos) << sub.output;
+  EXPECT_NE(sub.output.find("subcommands: bounds, compare, falsify, reach, report, schema, simulate, tune, verify"),
+            std::string::npos) << sub.output;
+  const Result flag = run_cli("verify", base_scenario(), "flag", "--thread 1");
+  EXPECT_EQ(flag.code, 2) << flag.output;
+  EXPECT_NE(flag.output.find("verify --thread: unknown option, did you mean `--threads`?"), std::string::npos) << flag.output;
+  EXPECT_EQ(flag.output.find("--shard"), std::string::npos) << "help for an option not at fault: " << flag.output;
+  const Result missing = run_command("bounds /nonexistent/scenario.yaml");
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/scenario.yaml: cannot read scenario: no such file"), std::string::npos)
+      << missing.output;
 }
 
 // `--budget 0` is not silently the full budget; a small budget warns and names the

@@ -138,7 +138,7 @@ TEST(Report, CmSmcSectionShowsBothReadingsAndTheorem6) {
   EXPECT_EQ(code, 0);
   const auto& sec = rep["scenarios"][0];
   EXPECT_EQ(sec["kind"], "cm_smc");
-  EXPECT_TRUE(sec["thesis_reference"]["applies"].get<bool>());
+  EXPECT_EQ(sec["thesis_reference"]["status"], "3 of 3 rows with thesis values compared") << sec["thesis_reference"].dump();
   bool compared = false;
   for (const auto& c : sec["controllers"]) {
     if (c["name"] == "CM-SMC") {

@@ -8,11 +8,13 @@
 #include <map>
 #include <optional>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include "analysis/cli/scenario_dir.hpp"
@@ -88,6 +90,38 @@ void require_distinct(const std::vector<std::pair<std::string, std::filesystem::
                                                  outputs[a].first, outputs[a].second.string(), outputs[b].first,
                                                  outputs[b].second.string()));
   }
+}
+
+// A command-line error as one line naming what is wrong: an unknown subcommand or option with the
+// nearest one (did-you-mean), else CLI11's own message and where the help is.
+std::string command_line_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::set<std::string> subcommands;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) subcommands.insert(sub->get_name());
+  const std::string list = fmt::format("subcommands: {} (smcverify SUBCOMMAND --help)", fmt::join(subcommands, ", "));
+  if (argc < 2) return "a subcommand is required; " + list;
+  const std::string first = argv[1];
+  if (first.empty() || first[0] != '-') {
+    if (!subcommands.count(first)) {
+      const std::string near = analysis::nearest_key(first, subcommands);
+      return fmt::format("'{}' is not a subcommand{}; {}", first, near.empty() ? "" : fmt::format(", did you mean `{}`?", near),
+                         list);
+    }
+    const CLI::App* sub = app.get_subcommand(first);
+    std::set<std::string> options;
+    for (const auto* opt : sub->get_options())
+      for (const auto& name : opt->get_lnames()) options.insert("--" + name);
+    for (int i = 2; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const std::string flag = arg.substr(0, arg.find('='));
+      if (flag.size() > 2 && flag.rfind("--", 0) == 0 && !options.count(flag)) {
+        const std::string near = analysis::nearest_key(flag, options);
+        return fmt::format("{} {}: unknown option{} (smcverify {} --help lists them)", first, flag,
+                           near.empty() ? "" : fmt::format(", did you mean `{}`?", near), first);
+      }
+    }
+    return fmt::format("{}: {} (smcverify {} --help)", first, e.what(), first);
+  }
+  return fmt::format("{}; {}", e.what(), list);
 }
 
 }  // namespace
@@ -213,9 +247,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {   // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {   // bad command line: bad input like any other (exit 2)
-    app.exit(e);
-    std::cerr << "smcverify: subcommands: bounds, simulate, verify, tune, compare, falsify, reach, report (--help on each); "
-                 "--shard K/N counts K from 1\n";
+    std::cerr << "smcverify: invalid input: " << command_line_error(app, e, argc, argv) << "\n";
     return 2;
   }
   for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro})

@@ -39,14 +39,14 @@ void require_hypotheses(const std::vector<core::Hypothesis>& hs) {
   core::require_all(hs);
 }
 
-void require_meaningful(const std::vector<std::string>& coarse, double dt, bool accepted) {
+void require_meaningful(const std::vector<std::string>& coarse, const std::string& dt_key, double dt, bool accepted) {
   for (const auto& line : coarse) std::cerr << "not meaningful at this dt: " << line << "\n";
   if (coarse.empty() || accepted) return;
   throw core::InvalidParameter(fmt::format(
-      "simulation.dt_s = {} s: {} check(s) have a discretization tolerance above {} x the bound they "
-      "check (listed above), so they cannot tell a held bound from a violated one; lower dt_s or pass "
+      "{} = {} s: {} check(s) have a discretization tolerance above {} x the bound they "
+      "check (listed above), so they cannot tell a held bound from a violated one; lower {} or pass "
       "--accept-coarse-dt",
-      dt, coarse.size(), kMeaningfulFraction));
+      dt_key, dt, coarse.size(), kMeaningfulFraction, dt_key));
 }
 
 std::string verdict_line(const core::Verdict& v, int width) {

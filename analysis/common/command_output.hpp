@@ -22,10 +22,10 @@ void write_json(const nlohmann::json& j, const std::string& target);
 // Prints every violated hypothesis to stderr, then throws core::InvalidParameter if any is violated.
 void require_hypotheses(const std::vector<core::Hypothesis>& hs);
 
-// Prints every tolerance that is not meaningful at simulation.dt_s (robot_bounds.hpp's
+// Prints every tolerance that is not meaningful at the sampling time `dt` (robot_bounds.hpp's
 // coarse_tolerances()); unless `accepted` (--accept-coarse-dt) throws core::InvalidParameter (exit 2)
-// naming dt and the rule.
-void require_meaningful(const std::vector<std::string>& coarse, double dt, bool accepted);
+// naming the scenario's key `dt_key` (simulation.dt_s, simulation.dt), dt and the rule.
+void require_meaningful(const std::vector<std::string>& coarse, const std::string& dt_key, double dt, bool accepted);
 
 // One text line of a verdict: property, outcome ("holds within tolerance 0.0166 rad/s"), the margin
 // and the tolerance with their unit.

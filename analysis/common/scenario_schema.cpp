@@ -71,8 +71,8 @@ Field number(std::string key, std::string unit, std::string meaning, std::string
 }
 Field integer(std::string key, long long lo, long long hi, std::string meaning, std::string equation) {
   Field f = make(std::move(key), Type::kInteger, "", std::move(meaning), std::move(equation));
-  f.lo = Limit{static_cast<double>(lo), false};
-  f.hi = Limit{static_cast<double>(hi), false};
+  f.lo = Limit{static_cast<double>(lo), false, ""};
+  f.hi = Limit{static_cast<double>(hi), false, ""};
   return f;
 }
 Field boolean(std::string key, std::string meaning, std::string equation) {

@@ -65,9 +65,9 @@ struct Field {
 
   // Builders: declarations read as one expression each.
   Field& above(double v, std::string shown = "") { lo = Limit{v, true, std::move(shown)}; return *this; }
-  Field& at_least(double v) { lo = Limit{v, false}; return *this; }
-  Field& below(double v) { hi = Limit{v, true}; return *this; }
-  Field& at_most(double v) { hi = Limit{v, false}; return *this; }
+  Field& at_least(double v) { lo = Limit{v, false, ""}; return *this; }
+  Field& below(double v) { hi = Limit{v, true, ""}; return *this; }
+  Field& at_most(double v) { hi = Limit{v, false, ""}; return *this; }
   Field& optional(double v) { required = false; default_value = v; return *this; }
   Field& optional(std::string doc) { required = false; default_doc = std::move(doc); return *this; }
   Field& count(std::size_t lo_n, std::size_t hi_n) { min_items = lo_n; max_items = hi_n; return *this; }
@@ -100,6 +100,11 @@ Field section_or_list(std::string key, const Section& s, std::size_t n, std::str
 Field free(std::string key, std::string meaning);
 
 struct Section {
+  Section(std::string title_, std::vector<Field> fields_, std::string discriminator_ = "",
+          std::vector<std::string> rules_ = {})
+      : title(std::move(title_)), fields(std::move(fields_)), discriminator(std::move(discriminator_)),
+        rules(std::move(rules_)) {}
+
   std::string title;                 // one line: what the block sets
   std::vector<Field> fields;
   std::string discriminator;         // a kChoice field whose value selects the fields `when` names

@@ -5,6 +5,7 @@
 // thesis only when the scenario's parameters have that hash, and otherwise says "different
 // parameters" (a user's copy of a thesis scenario with other gains compares with nothing).
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,8 +24,34 @@ struct ThesisReference {
   nlohmann::json summary() const;
 };
 
-// A thesis block's parameters_fnv1a, if present, is 16 lower-case hex digits; otherwise throws
-// core::InvalidParameter naming `path`.parameters_fnv1a.
+// One result row of a table whose rows depend on different parameters (a comparison of controllers):
+// the row's entry in the thesis block carries its own parameters_fnv1a, the hash of what that row
+// depends on, and is compared only when that is the hash of `parameters` (the row's own), so a copy
+// that keeps some rows' parameters still compares those rows.
+struct ThesisRow {
+  nlohmann::json values;     // the entry without its hash (null: the block has no such row)
+  std::string hash;          // fnv1a64 of the row's parameters
+  std::string stated_hash;   // the entry's parameters_fnv1a ("" if none)
+  bool applies = false;
+  // values if it applies; "different parameters" or "parameters not stated" if not; null without an entry.
+  nlohmann::json effective() const;
+};
+ThesisRow thesis_row(const nlohmann::json& entry, const nlohmann::json& parameters);
+// For the report, like ThesisReference::summary(): {"rows", "compared", "status", "note"}.
+nlohmann::json rows_summary(const std::vector<ThesisRow>& rows);
+
+// A compared row as text: "  thesis: e^2 0.0032099 m^2 (suite -0.12 %), ..." (the row's values and
+// their `<key>_difference_percent`); "  thesis: different parameters" for a row that is not compared;
+// "" without thesis values.
+struct ThesisColumn {
+  const char* key;
+  const char* label;
+  const char* unit;
+};
+std::string thesis_text(const nlohmann::json& row, std::initializer_list<ThesisColumn> columns);
+
+// Every parameters_fnv1a in a thesis block (its top level or a row's) is 16 lower-case hex digits;
+// otherwise throws core::InvalidParameter naming its path.
 void check_thesis_block(const nlohmann::json& block, const std::string& path);
 
 // `parameters`: what the thesis values depend on, in SI with unit-suffixed keys.

@@ -11,8 +11,11 @@ namespace smcv::analysis {
 YAML::Node load_yaml_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: no such file", path));
   if (!fs::is_regular_file(path, ec))
-    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: not a regular file", path));
+    throw core::InvalidParameter(fmt::format("{}: cannot read scenario: not a regular file ({})", path,
+                                             fs::is_directory(path, ec) ? "a directory" : "a device, socket or pipe"));
   const auto size = fs::file_size(path, ec);
   if (ec) throw core::InvalidParameter(fmt::format("{}: cannot read scenario: {}", path, ec.message()));
   if (size > kMaxScenarioBytes)

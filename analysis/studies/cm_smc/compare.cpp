@@ -71,10 +71,9 @@ std::vector<SectionClaim> theorem6_claims(const std::string& name, const nlohman
 nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, const std::vector<CstrControllerRun>& runs) {
   const CstrExperiment& x = s.experiment;
   const nlohmann::json parameters = cm_smc_parameters(path);
-  const ThesisReference ref = thesis_reference(s.thesis, parameters);
-  const nlohmann::json eff = ref.effective();
+  const nlohmann::json table = s.thesis.is_object() && s.thesis.contains("table_4_3") ? s.thesis["table_4_3"] : nlohmann::json();
+  std::vector<ThesisRow> rows;
   nlohmann::json out{{"kind", "cm_smc"}, {"scenario", s.name}, {"file", path}, {"parameters", parameters},
-                     {"thesis_reference", ref.summary()},
                      {"units", {{"concentration", x.concentration_scale == 1 ? "mol/l" : "mol/m3"},
                                 {"time", x.controller_time_unit_s == 60 ? "min" : "s"}}}};
   nlohmann::json list = nlohmann::json::array();
@@ -84,18 +83,18 @@ nlohmann::json cm_smc_json(const CmSmcScenario& s, const std::string& path, cons
     nlohmann::json c{{"name", name}, {"mean_e2", r.mean_e2}, {"mean_u2", r.mean_u2}, {"switchings", r.switchings_sampled},
                      {"switchings_fine", r.switchings_fine}, {"failed_solves", r.failed_solves},
                      {"identifier_healthy", r.identifier_healthy}, {"final_weight_change", r.final_weight_change}};
-    if (eff.is_string()) c["thesis"] = eff;
-    else if (eff.is_object() && eff.contains("table_4_3") && eff["table_4_3"].contains(name)) {
-      nlohmann::json t = eff["table_4_3"][name];
+    rows.push_back(thesis_row(table.is_object() && table.contains(name) ? table[name] : nlohmann::json(),
+                              cm_smc_row_parameters(parameters, cr.controller)));
+    c["parameters_fnv1a"] = rows.back().hash;
+    nlohmann::json t = rows.back().effective();
+    if (t.is_object())
       for (const auto& [key, suite] : {std::pair{"int_e2", r.mean_e2}, std::pair{"int_u2", r.mean_u2}})
         if (t.contains(key) && t[key].is_number()) t[std::string(key) + "_difference_percent"] = 100 * (suite / t[key].get<double>() - 1);
-      c["thesis"] = t;
-    } else {
-      c["thesis"] = nullptr;
-    }
+    c["thesis"] = t;
     if (cr.controller == CstrController::kCmSmc) c["theorem6"] = theorem6_json(r);
     list.push_back(c);
   }
+  out["thesis_reference"] = rows_summary(rows);
   out["controllers"] = list;
   const auto& sh = x.shape;
   out["identification"] = {{"weights", sh.weights()},

@@ -213,6 +213,19 @@ nlohmann::json cm_smc_parameters(const std::string& path) {
   return parameters;
 }
 
+nlohmann::json cm_smc_row_parameters(const nlohmann::json& parameters, CstrController c) {
+  nlohmann::json p = parameters;
+  p.erase("controllers");
+  p.erase("theorem6");   // Theorem 6's enclosures, not the table's rows
+  const std::pair<CstrController, const char*> own[] = {
+      {CstrController::kCmSmc, "cm_smc"}, {CstrController::kAsmc, "a_smc"}, {CstrController::kHuang, "huang"}};
+  for (const auto& [controller, block] : own)
+    if (controller != c) p.erase(block);
+  if (c != CstrController::kPredictive && p.contains("predictive"))   // the input limit is every controller's
+    p["predictive"] = {{"u_max_K", p["predictive"].value("u_max_K", nlohmann::json())}};
+  return p;
+}
+
 double cm_smc_steps(const CmSmcScenario& s) {
   const auto& x = s.experiment;
   return (x.training_min + x.run_min) * 60.0 / x.Ts_s * x.substeps;

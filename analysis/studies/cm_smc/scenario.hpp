@@ -24,6 +24,9 @@ struct CmSmcScenario {
 const schema::Section& cm_smc_schema();
 CmSmcScenario load_cm_smc_scenario(const std::string& path);
 nlohmann::json cm_smc_parameters(const std::string& path);   // the file's parameters (no names, no thesis)
+// What one controller's Table 4.3 row depends on: `parameters` without the controller list, Theorem
+// 6's block and the other controllers' own blocks (an SMC keeps only the predictive block's u_max_K).
+nlohmann::json cm_smc_row_parameters(const nlohmann::json& parameters, CstrController c);
 double cm_smc_steps(const CmSmcScenario& s);                 // fine steps of training and run
 // "PC np=20", "CM-SMC", "A-SMC", "Huang-ASMC".
 std::string display_name(const CstrExperiment& x, CstrController c);

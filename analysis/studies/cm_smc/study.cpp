@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "analysis/studies/cm_smc/compare.hpp"
 #include "analysis/studies/cm_smc/report.hpp"
 
@@ -20,13 +21,15 @@ int cmd_compare(const CompareArgs& o) {
   if (!o.json.empty()) write_json(j, o.json);
   const int code = cm_smc_exit_code(j);
   if (o.json == "-") return code;
-  std::cout << fmt::format("{}: {} controllers, units {} and {} ({})\n", s.name, runs.size(),
+  std::cout << fmt::format("{}: {} controllers, units {} and {} (thesis: {})\n", s.name, runs.size(),
                            j["units"]["concentration"].get<std::string>(), j["units"]["time"].get<std::string>(),
                            j["thesis_reference"]["status"].get<std::string>());
   for (const auto& c : j["controllers"]) {
-    std::cout << fmt::format("  {:<12} mean e^2 {:.6g}  mean u^2 {:.6g} K^2  switchings {} ({} on the fine grid)\n",
-                             c["name"].get<std::string>(), c["mean_e2"].get<double>(), c["mean_u2"].get<double>(),
-                             c["switchings"].get<int>(), c["switchings_fine"].get<int>());
+    const std::string e_unit = j["units"]["concentration"].get<std::string>() == "mol/l" ? "(mol/l)^2" : "(mol/m3)^2";
+    std::cout << fmt::format("  {:<12} mean e^2 {:.6g} {}  mean u^2 {:.6g} K^2  switchings {} ({} on the fine grid){}\n",
+                             c["name"].get<std::string>(), c["mean_e2"].get<double>(), e_unit, c["mean_u2"].get<double>(),
+                             c["switchings"].get<int>(), c["switchings_fine"].get<int>(),
+                             thesis_text(c["thesis"], {{"int_e2", "e^2", ""}, {"int_u2", "u^2", "K^2"}}));
     if (c.contains("theorem6")) {
       const auto& e = c["theorem6"];
       std::cout << fmt::format("    Theorem 6: {} excursions, {} checked, {} held, {} violated, {} left their box, "

@@ -59,7 +59,7 @@ int cmd_simulate(const SimulateArgs& o) {
   require_work(s, o.max_steps);
   const auto b = compute_bounds(s);
   require_hypotheses(b.hypotheses);
-  require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_tolerances(b), "simulation.dt_s", s.dt, o.accept_coarse_dt);
   const auto r = simulate(s, b, nominal_setup(s), o.csv.empty() ? 0 : 10);
   if (!o.csv.empty()) write_trace_csv(r, o.csv);
   if (!o.json.empty()) write_json(run_json(r), o.json);
@@ -83,7 +83,7 @@ int cmd_verify(const VerifyArgs& o) {
   const Scenario c = campaign_view(s);
   const ScenarioBounds b = compute_bounds(c);
   require_hypotheses(b.hypotheses);
-  require_meaningful(coarse_tolerances(b), c.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_tolerances(b), "simulation.dt_s", c.dt, o.accept_coarse_dt);
   nlohmann::json summary = run_campaign(c, b, campaign);
   return finish_campaign(summary, o, campaign.seed);
 }
@@ -94,7 +94,7 @@ int cmd_falsify(const FalsifyArgs& o) {
   const int budget = falsify_budget(o);
   const ScenarioBounds b = compute_bounds(campaign_view(s));
   require_hypotheses(b.hypotheses);
-  require_meaningful(coarse_tolerances(b), s.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_tolerances(b), "simulation.dt_s", s.dt, o.accept_coarse_dt);
   const SearchOptions fo{budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const Falsification f = falsify(b, s, fo);
   const nlohmann::json j = falsification_json(s, b, f);

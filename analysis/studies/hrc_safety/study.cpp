@@ -67,7 +67,7 @@ int cmd_simulate(const SimulateArgs& o) {
   require_work(s, o.max_steps);
   const auto b = compute_safety_bounds(s);
   require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), s.task.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_safety_tolerances(b), "simulation.dt_s", s.task.dt, o.accept_coarse_dt);
   const auto r = simulate_safety(s, b, nominal_safety_setup(s), o.csv.empty() ? 0 : 20);
   if (!o.csv.empty()) write_safety_trace_csv(r, o.csv);
   if (!o.json.empty()) write_json(safety_run_json(r), o.json);
@@ -86,7 +86,7 @@ int cmd_verify(const VerifyArgs& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), c.task.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_safety_tolerances(b), "simulation.dt_s", c.task.dt, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("hrc_safety", o.scenario);
   campaign.identity["b_m"] = c.safety.b;
@@ -112,7 +112,7 @@ int cmd_falsify(const FalsifyArgs& o) {
   require_work(c, o.max_steps);
   const auto b = compute_safety_bounds(c);
   const bool hold = require_safety(b.hypotheses, o.allow_unsafe);
-  require_meaningful(coarse_safety_tolerances(b), c.task.dt, o.accept_coarse_dt);
+  require_meaningful(coarse_safety_tolerances(b), "simulation.dt_s", c.task.dt, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(c.task.seed), o.algorithm, o.progress};
   const SafetyFalsification f = falsify_safety(b, c, so, !b.theorem.b_sufficient);
   const nlohmann::json j = safety_falsification_json(c, f);

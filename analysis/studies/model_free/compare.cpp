@@ -30,16 +30,14 @@ std::vector<ControllerRun> run_controllers(const ModelFreeScenario& s, int threa
 
 namespace {
 
-nlohmann::json thesis_row(const ThesisReference& ref, const std::string& name, const ExperimentResult& r) {
-  const nlohmann::json eff = ref.effective();
-  if (eff.is_null()) return nullptr;
-  if (eff.is_string()) return eff;
-  if (!eff.contains("table_4_2") || !eff["table_4_2"].contains(name)) return nullptr;
-  const auto& t = eff["table_4_2"][name];
+// The row's Table 4.2 values and the suite's difference from them, or why they are not compared.
+nlohmann::json table_row(const ThesisRow& row, const ExperimentResult& r) {
+  const nlohmann::json eff = row.effective();
+  if (!eff.is_object()) return eff;
   nlohmann::json j;
   for (const auto& [key, suite] : {std::pair{"mean_u2_m6_s2", r.mean_u2}, std::pair{"mean_e2_m2", r.mean_e2}}) {
-    if (!t.contains(key) || !t[key].is_number()) continue;
-    const double v = t[key].get<double>();
+    if (!eff.contains(key) || !eff[key].is_number()) continue;
+    const double v = eff[key].get<double>();
     j[key] = v;
     j[std::string(key) + "_difference_percent"] = 100 * (suite / v - 1);
   }
@@ -50,9 +48,9 @@ nlohmann::json thesis_row(const ThesisReference& ref, const std::string& name, c
 
 nlohmann::json compare_json(const ModelFreeScenario& s, const std::string& path, const std::vector<ControllerRun>& runs) {
   const nlohmann::json parameters = model_free_parameters(s);
-  const ThesisReference ref = thesis_reference(s.thesis, parameters);
-  nlohmann::json out{{"kind", "model_free"}, {"scenario", s.name}, {"file", path}, {"parameters", parameters},
-                     {"thesis_reference", ref.summary()}};
+  nlohmann::json out{{"kind", "model_free"}, {"scenario", s.name}, {"file", path}, {"parameters", parameters}};
+  const nlohmann::json table = s.thesis.is_object() && s.thesis.contains("table_4_2") ? s.thesis["table_4_2"] : nlohmann::json();
+  std::vector<ThesisRow> rows;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& run : runs) {
     const ExperimentResult& r = run.result;
@@ -68,9 +66,13 @@ nlohmann::json compare_json(const ModelFreeScenario& s, const std::string& path,
       c["max_constrained_output"] = r.max_h3;
       c["constraint_max"] = run.spec.pc.f_max(0);
     }
-    c["thesis"] = thesis_row(ref, run.spec.name, r);
+    rows.push_back(thesis_row(table.is_object() && table.contains(run.spec.name) ? table[run.spec.name] : nlohmann::json(),
+                              model_free_row_parameters(s, run.spec)));
+    c["parameters_fnv1a"] = rows.back().hash;
+    c["thesis"] = table_row(rows.back(), r);
     list.push_back(c);
   }
+  out["thesis_reference"] = rows_summary(rows);
   out["controllers"] = list;
   const ExperimentResult& first = runs.front().result;
   const auto& sh = s.experiment.shape;

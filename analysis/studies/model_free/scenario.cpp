@@ -238,6 +238,23 @@ nlohmann::json model_free_parameters(const ModelFreeScenario& s) {
           {"controllers", c}};
 }
 
+nlohmann::json model_free_row_parameters(const ModelFreeScenario& s, const ControllerSpec& c) {
+  nlohmann::json p = model_free_parameters(s);
+  p.erase("controllers");
+  if (c.type == ControllerSpec::Type::kMinLs) {
+    p.erase("predictive");
+    p["controller"] = "min-LS";
+    return p;
+  }
+  p["controller"] = {{"np", c.pc.np}, {"nc", c.pc.nc}};
+  if (c.pc.F.rows() > 0) {
+    int output = 0;
+    c.pc.F.row(0).maxCoeff(&output);
+    p["controller"]["constraint"] = {{"output", output + 1}, {"max_m", c.pc.f_max(0)}, {"slack_weight", c.pc.slack_weight}};
+  }
+  return p;
+}
+
 void require_predictive_work(const ModelFreeScenario& s) {
   double work = 0, largest = 0;
   std::size_t at = 0;

@@ -36,8 +36,12 @@ schema::Field horizon_field(const char* key, const char* meaning);
 const schema::Section& model_free_schema();
 ModelFreeScenario load_model_free_scenario(const std::string& path);
 
-// What the thesis values depend on (everything but names and texts), SI, unit-suffixed keys.
+// The scenario's parameters (everything but names and texts), SI, unit-suffixed keys.
 nlohmann::json model_free_parameters(const ModelFreeScenario& s);
+// What one controller's result row depends on: plant, identification and experiment, and for a
+// predictive controller the shared predictive block and its own horizons and constraint (the hash
+// a thesis row's parameters_fnv1a names).
+nlohmann::json model_free_row_parameters(const ModelFreeScenario& s, const ControllerSpec& c);
 
 // The work of one controller's run, from the scenario alone: per sampling step a dense QP in m nc
 // variables (O((m nc)^3)) and the prediction over np steps (O(np nc m r)); 0 for min-LS. The scenario

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/thesis_reference.hpp"
 #include "analysis/studies/model_free/compare.hpp"
 #include "analysis/studies/model_free/report.hpp"
 
@@ -34,7 +35,7 @@ int cmd_compare(const CompareArgs& o) {
     }
   }
   if (o.json == "-") return code;
-  std::cout << fmt::format("{}: {} controllers ({})\n", s.name, runs.size(),
+  std::cout << fmt::format("{}: {} controllers (thesis: {})\n", s.name, runs.size(),
                            j["thesis_reference"]["status"].get<std::string>());
   for (const auto& c : j["controllers"]) {
     auto mean = [&](const char* key) {
@@ -47,6 +48,7 @@ int cmd_compare(const CompareArgs& o) {
       line += fmt::format("  max constrained output {:.5g} m (bound {:g})", c["max_constrained_output"].get<double>(),
                           c["constraint_max"].get<double>());
     if (c["failed_solves"].get<int>() > 0) line += fmt::format("  failed solves {}", c["failed_solves"].get<int>());
+    line += thesis_text(c["thesis"], {{"mean_e2_m2", "e^2", "m^2"}, {"mean_u2_m6_s2", "u^2", "m^6/s^2"}});
     std::cout << line << "\n";
   }
   const auto& id = j["identification"];

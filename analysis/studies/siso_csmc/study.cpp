@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <tuple>
 #include <map>
 #include <sstream>
 
@@ -42,10 +43,11 @@ SisoChecks checks_of(const SisoScenario& s, bool accept_coarse_dt) {
                                              "(Corollary 15, (5.146))", s.initial.er_lo, s.initial.er_hi, s.initial.ydot_lo,
                                              s.initial.ydot_hi));
   std::vector<std::string> coarse;
-  for (const auto& [name, t] : {std::pair{"constraints (5.31)-(5.32)", &c.constraint}, std::pair{"sigma_r domain (5.95)", &c.sigma_domain},
-                                std::pair{"|er| <= er_M (5.118)", &c.er}})
-    if (!t->meaningful()) coarse.push_back(coarse_line(name, "y/s", *t));
-  require_meaningful(coarse, s.dt, accept_coarse_dt);
+  for (const auto& [name, unit, t] : {std::tuple{"constraints (5.31)-(5.32)", "y/s", &c.constraint},
+                                      std::tuple{"sigma_r domain (5.95)", "y/s", &c.sigma_domain},
+                                      std::tuple{"|er| <= er_M (5.118)", "y", &c.er}})
+    if (!t->meaningful()) coarse.push_back(coarse_line(name, unit, *t));
+  require_meaningful(coarse, "simulation.dt", s.dt, accept_coarse_dt);
   return c;
 }
 
@@ -63,8 +65,8 @@ int cmd_bounds(const BoundsArgs& o) {
   const bool hold = core::all_hold(plant_hypotheses(s));
   if (o.json == "-") return unsafe_exit_code(0, hold);
   const auto& b = c.bounds;
-  std::cout << fmt::format("{}: sigma_r_M {:.6g}  tau1 {:.4g} s  er_M {:.6g}  er_M* {:.6g}  tau2 {:.4g} s  tf {:.4g} s  |y'| <= {:.6g} after tf; "
-                           "constraint tolerance {:.3g} ({})\n",
+  std::cout << fmt::format("{}: sigma_r_M {:.6g} y/s  tau1 {:.4g} s  er_M {:.6g} y  er_M* {:.6g} y  tau2 {:.4g} s  tf {:.4g} s  "
+                           "|y'| <= {:.6g} y/s after tf; constraint tolerance {:.3g} y/s ({})\n",
                            s.name, b.sigma_r_M.value, b.tau1.value, b.er_M.value, b.er_M_star.value, b.tau2.value, b.tf.value,
                            b.ydot_bound.value, c.constraint.value, c.constraint.rule);
   return unsafe_exit_code(0, hold);
