@@ -1,8 +1,8 @@
 # Section 5.1 (Algorithms 2, 3, the robot's constraint bound and computed torque) and Section 5.2
 # (contour graph, safety geometry, Algorithm 4, header-only).
-smcv_library(controllers_csmc SOURCES constrained_smc/csmc.cpp constrained_smc/constraint_bounds.cpp constrained_smc/incremona.cpp
+smcv_library(controllers_constrained_smc SOURCES constrained_smc/csmc.cpp constrained_smc/constraint_bounds.cpp constrained_smc/incremona.cpp
   DEPS smcv::core smcv::plants fmt::fmt)
-smcv_library(controllers_safety DEPS smcv::controllers_csmc)
+smcv_library(controllers_safety DEPS smcv::controllers_constrained_smc)
 # Section 4.1.2: model-free control on the identified local model: min-norm least squares and the
 # predictive controller (ALGLIB minqp, private to predictive.cpp).
 smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/predictive.cpp
