@@ -673,3 +673,20 @@ TEST(CliBadInput, SlidingObserversNameTheConditionThatFailed) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("simulate"), std::string::npos) << r.output;
 }
+
+// The named system's observer designs are read from `designs:`: a design outside its rule names the
+// key, value, unit, rule and equation; a changed Utkin gain changes Utkin's trace and no other.
+TEST(CliBadInput, ObserverDesignsAreTheScenarios) {
+  const std::string s = base_scenario("sliding_observers.yaml");
+  const std::string at = "differentiator:";
+  Result r = run_cli("simulate", replace(s, at, "designs: {utkin_pole: 0.5}\n" + at), "so_pole", "");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("designs.utkin_pole = 0.5 1/s: must be < 0 1/s (2.161)-(2.162)"), std::string::npos) << r.output;
+  const Result shipped = run_cli("simulate", s, "so_shipped", "");
+  const Result faster = run_cli("simulate", replace(s, at, "designs: {utkin_rho_factor: 6}\n" + at), "so_rho", "");
+  ASSERT_EQ(shipped.code, 0) << shipped.output;
+  ASSERT_EQ(faster.code, 0) << faster.output;
+  auto line = [](const std::string& out, const std::string& start) { return out.substr(out.find(start), out.find('\n', out.find(start)) - out.find(start)); };
+  EXPECT_NE(line(shipped.output, "Utkin"), line(faster.output, "Utkin"));
+  EXPECT_EQ(line(shipped.output, "Walcott-Zak"), line(faster.output, "Walcott-Zak"));
+}

@@ -61,28 +61,28 @@ bool listed(const std::vector<std::string>& observers, const char* name) {
 
 }  // namespace
 
-std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std::vector<std::string>& observers, double t_end,
-                                             int every) {
+std::vector<ErrorTrace> named_example_traces(const ObservedSystem& m, const std::vector<std::string>& observers,
+                                             const ObserverDesigns& d, double t_end, int every) {
   std::vector<ErrorTrace> out;
   const long n = m.A.rows(), p = m.C.rows();
   const double e0 = 0.5 * std::sqrt(static_cast<double>(n));   // ||x~(t0)||
   if (listed(observers, "utkin")) {
-    const Eigen::VectorXcd poles = Eigen::VectorXcd::Constant(n - p, -3);
+    const Eigen::VectorXcd poles = Eigen::VectorXcd::Constant(n - p, d.utkin_pole);
     const estimators::UtkinObserver probe({m.A, m.B, m.C, poles, 1});
-    // y~(t0) = 0.5 per output here, so not the sliding-from-t0 setting: rho doubled over the e1 gain.
-    estimators::UtkinObserver obs({m.A, m.B, m.C, poles, 3 * probe.required_rho(e0 * (probe.T().norm()))});
+    // y~(t0) = 0.5 per output here, so not the sliding-from-t0 setting: rho a factor over the e1 gain.
+    estimators::UtkinObserver obs({m.A, m.B, m.C, poles, d.utkin_rho_factor * probe.required_rho(e0 * (probe.T().norm()))});
     out.push_back(run_linear("Utkin (" + m.name + ")", m, m.B, obs, 0, t_end, every));
   }
   if (listed(observers, "walcott_zak")) {
-    estimators::WalcottZakObserver obs({m.A, m.B, m.C, 0.5, 0.2});
-    out.push_back(run_linear("Walcott-Zak (" + m.name + ")", m, m.B, obs, 0.5, t_end, every));
+    estimators::WalcottZakObserver obs({m.A, m.B, m.C, d.xi_M, d.walcott_zak_eta});
+    out.push_back(run_linear("Walcott-Zak (" + m.name + ")", m, m.B, obs, d.xi_M, t_end, every));
   }
   if (listed(observers, "edwards_spurgeon")) {
-    estimators::EdwardsSpurgeonParams ep{m.A, m.B, m.M, m.C, VectorXd::LinSpaced(p, -2, -3), VectorXd(), 1, 0};
+    estimators::EdwardsSpurgeonParams ep{m.A, m.B, m.M, m.C, edwards_spurgeon_poles(d, p), VectorXd(), 1, 0};
     const estimators::EdwardsSpurgeonObserver probe(ep);
-    ep.rho = probe.required_rho(e0 * probe.T().norm(), 0.5, 0.2);
+    ep.rho = probe.required_rho(e0 * probe.T().norm(), d.xi_M, d.edwards_spurgeon_eta);
     estimators::EdwardsSpurgeonObserver obs(ep);
-    out.push_back(run_linear("Edwards-Spurgeon (" + m.name + ")", m, m.M, obs, 0.5, t_end, every));
+    out.push_back(run_linear("Edwards-Spurgeon (" + m.name + ")", m, m.M, obs, d.xi_M, t_end, every));
   }
   {
     const double dt = 1e-4;

@@ -1,7 +1,7 @@
 #pragma once
 // The named examples' estimation errors over time, for `simulate` and the report's log-scale figures:
 // the scenario's named plant, the DC motor, under the linear observers it lists (||x^ - x||, an initial error
-// of 0.5 per state, a sinusoidal disturbance of amplitude 0.5 through M for the last two), the Van der Pol
+// of 0.5 per state, a sinusoidal disturbance of amplitude designs.xi_M through M for the last two), the Van der Pol
 // oscillator under Barbot's observer (||zeta^ - zeta||) and Levant's differentiator of order 3 on
 // sin(0.5 t) + cos(0.5 t) (L = 1 bounds its fourth derivative; max_i |z_i - f^(i)|), Euler at dt.
 #include <string>
@@ -18,6 +18,6 @@ struct ErrorTrace {
 };
 
 std::vector<ErrorTrace> named_example_traces(const ObservedSystem& system, const std::vector<std::string>& observers,
-                                             double t_end, int record_every);
+                                             const ObserverDesigns& designs, double t_end, int record_every);
 
 }  // namespace smcv::analysis

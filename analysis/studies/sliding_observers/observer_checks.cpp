@@ -16,6 +16,11 @@
 
 namespace smcv::analysis {
 
+Eigen::VectorXd edwards_spurgeon_poles(const ObserverDesigns& d, long p) {
+  return Eigen::VectorXd::LinSpaced(p, d.edwards_spurgeon_poles[0], d.edwards_spurgeon_poles[1]);
+}
+
+
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 

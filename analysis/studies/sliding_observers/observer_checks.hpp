@@ -16,6 +16,7 @@
 //     the bands from dt, the filter time and the plant's state bound (barbot_bands).
 // `gain_scale` multiplies the switching gain (1: the setting; the tests run a value below the
 // condition that the same check must catch); `unmatched` sends xi outside range(B) (Walcott-Zak).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,20 @@ struct ObservedSystem {
   std::string name;
   Eigen::MatrixXd A, B, C, M;
 };
+
+// The named system's observer designs (the scenario's `designs:`): the existence conditions are
+// checked for them at load, and `simulate` and the report's figure run them.
+struct ObserverDesigns {
+  double xi_M = 0.5;                 // the disturbance bound |xi_i| <= xi_M the designs assume (2.163); the example's amplitude
+  double utkin_pole = -3;            // every one of the n - p eigenvalues of A11 + L A21 (2.161)-(2.162)
+  double utkin_rho_factor = 3;       // rho = factor x the gain keeping |(A21 e1)_i| < rho for the initial error (2.162)
+  double walcott_zak_eta = 0.2;      // rho = xi_M + eta (2.168)
+  std::array<double, 2> edwards_spurgeon_poles{-2, -3};   // A_s22's p eigenvalues (2.177), spread evenly from first to last
+  double edwards_spurgeon_eta = 0.2; // the reaching margin of rho (2.179)
+};
+
+// A_s22's p eigenvalues of the designs, spread evenly from the first to the last.
+Eigen::VectorXd edwards_spurgeon_poles(const ObserverDesigns& d, long p);
 
 std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
 MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched);

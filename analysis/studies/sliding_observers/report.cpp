@@ -134,7 +134,7 @@ nlohmann::json sliding_observers_section(const std::string& path, const ReportCo
   sec["description"] = sc.description;
   nlohmann::json figs = nlohmann::json::object();
   figs["tightness"] = tightness_figure(c.fig_dir, sc.name, check_ratios(sec["checks"]), 1e-12);
-  figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, 10, 200), sc.name, c.fig_dir);
+  figs["errors"] = errors_figure(named_example_traces(sc.system, sc.observers, sc.designs, 10, 200), sc.name, c.fig_dir);
   sec["discretization"] = discretization_section(sc, c.fig_dir, figs);
   sec["figures"] = figs;
   sec["claims"] = section_claims_json(checks_section_claims(sec["checks"], sc.seed));

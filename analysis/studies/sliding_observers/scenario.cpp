@@ -26,16 +26,18 @@ Eigen::MatrixXd matrix(const schema::Reader& parent, const std::string& key) {
 }
 
 // The existence conditions of every listed observer, on the named system, at load.
-void require_observers_exist(const ObservedSystem& s, const std::vector<std::string>& observers) {
+void require_observers_exist(const ObservedSystem& s, const std::vector<std::string>& observers, const ObserverDesigns& d) {
   for (const auto& name : observers) {
     std::vector<core::Hypothesis> h;
     if (name == "utkin") {
-      h = estimators::check(estimators::UtkinParams{s.A, s.B, s.C, Eigen::VectorXcd::Constant(std::max(0L, s.A.rows() - s.C.rows()), -3), 1});
+      h = estimators::check(estimators::UtkinParams{
+          s.A, s.B, s.C, Eigen::VectorXcd::Constant(std::max(0L, s.A.rows() - s.C.rows()), d.utkin_pole), 1});
     } else if (name == "walcott_zak") {
-      h = estimators::check(estimators::WalcottZakParams{s.A, s.B, s.C, 0.5, 0.2});
-      if (core::all_hold(h)) h.push_back(estimators::design_walcott_zak({s.A, s.B, s.C, 0.5, 0.2}).hypothesis);
+      const estimators::WalcottZakParams p{s.A, s.B, s.C, d.xi_M, d.walcott_zak_eta};
+      h = estimators::check(p);
+      if (core::all_hold(h)) h.push_back(estimators::design_walcott_zak(p).hypothesis);
     } else {
-      h = estimators::check(estimators::EdwardsSpurgeonParams{s.A, s.B, s.M, s.C, Eigen::VectorXd::Constant(s.C.rows(), -2),
+      h = estimators::check(estimators::EdwardsSpurgeonParams{s.A, s.B, s.M, s.C, edwards_spurgeon_poles(d, s.C.rows()),
                                                               Eigen::VectorXd(), 1, 0});
     }
     for (auto& x : h)
@@ -75,12 +77,25 @@ const schema::Section& sliding_observers_schema() {
       number("exponent_tolerance", "", "|fitted - theory| allowed per exponent, relative below 1: tolerance x min(1, exponent)",
              "(2.189)").above(0)},
       "", {"t_end_s / min(taus, noise_tau) <= --max-steps"}};
+  static const ObserverDesigns shipped;
+  static const Section designs{"the named system's observer designs, run by simulate and the report's figure", {
+      number("xi_M", "", "the disturbance bound |xi_i| <= xi_M the Walcott-Zak and Edwards-Spurgeon designs assume; "
+             "the example's sinusoid has this amplitude", "(2.163)").at_least(0).optional(shipped.xi_M),
+      number("utkin_pole", "1/s", "every eigenvalue of Utkin's A11 + L A21", "(2.161)-(2.162)").below(0).optional(shipped.utkin_pole),
+      number("utkin_rho_factor", "", "Utkin's rho over the gain keeping |(A21 e1)_i| < rho for the initial error", "(2.162)")
+          .above(0).optional(shipped.utkin_rho_factor),
+      number("walcott_zak_eta", "", "Walcott-Zak's rho = xi_M + eta", "(2.168)").above(0).optional(shipped.walcott_zak_eta),
+      numbers("edwards_spurgeon_poles", 2, 2, "1/s", "A_s22's p eigenvalues, spread evenly from the first to the last",
+              "(2.177)").below(0).of("first, last").optional("-2, -3"),
+      number("edwards_spurgeon_eta", "", "Edwards-Spurgeon's reaching margin of rho", "(2.179)").above(0)
+          .optional(shipped.edwards_spurgeon_eta)}};
   static const Section top = top_level("sliding_observers", "Chapter 2, Section 2.2: the sliding mode observers and "
                                        "Levant's differentiator, each checked on seeded random test systems", {
       section("campaign", campaign, "the seeded runs"),
       section("system", system, "the named example"),
       choice_list("observers", {"utkin", "walcott_zak", "edwards_spurgeon"}, 1, 3, "the linear observers checked",
                   "Section 2.2"),
+      section("designs", designs, "the named system's observer designs").optional("as below"),
       section("differentiator", differentiator, "the differentiator (2.184)-(2.189)")});
   return top;
 }
@@ -100,7 +115,18 @@ SlidingObserversScenario load_sliding_observers_scenario(const std::string& path
   s.system.M = sys.has("M") ? matrix(sys, "M") : s.system.B;
   sys.done();
   s.observers = top.choice_list("observers");
-  require_observers_exist(s.system, s.observers);
+  if (top.has("designs")) {
+    const auto g = top.child("designs");
+    auto& d = s.designs;
+    d.xi_M = g.number("xi_M");
+    d.utkin_pole = g.number("utkin_pole");
+    d.utkin_rho_factor = g.number("utkin_rho_factor");
+    d.walcott_zak_eta = g.number("walcott_zak_eta");
+    if (g.has("edwards_spurgeon_poles")) d.edwards_spurgeon_poles = g.pair("edwards_spurgeon_poles");
+    d.edwards_spurgeon_eta = g.number("edwards_spurgeon_eta");
+    g.done();
+  }
+  require_observers_exist(s.system, s.observers, s.designs);
   const auto d = top.child("differentiator");
   auto& f = s.differentiator;
   const auto orders = d.numbers("orders");

@@ -21,6 +21,7 @@ struct SlidingObserversScenario {
   int runs = 0;
   ObservedSystem system;
   std::vector<std::string> observers;   // of utkin, walcott_zak, edwards_spurgeon
+  ObserverDesigns designs;              // the named system's observers
   DifferentiatorSetting differentiator;
   double exponent_tolerance = 0;   // |fitted - theory| allowed for a fitted exponent, > 0
 };

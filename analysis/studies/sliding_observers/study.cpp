@@ -46,7 +46,7 @@ int cmd_verify(const VerifyArgs& o) {
 // The named examples: final errors in JSON, every trace in --csv (observer, t, error).
 int cmd_simulate(const SimulateArgs& o) {
   const auto s = load_sliding_observers_scenario(o.scenario, o.max_steps);
-  const auto traces = named_example_traces(s.system, s.observers, 10, o.csv.empty() ? 1000 : 10);
+  const auto traces = named_example_traces(s.system, s.observers, s.designs, 10, o.csv.empty() ? 1000 : 10);
   nlohmann::json j = {{"kind", "sliding_observers"}, {"examples", nlohmann::json::array()}};
   for (const auto& tr : traces) {
     // The first sample from which the error stays below 1e-3 of its start; null when the run ends above it.
