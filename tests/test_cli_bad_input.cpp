@@ -11,6 +11,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 std::string base_scenario(const std::string& file = "prop16_A_to_B.yaml") {
@@ -689,4 +691,25 @@ TEST(CliBadInput, ObserverDesignsAreTheScenarios) {
   auto line = [](const std::string& out, const std::string& start) { return out.substr(out.find(start), out.find('\n', out.find(start)) - out.find(start)); };
   EXPECT_NE(line(shipped.output, "Utkin"), line(faster.output, "Utkin"));
   EXPECT_EQ(line(shipped.output, "Walcott-Zak"), line(faster.output, "Walcott-Zak"));
+}
+
+// The linear methods' designs come from `linear:`: a sampling time outside its rule names key, value,
+// unit and rule; a larger disturbance bound xi_M resizes the gains, so the checks' worst ratios change.
+TEST(CliBadInput, LinearMethodDesignsAreTheScenarios) {
+  const std::string s = base_scenario("sliding_methods.yaml");
+  Result r = run_cli("verify", s + "linear: {dt_s: 0.5}\n", "sm_dt", "--runs 2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("linear.dt_s = 0.5 s: must be in [1e-06, 0.01] s"), std::string::npos) << r.output;
+  const Result shipped = run_cli("verify", s, "sm_lin0", "--runs 2 --quiet --json -");
+  const Result larger = run_cli("verify", s + "linear: {xi_M: 1.5}\n", "sm_lin1", "--runs 2 --quiet --json -");
+  ASSERT_EQ(shipped.code, 0) << shipped.output;
+  ASSERT_EQ(larger.code, 0) << larger.output;
+  auto worst_of = [](const std::string& out, const std::string& method) {
+    const auto j = nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
+    for (const auto& c : j["checks"])
+      if (c["method"].get<std::string>().rfind(method, 0) == 0) return c["worst_ratio"].dump();
+    return std::string("none");
+  };
+  EXPECT_NE(worst_of(shipped.output, "unit vector"), worst_of(larger.output, "unit vector"));
+  EXPECT_EQ(worst_of(shipped.output, "MIMO relay"), worst_of(larger.output, "MIMO relay"));   // not a linear design
 }

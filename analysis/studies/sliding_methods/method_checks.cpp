@@ -69,7 +69,7 @@ VectorXd random_direction(int n, int run, double t) {
 
 }  // namespace
 
-MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
+MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale, const LinearFamily& f) {
   core::Rng rng = core::make_rng(seed, 1);
   MethodCheck out{"unit vector (2.17)-(2.27)", "reaching time", "(2.39)", 0, 0, 0, ""};
   for (int run = 0; run < runs; ++run) {
@@ -77,11 +77,11 @@ MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
     const MatrixXd A = random(rng, n, n), B = random(rng, n, m);
     const auto rf = controllers::regular_form(A, B);
     controllers::UnitVectorParams p{A, B, controllers::sliding_surface_by_poles(rf, real_poles(rng, n - m)),
-                                    -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), 0.5, 0.2, 0,
+                                    -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2), f.xi_M, f.gamma, 0,
                                     numerics::Discretization::explicit_euler, 0};
     controllers::UnitVectorSmc c(p);
     VectorXd x = 2 * random(rng, n, 1);
-    const double bound = c.reaching_time_bound(x), dt = 2e-4;
+    const double bound = c.reaching_time_bound(x), dt = f.dt;
     const MatrixXd SB = p.S * p.B;
     // Reached: sqrt(V) within ten times the band one Euler step of the discontinuous law can open (a
     // priori, from dt and the gains); the time to that band is below the time to sigma = 0.
@@ -109,7 +109,8 @@ MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale) {
   return out;
 }
 
-std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int runs, double scale, bool unmatched) {
+std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int runs, double scale, bool unmatched,
+                                                 const LinearFamily& f) {
   core::Rng rng = core::make_rng(seed, 9);
   MethodCheck reach{"integral tracking (2.44)-(2.59)", "reaching time", "(2.39) for (2.59)", 0, 0, 0, ""};
   MethodCheck inv{"integral tracking (2.44)-(2.59)", "invariance: zeta1 follows (2.55)", "(2.55), (2.10)", 0, 0, 0, ""};
@@ -118,12 +119,12 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
     const int n = 4, m = 2;
     const MatrixXd A = random(rng, n, n), B = random(rng, n, m), Cr = random(rng, m, n);
     controllers::IntegralTrackingParams p{A, B, Cr, real_poles(rng, n), -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2),
-                                          0.5, 0.2};
+                                          f.xi_M, f.gamma};
     if (!core::all_hold(controllers::check(p))) continue;   // an invariant zero at the origin: no design
     controllers::IntegralTrackingSmc c(p);
     VectorXd x = random(rng, n, 1), w = VectorXd::Zero(m);
     const VectorXd wc = random(rng, m, 1);
-    const double bound = c.reaching_time_bound(x), dt = 2e-4, t_end = bound + 8;
+    const double bound = c.reaching_time_bound(x), dt = f.dt, t_end = bound + 8;
     // The band one Euler step of (2.56) opens (as for the unit vector), and the invariance bound: with
     // A_s = V diag V^-1, zeta1 - zeta1_nominal stays below kappa(V) ||A*12|| sup|sigma| / |slowest pole|,
     // doubled for Euler, all computed before the run.
@@ -182,7 +183,7 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
   return {reach, inv};
 }
 
-MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale) {
+MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale, const LinearFamily& f) {
   core::Rng rng = core::make_rng(seed, 4);
   MethodCheck out{"boundary layer (2.119)-(2.120)", "ultimate bound on ||sigma||", "(2.119)", 0, 0, 0, ""};
   long with_layer = 0, without = 0;
@@ -197,9 +198,9 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
     const MatrixXd U = -MatrixXd::Identity(m, m) * core::uniform(rng, 0.5, 2);
     const VectorXd x0 = 2 * random(rng, n, 1);
     double sup_tail = 0, bound = 0;
-    for (double delta : {0.05, 0.0}) {
-      controllers::UnitVectorSmc c({A, B, S, U, 0.5, 0.2, delta, numerics::Discretization::explicit_euler, 0});
-      const double t_end = c.reaching_time_bound(x0) + 3, dt = 2e-4;
+    for (double delta : {f.delta, 0.0}) {
+      controllers::UnitVectorSmc c({A, B, S, U, f.xi_M, f.gamma, delta, numerics::Discretization::explicit_euler, 0});
+      const double t_end = c.reaching_time_bound(x0) + 3, dt = f.dt;
       VectorXd x = x0;
       double t = 0, prev = 0, sampled_at = 0;
       long switches = 0;
@@ -209,7 +210,7 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
         prev = u(0);
         VectorXd xi(m);
         xi << std::sin(7 * time + run), std::cos(7 * time + run);
-        const VectorXd v = u + scale * 0.5 * xi;
+        const VectorXd v = u + scale * f.xi_M * xi;
         sampled_at = time;
         return {v, linear_field(A, B, y, v)};
       };
@@ -237,7 +238,7 @@ MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale
   return out;
 }
 
-MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) {
+MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, const LinearFamily& f) {
   core::Rng rng = core::make_rng(seed, 5);
   MethodCheck out{"integral SMC (2.108)-(2.114)", "sigma at zero from t0", "(2.115)", 0, 0, 0, ""};
   for (int run = 0; run < runs; ++run) {
@@ -247,8 +248,8 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) 
     if (!lqr.status.ok) continue;   // the nominal law needs a stabilizable pair
     const MatrixXd G = B.transpose();
     const VectorXd x0 = 2 * random(rng, n, 1);
-    controllers::IntegralSmc c({A, B, G, -MatrixXd::Identity(m, m), 0.5, 0.2}, x0);
-    const double dt = 2e-4, band = 2 * dt * (c.ks() + (G * B).norm() * scale * 0.5);
+    controllers::IntegralSmc c({A, B, G, -MatrixXd::Identity(m, m), f.xi_M, f.gamma}, x0);
+    const double dt = f.dt, band = 2 * dt * (c.ks() + (G * B).norm() * scale * f.xi_M);
     VectorXd x = x0;
     double t = 0, sup = 0;
     auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
@@ -257,7 +258,7 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale) 
       sup = std::max(sup, c.sigma().norm());
       VectorXd xi(m);
       xi << std::sin(2 * time + run), std::cos(3 * time);
-      xi *= scale * 0.5 / std::sqrt(2.0);
+      xi *= scale * f.xi_M / std::sqrt(2.0);
       const VectorXd v = u + xi;
       return {v, linear_field(A, B, y, v)};
     };

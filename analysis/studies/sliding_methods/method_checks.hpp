@@ -30,12 +30,22 @@
 
 namespace smcv::analysis {
 
-MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale);
+// The design parameters of the linear methods (unit vector, integral tracking, boundary layer, integral
+// SMC) on their random test systems: the disturbance bound the gain is sized for, the reaching margin,
+// the boundary layer's width and the sampling time.
+struct LinearFamily {
+  double xi_M = 0.5;      // ||xi|| <= xi_M, the matched disturbance bound (2.26), (2.57), (2.113)
+  double gamma = 0.2;     // the reaching margin of the gain k_s = ||SB|| xi_M + gamma (2.25), (2.57)
+  double delta = 0.05;    // the boundary layer's width (2.119)
+  double dt = 2e-4;       // the sampling time [s]
+};
+MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
 // Integral tracking (2.44)-(2.59): the reaching time and the invariance of the sliding dynamics (2.55).
 // `unmatched`: the broken variant, the disturbance entering outside the range of B.
-std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int runs, double scale, bool unmatched);
-MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale);
-MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale);
+std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int runs, double scale, bool unmatched,
+                                                 const LinearFamily& f = {});
+MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
+MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
 MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling);
 // The terminal families' exponent ranges (drawn uniformly per run): inside (0, 1) for (2.138) and
 // inside (2.144)'s intervals (2/3, 1) and (1/2, 1) for the chain.

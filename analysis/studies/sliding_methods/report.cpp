@@ -38,9 +38,9 @@ nlohmann::json discretization_section(const SlidingMethodsScenario& s, const std
 
 nlohmann::json sliding_methods_json(const SlidingMethodsScenario& s, unsigned long long seed, int runs) {
   nlohmann::json checks = nlohmann::json::array();
-  std::vector<MethodCheck> all{check_unit_vector(seed, runs, 1.0)};
-  for (auto& c : check_integral_tracking(seed, runs, 1.0, false)) all.push_back(std::move(c));
-  for (const auto& c : {check_boundary_layer(seed, runs, 1.0), check_integral_smc(seed, runs, 1.0),
+  std::vector<MethodCheck> all{check_unit_vector(seed, runs, 1.0, s.linear)};
+  for (auto& c : check_integral_tracking(seed, runs, 1.0, false, s.linear)) all.push_back(std::move(c));
+  for (const auto& c : {check_boundary_layer(seed, runs, 1.0, s.linear), check_integral_smc(seed, runs, 1.0, s.linear),
                         check_mimo_relay(seed, runs, false), check_fast_terminal(seed, runs, false, s.terminal),
                         check_robot_fast_terminal(seed, runs, false),
                         check_terminal_chain(seed, runs, 1.0, s.terminal), check_edwards_shtessel(seed, runs, 1.0),

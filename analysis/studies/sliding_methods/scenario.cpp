@@ -26,11 +26,22 @@ const schema::Section& sliding_methods_schema() {
       number("psi_dot_M", "", "bound of |Psi'|, the derivative of the matched uncertainty", "(2.132)").at_least(0)},
       "", {"the Lyapunov certificate of Moreno and Osorio (2012) holds for (lambda, alpha) on the class "
            "(gamma_m, gamma_M, psi_dot_M), checked at load (2.132)-(2.134)"}};
+  static const LinearFamily shipped;
+  static const Section linear{"the linear methods' designs on their random test systems: unit vector (2.17)-(2.27), "
+                              "integral tracking (2.44)-(2.59), boundary layer (2.119)-(2.120), integral SMC (2.108)-(2.114)", {
+      number("xi_M", "", "the matched disturbance bound ||xi|| <= xi_M the gains are sized for; the runs' disturbances "
+             "reach it", "(2.26), (2.57), (2.113)").at_least(0).optional(shipped.xi_M),
+      number("gamma", "", "the reaching margin of the gain k_s = ||SB|| xi_M + gamma", "(2.25), (2.57)").above(0)
+          .optional(shipped.gamma),
+      number("delta", "", "the boundary layer's width", "(2.119)").above(0).optional(shipped.delta),
+      number("dt_s", "s", "the sampling time of the loop (the law held over each interval)", "sampled-data loop")
+          .at_least(1e-6).at_most(1e-2).optional(shipped.dt)}};
   static const Section top = top_level("sliding_methods", "Chapter 2's sliding mode methods, each with its section's "
                                        "bound checked on seeded random test systems", {
       section("campaign", campaign, "the seeded runs"),
       section("terminal", terminal, "the terminal sliding families (2.138), (2.144)"),
-      section("super_twisting", super_twisting, "the super-twisting family (2.132)-(2.134)")});
+      section("super_twisting", super_twisting, "the super-twisting family (2.132)-(2.134)"),
+      section("linear", linear, "the linear methods' designs").optional("as below")});
   return top;
 }
 
@@ -56,6 +67,11 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   if (!(f.bounds.gamma_M >= f.bounds.gamma_m))
     st.fail("gamma_M", f.bounds.gamma_M, fmt::format("be >= super_twisting.gamma_m = {}", f.bounds.gamma_m));
   st.done();
+  if (top.has("linear")) {
+    const auto l = top.child("linear");
+    s.linear = {l.number("xi_M"), l.number("gamma"), l.number("delta"), l.number("dt_s")};
+    l.done();
+  }
   top.done();
   auto cert = controllers::certify_super_twisting(f.params, f.bounds);
   cert.hypothesis.remedy = "raise super_twisting.alpha above super_twisting.psi_dot_M / super_twisting.gamma_m, and super_twisting.lambda with it";

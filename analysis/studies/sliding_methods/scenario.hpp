@@ -15,6 +15,7 @@ struct SlidingMethodsScenario {
   int runs = 0;
   SuperTwistingFamily super_twisting;
   TerminalFamilies terminal;
+  LinearFamily linear;
 };
 
 // The declaration of every key (docs/scenarios/sliding_methods.md is generated from it).
