@@ -323,12 +323,12 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
 MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term, const TerminalFamilies& f) {
   core::Rng rng = core::make_rng(seed, 1);
   MethodCheck out{"fast terminal SM (2.138)", "reaching + convergence time", "(2.142)", 0, 0, 0, ""};
-  const double dt = 1e-5;
+  const double dt = f.dt;
   for (int run = 0; run < runs; ++run) {
     controllers::FtsmParams p{core::uniform(rng, 0.5, 3), core::uniform(rng, 0.5, 3), core::uniform(rng, f.ftsm_gamma[0], f.ftsm_gamma[1]),
                               0, 1e-9};
     const double psi_M = core::uniform(rng, 0.5, 2);
-    p.k = psi_M + 1.0;
+    p.k = psi_M + f.eta;
     const double eta = p.k - psi_M;
     controllers::FtsmParams law = p;
     if (flip_terminal_term) law.beta = -p.beta;
@@ -428,7 +428,7 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
 MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f) {
   core::Rng rng = core::make_rng(seed, 7);
   MethodCheck out{"terminal chain (2.143)-(2.144)", "reaching + convergence time", "(2.142) x2", 0, 0, 0, ""};
-  const double dt = 1e-5;
+  const double dt = f.dt;
   double sup_u = 0;
   for (int run = 0; run < runs; ++run) {
     controllers::TerminalChainParams p;
@@ -437,7 +437,7 @@ MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_
       p.beta[j] = core::uniform(rng, 0.5, 3);
     }
     p.gamma = {core::uniform(rng, f.chain_gamma0[0], f.chain_gamma0[1]), core::uniform(rng, f.chain_gamma1[0], f.chain_gamma1[1])};
-    const double psi_M = core::uniform(rng, 0.5, 2), eta = 1;
+    const double psi_M = core::uniform(rng, 0.5, 2), eta = f.eta;
     p.k = psi_M + eta;
     p.floor = 1e-9;
     controllers::TerminalChainParams law = p;

@@ -49,8 +49,11 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, 
 MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling);
 // The terminal families' exponent ranges (drawn uniformly per run): inside (0, 1) for (2.138) and
 // inside (2.144)'s intervals (2/3, 1) and (1/2, 1) for the chain.
+// The relay gain is k = sup |Psi| + eta with the reaching margin `eta` ((2.84) for (2.141)); `dt` the sampling time.
 struct TerminalFamilies {
   std::array<double, 2> ftsm_gamma{0.5, 0.9}, chain_gamma0{0.7, 0.95}, chain_gamma1{0.55, 0.95};
+  double eta = 1;
+  double dt = 1e-5;
 };
 MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term, const TerminalFamilies& f = {});
 // A named example: the fast terminal SM per joint of Chapter 5's two-link robot under computed torque, the

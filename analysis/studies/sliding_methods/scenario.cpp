@@ -17,7 +17,11 @@ const schema::Section& sliding_methods_schema() {
       range("chain_gamma0", "", "exponent gamma_0 of the terminal chain, r = 3: inside ((r-1)/r, 1)", "(2.144)")
           .above(2.0 / 3, "2/3").below(1),
       range("chain_gamma1", "", "exponent gamma_1 of the terminal chain, r = 3: inside ((r-2)/(r-1), 1)", "(2.144)")
-          .above(0.5, "1/2").below(1)}};
+          .above(0.5, "1/2").below(1),
+      number("eta", "", "the reaching margin of both relay gains, k = sup |Psi| + eta", "(2.84), (2.141)").above(0)
+          .optional(TerminalFamilies{}.eta),
+      number("dt_s", "s", "the sampling time of both families' loops", "sampled-data loop").at_least(1e-7).at_most(1e-3)
+          .optional(TerminalFamilies{}.dt)}};
   static const Section super_twisting{"the super-twisting algorithm and the plant class it is certified on", {
       number("lambda", "", "gain lambda of the square-root term", "(2.133)").above(0),
       number("alpha", "", "gain alpha of the integral term", "(2.134)").above(0),
@@ -59,6 +63,8 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   s.terminal.ftsm_gamma = tm.range("ftsm_gamma");
   s.terminal.chain_gamma0 = tm.range("chain_gamma0");
   s.terminal.chain_gamma1 = tm.range("chain_gamma1");
+  s.terminal.eta = tm.number("eta");
+  s.terminal.dt = tm.number("dt_s");
   tm.done();
   const auto st = top.child("super_twisting");
   auto& f = s.super_twisting;
