@@ -9,9 +9,16 @@ terminal:                       # exponent ranges of the random terminal familie
   ftsm_gamma: [0.5, 0.9]        # (2.138): inside (0, 1)
   chain_gamma0: [0.7, 0.95]     # (2.144), r = 3: inside (2/3, 1)
   chain_gamma1: [0.55, 0.95]    # (2.144), r = 3: inside (1/2, 1)
+  eta: 1                        # both relay gains k = sup |Psi| + eta ((2.84) for (2.141))
+  dt_s: 1.0e-5
 super_twisting:                 # (2.132)-(2.134); the certificate (Moreno and Osorio 2012's quadratic form) is checked at load
   lambda: 6
   alpha: 4
   gamma_m: 0.8                  # Gamma constant, unknown in [gamma_m, gamma_M]
   gamma_M: 1.25
   psi_dot_M: 1.0                # |Psi'| <= psi_dot_M
+linear:                         # the linear methods' designs: unit vector, integral tracking, boundary layer, integral SMC
+  xi_M: 0.5                     # ||xi|| <= xi_M, the disturbance the gains are sized for (2.26), (2.57), (2.113)
+  gamma: 0.2                    # k_s = ||SB|| xi_M + gamma (2.25)
+  delta: 0.05                   # the boundary layer's width (2.119)
+  dt_s: 2.0e-4

@@ -680,12 +680,11 @@ TEST(CliBadInput, SlidingObserversNameTheConditionThatFailed) {
 // key, value, unit, rule and equation; a changed Utkin gain changes Utkin's trace and no other.
 TEST(CliBadInput, ObserverDesignsAreTheScenarios) {
   const std::string s = base_scenario("sliding_observers.yaml");
-  const std::string at = "differentiator:";
-  Result r = run_cli("simulate", replace(s, at, "designs: {utkin_pole: 0.5}\n" + at), "so_pole", "");
+  Result r = run_cli("simulate", replace(s, "utkin_pole: -3", "utkin_pole: 0.5"), "so_pole", "");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("designs.utkin_pole = 0.5 1/s: must be < 0 1/s (2.161)-(2.162)"), std::string::npos) << r.output;
   const Result shipped = run_cli("simulate", s, "so_shipped", "");
-  const Result faster = run_cli("simulate", replace(s, at, "designs: {utkin_rho_factor: 6}\n" + at), "so_rho", "");
+  const Result faster = run_cli("simulate", replace(s, "utkin_rho_factor: 3", "utkin_rho_factor: 6"), "so_rho", "");
   ASSERT_EQ(shipped.code, 0) << shipped.output;
   ASSERT_EQ(faster.code, 0) << faster.output;
   auto line = [](const std::string& out, const std::string& start) { return out.substr(out.find(start), out.find('\n', out.find(start)) - out.find(start)); };
@@ -697,11 +696,11 @@ TEST(CliBadInput, ObserverDesignsAreTheScenarios) {
 // unit and rule; a larger disturbance bound xi_M resizes the gains, so the checks' worst ratios change.
 TEST(CliBadInput, LinearMethodDesignsAreTheScenarios) {
   const std::string s = base_scenario("sliding_methods.yaml");
-  Result r = run_cli("verify", s + "linear: {dt_s: 0.5}\n", "sm_dt", "--runs 2");
+  Result r = run_cli("verify", replace(s, "  dt_s: 2.0e-4", "  dt_s: 0.5"), "sm_dt", "--runs 2");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("linear.dt_s = 0.5 s: must be in [1e-06, 0.01] s"), std::string::npos) << r.output;
   const Result shipped = run_cli("verify", s, "sm_lin0", "--runs 2 --quiet --json -");
-  const Result larger = run_cli("verify", s + "linear: {xi_M: 1.5}\n", "sm_lin1", "--runs 2 --quiet --json -");
+  const Result larger = run_cli("verify", replace(s, "  xi_M: 0.5 ", "  xi_M: 1.5 "), "sm_lin1", "--runs 2 --quiet --json -");
   ASSERT_EQ(shipped.code, 0) << shipped.output;
   ASSERT_EQ(larger.code, 0) << larger.output;
   auto worst_of = [](const std::string& out, const std::string& method) {
