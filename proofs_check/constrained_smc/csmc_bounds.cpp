@@ -81,10 +81,10 @@ JointBounds theorem14(const JointProblem& pr) {
 
   const double eta_min = b.min_value() - controllers::eps_c_max(p);   // min over i, t of eta_ci = b_c - eps_ci, (5.170)
   add("eta_ci > 0", "(5.36), (5.165)", eta_min > 0,
-      fmt::format("min eta_ci = b_c - eps_c,M = {} - {} = {}, must be > 0", b.min_value(), controllers::eps_c_max(p),
+      fmt::format("min eta_ci = b_c - eps_c,M = {} - {} = {:.6g}, must be > 0", b.min_value(), controllers::eps_c_max(p),
                   eta_min));
   add("eta_m < min eta_ci", "(5.37), (5.170)", p.eta_m < eta_min,
-      fmt::format("eta_m = {}, must be < b_c - eps_c = {}", p.eta_m, eta_min));
+      fmt::format("eta_m = {}, must be < b_c - eps_c = {:.6g}", p.eta_m, eta_min));
   r.eta_dot_sup = eta_dot_sup(b);
   add("sup |eta_dot_ci| < eta_dot_M", "(5.38), (5.169)", r.eta_dot_sup.hi < p.eta_dot_M,
       fmt::format("eta_dot_M = {}, certified sup |eta_dot_ci| <= {} (closed form {})",
