@@ -712,3 +712,17 @@ TEST(CliBadInput, LinearMethodDesignsAreTheScenarios) {
   EXPECT_NE(worst_of(shipped.output, "unit vector"), worst_of(larger.output, "unit vector"));
   EXPECT_EQ(worst_of(shipped.output, "MIMO relay"), worst_of(larger.output, "MIMO relay"));   // not a linear design
 }
+
+// Every Chapter 2 design in the scenario is checked by its own rule.
+TEST(CliBadInput, ChapterTwoDesignsAreCheckedByTheirRules) {
+  const std::string s = base_scenario("sliding_methods.yaml");
+  for (const auto& [from, to, message] : std::initializer_list<std::array<const char*, 3>>{
+           {"  alpha: 0.7                    # (2.154), in (0, 1)", "  alpha: 1.5", "edwards_shtessel.alpha = 1.5: must be in (0, 1) (2.154)"},
+           {"gamma: 0.7, eta: 0.5", "gamma: 1.2, eta: 0.5", "robot_fast_terminal.gamma = 1.2: must be in (0, 1) (2.138)"},
+           {"relay: {dt_s: 1.0e-5}", "relay: {dt_s: 1}", "relay.dt_s = 1 s: must be in [1e-07, 0.001] s"},
+           {"  t_end_s: 10", "  t_end_s: 1000", "edwards_shtessel.t_end_s = 1000 s: must be <= 1e7 dt_s"}}) {
+    const Result r = run_cli("verify", replace(s, from, to), "sm_rule", "--runs 2");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << message << "\n" << r.output;
+  }
+}

@@ -13,7 +13,7 @@ using namespace smcv;
 using numerics::Discretization;
 
 TEST(Discretization, ImplicitRemovesTheChatteringExplicitShowsItsOrder) {
-  const analysis::SuperTwistingFamily sta{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
+  const analysis::SuperTwistingFamily sta{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}, 1e-5};
   const auto rows = analysis::compare_discretizations(sta);
   ASSERT_EQ(rows.size(), 18u);
   std::map<std::pair<std::string, double>, analysis::DiscretizationRow> exp, imp;

@@ -20,7 +20,7 @@ using numerics::Discretization;
 namespace {
 
 constexpr unsigned long long kSeed = 2117;
-const analysis::SuperTwistingFamily kFamily{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}};
+const analysis::SuperTwistingFamily kFamily{{6, 4, numerics::Discretization::explicit_euler}, {0.8, 1.25, 1.0}, 1e-5};
 
 }  // namespace
 

@@ -269,7 +269,7 @@ MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, 
   return out;
 }
 
-MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling) {
+MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling, double dt) {
   core::Rng rng = core::make_rng(seed, 1);
   MethodCheck out{"MIMO relay (2.89)-(2.97)", "reaching time per channel", "(2.84)", 0, 0, 0, ""};
   bool nonnegative = true;
@@ -288,7 +288,6 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
     controllers::MimoRelaySmc ctrl(p);
     VectorXd s = random(rng, m, 1, -2, 2);
     const VectorXd s0 = s, rho = VectorXd::Zero(m);
-    const double dt = 1e-5;
     VectorXd reached = VectorXd::Constant(m, -1), bound(m);
     for (int i = 0; i < m; ++i) bound(i) = controllers::relay_reaching_time_bound(s0(i), mu(i));
     const double t_end = 1.5 * bound.maxCoeff() + 0.1;
@@ -358,7 +357,7 @@ MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_ter
   return out;
 }
 
-MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term) {
+MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term, const RobotFastTerminal& f) {
   core::Rng rng = core::make_rng(seed, 10);
   MethodCheck out{"fast terminal SM on the two-link robot", "reaching + convergence time per joint", "(2.142)", 0, 0, 0, ""};
   // The operating box of Chapter 5's certified sup |Psi_j| (computed torque on the nominal model makes
@@ -371,7 +370,7 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
   box.fs = {0, 0.8};
   const plants::TwoLinkParams nominal;
   const auto bracket = proofs_check::psi_bracket(nominal, box);
-  const double eta = 0.5, dt = 1e-4;
+  const double eta = f.eta, dt = f.dt;
   int left_box = 0;
   for (int run = 0; run < runs; ++run) {
     plants::TwoLinkParams truth = nominal;
@@ -384,7 +383,7 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
     std::array<double, 2> bound{};
     std::array<FinalStay, 2> reached;
     for (int j = 0; j < 2; ++j) {
-      p[j] = {2.0, 1.0, 0.7, bracket.upper[j] + eta, 1e-9};   // k >= Psi_M,j + eta (2.141), Gamma = 1
+      p[j] = {f.alpha, f.beta, f.gamma, bracket.upper[j] + eta, 1e-9};   // k >= Psi_M,j + eta (2.141), Gamma = 1
       law[j] = p[j];
       if (flip_terminal_term) law[j].beta = -p[j].beta;
       const double e0 = q(j) - w(j), s0 = controllers::ftsm_sigma(p[j], e0, 0);
@@ -466,10 +465,10 @@ MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_
   return out;
 }
 
-MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho_scale) {
+MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho_scale, const EdwardsShtesselFamily& f) {
   core::Rng rng = core::make_rng(seed, 8);
   MethodCheck out{"Edwards-Shtessel (2.149)-(2.158)", "|delta| <= eps/2 from t_end/2, k > ||Psi||", "(2.157)-(2.158)", 0, 0, 0, ""};
-  const double dt = 5e-5, t_end = 10;
+  const double dt = f.dt, t_end = f.t_end;
   int assumption_failed = 0, literal_held = 0;
   double settle = 0;
   for (int run = 0; run < runs; ++run) {
@@ -478,8 +477,8 @@ MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho
     const VectorXd c = random(rng, m, 1, 0.6, 1.2), a = random(rng, m, 1, 0.1, 0.3);
     const double w1 = core::uniform(rng, 0.5, 2), w2 = core::uniform(rng, 0.5, 2), phase = core::uniform(rng, 0, 6.3);
     const double psi_M = c.norm() + a.norm(), psi_dot_M = a.norm() * std::max(w1, w2);
-    controllers::EdwardsShtesselParams p{0.2, 0.02, 0.7, 0.2, 0, 2 * psi_M, m};
-    p.rho = rho_scale * 3 * psi_dot_M / p.alpha;   // 1: above the rate of ||u_eq|| / alpha, the filter's lag included
+    controllers::EdwardsShtesselParams p{f.eta, f.tau, f.alpha, f.eps, 0, 2 * psi_M, m};
+    p.rho = rho_scale * f.rho_factor * psi_dot_M / p.alpha;   // above the rate of ||u_eq|| / alpha, the filter's lag included
     controllers::EdwardsShtesselSmc ctrl(p);
     VectorXd sigma = random(rng, m, 1, -1, 1), psi(m);
     // The sliding band one Euler step of (2.152) opens, a priori: 2 dt (k + eta + Psi_M), k <= k0 + rho t_end.
@@ -533,7 +532,7 @@ MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperT
   MethodCheck out{"super-twisting (2.132)-(2.134)", "convergence time", "Moreno-Osorio", 0, 0, 0, ""};
   const auto cert = controllers::certify_super_twisting(f.params, f.bounds);
   core::require_all({cert.hypothesis});
-  const double dt = 1e-5, L = f.bounds.psi_dot_M;
+  const double dt = f.dt, L = f.bounds.psi_dot_M;
   for (int run = 0; run < runs; ++run) {
     const double gamma = core::uniform(rng, f.bounds.gamma_m, f.bounds.gamma_M), phase = core::uniform(rng, 0, 6.3);
     const double sigma = core::uniform(rng, -2, 2), psi = core::uniform(rng, -1, 1);

@@ -46,7 +46,7 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
                                                  const LinearFamily& f = {});
 MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
 MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
-MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling);
+MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coupling, double dt = 1e-5);
 // The terminal families' exponent ranges (drawn uniformly per run): inside (0, 1) for (2.138) and
 // inside (2.144)'s intervals (2/3, 1) and (1/2, 1) for the chain.
 // The relay gain is k = sup |Psi| + eta with the reaching margin `eta` ((2.84) for (2.141)); `dt` the sampling time.
@@ -57,18 +57,34 @@ struct TerminalFamilies {
 };
 MethodCheck check_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term, const TerminalFamilies& f = {});
 // A named example: the fast terminal SM per joint of Chapter 5's two-link robot under computed torque, the
-// relay gain from the certified sup |Psi_j| (proofs_check/constrained_smc/psi_bound.hpp).
-MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term);
+// relay gain k = sup |Psi_j| + eta from the certified sup |Psi_j| (proofs_check/constrained_smc/psi_bound.hpp).
+struct RobotFastTerminal {
+  double alpha = 2, beta = 1, gamma = 0.7;   // the manifold (2.138)
+  double eta = 0.5;                          // the reaching margin (2.141)
+  double dt = 1e-4;                          // the sampling time [s]
+};
+MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term,
+                                      const RobotFastTerminal& f = {});
 // `gain_scale` multiplies the relay gain on sigma1 (1: k = Psi_M + eta; below Psi_M / (Psi_M + eta) it is undersized).
 MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f = {});
 
-// `rho_scale` multiplies rho = 3 ||Psi'||_M / alpha (1: the setting; 0.02: too slow to follow ||u_eq|| / alpha).
-MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho_scale);
+// Edwards-Shtessel's design on its test family: rho = rho_factor ||Psi'||_M / alpha.
+struct EdwardsShtesselFamily {
+  double eta = 0.2;          // (2.152)
+  double tau = 0.02;         // the filter's time constant (2.153)
+  double alpha = 0.7;        // (2.154), in (0, 1)
+  double eps = 0.2;          // (2.154)
+  double rho_factor = 3;     // above the rate of ||u_eq|| / alpha, the filter's lag included (2.156)
+  double dt = 5e-5, t_end = 10;   // the sampling time and the horizon [s]
+};
+// `rho_scale` multiplies rho (1: the setting; 0.02: too slow to follow ||u_eq|| / alpha).
+MethodCheck check_edwards_shtessel(unsigned long long seed, int runs, double rho_scale, const EdwardsShtesselFamily& f = {});
 
 // The super-twisting family: the gains and the plant class the certificate is computed for.
 struct SuperTwistingFamily {
   controllers::SuperTwistingParams params;
   controllers::SuperTwistingPlantBounds bounds;
+  double dt = 1e-5;          // the sampling time [s]
 };
 // `scale` multiplies the slope of Psi the plant sees (1: the certificate's setting).
 MethodCheck check_super_twisting(unsigned long long seed, int runs, const SuperTwistingFamily& f, double scale);

@@ -27,7 +27,9 @@ const schema::Section& sliding_methods_schema() {
       number("alpha", "", "gain alpha of the integral term", "(2.134)").above(0),
       number("gamma_m", "", "lower bound of the unknown input gain Gamma", "(2.132)").above(0),
       number("gamma_M", "", "upper bound of the unknown input gain Gamma", "(2.132)").rule(">= gamma_m"),
-      number("psi_dot_M", "", "bound of |Psi'|, the derivative of the matched uncertainty", "(2.132)").at_least(0)},
+      number("psi_dot_M", "", "bound of |Psi'|, the derivative of the matched uncertainty", "(2.132)").at_least(0),
+      number("dt_s", "s", "the sampling time of the loop", "sampled-data loop").at_least(1e-7).at_most(1e-3)
+          .optional(SuperTwistingFamily{}.dt)},
       "", {"the Lyapunov certificate of Moreno and Osorio (2012) holds for (lambda, alpha) on the class "
            "(gamma_m, gamma_M, psi_dot_M), checked at load (2.132)-(2.134)"}};
   static const LinearFamily shipped;
@@ -40,12 +42,37 @@ const schema::Section& sliding_methods_schema() {
       number("delta", "", "the boundary layer's width", "(2.119)").above(0).optional(shipped.delta),
       number("dt_s", "s", "the sampling time of the loop (the law held over each interval)", "sampled-data loop")
           .at_least(1e-6).at_most(1e-2).optional(shipped.dt)}};
+  static const Section relay{"the MIMO relay (2.89)-(2.97) on its coupled test systems", {
+      number("dt_s", "s", "the sampling time of the loop", "sampled-data loop").at_least(1e-7).at_most(1e-3)
+          .optional(SlidingMethodsScenario{}.relay_dt)}};
+  static const EdwardsShtesselFamily es;
+  static const Section edwards_shtessel{"Edwards and Shtessel's adaptive gain (2.149)-(2.158) on its test family", {
+      number("eta", "", "the reaching margin", "(2.152)").above(0).optional(es.eta),
+      number("tau", "s", "the filter's time constant", "(2.153)").above(0).optional(es.tau),
+      number("alpha", "", "the gain's share of ||u_eq||", "(2.154)").above(0).below(1).optional(es.alpha),
+      number("eps", "", "the width of the domain |delta| <= eps / 2", "(2.154)").above(0).optional(es.eps),
+      number("rho_factor", "", "rho = rho_factor ||Psi'||_M / alpha, above the rate of ||u_eq|| / alpha", "(2.156)")
+          .above(0).optional(es.rho_factor),
+      number("dt_s", "s", "the sampling time of the loop", "sampled-data loop").at_least(1e-7).at_most(1e-3).optional(es.dt),
+      number("t_end_s", "s", "each run's horizon (the domain must be kept over its second half)", "(2.157)-(2.158)")
+          .above(0).rule("t_end_s / dt_s <= 1e7 steps").optional(es.t_end)}};
+  static const RobotFastTerminal rft;
+  static const Section robot_fast_terminal{"the fast terminal SM per joint of Chapter 5's two-link robot, k = sup |Psi_j| + eta", {
+      number("alpha", "1/s", "the manifold's linear gain", "(2.138)").above(0).optional(rft.alpha),
+      number("beta", "", "the manifold's terminal gain", "(2.138)").above(0).optional(rft.beta),
+      number("gamma", "", "the manifold's exponent", "(2.138)").above(0).below(1).optional(rft.gamma),
+      number("eta", "rad/s^2", "the reaching margin over the certified sup |Psi_j|", "(2.141)").above(0).optional(rft.eta),
+      number("dt_s", "s", "the sampling time of the loop", "sampled-data loop").at_least(1e-6).at_most(1e-2)
+          .optional(rft.dt)}};
   static const Section top = top_level("sliding_methods", "Chapter 2's sliding mode methods, each with its section's "
                                        "bound checked on seeded random test systems", {
       section("campaign", campaign, "the seeded runs"),
       section("terminal", terminal, "the terminal sliding families (2.138), (2.144)"),
       section("super_twisting", super_twisting, "the super-twisting family (2.132)-(2.134)"),
-      section("linear", linear, "the linear methods' designs").optional("as below")});
+      section("linear", linear, "the linear methods' designs").optional("as below"),
+      section("relay", relay, "the MIMO relay's loop").optional("as below"),
+      section("edwards_shtessel", edwards_shtessel, "Edwards-Shtessel's design").optional("as below"),
+      section("robot_fast_terminal", robot_fast_terminal, "the robot's fast terminal SM").optional("as below")});
   return top;
 }
 
@@ -70,9 +97,29 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   auto& f = s.super_twisting;
   f.params = {st.number("lambda"), st.number("alpha"), numerics::Discretization::explicit_euler};
   f.bounds = {st.number("gamma_m"), st.number("gamma_M"), st.number("psi_dot_M")};
+  f.dt = st.number("dt_s");
   if (!(f.bounds.gamma_M >= f.bounds.gamma_m))
     st.fail("gamma_M", f.bounds.gamma_M, fmt::format("be >= super_twisting.gamma_m = {}", f.bounds.gamma_m));
   st.done();
+  if (top.has("relay")) {
+    const auto r = top.child("relay");
+    s.relay_dt = r.number("dt_s");
+    r.done();
+  }
+  if (top.has("edwards_shtessel")) {
+    const auto e = top.child("edwards_shtessel");
+    s.edwards_shtessel = {e.number("eta"), e.number("tau"), e.number("alpha"), e.number("eps"), e.number("rho_factor"),
+                          e.number("dt_s"), e.number("t_end_s")};
+    if (!(s.edwards_shtessel.t_end / s.edwards_shtessel.dt <= 1e7))
+      e.fail("t_end_s", s.edwards_shtessel.t_end, fmt::format("be <= 1e7 dt_s (dt_s = {} s): at most 1e7 steps", s.edwards_shtessel.dt),
+             "absurd work");
+    e.done();
+  }
+  if (top.has("robot_fast_terminal")) {
+    const auto r = top.child("robot_fast_terminal");
+    s.robot_fast_terminal = {r.number("alpha"), r.number("beta"), r.number("gamma"), r.number("eta"), r.number("dt_s")};
+    r.done();
+  }
   if (top.has("linear")) {
     const auto l = top.child("linear");
     s.linear = {l.number("xi_M"), l.number("gamma"), l.number("delta"), l.number("dt_s")};

@@ -16,6 +16,9 @@ struct SlidingMethodsScenario {
   SuperTwistingFamily super_twisting;
   TerminalFamilies terminal;
   LinearFamily linear;
+  double relay_dt = 1e-5;
+  EdwardsShtesselFamily edwards_shtessel;
+  RobotFastTerminal robot_fast_terminal;
 };
 
 // The declaration of every key (docs/scenarios/sliding_methods.md is generated from it).

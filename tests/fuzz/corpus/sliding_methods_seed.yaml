@@ -17,8 +17,19 @@ super_twisting:                 # (2.132)-(2.134); the certificate (Moreno and O
   gamma_m: 0.8                  # Gamma constant, unknown in [gamma_m, gamma_M]
   gamma_M: 1.25
   psi_dot_M: 1.0                # |Psi'| <= psi_dot_M
+  dt_s: 1.0e-5
 linear:                         # the linear methods' designs: unit vector, integral tracking, boundary layer, integral SMC
   xi_M: 0.5                     # ||xi|| <= xi_M, the disturbance the gains are sized for (2.26), (2.57), (2.113)
   gamma: 0.2                    # k_s = ||SB|| xi_M + gamma (2.25)
   delta: 0.05                   # the boundary layer's width (2.119)
   dt_s: 2.0e-4
+relay: {dt_s: 1.0e-5}           # the MIMO relay (2.89)-(2.97)
+edwards_shtessel:               # (2.149)-(2.158); rho = rho_factor ||Psi'||_M / alpha
+  eta: 0.2                      # (2.152)
+  tau: 0.02                     # the filter's time constant (2.153)
+  alpha: 0.7                    # (2.154), in (0, 1)
+  eps: 0.2                      # (2.154)
+  rho_factor: 3                 # (2.156)
+  dt_s: 5.0e-5
+  t_end_s: 10
+robot_fast_terminal: {alpha: 2, beta: 1, gamma: 0.7, eta: 0.5, dt_s: 1.0e-4}   # (2.138), k = sup |Psi_j| + eta (2.141)
