@@ -139,7 +139,8 @@ std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long 
   return {band, env};
 }
 
-MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched) {
+MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched,
+                              const ObserverDesigns& d) {
   core::Rng rng = core::make_rng(seed, 22);
   MethodCheck out{"Walcott-Zak observer (2.164)-(2.168)", "||x~|| within its sampled Lyapunov envelope", "(2.166)-(2.168)", 0, 0, 0, ""};
   double worst_t = 0;
@@ -147,7 +148,7 @@ MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long se
   for (int run = 0; run < runs; ++run) {
     const ObservedSystem s = linear_test(rng, run, named);
     const long n = s.A.rows();
-    const double xi_M = 0.5, eta = 0.2;
+    const double xi_M = d.xi_M, eta = d.walcott_zak_eta;
     estimators::WalcottZakParams par{s.A, s.B, s.C, xi_M, eta};
     const auto d = estimators::design_walcott_zak(par);
     if (!d.hypothesis.holds) {   // counted: a system whose LMI has no solution has no observer to check
@@ -194,7 +195,8 @@ MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long se
   return out;
 }
 
-MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale) {
+MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale,
+                                   const ObserverDesigns& d) {
   core::Rng rng = core::make_rng(seed, 23);
   MethodCheck out{"Edwards-Spurgeon observer (2.171)-(2.179)", "reaching time of e_y", "(2.172), (2.179)", 0, 0, 0, ""};
   int no_design = 0;
@@ -210,7 +212,7 @@ MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long lo
       ++no_design;
       continue;
     }
-    const double xi_M = 0.5, eta = 0.2, r0 = 1;
+    const double xi_M = d.xi_M, eta = d.edwards_spurgeon_eta, r0 = 1;
     const estimators::EdwardsSpurgeonObserver probe(par);
     const double kappa1 = [&] {
       const auto ev = Eigen::SelfAdjointEigenSolver<MatrixXd>(probe.P1()).eigenvalues();

@@ -47,8 +47,11 @@ struct ObserverDesigns {
 Eigen::VectorXd edwards_spurgeon_poles(const ObserverDesigns& d, long p);
 
 std::vector<MethodCheck> check_utkin(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
-MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched);
-MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
+// The disturbance bound and reaching margins are the designs' (xi_M, walcott_zak_eta, edwards_spurgeon_eta).
+MethodCheck check_walcott_zak(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale, bool unmatched,
+                              const ObserverDesigns& designs = {});
+MethodCheck check_edwards_spurgeon(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale,
+                                   const ObserverDesigns& designs = {});
 MethodCheck check_fault_reconstruction(const ObservedSystem& named, unsigned long long seed, int runs, double gain_scale);
 MethodCheck check_barbot(unsigned long long seed, int runs, double gain_scale);
 

@@ -67,11 +67,11 @@ nlohmann::json sliding_observers_json(const SlidingObserversScenario& s, unsigne
     if (progress) std::cerr << "sliding_observers: Utkin done\n";
   }
   if (listed("walcott_zak")) {
-    all.push_back(check_walcott_zak(s.system, seed, runs, 1.0, false));
+    all.push_back(check_walcott_zak(s.system, seed, runs, 1.0, false, s.designs));
     if (progress) std::cerr << "sliding_observers: Walcott-Zak done\n";
   }
   if (listed("edwards_spurgeon")) {
-    all.push_back(check_edwards_spurgeon(s.system, seed, runs, 1.0));
+    all.push_back(check_edwards_spurgeon(s.system, seed, runs, 1.0, s.designs));
     all.push_back(check_fault_reconstruction(s.system, seed, runs, 1.0));
     if (progress) std::cerr << "sliding_observers: Edwards-Spurgeon done\n";
   }

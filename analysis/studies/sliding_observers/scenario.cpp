@@ -78,7 +78,8 @@ const schema::Section& sliding_observers_schema() {
              "(2.189)").above(0)},
       "", {"t_end_s / min(taus, noise_tau) <= --max-steps"}};
   static const ObserverDesigns shipped;
-  static const Section designs{"the named system's observer designs, run by simulate and the report's figure", {
+  static const Section designs{"the observer designs: the named system's (simulate, the report's figure) and, for xi_M and "
+                               "the two eta, every run of the Walcott-Zak and Edwards-Spurgeon campaigns", {
       number("xi_M", "", "the disturbance bound |xi_i| <= xi_M the Walcott-Zak and Edwards-Spurgeon designs assume; "
              "the example's sinusoid has this amplitude", "(2.163)").at_least(0).optional(shipped.xi_M),
       number("utkin_pole", "1/s", "every eigenvalue of Utkin's A11 + L A21", "(2.161)-(2.162)").below(0).optional(shipped.utkin_pole),

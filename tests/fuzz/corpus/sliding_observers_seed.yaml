@@ -12,7 +12,7 @@ system:                         # run 0 of every linear-observer check and simul
   C: [[1, 0, 0], [0, 0, 1]]     # angle and current measured
   M: [[0], [0], [2]]            # an actuator fault (a load torque, M = (0, 1, 0), fails (2.173): C M = 0)
 observers: [utkin, walcott_zak, edwards_spurgeon]   # each one's existence conditions checked at load
-designs:                        # the named system's observers (existence checked at load; simulate and the report's figure)
+designs:                        # the observers: the named system's (existence checked at load) and xi_M, the two eta for every campaign run
   xi_M: 0.5                     # |xi_i| <= xi_M, which Walcott-Zak and Edwards-Spurgeon assume; the example's amplitude
   utkin_pole: -3                # every eigenvalue of A11 + L A21 (2.161)-(2.162)
   utkin_rho_factor: 3           # rho over the gain that keeps |(A21 e1)_i| < rho for the initial error (2.162)
