@@ -123,6 +123,77 @@ TEST(NarxIdentifier, EqualsTheBatchWeightedLeastSquaresSolution) {
   EXPECT_LT((id.covariance() - info.inverse()).norm(), 1e-8 * info.inverse().norm());
 }
 
+// The identifier runs the n x n recursion on Pi (P = Pi kron I_r). The reference is the general Kalman
+// recursion (4.10)-(4.14) on the r n x r n covariance with H = p^T kron I_r formed and S inverted as a
+// matrix, in long double (64-bit mantissa) and, beside it, in double, over 3000 updates. With p0 = 100 the
+// structured and the general form agree to round-off (1e-11); with Section 4.1.3's p0 = 1e10 both carry the
+// cancellation of the first updates (P - K H P at 1e10), and the structured one is at least as close to
+// the long double reference as the general one in double. A structure that dropped the beta g g^T term
+// of the Joseph form is told apart.
+template <class T>
+struct GeneralNarxKalman {
+  using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  Mat P;
+  Vec zeta;
+  void update(const estimators::NarxKalmanParams& kp, int r, const VectorXd& p, const VectorXd& y, bool joseph_term = true) {
+    const int N = static_cast<int>(zeta.size());
+    Mat H = Mat::Zero(r, N);   // p^T kron I_r (4.15)
+    for (int j = 0; j < p.size(); ++j) H.middleCols(j * r, r) = T(p(j)) * Mat::Identity(r, r);
+    P.diagonal().array() += T(kp.alpha);                                             // (4.11)
+    const Mat S = H * P * H.transpose() + T(kp.beta) * Mat::Identity(r, r);           // (4.13)
+    const Mat K = P * H.transpose() * S.inverse();
+    const Mat IKH = Mat::Identity(N, N) - K * H;
+    Mat next = IKH * P * IKH.transpose();                                             // (4.14)
+    if (joseph_term) next += T(kp.beta) * K * K.transpose();
+    P = T(0.5) * (next + next.transpose());
+    zeta += K * (y.cast<T>() - H * zeta);                                              // (4.12)
+  }
+};
+
+double kronecker_against_general(double p0, bool print) {
+  core::Rng rng = core::make_rng(kSeed, 5);
+  const estimators::NarxKalmanParams kp{0.001, 0.01, p0, 1.0};
+  estimators::NarxIdentifier id(kThreeTank, kp);
+  const int N = kThreeTank.weights(), r = kThreeTank.r;
+  GeneralNarxKalman<long double> exact{kp.p0 * GeneralNarxKalman<long double>::Mat::Identity(N, N),
+                                       GeneralNarxKalman<long double>::Vec::Constant(N, kp.zeta0)};
+  GeneralNarxKalman<double> general{kp.p0 * MatrixXd::Identity(N, N), VectorXd::Constant(N, kp.zeta0)};
+  GeneralNarxKalman<double> broken = general;
+  const MatrixXd Z = random_matrix(rng, r, kThreeTank.n(), 0.3);
+  double structured_err = 0, general_err = 0, broken_err = 0;
+  for (int k = 0; k < 3000; ++k) {
+    VectorXd p = random_vector(rng, kThreeTank.n(), 1);
+    p(kThreeTank.n() - 1) = 1;
+    const VectorXd y = Z * p + random_vector(rng, r, 0.01);
+    exact.update(kp, r, p, y);
+    general.update(kp, r, p, y);
+    broken.update(kp, r, p, y, false);
+    id.update(p, y);
+    const VectorXd ze = exact.zeta.cast<double>();
+    const MatrixXd Pe = exact.P.cast<double>();
+    auto rel = [&](const VectorXd& z, const MatrixXd& P) {
+      return std::max((z - ze).norm() / ze.norm(), (P - Pe).norm() / Pe.norm());
+    };
+    structured_err = std::max(structured_err, rel(id.weights(), id.covariance()));
+    general_err = std::max(general_err, rel(general.zeta, general.P));
+    broken_err = std::max(broken_err, rel(broken.zeta, broken.P));
+  }
+  if (print)
+    std::printf("seed %llu, p0 = %g: 3000 updates, worst relative difference from the long double general form: "
+                "structured %.3g, general in double %.3g, without beta g g^T %.3g\n", kSeed, p0, structured_err, general_err,
+                broken_err);
+  EXPECT_GT(broken_err, 1e-3) << "p0 = " << p0;
+  EXPECT_TRUE(id.health().ok);
+  EXPECT_LE(structured_err, std::max(general_err, 1e-12)) << "p0 = " << p0;
+  return structured_err;
+}
+
+TEST(NarxIdentifier, TheKroneckerRecursionEqualsTheGeneralOne) {
+  EXPECT_LT(kronecker_against_general(100, true), 1e-11);
+  kronecker_against_general(1e10, true);   // Section 4.1.3's prior
+}
+
 TEST(NarxIdentifier, LearnsANoiseFreeLinearSystemAndReportsItsWeightChange) {
   core::Rng rng = core::make_rng(kSeed, 3);
   const MatrixXd Z_true = random_matrix(rng, kThreeTank.r, kThreeTank.n(), 0.2);

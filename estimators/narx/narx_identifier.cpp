@@ -20,20 +20,25 @@ std::vector<core::Hypothesis> check(const NarxKalmanParams& p) {
 }
 
 NarxIdentifier::NarxIdentifier(const plants::NarxShape& shape, const NarxKalmanParams& params)
-    : shape_(shape), params_(params), llt_(std::max(shape.r, 1)) {   // sized in place: a copied LLT
-                                                                    // reads its unset info flag (UBSan)
+    : shape_(shape), params_(params) {
   core::require_all(check(shape));
   core::require_all(check(params));
-  const int N = shape.weights(), r = shape.r;
-  zeta_ = Eigen::VectorXd::Constant(N, params.zeta0);
+  const int n = shape.n(), r = shape.r;
+  zeta_ = Eigen::VectorXd::Constant(shape.weights(), params.zeta0);
   e_.resize(r);
-  dzeta_.resize(N);
-  P_ = params.p0 * Eigen::MatrixXd::Identity(N, N);
-  A_.resize(N, N);
-  HP_.resize(r, N);
-  Kt_.resize(r, N);
-  AHt_.resize(N, r);
-  S_.resize(r, r);
+  Pip_.resize(n);
+  g_.resize(n);
+  Ap_.resize(n);
+  Pi_ = params.p0 * Eigen::MatrixXd::Identity(n, n);
+  A_.resize(n, n);
+}
+
+Eigen::MatrixXd NarxIdentifier::covariance() const {
+  const int n = shape_.n(), r = shape_.r;
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n * r, n * r);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) P.block(i * r, j * r, r, r).diagonal().setConstant(Pi_(i, j));
+  return P;
 }
 
 void NarxIdentifier::predict(const Eigen::VectorXd& p, Eigen::VectorXd& y) const {
@@ -42,51 +47,44 @@ void NarxIdentifier::predict(const Eigen::VectorXd& p, Eigen::VectorXd& y) const
 
 void NarxIdentifier::update(const Eigen::VectorXd& p, const Eigen::VectorXd& y_next) {
   ++k_;
-  const int r = shape_.r, n = shape_.n();
   if (!p.allFinite() || !y_next.allFinite()) {
     health_.fail(k_, "non-finite data {y_{k+1}, p_k} (4.16): update skipped");
     return;
   }
-  // (4.11): P_{k+1|k} = P_k + alpha I, in place (restored if the update is skipped).
-  P_.diagonal().array() += params_.alpha;
-  // H P = sum_j p_j P(rows of block j)   (4.15)
-  HP_.setZero();
-  for (int j = 0; j < n; ++j) HP_.noalias() += p(j) * P_.middleRows(j * r, r);
-  // S = H P H^T + R
-  S_.setZero();
-  for (int j = 0; j < n; ++j) S_.noalias() += p(j) * HP_.middleCols(j * r, r);
-  S_.diagonal().array() += params_.beta;
-  llt_.compute(S_);
-  if (llt_.info() != Eigen::Success || !S_.allFinite()) {
-    P_.diagonal().array() -= params_.alpha;
+  // (4.11): Pi_{k+1|k} = Pi_k + alpha I, in place (restored if the update is skipped).
+  Pi_.diagonal().array() += params_.alpha;
+  // H P H^T + R = (p^T Pi p + beta) I_r (4.13), (4.15).
+  Pip_.noalias() = Pi_ * p;
+  const double s = p.dot(Pip_) + params_.beta;
+  if (!(s > 0) || !std::isfinite(s)) {
+    Pi_.diagonal().array() -= params_.alpha;
     health_.fail(k_, "innovation covariance H P H^T + R not positive definite (4.13): update skipped");
     return;
   }
-  // K^T = S^-1 H P (P symmetric), (4.13); innovation e = y - Z p (4.12).
-  Kt_ = HP_;
-  llt_.solveInPlace(Kt_);
+  // K = g kron I_r, g = Pi p / s (4.13); innovation e = y - Z p (4.12).
+  g_ = Pip_ / s;
   e_ = y_next;
   e_.noalias() -= Z() * p;
-  dzeta_.noalias() = Kt_.transpose() * e_;
-  // Joseph form (4.14): A = (I - K H) P = P - K (H P); P = A (I - K H)^T + K R K^T.
-  A_ = P_;
-  A_.noalias() -= Kt_.transpose() * HP_;
-  AHt_.setZero();
-  for (int j = 0; j < n; ++j) AHt_.noalias() += p(j) * A_.middleCols(j * r, r);
-  P_ = A_;
-  P_.noalias() -= AHt_ * Kt_;
-  P_.noalias() += params_.beta * (Kt_.transpose() * Kt_);
-  A_ = P_.transpose();   // symmetric up to rounding: keep it exactly so
-  P_ += A_;
-  P_ *= 0.5;
-  if (!dzeta_.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0).any()) {
-    // Undo: A = P_old - K H P_old cannot be inverted cheaply, so the covariance restarts from P_0.
-    P_ = params_.p0 * Eigen::MatrixXd::Identity(P_.rows(), P_.cols());
+  // Joseph form (4.14) on Pi: A = (I - g p^T) Pi = Pi - g (Pi p)^T; Pi = A (I - g p^T)^T + beta g g^T.
+  A_ = Pi_;
+  A_.noalias() -= g_ * Pip_.transpose();
+  Ap_.noalias() = A_ * p;
+  Pi_ = A_;
+  Pi_.noalias() -= Ap_ * g_.transpose();
+  Pi_.noalias() += params_.beta * (g_ * g_.transpose());
+  A_ = Pi_.transpose();   // symmetric up to rounding: keep it exactly so
+  Pi_ += A_;
+  Pi_ *= 0.5;
+  const double change = e_.norm() * g_.norm();
+  if (!std::isfinite(change) || !Pi_.allFinite() || (Pi_.diagonal().array() <= 0).any()) {
+    // Undo: A = Pi_old - g (Pi_old p)^T cannot be inverted cheaply, so the covariance restarts from P_0.
+    Pi_ = params_.p0 * Eigen::MatrixXd::Identity(Pi_.rows(), Pi_.cols());
     health_.fail(k_, "covariance lost positive definiteness or became non-finite (4.14): P reset to P_0");
     return;
   }
-  zeta_ += dzeta_;
-  weight_change_ = dzeta_.norm();   // ||Delta Z_k||_F (4.54)
+  // Z_{k+1} = Z + e g^T: zeta = vec(Z), column-major (4.13).
+  Eigen::Map<Eigen::MatrixXd>(zeta_.data(), shape_.r, shape_.n()).noalias() += e_ * g_.transpose();
+  weight_change_ = change;   // ||Delta Z_k||_F = ||e g^T||_F (4.54)
 }
 
 }  // namespace smcv::estimators

@@ -4,14 +4,17 @@
 //   K = P H^T (H P H^T + R)^-1, zeta_{k+1} = zeta_{k+1|k} + K (y_{k+1} - H zeta)  (4.12)-(4.13)
 //   P_{k+1} = K R K^T + (I - K H) P_{k+1|k} (I - K H)^T   (Joseph form)           (4.14)
 //   H = p_k^T kron I_r                                                             (4.15)
-// with Q = alpha I, R = beta I, P_0 = p0 I and zeta_0 = zeta0 1 (Section 4.1.3: 1e10 and 1). H is never
-// formed: its Kronecker structure gives H X = sum_j p_j X(rows j r .. j r + r - 1), so one update costs
-// O((r n)^2 r), and the Joseph product is applied in that factored order. ||Delta Z_k||_F (4.54) is
-// ||K e||. An update whose innovation covariance is not positive definite or whose result is not
-// finite is skipped and reported in health(); the estimate never becomes NaN.
+// with Q = alpha I, R = beta I, P_0 = p0 I and zeta_0 = zeta0 1 (Section 4.1.3: 1e10 and 1).
+// Structure: with H = p^T kron I_r and priors that are multiples of the identity (the only ones
+// NarxKalmanParams admits), P_k = Pi_k kron I_r exactly for an n x n Pi_k, H P H^T + R = s I_r with the
+// scalar s = p^T Pi p + beta, K = (g kron I_r) with g = Pi p / s, so that
+//   Z_{k+1} = Z + e g^T  (a rank-one update, e = y - Z p),   Pi_{k+1} = (I - g p^T) Pi (I - g p^T)^T + beta g g^T
+// (the Joseph form (4.14) on Pi): an n x n recursion instead of an r n x r n one. The test suite's
+// reference is the general r n x r n recursion with H formed. ||Delta Z_k||_F (4.54) is ||e|| ||g||. An
+// update whose innovation variance is not positive or whose result is not finite is skipped and
+// reported in health(); the estimate never becomes NaN.
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "core/records.hpp"
@@ -43,7 +46,9 @@ class NarxIdentifier {
 
   const Eigen::VectorXd& weights() const { return zeta_; }          // zeta = vec(Z), column-major
   Eigen::Map<const Eigen::MatrixXd> Z() const { return {zeta_.data(), shape_.r, shape_.n()}; }
-  const Eigen::MatrixXd& covariance() const { return P_; }
+  // P = Pi kron I_r (4.14), formed on request; Pi itself (n x n).
+  Eigen::MatrixXd covariance() const;
+  const Eigen::MatrixXd& regressor_covariance() const { return Pi_; }
   double weight_change() const { return weight_change_; }           // ||Delta Z_k||_F of the last update (4.54)
   const FilterHealth& health() const { return health_; }
   long updates() const { return k_; }
@@ -52,9 +57,8 @@ class NarxIdentifier {
  private:
   plants::NarxShape shape_;
   NarxKalmanParams params_;
-  Eigen::VectorXd zeta_, e_, dzeta_;
-  Eigen::MatrixXd P_, A_, HP_, Kt_, AHt_, S_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd zeta_, e_, Pip_, g_, Ap_;
+  Eigen::MatrixXd Pi_, A_;
   double weight_change_ = 0;
   long k_ = 0;
   FilterHealth health_;
