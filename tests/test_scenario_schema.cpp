@@ -102,6 +102,13 @@ TEST(ScenarioSchema, AReaderOutOfStepWithItsDeclarationsIsAProgrammingError) {
   const Reader r(YAML::Load("{k: 2}"), "gains", gains());
   r.number("k");
   EXPECT_THROW(r.done(), std::logic_error);   // width, n and law were never asked for
+  // A reader that asks whether an optional key is there and then does not read it.
+  const Reader given(YAML::Load("{k: 2, width: 1}"), "gains", gains());
+  given.number("k");
+  given.integer("n");
+  given.text("law");
+  EXPECT_TRUE(given.has("width"));
+  EXPECT_THROW(given.done(), std::logic_error);
   EXPECT_THROW(r.number("kk"), std::logic_error);
   EXPECT_THROW(r.integer("k"), std::logic_error);
 }

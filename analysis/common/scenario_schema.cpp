@@ -191,14 +191,16 @@ const Field& Reader::declared(std::string_view key, std::initializer_list<Type> 
 }
 
 void Reader::done() const {
-  for (const auto& k : section_->keys(variant_))
-    if (!read_.count(k) && k != section_->discriminator)
-      throw std::logic_error(fmt::format("{}: declared but never read", at(k)));
+  for (const auto& k : section_->keys(variant_)) {
+    if (read_.count(k) || k == section_->discriminator) continue;
+    if (node_[k]) throw std::logic_error(fmt::format("{}: given in the file but never read", at(k)));
+    if (!asked_.count(k)) throw std::logic_error(fmt::format("{}: declared but never read", at(k)));
+  }
 }
 
 bool Reader::has(std::string_view key) const {
   if (!section_->find(key)) throw std::logic_error(fmt::format("{}: asked for but not declared", at(key)));
-  read_.insert(std::string(key));   // asking whether an optional key is there reads it
+  asked_.insert(std::string(key));   // an absent optional key needs no more than the question
   return static_cast<bool>(node_[std::string(key)]);
 }
 

@@ -146,7 +146,8 @@ class Reader {
   bool declares(std::string_view key) const { return section_->find(key) != nullptr; }
   nlohmann::json free(std::string_view key) const;
 
-  // Throws std::logic_error naming a declared key of this map (of its variant) that no accessor read.
+  // Throws std::logic_error naming a key of this map (of its variant) that was given but no accessor
+  // read, or that was declared but neither read nor asked for with has().
   void done() const;
 
   // The key's full path ("controller.mu_r").
@@ -168,7 +169,7 @@ class Reader {
   std::string path_;
   const Section* section_;
   std::string variant_;
-  mutable std::set<std::string> read_;
+  mutable std::set<std::string> read_, asked_;   // read through an accessor; asked for with has()
 };
 
 // The top level of the scenario file `file`: checks its kind and format version (require_kind), then
