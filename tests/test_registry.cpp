@@ -46,7 +46,7 @@ std::set<std::string> corpus_kinds() {
 
 TEST(Registry, EveryStudyIsFuzzedFromItsOwnCorpusSeed) {
   const std::set<std::string> kinds = corpus_kinds();
-  for (const auto& study : analysis::studies()) {
+  for (const auto& study : analysis::builtin_registry().all()) {
     EXPECT_TRUE(study.validate) << study.kind << " has no Study::validate: the fuzzer cannot read its scenarios";
     EXPECT_TRUE(kinds.count(study.kind)) << study.kind << ": no file of tests/fuzz/corpus has kind: " << study.kind;
   }
@@ -58,12 +58,12 @@ TEST(Registry, EveryStudyIsFuzzedFromItsOwnCorpusSeed) {
 TEST(Registry, EveryStudyShipsAnExampleItValidates) {
   const fs::path tmp = fs::path(::testing::TempDir()) / ("smcv_registry_" + std::to_string(::getpid()));
   fs::create_directories(tmp);
-  for (const auto& study : analysis::studies()) {
+  for (const auto& study : analysis::builtin_registry().all()) {
     ASSERT_FALSE(study.builtin_scenarios.empty()) << study.kind << " has no example scenario";
     for (const auto& name : study.builtin_scenarios) {
       const fs::path path = kSource / "scenarios" / name;
       ASSERT_TRUE(fs::is_regular_file(path)) << path;
-      EXPECT_EQ(analysis::study_of_file(path.string()).kind, study.kind) << path;
+      EXPECT_EQ(analysis::builtin_registry().of_file(path.string()).kind, study.kind) << path;
       EXPECT_NO_THROW(study.validate(path.string(), analysis::kDefaultMaxSteps)) << path;
       const fs::path bad = tmp / name;
       std::ofstream(bad) << read(path) << "\nno_such_key_in_any_study: 1\n";

@@ -10,11 +10,12 @@
 
 #include "analysis/report/document.hpp"
 #include "analysis/report/report.hpp"
+#include "analysis/studies/registry.hpp"
 
 TEST(Report, HtmlIsSelfContainedAndJsonComparesWithThesis) {
   const std::string dir = std::string(::testing::TempDir()) + "smcv_report";
   std::filesystem::remove_all(dir);
-  const int code = smcv::analysis::write_report(
+  const int code = smcv::analysis::write_report(smcv::analysis::builtin_registry(),
       {std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml"}, dir, 2, false, "");
   EXPECT_EQ(code, 0);
   std::ifstream f(dir + "/index.html");
@@ -81,7 +82,7 @@ namespace {
 nlohmann::json report_of(const std::vector<std::string>& scenarios, const std::string& name, int runs, int& code) {
   const std::string dir = std::string(::testing::TempDir()) + name;
   std::filesystem::remove_all(dir);
-  code = smcv::analysis::write_report(scenarios, dir, runs, false, "");
+  code = smcv::analysis::write_report(smcv::analysis::builtin_registry(), scenarios, dir, runs, false, "");
   std::ifstream j(dir + "/report.json");
   return nlohmann::json::parse(j);
 }

@@ -123,7 +123,7 @@ TEST(ScenarioSchema, EveryDeclarationHasAMeaningAndUniqueKeys) {
       if (f.section) walk(*f.section, path + f.key + ".");
     }
   };
-  for (const auto& st : analysis::studies()) {
+  for (const auto& st : analysis::builtin_registry().all()) {
     ASSERT_TRUE(st.schema) << st.kind;
     walk(st.schema(), st.kind + ": ");
   }
@@ -131,7 +131,7 @@ TEST(ScenarioSchema, EveryDeclarationHasAMeaningAndUniqueKeys) {
 
 // The scenario reference is generated: `make scenario-docs` rewrites docs/scenarios/ from the declarations.
 TEST(ScenarioSchema, TheCheckedInReferencePagesAreWhatTheDeclarationsGenerate) {
-  for (const auto& st : analysis::studies()) {
+  for (const auto& st : analysis::builtin_registry().all()) {
     const fs::path page = fs::path(SMCV_SOURCE_DIR) / "docs/scenarios" / (st.kind + ".md");
     ASSERT_TRUE(fs::exists(page)) << page << " missing: run make scenario-docs";
     EXPECT_EQ(read(page), markdown(st.schema(), st.kind, st.title, st.builtin_scenarios))

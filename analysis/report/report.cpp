@@ -16,7 +16,6 @@
 #include "analysis/common/section_claims.hpp"
 #include "analysis/report/document.hpp"
 #include "analysis/report/report_parts.hpp"
-#include "analysis/studies/registry.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -78,7 +77,7 @@ Document overview(const json& rep) {
 }
 
 // The whole report as blocks: title, notes, overview, then each section from its study.
-json document(const json& rep) {
+json document(const Registry& registry, const json& rep) {
   Document doc;
   doc.heading(1, "smcverify bound report");
   doc.paragraph(rep["notes"].get<std::string>());
@@ -91,7 +90,7 @@ json document(const json& rep) {
       doc.strong(sec["error"].get<std::string>());
       continue;
     }
-    study_of_kind(sec["kind"].get<std::string>()).report_document(sec, doc);
+    registry.of_kind(sec["kind"].get<std::string>()).report_document(sec, doc);
   }
   return doc.blocks();
 }
@@ -132,10 +131,10 @@ JunitSuite junit_of_section(const json& sec) {
 
 }  // namespace
 
-int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
+int write_report(const Registry& registry, std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
                  const std::string& scenario_dir, long long max_steps, const std::string& junit, Engine engine) {
   if (scenarios.empty())
-    for (const auto& study : studies())
+    for (const auto& study : registry.all())
       for (const auto& name : study.builtin_scenarios) scenarios.push_back((fs::path(scenario_dir) / name).string());
   const fs::path dir(out_dir), fig_dir = dir / "figures";
   refuse_foreign_files(dir);
@@ -152,7 +151,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
   int exit_code = 0;
   std::map<std::string, int> seen;   // a name given twice: its own anchor and figure folder, "<name>-2"
   for (const auto& path : scenarios) {
-    const Study& study = study_of_file(path);
+    const Study& study = registry.of_file(path);
     if (!study.report_section)
       throw core::InvalidParameter(fmt::format("{}: kind: '{}' has no report section", path, study.kind));
     const std::string name = declared_name(path);
@@ -167,7 +166,7 @@ int write_report(std::vector<std::string> scenarios, const std::string& out_dir,
     if (occurrence > 1) sec["scenario"] = fmt::format("{}-{}", sec["scenario"].get<std::string>(), occurrence);
     rep["scenarios"].push_back(std::move(sec));
   }
-  rep["document"] = document(rep);   // report.md and index.html are both rendered from report.json
+  rep["document"] = document(registry, rep);   // report.md and index.html are both rendered from report.json
   write_text(dir / "report.json", with_versions(rep).dump(2) + "\n", "--out");
   write_text(dir / "report.md", to_markdown(rep["document"]), "--out");
   write_text(dir / "index.html", to_html(rep["document"], rep), "--out");

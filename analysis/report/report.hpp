@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "analysis/common/study.hpp"
+#include "analysis/common/registry.hpp"
 
 namespace smcv::analysis {
 
-// Scenario paths; empty: every study's built-in scenarios (in `scenario_dir`), which reproduce the
-// thesis. Returns the exit code (0 all holds, 1 a bound was exceeded, 2 a hypothesis was violated).
+// Scenario paths, each read by the study of its kind in `registry`; empty: every registered study's
+// built-in scenarios (in `scenario_dir`), which reproduce the thesis. Returns the exit code (0 all holds, 1 a bound was exceeded, 2 a hypothesis was violated).
 // `junit`: also JUnit XML there (one suite per section: its campaigns' properties and its checks).
-int write_report(std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
+int write_report(const Registry& registry, std::vector<std::string> scenarios, const std::string& out_dir, int runs, bool progress,
                  const std::string& scenario_dir, long long max_steps = kDefaultMaxSteps, const std::string& junit = "",
                  Engine engine = Engine::kBatched);
 

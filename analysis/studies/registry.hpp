@@ -1,20 +1,11 @@
 #pragma once
-// The registry of studies: the CLI and the report find a scenario file's study by its `kind:`.
-// Adding a study: its own folder, a `Study <name>_study()` there, and one line in registry.cpp.
-#include <string>
-#include <vector>
-
-#include "analysis/common/study.hpp"
+// The suite's own studies. Adding one: its own folder, a `Study <name>_study()` there, and one line in
+// registry.cpp. A user's study goes into a copy of this registry in the user's own executable.
+#include "analysis/common/registry.hpp"
 
 namespace smcv::analysis {
 
-// Every registered study, in the report's order.
-const std::vector<Study>& studies();
-
-// The study of a kind; throws core::InvalidParameter naming the allowed kinds.
-const Study& study_of_kind(const std::string& kind);
-
-// The study of a scenario file, by its `kind:` (and `format_version:`).
-const Study& study_of_file(const std::string& path);
+// Every study of the suite, in the report's order.
+const Registry& builtin_registry();
 
 }  // namespace smcv::analysis

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const std::string& path = scratch_file();
-    analysis::study_of_file(path).validate(path, analysis::kDefaultMaxSteps);
+    analysis::builtin_registry().of_file(path).validate(path, analysis::kDefaultMaxSteps);
   } catch (const core::InvalidParameter&) {   // a rejection, as it must be
   }
   return 0;
