@@ -1,4 +1,5 @@
 add_subdirectory(common)
 add_subdirectory(report)
 add_subdirectory(studies)
+add_subdirectory(plant_study)
 add_subdirectory(cli)

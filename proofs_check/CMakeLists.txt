@@ -17,3 +17,6 @@ smcv_library(proofs_check_model_free SOURCES model_free/cm_smc_bounds.cpp DEPS s
 foreach(target proofs_check_common proofs_check_constrained_smc proofs_check_safety proofs_check_model_free)
   target_compile_options(smcv_${target} PRIVATE -frounding-math)
 endforeach()
+# A user's plant: the bracket of a supremum over a box (Ipopt local maximum, interval branch-and-bound).
+smcv_library(proofs_check_plant SOURCES plant/supremum_bracket.cpp DEPS smcv::numerics PRIVATE_DEPS fmt::fmt)
+target_compile_options(smcv_proofs_check_plant PRIVATE -frounding-math)

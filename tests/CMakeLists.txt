@@ -144,3 +144,10 @@ option(SMCV_FUZZ "build the libFuzzer target over the scenario readers (clang, `
 if(SMCV_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The gantry crane example (examples/gantry_crane) built in the tree: the plant study's tests run it;
+# the downstream test builds the same sources against the installed tree.
+add_executable(crane_smcverify ${PROJECT_SOURCE_DIR}/examples/gantry_crane/main.cpp)
+target_link_libraries(crane_smcverify PRIVATE smcv::plant_study smcv::cli smcv::studies)
+target_compile_options(crane_smcverify PRIVATE ${SMCV_WARNINGS})
+set_target_properties(crane_smcverify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,8 +1,11 @@
 #include "analysis/studies/siso_csmc/simulation.hpp"
 
 #include <cmath>
+#include <tuple>
 
+#include "analysis/common/command_output.hpp"
 #include "analysis/common/sampled_loop.hpp"
+#include "core/errors.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "plants/siso_rd2.hpp"
 
@@ -12,8 +15,26 @@ SisoChecks siso_checks(const SisoScenario& s) {
   SisoChecks c;
   c.bounds = proofs_check::theorem14(siso_problem(s));
   c.assumed = {s.params.Psi_M, s.params.Gamma_m, s.params.Gamma_M};
+  c.bound = s.bound;
   const JointTolerances t = channel_tolerances(s.params, s.bound, c.bounds, s.dt);   // as the robot's joints
   c.constraint = t.constraint, c.sigma_domain = t.sigma_domain, c.er = t.er;
+  return c;
+}
+
+// The claims' hypotheses (Theorems 8-14, Corollary 15) and the dt checks, before any run.
+SisoChecks checked_siso(const SisoScenario& s, bool accept_coarse_dt) {
+  SisoChecks c = siso_checks(s);
+  require_hypotheses(c.bounds.hypotheses);
+  if (!c.bounds.in_domain_of_attraction)
+    throw core::InvalidParameter(fmt::format("initial: the box er in [{:g}, {:g}], y' in [{:g}, {:g}] leaves -l(er) <= y' <= l(er) "
+                                             "(Corollary 15, (5.146))", s.initial.er_lo, s.initial.er_hi, s.initial.ydot_lo,
+                                             s.initial.ydot_hi));
+  std::vector<std::string> coarse;
+  for (const auto& [name, unit, t] : {std::tuple{"constraints (5.31)-(5.32)", "y/s", &c.constraint},
+                                      std::tuple{"sigma_r domain (5.95)", "y/s", &c.sigma_domain},
+                                      std::tuple{"|er| <= er_M (5.118)", "y", &c.er}})
+    if (!t->meaningful()) coarse.push_back(coarse_line(name, unit, *t));
+  require_meaningful(coarse, "simulation.dt", s.dt, accept_coarse_dt);
   return c;
 }
 
@@ -59,7 +80,7 @@ SisoRun simulate_siso(const SisoScenario& s, const SisoChecks& c, const SisoStar
   auto observe = [&](long k, double, const core::Vec2& x, const Sample<SisoHeld, core::Vec2>& held) {
     const double t = static_cast<double>(k) * s.dt;   // the instants as the scenario counts them, k dt
     const double er = x(0), yd = x(1), sigma = ctrl.state().sigma_r;
-    constraint.update(s.bound.value(er), std::abs(yd), t, c.constraint);                      // Theorem 8, (5.31)-(5.32)
+    constraint.update(c.bound.value(er), std::abs(yd), t, c.constraint);                      // Theorem 8, (5.31)-(5.32)
     if (t >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, std::abs(sigma), t, c.sigma_domain);   // Theorem 12, (5.95)
     if (t >= jb.tf.hi) er_domain.update(jb.er_M.hi, std::abs(er), t, c.er);                   // Theorem 14, (5.118)
     if (trace) r.er.push_back(er), r.ydot.push_back(yd), r.sigma_r.push_back(sigma);

@@ -17,9 +17,14 @@ namespace smcv::analysis {
 struct SisoChecks {
   proofs_check::JointBounds bounds;        // Theorems 8, 12, 14 and Corollary 15 (theorem14)
   proofs_check::PlantBounds assumed;       // (5.34) as the law assumes it: a run outside verifies nothing
+  controllers::QuadraticBound bound;       // the claimed constraint (5.151), which a variant's controller may not enforce
   Tolerance constraint, sigma_domain, er;  // robot_bounds' channel_tolerances, as for a robot joint
 };
 SisoChecks siso_checks(const SisoScenario& claimed);
+// siso_checks, then every check before a run: the claims' hypotheses (Theorems 8-14), the initial box
+// inside the domain of attraction (Corollary 15), each tolerance meaningful at dt (else
+// core::InvalidParameter naming simulation.dt, unless accept_coarse_dt).
+SisoChecks checked_siso(const SisoScenario& claimed, bool accept_coarse_dt);
 
 // Psi and Gamma hold level k on steps [k hold_steps, (k + 1) hold_steps); the last level holds to the end.
 struct SisoDisturbance {

@@ -34,23 +34,6 @@ SisoScenario load(const std::string& path, bool allow_unsafe, const std::optiona
   return s;
 }
 
-// The claims' hypotheses (Theorems 8-14, Corollary 15) and the dt checks, before any run.
-SisoChecks checks_of(const SisoScenario& s, bool accept_coarse_dt) {
-  SisoChecks c = siso_checks(s);
-  require_hypotheses(c.bounds.hypotheses);
-  if (!c.bounds.in_domain_of_attraction)
-    throw core::InvalidParameter(fmt::format("initial: the box er in [{:g}, {:g}], y' in [{:g}, {:g}] leaves -l(er) <= y' <= l(er) "
-                                             "(Corollary 15, (5.146))", s.initial.er_lo, s.initial.er_hi, s.initial.ydot_lo,
-                                             s.initial.ydot_hi));
-  std::vector<std::string> coarse;
-  for (const auto& [name, unit, t] : {std::tuple{"constraints (5.31)-(5.32)", "y/s", &c.constraint},
-                                      std::tuple{"sigma_r domain (5.95)", "y/s", &c.sigma_domain},
-                                      std::tuple{"|er| <= er_M (5.118)", "y", &c.er}})
-    if (!t->meaningful()) coarse.push_back(coarse_line(name, unit, *t));
-  require_meaningful(coarse, "simulation.dt", s.dt, accept_coarse_dt);
-  return c;
-}
-
 void require_work(const SisoScenario& s, double runs, long long max_steps) {
   require_steps(fmt::format("simulation.steps = {} x {} runs", s.steps, runs), static_cast<double>(s.steps) * runs, max_steps);
 }
@@ -75,7 +58,7 @@ int cmd_bounds(const BoundsArgs& o) {
 int cmd_simulate(const SimulateArgs& o) {
   const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   require_work(s, 1, o.max_steps);
-  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
+  const SisoChecks c = checked_siso(s, o.accept_coarse_dt);
   const SisoSetup x = draw_siso_run(s, s.seed, 0);
   const SisoRun r = simulate_siso(s, c, x.start, x.disturbance, !o.csv.empty());
   if (!o.csv.empty()) {
@@ -93,7 +76,7 @@ int cmd_simulate(const SimulateArgs& o) {
 int cmd_verify(const VerifyArgs& o) {
   const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   require_work(s, o.campaign.runs, o.max_steps);
-  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
+  const SisoChecks c = checked_siso(s, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity("siso_csmc", o.scenario);
   campaign.seed = o.seed.value_or(s.seed);
@@ -105,7 +88,7 @@ int cmd_falsify(const FalsifyArgs& o) {
   const SisoScenario s = load(o.scenario, o.allow_unsafe, o.b_m);
   const int budget = falsify_budget(o);
   require_work(s, 2.0 * budget, o.max_steps);
-  const SisoChecks c = checks_of(s, o.accept_coarse_dt);
+  const SisoChecks c = checked_siso(s, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(s.seed), o.algorithm, o.progress};
   const SisoFalsification f = falsify_siso(c, s, so);
   const nlohmann::json j = siso_falsification_json(s, f);
@@ -122,7 +105,7 @@ int cmd_reach(const ReachArgs& o) {
   if (steps < 1 || steps > kMaxReachSteps)
     throw core::InvalidParameter("--steps", static_cast<double>(steps), fmt::format("must be in [1, {}]", kMaxReachSteps), "reach horizon");
   require_steps("reach --steps", static_cast<double>(steps), o.max_steps);
-  const SisoChecks c = checks_of(s, false);   // reach takes no --accept-coarse-dt
+  const SisoChecks c = checked_siso(s, false);   // reach takes no --accept-coarse-dt
   constexpr int kThreads = 2;
   const double memory = o.max_memory_bytes > 0 ? o.max_memory_bytes
                         : 0.25 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));

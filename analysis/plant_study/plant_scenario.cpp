@@ -1,0 +1,150 @@
+#include "analysis/plant_study/plant_scenario.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "analysis/common/yaml_node.hpp"
+#include "analysis/studies/constrained_smc/scenario.hpp"
+#include "core/errors.hpp"
+
+namespace smcv::analysis {
+
+using core::InvalidParameter;
+
+std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const std::string& kind, const std::string& title) {
+  using namespace schema;
+  const std::string y = m.output.unit.empty() ? "y" : m.output.unit;
+  auto controller = std::make_shared<Section>(
+      fmt::format("the constrained SMC of Algorithms 2-3 on y_r = {} [{}], Table 5.3 names (unit y = {})", m.output.name, y, y),
+      std::vector<Field>{}, "",
+      std::vector<std::string>{"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)",
+                               "Psi_M, Gamma_m, Gamma_M cover the certified bracket on the operating box (5.34)"});
+  controller->fields.push_back(integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical)", "Section 5.1.3"));
+  for (auto& f : csmc_fields(true)) controller->fields.push_back(std::move(f));
+  controller->fields.push_back(mu_e_fraction_field());
+  auto constraints = std::make_shared<Section>("the velocity bound l(er) = min(a_c er^2 + b_c, c_c) on y_r'", std::vector<Field>{
+      number("a_c", "1/(y s)", "curvature of the bound", "(5.151)").at_least(0),
+      number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
+      number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")});
+  auto reference = std::make_shared<Section>("the set point", std::vector<Field>{
+      number("w", y, fmt::format("the set point of {}", m.output.name), "(5.30)")});
+  auto initial = std::make_shared<Section>("the box of initial states (inside the operating box)", std::vector<Field>{});
+  for (const auto& s : m.states)
+    initial->fields.push_back(range(s.name, s.unit, fmt::format("{} at t = 0", s.meaning), "(5.28)")
+                                  .rule(fmt::format("within the operating box [{}, {}]", s.lo, s.hi)));
+  auto parameters = std::make_shared<Section>("the parameters' uncertainty box (narrows the plant's declared one)",
+                                              std::vector<Field>{});
+  for (const auto& p : m.parameters)
+    parameters->fields.push_back(range(p.name, p.unit, p.meaning, "(5.34)")
+                                     .optional(fmt::format("[{}, {}]", p.lo, p.hi))
+                                     .rule(fmt::format("within [{}, {}]", p.lo, p.hi)));
+  auto simulation = std::make_shared<Section>("the sampled-data loop: the input held over dt, the plant integrated by RK4",
+                                              std::vector<Field>{
+      number("dt", "s", "sampling time", "sampled-data loop").above(0),
+      integer("steps", 1, 100000000, "sampling steps of the horizon", "simulation")});
+  auto campaign = std::make_shared<Section>("the campaign", std::vector<Field>{
+      integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")});
+  // The sections live as long as the schema that points to them.
+  struct Owned : Section {
+    explicit Owned(Section s) : Section(std::move(s)) {}
+    std::vector<std::shared_ptr<Section>> parts;
+  };
+  auto top = std::make_shared<Owned>(top_level(kind, title, {
+      section("controller", *controller, "the law"),
+      section("constraints", *constraints, "the bound (5.151)"),
+      section("reference", *reference, "the set point (5.30)"),
+      section("initial", *initial, "the initial box"),
+      section("parameters", *parameters, "the parameter box").optional("the plant's declared box"),
+      section("simulation", *simulation, "the loop"),
+      section("campaign", *campaign, "the campaign")}));
+  top->parts = {controller, constraints, reference, initial, parameters, simulation, campaign};
+  return top;
+}
+
+namespace {
+
+std::array<double, 2> inside(const schema::Reader& c, const plants::Variable& v) {
+  const Range r = c.range(v.name);
+  if (r[0] < v.lo || r[1] > v.hi)
+    throw InvalidParameter(fmt::format("{}: [{}, {}] {}: must lie within [{}, {}] {} (the plant's declared box, (5.34))", c.at(v.name),
+                                       r[0], r[1], v.unit, v.lo, v.hi, v.unit));
+  return {r[0], r[1]};
+}
+
+}  // namespace
+
+PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, const schema::Section& top_section,
+                                  const std::string& path, bool allow_unsafe) {
+  const YAML::Node root = load_yaml_file(path);
+  const schema::Reader top = schema::open_scenario(root, path, kind, top_section);
+  PlantScenario s;
+  SisoScenario& l = s.loop;
+  l.name = top.text("name");
+  l.description = top.text_or("description", "");
+  {
+    const auto c = top.child("controller");
+    l.ideal = c.integer("algorithm") == 2;
+    l.params = read_csmc(c);
+    l.mu_e_fraction = c.number("mu_e_fraction");
+    c.done();
+  }
+  {
+    const auto c = top.child("constraints");
+    l.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
+    for (const auto& h : controllers::check(l.bound))
+      if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
+    c.done();
+  }
+  {
+    const auto c = top.child("reference");
+    s.w = c.number("w");
+    c.done();
+  }
+  {
+    const auto c = top.child("initial");
+    for (const auto& v : m.states) s.start.push_back(inside(c, v));
+    c.done();
+  }
+  if (top.has("parameters")) {
+    const auto c = top.child("parameters");
+    for (const auto& v : m.parameters) s.parameter_box.push_back(c.has(v.name) ? inside(c, v) : std::array<double, 2>{v.lo, v.hi});
+    c.done();
+  } else {
+    for (const auto& v : m.parameters) s.parameter_box.push_back({v.lo, v.hi});
+  }
+  {
+    const auto c = top.child("simulation");
+    l.dt = c.number("dt");
+    l.steps = c.integer("steps");
+    c.done();
+  }
+  {
+    const auto c = top.child("campaign");
+    l.seed = static_cast<unsigned long long>(c.integer("seed"));
+    c.done();
+  }
+  top.done();
+
+  BoxRanges operating;
+  for (const auto& v : m.states) operating.push_back({v.lo, v.hi});
+  s.bracket = plant_bracket(m, operating, s.parameter_box, l.seed);
+  if (s.bracket.lg_h.certified != 0)
+    throw InvalidParameter(fmt::format("{}: the relative degree two of y_r = {} is not certified on the operating box: sup |L_g h| "
+                                       "<= {:.6g} (attained {:.6g}); (5.33) needs L_g h = 0 (2.68)-(2.75)",
+                                       path, m.output.name, s.bracket.lg_h.certified, s.bracket.lg_h.attained));
+  l.plant = s.bracket.certified();
+  if (!(l.plant.Gamma_m > 0))
+    throw InvalidParameter(fmt::format("{}: Gamma = L_g L_f h is not certified positive on the operating box: inf Gamma >= {:.6g} "
+                                       "(attained {:.6g}); (5.34) needs 0 < Gamma_m",
+                                       path, l.plant.Gamma_m, -s.bracket.gamma_min.attained));
+  l.initial = initial_enclosure(m, s.w, s.start, s.parameter_box);
+  l.hold_steps = 1;
+  if (!allow_unsafe)
+    for (const auto& h : plant_hypotheses(l))
+      if (!h.holds)
+        throw InvalidParameter(fmt::format("{}: {} ({}): the plant's certified bracket on the operating box; --allow-unsafe runs it "
+                                           "anyway, as a variant the claims do not cover", path, h.detail, h.equation));
+  return s;
+}
+
+}  // namespace smcv::analysis

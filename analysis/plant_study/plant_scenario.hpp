@@ -1,0 +1,37 @@
+#pragma once
+// A scenario of a user's plant (`kind:` the user's study): Algorithm 2 or 3 with its parameters, the
+// velocity bound (5.151), the set point w, the box of initial states, the parameters' box (the plant's
+// declared one unless narrowed), the sampled loop and the campaign. Reading it computes the certified
+// bracket of (5.34) over the operating box (plant_bounds.hpp), so every check before work is made.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/common/scenario_schema.hpp"
+#include "analysis/plant_study/plant_bounds.hpp"
+#include "analysis/plant_study/plant_model.hpp"
+#include "analysis/studies/siso_csmc/scenario.hpp"
+
+namespace smcv::analysis {
+
+struct PlantScenario {
+  SisoScenario loop;                         // the law, the bound, dt, horizon, seed; `plant` is the certified
+                                             // bracket and `initial` the enclosure of (er, y') over the start box
+  double w = 0;                              // the set point of y_r (5.30)
+  std::vector<std::array<double, 2>> start;  // box of x(0), one range per state
+  std::vector<std::array<double, 2>> parameter_box;
+  PlantBracket bracket;                      // (5.34) on the operating box x the parameter box
+};
+
+// The scenario keys of `m`'s study, declared once (the state and parameter names are keys).
+std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const std::string& kind, const std::string& title);
+
+// Throws core::InvalidParameter naming the key, value, rule and equation: also when the relative
+// degree two is not certified on the operating box (sup |L_g h| > 0 or inf Gamma <= 0), when the
+// start box leaves the operating box, or when the law's (5.34) does not cover the certified bracket
+// (without allow_unsafe).
+PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, const schema::Section& top,
+                                  const std::string& path, bool allow_unsafe = false);
+
+}  // namespace smcv::analysis
