@@ -132,4 +132,13 @@ inline Interval sin_enc(const Interval& x) {
 
 inline Interval sqrt2_enc() { return boost::numeric::sqrt(Interval(2.0)); }
 
+// The elementary functions a plant's dynamics call unqualified (core/dual.hpp's plant_math), found by
+// argument-dependent lookup (OutwardRounding, the interval type's policy, is declared here) before
+// boost::numeric's templates: each end moved outward.
+inline Interval sin(const Interval& x) { return sin_enc(x); }
+inline Interval cos(const Interval& x) { return cos_enc(x); }
+inline Interval exp(const Interval& x) { return widen(boost::numeric::exp(x)); }
+inline Interval sqrt(const Interval& x) { return boost::numeric::sqrt(x); }
+inline Interval square(const Interval& x) { return boost::numeric::square(x); }
+
 }  // namespace smcv::numerics

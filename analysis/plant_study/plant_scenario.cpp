@@ -128,7 +128,11 @@ PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, 
   BoxRanges operating;
   for (const auto& v : m.states) operating.push_back({v.lo, v.hi});
   s.bracket = plant_bracket(m, operating, s.parameter_box, l.seed);
-  if (s.bracket.lg_h.certified != 0)
+  // L_g h vanishes identically where the relative degree is two; its enclosure is then the exact zero
+  // widened by the interval type's underflow rule (numerics/interval.hpp: one ulp around results below
+  // 2^-960), so "zero" is a certified bound at that scale.
+  constexpr double kZeroEnclosure = 0x1p-960;
+  if (!(s.bracket.lg_h.certified <= kZeroEnclosure))
     throw InvalidParameter(fmt::format("{}: the relative degree two of y_r = {} is not certified on the operating box: sup |L_g h| "
                                        "<= {:.6g} (attained {:.6g}); (5.33) needs L_g h = 0 (2.68)-(2.75)",
                                        path, m.output.name, s.bracket.lg_h.certified, s.bracket.lg_h.attained));
