@@ -11,7 +11,7 @@
 // AutoDiffScalar on double.
 //
 // The math a plant's dynamics may use, for every scalar type: + - * / with doubles, and sin, cos,
-// exp, sqrt, square called unqualified after `using namespace smcv::plant_math;` (double takes std::,
+// exp, log, sqrt, square called unqualified after `using namespace smcv::plant_math;` (double takes std::,
 // Dual and the interval type are found by argument-dependent lookup).
 #include <cmath>
 
@@ -70,6 +70,11 @@ Dual<T> exp(const Dual<T>& a) {
   return {e, e * a.d};
 }
 template <class T>
+Dual<T> log(const Dual<T>& a) {
+  using std::log;
+  return {log(a.v), a.d / a.v};
+}
+template <class T>
 Dual<T> sqrt(const Dual<T>& a) {
   using std::sqrt;
   const T r = sqrt(a.v);
@@ -82,9 +87,9 @@ Dual<T> square(const Dual<T>& a) {
 
 }  // namespace smcv::core
 
-// `using namespace smcv::plant_math;` in a plant's dynamics: sin, cos, exp, sqrt and square for every
+// `using namespace smcv::plant_math;` in a plant's dynamics: sin, cos, exp, log, sqrt and square for every
 // scalar type (numerics/interval.hpp adds the interval type's).
 namespace smcv::plant_math {
-using std::cos, std::exp, std::sin, std::sqrt;
+using std::cos, std::exp, std::log, std::sin, std::sqrt;
 using core::square;
 }  // namespace smcv::plant_math

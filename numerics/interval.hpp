@@ -138,6 +138,7 @@ inline Interval sqrt2_enc() { return boost::numeric::sqrt(Interval(2.0)); }
 inline Interval sin(const Interval& x) { return sin_enc(x); }
 inline Interval cos(const Interval& x) { return cos_enc(x); }
 inline Interval exp(const Interval& x) { return widen(boost::numeric::exp(x)); }
+inline Interval log(const Interval& x) { return widen(boost::numeric::log(x)); }
 inline Interval sqrt(const Interval& x) { return boost::numeric::sqrt(x); }
 inline Interval square(const Interval& x) { return boost::numeric::square(x); }
 

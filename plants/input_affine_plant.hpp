@@ -4,7 +4,7 @@
 // parameters p known only by a box. The dynamics are written once, as templates on the scalar type,
 // so the suite evaluates them on double (runs), on the certified interval type (bounds over boxes)
 // and on Dual numbers (the Lie derivatives of relative_degree.hpp). In the dynamics, use + - * /,
-// and sin, cos, exp, sqrt, square after `using namespace smcv::plant_math;` (core/dual.hpp); the
+// and sin, cos, exp, log, sqrt, square after `using namespace smcv::plant_math;` (core/dual.hpp); the
 // dynamics must be smooth on the operating box (a branch or |.| has no Lie derivative).
 //
 //   struct MyPlant {

@@ -6,7 +6,12 @@
 // L_v phi(x) = d/de phi(x + e v(x)) at e = 0 is one directional derivative (a Dual); L_v L_f h is the
 // directional derivative along v of L_f h, itself a Dual inside: Dual<Dual<T>>. On the interval type
 // each is an enclosure over the box of states and parameters given.
+//
+// `dynamics` is any object with member templates f(x, p), g(x, p) (the same container as x) and
+// h(x, p), x and p std::array or std::vector of the scalar: a C++ plant through StaticPlant<P>, or a
+// plant written as expressions (expression_plant.hpp).
 #include <array>
+#include <vector>
 
 #include "core/dual.hpp"
 #include "plants/input_affine_plant.hpp"
@@ -20,6 +25,17 @@ struct RelativeDegreeForm {
   T psi{}, gamma{};   // L_f^2 h and L_g L_f h (5.33)
 };
 
+// A plant of the concept InputAffinePlant as a dynamics object.
+template <InputAffinePlant P>
+struct StaticPlant {
+  template <class X, class Q>
+  auto f(const X& x, const Q& p) const { return P::f(x, p); }
+  template <class X, class Q>
+  auto g(const X& x, const Q& p) const { return P::g(x, p); }
+  template <class X, class Q>
+  auto h(const X& x, const Q& p) const { return P::h(x, p); }
+};
+
 namespace detail {
 
 template <class T, std::size_t N>
@@ -28,36 +44,47 @@ std::array<core::Dual<T>, N> along(const std::array<T, N>& x, const std::array<T
   for (std::size_t i = 0; i < N; ++i) out[i] = core::Dual<T>(x[i], v[i]);
   return out;
 }
-
-template <class T, std::size_t N>
-std::array<core::Dual<T>, N> constant(const std::array<T, N>& x) {
-  return along(x, std::array<T, N>{});
+template <class T>
+std::vector<core::Dual<T>> along(const std::vector<T>& x, const std::vector<T>& v) {
+  std::vector<core::Dual<T>> out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) out[i] = core::Dual<T>(x[i], v[i]);
+  return out;
+}
+template <class C>
+auto constant(const C& x) {
+  C zero = x;
+  for (auto& z : zero) z = 0.0;
+  return along(x, zero);
 }
 
 // L_v L_f h at (x, p): z = x + e1 v(x) (a Dual), then w = z + e2 f(z) (a Dual of Duals); h(w)'s
 // e2-derivative is L_f h(z), its e1-derivative of that the directional derivative along v.
-template <InputAffinePlant P, class T>
-T lie_v_lie_f_h(const std::array<T, P::kStates>& x, const std::array<T, P::kParameters>& p,
-                const std::array<T, P::kStates>& v) {
+template <class D, class X, class Q>
+auto lie_v_lie_f_h(const D& dynamics, const X& x, const Q& p, const X& v) {
   const auto z = along(x, v);
   const auto p1 = constant(p);
-  const auto w = along(z, P::f(z, p1));
-  return P::h(w, constant(p1)).d.d;
+  const auto w = along(z, dynamics.f(z, p1));
+  return dynamics.h(w, constant(p1)).d.d;
 }
 
 }  // namespace detail
 
+template <class D, class X, class Q>
+auto relative_degree_form(const D& dynamics, const X& x, const Q& p) {
+  const auto fx = dynamics.f(x, p), gx = dynamics.g(x, p);
+  const auto p1 = detail::constant(p);
+  RelativeDegreeForm<typename X::value_type> r;
+  r.y = dynamics.h(x, p);
+  r.ydot = dynamics.h(detail::along(x, fx), p1).d;
+  r.Lg_h = dynamics.h(detail::along(x, gx), p1).d;
+  r.psi = detail::lie_v_lie_f_h(dynamics, x, p, fx);
+  r.gamma = detail::lie_v_lie_f_h(dynamics, x, p, gx);
+  return r;
+}
+
 template <InputAffinePlant P, class T>
 RelativeDegreeForm<T> relative_degree_form(const std::array<T, P::kStates>& x, const std::array<T, P::kParameters>& p) {
-  const auto fx = P::f(x, p), gx = P::g(x, p);
-  const auto p1 = detail::constant(p);
-  RelativeDegreeForm<T> r;
-  r.y = P::h(x, p);
-  r.ydot = P::h(detail::along(x, fx), p1).d;
-  r.Lg_h = P::h(detail::along(x, gx), p1).d;
-  r.psi = detail::lie_v_lie_f_h<P>(x, p, fx);
-  r.gamma = detail::lie_v_lie_f_h<P>(x, p, gx);
-  return r;
+  return relative_degree_form(StaticPlant<P>{}, x, p);
 }
 
 }  // namespace smcv::plants

@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev libfmt-dev libtbb-dev
-  nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev libsdp-dev
+  nlohmann-json3-dev gnuplot-nox libalglib-dev libslicot-dev libsdp-dev libmuparser-dev
   clang libclang-rt-14-dev util-linux libomp-dev python3 python3-numpy python3-jsonschema python3-yaml chromium libopenmpi-dev openmpi-bin libxsimd-dev strace
 )
 missing=()

@@ -3,10 +3,12 @@
 // field x' = f + g u on double, and its relative-degree form (plants/relative_degree.hpp) on double
 // and on the interval type, each instantiated once here from the dynamics the user wrote once.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "numerics/interval.hpp"
+#include "plants/expression_plant.hpp"
 #include "plants/input_affine_plant.hpp"
 #include "plants/relative_degree.hpp"
 
@@ -55,5 +57,8 @@ PlantModel plant_model() {
   };
   return m;
 }
+
+// A plant written as expressions in a scenario file; the model's callables share it.
+PlantModel plant_model(std::shared_ptr<const plants::ExpressionPlant> plant);
 
 }  // namespace smcv::analysis

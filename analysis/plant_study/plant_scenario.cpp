@@ -11,11 +11,11 @@ namespace smcv::analysis {
 
 using core::InvalidParameter;
 
-std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const std::string& kind, const std::string& title) {
+std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& output, const std::string& y,
+                                                           std::vector<schema::Field>& fields) {
   using namespace schema;
-  const std::string y = m.output.unit.empty() ? "y" : m.output.unit;
   auto controller = std::make_shared<Section>(
-      fmt::format("the constrained SMC of Algorithms 2-3 on y_r = {} [{}], Table 5.3 names (unit y = {})", m.output.name, y, y),
+      fmt::format("the constrained SMC of Algorithms 2-3 on y_r = {} [{}], Table 5.3 names (unit y = {})", output, y, y),
       std::vector<Field>{}, "",
       std::vector<std::string>{"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)",
                                "Psi_M, Gamma_m, Gamma_M cover the certified bracket on the operating box (5.34)"});
@@ -27,7 +27,32 @@ std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const s
       number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
       number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")});
   auto reference = std::make_shared<Section>("the set point", std::vector<Field>{
-      number("w", y, fmt::format("the set point of {}", m.output.name), "(5.30)")});
+      number("w", y, fmt::format("the set point of {}", output), "(5.30)")});
+  auto simulation = std::make_shared<Section>("the sampled-data loop: the input held over dt, the plant integrated by RK4",
+                                              std::vector<Field>{
+      number("dt", "s", "sampling time", "sampled-data loop").above(0),
+      integer("steps", 1, 100000000, "sampling steps of the horizon", "simulation")});
+  auto campaign = std::make_shared<Section>("the campaign", std::vector<Field>{
+      integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")});
+  fields.push_back(section("controller", *controller, "the law"));
+  fields.push_back(section("constraints", *constraints, "the bound (5.151)"));
+  fields.push_back(section("reference", *reference, "the set point (5.30)"));
+  fields.push_back(section("simulation", *simulation, "the loop"));
+  fields.push_back(section("campaign", *campaign, "the campaign"));
+  return {controller, constraints, reference, simulation, campaign};
+}
+
+std::shared_ptr<const OwnedSection> owned_top_level(const std::string& kind, const std::string& title, std::vector<schema::Field> fields,
+                                                    std::vector<std::shared_ptr<schema::Section>> parts) {
+  auto top = std::make_shared<OwnedSection>(schema::top_level(kind, title, std::move(fields)));
+  top->parts = std::move(parts);
+  return top;
+}
+
+std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const std::string& kind, const std::string& title) {
+  using namespace schema;
+  std::vector<Field> fields;
+  auto parts = loop_sections(m.output.name, m.output.unit.empty() ? "y" : m.output.unit, fields);
   auto initial = std::make_shared<Section>("the box of initial states (inside the operating box)", std::vector<Field>{});
   for (const auto& s : m.states)
     initial->fields.push_back(range(s.name, s.unit, fmt::format("{} at t = 0", s.meaning), "(5.28)")
@@ -38,27 +63,10 @@ std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const s
     parameters->fields.push_back(range(p.name, p.unit, p.meaning, "(5.34)")
                                      .optional(fmt::format("[{}, {}]", p.lo, p.hi))
                                      .rule(fmt::format("within [{}, {}]", p.lo, p.hi)));
-  auto simulation = std::make_shared<Section>("the sampled-data loop: the input held over dt, the plant integrated by RK4",
-                                              std::vector<Field>{
-      number("dt", "s", "sampling time", "sampled-data loop").above(0),
-      integer("steps", 1, 100000000, "sampling steps of the horizon", "simulation")});
-  auto campaign = std::make_shared<Section>("the campaign", std::vector<Field>{
-      integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")});
-  // The sections live as long as the schema that points to them.
-  struct Owned : Section {
-    explicit Owned(Section s) : Section(std::move(s)) {}
-    std::vector<std::shared_ptr<Section>> parts;
-  };
-  auto top = std::make_shared<Owned>(top_level(kind, title, {
-      section("controller", *controller, "the law"),
-      section("constraints", *constraints, "the bound (5.151)"),
-      section("reference", *reference, "the set point (5.30)"),
-      section("initial", *initial, "the initial box"),
-      section("parameters", *parameters, "the parameter box").optional("the plant's declared box"),
-      section("simulation", *simulation, "the loop"),
-      section("campaign", *campaign, "the campaign")}));
-  top->parts = {controller, constraints, reference, initial, parameters, simulation, campaign};
-  return top;
+  fields.push_back(section("initial", *initial, "the initial box"));
+  fields.push_back(section("parameters", *parameters, "the parameter box").optional("the plant's declared box"));
+  parts.push_back(initial), parts.push_back(parameters);
+  return owned_top_level(kind, title, std::move(fields), std::move(parts));
 }
 
 namespace {
@@ -73,11 +81,7 @@ std::array<double, 2> inside(const schema::Reader& c, const plants::Variable& v)
 
 }  // namespace
 
-PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, const schema::Section& top_section,
-                                  const std::string& path, bool allow_unsafe) {
-  const YAML::Node root = load_yaml_file(path);
-  const schema::Reader top = schema::open_scenario(root, path, kind, top_section);
-  PlantScenario s;
+void read_loop_sections(const schema::Reader& top, PlantScenario& s) {
   SisoScenario& l = s.loop;
   l.name = top.text("name");
   l.description = top.text_or("description", "");
@@ -101,18 +105,6 @@ PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, 
     c.done();
   }
   {
-    const auto c = top.child("initial");
-    for (const auto& v : m.states) s.start.push_back(inside(c, v));
-    c.done();
-  }
-  if (top.has("parameters")) {
-    const auto c = top.child("parameters");
-    for (const auto& v : m.parameters) s.parameter_box.push_back(c.has(v.name) ? inside(c, v) : std::array<double, 2>{v.lo, v.hi});
-    c.done();
-  } else {
-    for (const auto& v : m.parameters) s.parameter_box.push_back({v.lo, v.hi});
-  }
-  {
     const auto c = top.child("simulation");
     l.dt = c.number("dt");
     l.steps = c.integer("steps");
@@ -123,8 +115,11 @@ PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, 
     l.seed = static_cast<unsigned long long>(c.integer("seed"));
     c.done();
   }
-  top.done();
+  l.hold_steps = 1;
+}
 
+void certify_plant(const PlantModel& m, PlantScenario& s, const std::string& path, bool allow_unsafe) {
+  SisoScenario& l = s.loop;
   BoxRanges operating;
   for (const auto& v : m.states) operating.push_back({v.lo, v.hi});
   s.bracket = plant_bracket(m, operating, s.parameter_box, l.seed);
@@ -142,12 +137,33 @@ PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, 
                                        "(attained {:.6g}); (5.34) needs 0 < Gamma_m",
                                        path, l.plant.Gamma_m, -s.bracket.gamma_min.attained));
   l.initial = initial_enclosure(m, s.w, s.start, s.parameter_box);
-  l.hold_steps = 1;
   if (!allow_unsafe)
     for (const auto& h : plant_hypotheses(l))
       if (!h.holds)
         throw InvalidParameter(fmt::format("{}: {} ({}): the plant's certified bracket on the operating box; --allow-unsafe runs it "
                                            "anyway, as a variant the claims do not cover", path, h.detail, h.equation));
+}
+
+PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, const schema::Section& top_section,
+                                  const std::string& path, bool allow_unsafe) {
+  const YAML::Node root = load_yaml_file(path);
+  const schema::Reader top = schema::open_scenario(root, path, kind, top_section);
+  PlantScenario s;
+  read_loop_sections(top, s);
+  {
+    const auto c = top.child("initial");
+    for (const auto& v : m.states) s.start.push_back(inside(c, v));
+    c.done();
+  }
+  if (top.has("parameters")) {
+    const auto c = top.child("parameters");
+    for (const auto& v : m.parameters) s.parameter_box.push_back(c.has(v.name) ? inside(c, v) : std::array<double, 2>{v.lo, v.hi});
+    c.done();
+  } else {
+    for (const auto& v : m.parameters) s.parameter_box.push_back({v.lo, v.hi});
+  }
+  top.done();
+  certify_plant(m, s, path, allow_unsafe);
   return s;
 }
 

@@ -24,6 +24,19 @@ struct PlantScenario {
   PlantBracket bracket;                      // (5.34) on the operating box x the parameter box
 };
 
+// A schema that owns the sections its fields point to.
+struct OwnedSection : schema::Section {
+  explicit OwnedSection(schema::Section s) : schema::Section(std::move(s)) {}
+  std::vector<std::shared_ptr<schema::Section>> parts;
+};
+
+// The sections every plant scenario has (controller, constraints, reference, simulation, campaign),
+// appended to `fields`; the returned sections must outlive them.
+std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& output, const std::string& y_unit,
+                                                           std::vector<schema::Field>& fields);
+std::shared_ptr<const OwnedSection> owned_top_level(const std::string& kind, const std::string& title, std::vector<schema::Field> fields,
+                                                    std::vector<std::shared_ptr<schema::Section>> parts);
+
 // The scenario keys of `m`'s study, declared once (the state and parameter names are keys).
 std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const std::string& kind, const std::string& title);
 
@@ -33,5 +46,10 @@ std::shared_ptr<const schema::Section> plant_schema(const PlantModel& m, const s
 // (without allow_unsafe).
 PlantScenario load_plant_scenario(const PlantModel& m, const std::string& kind, const schema::Section& top,
                                   const std::string& path, bool allow_unsafe = false);
+
+// The parts load_plant_scenario is made of: the loop's sections of the file, then (with s.start and
+// s.parameter_box set) the bracket and every check of the plant named above.
+void read_loop_sections(const schema::Reader& top, PlantScenario& s);
+void certify_plant(const PlantModel& m, PlantScenario& s, const std::string& path, bool allow_unsafe);
 
 }  // namespace smcv::analysis

@@ -43,14 +43,14 @@ SisoRun simulate_plant(const PlantModel& m, const PlantScenario& sc, const SisoC
     m.field(x.data(), p, u, xdot.data());
     return xdot;
   };
+  plants::RelativeDegreeForm<double> f;   // at the sampling instant: the controller's and the monitors'
   auto control = [&](long, double, const Eigen::VectorXd& x) -> Sample<double, Eigen::VectorXd> {
-    const plants::RelativeDegreeForm<double> f = m.form(x.data(), p);
+    f = m.form(x.data(), p);
     const double u = siso_input(ctrl, s, {sc.w - f.y, f.ydot});
     return {u, field(x, u)};
   };
   auto observe = [&](long k, double, const Eigen::VectorXd& x, const Sample<double, Eigen::VectorXd>& held) {
     const double t = static_cast<double>(k) * s.dt;
-    const plants::RelativeDegreeForm<double> f = m.form(x.data(), p);
     const double er = sc.w - f.y, yd = f.ydot, sigma = ctrl.state().sigma_r;
     constraint.update(c.bound.value(er), std::abs(yd), t, c.constraint);                                  // Theorem 8, (5.31)-(5.32)
     if (t >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, std::abs(sigma), t, c.sigma_domain);     // Theorem 12, (5.95)

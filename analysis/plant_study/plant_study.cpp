@@ -19,12 +19,11 @@ namespace smcv::analysis {
 namespace {
 
 struct Context {
-  PlantModel model;
   std::string kind;
-  std::shared_ptr<const schema::Section> schema;
-  PlantScenario load(const std::string& path, bool allow_unsafe, const std::optional<double>& b_m = std::nullopt) const {
+  PlantLoader loader;
+  LoadedPlant load(const std::string& path, bool allow_unsafe, const std::optional<double>& b_m = std::nullopt) const {
     if (b_m) throw core::InvalidParameter(fmt::format("--b-m: a {} scenario has no safety block", kind));
-    return load_plant_scenario(model, kind, *schema, path, allow_unsafe);
+    return loader(path, allow_unsafe);
   }
 };
 
@@ -35,25 +34,29 @@ void require_work(const PlantScenario& s, double runs, long long max_steps) {
 bool hypotheses_hold(const PlantScenario& s) { return core::all_hold(plant_hypotheses(s.loop)); }
 
 int cmd_bounds(const Context& x, const BoundsArgs& o) {
-  const PlantScenario s = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const PlantModel& m = *loaded.model;
+  const PlantScenario& s = loaded.scenario;
   const SisoChecks c = siso_checks(s.loop);
-  if (!o.json.empty()) write_json(plant_bounds_json(x.kind, x.model, s, c), o.json);
+  if (!o.json.empty()) write_json(plant_bounds_json(x.kind, m, s, c), o.json);
   require_hypotheses(c.bounds.hypotheses);
-  if (o.json != "-") std::cout << plant_bounds_lines(x.model, s, c);
+  if (o.json != "-") std::cout << plant_bounds_lines(m, s, c);
   return unsafe_exit_code(0, hypotheses_hold(s));
 }
 
 int cmd_simulate(const Context& x, const SimulateArgs& o) {
-  const PlantScenario s = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const PlantModel& m = *loaded.model;
+  const PlantScenario& s = loaded.scenario;
   require_work(s, 1, o.max_steps);
   const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
   const PlantSetup setup = draw_plant_run(s, s.loop.seed, 0);
   PlantTrace trace;
-  const SisoRun r = simulate_plant(x.model, s, c, setup, o.csv.empty() ? nullptr : &trace);
-  if (!o.csv.empty()) write_text(o.csv, plant_csv(x.model, trace), "--csv");
+  const SisoRun r = simulate_plant(m, s, c, setup, o.csv.empty() ? nullptr : &trace);
+  if (!o.csv.empty()) write_text(o.csv, plant_csv(m, trace), "--csv");
   if (!o.json.empty()) write_json(siso_run_json(r), o.json);
   if (o.json != "-") {
-    std::cout << fmt::format("{}: run 0 of seed {} from {}\n", s.loop.name, s.loop.seed, setup_text(x.model, setup));
+    std::cout << fmt::format("{}: run 0 of seed {} from {}\n", s.loop.name, s.loop.seed, setup_text(m, setup));
     for (const auto& v : r.verdicts) std::cout << verdict_line(v, 30);
     if (!r.assumptions_hold) std::cout << "  assumptions: " << r.assumption_detail << "\n";
   }
@@ -61,51 +64,61 @@ int cmd_simulate(const Context& x, const SimulateArgs& o) {
 }
 
 int cmd_verify(const Context& x, const VerifyArgs& o) {
-  const PlantScenario s = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const PlantModel& m = *loaded.model;
+  const PlantScenario& s = loaded.scenario;
   require_work(s, o.campaign.runs, o.max_steps);
   const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity(x.kind, o.scenario);
   campaign.seed = o.seed.value_or(s.loop.seed);
-  nlohmann::json summary = run_plant_campaign(x.model, s, s, c, campaign);
+  nlohmann::json summary = run_plant_campaign(m, s, s, c, campaign);
   return unsafe_exit_code(finish_campaign(summary, o, campaign.seed), hypotheses_hold(s));
 }
 
 int cmd_falsify(const Context& x, const FalsifyArgs& o) {
-  const PlantScenario s = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe, o.b_m);
+  const PlantModel& m = *loaded.model;
+  const PlantScenario& s = loaded.scenario;
   const int budget = falsify_budget(o);
   require_work(s, 2.0 * budget, o.max_steps);
   const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(s.loop.seed), o.algorithm, o.progress};
-  const PlantFalsification f = falsify_plant(x.model, s, c, so);
-  if (!o.json.empty()) write_json(plant_falsification_json(x.model, s, f), o.json);
+  const PlantFalsification f = falsify_plant(m, s, c, so);
+  if (!o.json.empty()) write_json(plant_falsification_json(m, s, f), o.json);
   if (o.json != "-") std::cout << search_lines(fmt::format("search ({}, seed {})", so.algorithm, so.seed), f.search, f.monte_carlo);
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), hypotheses_hold(s));
 }
 
 }  // namespace
 
-Study plant_study(PlantModel model, const std::string& kind, const std::string& title) {
-  auto x = std::make_shared<Context>();
-  x->schema = plant_schema(model, kind, title);
-  x->model = std::move(model);
-  x->kind = kind;
+Study plant_study(const std::string& kind, const std::string& title, std::shared_ptr<const schema::Section> schema,
+                  PlantLoader loader) {
+  auto x = std::make_shared<Context>(Context{kind, std::move(loader)});
   Study st;
   st.kind = kind;
   st.title = title;
-  st.schema = [x]() -> const schema::Section& { return *x->schema; };
-  st.validate = [x](const std::string& path, long long max_steps) { require_work(x->load(path, false), 1, max_steps); };
+  st.schema = [schema]() -> const schema::Section& { return *schema; };
+  st.validate = [x](const std::string& path, long long max_steps) { require_work(x->load(path, false).scenario, 1, max_steps); };
   st.bounds = [x](const BoundsArgs& o) { return cmd_bounds(*x, o); };
   st.simulate = [x](const SimulateArgs& o) { return cmd_simulate(*x, o); };
   st.verify = [x](const VerifyArgs& o) { return cmd_verify(*x, o); };
   st.falsify = [x](const FalsifyArgs& o) { return cmd_falsify(*x, o); };
   st.report_section = [x](const std::string& path, const ReportContext& ctx, int&) {
-    const PlantScenario s = x->load(path, false);
-    require_work(s, 4.0 * ctx.runs + 1, ctx.max_steps);
-    return plant_section(x->kind, x->model, s, ctx);
+    const LoadedPlant loaded = x->load(path, false);
+    require_work(loaded.scenario, 4.0 * ctx.runs + 1, ctx.max_steps);
+    return plant_section(x->kind, *loaded.model, loaded.scenario, ctx);
   };
   st.report_document = plant_document;
   return st;
+}
+
+Study plant_study(PlantModel model, const std::string& kind, const std::string& title) {
+  auto shared = std::make_shared<const PlantModel>(std::move(model));
+  auto schema = plant_schema(*shared, kind, title);
+  return plant_study(kind, title, schema, [shared, schema, kind](const std::string& path, bool allow_unsafe) {
+    return LoadedPlant{shared, load_plant_scenario(*shared, kind, *schema, path, allow_unsafe)};
+  });
 }
 
 }  // namespace smcv::analysis

@@ -10,11 +10,25 @@
 #include <vector>
 
 #include "analysis/common/study.hpp"
+#include <functional>
+#include <memory>
+
 #include "analysis/plant_study/plant_model.hpp"
+#include "analysis/plant_study/plant_scenario.hpp"
 
 namespace smcv::analysis {
 
 Study plant_study(PlantModel model, const std::string& kind, const std::string& title);
+
+// The same study for plants read from the scenario file itself (analysis/studies/plant): `loader`
+// reads a file into its plant and scenario (every check before work made), `schema` declares its keys.
+struct LoadedPlant {
+  std::shared_ptr<const PlantModel> model;
+  PlantScenario scenario;
+};
+using PlantLoader = std::function<LoadedPlant(const std::string& path, bool allow_unsafe)>;
+Study plant_study(const std::string& kind, const std::string& title, std::shared_ptr<const schema::Section> schema,
+                  PlantLoader loader);
 
 template <plants::InputAffinePlant P>
 Study plant_study(const std::string& kind, const std::string& title) {

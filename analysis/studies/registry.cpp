@@ -6,6 +6,7 @@
 #include "analysis/studies/hrc_safety/study.hpp"
 #include "analysis/studies/incremona/study.hpp"
 #include "analysis/studies/model_free/study.hpp"
+#include "analysis/studies/plant/study.hpp"
 #include "analysis/studies/siso_csmc/study.hpp"
 #include "analysis/studies/sliding_methods/study.hpp"
 #include "analysis/studies/sliding_observers/study.hpp"
@@ -23,6 +24,7 @@ const Registry& builtin_registry() {
       sliding_observers_study(), // Chapter 2, Section 2.2
       incremona_study(),         // Section 5.1.1
       siso_csmc_study(),         // Section 5.1.2, falsification and reachability
+      plant_file_study(),        // a plant written in the scenario file (Section 5.1 on it)
   });
   return all;
 }

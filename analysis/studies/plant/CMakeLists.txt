@@ -1,0 +1,1 @@
+smcv_library(study_plant SOURCES scenario.cpp study.cpp DEPS smcv::plant_study)
