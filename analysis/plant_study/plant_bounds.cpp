@@ -1,6 +1,8 @@
 #include "analysis/plant_study/plant_bounds.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace smcv::analysis {
 
@@ -48,6 +50,32 @@ proofs_check::InitialSet initial_enclosure(const PlantModel& m, double w, const 
   const FormEnclosure e = m.enclosure(x.data(), p.data());
   const Interval er = Interval(w) - e.y;
   return {er.lower(), er.upper(), e.ydot.lower(), e.ydot.upper()};
+}
+
+double input_bound(const SisoScenario& l, double tolerance, double er_lo, double er_hi, int er_cells, int ydot_cells) {
+  const proofs_check::LoopEnclosure loop(l.params, l.ideal, l.bound, l.plant, l.dt);
+  double worst = 0;
+  for (int i = 0; i < er_cells; ++i) {
+    const double a = er_lo + (er_hi - er_lo) * i / er_cells, b = er_lo + (er_hi - er_lo) * (i + 1) / er_cells;
+    const Interval er(a, b);
+    const double top = proofs_check::bound_enclosure(l.bound, er).upper() + tolerance;
+    for (int j = 0; j < ydot_cells; ++j) {
+      const Interval ydot(-top + 2 * top * j / ydot_cells, -top + 2 * top * (j + 1) / ydot_cells);
+      const Interval u = loop.control({er, ydot});
+      const double m = std::max(-u.lower(), u.upper());
+      if (!std::isfinite(m)) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, m);
+    }
+  }
+  return worst;
+}
+
+std::array<double, 2> error_range(const PlantModel& m, double w, const BoxRanges& parameters) {
+  std::vector<Interval> x, p;
+  for (const auto& v : m.states) x.emplace_back(v.lo, v.hi);
+  for (const auto& r : parameters) p.emplace_back(r[0], r[1]);
+  const Interval er = Interval(w) - m.enclosure(x.data(), p.data()).y;
+  return {er.lower(), er.upper()};
 }
 
 }  // namespace smcv::analysis

@@ -10,6 +10,7 @@
 #include "proofs_check/constrained_smc/csmc_bounds.hpp"
 #include "proofs_check/constrained_smc/csmc_enclosure.hpp"
 #include "proofs_check/plant/supremum_bracket.hpp"
+#include "analysis/studies/siso_csmc/scenario.hpp"
 
 namespace smcv::analysis {
 
@@ -30,5 +31,14 @@ PlantBracket plant_bracket(const PlantModel& m, const BoxRanges& states, const B
 
 // The enclosure of (w - h, L_f h) over the start box x the parameter box: the initial set of Corollary 15.
 proofs_check::InitialSet initial_enclosure(const PlantModel& m, double w, const BoxRanges& start, const BoxRanges& parameters);
+
+// A certified bound of |u| of Algorithm 2 or 3 (`loop`'s law) over the states a run can visit while it
+// stays in the operating box and keeps the constraint within its tolerance: er in [er_lo, er_hi] (w - h
+// over the boxes) and |y_r'| <= l(er) + tolerance (Theorem 8), paved into er_cells x ydot_cells boxes,
+// each enclosed by proofs_check::LoopEnclosure::control. +inf when an enclosure is unbounded.
+double input_bound(const SisoScenario& loop, double tolerance, double er_lo, double er_hi, int er_cells = 400, int ydot_cells = 40);
+
+// The range of er = w - h over the operating box x the parameter box (an enclosure).
+std::array<double, 2> error_range(const PlantModel& m, double w, const BoxRanges& parameters);
 
 }  // namespace smcv::analysis

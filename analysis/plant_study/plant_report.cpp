@@ -61,6 +61,12 @@ std::string plant_bounds_lines(const PlantModel& m, const PlantScenario& s, cons
                      "|y_r'| <= {:.6g} {}/s after tf; constraint tolerance {:.3g} {}/s ({})\n",
                      b.sigma_r_M.value, y, b.tau1.value, b.er_M.value, y, b.er_M_star.value, y, b.tau2.value, b.tf.value,
                      b.ydot_bound.value, y, c.constraint.value, y, c.constraint.rule);
+  const auto er = error_range(m, s.w, s.parameter_box);
+  const double u = input_bound(s.loop, c.constraint.value, er[0], er[1], 2000, 200);
+  out += fmt::format("  |{}| <= {:.6g} {} a priori (certified on er in [{:.4g}, {:.4g}] {}, |y_r'| <= l(er) + tolerance: every state a run in "
+                     "the operating box that keeps the constraint can visit); the input limit {} {} is {}\n", m.input.name, u,
+                     m.input.unit, er[0], er[1], y, m.input.hi, m.input.unit,
+                     u <= m.input.hi ? "certified" : "checked in every run (the a-priori bound exceeds it)");
   return out;
 }
 
