@@ -8,19 +8,25 @@
 
 namespace smcv::analysis {
 
-nlohmann::json run_plant_campaign(const PlantModel& m, const PlantScenario& claimed, const PlantScenario& simulated,
-                                  const SisoChecks& c, const CampaignOptions& o) {
+nlohmann::json run_plant_campaign(const PlantScenario& claimed, const std::string& name, const PlantRun& run,
+                                  const std::string& unchecked_reason, const CampaignOptions& o) {
   check_campaign_options(o);
   const auto lines = run_lines(o, [&](int index) {
     const PlantSetup x = draw_plant_run(claimed, o.seed, index);
-    nlohmann::json line = siso_run_json(simulate_plant(m, simulated, c, x));
+    nlohmann::json line = siso_run_json(run(x));
     line["index"] = index;
     line["x0"] = x.x0, line["p"] = x.p;
     return line;
   });
-  nlohmann::json summary = summarize_campaign(simulated.loop.name, lines, o);
-  if (const std::string why = short_horizon(claimed.loop, c); !why.empty()) explain_unchecked(summary, why);
+  nlohmann::json summary = summarize_campaign(name, lines, o);
+  if (!unchecked_reason.empty()) explain_unchecked(summary, unchecked_reason);
   return summary;
+}
+
+nlohmann::json run_plant_campaign(const PlantModel& m, const PlantScenario& claimed, const PlantScenario& simulated,
+                                  const SisoChecks& c, const CampaignOptions& o) {
+  return run_plant_campaign(claimed, simulated.loop.name, [&](const PlantSetup& x) { return simulate_plant(m, simulated, c, x); },
+                            short_horizon(claimed.loop, c), o);
 }
 
 PlantSetup plant_setup_at(const PlantScenario& s, const std::vector<double>& u) {
@@ -31,16 +37,16 @@ PlantSetup plant_setup_at(const PlantScenario& s, const std::vector<double>& u) 
   return x;
 }
 
-PlantFalsification falsify_plant(const PlantModel& m, const PlantScenario& s, const SisoChecks& c, const SearchOptions& o) {
+PlantFalsification falsify_plant(const PlantScenario& s, const PlantRun& run, const SearchOptions& o) {
   PlantFalsification f;
   f.algorithm = o.algorithm;
   const int dims = static_cast<int>(s.start.size() + s.parameter_box.size());
   f.search = minimize_robustness(dims, [&](const std::vector<double>& u) {
-    const SisoRun r = simulate_plant(m, s, c, plant_setup_at(s, u));
+    const SisoRun r = run(plant_setup_at(s, u));
     return robustness_of(r.verdicts, r.assumptions_hold);
   }, o);
   f.monte_carlo = sample_robustness([&](int k) {
-    const SisoRun r = simulate_plant(m, s, c, draw_plant_run(s, o.seed, k));
+    const SisoRun r = run(draw_plant_run(s, o.seed, k));
     return robustness_of(r.verdicts, r.assumptions_hold);
   }, o);
   return f;

@@ -1,6 +1,7 @@
 #pragma once
 // The campaign and the falsification of a user's plant: runs drawn over the start box and the
 // parameter box (draw_plant_run), each checked against the claimed scenario's bounds.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,15 @@
 
 namespace smcv::analysis {
 
-// `simulated`: the claimed scenario, or a variant of its controller (the negative control).
+// One run from a setup: Algorithms 2-3 (simulate_plant) or the relay (simulate_relay), checked against
+// the claimed scenario's bounds.
+using PlantRun = std::function<SisoRun(const PlantSetup&)>;
+
+// The campaign of `claimed`'s boxes, each run by `run`; `unchecked_reason`: why a claim may go
+// unchecked ("" when the horizon reaches every claim).
+nlohmann::json run_plant_campaign(const PlantScenario& claimed, const std::string& name, const PlantRun& run,
+                                  const std::string& unchecked_reason, const CampaignOptions& o);
+// Algorithms 2-3: `simulated` is the claimed scenario, or a variant of its controller (the negative control).
 nlohmann::json run_plant_campaign(const PlantModel& m, const PlantScenario& claimed, const PlantScenario& simulated,
                                   const SisoChecks& checks, const CampaignOptions& o);
 
@@ -23,8 +32,7 @@ struct PlantFalsification {
   SearchResult search, monte_carlo;
   std::string algorithm;
 };
-PlantFalsification falsify_plant(const PlantModel& m, const PlantScenario& simulated, const SisoChecks& checks,
-                                 const SearchOptions& o);
+PlantFalsification falsify_plant(const PlantScenario& s, const PlantRun& run, const SearchOptions& o);
 nlohmann::json plant_falsification_json(const PlantModel& m, const PlantScenario& s, const PlantFalsification& f);
 
 // "p = 0.1 m, v = 0 m/s, ...; M = 10 kg, ..." of a run's start and parameters.

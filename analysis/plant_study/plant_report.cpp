@@ -7,6 +7,8 @@
 #include "analysis/common/section_claims.hpp"
 #include "analysis/report/document.hpp"
 #include "analysis/report/report_parts.hpp"
+#include "analysis/common/json_helpers.hpp"
+#include "analysis/studies/siso_csmc/campaign.hpp"
 #include "analysis/studies/siso_csmc/results_json.hpp"
 
 namespace smcv::analysis {
@@ -28,8 +30,7 @@ json variables_json(const std::vector<plants::Variable>& vs) {
 
 }  // namespace
 
-json plant_bounds_json(const std::string& kind, const PlantModel& m, const PlantScenario& s, const SisoChecks& c) {
-  json j = siso_bounds_json(s.loop, c);
+void plant_parts(json& j, const std::string& kind, const PlantModel& m, const PlantScenario& s) {
   j["kind"] = kind;
   j["plant"] = {{"name", m.name}, {"states", variables_json(m.states)}, {"parameters", variables_json(m.parameters)},
                 {"output", {{"name", m.output.name}, {"unit", m.output.unit}}},
@@ -42,7 +43,36 @@ json plant_bounds_json(const std::string& kind, const PlantModel& m, const Plant
                   {"abs_Lg_h", bracket_json(b.lg_h)},
                   {"rule", "attained: a value the plant takes (Ipopt local optimum of seeded samples); certified: interval "
                            "branch-and-bound over the operating box x the parameter box"}};
+}
+
+json plant_bounds_json(const std::string& kind, const PlantModel& m, const PlantScenario& s, const SisoChecks& c) {
+  json j = siso_bounds_json(s.loop, c);
+  plant_parts(j, kind, m, s);
   return j;
+}
+
+json relay_bounds_json(const std::string& kind, const PlantModel& m, const PlantScenario& s, const RelayDesign& d) {
+  json j = {{"scenario", s.loop.name},
+            {"parameters", {{"relay", {{"lambda", d.lambda}, {"mu", d.mu}}}, {"simulation", {{"dt", s.loop.dt}, {"steps", s.loop.steps}}},
+                            {"campaign", {{"seed", s.loop.seed}}}}},
+            {"hypotheses", hypotheses_json(d.hypotheses)}};
+  plant_parts(j, kind, m, s);
+  j["relay"] = {{"a_M", bracket_json(d.a_M)}, {"D", bracket_json(d.D)}, {"V", bracket_json(d.V)}, {"k_M", d.k_M}, {"S", d.S},
+                {"band", d.band}, {"E", d.E}, {"settle_s", d.settle_s}, {"nominal", d.nominal}};
+  return j;
+}
+
+std::string relay_bounds_lines(const PlantModel& m, const PlantScenario& s, const RelayDesign& d) {
+  const std::string y = m.output.unit;
+  return fmt::format(
+      "{}: {}, y_r = {} [{}] under the relay (2.89)-(2.91), sigma = e' + {:g} e, mu = {:g}; on the operating box x the parameter box "
+      "(certified, attained):\n"
+      "  a_M = sup |Psi - Psi~| <= {:.6g} ({:.6g}) (2.85), D = sup |Gamma / Gamma~ - 1| <= {:.6g} ({:.6g}) (2.87), "
+      "sup |a~ + lambda y_r'| <= {:.6g} ({:.6g})\n"
+      "  k <= {:.6g} (2.96)-(2.97), |sigma'| <= S = {:.6g}; sigma reaches |sigma| <= 2 dt S = {:.4g} {}/s by sqrt2 |sigma(0)| / mu (2.84) "
+      "and stays; |e| <= {:.4g} {} from {:.4g} s after reaching (2.77)\n",
+      s.loop.name, m.name, m.output.name, y, d.lambda, d.mu, d.a_M.certified, d.a_M.attained, d.D.certified, d.D.attained, d.V.certified,
+      d.V.attained, d.k_M, d.S, d.band, y, 2 * d.band / d.lambda, y, d.settle_s + 2 * d.dt);
 }
 
 std::string plant_bounds_lines(const PlantModel& m, const PlantScenario& s, const SisoChecks& c) {
@@ -82,12 +112,17 @@ namespace {
 json figures(const PlantModel& m, const PlantScenario& s, const PlantTrace& tr, const fs::path& dir) {
   json figs = json::object();
   const std::string y = m.output.unit;
-  Series up{"+-l(e_r) (5.31)-(5.32)", "l lw 2 lc rgb 'black'", tr.t, tr.l}, down{"", "l lw 2 lc rgb 'black'", tr.t, {}};
+  const bool relay = s.relay.has_value();
+  Series up{relay ? "+-2 dt S (2.80), sampled" : "+-l(e_r) (5.31)-(5.32)", "l lw 2 lc rgb 'black'", tr.t, tr.l},
+      down{"", "l lw 2 lc rgb 'black'", tr.t, {}};
   for (double v : tr.l) down.y.push_back(-v);
-  Series rate{fmt::format("d{}/dt", m.output.name), "l lw 1.5 lc rgb 'blue'", tr.t, tr.ydot};
+  Series rate{relay ? std::string("sigma = de/dt + lambda e") : fmt::format("d{}/dt", m.output.name), "l lw 1.5 lc rgb 'blue'", tr.t,
+              relay ? tr.sigma_r : tr.ydot};
   figs["constraint"] = plot(dir, s.loop.name + "_constraint", fmt::format(
-      "set title 'Run 0: the constrained rate against its bound'\nset xlabel 't [s]'\nset ylabel '{}/s'\nset key below\nplot {}\n",
-      y, series_data(dir, s.loop.name + "_constraint.dat", {up, down, rate})));
+      "set title '{}'\nset xlabel 't [s]'\nset ylabel '{}/s'\nset key below\n{}plot {}\n",
+      relay ? "Run 0: the sliding variable against its band" : "Run 0: the constrained rate against its bound", y,
+      relay ? "set yrange [-5*" + fmt::format("{:.6g}", tr.l.front()) + ":5*" + fmt::format("{:.6g}", tr.l.front()) + "]\n" : "",
+      series_data(dir, s.loop.name + "_constraint.dat", {up, down, rate})));
   Series out{m.output.name, "l lw 1.5 lc rgb 'blue'", tr.t, tr.y};
   Series ref{"w", "l dt 2 lc rgb 'black'", {tr.t.front(), tr.t.back()}, {s.w, s.w}};
   figs["output"] = plot(dir, s.loop.name + "_output", fmt::format(
@@ -95,8 +130,8 @@ json figures(const PlantModel& m, const PlantScenario& s, const PlantTrace& tr, 
       y, series_data(dir, s.loop.name + "_output.dat", {out, ref})));
   Series u{m.input.name, "l lw 1 lc rgb 'dark-green'", tr.t, tr.u};
   figs["input"] = plot(dir, s.loop.name + "_input", fmt::format(
-      "set title 'Run 0: the input (Algorithm {})'\nset xlabel 't [s]'\nset ylabel '{}'\nset key below\nplot {}\n",
-      s.loop.ideal ? 2 : 3, m.input.unit, series_data(dir, s.loop.name + "_input.dat", {u})));
+      "set title 'Run 0: the input ({})'\nset xlabel 't [s]'\nset ylabel '{}'\nset key below\nplot {}\n",
+      relay ? "the relay (2.89)" : s.loop.ideal ? "Algorithm 2" : "Algorithm 3", m.input.unit, series_data(dir, s.loop.name + "_input.dat", {u})));
   return figs;
 }
 
@@ -110,28 +145,49 @@ PlantScenario widened_bound(const PlantScenario& s, double factor) {
 }
 
 json plant_section(const std::string& kind, const PlantModel& m, const PlantScenario& s, const ReportContext& ctx) {
-  const SisoChecks c = siso_checks(s.loop);
-  core::require_all(c.bounds.hypotheses);
-  json sec = plant_bounds_json(kind, m, s, c);
-  sec["description"] = s.loop.description;
   if (ctx.progress) std::cerr << fmt::format("report: {} ({} runs, falsification, negative control)\n", s.loop.name, ctx.runs);
   CampaignOptions co;
   co.runs = ctx.runs, co.threads = 2, co.seed = s.loop.seed, co.progress = false;
-  sec["campaign"] = run_plant_campaign(m, s, s, c, co);
-  std::vector<SectionClaim> claims = campaign_section_claims(sec["campaign"]);
   const SearchOptions so{ctx.runs, s.loop.seed, "esch", false};
-  const PlantFalsification f = falsify_plant(m, s, c, so);
+  json sec;
+  PlantRun run, broken;
+  std::string unchecked, variant;
+  std::optional<SisoChecks> c;
+  std::optional<RelayDesign> d;
+  std::optional<PlantScenario> wide;
+  if (s.relay) {
+    d = relay_design(m, s);
+    core::require_all(d->hypotheses);
+    sec = relay_bounds_json(kind, m, s, *d);
+    run = [&](const PlantSetup& x) { return simulate_relay(m, s, *d, *d, x); };
+    const RelayDesign weak = weakened_relay(*d, kRelayWeakening);
+    broken = [&m, &s, weak, &d](const PlantSetup& x) { return simulate_relay(m, s, weak, *d, x); };
+    variant = fmt::format("the relay's gain designed for {:g} times the uncertainty and rate (a_M, D, mu x {:g}); the plant and the claims "
+                          "unchanged", kRelayWeakening, kRelayWeakening);
+  } else {
+    c = siso_checks(s.loop);
+    core::require_all(c->bounds.hypotheses);
+    sec = plant_bounds_json(kind, m, s, *c);
+    run = [&](const PlantSetup& x) { return simulate_plant(m, s, *c, x); };
+    wide = widened_bound(s, kPlantWidenedBound);
+    broken = [&](const PlantSetup& x) { return simulate_plant(m, *wide, *c, x); };
+    unchecked = short_horizon(s.loop, *c);
+    variant = fmt::format("the controller enforces l(er) x {:g} (a_c, b_c, c_c x {:g}); the plant and the claims (of l) unchanged",
+                          kPlantWidenedBound, kPlantWidenedBound);
+  }
+  sec["description"] = s.loop.description;
+  sec["campaign"] = run_plant_campaign(s, s.loop.name, run, unchecked, co);
+  std::vector<SectionClaim> claims = campaign_section_claims(sec["campaign"]);
+  const PlantFalsification f = falsify_plant(s, run, so);
   sec["falsification"] = plant_falsification_json(m, s, f);
   claims.push_back(falsification_claim(f.algorithm, "the start box and the parameter box", f.search, f.monte_carlo, s.loop.seed));
-  const PlantScenario wide = widened_bound(s, kPlantWidenedBound);
-  sec["negative_control"] = {
-      {"variant", fmt::format("the controller enforces l(er) x {:g} (a_c, b_c, c_c x {:g}); the plant and the claims (of l) unchanged",
-                              kPlantWidenedBound, kPlantWidenedBound)},
-      {"campaign", run_plant_campaign(m, s, wide, c, co)}};
+  sec["negative_control"] = {{"variant", variant}, {"campaign", run_plant_campaign(s, s.loop.name + "_broken", broken, unchecked, co)}};
   claims.push_back(negative_campaign_claim(sec["negative_control"]["campaign"]));
   sec["claims"] = section_claims_json(claims);
   PlantTrace trace;
-  simulate_plant(m, s, c, draw_plant_run(s, s.loop.seed, 0), &trace);
+  const PlantSetup first = draw_plant_run(s, s.loop.seed, 0);
+  if (d) simulate_relay(m, s, *d, *d, first, &trace);
+  else simulate_plant(m, s, *c, first, &trace);
   sec["figures"] = figures(m, s, trace, ctx.fig_dir);
   sec["figures"]["tightness"] = tightness_figure(ctx.fig_dir, s.loop.name + "_tightness", campaign_ratios(sec["campaign"]), 1e-12);
   return sec;
@@ -141,7 +197,16 @@ void plant_document(const json& sec, Document& doc) {
   const auto& pl = sec["plant"];
   const std::string y = pl["output"]["unit"].get<std::string>();
   const auto& p = sec["parameters"];
-  doc.paragraph(fmt::format("{}: y_r = {} [{}] to w = {:g} under Algorithm {}, the input {} held over dt = {:g} s, the plant integrated by RK4, "
+  const bool relay = sec.contains("relay");
+  if (relay)
+    doc.paragraph(fmt::format("{}: y_r = {} [{}] to w = {:g} under the relay (2.89)-(2.91) on sigma = e' + {:g} e (2.77), mu = {:g} (2.82), "
+                              "the nominal model at the parameters' nominal values, the input {} held over dt = {:g} s, the plant "
+                              "integrated by RK4, {} steps.", pl["name"].get<std::string>(), pl["output"]["name"].get<std::string>(), y,
+                              sec["reference_w"].get<double>(), p["relay"]["lambda"].get<double>(), p["relay"]["mu"].get<double>(),
+                              pl["input"]["name"].get<std::string>(), p["simulation"]["dt"].get<double>(),
+                              p["simulation"]["steps"].get<long long>()));
+  else
+    doc.paragraph(fmt::format("{}: y_r = {} [{}] to w = {:g} under Algorithm {}, the input {} held over dt = {:g} s, the plant integrated by RK4, "
                             "{} steps; the bound l(er) = min({:g} er^2 + {:g}, {:g}) {}/s (5.151) on dy_r/dt.",
                             pl["name"].get<std::string>(), pl["output"]["name"].get<std::string>(), y, sec["reference_w"].get<double>(),
                             p["controller"]["algorithm"].get<int>(), pl["input"]["name"].get<std::string>(), p["simulation"]["dt"].get<double>(),
@@ -171,10 +236,21 @@ void plant_document(const json& sec, Document& doc) {
   bracket_row("inf Gamma = inf L_g L_f h", k["minus_gamma"], -1);
   bracket_row("sup Gamma", k["gamma"], 1);
   bracket_row("sup |L_g h| (0: relative degree two)", k["abs_Lg_h"], 1);
-  const auto& b = sec["bounds"];
-  doc.table({"bound", "value", "certified enclosure"});
-  for (const char* key : {"sigma_r_M", "tau1_s", "er_M", "er_M_star", "tau2_s", "tf_s", "ydot_bound"})
-    doc.row({key, fmt_num(b[key]["value"]), fmt::format("[{}, {}]", fmt_num(b[key]["lo"]), fmt_num(b[key]["hi"]))});
+  if (relay) {
+    const auto& r = sec["relay"];
+    doc.table({"relay bound", "attained", "certified / value", "equation"});
+    doc.row({"a_M = sup |Psi - Psi~|", fmt_num(r["a_M"]["attained"]), fmt_num(r["a_M"]["certified"]), "(2.85)"});
+    doc.row({"D = sup |Gamma / Gamma~ - 1|", fmt_num(r["D"]["attained"]), fmt_num(r["D"]["certified"]), "(2.87)"});
+    doc.row({"sup |a~ + lambda y_r'|", fmt_num(r["V"]["attained"]), fmt_num(r["V"]["certified"]), "(2.96)"});
+    doc.row({"k_M (gain at that sup)", "-", fmt_num(r["k_M"]), "(2.96)-(2.97)"});
+    doc.row({"band 2 dt S, S = sup |sigma'|", "-", fmt_num(r["band"]), "(2.80), sampled"});
+    doc.row({"settling after reaching [s]", "-", fmt_num(r["settle_s"]), "(2.77)"});
+  } else {
+    const auto& b = sec["bounds"];
+    doc.table({"bound", "value", "certified enclosure"});
+    for (const char* key : {"sigma_r_M", "tau1_s", "er_M", "er_M_star", "tau2_s", "tf_s", "ydot_bound"})
+      doc.row({key, fmt_num(b[key]["value"]), fmt::format("[{}, {}]", fmt_num(b[key]["lo"]), fmt_num(b[key]["hi"]))});
+  }
   doc.paragraph(fmt::format("{} runs (seed {}), each from a uniform start in the start box with parameters drawn in their box (half of "
                             "them at its vertices).", sec["campaign"]["runs"].get<int>(), sec["campaign"]["seed"].get<unsigned long long>()),
                 "Campaign:");
@@ -183,7 +259,7 @@ void plant_document(const json& sec, Document& doc) {
   const auto& nc = sec["negative_control"];
   doc.paragraph(fmt::format("{}: its campaign must fail its claims ({} of {} runs passed).", nc["variant"].get<std::string>(),
                             nc["campaign"]["runs_passed"].get<int>(), nc["campaign"]["runs"].get<int>()),
-                "Negative control (widened bound):");
+                "Negative control:");
   doc.figures(sec["scenario"]);
 }
 

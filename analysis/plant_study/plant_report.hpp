@@ -8,6 +8,7 @@
 
 #include "analysis/common/study.hpp"
 #include "analysis/plant_study/plant_campaign.hpp"
+#include "analysis/plant_study/plant_relay.hpp"
 
 namespace smcv::analysis {
 
@@ -18,6 +19,12 @@ PlantScenario widened_bound(const PlantScenario& s, double factor);
 
 nlohmann::json plant_bounds_json(const std::string& kind, const PlantModel& m, const PlantScenario& s, const SisoChecks& c);
 std::string plant_bounds_lines(const PlantModel& m, const PlantScenario& s, const SisoChecks& c);
+// The relay's design (plant_relay.hpp): its brackets and a-priori bounds.
+nlohmann::json relay_bounds_json(const std::string& kind, const PlantModel& m, const PlantScenario& s, const RelayDesign& d);
+std::string relay_bounds_lines(const PlantModel& m, const PlantScenario& s, const RelayDesign& d);
+// The relay's negative control: its switching gain's uncertainty (a_M, D) and mu scaled by this.
+inline constexpr double kRelayWeakening = 0.05;
+
 // A run's trace as CSV: step, t, y, ydot, u, sigma_r, l.
 std::string plant_csv(const PlantModel& m, const PlantTrace& t);
 

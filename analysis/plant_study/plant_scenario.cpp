@@ -34,12 +34,17 @@ std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& o
       integer("steps", 1, 100000000, "sampling steps of the horizon", "simulation")});
   auto campaign = std::make_shared<Section>("the campaign", std::vector<Field>{
       integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")});
-  fields.push_back(section("controller", *controller, "the law"));
-  fields.push_back(section("constraints", *constraints, "the bound (5.151)"));
+  auto relay = std::make_shared<Section>(
+      "the relay of Section 2.1.2 on the relative-degree form, instead of controller and constraints", std::vector<Field>{
+      number("lambda", "1/s", "the sliding variable sigma = e' + lambda e, e = y_r - w", "(2.77)").above(0),
+      number("mu", "y/s^2", "the reachability rate: sgn(sigma) sigma' <= -mu / sqrt2", "(2.82)").above(0)});
+  fields.push_back(section("controller", *controller, "Algorithms 2-3").optional("none: the relay"));
+  fields.push_back(section("constraints", *constraints, "the bound (5.151)").optional("none: the relay"));
+  fields.push_back(section("relay", *relay, "the relay (2.89)-(2.91) instead of Algorithms 2-3").optional("none: Algorithms 2-3"));
   fields.push_back(section("reference", *reference, "the set point (5.30)"));
   fields.push_back(section("simulation", *simulation, "the loop"));
   fields.push_back(section("campaign", *campaign, "the campaign"));
-  return {controller, constraints, reference, simulation, campaign};
+  return {controller, constraints, relay, reference, simulation, campaign};
 }
 
 std::shared_ptr<const OwnedSection> owned_top_level(const std::string& kind, const std::string& title, std::vector<schema::Field> fields,
@@ -85,19 +90,32 @@ void read_loop_sections(const schema::Reader& top, PlantScenario& s) {
   SisoScenario& l = s.loop;
   l.name = top.text("name");
   l.description = top.text_or("description", "");
-  {
-    const auto c = top.child("controller");
-    l.ideal = c.integer("algorithm") == 2;
-    l.params = read_csmc(c);
-    l.mu_e_fraction = c.number("mu_e_fraction");
+  const bool relay = top.has("relay"), csmc = top.has("controller") || top.has("constraints");
+  if (relay == csmc)
+    throw InvalidParameter(fmt::format("{}: the law: give either controller and constraints (Algorithms 2-3, Section 5.1.3) or relay "
+                                       "((2.89)-(2.91)), not {}", top.path(), relay ? "both" : "neither"));
+  if (csmc && !(top.has("controller") && top.has("constraints")))
+    throw InvalidParameter(fmt::format("{}: {}: Algorithms 2-3 need both controller and constraints (Section 5.1.3, (5.151))",
+                                       top.path(), top.has("controller") ? "constraints is missing" : "controller is missing"));
+  if (relay) {
+    const auto c = top.child("relay");
+    s.relay = RelaySettings{c.number("lambda"), c.number("mu")};
     c.done();
-  }
-  {
-    const auto c = top.child("constraints");
-    l.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
-    for (const auto& h : controllers::check(l.bound))
-      if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
-    c.done();
+  } else {
+    {
+      const auto c = top.child("controller");
+      l.ideal = c.integer("algorithm") == 2;
+      l.params = read_csmc(c);
+      l.mu_e_fraction = c.number("mu_e_fraction");
+      c.done();
+    }
+    {
+      const auto c = top.child("constraints");
+      l.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
+      for (const auto& h : controllers::check(l.bound))
+        if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
+      c.done();
+    }
   }
   {
     const auto c = top.child("reference");
@@ -137,6 +155,7 @@ void certify_plant(const PlantModel& m, PlantScenario& s, const std::string& pat
                                        "(attained {:.6g}); (5.34) needs 0 < Gamma_m",
                                        path, l.plant.Gamma_m, -s.bracket.gamma_min.attained));
   l.initial = initial_enclosure(m, s.w, s.start, s.parameter_box);
+  if (s.relay) return;   // the relay's own bounds: plant_relay.hpp
   if (!allow_unsafe)
     for (const auto& h : plant_hypotheses(l))
       if (!h.holds)

@@ -5,6 +5,7 @@
 // bracket of (5.34) over the operating box (plant_bounds.hpp), so every check before work is made.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,11 @@
 
 namespace smcv::analysis {
 
+// The relay of Section 2.1.2 instead of Algorithms 2-3: sigma = e' + lambda e (2.77), the rate mu of (2.82).
+struct RelaySettings {
+  double lambda = 0, mu = 0;
+};
+
 struct PlantScenario {
   SisoScenario loop;                         // the law, the bound, dt, horizon, seed; `plant` is the certified
                                              // bracket and `initial` the enclosure of (er, y') over the start box
@@ -22,6 +28,7 @@ struct PlantScenario {
   std::vector<std::array<double, 2>> start;  // box of x(0), one range per state
   std::vector<std::array<double, 2>> parameter_box;
   PlantBracket bracket;                      // (5.34) on the operating box x the parameter box
+  std::optional<RelaySettings> relay;        // the law: the relay, else Algorithm 2 or 3 (loop.params)
 };
 
 // A schema that owns the sections its fields point to.

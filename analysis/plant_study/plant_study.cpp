@@ -8,6 +8,7 @@
 #include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/plant_study/plant_relay.hpp"
 #include "analysis/plant_study/plant_report.hpp"
 #include "analysis/plant_study/plant_simulation.hpp"
 #include "analysis/studies/siso_csmc/campaign.hpp"
@@ -31,12 +32,38 @@ void require_work(const PlantScenario& s, double runs, long long max_steps) {
   require_steps(fmt::format("simulation.steps = {} x {} runs", s.loop.steps, runs), static_cast<double>(s.loop.steps) * runs, max_steps);
 }
 
-bool hypotheses_hold(const PlantScenario& s) { return core::all_hold(plant_hypotheses(s.loop)); }
+bool hypotheses_hold(const PlantScenario& s) { return s.relay || core::all_hold(plant_hypotheses(s.loop)); }
+
+// What the runs of the scenario's law are checked against, with every check before work made.
+struct LawChecks {
+  std::optional<SisoChecks> csmc;
+  std::optional<RelayDesign> relay;
+  PlantRun run;   // the claimed law's run
+};
+LawChecks law_checks(const PlantModel& m, const PlantScenario& s, bool accept_coarse_dt) {
+  LawChecks l;
+  if (s.relay) {
+    l.relay = relay_design(m, s);
+    require_hypotheses(l.relay->hypotheses);
+    l.run = [&m, &s, d = *l.relay](const PlantSetup& x) { return simulate_relay(m, s, d, d, x); };
+  } else {
+    l.csmc = checked_siso(s.loop, accept_coarse_dt);
+    l.run = [&m, &s, c = *l.csmc](const PlantSetup& x) { return simulate_plant(m, s, c, x); };
+  }
+  return l;
+}
 
 int cmd_bounds(const Context& x, const BoundsArgs& o) {
   const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe, o.b_m);
   const PlantModel& m = *loaded.model;
   const PlantScenario& s = loaded.scenario;
+  if (s.relay) {
+    const RelayDesign d = relay_design(m, s);
+    if (!o.json.empty()) write_json(relay_bounds_json(x.kind, m, s, d), o.json);
+    require_hypotheses(d.hypotheses);
+    if (o.json != "-") std::cout << relay_bounds_lines(m, s, d);
+    return 0;
+  }
   const SisoChecks c = siso_checks(s.loop);
   if (!o.json.empty()) write_json(plant_bounds_json(x.kind, m, s, c), o.json);
   require_hypotheses(c.bounds.hypotheses);
@@ -49,10 +76,11 @@ int cmd_simulate(const Context& x, const SimulateArgs& o) {
   const PlantModel& m = *loaded.model;
   const PlantScenario& s = loaded.scenario;
   require_work(s, 1, o.max_steps);
-  const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
+  const LawChecks l = law_checks(m, s, o.accept_coarse_dt);
   const PlantSetup setup = draw_plant_run(s, s.loop.seed, 0);
   PlantTrace trace;
-  const SisoRun r = simulate_plant(m, s, c, setup, o.csv.empty() ? nullptr : &trace);
+  PlantTrace* t = o.csv.empty() ? nullptr : &trace;
+  const SisoRun r = l.relay ? simulate_relay(m, s, *l.relay, *l.relay, setup, t) : simulate_plant(m, s, *l.csmc, setup, t);
   if (!o.csv.empty()) write_text(o.csv, plant_csv(m, trace), "--csv");
   if (!o.json.empty()) write_json(siso_run_json(r), o.json);
   if (o.json != "-") {
@@ -68,11 +96,11 @@ int cmd_verify(const Context& x, const VerifyArgs& o) {
   const PlantModel& m = *loaded.model;
   const PlantScenario& s = loaded.scenario;
   require_work(s, o.campaign.runs, o.max_steps);
-  const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
+  const LawChecks l = law_checks(m, s, o.accept_coarse_dt);
   CampaignOptions campaign = o.campaign;
   campaign.identity = scenario_identity(x.kind, o.scenario);
   campaign.seed = o.seed.value_or(s.loop.seed);
-  nlohmann::json summary = run_plant_campaign(m, s, s, c, campaign);
+  nlohmann::json summary = run_plant_campaign(s, s.loop.name, l.run, l.csmc ? short_horizon(s.loop, *l.csmc) : "", campaign);
   return unsafe_exit_code(finish_campaign(summary, o, campaign.seed), hypotheses_hold(s));
 }
 
@@ -82,9 +110,9 @@ int cmd_falsify(const Context& x, const FalsifyArgs& o) {
   const PlantScenario& s = loaded.scenario;
   const int budget = falsify_budget(o);
   require_work(s, 2.0 * budget, o.max_steps);
-  const SisoChecks c = checked_siso(s.loop, o.accept_coarse_dt);
+  const LawChecks l = law_checks(m, s, o.accept_coarse_dt);
   const SearchOptions so{budget, o.seed.value_or(s.loop.seed), o.algorithm, o.progress};
-  const PlantFalsification f = falsify_plant(m, s, c, so);
+  const PlantFalsification f = falsify_plant(s, l.run, so);
   if (!o.json.empty()) write_json(plant_falsification_json(m, s, f), o.json);
   if (o.json != "-") std::cout << search_lines(fmt::format("search ({}, seed {})", so.algorithm, so.seed), f.search, f.monte_carlo);
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), hypotheses_hold(s));
