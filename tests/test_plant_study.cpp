@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "analysis/plant_study/plant_campaign.hpp"
+#include "analysis/plant_study/plant_relay.hpp"
 #include "analysis/plant_study/plant_report.hpp"
 #include "analysis/plant_study/plant_study.hpp"
 #include "core/errors.hpp"
@@ -224,6 +225,61 @@ TEST(PlantStudy, ABoxOutsideThePlantsIsRefusedNamingTheKey) {
     } catch (const core::InvalidParameter& e) {
       EXPECT_NE(std::string(e.what()).find(keys[i]), std::string::npos) << e.what();
     }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kRelay = std::string(SMCV_SOURCE_DIR) + "/examples/gantry_crane/crane_relay.yaml";
+
+// The relay's uncertainty bounds by hand: Gamma / Gamma~ = (M~ + m~ s^2) / (M + m s^2), s = sin theta, is
+// largest at M = 9, m = 0.5, s^2 = sin^2 0.35 (the box's corner): D = (10 + 2 s^2) / (9 + 0.5 s^2) - 1.
+// The certified end lies above it and within 3 % (the interval enclosure of a quotient of sums).
+TEST(PlantRelay, TheUncertaintyBoundsMatchTheHandValueAndTheCampaignHolds) {
+  const analysis::PlantModel m = analysis::plant_model<GantryCrane>();
+  const auto st = crane_study();
+  const analysis::PlantScenario s = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), kRelay);
+  ASSERT_TRUE(s.relay);
+  const analysis::RelayDesign d = analysis::relay_design(m, s);
+  const double s2 = std::pow(std::sin(0.35), 2), hand = (10 + 2 * s2) / (9 + 0.5 * s2) - 1;
+  EXPECT_NEAR(d.D.attained, hand, 1e-9);
+  EXPECT_GE(d.D.certified, hand);
+  EXPECT_LE(d.D.certified, 1.03 * hand);
+  // (2.96)-(2.97) with m = 1: k = (a_M + D V + mu / sqrt2) / (1 - D), S = a_M + D V + (1 + D) k.
+  const double k = (d.a_M.certified + d.D.certified * d.V.certified + d.mu / std::sqrt(2.0)) / (1 - d.D.certified);
+  EXPECT_NEAR(d.k_M, k, 1e-12 * k);
+  EXPECT_NEAR(d.band, 2 * s.loop.dt * (d.a_M.certified + d.D.certified * d.V.certified + (1 + d.D.certified) * k), 1e-15);
+  analysis::CampaignOptions o;
+  o.runs = 16, o.threads = 2, o.seed = s.loop.seed, o.progress = false;
+  std::printf("relay campaign seed %llu\n", static_cast<unsigned long long>(o.seed));
+  const auto held = analysis::run_plant_campaign(s, s.loop.name, [&](const analysis::PlantSetup& x) {
+    return analysis::simulate_relay(m, s, d, d, x);
+  }, "", o);
+  EXPECT_EQ(held["passed"], true);
+  EXPECT_EQ(held["claims_not_checked"], 0);
+  // The gain designed for 5 % of the uncertainty and rate: the claimed reaching time (2.84) is exceeded.
+  const analysis::RelayDesign weak = analysis::weakened_relay(d, analysis::kRelayWeakening);
+  const auto caught = analysis::run_plant_campaign(s, "weak", [&](const analysis::PlantSetup& x) {
+    return analysis::simulate_relay(m, s, weak, d, x);
+  }, "", o);
+  EXPECT_EQ(caught["passed"], false);
+  EXPECT_GT(caught["bound_violations"].get<int>(), 0);
+}
+
+// Giving both laws, or neither, is refused naming the rule.
+TEST(PlantRelay, AScenarioGivesOneLaw) {
+  const auto st = crane_study();
+  std::ifstream in(kRelay);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path p = fs::path(::testing::TempDir()) / "smcv_relay_both.yaml";
+  std::ofstream(p) << text << "constraints: {a_c: 0.2, b_c: 0.15, c_c: 0.4}\n";
+  try {
+    st.validate(p.string(), analysis::kDefaultMaxSteps);
+    FAIL() << "accepted";
+  } catch (const core::InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("give either controller and constraints"), std::string::npos) << e.what();
   }
 }
 
