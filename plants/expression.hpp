@@ -38,6 +38,7 @@ class Expression {
   Expression(const std::string& text, const std::vector<std::string>& symbols);
 
   const std::string& text() const { return text_; }
+  std::size_t size() const { return nodes_.size(); }   // terms: the cost of one evaluation
 
   // The value at variables `v` (v[i] is symbols[i]); any scalar type with + - * / and the functions
   // found by argument-dependent lookup or in plant_math.

@@ -149,6 +149,10 @@ TEST(PlantFile, BadPlantsAreRefusedNamingKeyExpressionAndColumn) {
   EXPECT_NE(load_error(mutated("start: [-0.02, 0.02]", "start: [-0.02, 0.5]")).find("must lie within"), std::string::npos);
   EXPECT_NE(load_error(mutated("h: \"p\"", "h: \"p + l*sin(theta)\"")).find("Gamma = L_g L_f h is not certified positive"),
             std::string::npos);
+  std::string many = "v";
+  for (int i = 0; i < 1100; ++i) many += "+v";   // 2201 terms in one expression
+  EXPECT_NE(load_error(mutated("f: \"v\", g: \"0\"}", "f: \"" + many + "\", g: \"0\"}")).find(" terms, at most 2000"),
+            std::string::npos);
   EXPECT_EQ(load_error(fs::path(kFile)), "");
 }
 

@@ -1,5 +1,5 @@
 // A plant the suite has never seen (examples/gantry_crane): its relative-degree form by automatic
-// differentiation against hand derivations on two outputs, the Dual type against Eigen's AutoDiffScalar,
+// differentiation against hand derivations on two outputs and a second plant (a quadrotor's altitude), the Dual type against Eigen's AutoDiffScalar,
 // the supremum bracket against dense sampling (and a broken enclosure it must refuse), the study's
 // checks before work, and a campaign that holds beside a variant whose claimed bound its runs exceed.
 #include <gtest/gtest.h>
@@ -37,6 +37,33 @@ struct CraneLoad : GantryCrane {
   }
 };
 
+// A second plant: a quadrotor's altitude, z'' = -g - (k_d / m) w + cos(phi) cos(th) / m T, the tilt
+// angles phi, th and the mass m, drag k_d uncertain parameters; output z.
+struct QuadrotorAltitude {
+  static constexpr int kStates = 2, kParameters = 4;
+  static std::string name() { return "quadrotor altitude"; }
+  static std::array<plants::Variable, kStates> states() { return {{{"z", "m", "altitude", 0, 10}, {"w", "m/s", "climb rate", -2, 2}}}; }
+  static std::array<plants::Variable, kParameters> parameters() {
+    return {{{"mass", "kg", "mass", 0.8, 1.2, 1}, {"kd", "kg/s", "drag", 0.05, 0.2, 0.1}, {"phi", "rad", "roll", -0.2, 0.2, 0},
+             {"th", "rad", "pitch", -0.2, 0.2, 0}}};
+  }
+  static plants::Variable output() { return {"z", "m", "altitude"}; }
+  static plants::Variable input() { return {"T", "N", "thrust", -30, 30}; }
+  template <class T>
+  static std::array<T, 2> f(const std::array<T, 2>& x, const std::array<T, 4>& q) {
+    return {x[1], -9.81 - q[1] * x[1] / q[0]};
+  }
+  template <class T>
+  static std::array<T, 2> g(const std::array<T, 2>&, const std::array<T, 4>& q) {
+    using namespace smcv::plant_math;
+    return {T(0.0), cos(q[2]) * cos(q[3]) / q[0]};
+  }
+  template <class T>
+  static T h(const std::array<T, 2>& x, const std::array<T, 4>&) {
+    return x[0];
+  }
+};
+
 std::array<double, 4> draw(core::Rng& rng, const std::array<plants::Variable, 4>& vs) {
   std::array<double, 4> x;
   for (std::size_t i = 0; i < 4; ++i) x[i] = core::uniform(rng, vs[i].lo, vs[i].hi);
@@ -69,6 +96,29 @@ TEST(PlantRelativeDegree, TheADFormEqualsTheHandDerivationOnTwoOutputs) {
     EXPECT_NEAR(l.psi, psi, 1e-12 * (1 + std::abs(psi)));
     EXPECT_NEAR(l.gamma, s * s / D, 1e-14);
   }
+}
+
+// The quadrotor by hand: L_f h = w, L_g h = 0, Psi = -g - k_d w / m, Gamma = cos(phi) cos(th) / m.
+TEST(PlantRelativeDegree, TheADFormEqualsTheHandDerivationOnASecondPlant) {
+  core::Rng rng = core::make_rng(45, 0);
+  for (int k = 0; k < 200; ++k) {
+    const std::array<double, 2> x{core::uniform(rng, 0, 10), core::uniform(rng, -2, 2)};
+    const auto q = draw(rng, QuadrotorAltitude::parameters());
+    const auto r = plants::relative_degree_form<QuadrotorAltitude>(x, q);
+    EXPECT_EQ(r.ydot, x[1]);
+    EXPECT_EQ(r.Lg_h, 0.0);
+    EXPECT_NEAR(r.psi, -9.81 - q[1] * x[1] / q[0], 1e-14);
+    EXPECT_NEAR(r.gamma, std::cos(q[2]) * std::cos(q[3]) / q[0], 1e-15);
+  }
+  // Its bracket: sup |Psi| = 9.81 + 0.2 x 2 / 0.8 = 10.31 at (w = 2, k_d = 0.2, m = 0.8); inf Gamma = cos(0.2)^2 / 1.2.
+  const analysis::PlantModel m = analysis::plant_model<QuadrotorAltitude>();
+  const analysis::PlantBracket b = analysis::plant_bracket(m, {{0, 10}, {-2, 2}}, {{0.8, 1.2}, {0.05, 0.2}, {-0.2, 0.2}, {-0.2, 0.2}}, 7);
+  EXPECT_NEAR(b.psi.attained, 9.81 + 0.2 * 2 / 0.8, 1e-9);
+  EXPECT_GE(b.psi.certified, 9.81 + 0.2 * 2 / 0.8);
+  EXPECT_LE(b.psi.certified, (9.81 + 0.2 * 2 / 0.8) * (1 + 1e-3) + 1e-9);
+  EXPECT_NEAR(-b.gamma_min.attained, std::pow(std::cos(0.2), 2) / 1.2, 1e-9);
+  EXPECT_LE(-b.gamma_min.certified, std::pow(std::cos(0.2), 2) / 1.2);
+  EXPECT_NEAR(b.gamma_max.attained, 1 / 0.8, 1e-9);
 }
 
 // The second formulation: Eigen's AutoDiffScalar gradient of L_f h = v + l w cos th (the load output's

@@ -52,6 +52,8 @@ std::shared_ptr<const OwnedSection> build_schema() {
                          std::move(fields), std::move(parts));
 }
 
+constexpr std::size_t kMaxPlantTerms = 2000;
+
 const std::set<std::string> kFunctions = {"sin", "cos", "exp", "log", "sqrt"};
 
 std::string identifier(const schema::Reader& c, std::set<std::string>& taken) {
@@ -144,6 +146,12 @@ LoadedPlant load_plant_file(const std::string& path, bool allow_unsafe) {
       plant->h_expr = expression(out, "h", symbols);
       out.done();
     }
+    // The work of one evaluation of the plant bounds the work of the bracket (supremum_bracket's box budget).
+    std::size_t terms = plant->h_expr.size();
+    for (std::size_t i = 0; i < states.size(); ++i) terms += plant->f_expr[i].size() + plant->g_expr[i].size();
+    if (terms > kMaxPlantTerms)
+      throw InvalidParameter(fmt::format("{}: the expressions hold {} terms, at most {} (each bound evaluates them on up to 100000 "
+                                         "boxes)", c.at("states"), terms, kMaxPlantTerms));
     // Every division, sqrt and log defined on the operating box x the parameter box.
     std::vector<numerics::Interval> box;
     for (const auto& v : plant->states) box.emplace_back(v.lo, v.hi);
