@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "analysis/plant_study/plant_campaign.hpp"
+#include "analysis/plant_study/plant_design.hpp"
 #include "analysis/plant_study/plant_relay.hpp"
 #include "analysis/plant_study/plant_report.hpp"
 #include "analysis/plant_study/plant_study.hpp"
@@ -331,6 +332,43 @@ TEST(PlantRelay, AScenarioGivesOneLaw) {
   } catch (const core::InvalidParameter& e) {
     EXPECT_NE(std::string(e.what()).find("give either controller and constraints"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The crane with a 10 N actuator: every candidate's runs ask for more, so no design may be confirmed.
+struct WeakCrane : GantryCrane {
+  static plants::Variable input() { return {"F", "N", "force on the trolley", -10.0, 10.0}; }
+};
+
+// design: the best candidate's certified tf is below the scenario's, the scenario it writes reads back
+// to the same certified tf, and its confirming campaign passed; with a 10 N actuator every candidate's
+// runs fail their input-limit assumption and none is returned.
+TEST(PlantDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndRefusesAnOverLimitDesign) {
+  const analysis::PlantModel m = analysis::plant_model<GantryCrane>();
+  const auto st = crane_study();
+  const analysis::PlantScenario s = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), kScenario);
+  analysis::DesignOptions o;
+  o.budget = 120, o.seed = 3, o.confirm_runs = 16;
+  std::printf("design seed %llu\n", o.seed);
+  const analysis::DesignResult r = analysis::design_plant(m, s, o);
+  ASSERT_TRUE(r.found);
+  EXPECT_LT(r.best.objective, r.start.objective);
+  EXPECT_EQ(r.confirmation["passed"], true);
+  const fs::path out = fs::path(::testing::TempDir()) / "smcv_designed.yaml";
+  std::ofstream(out) << analysis::scenario_with(kScenario, r.best.params);
+  const analysis::PlantScenario back = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), out.string());
+  EXPECT_EQ(analysis::siso_checks(back.loop).bounds.tf.hi, r.best.objective);
+
+  const analysis::PlantModel weak = analysis::plant_model<WeakCrane>();
+  const auto weak_study = analysis::plant_study<WeakCrane>("gantry_crane", "the crane, a 10 N actuator");
+  const analysis::PlantScenario ws = analysis::load_plant_scenario(weak, "gantry_crane", weak_study.schema(), kScenario);
+  o.budget = 40;
+  const analysis::DesignResult w = analysis::design_plant(weak, ws, o);
+  EXPECT_FALSE(w.found);
+  EXPECT_FALSE(w.rejected.empty());
 }
 
 }  // namespace

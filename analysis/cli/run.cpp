@@ -135,7 +135,8 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
   analysis::CompareArgs co;
   analysis::FalsifyArgs fo;
   analysis::ReachArgs ro;
-  std::string shard, verify_seed, falsify_seed, max_memory, out_dir = "out/report", scenario_dir, report_junit;
+  analysis::DesignArgs dso;
+  std::string shard, verify_seed, falsify_seed, design_seed, max_memory, out_dir = "out/report", scenario_dir, report_junit;
   std::vector<std::string> scenarios;
   bool quiet = false;
   int report_runs = 32;
@@ -222,6 +223,17 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
                     "default: a quarter of this machine's memory)");
   reach->add_flag("--allow-unsafe", ro.allow_unsafe, "run although the plant's bounds exceed the law's (5.34) (a variant the claims do not cover)");
 
+  auto* design = app.add_subcommand("design", "search the controller's parameters for the smallest certified tf or er_M (plant studies)");
+  design->add_option("scenario", dso.scenario, "scenario YAML of a plant study (kind: plant, or a C++ plant's)")->required();
+  design->add_option("--minimize", dso.minimize, "tf (5.121) or er_M (5.118): the certified upper end minimized");
+  design->add_option("--budget", dso.budget, "candidates the search evaluates (default 300)");
+  design->add_option("--seed", design_seed, "the search's and the confirming campaign's seed (default: the scenario's campaign.seed)");
+  design->add_option("--confirm-runs", dso.confirm_runs, "runs of the campaign that confirms the best candidate");
+  design->add_option("--out", dso.out, "write the scenario with the designed parameters to FILE");
+  design->add_option("--json", dso.json, "write JSON to FILE ('-' for stdout)");
+  design->add_flag("--quiet", quiet, "no progress on stderr");
+  design->add_option("--max-steps", dso.max_steps, steps_help)->check(CLI::PositiveNumber);
+
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
   report->add_option("--out", out_dir, "output directory");
@@ -247,13 +259,14 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
     std::cerr << "smcverify: invalid input: " << command_line_error(app, e, argc, argv) << "\n";
     return 2;
   }
-  for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro})
+  for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro, &dso})
     c->progress = !quiet;
   vo.campaign.progress = !quiet;
   int code = 3;
   try {
     vo.seed = parse_seed(verify_seed);
     fo.seed = parse_seed(falsify_seed);
+    dso.seed = parse_seed(design_seed);
     ro.max_memory_bytes = parse_memory(max_memory);
     for (auto* sub : app.get_subcommands())
       for (const auto* opt : sub->get_options())
@@ -272,12 +285,13 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
       if (!path.empty() && path != "-") outputs.emplace_back(what, path);
     };
     for (const auto& [sub, args] : std::initializer_list<std::pair<CLI::App*, const analysis::CommonArgs*>>{
-             {bounds, &bo}, {simulate, &so}, {verify, &vo}, {tune, &to}, {compare, &co}, {falsify, &fo}, {reach, &ro}})
+             {bounds, &bo}, {simulate, &so}, {verify, &vo}, {tune, &to}, {compare, &co}, {falsify, &fo}, {reach, &ro}, {design, &dso}})
       if (*sub) {
         output("--json", args->json);
         inputs.emplace_back("scenario", args->scenario);
       }
     if (*simulate) output("--csv", so.csv);
+    if (*design) output("--out", dso.out);
     if (*verify) output("--junit", vo.junit);
     if (*report) output("--junit", report_junit);
     for (const auto& f : scenarios) inputs.emplace_back("scenario", f);
@@ -318,6 +332,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
     if (*compare) code = run(co, &analysis::Study::compare, "compare");
     if (*falsify) code = run(fo, &analysis::Study::falsify, "falsify");
     if (*reach) code = run(ro, &analysis::Study::reach, "reach");
+    if (*design) code = run(dso, &analysis::Study::design, "design");
     analysis::write_stdout("");   // everything printed reached standard output, or exit 2 naming it
     return code;
   } catch (const analysis::MpiWorkerFinished&) {   // an MPI worker whose chunks are done: rank 0 reports

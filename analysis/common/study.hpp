@@ -69,6 +69,14 @@ struct FalsifyArgs : CommonArgs {
   bool allow_unsafe = false;
   bool accept_coarse_dt = false;
 };
+// design: search the controller's parameters for the smallest certified bound (`minimize`: tf or er_M).
+struct DesignArgs : CommonArgs {
+  std::string minimize = "tf";          // tf | er_M
+  std::optional<int> budget;            // candidates the search evaluates (default 300)
+  std::optional<unsigned long long> seed;
+  int confirm_runs = 64;                // --confirm-runs: the campaign that checks the best candidate
+  std::string out;                      // --out FILE: the scenario with the best parameters
+};
 struct ReachArgs : CommonArgs {
   std::optional<long long> steps;       // >= 1; absent: the scenario's horizon
   double max_memory_bytes = 0;          // 0: a quarter of the machine's memory
@@ -109,6 +117,7 @@ struct Study {
   Command<CompareArgs> compare;
   Command<FalsifyArgs> falsify;
   Command<ReachArgs> reach;
+  Command<DesignArgs> design;
   // Reads a scenario file and runs every check that comes before work (the work limit `max_steps`
   // included), as each subcommand does; throws core::InvalidParameter on any bad input. The fuzzer
   // calls it for every registered study.
