@@ -471,7 +471,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
   EXPECT_NE(sub.output.find("'simulat' is not a subcommand, did you mean `simulate`?"), std::string::npos) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, compare, falsify, reach, report, schema, simulate, tune, verify"),
+  EXPECT_NE(sub.output.find("subcommands: bounds, compare, design, falsify, reach, report, schema, simulate, tune, verify"),
             std::string::npos) << sub.output;
   const Result flag = run_cli("verify", base_scenario(), "flag", "--thread 1");
   EXPECT_EQ(flag.code, 2) << flag.output;
