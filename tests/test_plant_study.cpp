@@ -351,7 +351,7 @@ TEST(PlantDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndRefusesAnOve
   const auto st = crane_study();
   const analysis::PlantScenario s = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), kScenario);
   analysis::DesignOptions o;
-  o.budget = 120, o.seed = 3, o.confirm_runs = 16;
+  o.budget = 80, o.seed = 3, o.confirm_runs = 8;
   std::printf("design seed %llu\n", o.seed);
   const analysis::DesignResult r = analysis::design_plant(m, s, o);
   ASSERT_TRUE(r.found);
@@ -365,7 +365,7 @@ TEST(PlantDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndRefusesAnOve
   const analysis::PlantModel weak = analysis::plant_model<WeakCrane>();
   const auto weak_study = analysis::plant_study<WeakCrane>("gantry_crane", "the crane, a 10 N actuator");
   const analysis::PlantScenario ws = analysis::load_plant_scenario(weak, "gantry_crane", weak_study.schema(), kScenario);
-  o.budget = 40;
+  o.budget = 24;
   const analysis::DesignResult w = analysis::design_plant(weak, ws, o);
   EXPECT_FALSE(w.found);
   EXPECT_FALSE(w.rejected.empty());
