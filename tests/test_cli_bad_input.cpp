@@ -726,3 +726,36 @@ TEST(CliBadInput, ChapterTwoDesignsAreCheckedByTheirRules) {
     EXPECT_NE(r.output.find(message), std::string::npos) << message << "\n" << r.output;
   }
 }
+
+namespace {
+
+// A plant written in the scenario file through the command line: an expression error exits 2 naming the
+// key, the expression and the column; design refuses an unknown objective and an --out that is its input,
+// and writes a scenario that verify then passes; verify --junit writes one case per claim.
+TEST(CliBadInput, PlantFilesDesignAndJunitThroughTheCommandLine) {
+  const std::string file = std::string(SMCV_SOURCE_DIR) + "/scenarios/plant_crane.yaml";
+  const std::string text = base_scenario("plant_crane.yaml");
+  const Result typo = run_cli("bounds", replace(text, "g: \"1/(M + m*sin(theta)^2)\"", "g: \"1/(M + m*sin(thta)^2)\""), "plant_typo");
+  EXPECT_EQ(typo.code, 2) << typo.output;
+  EXPECT_NE(typo.output.find("plant.states[1].g = '1/(M + m*sin(thta)^2)': unknown symbol 'thta'"), std::string::npos) << typo.output;
+  EXPECT_NE(typo.output.find("at column 14"), std::string::npos) << typo.output;
+  const Result objective = run_command("design " + file + " --minimize speed");
+  EXPECT_EQ(objective.code, 2) << objective.output;
+  EXPECT_NE(objective.output.find("--minimize 'speed': must be tf (5.121) or er_M (5.118)"), std::string::npos) << objective.output;
+  const Result same = run_command("design " + file + " --out " + file);
+  EXPECT_EQ(same.code, 2) << same.output;
+  EXPECT_NE(same.output.find("is the input"), std::string::npos) << same.output;
+  const std::string out = std::string(::testing::TempDir()) + "plant_designed.yaml";
+  const Result designed = run_command("design " + file + " --budget 40 --confirm-runs 4 --out " + out);
+  EXPECT_EQ(designed.code, 0) << designed.output;
+  EXPECT_NE(designed.output.find("designed:"), std::string::npos) << designed.output;
+  const std::string junit = std::string(::testing::TempDir()) + "plant_designed.xml";
+  const Result verified = run_command("verify " + out + " --runs 4 --quiet --junit " + junit);
+  EXPECT_EQ(verified.code, 0) << verified.output;
+  std::ifstream in(junit);
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(xml.find("constraints (5.31)-(5.32)"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("|er| &lt;= er_M (5.118)"), std::string::npos) << xml;
+}
+
+}  // namespace
