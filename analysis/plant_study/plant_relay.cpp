@@ -83,29 +83,16 @@ RelayDesign weakened_relay(const RelayDesign& d, double factor) {
 SisoRun simulate_relay(const PlantModel& m, const PlantScenario& sc, const RelayDesign& law, const RelayDesign& d, const PlantSetup& setup,
                        PlantTrace* trace) {
   const SisoScenario& s = sc.loop;
-  const auto n = static_cast<Eigen::Index>(m.states.size());
   controllers::MimoRelayParams rp{Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Constant(1, 1, law.D.certified),
                                   Eigen::VectorXd::Constant(1, law.a_M.certified), Eigen::VectorXd::Constant(1, law.mu),
                                   numerics::Discretization::explicit_euler, s.dt};
   controllers::MimoRelaySmc relay(rp);
-  SisoRun r;
-  auto fail = [&](std::string why) {
-    if (!r.assumptions_hold) return;
-    r.assumptions_hold = false;
-    r.assumption_detail = std::move(why);
-  };
-  for (std::size_t i = 0; i < setup.x0.size(); ++i)
-    if (setup.x0[i] < sc.start[i][0] || setup.x0[i] > sc.start[i][1])
-      fail(fmt::format("(5.146): the start {} = {:.6g} is outside initial.{}", m.states[i].name, setup.x0[i], m.states[i].name));
+  PlantAssumptions a(m, sc, setup, "a_M and D of (2.85)-(2.87) are certified");
   const double* p = setup.p.data();
   Eigen::VectorXd sigma_v(1), a_v(1), rho_v(1);
   plants::RelativeDegreeForm<double> f;
   double sigma = 0;
-  auto field = [&](const Eigen::VectorXd& x, double u) {
-    Eigen::VectorXd xdot(n);
-    m.field(x.data(), p, u, xdot.data());
-    return xdot;
-  };
+  auto field = [&](const Eigen::VectorXd& x, double u) { return plant_field(m, p, x, u); };
   auto control = [&](long, double, const Eigen::VectorXd& x) -> Sample<double, Eigen::VectorXd> {
     f = m.form(x.data(), p);
     const auto nom = m.form(x.data(), d.nominal.data());
@@ -114,7 +101,7 @@ SisoRun simulate_relay(const PlantModel& m, const PlantScenario& sc, const Relay
     const double u = relay.step(sigma_v, a_v, rho_v)(0) / nom.gamma;   // (2.89) on v = Gamma~ u
     return {u, field(x, u)};
   };
-  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(setup.x0.data(), n);
+  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(setup.x0.data(), static_cast<Eigen::Index>(setup.x0.size()));
   const plants::RelativeDegreeForm<double> f0 = m.form(x.data(), p);
   const double t_r = controllers::relay_reaching_time_bound(f0.ydot + d.lambda * (f0.y - sc.w), d.mu);   // (2.84)
   const Tolerance reach_tol{d.dt, t_r + d.dt, "dt (the first sample after the crossing)"};
@@ -134,27 +121,17 @@ SisoRun simulate_relay(const PlantModel& m, const PlantScenario& sc, const Relay
       trace->t.push_back(t), trace->y.push_back(f.y), trace->ydot.push_back(f.ydot), trace->u.push_back(held.input);
       trace->sigma_r.push_back(sigma), trace->l.push_back(d.band);
     }
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto& v = m.states[static_cast<std::size_t>(i)];
-      if (!(xs(i) >= v.lo && xs(i) <= v.hi))
-        fail(fmt::format("(2.85)-(2.87): {} = {:.6g} {} at t = {:.4g} s left the operating box [{}, {}] where a_M and D are certified",
-                         v.name, xs(i), v.unit, t, v.lo, v.hi));
-    }
-    if (k == s.steps) return;
-    if (!(std::abs(held.input) <= m.input.hi))
-      fail(fmt::format("the input limit: |{}| = {:.6g} {} at t = {:.4g} s exceeds {} {}", m.input.name, std::abs(held.input),
-                       m.input.unit, t, m.input.hi, m.input.unit));
+    a.observe(xs, held.input, t, k != s.steps);   // the last instant is observed, not integrated
   };
   double t = 0;
   run_sampled(x, t, {s.dt, Integration::kRk4, static_cast<long>(s.steps)}, control, field, observe,
               [](long, double, const Eigen::VectorXd&) { return false; });
   const double horizon = static_cast<double>(s.steps) * s.dt;
   if (reached < 0 && horizon > t_r + d.dt) reaching.update(t_r, horizon, horizon, reach_tol);   // never reached: exceeded
-  r.verdicts = {verdict("sigma reaches the band by (2.84)", "s", reaching, r.assumptions_hold, r.assumption_detail),
-                verdict("|sigma| <= 2 dt S after reaching (2.80)", "y/s", sliding, r.assumptions_hold, r.assumption_detail),
-                verdict("|e| <= 4 dt S / lambda after settling (2.77)", "y", converged, r.assumptions_hold, r.assumption_detail)};
-  r.passed = r.assumptions_hold;
-  for (const auto& v : r.verdicts) r.passed &= v.outcome != core::Outcome::kViolated;
+  SisoRun r;
+  a.finish(r, {verdict("sigma reaches the band by (2.84)", "s", reaching, a.hold(), a.detail()),
+               verdict("|sigma| <= 2 dt S after reaching (2.80)", "y/s", sliding, a.hold(), a.detail()),
+               verdict("|e| <= 4 dt S / lambda after settling (2.77)", "y", converged, a.hold(), a.detail())});
   return r;
 }
 

@@ -6,7 +6,10 @@
 // cover the run only while its assumptions hold: x inside the operating box (where the bracket of
 // (5.34) was certified), Psi and Gamma within the law's (5.34), |u| within the input limit, the start
 // inside the start box; a run that leaves them verifies nothing.
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "analysis/plant_study/plant_scenario.hpp"
 #include "analysis/studies/siso_csmc/simulation.hpp"
@@ -24,6 +27,30 @@ PlantSetup draw_plant_run(const PlantScenario& s, unsigned long long seed, int i
 struct PlantTrace {
   std::vector<double> t, y, ydot, u, sigma_r, l;
 };
+
+// What every run on a user's plant assumes, whatever its law: the start inside the start box, the state
+// inside the operating box (where the brackets are certified: `where` names them), |u| within the input
+// limit. The first failure is the run's detail; a run whose assumptions fail verifies nothing.
+class PlantAssumptions {
+ public:
+  PlantAssumptions(const PlantModel& m, const PlantScenario& s, const PlantSetup& setup, std::string where);
+  // At sampling instant t: x, and the input u held after it (`held`: false at the last instant).
+  void observe(const Eigen::VectorXd& x, double u, double t, bool held);
+  void fail(std::string why);
+  // The run's verdicts, its assumptions and whether it passed (no verdict violated, assumptions held).
+  void finish(SisoRun& r, std::vector<core::Verdict> verdicts) const;
+  bool hold() const { return hold_; }
+  const std::string& detail() const { return detail_; }
+
+ private:
+  const PlantModel& m_;
+  std::string where_;
+  bool hold_ = true;
+  std::string detail_;
+};
+
+// The plant's field x' = f + g u at x for the parameters p (Eigen vectors for the sampled loop).
+Eigen::VectorXd plant_field(const PlantModel& m, const double* p, const Eigen::VectorXd& x, double u);
 
 // `simulated`: the claimed scenario, or a variant of its controller; `checks`: of the claimed scenario.
 SisoRun simulate_plant(const PlantModel& m, const PlantScenario& simulated, const SisoChecks& checks, const PlantSetup& setup,
