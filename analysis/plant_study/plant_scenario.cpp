@@ -16,16 +16,10 @@ std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& o
   using namespace schema;
   auto controller = std::make_shared<Section>(
       fmt::format("the constrained SMC of Algorithms 2-3 on y_r = {} [{}], Table 5.3 names (unit y = {})", output, y, y),
-      std::vector<Field>{}, "",
+      channel_controller_fields(), "",
       std::vector<std::string>{"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)",
                                "Psi_M, Gamma_m, Gamma_M cover the certified bracket on the operating box (5.34)"});
-  controller->fields.push_back(integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical)", "Section 5.1.3"));
-  for (auto& f : csmc_fields(true)) controller->fields.push_back(std::move(f));
-  controller->fields.push_back(mu_e_fraction_field());
-  auto constraints = std::make_shared<Section>("the velocity bound l(er) = min(a_c er^2 + b_c, c_c) on y_r'", std::vector<Field>{
-      number("a_c", "1/(y s)", "curvature of the bound", "(5.151)").at_least(0),
-      number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
-      number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")});
+  auto constraints = std::make_shared<Section>("the velocity bound l(er) = min(a_c er^2 + b_c, c_c) on y_r'", channel_constraint_fields());
   auto reference = std::make_shared<Section>("the set point", std::vector<Field>{
       number("w", y, fmt::format("the set point of {}", output), "(5.30)")});
   auto simulation = std::make_shared<Section>("the sampled-data loop: the input held over dt, the plant integrated by RK4",
@@ -102,20 +96,7 @@ void read_loop_sections(const schema::Reader& top, PlantScenario& s) {
     s.relay = RelaySettings{c.number("lambda"), c.number("mu")};
     c.done();
   } else {
-    {
-      const auto c = top.child("controller");
-      l.ideal = c.integer("algorithm") == 2;
-      l.params = read_csmc(c);
-      l.mu_e_fraction = c.number("mu_e_fraction");
-      c.done();
-    }
-    {
-      const auto c = top.child("constraints");
-      l.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
-      for (const auto& h : controllers::check(l.bound))
-        if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
-      c.done();
-    }
+    read_channel_law(top.child("controller"), top.child("constraints"), l);
   }
   {
     const auto c = top.child("reference");

@@ -44,20 +44,37 @@ proofs_check::JointProblem siso_problem(const SisoScenario& s) {
   return pr;
 }
 
+std::vector<schema::Field> channel_controller_fields() {
+  using namespace schema;
+  std::vector<Field> f{integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical)", "Section 5.1.3")};
+  for (auto& c : csmc_fields(true)) f.push_back(std::move(c));
+  f.push_back(mu_e_fraction_field());
+  return f;
+}
+
+std::vector<schema::Field> channel_constraint_fields() {
+  using namespace schema;
+  return {number("a_c", "1/(y s)", "curvature of the bound", "(5.151)").at_least(0),
+          number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
+          number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")};
+}
+
+void read_channel_law(const schema::Reader& controller, const schema::Reader& constraints, SisoScenario& s) {
+  s.ideal = controller.integer("algorithm") == 2;
+  s.params = read_csmc(controller);
+  s.mu_e_fraction = controller.number("mu_e_fraction");
+  controller.done();
+  s.bound = {constraints.number("a_c"), constraints.number("b_c"), constraints.number("c_c")};
+  for (const auto& h : controllers::check(s.bound))
+    if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
+  constraints.done();
+}
+
 const schema::Section& siso_csmc_schema() {
   using namespace schema;
-  static const Section controller = [] {
-    Section c{"the constrained SMC of Section 5.1.3, Table 5.3 names; y is the plant's output", {}, "",
-              {"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)"}};
-    c.fields.push_back(integer("algorithm", 2, 3, "Algorithm 2 (ideal) or 3 (practical)", "Section 5.1.3"));
-    for (auto& f : csmc_fields(true)) c.fields.push_back(std::move(f));
-    c.fields.push_back(mu_e_fraction_field());
-    return c;
-  }();
-  static const Section constraints{"the velocity bound l(er) = min(a_c er^2 + b_c, c_c)", {
-      number("a_c", "1/(y s)", "curvature of the bound", "(5.151)").at_least(0),
-      number("b_c", "y/s", "the bound at er = 0", "(5.151)").above(0),
-      number("c_c", "y/s", "the bound's cap", "(5.151)").rule(">= b_c")}};
+  static const Section controller{"the constrained SMC of Section 5.1.3, Table 5.3 names; y is the plant's output",
+                                  channel_controller_fields(), "", {"mu_c1, mu_c2 >= mu_r (Theorem 12)", "Gamma_m <= Gamma_M (5.34)"}};
+  static const Section constraints{"the velocity bound l(er) = min(a_c er^2 + b_c, c_c)", channel_constraint_fields()};
   static const Section plant{"what the plant y'' = Psi + Gamma u may do: every admissible Psi, Gamma", {
       number("Psi_M", "y/s^2", "bound of |Psi|", "(5.34)").at_least(0).rule("<= controller.Psi_M (else --allow-unsafe)"),
       number("Gamma_m", "", "lower bound of Gamma", "(5.34)").above(0).rule(">= controller.Gamma_m"),
@@ -99,20 +116,7 @@ SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe) {
   SisoScenario s;
   s.name = top.text("name");
   s.description = top.text_or("description", "");
-  {
-    const auto c = top.child("controller");
-    s.ideal = c.integer("algorithm") == 2;
-    s.params = read_csmc(c);
-    s.mu_e_fraction = c.number("mu_e_fraction");
-    c.done();
-  }
-  {
-    const auto c = top.child("constraints");
-    s.bound = {c.number("a_c"), c.number("b_c"), c.number("c_c")};
-    for (const auto& h : controllers::check(s.bound))
-      if (!h.holds) throw InvalidParameter(fmt::format("constraints: {} ({})", h.detail, h.equation));
-    c.done();
-  }
+  read_channel_law(top.child("controller"), top.child("constraints"), s);
   {
     const auto c = top.child("plant");
     s.plant = {c.number("Psi_M"), c.number("Gamma_m"), c.number("Gamma_M")};

@@ -37,6 +37,13 @@ struct SisoScenario {
 // Unknown or missing keys, NaN, non-positive widths, a plant beyond the controller's (5.34) without
 // `allow_unsafe`: core::InvalidParameter naming the field.
 const schema::Section& siso_csmc_schema();
+
+// The law's keys (Algorithm 2 or 3, Table 5.3 names, mu_e_fraction) and the bound's (5.151), declared
+// once for every scenario of a relative-degree-two channel (this study's and the plant studies'), and
+// their reader into s.ideal, s.params, s.mu_e_fraction and s.bound.
+std::vector<schema::Field> channel_controller_fields();
+std::vector<schema::Field> channel_constraint_fields();
+void read_channel_law(const schema::Reader& controller, const schema::Reader& constraints, SisoScenario& s);
 SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe = false);
 
 // The plant's bounds inside the law's (5.34): |Psi| <= Psi_M, [Gamma_m, Gamma_M] within the law's.
