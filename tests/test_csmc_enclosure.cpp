@@ -84,6 +84,54 @@ TEST(CsmcEnclosure, MeanValueFormContractsInsideTheBoundaryLayer) {
   EXPECT_GT(nat, 2e-3);
 }
 
+// A user's plant between two samples: the input held over dt, y'' = Psi(t) + Gamma(t) u with Psi(t),
+// Gamma(t) varying inside (5.34) (here sinusoids of a random phase). The held-input step contains the
+// state one period later, integrated finely (200 RK4 sub-steps), from random boxes and from point
+// boxes; the Euler step of the family, which drops er's dt^2/2 (Psi + Gamma u), misses it on point boxes.
+TEST(CsmcEnclosure, TheHeldInputStepContainsTheContinuousPlantOneSampleLater) {
+  const auto s = example();
+  const proofs_check::LoopEnclosure held(s.params, false, s.bound, s.plant, s.dt, true);
+  const proofs_check::LoopEnclosure euler(s.params, false, s.bound, s.plant, s.dt);
+  core::Rng rng = core::make_rng(kSeed, 4);
+  int held_out = 0, euler_out = 0, points = 0;
+  for (int b = 0; b < 400; ++b) {
+    const bool point = b % 2 == 0;
+    const double e = core::uniform(rng, -0.6, 0.6), w_e = point ? 0.0 : core::uniform(rng, 1e-4, 2e-2);
+    const double y = core::uniform(rng, -1.2, 1.2) * s.bound.value(e), w_y = point ? 0.0 : core::uniform(rng, 1e-3, 5e-2);
+    const StateBox box{Interval(e, e + w_e), Interval(y, y + w_y)};
+    const StateBox next = held.step(box), next_euler = euler.step(box);
+    for (int k = 0; k < (point ? 1 : 10); ++k) {
+      const double pe = core::uniform(rng, e, e + w_e), py = core::uniform(rng, y, y + w_y);
+      controllers::Csmc ctrl(s.params, controllers::CsmcVariant::kPractical);
+      const double l = s.bound.value(pe), l_dot = s.bound.rate(pe, py);
+      const double u = ctrl.step({pe, py, {l - s.params.eps_c[0], l - s.params.eps_c[1]}, {l_dot, l_dot}});
+      const double phase = core::uniform(rng, 0, 6.283185307179586), rate = core::uniform(rng, 1, 20) / s.dt;
+      auto accel = [&](double t) {
+        const double psi = s.plant.Psi_M * std::sin(rate * t + phase);
+        const double gamma = s.plant.Gamma_m + (s.plant.Gamma_M - s.plant.Gamma_m) * 0.5 * (1 + std::cos(rate * t + 2 * phase));
+        return psi + gamma * u;
+      };
+      // er' = -y', y'' = accel(t): RK4 with h = dt / 200.
+      double er = pe, yd = py;
+      const int n = 200;
+      const double h = s.dt / n;
+      for (int i = 0; i < n; ++i) {
+        const double t = i * h;
+        const double k1e = -yd, k1y = accel(t);
+        const double k2e = -(yd + 0.5 * h * k1y), k2y = accel(t + 0.5 * h);
+        const double k3e = -(yd + 0.5 * h * k2y), k3y = k2y;
+        const double k4e = -(yd + h * k3y), k4y = accel(t + h);
+        er += h / 6 * (k1e + 2 * k2e + 2 * k3e + k4e), yd += h / 6 * (k1y + 2 * k2y + 2 * k3y + k4y);
+      }
+      held_out += !in(er, next.er) || !in(yd, next.ydot);
+      if (point) ++points, euler_out += !in(er, next_euler.er);
+    }
+  }
+  std::printf("held-input step: %d points outside; the Euler step misses %d of %d point boxes\n", held_out, euler_out, points);
+  EXPECT_EQ(held_out, 0);
+  EXPECT_GT(euler_out, points / 2);
+}
+
 namespace {
 
 // x+ = diag(a, b) x + w, |w_i| <= r: the box image is exact, so the paving's hull after N steps is the

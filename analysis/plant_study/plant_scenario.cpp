@@ -38,7 +38,10 @@ std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& o
   fields.push_back(section("reference", *reference, "the set point (5.30)"));
   fields.push_back(section("simulation", *simulation, "the loop"));
   fields.push_back(section("campaign", *campaign, "the campaign"));
-  return {controller, constraints, relay, reference, simulation, campaign};
+  auto reach = std::make_shared<Section>(
+      "the interval reachability of the output channel between samples under the held input, Algorithms 2-3 only", reach_fields());
+  fields.push_back(section("reach", *reach, "the reachability").optional("none: reach needs it"));
+  return {controller, constraints, relay, reference, simulation, campaign, reach};
 }
 
 std::shared_ptr<const OwnedSection> owned_top_level(const std::string& kind, const std::string& title, std::vector<schema::Field> fields,
@@ -114,6 +117,11 @@ void read_loop_sections(const schema::Reader& top, PlantScenario& s) {
     l.seed = static_cast<unsigned long long>(c.integer("seed"));
     c.done();
   }
+  if (top.has("reach")) {
+    if (relay) top.fail("reach", "applies to Algorithms 2-3 (the constraint (5.31)-(5.32)); the scenario gives the relay");
+    read_reach(top.child("reach"), l);
+  }
+  l.held_input = true;
   l.hold_steps = 1;
 }
 

@@ -37,8 +37,8 @@ struct OwnedSection : schema::Section {
   std::vector<std::shared_ptr<schema::Section>> parts;
 };
 
-// The sections every plant scenario has (controller, constraints, reference, simulation, campaign),
-// appended to `fields`; the returned sections must outlive them.
+// The sections every plant scenario has (controller, constraints, reference, simulation, campaign,
+// reach), appended to `fields`; the returned sections must outlive them.
 std::vector<std::shared_ptr<schema::Section>> loop_sections(const std::string& output, const std::string& y_unit,
                                                            std::vector<schema::Field>& fields);
 std::shared_ptr<const OwnedSection> owned_top_level(const std::string& kind, const std::string& title, std::vector<schema::Field> fields,

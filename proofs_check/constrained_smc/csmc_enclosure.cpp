@@ -20,8 +20,8 @@ Interval bound_enclosure(const controllers::QuadraticBound& b, const Interval& e
 }
 
 LoopEnclosure::LoopEnclosure(const controllers::CsmcParams& p, bool ideal, const controllers::QuadraticBound& bound,
-                             const PlantBounds& plant, double dt)
-    : p_(p), bound_(bound), ideal_(ideal), alpha_(controllers::alpha(p)), psi_(-plant.Psi_M, plant.Psi_M),
+                             const PlantBounds& plant, double dt, bool held_input)
+    : p_(p), bound_(bound), ideal_(ideal), held_input_(held_input), alpha_(controllers::alpha(p)), psi_(-plant.Psi_M, plant.Psi_M),
       gamma_(plant.Gamma_m, plant.Gamma_M), dt_(dt) {}
 
 template <int N>
@@ -41,12 +41,18 @@ Interval LoopEnclosure::control(const StateBox& x) const { return law(Point(x.er
 
 StateBox LoopEnclosure::natural_step(const StateBox& x) const {
   const Interval accel = plants::siso_acceleration(psi_, gamma_, control(x));   // (5.33)
-  return {x.er - dt_ * x.ydot, x.ydot + dt_ * accel};
+  return {next_error(x, accel), x.ydot + dt_ * accel};
+}
+
+Interval LoopEnclosure::next_error(const StateBox& x, const Interval& accel) const {
+  const Interval euler = x.er - dt_ * x.ydot;
+  return held_input_ ? euler - Interval(0.5) * dt_ * dt_ * accel : euler;
 }
 
 StateBox LoopEnclosure::step(const StateBox& x) const {
   const auto natural = law(Point(x.er, {}), Point(x.ydot, {}));
-  StateBox out{x.er - dt_ * x.ydot, x.ydot + dt_ * plants::siso_acceleration(psi_, gamma_, natural.u.v)};
+  const Interval accel = plants::siso_acceleration(psi_, gamma_, natural.u.v);
+  StateBox out{next_error(x, accel), x.ydot + dt_ * accel};
   if (!lipschitz_on(x, natural)) return out;
   // Mean-value form of y'+ around the centre, with the gradient of u over the box.
   const Interval ce(median(x.er)), cy(median(x.ydot));

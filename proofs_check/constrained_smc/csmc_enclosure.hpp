@@ -4,6 +4,13 @@
 // or 3 for every (er, y') in the box, and the Euler step of y'' = Psi + Gamma u (5.33) for every
 // admissible Psi in [-Psi_M, Psi_M] and Gamma in [Gamma_m, Gamma_M] (5.34).
 //
+// With `held_input`, the step encloses the continuous plant between two samples instead: u held over
+// dt and y'' = Psi(t) + Gamma(t) u with Psi(t), Gamma(t) anywhere in (5.34) at every instant (a user's
+// plant in relative-degree form, whose Psi and Gamma vary with its state). Taylor's formula with the
+// integral remainder gives y'(t + dt) = y' + dt a and y(t + dt) = y + dt y' + dt^2/2 a' for some a,
+// a' in the hull of Psi + Gamma u, so er+ = er - dt y' - dt^2/2 [Psi + Gamma u] and y'+ as the Euler
+// step's.
+//
 // The law is the controller's own (controllers/constrained_smc/csmc_laws.hpp, constrained_law),
 // evaluated on IntervalJet (numerics/interval_jet.hpp): every branch that some state of the
 // box takes (tracking, constraint c1 (5.31), constraint c2 (5.32); the two cases of (5.46)/(5.56) by
@@ -47,11 +54,12 @@ Interval bound_enclosure(const controllers::QuadraticBound& b, const Interval& e
 class LoopEnclosure {
  public:
   LoopEnclosure(const controllers::CsmcParams& p, bool ideal, const controllers::QuadraticBound& bound,
-                const PlantBounds& plant, double dt);
+                const PlantBounds& plant, double dt, bool held_input = false);
 
   // Every u the law can output on the box.
   Interval control(const StateBox& x) const;
-  // The Euler step: er+ = er - dt y', y'+ = y' + dt (Psi + Gamma u), every admissible Psi, Gamma.
+  // The Euler step: er+ = er - dt y', y'+ = y' + dt (Psi + Gamma u), every admissible Psi, Gamma
+  // (with held_input, er+ also - dt^2/2 (Psi + Gamma u)).
   StateBox step(const StateBox& x) const;
   // The natural interval extension of step() alone (no mean-value form).
   StateBox natural_step(const StateBox& x) const;
@@ -61,12 +69,15 @@ class LoopEnclosure {
   // constrained_law with eta_ci = l - eps_ci, eta_ci' = l', on the box.
   template <int N>
   controllers::CsmcStep<IntervalJet<N>> law(const IntervalJet<N>& er, const IntervalJet<N>& ydot) const;
+  // er+ from the box and an enclosure of its acceleration.
+  Interval next_error(const StateBox& x, const Interval& accel) const;
   // Whether the mean-value form applies on the box (see above), from the natural extension's step.
   bool lipschitz_on(const StateBox& x, const controllers::CsmcStep<IntervalJet<0>>& natural) const;
 
   controllers::CsmcParams p_;
   controllers::QuadraticBound bound_;
   bool ideal_ = false;
+  bool held_input_ = false;
   double alpha_ = 0;                 // (5.41), as the controller computes it
   Interval psi_, gamma_, dt_;        // (5.34) and the sampling period
 };

@@ -158,7 +158,7 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
   ReachResult r;
   r.steps = o.steps;
   r.tolerance = tol.value;
-  const proofs_check::LoopEnclosure loop(s.params, s.ideal, s.bound, s.plant, s.dt);
+  const proofs_check::LoopEnclosure loop(s.params, s.ideal, s.bound, s.plant, s.dt, s.held_input);
   const BoxMap f = [&](const StateBox& x) { return loop.step(x); };
   Paving p{s.cell_er, s.cell_ydot, {}};
   const StateBox initial{Interval(s.initial.er_lo, s.initial.er_hi), Interval(s.initial.ydot_lo, s.initial.ydot_hi)};
@@ -213,7 +213,7 @@ ReachResult reach(const SisoScenario& s, const Tolerance& tol, const ReachOption
   progress.done(fmt::format("reach: {} of {} steps proved{}", r.steps_proved, o.steps,
                             r.failure.empty() ? "" : " (" + r.failure + ")"));
   r.proved = r.failure.empty() && r.steps_proved == o.steps;
-  if (!r.proved && r.failure == "constraint") {
+  if (!r.proved && r.failure == "constraint" && !s.held_input) {
     // Concrete trajectories from the initial box: the outward-steering adversary from 9 points, and
     // the campaign's first kCounterexampleDraws draws; the earliest violation is kept.
     auto keep = [&](const SisoStart& st, SisoDisturbance d, long long at, double m, std::string source) {

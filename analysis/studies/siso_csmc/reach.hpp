@@ -84,7 +84,8 @@ struct ReachResult {
   double failed_margin = 0;
   // A concrete trajectory from the initial box under an admissible disturbance that violates the
   // constraint, if one is found: the outward-steering adversary (Psi = Psi_M sgn(y'), Gamma the end that
-  // makes Gamma u outward) from 9 points of the box, or one of the campaign's first 64 runs.
+  // makes Gamma u outward) from 9 points of the box, or one of the campaign's first 64 runs. Not sought
+  // with held_input (a trajectory of the family is not one of the user's plant).
   bool counterexample = false;
   std::string counterexample_source;   // which of the two
   SisoStart counterexample_start;

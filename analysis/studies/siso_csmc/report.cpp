@@ -44,11 +44,15 @@ std::string reach_lines(const nlohmann::json& r) {
                        r["failed_step"].get<long long>(), b["er"][0].get<double>(), b["er"][1].get<double>(), b["ydot"][0].get<double>(),
                        b["ydot"][1].get<double>(), r["failed_margin"].get<double>());
     const auto& c = r["counterexample"];
-    out += c.is_null() ? "  no concrete trajectory found that violates it (the enclosure may be too coarse)\n"
+    out += c.is_null() ? (r.contains("model") && r["model"].get<std::string>().starts_with("the plant")
+                              ? "  no trajectory of the plant is sought here (falsify searches its runs)\n"
+                              : "  no concrete trajectory found that violates it (the enclosure may be too coarse)\n")
                        : fmt::format("  concrete trajectory from er = {:.6g}, y' = {:.6g} ({}) violates it at step {} (margin {:.4g})\n",
                                      c["er0"].get<double>(), c["ydot0"].get<double>(), c["disturbance"].get<std::string>(),
                                      c["step"].get<long long>(), c["margin"].get<double>());
   }
+  if (r.contains("model") && r["model"].get<std::string>().starts_with("the plant"))
+    out += "  on " + r["model"].get<std::string>() + "\n";
   if (r.contains("assumptions_hold") && !r["assumptions_hold"].get<bool>())
     out += "  the plant's bounds exceed the law's (5.34): the theorems do not cover this run\n";
   return out;

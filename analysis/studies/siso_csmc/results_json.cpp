@@ -63,7 +63,11 @@ nlohmann::json reach_json(const SisoScenario& s, const ReachResult& r) {
                       {"tolerance", r.tolerance},
                       {"seconds", r.seconds},
                       {"failure", r.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.failure)},
-                      {"disturbance", {{"Psi_M", s.plant.Psi_M}, {"Gamma_m", s.plant.Gamma_m}, {"Gamma_M", s.plant.Gamma_M}}}};
+                      {"disturbance", {{"Psi_M", s.plant.Psi_M}, {"Gamma_m", s.plant.Gamma_m}, {"Gamma_M", s.plant.Gamma_M}}},
+                      {"model", s.held_input ? "the plant between samples under the held input: y'' = Psi + Gamma u with Psi, Gamma in "
+                                               "the certified bracket (5.34), valid while the state stays in the operating box (the "
+                                               "runs of verify check it)"
+                                             : "the family's Euler step of y'' = Psi + Gamma u (5.33)"}};
   if (r.failure == "constraint") {
     j["failed_step"] = r.failed_step;
     j["failed_box"] = box(r.failed_box);

@@ -90,13 +90,7 @@ const schema::Section& siso_csmc_schema() {
       integer("seed", 0, 4294967295LL, "the campaign's seed (--seed overrides it)", "campaign")}};
   static const Section falsify{"the falsification search", {
       integer("segments", 1, 64, "piecewise-constant disturbance levels searched", "falsification")}};
-  static const Section reach{"the interval reachability of the sampled loop", {
-      integer("steps", 1, 10000000, "reach horizon in sampling steps", "reachability"),
-      number("cell_er", "y", "the paving's grid in er", "reachability").above(0),
-      number("cell_ydot", "y/s", "the paving's grid in y'", "reachability").above(0),
-      integer("split", 1, 16, "sub-boxes per cell side", "reachability"),
-      integer("snap_every", 1, 1000, "steps between two coverings by the grid", "reachability"),
-      integer("max_boxes", 1, 10000000, "cells one step may hold", "reachability")}};
+  static const Section reach{"the interval reachability of the sampled loop", reach_fields()};
   static const Section top = top_level("siso_csmc", "Section 5.1.2: the relative-degree-two SISO family y'' = Psi + "
                                        "Gamma u under Algorithm 2 or 3, its campaign, falsification and reachability", {
       section("controller", controller, "the law"),
@@ -108,6 +102,26 @@ const schema::Section& siso_csmc_schema() {
       section("falsify", falsify, "the falsification"),
       section("reach", reach, "the reachability")});
   return top;
+}
+
+std::vector<schema::Field> reach_fields() {
+  using namespace schema;
+  return {integer("steps", 1, 10000000, "reach horizon in sampling steps", "reachability"),
+          number("cell_er", "y", "the paving's grid in er", "reachability").above(0),
+          number("cell_ydot", "y/s", "the paving's grid in y'", "reachability").above(0),
+          integer("split", 1, 16, "sub-boxes per cell side", "reachability"),
+          integer("snap_every", 1, 1000, "steps between two coverings by the grid", "reachability"),
+          integer("max_boxes", 1, 10000000, "cells one step may hold", "reachability")};
+}
+
+void read_reach(const schema::Reader& c, SisoScenario& s) {
+  s.reach_steps = c.integer("steps");
+  s.cell_er = c.number("cell_er");
+  s.cell_ydot = c.number("cell_ydot");
+  s.split = static_cast<int>(c.integer("split"));
+  s.snap_every = static_cast<int>(c.integer("snap_every"));
+  s.max_boxes = c.integer("max_boxes");
+  c.done();
 }
 
 SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe) {
@@ -152,16 +166,7 @@ SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe) {
     s.segments = static_cast<int>(c.integer("segments"));
     c.done();
   }
-  {
-    const auto c = top.child("reach");
-    s.reach_steps = c.integer("steps");
-    s.cell_er = c.number("cell_er");
-    s.cell_ydot = c.number("cell_ydot");
-    s.split = static_cast<int>(c.integer("split"));
-    s.snap_every = static_cast<int>(c.integer("snap_every"));
-    s.max_boxes = c.integer("max_boxes");
-    c.done();
-  }
+  read_reach(top.child("reach"), s);
   top.done();
   return s;
 }

@@ -32,6 +32,9 @@ struct SisoScenario {
   int split = 4;                           // reach: each cell mapped as split x split sub-boxes
   int snap_every = 1;                      // reach: steps a sub-box is mapped as a box before the grid covers it
   long long max_boxes = 0;                 // reach: cells one step may hold
+  // reach: the plant evolves continuously between samples under the held input (a user's plant,
+  // csmc_enclosure.hpp), not by the family's Euler map; no counterexample of the family is sought.
+  bool held_input = false;
 };
 
 // Unknown or missing keys, NaN, non-positive widths, a plant beyond the controller's (5.34) without
@@ -44,6 +47,9 @@ const schema::Section& siso_csmc_schema();
 std::vector<schema::Field> channel_controller_fields();
 std::vector<schema::Field> channel_constraint_fields();
 void read_channel_law(const schema::Reader& controller, const schema::Reader& constraints, SisoScenario& s);
+// The `reach:` block's keys (the paving of reach.hpp) and their reader into s.reach_steps ... s.max_boxes.
+std::vector<schema::Field> reach_fields();
+void read_reach(const schema::Reader& reach, SisoScenario& s);
 SisoScenario load_siso_scenario(const std::string& path, bool allow_unsafe = false);
 
 // The plant's bounds inside the law's (5.34): |Psi| <= Psi_M, [Gamma_m, Gamma_M] within the law's.

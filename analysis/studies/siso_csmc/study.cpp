@@ -97,15 +97,21 @@ int cmd_falsify(const FalsifyArgs& o) {
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), core::all_hold(plant_hypotheses(s)));
 }
 
-constexpr long long kMaxReachSteps = 10000000;
-
 int cmd_reach(const ReachArgs& o) {
   const SisoScenario s = load(o.scenario, o.allow_unsafe);
+  const SisoChecks c = checked_siso(s, false);   // reach takes no --accept-coarse-dt
+  return reach_command(s, c.constraint, core::all_hold(plant_hypotheses(s)), o, "siso_csmc");
+}
+
+}  // namespace
+
+constexpr long long kMaxReachSteps = 10000000;
+
+int reach_command(const SisoScenario& s, const Tolerance& constraint, bool assumptions_hold, const ReachArgs& o, const std::string& kind) {
   const long long steps = o.steps.value_or(s.reach_steps);
   if (steps < 1 || steps > kMaxReachSteps)
     throw core::InvalidParameter("--steps", static_cast<double>(steps), fmt::format("must be in [1, {}]", kMaxReachSteps), "reach horizon");
   require_steps("reach --steps", static_cast<double>(steps), o.max_steps);
-  const SisoChecks c = checked_siso(s, false);   // reach takes no --accept-coarse-dt
   constexpr int kThreads = 2;
   const double memory = o.max_memory_bytes > 0 ? o.max_memory_bytes
                         : 0.25 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
@@ -116,9 +122,10 @@ int cmd_reach(const ReachArgs& o) {
                                              "{:.3g} GB: lower reach.max_boxes (or coarsen reach.cell_er, reach.cell_ydot), "
                                              "or raise --max-memory", s.max_boxes, need / 1e9, memory / 1e9));
   watch_interrupts();
-  const ReachResult r = reach(s, c.constraint, {steps, kThreads, o.progress, nullptr});
+  const ReachResult r = reach(s, constraint, {steps, kThreads, o.progress, nullptr});
   nlohmann::json j = reach_json(s, r);
-  j["assumptions_hold"] = core::all_hold(plant_hypotheses(s));
+  j["kind"] = kind;
+  j["assumptions_hold"] = assumptions_hold;
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-") std::cout << reach_lines(j);
   if (r.failure == "interrupted") {
@@ -126,10 +133,8 @@ int cmd_reach(const ReachArgs& o) {
                              r.steps_proved, r.steps, kInterruptedExit);
     return kInterruptedExit;
   }
-  return unsafe_exit_code(r.proved ? 0 : 1, j["assumptions_hold"].get<bool>());
+  return unsafe_exit_code(r.proved ? 0 : 1, assumptions_hold);
 }
-
-}  // namespace
 
 Study siso_csmc_study() {
   Study st;
