@@ -55,6 +55,12 @@ TEST(Theorem14, Proposition16RecomputedAgainstThesis) {
   // tau2 (5.176): (er_M* - er_M) sqrt2 / mu_e = 12.827 s; the thesis prints 12.31 s. Pinned:
   EXPECT_NEAR(j1.tau2.value, 12.827, 1e-3);
   EXPECT_GT(std::abs(j1.tau2.value - 12.31), 0.5);   // the difference the report names
+  // tf (5.121) = tau1 + tau2 = (126.358 - 0.014) / 5.81 + 12.827 = 21.746 + 12.827 = 34.573 s (the
+  // thesis: 34.2 s), inside its certified enclosure.
+  EXPECT_NEAR(j1.tf.value, 34.573, 1e-3);
+  EXPECT_LE(j1.tf.lo, j1.tf.value);
+  EXPECT_GE(j1.tf.hi, j1.tf.value);
+  EXPECT_LT(j1.tf.hi - j1.tf.lo, 1e-9);
   // (5.179): the thesis prints 1.7034 deg/s; the faithful value is 1.6994 deg/s.
   EXPECT_NEAR(core::rad2deg(j1.ydot_bound.value), 1.69939, 1e-5);
   // (5.169): 2 a_c c_c sqrt((c_c - b_c)/a_c) = 1.9368.

@@ -11,6 +11,8 @@ TEST(Core, SatIsSgnOutsideTheUnitBandAndIdentityInside) {   // (5.55)
   EXPECT_EQ(sat(2.5), 1.0);
   EXPECT_EQ(sat(-1.0), -1.0);
   EXPECT_EQ(sat(0.3), 0.3);
+  EXPECT_EQ(sat(-2.5), -1.0);
+  EXPECT_EQ(sat(-0.3), -0.3);
   EXPECT_EQ(sgn(0.0), 0.0);
   EXPECT_EQ(sgn(-3.0), -1.0);
 }

@@ -7,8 +7,11 @@
 #include "tests/allocation_counter.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "controllers/constrained_smc/csmc.hpp"
+#include "controllers/constrained_smc/computed_torque.hpp"
 #include "controllers/constrained_smc/csmc_laws.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
 #include "core/errors.hpp"
@@ -135,4 +138,26 @@ TEST(Csmc, RobotControllerRefusesAnInvalidBound) {
   EXPECT_THROW(RobotCsmc({kP, kP}, QuadraticBound{}, plants::TwoLinkParams{}), core::InvalidParameter);
   EXPECT_THROW(RobotCsmc({kP, kP}, QuadraticBound{0.6, 0.5, 0.4}, plants::TwoLinkParams{}), core::InvalidParameter);
   EXPECT_NO_THROW(RobotCsmc({kP, kP}, QuadraticBound{0, 0.3, 0.3}, plants::TwoLinkParams{}));   // a constant bound
+}
+
+// The computed torque (5.152) through the nominal model (5.147) without friction and payload gives
+// q'' = nu exactly (the loop (5.154)-(5.155) with Psi = 0): 200 random states and nu, the acceleration
+// solved by plants::acceleration, a different function from the torque's. Broken: the torque without
+// g(q) is caught by B^-1 g (at least 0.1 rad/s^2 over these states; 0.31 measured).
+TEST(ComputedTorque, TheNominalModelsAccelerationIsNu) {
+  plants::TwoLinkParams nominal;
+  nominal.fv = nominal.fs = 0;
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), speed(-1.5, 1.5), nu(-20, 20);
+  double worst = 0, broken = 1e300;
+  for (int k = 0; k < 200; ++k) {
+    const core::Vec2 q(angle(rng), angle(rng)), qd(speed(rng), speed(rng)), v(nu(rng), nu(rng));
+    const core::Vec2 tau = computed_torque(nominal, q, qd, v);
+    worst = std::max(worst, (plants::acceleration(nominal, q, qd, tau, 0.0) - v).norm() / std::max(1.0, v.norm()));
+    const core::Vec2 no_gravity = tau - plants::gravity(nominal, q);
+    broken = std::min(broken, (plants::acceleration(nominal, q, qd, no_gravity, 0.0) - v).norm());
+  }
+  std::printf("computed torque: worst relative |q'' - nu| %.3g; without g(q) at least %.3g rad/s^2\n", worst, broken);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(broken, 0.1);
 }

@@ -103,3 +103,50 @@ TEST(TwoLinkRobot, GravityIsTheGradientOfThePotential) {
                   (u(q + Vec2(0, h)) - u(q - Vec2(0, h))) / (2 * h));
   EXPECT_NEAR((grad - plants::gravity(kP, q)).norm(), 0.0, 1e-6);
 }
+
+// xi(q, Fy) (5.147) is the generalized force of a force (0, Fy) at the end effector: J(q)^T (0, Fy),
+// the Jacobian of forward_kinematics taken here by central differences (h = 1e-6: error ~1e-11 m/rad,
+// times Fy = 784.8 N). Fy is the force's upward component: a hanging payload is Fy = -m g, whose torque
+// the motors must supply; the thesis sets Fy = 80 kg x 9.81 m/s^2 > 0 (below (5.152); docs/thesis-values.md).
+// Broken: the torque of the opposite force.
+TEST(TwoLinkRobot, PayloadTorqueIsTheEndEffectorForceThroughTheJacobianTranspose) {
+  const double fy = 80 * plants::kGravity, h = 1e-6;
+  for (const Vec2& q : {Vec2(0.46, -0.9), Vec2(2.95, -1.09), Vec2(-1.2, 2.4)}) {
+    const Vec2 dy((plants::forward_kinematics(kP, q + Vec2(h, 0))(1) - plants::forward_kinematics(kP, q - Vec2(h, 0))(1)) / (2 * h),
+                  (plants::forward_kinematics(kP, q + Vec2(0, h))(1) - plants::forward_kinematics(kP, q - Vec2(0, h))(1)) / (2 * h));
+    const Vec2 xi = plants::payload_torque(kP, plants::joint_trig(q), fy);
+    EXPECT_NEAR((xi - fy * dy).norm(), 0.0, 1e-6) << q.transpose();
+    EXPECT_GT((xi + fy * dy).norm(), 1.0) << q.transpose();
+  }
+}
+
+// Friction ff(q') = fv q' + fs sgn(q') (5.147) dissipates exactly its power: without gravity and input,
+// E(t) + int_0^t q'.ff(q') ds stays E(0), the power written here by hand (fv |q'|^2 + fs (|q1'| + |q2'|);
+// q' keeps its sign over the 1 s horizon). RK4 at 0.1 ms: ~1e-12 relative. Broken: the power without the
+// Coulomb term leaves 0.3 % of E(0) unaccounted.
+TEST(TwoLinkRobot, FrictionDissipatesExactlyThePowerOfItsTorque) {
+  plants::TwoLinkParams p = kP;
+  p.g1 = p.g2 = 0;
+  auto power = [&](const Vec2& v, bool coulomb) {
+    return p.fv * v.squaredNorm() + (coulomb ? p.fs * (std::abs(v(0)) + std::abs(v(1))) : 0.0);
+  };
+  auto balance = [&](bool coulomb) {
+    Vec2 q(0.4, -0.9), qd(1.0, -1.5);
+    double lost = 0;
+    const double e0 = plants::energy(p, q, qd), dt = 1e-4;
+    auto acc = [&](const Vec2& a, const Vec2& v) { return plants::acceleration(p, a, v, Vec2::Zero(), 0.0); };
+    for (int k = 0; k < 10000; ++k) {
+      const Vec2 k1q = qd, k1v = acc(q, qd);
+      const Vec2 k2q = qd + 0.5 * dt * k1v, k2v = acc(q + 0.5 * dt * k1q, k2q);
+      const Vec2 k3q = qd + 0.5 * dt * k2v, k3v = acc(q + 0.5 * dt * k2q, k3q);
+      const Vec2 k4q = qd + dt * k3v, k4v = acc(q + dt * k3q, k4q);
+      lost += dt / 6 * (power(k1q, coulomb) + 2 * power(k2q, coulomb) + 2 * power(k3q, coulomb) + power(k4q, coulomb));
+      q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+      qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      EXPECT_TRUE(qd(0) > 0 && qd(1) < 0);
+    }
+    return std::abs(plants::energy(p, q, qd) + lost - e0) / e0;
+  };
+  EXPECT_LT(balance(true), 1e-9);
+  EXPECT_GT(balance(false), 1e-3);
+}
