@@ -47,3 +47,5 @@ constraints: {a_c: 0.2, b_c: 0.15, c_c: 0.4}   # l(er) = min(a_c er^2 + b_c, c_c
 reference: {w: 1.5}
 simulation: {dt: 1.0e-3, steps: 25000}        # 25 s > tf = 21.5 s (smcverify bounds)
 campaign: {seed: 3}
+# The constrained phase: the trolley's start to its cruise at l = c_c (36 s on 2 threads; smcverify reach)
+reach: {steps: 1500, cell_er: 2.0e-3, cell_ydot: 2.0e-3, split: 1, snap_every: 10, max_boxes: 200000}

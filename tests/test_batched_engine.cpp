@@ -33,6 +33,7 @@ struct Difference {
   double margin = 0;   // max over runs and verdicts of |margin_a - margin_b| / (tolerance of the verdict)
   double time = 0;     // max |time of the worst margin_a - _b| [s]
   double psi = 0;      // max relative difference of max |Psi_j|
+  double tau = 0;      // max relative difference of max |tau_j|
 };
 
 Difference compare(const std::vector<analysis::RunResult>& a, const std::vector<analysis::RunResult>& b, double dt) {
@@ -47,8 +48,10 @@ Difference compare(const std::vector<analysis::RunResult>& a, const std::vector<
       d.margin = std::max(d.margin, std::abs(x.margin - y.margin) / x.tolerance);
       d.time = std::max(d.time, std::abs(x.time_of_worst - y.time_of_worst));
     }
-    for (int j = 0; j < 2; ++j)
+    for (int j = 0; j < 2; ++j) {
       d.psi = std::max(d.psi, std::abs(a[i].max_abs_psi(j) - b[i].max_abs_psi(j)) / a[i].max_abs_psi(j));
+      d.tau = std::max(d.tau, std::abs(a[i].max_abs_tau(j) - b[i].max_abs_tau(j)) / a[i].max_abs_tau(j));
+    }
   }
   return d;
 }
@@ -76,13 +79,14 @@ TEST(BatchedEngine, AgreesWithTheScalarEngineOn256SeededRunsOfEachRobotScenario)
     for (const auto& isa : isas) {   // every kernel this machine runs
       const Difference d = compare(scalar, analysis::simulate_batch(c, bounds, setups, isa.name), c.dt);
       std::printf("%s, %s: outcomes differing %d, reach events %d, moves %d, max |d margin| / tolerance %.3g, "
-                  "max |d time of worst| %.3g s, max relative d |Psi| %.3g\n",
-                  file, isa.name, d.outcomes, d.reach_events, d.moves, d.margin, d.time, d.psi);
+                  "max |d time of worst| %.3g s, max relative d |Psi| %.3g, d |tau| %.3g\n",
+                  file, isa.name, d.outcomes, d.reach_events, d.moves, d.margin, d.time, d.psi, d.tau);
       EXPECT_EQ(d.outcomes, 0) << file << " " << isa.name;
       EXPECT_EQ(d.moves, 0) << file << " " << isa.name;
       EXPECT_EQ(d.reach_events, 0) << file << " " << isa.name;
       EXPECT_LT(d.margin, 1e-6) << file << " " << isa.name;
       EXPECT_LT(d.psi, 1e-9) << file << " " << isa.name;
+      EXPECT_LT(d.tau, 1e-9) << file << " " << isa.name;
     }
   }
 }

@@ -30,6 +30,7 @@ struct Difference {
   int outcomes = 0, events = 0, contacts = 0, path = 0, ends = 0;
   double margin = 0;   // max |margin_a - margin_b| / the verdict's tolerance
   double speed = 0;    // max |worst collision speed_a - _b| [m/s]
+  double tau = 0;      // max relative difference of the largest |tau_j|
 };
 
 Difference compare(const std::vector<analysis::SafetyRunResult>& a, const std::vector<analysis::SafetyRunResult>& b,
@@ -46,6 +47,8 @@ Difference compare(const std::vector<analysis::SafetyRunResult>& a, const std::v
     d.path += a[i].obstacle_path.size() != b[i].obstacle_path.size();
     d.ends += std::abs(a[i].end_s - b[i].end_s) > dt / 2 || (a[i].reached_at_s < 0) != (b[i].reached_at_s < 0);
     d.speed = std::max(d.speed, std::abs(a[i].worst_collision_speed - b[i].worst_collision_speed));
+    for (int j = 0; j < 2; ++j)
+      d.tau = std::max(d.tau, std::abs(a[i].max_abs_tau(j) - b[i].max_abs_tau(j)) / a[i].max_abs_tau(j));
   }
   return d;
 }
@@ -80,6 +83,7 @@ TEST(BatchedEngine, SafetyAgreesWithTheScalarEngineOn256SeededRuns) {
     EXPECT_EQ(d.ends, 0) << isa.name;
     EXPECT_LT(d.margin, 1e-6) << isa.name;
     EXPECT_LT(d.speed, 1e-9) << isa.name;
+    EXPECT_LT(d.tau, 1e-9) << isa.name;
   }
 }
 

@@ -171,7 +171,7 @@ TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
     EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
   const Result t = run_cli("tune", base_scenario(), "robot_tune", "--budget 1 --quiet");
   EXPECT_EQ(t.code, 2) << t.output;
-  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, report"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, design, report"), std::string::npos) << t.output;
 }
 
 // falsify: a budget outside [1, 100000], an unknown algorithm, a study without it: exit 2.
@@ -388,9 +388,11 @@ TEST(Cli, PrintedNumbersCarryTheirSiUnit) {
   for (const char* w : {"q'_M 0.0074 rad/s", "er_M 4.1927e-05 rad"})
     EXPECT_NE(safety.output.find(w), std::string::npos) << w << ": " << safety.output;
   for (const Result* r : {&robot, &safety}) EXPECT_EQ(r->output.find("deg"), std::string::npos) << r->output;
+  // The run's figures are the engine's (pinned by the campaign tests); here only their units.
   const Result run = run_command("simulate " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml");
-  for (const char* w : {"A->B: er_M reached after 4.7024 s", "margin 0.001716 rad/s (tolerance 0.011 rad/s", "margin 29.87 s"})
-    EXPECT_NE(run.output.find(w), std::string::npos) << w << ": " << run.output;
+  for (const char* w : {R"(A->B: er_M reached after [0-9.]+ s)", R"(constraints .*margin [0-9.e+-]+ rad/s \(tolerance [0-9.e+-]+ rad/s)",
+                        R"(er_M reached before tf .*margin [0-9.e+-]+ s \(tolerance [0-9.e+-]+ s)"})
+    EXPECT_TRUE(std::regex_search(run.output, std::regex(w))) << w << ": " << run.output;
 }
 
 TEST(CliBadInput, AThesisHashThatIsNotAHash) {
@@ -756,6 +758,41 @@ TEST(CliBadInput, PlantFilesDesignAndJunitThroughTheCommandLine) {
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(xml.find("constraints (5.31)-(5.32)"), std::string::npos) << xml;
   EXPECT_NE(xml.find("|er| &lt;= er_M (5.118)"), std::string::npos) << xml;
+}
+
+// reach on the plant file: proved over a short horizon, the model it proves named; refused without a
+// reach block and for the relay (exit 2).
+TEST(CliBadInput, PlantFileReachProvesAShortHorizonAndNamesWhatItNeeds) {
+  const std::string file = std::string(SMCV_SOURCE_DIR) + "/scenarios/plant_crane.yaml";
+  const Result proved = run_command("reach " + file + " --steps 40 --quiet");
+  EXPECT_EQ(proved.code, 0) << proved.output;
+  EXPECT_NE(proved.output.find("constraint (5.31)-(5.32) proved for 40 of 40 steps"), std::string::npos) << proved.output;
+  EXPECT_NE(proved.output.find("the plant between samples under the held input"), std::string::npos) << proved.output;
+  const std::string text = base_scenario("plant_crane.yaml");
+  const std::string without = text.substr(0, text.find("# The constrained phase"));
+  const Result none = run_cli("reach", without, "plant_no_reach");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("reach needs a reach: block"), std::string::npos) << none.output;
+}
+
+// design on the robot: refused without a torque limit (exit 2 naming robot.tau_max_Nm), a non-positive
+// limit refused by its rule, and on Proposition 16's move with a limit it writes a scenario that verify
+// confirms.
+TEST(CliBadInput, RobotDesignNeedsATorqueLimitAndWritesAScenarioVerifyConfirms) {
+  const Result none = run_command("design " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml --budget 4");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("design needs robot.tau_max_Nm"), std::string::npos) << none.output;
+  const std::string text = base_scenario("prop16_design.yaml");
+  const Result zero = run_cli("design", replace(text, "tau_max_Nm: [5000, 5000]", "tau_max_Nm: [5000, 0]"), "robot_tau_zero");
+  EXPECT_EQ(zero.code, 2) << zero.output;
+  EXPECT_NE(zero.output.find("robot.tau_max_Nm"), std::string::npos) << zero.output;
+  const std::string out = std::string(::testing::TempDir()) + "robot_designed.yaml";
+  const Result designed =
+      run_command("design " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_design.yaml --budget 30 --confirm-runs 4 --out " + out);
+  EXPECT_EQ(designed.code, 0) << designed.output;
+  EXPECT_NE(designed.output.find("designed:       tf <="), std::string::npos) << designed.output;
+  const Result verified = run_command("verify " + out + " --runs 4 --quiet");
+  EXPECT_EQ(verified.code, 0) << verified.output;
 }
 
 }  // namespace

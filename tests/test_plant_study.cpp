@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -16,6 +17,8 @@
 #include "analysis/plant_study/plant_relay.hpp"
 #include "analysis/plant_study/plant_report.hpp"
 #include "analysis/plant_study/plant_study.hpp"
+#include "analysis/studies/siso_csmc/reach.hpp"
+#include "analysis/studies/siso_csmc/scenario.hpp"
 #include "core/errors.hpp"
 #include "core/random.hpp"
 #include "examples/gantry_crane/gantry_crane.hpp"
@@ -354,11 +357,11 @@ TEST(PlantDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndRefusesAnOve
   o.budget = 80, o.seed = 3, o.confirm_runs = 8;
   std::printf("design seed %llu\n", o.seed);
   const analysis::DesignResult r = analysis::design_plant(m, s, o);
-  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.search.found);
   EXPECT_LT(r.best.objective, r.start.objective);
-  EXPECT_EQ(r.confirmation["passed"], true);
+  EXPECT_EQ(r.search.confirmation["passed"], true);
   const fs::path out = fs::path(::testing::TempDir()) / "smcv_designed.yaml";
-  std::ofstream(out) << analysis::scenario_with(kScenario, r.best.params);
+  std::ofstream(out) << analysis::scenario_with(kScenario, {r.best.params});
   const analysis::PlantScenario back = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), out.string());
   EXPECT_EQ(analysis::siso_checks(back.loop).bounds.tf.hi, r.best.objective);
 
@@ -367,8 +370,60 @@ TEST(PlantDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndRefusesAnOve
   const analysis::PlantScenario ws = analysis::load_plant_scenario(weak, "gantry_crane", weak_study.schema(), kScenario);
   o.budget = 24;
   const analysis::DesignResult w = analysis::design_plant(weak, ws, o);
-  EXPECT_FALSE(w.found);
-  EXPECT_FALSE(w.rejected.empty());
+  EXPECT_FALSE(w.search.found);
+  EXPECT_FALSE(w.search.rejected.empty());
+}
+
+
+// reach on the crane, its start box narrowed to |p| <= 5 mm and 600 steps (the trolley's acceleration
+// to l = c_c): the pavings contain the (er, y') of 16 seeded runs of the plant itself (RK4 with the
+// input held, every state variable moving) at every step they are taken, and the constraint is proved.
+// Broken: the pavings of an enclosure built for Psi = 0 and Gamma = its lower end (the plant's bracket
+// dropped) miss the runs.
+TEST(PlantReach, ThePavingsContainThePlantsRunsAndProveTheConstraint) {
+  const analysis::PlantModel m = analysis::plant_model<GantryCrane>();
+  const auto st = crane_study();
+  analysis::PlantScenario s = analysis::load_plant_scenario(m, "gantry_crane", st.schema(), kScenario);
+  s.start[0] = {-0.005, 0.005};
+  s.loop.initial = analysis::initial_enclosure(m, s.w, s.start, s.parameter_box);
+  constexpr long long kSteps = 600;
+  const analysis::SisoChecks c = analysis::siso_checks(s.loop);
+  auto pavings_of = [&](const analysis::SisoScenario& l, analysis::ReachResult& r) {
+    std::map<long long, analysis::Paving> out;
+    r = analysis::reach(l, c.constraint, {kSteps, 2, false, [&](long long k, const analysis::Paving& p) { out[k] = p; }});
+    return out;
+  };
+  analysis::PlantScenario runs = s;   // the runs over the reach's horizon only
+  runs.loop.steps = kSteps;
+  auto outside = [&](const std::map<long long, analysis::Paving>& pavings, int& checked) {
+    int n = 0;
+    for (int i = 0; i < 16; ++i) {
+      analysis::PlantTrace t;
+      analysis::simulate_plant(m, runs, c, analysis::draw_plant_run(runs, s.loop.seed, i), &t);
+      for (const auto& [k, p] : pavings) {
+        ++checked;
+        n += !p.contains(s.w - t.y[static_cast<std::size_t>(k)], t.ydot[static_cast<std::size_t>(k)]);
+      }
+    }
+    return n;
+  };
+  analysis::ReachResult r;
+  const auto pavings = pavings_of(s.loop, r);
+  std::printf("reach: %lld of %lld steps proved, at most %lld boxes, margin >= %.4g (tolerance %.3g), %.3g s\n", r.steps_proved, kSteps,
+              r.boxes, r.lower_bound_margin, r.tolerance, r.seconds);
+  EXPECT_TRUE(r.proved);
+  ASSERT_GT(pavings.size(), 50u);
+  int checked = 0;
+  EXPECT_EQ(outside(pavings, checked), 0) << "of " << checked;
+
+  analysis::SisoScenario dropped = s.loop;
+  dropped.plant = {0.0, s.loop.plant.Gamma_m, s.loop.plant.Gamma_m};
+  analysis::ReachResult rd;
+  int checked_dropped = 0;
+  const int missed = outside(pavings_of(dropped, rd), checked_dropped);
+  std::printf("the bracket dropped (Psi = 0, Gamma = %.6g): %d of %d run states outside its pavings\n", s.loop.plant.Gamma_m, missed,
+              checked_dropped);
+  EXPECT_GT(missed, 0);
 }
 
 }  // namespace

@@ -1,29 +1,23 @@
 #pragma once
 // Gain synthesis for Algorithms 2-3 on a user's plant: `design` searches the controller's mu_r, mu_c,
-// mu_alpha and beta (each a factor in [1/4, 4] of the scenario's value, on a log scale) with NLopt
-// for the smallest certified upper end of tf (5.121) or er_M (5.118). Every candidate is checked by
-// the calculators, never assumed: the law's rules (5.37)-(5.57), Theorems 8-14 and Corollary 15's
-// hypotheses, the start box in the domain of attraction, every check's tolerance meaningful at the
-// scenario's dt and the horizon reaching tf. The input limit cannot be certified a priori (the bound of
-// plant_bounds.hpp's input_bound is far above what runs use), so the best candidates are confirmed,
-// in order, by a seeded campaign whose runs fail their assumptions when |u| exceeds the limit: the
-// first whose campaign passes is the design, its limit checked by runs, not certified.
+// mu_alpha and beta (gain_design.hpp's box) with NLopt (gain_search.hpp) for the smallest certified
+// upper end of tf (5.121) or er_M (5.118). Every candidate is checked by the calculators, never
+// assumed: the law's rules (5.37)-(5.57), Theorems 8-14 and Corollary 15's hypotheses, the start box in
+// the domain of attraction, every check's tolerance meaningful at the scenario's dt and the horizon
+// reaching tf. The input limit cannot be certified a priori (the bound of plant_bounds.hpp's
+// input_bound is far above what runs use), so the best candidates are confirmed, in order, by a seeded
+// campaign whose runs fail their assumptions when |u| exceeds the limit: the first whose campaign
+// passes is the design, its limit checked by runs, not certified.
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/common/gain_search.hpp"
 #include "analysis/plant_study/plant_campaign.hpp"
+#include "analysis/studies/constrained_smc/gain_design.hpp"
 
 namespace smcv::analysis {
-
-struct DesignOptions {
-  std::string minimize = "tf";   // tf | er_M
-  int budget = 300;
-  unsigned long long seed = 0;
-  int confirm_runs = 64;
-  int confirm_candidates = 5;    // candidates confirmed at most, best first
-};
 
 struct DesignCandidate {
   controllers::CsmcParams params;
@@ -34,16 +28,10 @@ struct DesignCandidate {
 struct DesignResult {
   DesignCandidate start;         // the scenario's own parameters
   DesignCandidate best;          // the confirmed design (== start when none was confirmed)
-  bool found = false;            // a candidate was confirmed by its campaign
-  int evaluations = 0, feasible = 0;
-  nlohmann::json confirmation;   // the confirming campaign's summary (or the last one tried)
-  std::vector<std::string> rejected;   // candidates whose campaign failed, and why
+  GainSearch search;             // found, evaluations, feasible, the confirmation and the rejected
 };
 
 // Throws core::InvalidParameter for a relay scenario, an unknown `minimize` or a budget outside [1, 100000].
 DesignResult design_plant(const PlantModel& m, const PlantScenario& s, const DesignOptions& o);
-
-// The scenario file at `path` with the controller's parameters replaced by `p` (YAML, comments dropped).
-std::string scenario_with(const std::string& path, const controllers::CsmcParams& p);
 
 }  // namespace smcv::analysis

@@ -14,6 +14,7 @@
 #include "analysis/plant_study/plant_simulation.hpp"
 #include "analysis/studies/siso_csmc/campaign.hpp"
 #include "analysis/studies/siso_csmc/results_json.hpp"
+#include "analysis/studies/siso_csmc/study.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -119,44 +120,44 @@ int cmd_falsify(const Context& x, const FalsifyArgs& o) {
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), hypotheses_hold(s));
 }
 
+int cmd_reach(const Context& x, const ReachArgs& o) {
+  const LoadedPlant loaded = x.load(o.scenario, o.allow_unsafe);
+  const PlantScenario& s = loaded.scenario;
+  if (s.relay)
+    throw core::InvalidParameter(fmt::format("{}: reach proves Algorithms 2-3's constraint (5.31)-(5.32); the scenario gives the relay", s.loop.name));
+  if (s.loop.max_boxes == 0)
+    throw core::InvalidParameter(fmt::format("{}: reach needs a reach: block (steps, cell_er, cell_ydot, split, snap_every, max_boxes)",
+                                             s.loop.name));
+  const SisoChecks c = checked_siso(s.loop, false);   // reach takes no --accept-coarse-dt
+  return reach_command(s.loop, c.constraint, hypotheses_hold(s), o, x.kind);
+}
+
 int cmd_design(const Context& x, const DesignArgs& o) {
   const LoadedPlant loaded = x.load(o.scenario, false);
   const PlantModel& m = *loaded.model;
   const PlantScenario& s = loaded.scenario;
-  DesignOptions d;
-  d.minimize = o.minimize, d.budget = o.budget.value_or(300), d.seed = o.seed.value_or(s.loop.seed), d.confirm_runs = o.confirm_runs;
-  if (d.confirm_runs < 1 || d.confirm_runs > 10000)
-    throw core::InvalidParameter("--confirm-runs", d.confirm_runs, "must be in [1, 10000]", "the confirming campaign");
+  const DesignOptions d = design_options(o, s.loop.seed);
   require_work(s, static_cast<double>(d.confirm_runs) * d.confirm_candidates, o.max_steps);
   const DesignResult r = design_plant(m, s, d);
+  const GainSearch& g = r.search;
   const std::string unit = d.minimize == "tf" ? "s" : m.output.unit;
-  auto params = [](const controllers::CsmcParams& p) {
-    return fmt::format("mu_r {:.6g}, mu_c {:.6g} / {:.6g}, mu_alpha {:.6g}, beta {:.6g}", p.mu_r, p.mu_c[0], p.mu_c[1], p.mu_alpha, p.beta);
-  };
-  nlohmann::json j = {{"scenario", s.loop.name}, {"minimize", d.minimize}, {"seed", d.seed}, {"evaluations", r.evaluations},
-                      {"feasible", r.feasible}, {"found", r.found}, {"rejected", r.rejected},
-                      {"start", {{"objective", r.start.objective}, {"tf_s", r.start.bounds.tf.hi}, {"er_M", r.start.bounds.er_M.hi}}},
-                      {"best", {{"objective", r.best.objective}, {"tf_s", r.best.bounds.tf.hi}, {"er_M", r.best.bounds.er_M.hi},
-                                {"mu_r", r.best.params.mu_r}, {"mu_c", r.best.params.mu_c}, {"mu_alpha", r.best.params.mu_alpha},
-                                {"beta", r.best.params.beta}}},
-                      {"confirmation", r.confirmation},
-                      {"input_limit", "checked by the confirming campaign's runs (an assumption of each run), not certified"}};
+  nlohmann::json j = design_json(s.loop.name, d, g);
+  j["start"] = {{"objective", r.start.objective}, {"tf_s", r.start.bounds.tf.hi}, {"er_M", r.start.bounds.er_M.hi}};
+  j["best"] = {{"objective", r.best.objective}, {"tf_s", r.best.bounds.tf.hi}, {"er_M", r.best.bounds.er_M.hi},
+               {"mu_r", r.best.params.mu_r}, {"mu_c", r.best.params.mu_c}, {"mu_alpha", r.best.params.mu_alpha},
+               {"beta", r.best.params.beta}};
+  j["input_limit"] = "checked by the confirming campaign's runs (an assumption of each run), not certified";
   if (!o.json.empty()) write_json(j, o.json);
   if (o.json != "-") {
-    std::cout << fmt::format("{}: {} candidates (seed {}), {} satisfying every hypothesis at dt = {:g} s\n", s.loop.name, r.evaluations,
-                             d.seed, r.feasible, s.loop.dt);
-    std::cout << fmt::format("  the scenario's: {} <= {:.6g} {} ({})\n", d.minimize, r.start.objective, unit, params(r.start.params));
-    for (const auto& why : r.rejected) std::cout << "  rejected: " << why << "\n";
-    if (r.found)
+    std::cout << design_lines(s.loop.name, d, g, s.loop.dt, gains_text(r.start.params), unit);
+    if (g.found)
       std::cout << fmt::format("  designed:       {} <= {:.6g} {} ({}); certified tf <= {:.6g} s, er_M <= {:.6g} {}; confirmed by {} runs "
                                "(seed {}), the input limit {} {} checked by them\n", d.minimize, r.best.objective, unit,
-                               params(r.best.params), r.best.bounds.tf.hi, r.best.bounds.er_M.hi, m.output.unit, d.confirm_runs, d.seed,
+                               gains_text(r.best.params), r.best.bounds.tf.hi, r.best.bounds.er_M.hi, m.output.unit, d.confirm_runs, d.seed,
                                m.input.hi, m.input.unit);
-    else
-      std::cout << "  no candidate was confirmed by its campaign: the scenario's parameters stand\n";
   }
-  if (!o.out.empty() && r.found) write_text(o.out, scenario_with(o.scenario, r.best.params), "--out");
-  return r.found ? 0 : 1;
+  if (!o.out.empty() && g.found) write_text(o.out, scenario_with(o.scenario, {r.best.params}), "--out");
+  return g.found ? 0 : 1;
 }
 
 }  // namespace
@@ -172,6 +173,7 @@ Study plant_study(const std::string& kind, const std::string& title, std::shared
   st.bounds = [x](const BoundsArgs& o) { return cmd_bounds(*x, o); };
   st.simulate = [x](const SimulateArgs& o) { return cmd_simulate(*x, o); };
   st.verify = [x](const VerifyArgs& o) { return cmd_verify(*x, o); };
+  st.reach = [x](const ReachArgs& o) { return cmd_reach(*x, o); };
   st.falsify = [x](const FalsifyArgs& o) { return cmd_falsify(*x, o); };
   st.design = [x](const DesignArgs& o) { return cmd_design(*x, o); };
   st.report_section = [x](const std::string& path, const ReportContext& ctx, int&) {

@@ -22,3 +22,5 @@ reference: {w: 1.5}
 initial: {p: [-0.05, 0.05], v: [0, 0], theta: [-0.02, 0.02], omega: [0, 0]}
 simulation: {dt: 1.0e-3, steps: 25000}        # 25 s > tf = 21.5 s (crane_smcverify bounds)
 campaign: {seed: 3}
+# The constrained phase: the trolley's start to its cruise at l = c_c (36 s on 2 threads; smcverify reach)
+reach: {steps: 1500, cell_er: 2.0e-3, cell_ydot: 2.0e-3, split: 1, snap_every: 10, max_boxes: 200000}

@@ -39,6 +39,7 @@ set(crane_scenario ${CMAKE_CURRENT_LIST_DIR}/../../examples/gantry_crane/crane_m
 run(${WORK_DIR}/crane/crane_smcverify bounds ${crane_scenario})
 run(${WORK_DIR}/crane/crane_smcverify verify ${crane_scenario} --runs 8 --quiet)
 run(${WORK_DIR}/crane/crane_smcverify falsify ${crane_scenario} --budget 8 --quiet)
+run(${WORK_DIR}/crane/crane_smcverify reach ${crane_scenario} --steps 20 --quiet)
 run(${WORK_DIR}/crane/crane_smcverify verify ${CMAKE_CURRENT_LIST_DIR}/../../examples/gantry_crane/crane_relay.yaml --runs 4 --quiet)
 file(READ ${crane_scenario} crane_text)
 string(REPLACE "mu_r: 2" "mu_rr: 2" crane_text "${crane_text}")

@@ -54,7 +54,7 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
 
   RobotLanes<B> x{B(0.0), B(0.0), B(0.0), B(0.0)};
   B t(0.0), fv(0.0), fs(0.0), force_y(0.0), start(0.0), reached(-1.0);
-  B tf_max(0.0), live(0.0), psi0(0.0), psi1(0.0);
+  B tf_max(0.0), live(0.0), psi0(0.0), psi1(0.0), tau0(0.0), tau1(0.0);
   JointLanes<B> jl[2];
   WorstLanes<B, M> constraint, domain, rate, er, ydot;
   lanes::LaneScheduler<N, LaneRun> scheduler(setups.size());
@@ -80,6 +80,7 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     LaneRun& r = scheduler.book(i);
     RunResult& out = r.result;
     out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
+    out.max_abs_tau = {lane(tau0, i), lane(tau1, i)};
     // Index 2 * move + joint: the tolerances of that move and joint.
     auto of = [&](Tolerance JointTolerances::*property) {
       return [&bounds, property](int k) {
@@ -97,7 +98,7 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     const RunSetup& u = setups[run];
     set_lane(x.q0, i, u.q0(0)), set_lane(x.q1, i, u.q0(1)), set_lane(x.v0, i, u.qd0(0)), set_lane(x.v1, i, u.qd0(1));
     set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
-    set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
+    set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(tau0, i, 0.0), set_lane(tau1, i, 0.0), set_lane(live, i, 1.0);
     for (auto* w : {&constraint, &domain, &rate, &er, &ydot}) w->reset(i);
     if (n_moves > 0) return begin_move(i), true;
     finish(i);   // simulate() gives the verdicts of an empty run
@@ -119,6 +120,8 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
     const B a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
+    tau0 = xsimd::select(on, xsimd::max(tau0, xsimd::abs(step.tau[0])), tau0);
+    tau1 = xsimd::select(on, xsimd::max(tau1, xsimd::abs(step.tau[1])), tau1);
     const B ts = t - start;
     auto monitor = [&](const JointLanes<B>& j, const B& e, const B& v, const B& l, const B& sig) {
       const B abs_v = xsimd::abs(v), abs_sigma = xsimd::abs(sig);

@@ -39,6 +39,7 @@ nlohmann::json run_line(int index, const RunSetup& setup, const RunResult& r) {
   line["fs"] = setup.truth.fs;
   line["q0_rad"] = std::array<double, 2>{setup.q0(0), setup.q0(1)};
   line["max_abs_psi_rad_s2"] = std::array<double, 2>{r.max_abs_psi(0), r.max_abs_psi(1)};
+  line["max_abs_tau_Nm"] = std::array<double, 2>{r.max_abs_tau(0), r.max_abs_tau(1)};
   line["worst_constraint_margin_rad_s"] = r.worst_constraint_margin;
   nlohmann::json& reached = line["reached_after_s"] = nlohmann::json::array();
   for (const auto& s : r.segments) reached.push_back(s.reached_at_s - s.start_s);

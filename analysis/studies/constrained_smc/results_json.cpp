@@ -107,6 +107,7 @@ nlohmann::json run_json(const RunResult& r) {
   return {{"segments", segs},
           {"worst_constraint_margin_rad_s", r.worst_constraint_margin},
           {"max_abs_psi_rad_s2", {r.max_abs_psi(0), r.max_abs_psi(1)}},
+          {"max_abs_tau_Nm", {r.max_abs_tau(0), r.max_abs_tau(1)}},
           {"assumptions_hold", r.assumptions_hold},
           {"passed", r.passed()},
           {"worst_robustness", worst_robustness(verdicts_json(r.verdicts), r.assumptions_hold)},

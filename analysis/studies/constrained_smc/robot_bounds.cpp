@@ -51,7 +51,7 @@ std::string short_moves(const Scenario& s, const ScenarioBounds& b) {
                      ">= {:.4g}, or pass --allow-unchecked", out, s.max_segment_s, std::ceil(longest));
 }
 
-ScenarioBounds compute_bounds(const Scenario& s) {
+ScenarioBounds move_bounds(const Scenario& s) {
   ScenarioBounds out;
   // Initial box of the first move, in (q, q').
   core::Vec2 q_center = s.waypoints[0].q, q_half = s.q_halfwidth, v_half = s.qdot_halfwidth;
@@ -81,7 +81,11 @@ ScenarioBounds compute_bounds(const Scenario& s) {
       v_half(j) = seg.joints[j].ydot_bound.hi;
     }
   }
+  return out;
+}
 
+ScenarioBounds compute_bounds(const Scenario& s) {
+  ScenarioBounds out = move_bounds(s);
   PsiCheck psi = psi_check(s, s.bound.max_value());
   out.hypotheses.insert(out.hypotheses.end(), psi.hypotheses.begin(), psi.hypotheses.end());
   out.psi = psi.bracket;

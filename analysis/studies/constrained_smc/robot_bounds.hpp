@@ -35,6 +35,9 @@ struct ScenarioBounds {
 };
 
 ScenarioBounds compute_bounds(const Scenario& s);
+// Theorem 14 on every move (segments and their hypotheses), without the bracket of sup |Psi_j|, which
+// does not depend on the controller's gains.
+ScenarioBounds move_bounds(const Scenario& s);
 
 // Empty when every move's tf (5.121) is within simulation.max_segment_s (a move ends there); else the
 // moves whose claims after tf no simulation reaches, and the fix.

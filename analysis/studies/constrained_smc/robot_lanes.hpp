@@ -51,7 +51,7 @@ RobotLanes<B> select(const M& m, const RobotLanes<B>& a, const RobotLanes<B>& b)
 // inertias and gravity of `p`: nominal = truth).
 template <class B>
 struct LoopStep {
-  std::array<B, 2> nu, sigma_r, qdd;
+  std::array<B, 2> nu, sigma_r, tau, qdd;
 };
 template <class B>
 [[gnu::always_inline]] inline LoopStep<B> closed_loop_step(const std::array<controllers::CsmcParams, 2>& joints,
@@ -70,6 +70,7 @@ template <class B>
   }
   const plants::Trig<B> t = trig.joints();
   const plants::Joints<B> tau = controllers::computed_torque<B>(p, t, qd, out.nu);
+  out.tau = {tau[0], tau[1]};
   out.qdd = plants::acceleration_of<B>(p, t, qd, tau, force_y, fv, fs);
   return out;
 }

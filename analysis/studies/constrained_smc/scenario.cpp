@@ -68,7 +68,10 @@ const Section& robot_section() {
       number("fv", "N m s/rad", "viscous friction coefficient", "(5.142)").at_least(0)
           .optional("the robot model's value (Table 5.1)"),
       number("fs", "N m", "Coulomb friction coefficient", "(5.142)").at_least(0)
-          .optional("the robot model's value (Table 5.1)")}};
+          .optional("the robot model's value (Table 5.1)"),
+      numbers("tau_max_Nm", 2, 2, "N m", "the actuators' torque limit |tau_j| <= tau_max_j, an assumption of every run "
+              "(the thesis's robot has none; design needs one)", "(5.152)").above(0).of("joint 1, joint 2")
+          .optional("none")}};
   return s;
 }
 
@@ -131,7 +134,7 @@ const Section& constraints_section() {
 }  // namespace
 
 std::vector<Field> robot_task_fields() {
-  return {section("robot", robot_section(), "the true plant's friction").optional("Table 5.1"),
+  return {section("robot", robot_section(), "the true plant's friction and torque limit").optional("Table 5.1"),
           section_list("waypoints", waypoint_section(), 2, 1000, "the points visited in order"),
           section("payload", payload_section(), "a payload").optional("none"),
           section_or_list("controller", controller_section(), 2, "joint", "the constrained SMC of each joint"),
@@ -150,6 +153,10 @@ Scenario read_robot_task(const Reader& top) {
     const Reader r = top.child("robot");
     s.robot.fv = r.number_or("fv", s.robot.fv);
     s.robot.fs = r.number_or("fs", s.robot.fs);
+    if (r.has("tau_max_Nm")) {
+      const auto limit = r.pair("tau_max_Nm");
+      s.tau_max = {limit[0], limit[1]};
+    }
     r.done();
   }
   s.fv_range = {s.robot.fv, s.robot.fv};

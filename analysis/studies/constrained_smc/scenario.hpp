@@ -4,6 +4,7 @@
 // campaign settings, and the thesis's values for comparison. Unknown or missing keys, NaN,
 // non-positive widths and unreachable waypoints throw core::InvalidParameter.
 #include <array>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct Scenario {
   std::string name;
   std::string description;
   plants::TwoLinkParams robot;                  // the true plant (Table 5.1 + overrides)
+  core::Vec2 tau_max = core::Vec2::Constant(std::numeric_limits<double>::infinity());   // |tau_j| limit [N m]
   std::vector<Waypoint> waypoints;              // visited in order
   double payload_kg = 0;                        // mass picked up at `pick_at`
   std::string pick_at;                          // waypoint name, empty: no payload

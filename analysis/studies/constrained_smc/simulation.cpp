@@ -53,8 +53,21 @@ std::string initial_box_violation(const Scenario& s, const SegmentBounds& sb, co
   return detail;
 }
 
+std::string torque_limit_violation(const Scenario& s, const Vec2& max_abs_tau) {
+  std::string detail;
+  for (int j = 0; j < 2; ++j)
+    if (max_abs_tau(j) > s.tau_max(j))
+      detail += fmt::format("|tau_{}| reached {:.6g} N m > robot.tau_max_Nm[{}] = {} N m (5.152); ", j + 1, max_abs_tau(j), j + 1,
+                            s.tau_max(j));
+  return detail;
+}
+
 void finish_run(const Scenario& s, const RunMonitors& m, bool initial_ok, std::string assumption_detail,
                 RunResult& out) {
+  if (std::string over = torque_limit_violation(s, out.max_abs_tau); !over.empty()) {
+    out.assumptions_hold = false;
+    assumption_detail += over;
+  }
   for (int j = 0; j < 2; ++j)
     if (out.max_abs_psi(j) > s.joints[j].Psi_M) {
       out.assumptions_hold = false;
@@ -131,6 +144,7 @@ RunResult simulate(const Scenario& s, const ScenarioBounds& bounds, const RunSet
         const double l = s.bound.value(e);
         constraint.update(l, std::abs(y.qd(j)), time, tol.constraint);
         out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
+        out.max_abs_tau(j) = std::max(out.max_abs_tau(j), std::abs(u.input(j)));
         const double abs_sigma = std::abs(cs.sigma_r);
         if (ts >= jb.tau1.hi) sigma_domain.update(jb.sigma_r_domain, abs_sigma, time, tol.sigma_domain);
         if (abs_sigma > jb.sigma_r_domain)   // (5.94) with t1 = t0 of this move

@@ -44,6 +44,7 @@ struct RunResult {
   std::vector<core::Verdict> verdicts;
   double worst_constraint_margin = 0;   // min over time and joints of l - |q'| [rad/s]
   core::Vec2 max_abs_psi = core::Vec2::Zero();
+  core::Vec2 max_abs_tau = core::Vec2::Zero();   // the largest torque the controller asked for [N m]
   bool assumptions_hold = true;
   std::vector<TraceSample> trace;       // every `trace_every`-th step
   bool passed() const;
@@ -62,7 +63,11 @@ std::string initial_box_violation(const Scenario& s, const SegmentBounds& sb, co
 struct RunMonitors {
   Worst constraint, sigma_domain, sigma_rate, er_domain, ydot_bound, reached;
 };
-// Psi_M (5.156) against out.max_abs_psi, the assumptions, the worst constraint margin and the verdicts.
+// The torque limit robot.tau_max_Nm against the largest torques a run asked for: empty if within it,
+// else one detail line per joint over it (a run over the limit fails its assumptions).
+std::string torque_limit_violation(const Scenario& s, const core::Vec2& max_abs_tau);
+// Psi_M (5.156) and the torque limit against out.max_abs_psi and max_abs_tau, the assumptions, the worst
+// constraint margin and the verdicts.
 void finish_run(const Scenario& s, const RunMonitors& m, bool initial_ok, std::string assumption_detail,
                 RunResult& out);
 

@@ -9,6 +9,8 @@
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/constrained_smc/results_json.hpp"
+#include "analysis/studies/constrained_smc/robot_design.hpp"
+#include "analysis/common/output_files.hpp"
 #include "analysis/studies/constrained_smc/report.hpp"
 #include "core/errors.hpp"
 
@@ -103,6 +105,42 @@ int cmd_falsify(const FalsifyArgs& o) {
   return falsify_exit_code(f.search, f.monte_carlo);
 }
 
+nlohmann::json design_side_json(const std::array<controllers::CsmcParams, 2>& joints, const ScenarioBounds& b, const std::string& minimize) {
+  nlohmann::json j = {{"objective", design_objective(b, minimize)}, {"tf_s", design_objective(b, "tf")}, {"er_M_rad", design_objective(b, "er_M")}};
+  for (const auto& p : joints)
+    j["joints"].push_back({{"mu_r", p.mu_r}, {"mu_c", p.mu_c}, {"mu_alpha", p.mu_alpha}, {"beta", p.beta}});
+  return j;
+}
+
+int cmd_design(const DesignArgs& o) {
+  const auto s = load_scenario(o.scenario);
+  const DesignOptions d = design_options(o, s.seed);
+  require_work(s, o.max_steps);
+  const RobotDesign r = design_robot(s, d);
+  const GainSearch& g = r.search;
+  const std::string unit = d.minimize == "tf" ? "s" : "rad";
+  nlohmann::json j = design_json(s.name, d, g);
+  j["start"] = design_side_json(r.start, r.start_bounds, d.minimize);
+  j["best"] = design_side_json(r.best, r.best_bounds, d.minimize);
+  j["torque_limit"] = {{"tau_max_Nm", {s.tau_max(0), s.tau_max(1)}},
+                       {"checked", "by the confirming campaign's runs (an assumption of each run), not certified"}};
+  if (!o.json.empty()) write_json(j, o.json);
+  if (o.json != "-") {
+    std::cout << design_lines(s.name, d, g, s.dt, gains_text(r.start[0]), unit);
+    if (g.found) {
+      std::cout << fmt::format("  designed:       {} <= {:.6g} {} ({}); confirmed by {} runs (seed {}), |tau| <= {:g} / {:g} N m checked by "
+                               "them\n", d.minimize, g.best_objective, unit, gains_text(r.best[0]), d.confirm_runs, d.seed, s.tau_max(0),
+                               s.tau_max(1));
+      for (const auto& seg : r.best_bounds.segments)
+        for (int k = 0; k < 2; ++k)
+          std::cout << fmt::format("    {}->{} joint {}: tau1 {:.4g} s, tau2 {:.4g} s, tf {:.4g} s, er_M {:.6g} rad\n", seg.from, seg.to, k + 1,
+                                   seg.joints[k].tau1.hi, seg.joints[k].tau2.hi, seg.joints[k].tf.hi, seg.joints[k].er_M.hi);
+    }
+  }
+  if (!o.out.empty() && g.found) write_text(o.out, scenario_with(o.scenario, {r.best[0], r.best[1]}), "--out");
+  return g.found ? 0 : 1;
+}
+
 }  // namespace
 
 Study constrained_smc_study() {
@@ -116,6 +154,7 @@ Study constrained_smc_study() {
   s.simulate = cmd_simulate;
   s.verify = cmd_verify;
   s.falsify = cmd_falsify;
+  s.design = cmd_design;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const Scenario s = load_scenario(path);
     require_work(s, c.max_steps);

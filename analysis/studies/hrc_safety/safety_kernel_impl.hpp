@@ -50,7 +50,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
   B w0(0.0), w1(0.0), last(0.0);                     // the task's waypoint, whether it is the last one
   plants::Joints<B> act{B(0.0), B(0.0)}, star{B(0.0), B(0.0)};   // Algorithm 4: w_j, w*_j
   B outside(1.0);                                                  // IsOutside
-  B was_in(0.0), entry_t(0.0), inside_since(-1.0), max_v_oc(0.0), psi0(0.0), psi1(0.0);
+  B was_in(0.0), entry_t(0.0), inside_since(-1.0), max_v_oc(0.0), psi0(0.0), psi1(0.0), tau0(0.0), tau1(0.0);
   B px(0.0), py(0.0), finished(1.0), last_leg(0.0), kind(0.0), to_x(0.0), to_y(0.0), link(2.0), speed(0.0);
   B duration(0.0), leg_time(0.0);
   WorstLanes<B, M> constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed;
@@ -79,6 +79,7 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     SafetyRunResult& out = r.result;
     const double now = lane(t, i);
     out.max_abs_psi = {lane(psi0, i), lane(psi1, i)};
+    out.max_abs_tau = {lane(tau0, i), lane(tau1, i)};
     if (lane(was_in, i) != 0.0) out.longest_stay_s = std::max(out.longest_stay_s, now - lane(entry_t, i));
     out.reached_at_s = lane(inside_since, i);
     auto qdot = [&](int k) { return tol.qdot[static_cast<std::size_t>(k)]; };
@@ -99,7 +100,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     set_lane(x.q0, i, u.q0(0)), set_lane(x.q1, i, u.q0(1)), set_lane(x.v0, i, u.qd0(0)), set_lane(x.v1, i, u.qd0(1));
     set_lane(t, i, 0.0), set_lane(fv, i, u.truth.fv), set_lane(fs, i, u.truth.fs), set_lane(force_y, i, 0.0);
     set_lane(outside, i, 1.0), set_lane(was_in, i, 0.0), set_lane(entry_t, i, 0.0), set_lane(inside_since, i, -1.0);
-    set_lane(max_v_oc, i, 0.0), set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(live, i, 1.0);
+    set_lane(max_v_oc, i, 0.0), set_lane(psi0, i, 0.0), set_lane(psi1, i, 0.0), set_lane(tau0, i, 0.0), set_lane(tau1, i, 0.0),
+        set_lane(live, i, 1.0);
     set_lane(px, i, u.obstacle.start(0)), set_lane(py, i, u.obstacle.start(1));
     for (auto* w : {&constraint, &contact, &contact_qdot, &dwell_qdot, &dwell_speed, &exact_speed}) w->reset(i);
     set_leg(i);
@@ -145,6 +147,8 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const B nu0 = step.nu[0], nu1 = step.nu[1], a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
+    tau0 = xsimd::select(on, xsimd::max(tau0, xsimd::abs(step.tau[0])), tau0);
+    tau1 = xsimd::select(on, xsimd::max(tau1, xsimd::abs(step.tau[1])), tau1);
     // The monitors of simulate_safety().
     const B in_now = xsimd::select(in_s, B(1.0), B(0.0));
     const M toggled = on & (in_now != was_in);

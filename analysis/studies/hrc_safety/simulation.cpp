@@ -12,6 +12,7 @@
 #include "analysis/common/output_files.hpp"
 
 #include "analysis/common/monitor.hpp"
+#include "analysis/studies/constrained_smc/simulation.hpp"
 #include "analysis/common/sampled_loop.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "controllers/safety/safe_robot_csmc.hpp"
@@ -151,6 +152,10 @@ void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& boun
       detail += fmt::format("|Psi_{}| reached {:.4g} > Psi_M = {} (5.156); ", j + 1, out.max_abs_psi(j),
                             s.task.joints[j].Psi_M);
     }
+  if (std::string over = torque_limit_violation(s.task, out.max_abs_tau); !over.empty()) {
+    out.assumptions_hold = false;
+    detail += over;
+  }
   if (max_v_oc > s.safety.v_max * (1 + 1e-12)) {
     out.assumptions_hold = false;
     detail += fmt::format("obstacle speed {:.6g} m/s > v_oc,M = {} (5.196); ", max_v_oc, s.safety.v_max);
@@ -228,6 +233,7 @@ void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& boun
     for (int j = 0; j < 2; ++j) {
       constraint.update(l, std::abs(y.qd(j)), t, tol.constraint[j]);   // (5.223)
       out.max_abs_psi(j) = std::max(out.max_abs_psi(j), std::abs(psi(j)));
+      out.max_abs_tau(j) = std::max(out.max_abs_tau(j), std::abs(u.input(j)));
     }
     max_v_oc = std::max(max_v_oc, pv.norm());
     const double v_fast = controllers::fastest_point_speed(d1, d2, y.q, y.qd);

@@ -77,6 +77,7 @@ struct SafetyRunResult {
   double end_s = 0;
   double worst_constraint_margin = 0;
   core::Vec2 max_abs_psi = core::Vec2::Zero();
+  core::Vec2 max_abs_tau = core::Vec2::Zero();   // the largest torque the controller asked for [N m]
   std::vector<core::Vec2> obstacle_path;  // every 0.05 s
   std::vector<SafetyTraceSample> trace;
   bool passed() const;
@@ -96,7 +97,7 @@ struct SafetyMonitors {
   Worst constraint, contact, contact_qdot, dwell_qdot, dwell_speed, exact_speed, final_reach;
 };
 // At the run's end (time t, joints q): end_s, (5.239) if the obstacle has left, Psi_M (5.156) and
-// v_oc,M (5.196) against out.max_abs_psi and max_v_oc, the worst constraint margin and the verdicts.
+// v_oc,M (5.196) and the torque limit against out.max_abs_psi, max_v_oc and max_abs_tau, the worst constraint margin and the verdicts.
 void finish_safety_run(const SafetyScenario& s, const SafetyScenarioBounds& bounds, SafetyMonitors m, double max_v_oc,
                        bool obstacle_finished, const core::Vec2& q, double t, std::string detail, SafetyRunResult& out);
 
