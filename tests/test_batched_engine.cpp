@@ -10,6 +10,7 @@
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "core/errors.hpp"
+#include "tests/batch_fallback.hpp"
 
 using namespace smcv;
 
@@ -67,7 +68,7 @@ Difference compare(const std::vector<analysis::RunResult>& a, const std::vector<
 // and reach events exactly; a worst margin's time may differ only where two samples tie to that precision.
 TEST(BatchedEngine, AgreesWithTheScalarEngineOn256SeededRunsOfEachRobotScenario) {
   const auto isas = analysis::available_batch_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 here: campaigns run the scalar engine";
+  if (smcv_test::checked_scalar_fallback(campaign("prop16_A_to_B.yaml"))) return;
   std::printf("seed %llu; best kernel %s, %d lanes\n", kSeed, isas.front().name, isas.front().lanes);
   for (const char* file : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"}) {
     analysis::Scenario c = campaign(file);
@@ -93,8 +94,8 @@ TEST(BatchedEngine, AgreesWithTheScalarEngineOn256SeededRunsOfEachRobotScenario)
 
 // The broken variant: results handed to the wrong runs (a lane mix-up) are far outside the tolerance.
 TEST(BatchedEngine, TheComparisonCatchesResultsOfTheWrongRuns) {
-  if (analysis::available_batch_isas().empty()) GTEST_SKIP() << "no AVX2 here";
   analysis::Scenario c = campaign("prop16_A_to_B.yaml");
+  if (smcv_test::checked_scalar_fallback(c)) return;
   c.run_to_tf = false;
   const auto bounds = analysis::compute_bounds(c);
   auto setups = draws(c, 16);
@@ -110,8 +111,8 @@ TEST(BatchedEngine, TheComparisonCatchesResultsOfTheWrongRuns) {
 // A run's result depends on its setup alone: any split of the runs into batches (so any thread count or
 // shard) gives the same numbers to the last bit.
 TEST(BatchedEngine, ResultsDoNotDependOnHowTheRunsAreSplit) {
-  if (analysis::available_batch_isas().empty()) GTEST_SKIP() << "no AVX2 here";
   analysis::Scenario c = campaign("pick_and_place.yaml");
+  if (smcv_test::checked_scalar_fallback(c)) return;
   c.run_to_tf = false;
   const auto bounds = analysis::compute_bounds(c);
   const auto setups = draws(c, 23);

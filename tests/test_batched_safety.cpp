@@ -10,6 +10,7 @@
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
 #include "analysis/studies/hrc_safety/campaign.hpp"
+#include "tests/batch_fallback.hpp"
 
 using namespace smcv;
 
@@ -31,6 +32,8 @@ struct Difference {
   double margin = 0;   // max |margin_a - margin_b| / the verdict's tolerance
   double speed = 0;    // max |worst collision speed_a - _b| [m/s]
   double tau = 0;      // max relative difference of the largest |tau_j|
+  double times = 0;    // max difference of the events' times and the longest stay [s]
+  double values = 0;   // max difference of the events' points [rad, m], contact points and path [m]
 };
 
 Difference compare(const std::vector<analysis::SafetyRunResult>& a, const std::vector<analysis::SafetyRunResult>& b,
@@ -45,6 +48,20 @@ Difference compare(const std::vector<analysis::SafetyRunResult>& a, const std::v
     d.events += a[i].events.size() != b[i].events.size();
     d.contacts += a[i].collided != b[i].collided || a[i].contact_points.size() != b[i].contact_points.size();
     d.path += a[i].obstacle_path.size() != b[i].obstacle_path.size();
+    if (a[i].events.size() == b[i].events.size())
+      for (std::size_t k = 0; k < a[i].events.size(); ++k) {
+        const auto &x = a[i].events[k], &y = b[i].events[k];
+        d.events += x.entry != y.entry;
+        d.times = std::max(d.times, std::abs(x.t - y.t));
+        d.values = std::max({d.values, (x.q - y.q).norm(), (x.p_oc - y.p_oc).norm()});
+      }
+    if (a[i].contact_points.size() == b[i].contact_points.size())
+      for (std::size_t k = 0; k < a[i].contact_points.size(); ++k)
+        d.values = std::max(d.values, (a[i].contact_points[k] - b[i].contact_points[k]).norm());
+    if (a[i].obstacle_path.size() == b[i].obstacle_path.size())
+      for (std::size_t k = 0; k < a[i].obstacle_path.size(); ++k)
+        d.values = std::max(d.values, (a[i].obstacle_path[k] - b[i].obstacle_path[k]).norm());
+    d.times = std::max(d.times, std::abs(a[i].longest_stay_s - b[i].longest_stay_s));
     d.ends += std::abs(a[i].end_s - b[i].end_s) > dt / 2 || (a[i].reached_at_s < 0) != (b[i].reached_at_s < 0);
     d.speed = std::max(d.speed, std::abs(a[i].worst_collision_speed - b[i].worst_collision_speed));
     for (int j = 0; j < 2; ++j)
@@ -60,8 +77,8 @@ Difference compare(const std::vector<analysis::SafetyRunResult>& a, const std::v
 // tolerance as the robot's; stop-zone entries, contacts and the obstacle's path agree exactly.
 TEST(BatchedEngine, SafetyAgreesWithTheScalarEngineOn256SeededRuns) {
   const auto isas = analysis::available_batch_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 here: campaigns run the scalar engine";
   const auto s = prop21();
+  if (smcv_test::checked_scalar_fallback(s.task)) return;
   const auto bounds = analysis::compute_safety_bounds(s);
   const auto setups = draws(s, 256);
   std::vector<analysis::SafetyRunResult> scalar;
@@ -84,14 +101,19 @@ TEST(BatchedEngine, SafetyAgreesWithTheScalarEngineOn256SeededRuns) {
     EXPECT_LT(d.margin, 1e-6) << isa.name;
     EXPECT_LT(d.speed, 1e-9) << isa.name;
     EXPECT_LT(d.tau, 1e-9) << isa.name;
+    // Every event at the same step (times within dt / 2), its points within the engines' rounding grown
+    // along the run (the margins' rule above: 1e-6 of one step's change, dt q'_M ~ 1e-6 rad here).
+    std::printf("%s: max |d event time| %.3g s, max |d point| %.3g\n", isa.name, d.times, d.values);
+    EXPECT_LT(d.times, s.task.dt / 2) << isa.name;
+    EXPECT_LT(d.values, 1e-9) << isa.name;
   }
 }
 
 // The broken variant: each run given the next run's results is far outside the tolerance; and any
 // split of the runs gives the same numbers to the last bit.
 TEST(BatchedEngine, SafetyComparisonCatchesTheWrongRunsAndSplitsAgree) {
-  if (analysis::available_batch_isas().empty()) GTEST_SKIP() << "no AVX2 here";
   const auto s = prop21();
+  if (smcv_test::checked_scalar_fallback(s.task)) return;
   const auto bounds = analysis::compute_safety_bounds(s);
   auto setups = draws(s, 12);
   std::vector<analysis::SafetyRunResult> scalar;

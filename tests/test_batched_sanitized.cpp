@@ -12,6 +12,7 @@
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
 #include "analysis/studies/hrc_safety/campaign.hpp"
+#include "tests/batch_fallback.hpp"
 
 using namespace smcv;
 
@@ -35,9 +36,9 @@ std::pair<double, int> difference(const std::vector<Result>& a, const std::vecto
 
 TEST(BatchedSanitized, RobotAndSafetyKernelsAgreeWithTheScalarEnginesOnAFewRuns) {
   const auto isas = analysis::available_batch_isas();
-  if (isas.empty()) GTEST_SKIP() << "no AVX2 here: campaigns run the scalar engines";
   analysis::Scenario c = analysis::campaign_view(
       analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/pick_and_place.yaml"));
+  if (smcv_test::checked_scalar_fallback(c)) return;
   c.run_to_tf = false;
   const auto bounds = analysis::compute_bounds(c);
   std::vector<analysis::RunSetup> setups;

@@ -173,17 +173,25 @@ TEST(Theorem2, OptimalGainMinimizesTheTraceOfP) {
   }
 }
 
-// The check above can fail: a filter whose gain is off by 10 % gives a larger trace than K_opt.
-TEST(Theorem2, ABrokenGainIsCaught) {
+// The checks above can fail on a filter: one built with a measurement covariance 30 % too large (the
+// filter under test with its parameter broken, the same prediction) misses K S = R and has a larger
+// trace of (3.43) under the true R than K_opt.
+TEST(Theorem2, AFilterWithABrokenCovarianceIsCaught) {
   core::Rng rng = core::make_rng(kSeed, 4);
   const auto model = std::make_shared<const RandomModel>(rng);
   const Mat2 R = 0.2 * Mat2::Identity();
-  estimators::OptimalGainSvsf og(model, {0.05, 0.0, 0.05}, R, R);
-  og.reset(noise(rng, 1), R);
-  og.step(0.3, noise(rng, 2));
+  const estimators::EkfParams q{0.05, 0.0, 0.05};
+  estimators::OptimalGainSvsf og(model, q, R, R), broken(model, q, 1.3 * R, R);
+  const Vec2 y0 = noise(rng, 1), y1 = noise(rng, 2);
+  og.reset(y0, R), broken.reset(y0, R);
+  og.step(0.3, y1), broken.step(0.3, y1);
+  ASSERT_TRUE(broken.prior().isApprox(og.prior(), 1e-14));   // only the gain differs
   const Mat2 S = og.prior() + R;
+  const Mat2 K_ref = S.transpose().fullPivLu().solve(R.transpose()).transpose();
+  EXPECT_TRUE(og.gain().isApprox(K_ref, 1e-10));
+  EXPECT_FALSE(broken.gain().isApprox(K_ref, 1e-3));
   auto P_of = [&](const Mat2& K) { return Mat2(K * S * K.transpose() + R - R * K.transpose() - K * R); };
-  EXPECT_GT(P_of(1.1 * og.gain()).trace(), P_of(og.gain()).trace());
+  EXPECT_GT(P_of(broken.gain()).trace(), P_of(og.gain()).trace() + 1e-6);
 }
 
 TEST(Theorem3, OptimalGainSvsfIsTheKalmanFilterStepByStep) {
