@@ -250,3 +250,24 @@ TEST(LinearSmc, ANonSymmetricUpsilonGetsThePositiveP2OfTheProof) {
     EXPECT_LE(reached, bound + 2 * dt) << trial << ": reached at " << reached << " s, (2.39) gives " << bound << " s";
   }
 }
+
+// (2.39), (2.25) and the boundary layer's ultimate bound by hand, on A = 0, B = I, S = I (sigma = x) and
+// the non-symmetric Upsilon = [[-1, 10], [0, -1]]: Upsilon^T P2 + P2 Upsilon = -I is solved by
+// P2 = [[1/2, 5/2], [5/2, 51/2]] (entrywise: -2a = -1, 10a - 2b = 0, 20b - 2d = -1), lambda_min(P2) =
+// 13 - sqrt(162.5) = 0.25245122. From x0 = (1, 0): V = 1/2 and t_r <= sqrt(1/2) / (gamma sqrt(lambda_min))
+// = 2.8146621 s at gamma = 0.5. With xi_M = 0.5, gamma = 0.2: k_s = ||SB||_F xi_M + gamma = sqrt2 / 2 + 0.2
+// = 0.9071068, and a layer delta = 0.1 ends in ||sigma|| <= delta ||SB||_F xi_M / (k_s lambda_min) = 0.3087800.
+// Tolerances: the hand values' last digit.
+TEST(LinearSmc, ReachingTimeGainAndUltimateBoundByHand) {
+  MatrixXd U(2, 2);
+  U << -1, 10, 0, -1;
+  const MatrixXd A = MatrixXd::Zero(2, 2), I = MatrixXd::Identity(2, 2);
+  const controllers::UnitVectorSmc c({A, I, I, U, 0.0, 0.5, 0, numerics::Discretization::explicit_euler, 0});
+  MatrixXd P2(2, 2);
+  P2 << 0.5, 2.5, 2.5, 25.5;
+  EXPECT_LT((c.P2() - P2).norm(), 1e-12);
+  EXPECT_NEAR(c.reaching_time_bound(VectorXd::Unit(2, 0)), 2.8146621, 1e-7);
+  const controllers::UnitVectorSmc layer({A, I, I, U, 0.5, 0.2, 0.1, numerics::Discretization::explicit_euler, 0});
+  EXPECT_NEAR(layer.ks(), 0.9071068, 1e-7);
+  EXPECT_NEAR(layer.ultimate_sigma_bound(), 0.3087800, 1e-7);
+}

@@ -57,3 +57,9 @@ TEST(MimoRelay, RejectsADWithoutANonNegativeSolutionAndStepsDoNotAllocate) {
   EXPECT_NEAR(c.gains()(0), (1 + 0.2 * 3 + 1 / std::sqrt(2.0)) / 0.6, 1e-12);
   EXPECT_TRUE(std::isfinite(sum));
 }
+
+// (2.84) by hand: |sigma(0)| sqrt2 / mu = 0.3 sqrt2 / 0.6 = 0.70710678 s, odd in sigma(0).
+TEST(MimoRelay, ReachingTimeBoundByHand) {
+  EXPECT_NEAR(controllers::relay_reaching_time_bound(0.3, 0.6), 0.70710678, 1e-8);
+  EXPECT_NEAR(controllers::relay_reaching_time_bound(-0.3, 0.6), 0.70710678, 1e-8);
+}

@@ -120,6 +120,19 @@ TEST(UtkinObserver, SlidesFromT0AndAnUndersizedGainIsCaught) {
   EXPECT_GT(weak[0].violations, 0);
 }
 
+// required_rho by hand: with C = [0 1] the output coordinates are x itself (up to the sign of x1), A21 = -2
+// and P_s a scalar, so sqrt(a^T P_s^-1 a) sqrt(lambda_max(P_s)) ||e1(t0)|| = |A21| |e1(t0)| = 2 x 0.5 = 1.
+TEST(UtkinObserver, RequiredGainByHand) {
+  MatrixXd A(2, 2), B(2, 1), C(1, 2);
+  A << 0, 1, -2, -3;
+  B << 0, 1;
+  C << 0, 1;
+  Eigen::VectorXcd poles(1);
+  poles << std::complex<double>(-4, 0);
+  const estimators::UtkinObserver obs({A, B, C, poles, 1});
+  EXPECT_NEAR(obs.required_rho(0.5), 1.0, 1e-12);
+}
+
 TEST(UtkinObserver, RefusesAnUnobservablePair) {
   const Motor m;
   MatrixXd C(2, 3);
