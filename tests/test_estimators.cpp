@@ -335,6 +335,33 @@ TEST(CombinedFilter, PsdRepairClosedFormAgreesWithTheGeneralPath) {
   EXPECT_GT(repaired, 500);
 }
 
+// (3.65)-(3.67) against a decomposition made by hand, no eigensolver: P* = Q diag(l1, l2) Q^T with Q the
+// rotation by a drawn angle, so the repair must give Q diag(d1, d2) Q^T with d_i = l_i where l_i > 0 and
+// eta (Q^T R Q)_ii otherwise, R a full (non-diagonal) SPD matrix. Broken: the repair's R~ taken in the
+// original axes (eta R_ii, no rotation) is caught. Tolerance: 1e-12 (entries of order 1).
+TEST(CombinedFilter, PsdRepairEqualsTheRepairOfAKnownDecomposition) {
+  core::Rng rng = core::make_rng(kSeed, 8);
+  double worst = 0, broken = 0;
+  for (int t = 0; t < 500; ++t) {
+    const double th = core::uniform(rng, -3.1, 3.1), l1 = core::uniform(rng, -1, 1), l2 = core::uniform(rng, -1, 1);
+    const Mat2 Q = (Mat2() << std::cos(th), -std::sin(th), std::sin(th), std::cos(th)).finished();
+    const Mat2 P = Q * Vec2(l1, l2).asDiagonal() * Q.transpose();
+    const double r12 = core::uniform(rng, -0.3, 0.3);
+    const Mat2 R = (Mat2() << core::uniform(rng, 0.4, 1), r12, r12, core::uniform(rng, 0.4, 1)).finished();
+    const double eta = core::uniform(rng, 0.01, 1);
+    const Mat2 rt = Q.transpose() * R * Q;
+    const Vec2 d(l1 > 0 ? l1 : eta * rt(0, 0), l2 > 0 ? l2 : eta * rt(1, 1));
+    const Mat2 expected = Q * d.asDiagonal() * Q.transpose();
+    worst = std::max(worst, (estimators::psd_repair(P, R, eta) - expected).cwiseAbs().maxCoeff());
+    const Vec2 d_axes(l1 > 0 ? l1 : eta * R(0, 0), l2 > 0 ? l2 : eta * R(1, 1));
+    if (l1 <= 0 || l2 <= 0)
+      broken = std::max(broken, (Q * d_axes.asDiagonal() * Q.transpose() - expected).cwiseAbs().maxCoeff());
+  }
+  std::printf("PSD repair against the known decomposition: worst %.3g; R~ in the original axes off by up to %.3g\n", worst, broken);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(broken, 1e-3);
+}
+
 TEST(Filters, ParameterDomainsAreEnforcedWithFieldNames) {
   const auto model = std::make_shared<const plants::CstrFilterModel>(plants::cstr_nominal());
   auto message = [](auto&& make) {
