@@ -367,6 +367,51 @@ TEST(Predictive, ErrorPredictionMatchesTheModelRunForward) {
   }
 }
 
+// The QP (4.40) against the cost it stands for, computed without the stacked matrices: for a move-blocked
+// input sequence u (4.42), J(u) = 1/2 sum_i e_{k+i}^T Q e_{k+i} + 1/2 sum_c u_c^T R u_c with e_{k+i} = L y_{k+i}
+// - z_ref from the model run forward (i = 0 .. np-1), so J(u) - J(0) = 1/2 u^T G u + d^T u for every u.
+// Tolerance 1e-9 relative (sums of ~100 products of order 1). Broken: the same identity with R counted
+// once per predicted step instead of once per move block fails.
+TEST(Predictive, TheQpIsTheCostOfTheModelRunForward) {
+  core::Rng rng = core::make_rng(kSeed, 11);
+  const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
+  plants::NarxRegressor h(kThreeTank);
+  h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  h.advance(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+  const VectorXd z_ref = random_vector(rng, 2, 1);
+  for (int nc : {2, 5}) {
+    constexpr int kNp = 7;
+    const auto pc = small_pc(kNp, nc, controllers::QpAlgorithm::kDenseIpm, 10);
+    controllers::PredictiveController ctrl(kThreeTank, pc);
+    ctrl.step(Z, h, z_ref);
+    auto cost = [&](const VectorXd& useq, bool r_per_step) {
+      plants::NarxRegressor sim = h;
+      VectorXd p(kThreeTank.n());
+      double J = 0;
+      for (int i = 0; i < kNp; ++i) {
+        const VectorXd e = pc.L * sim.outputs().head(3) - z_ref;
+        J += 0.5 * e.dot(pc.Q_cont * e);
+        const VectorXd u = useq.segment(2 * std::min(i, nc - 1), 2);
+        if (r_per_step || i < nc) J += 0.5 * u.dot(pc.R_cont * u);
+        sim.regressor(u, p);
+        sim.advance(Z * p, u);
+      }
+      return J;
+    };
+    double worst = 0, broken = 0;
+    for (int t = 0; t < 20; ++t) {
+      const VectorXd u = random_vector(rng, 2 * nc, 1);
+      const double qp = 0.5 * u.dot(ctrl.G() * u) + ctrl.d().dot(u);
+      const double scale = 1 + std::abs(qp);
+      worst = std::max(worst, std::abs(cost(u, false) - cost(VectorXd::Zero(2 * nc), false) - qp) / scale);
+      broken = std::max(broken, std::abs(cost(u, true) - cost(VectorXd::Zero(2 * nc), true) - qp) / scale);
+    }
+    std::printf("nc %d: |J(u) - J(0) - (u^T G u / 2 + d^T u)| / (1 + |.|) <= %.3g; R per step: %.3g\n", nc, worst, broken);
+    EXPECT_LT(worst, 1e-9) << "nc " << nc;
+    EXPECT_GT(broken, 1e-3) << "nc " << nc;
+  }
+}
+
 // Each ALGLIB algorithm's solution meets the KKT conditions of the box-constrained QP (4.40)-(4.41),
 // checked here from G and d; with inactive limits it is -G^-1 d.
 TEST(Predictive, SolutionsMeetTheKktConditionsOfTheBoxQp) {
