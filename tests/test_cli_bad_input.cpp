@@ -11,6 +11,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -545,6 +546,25 @@ TEST(Cli, CompareListsEveryControllerOnAShortRun) {
                           "\"final_weight_change\"", "\"free_run\"", "\"different parameters\""})
     EXPECT_NE(j.find(key), std::string::npos) << key << " missing in " << j;
   EXPECT_NE(r.output.find("PC np=5 h3<=0.05 w=100"), std::string::npos) << r.output;
+  // The figures, not only their keys: each within what the scenario allows before the run (levels and
+  // references in [0, h_max = 0.6 m], two pumps in [0, Q_max = 1e-4 m^3/s]: 0 < mean e^2 <= 2 h_max^2,
+  // 0 < mean u^2 <= 2 Q_max^2), the constrained output's largest value inside [0, h_max], and each printed
+  // line the JSON's figure to its six digits.
+  const auto parsed = nlohmann::json::parse(j);
+  ASSERT_EQ(parsed["controllers"].size(), 3u);
+  for (const auto& c : parsed["controllers"]) {
+    const double e2 = c["mean_e2"].get<double>(), u2 = c["mean_u2"].get<double>();
+    EXPECT_GT(e2, 0) << c["name"];
+    EXPECT_LE(e2, 2 * 0.6 * 0.6) << c["name"];
+    EXPECT_GT(u2, 0) << c["name"];
+    EXPECT_LE(u2, 2 * 1e-4 * 1e-4) << c["name"];
+    EXPECT_EQ(c["failed_solves"], 0) << c["name"];
+    EXPECT_NE(r.output.find(fmt::format("mean e^2 {:.6g} m^2", e2)), std::string::npos) << c["name"] << ": " << r.output;
+    EXPECT_NE(r.output.find(fmt::format("mean u^2 {:.6g} m^6/s^2", u2)), std::string::npos) << c["name"] << ": " << r.output;
+  }
+  const double h3 = parsed["controllers"][2]["max_constrained_output"].get<double>();
+  EXPECT_GT(h3, 0);
+  EXPECT_LE(h3, 0.6);
 }
 
 // Section 4.2's CSTR study: bad values name their field, value, rule and equation.
