@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 60
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: deps test-deps configure build report test sanitize fuzz bench scenario-docs cli-docs clean
+.PHONY: deps test-deps configure build report test sanitize fuzz bench scenario-docs cli-docs equation-docs clean
 
 deps:
 	@bash scripts/deps.sh
@@ -58,6 +58,10 @@ scenario-docs: build
 # The command-line reference docs/cli-reference.md, generated from the program's --help.
 cli-docs: build
 	python3 scripts/cli_reference.py $(BUILD)/smcverify docs/cli-reference.md
+
+# The equation map docs/equations.md, generated from the equations the sources cite.
+equation-docs:
+	python3 scripts/equation_map.py . docs/equations.md
 
 clean:
 	rm -rf build out

@@ -97,6 +97,10 @@ set_tests_properties(readmes readmes_self_test PROPERTIES LABELS unit)
 add_test(NAME cli_reference COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/cli_reference.py
                                     $<TARGET_FILE:smcverify> --check ${PROJECT_SOURCE_DIR}/docs/cli-reference.md)
 set_tests_properties(cli_reference PROPERTIES LABELS unit)
+add_test(NAME equation_map COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/equation_map.py ${PROJECT_SOURCE_DIR}
+                                   --check ${PROJECT_SOURCE_DIR}/docs/equations.md)
+add_test(NAME equation_map_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/equation_map.py --self-test)
+set_tests_properties(equation_map equation_map_self_test PROPERTIES LABELS unit)
 
 # The shipped scenarios against the JSON Schema of `smcverify schema`, by an independent validator
 # (Debian's python3-jsonschema; the first interpreter that has it and PyYAML).
