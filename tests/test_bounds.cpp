@@ -171,3 +171,23 @@ TEST(Theorem14, InitialBoxRemedyUsesTheSmallestBound) {
     }
   EXPECT_TRUE(found);
 }
+
+// Every bound the robot's calculators report lies inside its enclosure, on every move and joint of the
+// three robot scenarios (certified() refuses it for the computed ones; the Ipopt roots and the closed
+// forms are checked here too).
+TEST(Theorem14, EveryReportedBoundLiesInsideItsEnclosure) {
+  for (const char* file : {"prop16_A_to_B.yaml", "prop17_B_to_C.yaml", "pick_and_place.yaml"}) {
+    const auto b = analysis::compute_bounds(analysis::load_scenario(std::string(SMCV_SOURCE_DIR) + "/scenarios/" + file));
+    int checked = 0;
+    for (const auto& seg : b.segments)
+      for (const auto& j : seg.joints)
+        for (const core::Certified* c : {&j.eta_dot_sup, &j.sigma_r_M, &j.rho, &j.tau1, &j.er_M, &j.er_M_star, &j.tau2, &j.tf,
+                                         &j.ydot_bound}) {
+          ++checked;
+          EXPECT_LE(c->lo, c->value) << file;
+          EXPECT_GE(c->hi, c->value) << file;
+          EXPECT_TRUE(std::isfinite(c->lo) && std::isfinite(c->hi)) << file;
+        }
+    EXPECT_GE(checked, 18) << file;
+  }
+}

@@ -68,12 +68,17 @@ TEST(IntervalRounding, RuntimeOperandsRoundOutward) {
 // certified(): the enclosure is the interval formulation's, never widened to fit the double value; a
 // value outside it (a formula that disagrees with its interval twin) is an internal error.
 TEST(IntervalRounding, ACertifiedValueOutsideItsEnclosureIsAnError) {
-  const auto c = smcv::proofs_check::certified(2.5, Interval(2.0, 3.0));
+  const auto c = smcv::proofs_check::certified("x (1.1)", 2.5, Interval(2.0, 3.0));
   EXPECT_EQ(c.lo, 2.0);
   EXPECT_EQ(c.hi, 3.0);
-  EXPECT_THROW(smcv::proofs_check::certified(1.0, Interval(2.0, 3.0)), std::logic_error);
-  EXPECT_THROW(smcv::proofs_check::certified(3.5, Interval(2.0, 3.0)), std::logic_error);
-  EXPECT_THROW(smcv::proofs_check::certified(std::nan(""), Interval(2.0, 3.0)), std::logic_error);
+  try {
+    smcv::proofs_check::certified("tau1 (5.122)", 1.0, Interval(2.0, 3.0));
+    ADD_FAILURE() << "a value below its enclosure";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("tau1 (5.122): the value 1 lies outside"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(smcv::proofs_check::certified("x (1.1)", 3.5, Interval(2.0, 3.0)), std::logic_error);
+  EXPECT_THROW(smcv::proofs_check::certified("x (1.1)", std::nan(""), Interval(2.0, 3.0)), std::logic_error);
 }
 
 // next_down / next_up are std::nextafter toward -inf / +inf at every kind of double: zeros, subnormals,

@@ -132,3 +132,16 @@ TEST(Theorem20, ADefaultProblemFailsItsOwnCheck) {
   }
   EXPECT_TRUE(core::all_hold(proofs_check::check(prop21())));
 }
+
+// Every bound Theorem 20's calculator reports lies inside its enclosure (Proposition 21's setting).
+TEST(Theorem20, EveryReportedBoundLiesInsideItsEnclosure) {
+  const auto r = proofs_check::theorem20(prop21());
+  std::vector<const core::Certified*> all{&r.qdot_M, &r.v_collision, &r.tau, &r.tau_proof, &r.b_required, &r.b_required_proof, &r.er_M};
+  for (const auto& j : r.joints)
+    for (const core::Certified* c : {&j.rho, &j.tau1, &j.er_M_star, &j.er_M, &j.tau2, &j.qdot_M}) all.push_back(c);
+  for (const core::Certified* c : all) {
+    EXPECT_LE(c->lo, c->value);
+    EXPECT_GE(c->hi, c->value);
+    EXPECT_TRUE(std::isfinite(c->lo) && std::isfinite(c->hi));
+  }
+}

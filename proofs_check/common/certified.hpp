@@ -17,13 +17,14 @@ using numerics::OutwardRounding;
 using numerics::sqrt2_enc;
 using numerics::up;
 
-// A double value with its enclosure, computed by two formulations (the double one and the interval
-// one). A value outside its enclosure means they disagree: that is an internal error (exit 3), never
-// widened over, so a wrong formula cannot hide inside its own enclosure.
-inline core::Certified certified(double value, const Interval& enc) {
+// The bound `name` (with its equation) as a double value with its enclosure, computed by two
+// formulations (the double one and the interval one). A value outside its enclosure means they
+// disagree: that is an internal error (exit 3) naming the bound, never widened over, so a wrong
+// formula cannot hide inside its own enclosure.
+inline core::Certified certified(const char* name, double value, const Interval& enc) {
   if (!(enc.lower() <= value && value <= enc.upper()))
-    throw std::logic_error(fmt::format("a bound's value {} lies outside its certified enclosure [{}, {}]: its double and "
-                                       "interval formulations disagree (an internal error)", value, enc.lower(), enc.upper()));
+    throw std::logic_error(fmt::format("{}: the value {} lies outside its certified enclosure [{}, {}]: its double and interval "
+                                       "formulations disagree (an internal error)", name, value, enc.lower(), enc.upper()));
   return {value, enc.lower(), enc.upper()};
 }
 

@@ -61,7 +61,7 @@ Certified sigma_r_sup(const CsmcParams& p, const InitialSet& s) {
   const Interval sigma =
       Interval(s.ydot_lo, s.ydot_hi) - alpha_enc * e - Interval(p.beta) * signed_pow(e, p.gamma);
   // The corner value is attained (sigma_r is monotone in er and y'), so it bounds the sup below.
-  return certified(value, Interval(down(value), std::max(-sigma.lower(), sigma.upper())));
+  return certified("sigma_r,M (5.116)", value, Interval(down(value), std::max(-sigma.lower(), sigma.upper())));
 }
 
 bool in_domain_of_attraction(const QuadraticBound& b, const InitialSet& s) {
@@ -118,12 +118,12 @@ JointBounds theorem14(const JointProblem& pr) {
 
   r.sigma_r_M = sigma_r_sup(p, pr.initial);
   const Interval rho_enc = min(Interval(p.mu_r) / sqrt2, Interval(p.mu_alpha) * Interval(p.eta_m));
-  r.rho = certified(std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho_enc);
+  r.rho = certified("rho (5.97)", std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho_enc);
   const double eps_cM = controllers::eps_c_max(p);                // (5.120)
   r.sigma_r_domain = p.eps_r + eps_cM;
   const Interval domain = Interval(p.eps_r) + Interval(eps_cM);
   const Interval tau1 = (Interval(r.sigma_r_M.lo, r.sigma_r_M.hi) - domain) / rho_enc;
-  r.tau1 = certified(std::max(0.0, (r.sigma_r_M.value - r.sigma_r_domain) / r.rho.value),
+  r.tau1 = certified("tau1 (5.122)", std::max(0.0, (r.sigma_r_M.value - r.sigma_r_domain) / r.rho.value),
                 Interval(std::max(0.0, tau1.lower()), std::max(0.0, tau1.upper())));
 
   r.er_M = solve_terminal_equation(alpha_enc, p.beta, p.gamma, domain + Interval(pr.mu_e) / sqrt2,
@@ -132,10 +132,10 @@ JointBounds theorem14(const JointProblem& pr) {
                                         pr.certify);
   const Interval tau2 = (Interval(r.er_M_star.lo, r.er_M_star.hi) - Interval(r.er_M.lo, r.er_M.hi)) *
                         sqrt2 / Interval(pr.mu_e);
-  r.tau2 = certified((r.er_M_star.value - r.er_M.value) * std::numbers::sqrt2 / pr.mu_e, tau2);
-  r.tf = certified(r.tau1.value + r.tau2.value, Interval(r.tau1.lo, r.tau1.hi) + tau2);
+  r.tau2 = certified("tau2 (5.123)", (r.er_M_star.value - r.er_M.value) * std::numbers::sqrt2 / pr.mu_e, tau2);
+  r.tf = certified("tf (5.121)", r.tau1.value + r.tau2.value, Interval(r.tau1.lo, r.tau1.hi) + tau2);
   const Interval erm(r.er_M.lo, r.er_M.hi);
-  r.ydot_bound = certified(r.sigma_r_domain + alpha * r.er_M.value + p.beta * std::pow(r.er_M.value, p.gamma),
+  r.ydot_bound = certified("|y'| after tf (5.127)", r.sigma_r_domain + alpha * r.er_M.value + p.beta * std::pow(r.er_M.value, p.gamma),
                       domain + terminal_lhs(alpha_enc, p.beta, p.gamma, erm));
   return r;
 }

@@ -140,30 +140,30 @@ SafetyBounds theorem20(const SafetyProblem& pr) {
     const Interval domain = Interval(p.eps_r) + eps_cM;
     const Interval mu_e(pr.mu_e[j]);
     const Interval rho = min(Interval(p.mu_r) / sqrt2, Interval(p.mu_alpha) * Interval(p.eta_m));
-    jb.rho = certified(std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho);
+    jb.rho = certified("rho (5.97)", std::min(p.mu_r / std::numbers::sqrt2, p.mu_alpha * p.eta_m), rho);
     jb.sigma_r_domain = p.eps_r + controllers::eps_c_max(p);
     const Interval tau1 = max(Interval(0.0), (l_low - domain) / rho);                           // (5.233)
-    jb.tau1 = certified(std::max(0.0, (g.l_low - p.eps_r - controllers::eps_c_max(p)) / jb.rho.value), tau1);
+    jb.tau1 = certified("tau1 (5.233)", std::max(0.0, (g.l_low - p.eps_r - controllers::eps_c_max(p)) / jb.rho.value), tau1);
     jb.er_M_star = solve_terminal_equation(alpha, p.beta, p.gamma, domain + l_low, pr.certify);      // (5.235)
     jb.er_M = solve_terminal_equation(alpha, p.beta, p.gamma, domain + mu_e / sqrt2, pr.certify);   // (5.236)
     const Interval tau2 = (enc(jb.er_M_star) - enc(jb.er_M)) * sqrt2 / mu_e;                         // (5.234)
-    jb.tau2 = certified((jb.er_M_star.value - jb.er_M.value) * std::numbers::sqrt2 / pr.mu_e[j], tau2);
-    jb.qdot_M = certified(2 * p.eps_r + 2 * controllers::eps_c_max(p) + pr.mu_e[j] / std::numbers::sqrt2,
+    jb.tau2 = certified("tau2 (5.234)", (jb.er_M_star.value - jb.er_M.value) * std::numbers::sqrt2 / pr.mu_e[j], tau2);
+    jb.qdot_M = certified("q'_M (5.230)", 2 * p.eps_r + 2 * controllers::eps_c_max(p) + pr.mu_e[j] / std::numbers::sqrt2,
                           Interval(2.0) * domain + mu_e / sqrt2);                                     // (5.230)
     tau1_max = max_of(tau1_max, jb.tau1);
     tau2_max = max_of(tau2_max, jb.tau2);
     const Interval sum = enc(jb.tau1) + enc(jb.tau2);
-    tau_sum = max_of(tau_sum, certified(jb.tau1.value + jb.tau2.value, sum));
+    tau_sum = max_of(tau_sum, certified("tau1 + tau2 (5.244)", jb.tau1.value + jb.tau2.value, sum));
     r.er_M = max_of(r.er_M, jb.er_M);
     r.qdot_M = max_of(r.qdot_M, jb.qdot_M);
   }
   const double reach = pr.d1 + 2 * pr.d2;
   const Interval reach_enc = Interval(pr.d1) + Interval(2.0) * Interval(pr.d2);
-  r.v_collision = certified(r.qdot_M.value * reach, enc(r.qdot_M) * reach_enc);                  // (5.229)
-  r.tau = certified(tau1_max.value + tau2_max.value, enc(tau1_max) + enc(tau2_max));             // (5.232)
+  r.v_collision = certified("speed at collision (5.229)", r.qdot_M.value * reach, enc(r.qdot_M) * reach_enc);                  // (5.229)
+  r.tau = certified("tau (5.232)", tau1_max.value + tau2_max.value, enc(tau1_max) + enc(tau2_max));             // (5.232)
   r.tau_proof = tau_sum;                                                                           // (5.244)
   auto b_for = [&](const Certified& tau) {                                                         // (5.228)
-    return certified((pr.v_max + g.l_low * reach) * tau.value + pr.ro,
+    return certified("required b (5.228)", (pr.v_max + g.l_low * reach) * tau.value + pr.ro,
                      (Interval(pr.v_max) + l_low * reach_enc) * enc(tau) + Interval(pr.ro));
   };
   r.b_required = b_for(r.tau);
