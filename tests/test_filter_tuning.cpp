@@ -28,15 +28,19 @@ const analysis::TrainingResult& find(const analysis::StudyResult& r, int j, anal
 }
 }  // namespace
 
-TEST(FilterStudy, Theorem5TunedCombinedFilterIsNeverWorseThanTheReformulatedSvsf) {
+TEST(FilterStudy, Theorem5TunedCombinedFilterImprovesOnTheReformulatedSvsf) {
   const auto s = small_study();
   const auto r = analysis::run_study(s, 60, 2, false);
   for (int j = 0; j < s.training_models; ++j) {
     const auto& rf = find(r, j, analysis::FilterKind::kRf);
     const auto& ca = find(r, j, analysis::FilterKind::kCa);
-    // The CA search starts at (iota_bar = 0, psi = RF optimum), where CA is the RF filter (3.100).
+    // The CA search starts at (iota_bar = 0, psi = RF optimum), where CA is the RF filter (3.100), so
+    // J_CA <= J_RF holds by construction; what can fail is the improvement. On these training models CA
+    // must do better than its start by at least 10 % (measured: 57 % and 84 %): a search that returned
+    // its start point, or a CA that ignored the Kalman part, would not.
     EXPECT_NEAR(ca.start_J, rf.J, 1e-12 * rf.J) << "training " << j;
-    EXPECT_LE(ca.J, rf.J) << "training " << j;
+    EXPECT_LT(ca.J, 0.9 * rf.J) << "training " << j;
+    std::printf("training %d: J_RF %.9g, J_CA %.9g (%.3g %% lower)\n", j, rf.J, ca.J, 100 * (1 - ca.J / rf.J));
     for (const auto& t : r.training) EXPECT_TRUE(std::isfinite(t.J)) << analysis::to_string(t.kind);
     EXPECT_EQ(ca.exceedings_possible, 2 * 36000);   // 60 min at Ts = 0.1 s
   }
