@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <limits>
+#include <map>
 
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 
@@ -85,4 +86,31 @@ TEST(FilterStudy, Theorem5CheckCatchesACombinedFilterThatIsNotTheReformulatedSvs
   EXPECT_TRUE(analysis::study_check_failures(rows(0.02, 0.015)).empty());
   EXPECT_EQ(analysis::study_check_failures(rows(0.0201, 0.015)).size(), 1u);
   EXPECT_EQ(analysis::study_check_failures(rows(0.02, std::numeric_limits<double>::infinity())).size(), 1u);
+}
+
+// Table 3.4's comparative claim under the thesis's own tunings (Tables A.1 and 3.3: the scenario's
+// `evaluate` sets), 100 realizations per input as in Section 3.5.2: the combined filter has the smallest
+// mean c_error of the three filters for every training model and input, 10 of 10, under the reading the
+// thesis simulated (the alternative sigma_CA; docs/thesis-values.md). Under the stated reading the same
+// parameters keep it in 8 of 10 only: the count can fail.
+TEST(FilterStudy, Table34TheCombinedFilterIsBestUnderTheThesissOwnTunings) {
+  auto ranking = [](bool alt) {
+    auto s = analysis::load_cstr_study(std::string(SMCV_SOURCE_DIR) + "/scenarios/cstr_filters.yaml");
+    if (alt) s = analysis::with_alt_reading(s);
+    s.training_models = 1;   // the trained filters are not ranked here
+    const auto r = analysis::run_study(s, 1, 2, false);
+    std::map<std::pair<std::string, double>, std::map<std::string, double>> means;
+    for (const auto& t : r.test)
+      if (!t.set.empty()) means[{t.set, t.input_K}][t.filter] = t.mean;
+    int best = 0, cases = 0;
+    for (const auto& [key, m] : means) {
+      ++cases;
+      best += m.at("CA") < m.at("EKF") && m.at("CA") < m.at("SVSF");
+    }
+    std::printf("%s reading: the combined filter best in %d of %d cases\n", alt ? "alternative" : "stated", best, cases);
+    EXPECT_EQ(cases, 10);
+    return best;
+  };
+  EXPECT_EQ(ranking(true), 10);
+  EXPECT_LT(ranking(false), 10);
 }
