@@ -99,6 +99,16 @@ json figures_for(const Scenario& s, const ScenarioBounds& b, const RunResult& r,
                              with(column([](const TraceSample& x) { return x.tau(1); }), "tau_2", "l lw 1.5")};
   figs["torque"] = plot(dir, s.name + "_torque", "set title 'Input torques (like Fig. 5.8a)'\nset xlabel 't [s]'\n"
                         "set ylabel 'N m'\nplot " + series_data(dir, s.name + "_torque.dat", torque) + "\n");
+  // The end effector in the plane (forward kinematics (5.149) of the traced joints) and the waypoints.
+  Series path{"end effector", "l lw 1.5 lc rgb '#1f77b4'", {}, {}}, points{"waypoints", "p pt 7 ps 1.5 lc rgb '#d62728'", {}, {}};
+  for (const auto& x : tr) {
+    const core::Vec2 p = plants::forward_kinematics(s.robot, x.q);
+    path.x.push_back(p(0)), path.y.push_back(p(1));
+  }
+  for (const auto& w : s.waypoints) points.x.push_back(w.xy(0)), points.y.push_back(w.xy(1));
+  figs["path"] = plot(dir, s.name + "_path", "set title 'End-effector path through the waypoints (like Fig. 5.5)'\nset xlabel 'x [m]'\n"
+                      "set ylabel 'y [m]'\nset size ratio -1\nset key below\nplot " +
+                      series_data(dir, s.name + "_path.dat", {path, points}) + "\n");
   const double t_end = tr.empty() ? 0 : tr.back().t;
   std::vector<Series> psi{with(column([](const TraceSample& x) { return std::abs(x.psi(0)); }), "|Psi_1|", "l lw 1.5"),
                           with(column([](const TraceSample& x) { return std::abs(x.psi(1)); }), "|Psi_2|", "l lw 1.5"),

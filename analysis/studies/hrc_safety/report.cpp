@@ -121,6 +121,13 @@ json figures(const SafetyScenario& s, const SafetyScenarioBounds& b, const Safet
       "set title 'Fastest robot point: exact (5.273), its bound (5.274), q_{M}(d1+2d2) (5.229) (like Fig. 5.14)'\n"
       "set xlabel 't [s]'\nset ylabel 'm/s'\nset logscale y\nset format y '10^{%L}'\nset yrange [1e-6:1]\nset key below\nplot " +
       series_data(dir, s.task.name + "_speed.dat", speed, 1e-12) + "\n");
+  const std::vector<Series> torque{column("tau_1", "l lw 1.5", [](const SafetyTraceSample& x) { return x.tau(0); }),
+                                   column("tau_2", "l lw 1.5", [](const SafetyTraceSample& x) { return x.tau(1); }),
+                                   column("p_{oc} in S", "l lc rgb '#aaaaaa' axes x1y2",
+                                          [](const SafetyTraceSample& x) { return x.in_stop_zone ? 1.0 : 0.0; })};
+  figs["torque"] = plot(dir, s.task.name + "_torque", "set title 'Input torques, the stop zone entered and left (like Fig. 5.15a)'\n"
+                        "set xlabel 't [s]'\nset ylabel 'N m'\nset y2range [-0.1:3]\nset key below\nplot " +
+                        series_data(dir, s.task.name + "_torque.dat", torque) + "\n");
   for (int j = 0; j < 2; ++j) {
     const std::string J = std::to_string(j + 1);
     const std::vector<Series> joint{

@@ -69,6 +69,27 @@ json figures(const ModelFreeScenario& s, const std::vector<ControllerRun>& runs,
   figs["levels"] = plot(dir, s.name + "_levels",
                         "set title 'Controlled levels and references (4.52)-(4.53) (like Fig. 4.2)'\n"
                         "set xlabel 't [min]'\nset ylabel 'level [m]'\nset key outside right\nplot " + plots + "\n");
+  // Fig. 4.3: the inflows of the same controllers.
+  {
+    const fs::path inflows = dir / (s.name + "_inputs.dat");
+    std::vector<const std::vector<double>*> q;
+    std::vector<std::string> who;
+    for (const ControllerRun* r : {find_run(runs, "min-LS"), pc}) {
+      if (!r) continue;
+      q.push_back(&r->result.q1), q.push_back(&r->result.q2);
+      who.push_back(r->spec.name);
+    }
+    if (!q.empty()) {
+      write_columns(inflows, runs.front().result.t, q);
+      const std::string d = fmt::format("'{}'", inflows.filename().string());
+      std::string p;
+      for (std::size_t k = 0; k < who.size(); ++k)
+        p += fmt::format("{}{} u ($1/60):({} * 1e4) w l lw 1.5 t '{}: Q1', {} u ($1/60):({} * 1e4) w l lw 1.5 dt 2 t '{}: Q2'",
+                         k ? ", " : "", d, fmt::format("${}", 2 + 2 * k), who[k], d, fmt::format("${}", 3 + 2 * k), who[k]);
+      figs["inputs"] = plot(dir, s.name + "_inputs", "set title 'Inflows Q1, Q2 of the pumps (like Fig. 4.3)'\n"
+                            "set xlabel 't [min]'\nset ylabel 'inflow [1e-4 m^3/s]'\nset key outside right\nplot " + p + "\n");
+    }
+  }
   // Fig. 4.4a: the frozen model fed its own outputs.
   const FreeRun& f = runs.front().result.free_run;
   if (!f.t.empty()) {
