@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 60
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: deps test-deps configure build report test sanitize fuzz bench scenario-docs cli-docs equation-docs clean
+.PHONY: deps test-deps configure build report test sanitize fuzz bench bench-check scenario-docs cli-docs equation-docs clean
 
 deps:
 	@bash scripts/deps.sh
@@ -49,6 +49,10 @@ bench: build
 	mkdir -p out/bench
 	$(BUILD)/bench/smcv_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=out/bench/smcv_bench.json --benchmark_out_format=json
+
+# A fresh benchmark run against bench/baseline.json: what got slower beyond its recorded spread (exit 1).
+bench-check: bench
+	python3 scripts/bench_check.py bench/baseline.json out/bench/smcv_bench.json
 
 # The scenario reference docs/scenarios/KIND.md, generated from the parameter declarations.
 scenario-docs: build

@@ -101,6 +101,8 @@ add_test(NAME equation_map COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/sc
                                    --check ${PROJECT_SOURCE_DIR}/docs/equations.md)
 add_test(NAME equation_map_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/equation_map.py --self-test)
 set_tests_properties(equation_map equation_map_self_test PROPERTIES LABELS unit)
+add_test(NAME bench_check_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/bench_check.py --self-test)
+set_tests_properties(bench_check_self_test PROPERTIES LABELS unit)
 
 # The shipped scenarios against the JSON Schema of `smcverify schema`, by an independent validator
 # (Debian's python3-jsonschema; the first interpreter that has it and PyYAML).
