@@ -172,7 +172,7 @@ TEST(CliBadInput, SubcommandTheStudyDoesNotSupport) {
     EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
   const Result t = run_cli("tune", base_scenario(), "robot_tune", "--budget 1 --quiet");
   EXPECT_EQ(t.code, 2) << t.output;
-  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, design, report"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("supports: bounds, simulate, verify, falsify, design, bench, report"), std::string::npos) << t.output;
 }
 
 // falsify: a budget outside [1, 100000], an unknown algorithm, a study without it: exit 2.
@@ -474,7 +474,7 @@ TEST(CliBadInput, TyposGetTheNearestKeyTabsAndSubcommandsAreNamed) {
   const Result sub = run_cli("simulat", base_scenario(), "subcommand");
   EXPECT_EQ(sub.code, 2) << sub.output;
   EXPECT_NE(sub.output.find("'simulat' is not a subcommand, did you mean `simulate`?"), std::string::npos) << sub.output;
-  EXPECT_NE(sub.output.find("subcommands: bounds, compare, design, falsify, reach, report, schema, simulate, tune, verify"),
+  EXPECT_NE(sub.output.find("subcommands: bench, bounds, compare, design, falsify, reach, report, schema, simulate, tune, verify"),
             std::string::npos) << sub.output;
   const Result flag = run_cli("verify", base_scenario(), "flag", "--thread 1");
   EXPECT_EQ(flag.code, 2) << flag.output;
@@ -813,6 +813,28 @@ TEST(CliBadInput, RobotDesignNeedsATorqueLimitAndWritesAScenarioVerifyConfirms) 
   EXPECT_NE(designed.output.find("designed:       tf <="), std::string::npos) << designed.output;
   const Result verified = run_command("verify " + out + " --runs 4 --quiet");
   EXPECT_EQ(verified.code, 0) << verified.output;
+}
+
+// bench on the robot: the three steps timed with the scenario's parameters, the controller's and the
+// closed loop's steps without an allocation (the suite's rule for step functions, seen through the
+// executable's counting operator new); a kind without a controller to time is refused naming the ones
+// it supports.
+TEST(CliBadInput, BenchTimesTheScenariosStepsAndTheyDoNotAllocate) {
+  const Result r = run_command("bench " + std::string(SMCV_SOURCE_DIR) + "/scenarios/prop16_A_to_B.yaml --repetitions 1 --min-time 0.01 --json -");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{'), r.output.rfind('}') - r.output.find('{') + 1));
+  ASSERT_EQ(j["steps"].size(), 3u);
+  EXPECT_EQ(j["steps"][0]["name"], "controller step");
+  EXPECT_EQ(j["steps"][2]["name"], "campaign run-step");
+  for (const auto& s : j["steps"]) EXPECT_GT(s["median_ns"].get<double>(), 0) << s["name"];
+  for (int k : {0, 1}) {
+    const auto& a = j["steps"][k]["allocations_per_step"];
+    if (a.is_null()) continue;   // an executable built with ASan does not count (analysis/cli/count_allocations.hpp)
+    EXPECT_EQ(a.get<double>(), 0) << j["steps"][k]["name"];
+  }
+  const Result none = run_command("bench " + std::string(SMCV_SOURCE_DIR) + "/scenarios/three_tank.yaml");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("does not support `smcverify bench`"), std::string::npos) << none.output;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // smcverify: the command line (analysis/cli/run.hpp) on the suite's own studies.
+#include "analysis/cli/count_allocations.hpp"
 #include "analysis/cli/run.hpp"
 #include "analysis/studies/registry.hpp"
 

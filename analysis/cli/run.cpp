@@ -136,6 +136,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
   analysis::FalsifyArgs fo;
   analysis::ReachArgs ro;
   analysis::DesignArgs dso;
+  analysis::BenchArgs beo;
   std::string shard, verify_seed, falsify_seed, design_seed, max_memory, out_dir = "out/report", scenario_dir, report_junit;
   std::vector<std::string> scenarios;
   bool quiet = false;
@@ -233,6 +234,13 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
   design->add_option("--json", dso.json, "write JSON to FILE ('-' for stdout)");
   design->add_flag("--quiet", quiet, "no progress on stderr");
   design->add_option("--max-steps", dso.max_steps, steps_help)->check(CLI::PositiveNumber);
+  auto* bench = app.add_subcommand("bench", "time the scenario's controller step, closed-loop step and campaign run-step with its own parameters (Google Benchmark)");
+  bench->add_option("scenario", beo.scenario, "scenario YAML (constrained_smc, siso_csmc, plant studies)")->required();
+  bench->add_option("--repetitions", beo.repetitions, "repetitions the median and spread are taken over (default 5)");
+  bench->add_option("--min-time", beo.min_time_s, "seconds each repetition runs at least (default 0.1)");
+  bench->add_option("--json", beo.json, "write JSON to FILE ('-' for stdout)");
+  bench->add_flag("--quiet", quiet, "no progress on stderr");
+  bench->add_option("--max-steps", beo.max_steps, steps_help)->check(CLI::PositiveNumber);
 
   auto* report = app.add_subcommand("report", "bounds, simulations and campaigns as a report");
   report->add_option("scenarios", scenarios, "scenario YAMLs (default: the built-in ones)");
@@ -259,7 +267,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
     std::cerr << "smcverify: invalid input: " << command_line_error(app, e, argc, argv) << "\n";
     return 2;
   }
-  for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro, &dso})
+  for (analysis::CommonArgs* c : std::initializer_list<analysis::CommonArgs*>{&bo, &so, &vo, &to, &co, &fo, &ro, &dso, &beo})
     c->progress = !quiet;
   vo.campaign.progress = !quiet;
   int code = 3;
@@ -285,7 +293,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
       if (!path.empty() && path != "-") outputs.emplace_back(what, path);
     };
     for (const auto& [sub, args] : std::initializer_list<std::pair<CLI::App*, const analysis::CommonArgs*>>{
-             {bounds, &bo}, {simulate, &so}, {verify, &vo}, {tune, &to}, {compare, &co}, {falsify, &fo}, {reach, &ro}, {design, &dso}})
+             {bounds, &bo}, {simulate, &so}, {verify, &vo}, {tune, &to}, {compare, &co}, {falsify, &fo}, {reach, &ro}, {design, &dso}, {bench, &beo}})
       if (*sub) {
         output("--json", args->json);
         inputs.emplace_back("scenario", args->scenario);
@@ -333,6 +341,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
     if (*falsify) code = run(fo, &analysis::Study::falsify, "falsify");
     if (*reach) code = run(ro, &analysis::Study::reach, "reach");
     if (*design) code = run(dso, &analysis::Study::design, "design");
+    if (*bench) code = run(beo, &analysis::Study::bench, "bench");
     analysis::write_stdout("");   // everything printed reached standard output, or exit 2 naming it
     return code;
   } catch (const analysis::MpiWorkerFinished&) {   // an MPI worker whose chunks are done: rank 0 reports

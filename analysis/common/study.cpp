@@ -36,7 +36,8 @@ std::vector<std::string> Study::subcommands() const {
   for (const auto& [name, has] : {std::pair{"bounds", bool(bounds)}, std::pair{"simulate", bool(simulate)},
                                   std::pair{"verify", bool(verify)}, std::pair{"tune", bool(tune)},
                                   std::pair{"compare", bool(compare)}, std::pair{"falsify", bool(falsify)},
-                                  std::pair{"reach", bool(reach)}, std::pair{"design", bool(design)}})
+                                  std::pair{"reach", bool(reach)}, std::pair{"design", bool(design)},
+                                  std::pair{"bench", bool(bench)}})
     if (has) out.emplace_back(name);
   if (report_section) out.emplace_back("report");
   return out;

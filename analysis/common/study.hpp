@@ -77,6 +77,10 @@ struct DesignArgs : CommonArgs {
   int confirm_runs = 64;                // --confirm-runs: the campaign that checks the best candidate
   std::string out;                      // --out FILE: the scenario with the best parameters
 };
+struct BenchArgs : CommonArgs {
+  int repetitions = 5;                  // --repetitions: medians and spreads over these
+  double min_time_s = 0.1;              // --min-time: each repetition runs at least this long
+};
 struct ReachArgs : CommonArgs {
   std::optional<long long> steps;       // >= 1; absent: the scenario's horizon
   double max_memory_bytes = 0;          // 0: a quarter of the machine's memory
@@ -118,6 +122,7 @@ struct Study {
   Command<FalsifyArgs> falsify;
   Command<ReachArgs> reach;
   Command<DesignArgs> design;
+  Command<BenchArgs> bench;
   // Reads a scenario file and runs every check that comes before work (the work limit `max_steps`
   // included), as each subcommand does; throws core::InvalidParameter on any bad input. The fuzzer
   // calls it for every registered study.

@@ -8,6 +8,8 @@
 #include "analysis/common/claims.hpp"
 #include "analysis/common/command_output.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/sampled_loop.hpp"
+#include "analysis/common/step_timing.hpp"
 #include "analysis/plant_study/plant_design.hpp"
 #include "analysis/plant_study/plant_relay.hpp"
 #include "analysis/plant_study/plant_report.hpp"
@@ -132,6 +134,47 @@ int cmd_reach(const Context& x, const ReachArgs& o) {
   return reach_command(s.loop, c.constraint, hypotheses_hold(s), o, x.kind);
 }
 
+// The steps of bench's campaign call: one seeded run over this many sampling steps (or the horizon).
+constexpr long long kBenchRunSteps = 2000;
+
+int cmd_bench(const Context& x, const BenchArgs& o) {
+  const LoadedPlant loaded = x.load(o.scenario, false);
+  auto model = loaded.model;
+  auto s = std::make_shared<const PlantScenario>(loaded.scenario);
+  require_work(*s, 1, o.max_steps);
+  const LawChecks l = law_checks(*model, *s, false);
+  auto setup = std::make_shared<const PlantSetup>(draw_plant_run(*s, s->loop.seed, 0));
+  // A campaign's run-step: run 0 of the scenario's seed over at most kBenchRunSteps steps.
+  auto shortened = std::make_shared<PlantScenario>(*s);
+  shortened->loop.steps = std::min(s->loop.steps, kBenchRunSteps);
+  auto run = s->relay ? PlantRun([model, shortened, d = *l.relay](const PlantSetup& u) { return simulate_relay(*model, *shortened, d, d, u); })
+                      : PlantRun([model, shortened, c = *l.csmc](const PlantSetup& u) { return simulate_plant(*model, *shortened, c, u); });
+  std::vector<TimedStep> steps;
+  if (!s->relay) {
+    const auto variant = s->loop.ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical;
+    auto ctrl = std::make_shared<controllers::Csmc>(s->loop.params, variant);
+    auto state = std::make_shared<core::Vec2>(s->loop.initial.er_lo, 0.01);   // (er, y') at the start
+    steps.push_back({"controller step", fmt::format("Algorithm {} on (er, y'), the bound (5.151) and its rate", s->loop.ideal ? 2 : 3),
+                     [ctrl, state, s] {
+                       (*state)(1) = -(*state)(1);
+                       siso_input(*ctrl, s->loop, *state);
+                     }});
+    auto loop_ctrl = std::make_shared<controllers::Csmc>(s->loop.params, variant);
+    auto xs = std::make_shared<Eigen::VectorXd>(Eigen::Map<const Eigen::VectorXd>(setup->x0.data(), static_cast<Eigen::Index>(setup->x0.size())));
+    steps.push_back({"closed-loop step", "the relative-degree form at the sample, the controller, the plant's f + g u under the held input, one RK4 step",
+                     [model, loop_ctrl, xs, s, setup] {
+                       const plants::RelativeDegreeForm<double> f = model->form(xs->data(), setup->p.data());
+                       const double u = siso_input(*loop_ctrl, s->loop, {s->w - f.y, f.ydot});
+                       auto field = [&](const Eigen::VectorXd& y) { return plant_field(*model, setup->p.data(), y, u); };
+                       *xs = rk4_step(*xs, field(*xs), s->loop.dt, field);
+                     }});
+  }
+  steps.push_back({"campaign run-step", fmt::format("run 0 of seed {} over {} steps, its monitors and assumptions included", s->loop.seed,
+                                                    shortened->loop.steps),
+                   [run, setup] { run(*setup); }, static_cast<double>(shortened->loop.steps)});
+  return bench_command(x.kind, s->loop.name, steps, o);
+}
+
 int cmd_design(const Context& x, const DesignArgs& o) {
   const LoadedPlant loaded = x.load(o.scenario, false);
   const PlantModel& m = *loaded.model;
@@ -174,6 +217,7 @@ Study plant_study(const std::string& kind, const std::string& title, std::shared
   st.simulate = [x](const SimulateArgs& o) { return cmd_simulate(*x, o); };
   st.verify = [x](const VerifyArgs& o) { return cmd_verify(*x, o); };
   st.reach = [x](const ReachArgs& o) { return cmd_reach(*x, o); };
+  st.bench = [x](const BenchArgs& o) { return cmd_bench(*x, o); };
   st.falsify = [x](const FalsifyArgs& o) { return cmd_falsify(*x, o); };
   st.design = [x](const DesignArgs& o) { return cmd_design(*x, o); };
   st.report_section = [x](const std::string& path, const ReportContext& ctx, int&) {

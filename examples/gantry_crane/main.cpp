@@ -1,5 +1,6 @@
 // crane_smcverify: smcverify with one more study, the gantry crane of gantry_crane.hpp (`kind:
 // gantry_crane`). Every subcommand of smcverify works on its scenario files (crane_move.yaml).
+#include "analysis/cli/count_allocations.hpp"   // bench's allocations per step (one translation unit)
 #include "analysis/cli/run.hpp"
 #include "analysis/plant_study/plant_study.hpp"
 #include "analysis/studies/registry.hpp"

@@ -6,6 +6,9 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/step_timing.hpp"
+#include "analysis/studies/constrained_smc/batched_simulation.hpp"
+#include "controllers/constrained_smc/robot_csmc.hpp"
 #include "analysis/studies/constrained_smc/campaign.hpp"
 #include "analysis/studies/constrained_smc/falsify.hpp"
 #include "analysis/studies/constrained_smc/results_json.hpp"
@@ -141,6 +144,60 @@ int cmd_design(const DesignArgs& o) {
   return g.found ? 0 : 1;
 }
 
+// The runs and the horizon of bench's campaign call: enough run-steps to time, few enough for a short call.
+constexpr int kBenchRuns = 8;
+constexpr double kBenchHorizonS = 0.5;
+
+int cmd_bench(const BenchArgs& o) {
+  const auto s = load_scenario(o.scenario);
+  require_work(s, o.max_steps);
+  const ScenarioBounds b = compute_bounds(s);
+  require_hypotheses(b.hypotheses);
+  const core::Vec2 w = s.waypoints[1].q;
+  // The controller at the first waypoint, the speeds' sign flipped every call (the law's branches vary).
+  auto ctrl = std::make_shared<controllers::RobotCsmc>(s.joints, s.bound, s.robot);
+  auto q = std::make_shared<core::Vec2>(s.waypoints[0].q);
+  auto qd = std::make_shared<core::Vec2>(0.01, -0.01);
+  // The closed loop from the nominal start: one sampling interval of the nominal run per call.
+  auto loop_ctrl = std::make_shared<controllers::RobotCsmc>(s.joints, s.bound, s.robot);
+  auto x = std::make_shared<plants::RobotState>(plants::RobotState{s.waypoints[0].q, core::Vec2::Zero()});
+  // The campaign's run-step: kBenchRuns seeded runs of kBenchHorizonS each, batched where this machine can.
+  Scenario c = campaign_view(s);
+  c.run_to_tf = false, c.hold_s = 0, c.max_segment_s = kBenchHorizonS;
+  c.waypoints.resize(2);
+  const ScenarioBounds cb = compute_bounds(c);
+  auto setups = std::make_shared<std::vector<RunSetup>>();
+  for (int i = 0; i < kBenchRuns; ++i) setups->push_back(draw_run(c, c.seed, i));
+  const bool batched = batch_supports(c);
+  auto campaign = [c, cb, setups, batched] {
+    return batched ? simulate_batch(c, cb, *setups) : [&] {
+      std::vector<RunResult> r;
+      for (const auto& u : *setups) r.push_back(simulate(c, cb, u));
+      return r;
+    }();
+  };
+  double run_steps = 0;
+  for (const auto& r : campaign())
+    for (const auto& seg : r.segments) run_steps += std::round((seg.end_s - seg.start_s) / c.dt);
+  const std::vector<TimedStep> steps{
+      {"controller step", "Algorithm 3 on both joints (5.161)-(5.165) and the computed torque (5.152)",
+       [ctrl, q, qd, w] {
+         *qd = -*qd;
+         ctrl->step(*q, *qd, w);
+       }},
+      {"closed-loop step", "the controller, the robot (5.147) under the held torque, one Euler step of dt",
+       [loop_ctrl, x, w, dt = s.dt, robot = s.robot] {
+         const plants::JointTrig trig = plants::joint_trig(x->q);
+         const core::Vec2 tau = loop_ctrl->step(x->q, x->qd, w, trig);
+         const core::Vec2 acc = plants::acceleration(robot, trig, x->qd, tau, 0.0);
+         x->q += dt * x->qd, x->qd += dt * acc;
+       }},
+      {"campaign run-step", fmt::format("{} seeded runs of {} s, {} engine, monitors included", kBenchRuns, kBenchHorizonS,
+                                        batched ? fmt::format("batched ({})", batch_isa().name) : "scalar"),
+       [campaign] { campaign(); }, run_steps}};
+  return bench_command("constrained_smc", s.name, steps, o);
+}
+
 }  // namespace
 
 Study constrained_smc_study() {
@@ -155,6 +212,7 @@ Study constrained_smc_study() {
   s.verify = cmd_verify;
   s.falsify = cmd_falsify;
   s.design = cmd_design;
+  s.bench = cmd_bench;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const Scenario s = load_scenario(path);
     require_work(s, c.max_steps);

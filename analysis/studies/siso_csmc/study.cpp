@@ -17,6 +17,8 @@
 #include "analysis/common/interrupt.hpp"
 #include "analysis/common/json_helpers.hpp"
 #include "analysis/common/output_files.hpp"
+#include "analysis/common/sampled_loop.hpp"
+#include "analysis/common/step_timing.hpp"
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/siso_csmc/campaign.hpp"
 #include "analysis/studies/siso_csmc/falsify.hpp"
@@ -97,6 +99,32 @@ int cmd_falsify(const FalsifyArgs& o) {
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), core::all_hold(plant_hypotheses(s)));
 }
 
+int cmd_bench(const BenchArgs& o) {
+  auto s = std::make_shared<const SisoScenario>(load(o.scenario, false, std::nullopt));
+  require_work(*s, 1, o.max_steps);
+  auto c = std::make_shared<const SisoChecks>(checked_siso(*s, false));
+  auto x = std::make_shared<const SisoSetup>(draw_siso_run(*s, s->seed, 0));
+  const auto variant = s->ideal ? controllers::CsmcVariant::kIdeal : controllers::CsmcVariant::kPractical;
+  auto ctrl = std::make_shared<controllers::Csmc>(s->params, variant);
+  auto state = std::make_shared<core::Vec2>(x->start.er, 0.01);
+  auto loop_ctrl = std::make_shared<controllers::Csmc>(s->params, variant);
+  auto loop_state = std::make_shared<core::Vec2>(x->start.er, x->start.ydot);
+  const std::vector<TimedStep> steps{
+      {"controller step", fmt::format("Algorithm {} on (er, y'), the bound (5.151) and its rate", s->ideal ? 2 : 3),
+       [ctrl, state, s] {
+         (*state)(1) = -(*state)(1);
+         siso_input(*ctrl, *s, *state);
+       }},
+      {"closed-loop step", "the controller and (5.33) under run 0's first Psi, Gamma, one Euler step of dt",
+       [loop_ctrl, loop_state, s, x] {
+         const double u = siso_input(*loop_ctrl, *s, *loop_state);
+         *loop_state = euler_step(*loop_state, siso_field(*loop_state, {u, x->disturbance.psi_at(0), x->disturbance.gamma_at(0)}), s->dt);
+       }},
+      {"campaign run-step", fmt::format("run 0 of seed {} over its {} steps, its monitors included", s->seed, s->steps),
+       [s, c, x] { simulate_siso(*s, *c, x->start, x->disturbance); }, static_cast<double>(s->steps)}};
+  return bench_command("siso_csmc", s->name, steps, o);
+}
+
 int cmd_reach(const ReachArgs& o) {
   const SisoScenario s = load(o.scenario, o.allow_unsafe);
   const SisoChecks c = checked_siso(s, false);   // reach takes no --accept-coarse-dt
@@ -148,6 +176,7 @@ Study siso_csmc_study() {
   st.verify = cmd_verify;
   st.falsify = cmd_falsify;
   st.reach = cmd_reach;
+  st.bench = cmd_bench;
   st.report_section = [](const std::string& path, const ReportContext& ctx, int&) {
     const SisoScenario s = load_siso_scenario(path);
     require_work(s, 2.0 * ctx.runs + 9, ctx.max_steps);
