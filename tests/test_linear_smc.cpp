@@ -271,3 +271,20 @@ TEST(LinearSmc, ReachingTimeGainAndUltimateBoundByHand) {
   EXPECT_NEAR(layer.ks(), 0.9071068, 1e-7);
   EXPECT_NEAR(layer.ultimate_sigma_bound(), 0.3087800, 1e-7);
 }
+
+// (2.39) for integral tracking (2.59) by hand: with Upsilon = -2 I, P2 = I / 4 solves Upsilon^T P2 + P2
+// Upsilon = -I, so sqrt(V(t0)) / (gamma sqrt(lambda_min(P2))) = ||sigma(t0)|| / gamma, sigma(t0) = S zeta(t0)
+// with mu(t0) = 0 (read from the controller's first step, before mu moves). k_s = ||S2 B~2||_F xi_M + gamma
+// with S2 B~2 = B2 of the regular form, whose Frobenius norm is B's (an orthogonal T). Tolerance 1e-12.
+TEST(LinearSmc, IntegralTrackingReachingTimeAndGainByHand) {
+  core::Rng rng = core::make_rng(kSeed, 31);
+  const MatrixXd A = random(rng, 4, 4), B = random(rng, 4, 2), C = random(rng, 2, 4);
+  const VectorXcd poles = (VectorXcd(4) << -1.0, -1.5, -2.0, -2.5).finished();
+  controllers::IntegralTrackingSmc c({A, B, C, poles, -2 * MatrixXd::Identity(2, 2), 0.5, 0.2});
+  EXPECT_LT((c.P2() - 0.25 * MatrixXd::Identity(2, 2)).norm(), 1e-12);
+  const VectorXd x0 = random(rng, 4, 1);
+  const double bound = c.reaching_time_bound(x0);
+  c.step(x0, VectorXd::Zero(2), 1e-4);
+  EXPECT_NEAR(bound, c.sigma().norm() / 0.2, 1e-12 * (1 + bound));
+  EXPECT_NEAR(c.ks(), B.norm() * 0.5 + 0.2, 1e-12);
+}
