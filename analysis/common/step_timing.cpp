@@ -1,5 +1,6 @@
 #include "analysis/common/step_timing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -32,13 +33,14 @@ class Collector : public benchmark::BenchmarkReporter {
   std::map<std::string, std::map<std::string, double>> times;
 };
 
+// Over about 1000 steps of work (one call at least): a campaign call is many steps.
 double allocations_per_call(const TimedStep& s) {
   if (!&smcv_allocation_count) return -1;
   s.call();   // warm: buffers sized on the first call are not the step's
-  constexpr int kCalls = 1000;
+  const int calls = std::max(1, static_cast<int>(1000 / s.work));
   const long long before = smcv_allocation_count();
-  for (int i = 0; i < kCalls; ++i) s.call();
-  return static_cast<double>(smcv_allocation_count() - before) / kCalls;
+  for (int i = 0; i < calls; ++i) s.call();
+  return static_cast<double>(smcv_allocation_count() - before) / calls;
 }
 
 }  // namespace

@@ -5,6 +5,10 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/step_timing.hpp"
+#include "analysis/studies/constrained_smc/batched_simulation.hpp"
+#include "analysis/studies/hrc_safety/safety_batched.hpp"
+#include "controllers/safety/safe_robot_csmc.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/hrc_safety/campaign.hpp"
 #include "analysis/studies/hrc_safety/falsify.hpp"
@@ -123,6 +127,54 @@ int cmd_falsify(const FalsifyArgs& o) {
   return unsafe_exit_code(falsify_exit_code(f.search, f.monte_carlo), hold);
 }
 
+// The runs of bench's campaign call.
+constexpr int kSafetyBenchRuns = 4;
+
+int cmd_bench(const BenchArgs& o) {
+  const SafetyScenario s = load_safety_scenario(o.scenario);
+  require_work(s, o.max_steps);
+  const SafetyScenarioBounds b = compute_safety_bounds(s);
+  require_safety(b.hypotheses, false);
+  const core::Vec2 w = s.task.waypoints[1].q, p_oc = s.safety.obstacle_start;
+  // The supervisor at the first waypoint with the obstacle at its start, at rest; the speeds' sign
+  // flipped every call.
+  auto ctrl = std::make_shared<controllers::SafeRobotCsmc>(s.task.joints, s.safety.contour, s.safety.b, s.task.robot);
+  auto q = std::make_shared<core::Vec2>(s.task.waypoints[0].q);
+  auto qd = std::make_shared<core::Vec2>(0.01, -0.01);
+  auto loop_ctrl = std::make_shared<controllers::SafeRobotCsmc>(s.task.joints, s.safety.contour, s.safety.b, s.task.robot);
+  auto x = std::make_shared<plants::RobotState>(plants::RobotState{s.task.waypoints[0].q, core::Vec2::Zero()});
+  const SafetyScenario c = campaign_view(s);
+  const SafetyScenarioBounds cb = compute_safety_bounds(c);
+  auto setups = std::make_shared<std::vector<SafetyRunSetup>>();
+  for (int i = 0; i < kSafetyBenchRuns; ++i) setups->push_back(draw_safety_run(c, c.task.seed, i));
+  const bool batched = batch_supports(c.task);
+  auto campaign = [c, cb, setups, batched] {
+    if (batched) return simulate_safety_batch(c, cb, *setups);
+    std::vector<SafetyRunResult> r;
+    for (const auto& u : *setups) r.push_back(simulate_safety(c, cb, u));
+    return r;
+  };
+  double run_steps = 0;
+  for (const auto& r : campaign()) run_steps += std::round(r.end_s / c.task.dt);
+  const std::vector<TimedStep> steps{
+      {"controller step", "Algorithm 4's stop zone, the contour graph (5.198), Algorithm 3 on both joints, (5.152)",
+       [ctrl, q, qd, w, p_oc] {
+         *qd = -*qd;
+         ctrl->step(*q, *qd, w, p_oc, core::Vec2::Zero());
+       }},
+      {"closed-loop step", "the supervisor, the robot (5.147) under the held torque, one Euler step (the obstacle at rest)",
+       [loop_ctrl, x, w, p_oc, dt = s.task.dt, robot = s.task.robot] {
+         const plants::JointTrig trig = plants::joint_trig(x->q);
+         const core::Vec2 tau = loop_ctrl->step(x->q, x->qd, w, p_oc, core::Vec2::Zero(), trig);
+         const core::Vec2 acc = plants::acceleration(robot, trig, x->qd, tau, 0.0);
+         x->q += dt * x->qd, x->qd += dt * acc;
+       }},
+      {"campaign run-step", fmt::format("{} seeded campaign runs to their end, {} engine, the obstacle and monitors included",
+                                        kSafetyBenchRuns, batched ? fmt::format("batched ({})", batch_isa().name) : "scalar"),
+       [campaign] { campaign(); }, run_steps}};
+  return bench_command("hrc_safety", s.task.name, steps, o);
+}
+
 }  // namespace
 
 Study hrc_safety_study() {
@@ -140,6 +192,7 @@ Study hrc_safety_study() {
   s.simulate = cmd_simulate;
   s.verify = cmd_verify;
   s.falsify = cmd_falsify;
+  s.bench = cmd_bench;
   s.report_section = [](const std::string& path, const ReportContext& c, int& exit_code) {
     const SafetyScenario s = load_safety_scenario(path);
     require_work(s, c.max_steps);
