@@ -235,7 +235,7 @@ int run(int argc, char** argv, const analysis::Registry& registry) {
   design->add_flag("--quiet", quiet, "no progress on stderr");
   design->add_option("--max-steps", dso.max_steps, steps_help)->check(CLI::PositiveNumber);
   auto* bench = app.add_subcommand("bench", "time the scenario's controller step, closed-loop step and campaign run-step with its own parameters (Google Benchmark)");
-  bench->add_option("scenario", beo.scenario, "scenario YAML (constrained_smc, siso_csmc, plant studies)")->required();
+  bench->add_option("scenario", beo.scenario, "scenario YAML (constrained_smc, hrc_safety, siso_csmc, plant studies)")->required();
   bench->add_option("--repetitions", beo.repetitions, "repetitions the median and spread are taken over (default 5)");
   bench->add_option("--min-time", beo.min_time_s, "seconds each repetition runs at least (default 0.1)");
   bench->add_option("--json", beo.json, "write JSON to FILE ('-' for stdout)");
