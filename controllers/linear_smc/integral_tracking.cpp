@@ -59,12 +59,10 @@ IntegralTrackingSmc::IntegralTrackingSmc(const IntegralTrackingParams& p) : p_(p
   As_ = A11 - A12s_ * M;
   S_.resize(m, m + n);
   S_ << M, Eigen::MatrixXd::Identity(m, m);   // (2.53)-(2.54), S2 = I
-  SA_ = S_ * As;
   N1_ = Eigen::MatrixXd::Zero(n, m);
   N1_.topRows(m).setIdentity();
-  S1N1_ = M * N1_;
   const Eigen::MatrixXd B2 = rf.B_bar.bottomRows(m);
-  B2_inv_ = B2.inverse();
+  const Eigen::MatrixXd B2_inv = B2.inverse();
   // (2.27) as the proof of (2.39) uses it, Upsilon^T P2 + P2 Upsilon = -I (printed transposed).
   const auto lyap = numerics::solve_lyapunov(p.Upsilon.transpose(), Eigen::MatrixXd::Identity(m, m));
   if (!lyap.status.ok) throw core::InvalidParameter("(2.27): " + lyap.status.what);
@@ -72,22 +70,30 @@ IntegralTrackingSmc::IntegralTrackingSmc(const IntegralTrackingParams& p) : p_(p
   lambda_min_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P2_).eigenvalues().minCoeff();
   ks_ = B2.norm() * p.xi_M + p.gamma;   // (2.57), Frobenius as (2.25)
   zeta_ = Eigen::VectorXd::Zero(m + n);
-  sigma_ = Psigma_ = v_ = u_ = y_ = Eigen::VectorXd::Zero(m);
+  sigma_ = Psigma_ = u_ = Eigen::VectorXd::Zero(m);
+  // (2.56) regrouped: u = -B2^-1 (S A* - Upsilon S) zeta - B2^-1 S1 N1 w - (k_s / ||P2 sigma||) B2^-1 P2 sigma.
+  stacked_.resize(4 * m, m + n);
+  stacked_ << S_, P2_ * S_, -B2_inv * (S_ * As - p.Upsilon * S_), B2_inv * P2_ * S_;
+  reference_ = -B2_inv * (M * N1_);
+  TC_.resize(n + m, n);
+  TC_ << T_, p.Cr;
+  parts_ = Eigen::VectorXd::Zero(4 * m);
+  tc_ = Eigen::VectorXd::Zero(n + m);
 }
 
 const Eigen::VectorXd& IntegralTrackingSmc::step(const Eigen::VectorXd& x, const Eigen::VectorXd& w, double dt) {
   const long m = p_.B.cols();
-  zeta_.tail(p_.A.rows()).noalias() = T_ * x;
-  sigma_.noalias() = S_ * zeta_;                 // (2.53)
-  Psigma_.noalias() = P2_ * sigma_;
+  const long n = p_.A.rows();
+  tc_.noalias() = TC_ * x;                       // z = T x (2.41), y_r = C_r x (2.40)
+  zeta_.tail(n) = tc_.head(n);
+  parts_.noalias() = stacked_ * zeta_;
+  sigma_ = parts_.head(m);                       // (2.53)
+  Psigma_ = parts_.segment(m, m);
   const double norm = Psigma_.norm();
-  v_.noalias() = SA_ * zeta_;
-  v_.noalias() -= p_.Upsilon * sigma_;
-  v_.noalias() += S1N1_ * w;
-  if (norm > 0) v_ += (ks_ / norm) * Psigma_;   // phi(P2, sigma) (2.24)
-  u_.noalias() = -B2_inv_ * v_;                  // (2.56)
-  y_.noalias() = p_.Cr * x;
-  zeta_.head(m) += dt * (w - y_);                // (2.46)
+  u_ = parts_.segment(2 * m, m);                 // (2.56), phi(P2, sigma) (2.24)
+  u_.noalias() += reference_ * w;
+  if (norm > 0) u_ -= (ks_ / norm) * parts_.tail(m);
+  zeta_.head(m) += dt * (w - tc_.tail(m));       // (2.46)
   return u_;
 }
 

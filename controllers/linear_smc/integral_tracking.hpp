@@ -48,8 +48,11 @@ class IntegralTrackingSmc {
 
  private:
   IntegralTrackingParams p_;
-  Eigen::MatrixXd T_, SA_, S1N1_, B2_inv_, P2_, As_, A12s_, N1_, S_;
-  Eigen::VectorXd zeta_, sigma_, Psigma_, v_, u_, y_;
+  Eigen::MatrixXd T_, P2_, As_, A12s_, N1_, S_;
+  // [S; P2 S; -B2^-1 (S A* - Upsilon S); B2^-1 P2 S]: sigma, P2 sigma and the terms of (2.56) from one
+  // product with zeta; -B2^-1 S1 N1 for the reference; [T; C_r] for z and y_r from one product with x.
+  Eigen::MatrixXd stacked_, reference_, TC_;
+  Eigen::VectorXd zeta_, sigma_, Psigma_, u_, parts_, tc_;
   double ks_ = 0, lambda_min_ = 0;
 };
 

@@ -204,20 +204,28 @@ IntegralSmc::IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0) 
   ks_ = GB.norm() * p.xi_M + p.gamma;   // (2.113)
   z_ = Eigen::VectorXd::Zero(n);
   f_ = Eigen::VectorXd::Zero(n);
-  sigma_ = Psigma_ = u_smc_ = u_ = w_ = Eigen::VectorXd::Zero(m);
+  sigma_ = Psigma_ = u_smc_ = u_ = Eigen::VectorXd::Zero(m);
+  stacked_.resize(4 * m, n);
+  stacked_ << p.G, P2_ * p.G, GB_inv_ * p.Upsilon * p.G, GB_inv_ * P2_ * p.G;
+  parts_ = Eigen::VectorXd::Zero(4 * m);
+  AB_.resize(n, n + m);
+  AB_ << p.A, p.B;
+  xu_ = Eigen::VectorXd::Zero(n + m);
 }
 
 const Eigen::VectorXd& IntegralSmc::step(const Eigen::VectorXd& x, const Eigen::VectorXd& u0, double dt) {
+  const long m = sigma_.size();
   f_ = x - x0_ + z_;
-  sigma_.noalias() = p_.G * f_;                              // (2.108)
-  Psigma_.noalias() = P2_ * sigma_;
+  parts_.noalias() = stacked_ * f_;
+  sigma_ = parts_.head(m);                                   // (2.108)
+  Psigma_ = parts_.segment(m, m);
   const double norm = Psigma_.norm();
-  w_.noalias() = p_.Upsilon * sigma_;
-  if (norm > 0) w_ -= (ks_ / norm) * Psigma_;                // (2.111)
-  u_smc_.noalias() = GB_inv_ * w_;                           // (2.110)
+  // (2.110)-(2.111): (GB)^-1 (Upsilon sigma - k_s P2 sigma / ||P2 sigma||)
+  u_smc_ = parts_.segment(2 * m, m);
+  if (norm > 0) u_smc_ -= (ks_ / norm) * parts_.tail(m);
   u_ = u0 + u_smc_;                                          // (2.114)
-  f_.noalias() = p_.A * x;
-  f_.noalias() += p_.B * u0;
+  xu_.head(x.size()) = x, xu_.tail(m) = u0;
+  f_.noalias() = AB_ * xu_;                                  // A x + B u0
   z_ -= dt * f_;                                             // (2.109)
   return u_;
 }

@@ -105,7 +105,11 @@ class IntegralSmc {
  private:
   IntegralSmcParams p_;
   Eigen::MatrixXd GB_inv_, P2_;
-  Eigen::VectorXd x0_, z_, sigma_, Psigma_, u_smc_, u_, w_, f_;
+  // [G; P2 G; (GB)^-1 Upsilon G; (GB)^-1 P2 G]: sigma, P2 sigma and the two terms of u_smc from one
+  // product with f (2.108), (2.110)-(2.111).
+  Eigen::MatrixXd stacked_;
+  Eigen::MatrixXd AB_;          // [A B]: the nominal rate A x + B u0 of (2.109) from one product
+  Eigen::VectorXd x0_, z_, sigma_, Psigma_, u_smc_, u_, f_, parts_, xu_;
   double ks_ = 0;
 };
 
