@@ -82,6 +82,7 @@ TEST(RobotDesign, FindsASmallerCertifiedTfThatItsCampaignConfirmsAndCatchesAClai
   const analysis::RobotDesign r = analysis::design_robot(s, o);
   ASSERT_TRUE(r.search.found);
   EXPECT_FALSE(std::isfinite(r.search.start_objective));   // Table 5.3's gains exceed the limit
+  EXPECT_EQ(analysis::design_json(s.name, o, r.search)["start_feasible"], false);
   const double thesis_tf = analysis::design_objective(r.start_bounds, "tf");
   EXPECT_GT(thesis_tf, 34.0);
   EXPECT_LT(r.search.best_objective, thesis_tf);

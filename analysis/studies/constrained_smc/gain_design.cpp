@@ -82,7 +82,8 @@ std::string gains_text(const controllers::CsmcParams& p) {
 
 nlohmann::json design_json(const std::string& scenario, const DesignOptions& d, const GainSearch& r) {
   return {{"scenario", scenario}, {"minimize", d.minimize}, {"seed", d.seed}, {"evaluations", r.evaluations},
-          {"feasible", r.feasible}, {"found", r.found}, {"rejected", r.rejected}, {"confirmation", r.confirmation}};
+          {"feasible", r.feasible}, {"found", r.found}, {"rejected", r.rejected}, {"confirmation", r.confirmation},
+          {"start_feasible", std::isfinite(r.start_objective)}};
 }
 
 std::string design_lines(const std::string& scenario, const DesignOptions& d, const GainSearch& r, double dt,

@@ -43,7 +43,8 @@ std::string scenario_with(const std::string& path, const std::vector<controllers
 std::string gains_text(const controllers::CsmcParams& p);
 // What every design prints and writes: the search's figures, the rejected candidates and the
 // confirming campaign (design_json's keys scenario, minimize, seed, evaluations, feasible, found,
-// rejected, confirmation; design_lines' first lines, up to the study's line of the design).
+// rejected, confirmation, start_feasible: whether the scenario's own parameters pass every check and
+// limit; design_lines' first lines, up to the study's line of the design).
 nlohmann::json design_json(const std::string& scenario, const DesignOptions& d, const GainSearch& r);
 std::string design_lines(const std::string& scenario, const DesignOptions& d, const GainSearch& r, double dt,
                          const std::string& start_gains, const std::string& unit);
