@@ -190,7 +190,7 @@ int cmd_bench(const BenchArgs& o) {
          const plants::JointTrig trig = plants::joint_trig(x->q);
          const core::Vec2 tau = loop_ctrl->step(x->q, x->qd, w, trig);
          const core::Vec2 acc = plants::acceleration(robot, trig, x->qd, tau, 0.0);
-         x->q += dt * x->qd, x->qd += dt * acc;
+         *x = euler_step(*x, plants::RobotState{x->qd, acc}, dt);   // sampled_loop.hpp, as the simulators
        }},
       {"campaign run-step", fmt::format("{} seeded runs of {} s, {} engine, monitors included", kBenchRuns, kBenchHorizonS,
                                         batched ? fmt::format("batched ({})", batch_isa().name) : "scalar"),

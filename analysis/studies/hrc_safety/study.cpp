@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/command_output.hpp"
+#include "analysis/common/sampled_loop.hpp"
 #include "analysis/common/step_timing.hpp"
 #include "analysis/studies/constrained_smc/batched_simulation.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
@@ -167,7 +168,7 @@ int cmd_bench(const BenchArgs& o) {
          const plants::JointTrig trig = plants::joint_trig(x->q);
          const core::Vec2 tau = loop_ctrl->step(x->q, x->qd, w, p_oc, core::Vec2::Zero(), trig);
          const core::Vec2 acc = plants::acceleration(robot, trig, x->qd, tau, 0.0);
-         x->q += dt * x->qd, x->qd += dt * acc;
+         *x = euler_step(*x, plants::RobotState{x->qd, acc}, dt);   // sampled_loop.hpp, as the simulators
        }},
       {"campaign run-step", fmt::format("{} seeded campaign runs to their end, {} engine, the obstacle and monitors included",
                                         kSafetyBenchRuns, batched ? fmt::format("batched ({})", batch_isa().name) : "scalar"),
