@@ -30,6 +30,7 @@
 #include "controllers/relay_smc/mimo_relay.hpp"
 #include "controllers/terminal_smc/fast_terminal.hpp"
 #include "controllers/terminal_smc/terminal_chain.hpp"
+#include "controllers/linear_smc/output_feedback.hpp"
 #include "controllers/model_free/predictive.hpp"
 #include "analysis/studies/cstr_filters/filter_tuning.hpp"
 #include "analysis/studies/hrc_safety/safety_batched.hpp"
@@ -602,16 +603,39 @@ static void BM_FastTerminalStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FastTerminalStep);
 
-static void BM_TerminalChainStep(benchmark::State& state) {
-  const controllers::TerminalChainParams p{{1.5, 1.0}, {1.0, 0.8}, {0.8, 0.7}, 2.0, 1e-9};
-  double e = 0.3;
+// Section 2.1.1: output feedback (2.60)-(2.62), n = 3, m = 1, p = 2: sigma = F y and the unit vector on it.
+static void BM_OutputFeedbackStep(benchmark::State& state) {
+  Eigen::MatrixXd A(3, 3);
+  A << 0, 1, 0, 0, 0, 1, 0.3, -0.7, 0.2;
+  const Eigen::MatrixXd B = (Eigen::MatrixXd(3, 1) << 0, 0, 1).finished(), C = (Eigen::MatrixXd(2, 3) << 1, 1, 0, 0, 0, 1).finished();
+  const auto s = controllers::design_output_surface(controllers::regular_form(A, B), C, 1.0);
+  controllers::OutputFeedbackSmc c({A, B, C, s.F, -Eigen::MatrixXd::Identity(1, 1), 4, 0.5, 0.2});
+  Eigen::VectorXd y = (Eigen::VectorXd(2) << 0.3, -0.1).finished();
   for (auto _ : state) {
-    e = -e;
-    const auto s = controllers::terminal_chain(p, e, -0.2, 0.1);
-    benchmark::DoNotOptimize(-s.sigma1_rate_known - p.k * core::sgn(s.sigma1));
+    y(0) = -y(0);
+    benchmark::DoNotOptimize(c.step(y)(0));
   }
 }
-BENCHMARK(BM_TerminalChainStep);
+BENCHMARK(BM_OutputFeedbackStep);
+
+static void BM_TerminalChainStep(benchmark::State& state) {
+  const int r = static_cast<int>(state.range(0));
+  // r = 3: alpha (1.5, 1.0), beta (1.0, 0.8), gamma (0.8, 0.7); each further level a third of the way into (2.144)
+  controllers::TerminalChainParams p{{1.5, 1.0}, {1.0, 0.8}, {0.8, 0.7}, 2.0, 1e-9};
+  for (int j = 2; j <= r - 2; ++j) p.alpha.push_back(1.0), p.beta.push_back(0.8);
+  p.gamma.resize(r - 1);
+  for (int j = 0; j <= r - 2; ++j) {
+    const double lo = static_cast<double>(r - j - 1) / (r - j);
+    if (r > 3) p.gamma[j] = lo + (1 - lo) / 3;
+  }
+  std::array<double, controllers::kMaxChainOrder> y{0.3, -0.2, 0.1, 0.05, -0.02, 0.01};
+  for (auto _ : state) {
+    y[0] = -y[0];
+    const auto s = controllers::terminal_chain(p, {y.data(), static_cast<std::size_t>(r)});
+    benchmark::DoNotOptimize(-s.top_rate_known - p.k * core::sgn(s.top));
+  }
+}
+BENCHMARK(BM_TerminalChainStep)->Arg(3)->Arg(4)->Arg(5);
 
 // Section 2.1.7: Edwards-Shtessel (2.152)-(2.156), m = 2: unit vector, filter bank, gain law.
 static void BM_EdwardsShtesselStep(benchmark::State& state) {

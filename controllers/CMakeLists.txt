@@ -12,9 +12,11 @@ smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/pre
 smcv_library(controllers_adaptive_smc
   SOURCES adaptive_smc/cm_smc.cpp adaptive_smc/plestan_asmc.cpp adaptive_smc/huang_asmc.cpp adaptive_smc/edwards_shtessel.cpp
   DEPS smcv::core Eigen3::Eigen fmt::fmt)
-# Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control.
-smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp linear_smc/integral_tracking.cpp linear_smc/unmatched.cpp DEPS smcv::numerics_slicot)
-# Section 2.1.6: the fast terminal sliding manifold, the terminal chain for r = 3, their convergence times.
+# Section 2.1.1: linear SMC, regular form, sliding surface by poles or LQR, unit-vector control, output feedback
+# (the reduced static output feedback problem by ALGLIB minns, private to output_feedback.cpp).
+smcv_library(controllers_linear_smc SOURCES linear_smc/linear_smc.cpp linear_smc/integral_tracking.cpp linear_smc/unmatched.cpp
+  linear_smc/output_feedback.cpp DEPS smcv::numerics_slicot PRIVATE_DEPS ALGLIB::ALGLIB)
+# Section 2.1.6: the fast terminal sliding manifold, the terminal chain for r = 2 ... 6, their convergence times.
 smcv_library(controllers_terminal_smc SOURCES terminal_smc/fast_terminal.cpp terminal_smc/terminal_chain.cpp DEPS smcv::core fmt::fmt)
 # Section 2.1.2: the nonlinear MIMO relay controller with gains from (I - D) k = z.
 smcv_library(controllers_relay_smc SOURCES relay_smc/mimo_relay.cpp DEPS smcv::core Eigen3::Eigen fmt::fmt)

@@ -9,6 +9,8 @@ terminal:                       # exponent ranges of the random terminal familie
   ftsm_gamma: [0.5, 0.9]        # (2.138): inside (0, 1)
   chain_gamma0: [0.7, 0.95]     # (2.144), r = 3: inside (2/3, 1)
   chain_gamma1: [0.55, 0.95]    # (2.144), r = 3: inside (1/2, 1)
+  chain_gamma_fraction: [0.1, 0.85]   # (2.144), r > 3: gamma_j = lo_j + f (1 - lo_j), lo_j = (r-j-1)/(r-j)
+  chain_max_order: 4            # the chain (2.143) for r = 3, 4 (5 adds r = 5: 100 s more at 20 runs)
   eta: 1                        # both relay gains k = sup |Psi| + eta ((2.84) for (2.141))
   dt_s: 1.0e-5
 super_twisting:                 # (2.132)-(2.134); the certificate (Moreno and Osorio 2012's quadratic form) is checked at load

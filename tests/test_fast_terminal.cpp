@@ -63,6 +63,24 @@ TEST(TerminalChain, ConvergesWithinReachingPlusTwice2142AndAnUndersizedRelayIsCa
   EXPECT_GT(weak.violations, 0);
 }
 
+// Checks the chain (2.143) for r = 4 and 5: sigma_{r-2} reached and r - 1 successive (2.142), the error kept in the band
+// (few runs: a run of r = 5 simulates up to 100 s at dt = 1e-5; the report runs the scenario's count).
+TEST(TerminalChain, HigherOrdersConvergeWithinTheirBoundsAndAnUndersizedRelayIsCaught) {
+  const int runs[] = {0, 0, 0, 0, 8, 5};
+  const double recorded[] = {0, 0, 0, 0, 0.842, 0.844};   // the worst ratios this seed gave
+  for (int r = 4; r <= 5; ++r) {
+    const auto good = analysis::check_terminal_chain(kSeed, runs[r], 1.0, {}, r);
+    std::printf("terminal chain r = %d: %d runs, %d late, worst time / bound %.3f; %s\n", r, good.runs, good.violations,
+                good.worst_ratio, good.note.c_str());
+    EXPECT_EQ(good.violations, 0) << "r = " << r;
+    EXPECT_GE(good.runs, runs[r] / 2) << "r = " << r << ": too many runs met the singularity to verify anything";
+    smcv_test::expect_not_vacuous(good.worst_ratio, recorded[r], "the chain's reaching time + (r - 1) x (2.142)");
+  }
+  const auto weak = analysis::check_terminal_chain(kSeed, 4, 0.3, {}, 4);
+  std::printf("r = 4, relay gain 0.3 k: %d of %d late\n", weak.violations, weak.runs);
+  EXPECT_GT(weak.violations, 0);
+}
+
 TEST(TerminalChain, Check2144RejectsExponentsOutsideTheirIntervals) {
   controllers::TerminalChainParams p{{1, 1}, {1, 1}, {0.8, 0.7}, 1, 1e-9};
   EXPECT_TRUE(core::all_hold(controllers::check(p)));
@@ -70,16 +88,51 @@ TEST(TerminalChain, Check2144RejectsExponentsOutsideTheirIntervals) {
   EXPECT_FALSE(core::all_hold(controllers::check(p)));
   p.gamma = {0.8, 0.5};   // gamma1 <= 1/2
   EXPECT_FALSE(core::all_hold(controllers::check(p)));
-  // sigma1 from its definition against finite differences of sigma0 along a trajectory of e.
-  const double h = 1e-6, t0 = 0.3;
-  auto E = [](double t) { return 0.5 + std::sin(t); };   // e, e', e'' of sin
-  const controllers::TerminalChainParams q{{1.2, 0.8}, {0.7, 1.1}, {0.8, 0.7}, 1, 1e-12};
-  auto s0 = [&](double t) { return controllers::terminal_chain(q, E(t), std::cos(t), -std::sin(t)).sigma0; };
-  const auto s = controllers::terminal_chain(q, E(t0), std::cos(t0), -std::sin(t0));
-  EXPECT_NEAR(s.sigma0_rate, (s0(t0 + h) - s0(t0 - h)) / (2 * h), 1e-6);
-  auto s1 = [&](double t) { return controllers::terminal_chain(q, E(t), std::cos(t), -std::sin(t)).sigma1; };
-  // sigma1' = known part + e''' (e''' = -cos t)
-  EXPECT_NEAR(s.sigma1_rate_known - std::cos(t0), (s1(t0 + h) - s1(t0 - h)) / (2 * h), 1e-5);
+  // r = 5: gamma_j in ((4 - j) / (5 - j), 1) = (0.8, 1), (0.75, 1), (2/3, 1), (1/2, 1)
+  controllers::TerminalChainParams q5{{1, 1, 1, 1}, {1, 1, 1, 1}, {0.85, 0.8, 0.7, 0.6}, 1, 1e-9};
+  EXPECT_TRUE(core::all_hold(controllers::check(q5)));
+  q5.gamma[1] = 0.74;   // below 3/4 for j = 1, r = 5 (inside r = 3's interval for gamma_1)
+  EXPECT_FALSE(core::all_hold(controllers::check(q5)));
+  q5.gamma[1] = 0.8;
+  q5.beta.pop_back();   // r - 1 of each
+  EXPECT_FALSE(core::all_hold(controllers::check(q5)));
+  EXPECT_TRUE(core::all_hold(controllers::check(controllers::TerminalChainParams{{1}, {1}, {0.7}, 1, 1e-9})));   // r = 2
+  const controllers::TerminalChainParams r7{std::vector<double>(6, 1), std::vector<double>(6, 1), std::vector<double>(6, 0.9), 1, 1e-9};
+  EXPECT_FALSE(core::all_hold(controllers::check(r7)));   // r = 7 > kMaxChainOrder
+}
+
+// Each sigma_j of (2.143) from its definition: sigma_j = sigma_{j-1}' + ..., the rate by central differences of the
+// level below along e(t) = 0.5 + sin t (all derivatives known), for r = 3, 4, 5.
+TEST(TerminalChain, EachLevelIsTheRateOfTheOneBelowPlusItsTerminalTerms) {
+  const double h = 1e-5, t0 = 0.3;
+  for (int r = 3; r <= 5; ++r) {
+    controllers::TerminalChainParams q{{}, {}, {}, 1, 1e-12};
+    for (int j = 0; j <= r - 2; ++j) {
+      const double lo = static_cast<double>(r - j - 1) / (r - j);
+      q.alpha.push_back(1.2 - 0.1 * j);
+      q.beta.push_back(0.7 + 0.2 * j);
+      q.gamma.push_back(lo + 0.6 * (1 - lo));
+    }
+    auto at = [&](double t) {
+      std::array<double, 6> d{};
+      for (int k = 0; k < r; ++k) d[k] = std::sin(t + k * std::numbers::pi / 2) + (k == 0 ? 0.5 : 0);
+      return controllers::terminal_chain(q, {d.data(), static_cast<std::size_t>(r)});
+    };
+    const auto s = at(t0);
+    auto phi = [](double x, double g) { return std::copysign(std::pow(std::abs(x), g), x); };
+    // sigma_0 by (2.143) itself; each level from the one below (its rate by differences of the level below).
+    EXPECT_NEAR(s.sigma[0], std::cos(t0) + q.alpha[0] * (0.5 + std::sin(t0)) + q.beta[0] * phi(0.5 + std::sin(t0), q.gamma[0]), 1e-12);
+    for (int j = 0; j <= r - 2; ++j) {
+      const double diff = (at(t0 + h).sigma[j] - at(t0 - h).sigma[j]) / (2 * h);
+      // the top rate is known without e^(r) = sin(t + r pi / 2)
+      const double rate = j < r - 2 ? s.rate[j] : s.top_rate_known + std::sin(t0 + r * std::numbers::pi / 2);
+      EXPECT_NEAR(rate, diff, 1e-6 * (1 + std::abs(diff))) << "r = " << r << ", j = " << j;
+      if (j >= 1) {
+        EXPECT_NEAR(s.sigma[j], s.rate[j - 1] + q.alpha[j] * s.sigma[j - 1] + q.beta[j] * phi(s.sigma[j - 1], q.gamma[j]), 1e-12)
+            << "r = " << r << ", j = " << j;
+      }
+    }
+  }
 }
 
 // The chain's bound by hand, alpha = (1, 2), beta = (1, 1), gamma = (0.75, 0.6) (inside (2.144)), eta = 1, from
@@ -90,7 +143,19 @@ TEST(TerminalChain, Check2144RejectsExponentsOutsideTheirIntervals) {
 // 3.0218781. Total 7.8064878 s (without E's second term, 7.2256202 s: too short for this start).
 TEST(TerminalChain, TimeBoundByHand) {
   const controllers::TerminalChainParams p{{1, 2}, {1, 1}, {0.75, 0.6}, 1, 1e-12};
-  EXPECT_NEAR(controllers::terminal_chain_time_bound(p, 0.5, 0, 0, 1), 7.806487795067113, 1e-12);
+  const std::array<double, 3> start{0.5, 0, 0};
+  EXPECT_NEAR(controllers::terminal_chain_time_bound(p, start, 1), 7.806487795067113, 1e-12);
+}
+
+// r = 4 by hand, alpha = (1, 2, 2), beta = (1, 1, 1), gamma = (0.8, 0.75, 0.6) (inside (2.144): 3/4, 2/3, 1/2), eta = 1, from
+// e = 0.5, e' = e'' = e''' = 0 (every rate vanishes): sigma0 = 0.5 + 0.5^0.8 = 1.0743492, sigma1 = 2 sigma0 + sigma0^0.75 =
+// 3.2039574, sigma2 = 2 sigma1 + sigma1^0.6 = 8.4189147 (2.143). Reaching 8.4189147 s; B1 = max(sigma1, sigma2 / 2) =
+// 4.2094574, B0 = max(sigma0, B1 / 2) = 2.1047287, B_e = max(0.5, B0 / 1) = 2.1047287; (2.142) from each:
+// ln(2 B1^0.4 + 1) / 0.8 = 1.8950142, ln(2 B0^0.25 + 1) / 0.5 = 2.4528127, ln(B_e^0.2 + 1) / 0.2 = 3.8516618. Total 16.6184034 s.
+TEST(TerminalChain, TimeBoundByHandForRelativeDegreeFour) {
+  const controllers::TerminalChainParams p{{1, 2, 2}, {1, 1, 1}, {0.8, 0.75, 0.6}, 1, 1e-12};
+  const std::array<double, 4> start{0.5, 0, 0, 0};
+  EXPECT_NEAR(controllers::terminal_chain_time_bound(p, start, 1), 16.618403394527068, 1e-11);
 }
 
 TEST(FastTerminal, TwoLinkRobotJointsConvergeWithinTheBoundAndAFlippedManifoldIsCaught) {

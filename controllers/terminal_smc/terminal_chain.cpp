@@ -12,47 +12,79 @@ namespace smcv::controllers {
 
 std::vector<core::Hypothesis> check(const TerminalChainParams& p) {
   std::vector<core::Hypothesis> h;
-  constexpr int r = 3;
-  for (int j = 0; j < 2; ++j) {
+  const int r = p.order();
+  const bool sized = r >= 2 && r <= kMaxChainOrder && p.beta.size() == p.alpha.size() && p.gamma.size() == p.alpha.size();
+  h.push_back({fmt::format("2 <= r <= {}, r - 1 of each of alpha, beta, gamma", kMaxChainOrder), "(2.143)", sized,
+               fmt::format("{} alpha, {} beta, {} gamma: r = alpha.size() + 1 = {}, must be in [2, {}] with as many of each",
+                           p.alpha.size(), p.beta.size(), p.gamma.size(), r, kMaxChainOrder)});
+  if (!sized) return h;
+  for (int j = 0; j <= r - 2; ++j) {
     const double lo = static_cast<double>(r - j - 1) / (r - j);
     h.push_back({fmt::format("alpha{} > 0, beta{} > 0", j, j), "(2.144)",
                  std::isfinite(p.alpha[j]) && p.alpha[j] > 0 && std::isfinite(p.beta[j]) && p.beta[j] > 0,
                  fmt::format("alpha{} = {}, beta{} = {}, both must be finite and > 0", j, p.alpha[j], j, p.beta[j])});
     h.push_back({fmt::format("{:.4g} < gamma{} < 1", lo, j), "(2.144)",
                  std::isfinite(p.gamma[j]) && p.gamma[j] > lo && p.gamma[j] < 1,
-                 fmt::format("gamma{} = {}, must be in ((r - j - 1) / (r - j), 1) = ({:.4g}, 1) for r = 3", j, p.gamma[j], lo)});
+                 fmt::format("gamma{} = {}, must be in ((r - j - 1) / (r - j), 1) = ({:.4g}, 1) for r = {}", j, p.gamma[j], lo, r)});
   }
   h.push_back({"k > 0", "(2.143)", std::isfinite(p.k) && p.k > 0, fmt::format("k = {}, must be finite and > 0", p.k)});
   h.push_back({"floor > 0", "(2.143)", std::isfinite(p.floor) && p.floor > 0, fmt::format("floor = {}, must be > 0", p.floor)});
   return h;
 }
 
-TerminalChainSigmas terminal_chain(const TerminalChainParams& p, double e, double e1, double e2) {
-  // One pow per level: |x|^(g - 1) at the floored |x|, |x|^g = |x| |x|^(g - 1) and |x|^(g - 2) = |x|^(g - 1) / |x|
-  // (where |x| is below the floor, |x|^g itself is taken by pow).
-  const double ae = std::max(std::abs(e), p.floor), se = core::sgn(e);
-  const double pe = std::pow(ae, p.gamma[0] - 1);
-  const double e_gamma = std::abs(e) >= p.floor ? std::abs(e) * pe : std::pow(std::abs(e), p.gamma[0]);
+namespace {
+
+using Series = std::array<double, kMaxChainOrder + 1>;   // Taylor coefficients x_k = x^(k) / k!
+
+// next = x' + alpha x + beta |x|^gamma sgn(x) (2.143) to order n - 1, from x known to order n.
+Series chain_level(const Series& x, int n, double alpha, double beta, double gamma, double floor) {
+  const double ax = std::abs(x[0]), fx = std::max(ax, floor);
+  const double ratio = std::pow(fx, gamma - 1);                      // |x0|^(gamma - 1), floored
+  const double inv = core::sgn(x[0]) / fx;                           // 1 / x0, floored
+  Series y{};                                                        // |x|^gamma sgn(x)
+  y[0] = ax >= floor ? x[0] * ratio : core::sgn(x[0]) * std::pow(ax, gamma);
+  for (int k = 1; k < n; ++k) {
+    double acc = gamma * k * x[k] * ratio;                           // l = k: x_k y_0 / x_0
+    for (int l = 1; l < k; ++l) acc += (gamma * l - (k - l)) * x[l] * y[k - l] * inv;
+    y[k] = acc / k;
+  }
+  Series out{};
+  for (int k = 0; k < n; ++k) out[k] = (k + 1) * x[k + 1] + alpha * x[k] + beta * y[k];
+  return out;
+}
+
+}  // namespace
+
+TerminalChainSigmas terminal_chain(const TerminalChainParams& p, std::span<const double> derivatives) {
+  const int r = p.order();
+  Series x{};                                         // e to order r, e^(r) = 0 for the known part
+  double factorial = 1;
+  for (int k = 0; k < r; ++k) {
+    if (k > 0) factorial *= k;
+    x[k] = derivatives[k] / factorial;
+  }
   TerminalChainSigmas s;
-  s.sigma0 = e1 + p.alpha[0] * e + p.beta[0] * se * e_gamma;
-  const double g0 = p.gamma[0] * p.beta[0] * pe;   // d/de of beta0 |e|^gamma0 sgn(e)
-  s.sigma0_rate = e2 + p.alpha[0] * e1 + g0 * e1;
-  // sigma0'' without e^(3): (alpha0 + g0) e'' + gamma0 (gamma0 - 1) beta0 |e|^(gamma0 - 2) sgn(e) e'^2
-  const double sigma0_dd_known = (p.alpha[0] + g0) * e2 + p.gamma[0] * (p.gamma[0] - 1) * p.beta[0] * (pe / ae) * se * e1 * e1;
-  const double as0 = std::max(std::abs(s.sigma0), p.floor);
-  const double ps = std::pow(as0, p.gamma[1] - 1);
-  const double s_gamma = std::abs(s.sigma0) >= p.floor ? std::abs(s.sigma0) * ps : std::pow(std::abs(s.sigma0), p.gamma[1]);
-  s.sigma1 = s.sigma0_rate + p.alpha[1] * s.sigma0 + p.beta[1] * core::sgn(s.sigma0) * s_gamma;
-  s.sigma1_rate_known = sigma0_dd_known + (p.alpha[1] + p.gamma[1] * p.beta[1] * ps) * s.sigma0_rate;
+  int n = r;                                          // the order to which x is known
+  for (int j = 0; j <= r - 2; ++j, --n) {
+    x = chain_level(x, n, p.alpha[j], p.beta[j], p.gamma[j], p.floor);
+    s.sigma[j] = x[0];
+    s.rate[j] = x[1];
+  }
+  s.top = s.sigma[r - 2];
+  s.top_rate_known = s.rate[r - 2];
   return s;
 }
 
-double terminal_chain_time_bound(const TerminalChainParams& p, double e, double e1, double e2, double eta) {
-  const auto s = terminal_chain(p, e, e1, e2);
-  const double S = std::max(std::abs(s.sigma0), std::abs(s.sigma1) / p.alpha[1]);
-  const double E = std::max(std::abs(e), S / p.alpha[0]);
-  const FtsmParams outer{p.alpha[1], p.beta[1], p.gamma[1], p.k, p.floor}, inner{p.alpha[0], p.beta[0], p.gamma[0], p.k, p.floor};
-  return relay_reaching_time(s.sigma1, eta) + ftsm_convergence_time(outer, S) + ftsm_convergence_time(inner, E);   // (2.142) twice
+double terminal_chain_time_bound(const TerminalChainParams& p, std::span<const double> derivatives, double eta) {
+  const int r = p.order();
+  const auto s = terminal_chain(p, derivatives);
+  double time = relay_reaching_time(s.top, eta), B = std::abs(s.top);
+  for (int j = r - 2; j >= 0; --j) {                  // sigma_j = 0 drives sigma_{j-1} (e for j = 0) to zero (2.142)
+    const double start = j > 0 ? std::abs(s.sigma[j - 1]) : std::abs(derivatives[0]);
+    B = std::max(start, B / p.alpha[j]);
+    time += ftsm_convergence_time({p.alpha[j], p.beta[j], p.gamma[j], p.k, p.floor}, B);
+  }
+  return time;
 }
 
 }  // namespace smcv::controllers

@@ -11,6 +11,8 @@
 #include "numerics/slicot.hpp"
 #include "controllers/linear_smc/integral_tracking.hpp"
 #include "controllers/linear_smc/linear_smc.hpp"
+#include "controllers/linear_smc/output_feedback.hpp"
+#include "core/errors.hpp"
 #include "controllers/linear_smc/unmatched.hpp"
 #include "controllers/higher_order_smc/arbitrary_order.hpp"
 #include "controllers/relay_smc/mimo_relay.hpp"
@@ -308,6 +310,86 @@ MethodCheck check_unmatched(unsigned long long seed, int runs, bool ignore_unmat
   return out;
 }
 
+std::vector<MethodCheck> check_output_feedback(unsigned long long seed, int runs, bool undesigned, const LinearFamily& f) {
+  core::Rng rng = core::make_rng(seed, 13);
+  MethodCheck reach{"output feedback (2.60)-(2.62), sigma = F y, n = 4, m = 2, p = 3", "reaching time", "(2.39)", 0, 0, 0, ""};
+  MethodCheck slide{"output feedback (2.60)-(2.62), the sliding motion of S = F C", "||z1|| within the envelope of (2.10)",
+                    "(2.10), (2.62)", 0, 0, 0, ""};
+  int no_design = 0, left_box = 0, not_reached = 0;
+  const double x_M = 8, margin = 0.3;   // ||x|| <= x_M sizes rho (monitored); the sliding motion's stability margin
+  for (int run = 0; run < runs; ++run) {
+    const int n = 4, m = 2, p = 3, k = n - m;
+    const MatrixXd A = random(rng, n, n), B = random(rng, n, m), C = random(rng, p, n);
+    const auto rf = controllers::regular_form(A, B);
+    const double upsilon = core::uniform(rng, 0.5, 2);
+    VectorXd x = random(rng, n, 1);
+    controllers::OutputSurface design;
+    try {
+      design = controllers::design_output_surface(rf, C, margin);
+    } catch (const core::InvalidParameter&) {
+      ++no_design;   // no F with a stable sliding motion for this (A, B, C): nothing to verify
+      continue;
+    }
+    // The broken variant runs the surface without its design step (K = 0) against the designed surface's claim.
+    const auto used = undesigned ? controllers::output_surface(rf, C, MatrixXd::Zero(m, p - m)) : design;
+    controllers::OutputFeedbackSmc c({A, B, C, used.F, -MatrixXd::Identity(m, m) * upsilon, x_M, f.xi_M, f.gamma});
+    const auto env = controllers::reduced_order_envelope(design.A_s);
+    const MatrixXd SB = used.S * B, A12 = rf.A_bar.topRightCorner(k, m);
+    const double bound = c.reaching_time_bound(x), dt = f.dt;
+    // As for the unit vector: the band one Euler step opens, times ten, from dt and the gains (a priori), and off
+    // the surface ||A12 sigma|| within twice it: the envelope's F.
+    const double band = 20 * dt * (SB.norm() * f.xi_M + c.rho()) * std::sqrt(c.P2().norm());
+    const double p2_min = Eigen::SelfAdjointEigenSolver<MatrixXd>(c.P2()).eigenvalues().minCoeff();
+    const double F = A12.operatorNorm() * 2 * band / std::sqrt(p2_min), t_end = bound + 12 * env.lambda_max + 1;
+    double t = 0, reached = -1, W0 = 0, worst = 0;
+    bool in_box = true;
+    auto control = [&](long, double time, const VectorXd& y) -> Sample<VectorXd, VectorXd> {
+      const VectorXd& u = c.step(C * y);   // the outputs only (2.60)
+      VectorXd xi(m);
+      if (run % 2 == 0) {   // adversarial: along (S B)^T P2 sigma, pushing V up
+        const VectorXd dir = SB.transpose() * c.P2() * c.sigma();
+        xi = dir.norm() > 0 ? VectorXd(f.xi_M * dir / dir.norm()) : VectorXd::Zero(m);
+      } else {
+        xi << std::sin(3 * time + run), std::cos(2 * time + run);
+        xi *= f.xi_M / std::sqrt(2.0);
+      }
+      const VectorXd v = u + xi;
+      return {v, linear_field(A, B, y, v)};
+    };
+    double left_at = -1;
+    auto observe = [&](long, double time, const VectorXd& y, const Sample<VectorXd, VectorXd>&) {
+      if (y.norm() > x_M) in_box = false, left_at = time;
+      if (!in_box) return;   // the claims are read while the assumption holds
+      const VectorXd z1 = (rf.T * y).head(k);
+      const double s = std::sqrt(c.lyapunov(used.S * y));
+      if (reached < 0) {
+        if (s <= band) reached = time, W0 = controllers::envelope_measure(env, z1);
+        return;
+      }
+      worst = std::max(worst, z1.norm() / controllers::reduced_order_bound(env, W0, F, time - reached));
+    };
+    run_sampled(x, t, {dt, Integration::kRk4}, control, field_of(A, B), observe,
+                [&](long, double time, const VectorXd&) { return !in_box || time >= t_end; });
+    // rho is sized for ||x|| <= x_M only: after leaving, nothing is verified; a claim broken before, while the
+    // assumption held, is a violation.
+    if (reached >= 0) count(reach, reached, bound, 2 * dt);
+    else if (in_box) count(reach, 1e9, bound, 2 * dt);                           // never reached
+    else if (left_at > bound + 2 * dt) count(reach, left_at, bound, 2 * dt);     // not reached by the bound, in the box
+    if (!in_box && worst <= 1) ++left_box;
+    if (reached < 0) {
+      ++not_reached;
+      continue;
+    }
+    if (in_box || worst > 1) count(slide, worst, 1.0, 0.0);
+  }
+  reach.note = fmt::format("F from the reduced static output feedback problem (margin {}); {} systems without such an F, "
+                           "{} runs leaving ||x|| <= {} (not counted){}", margin, no_design, left_box, x_M,
+                           undesigned ? "; the surface without its design step (K = 0)" : "");
+  slide.note = fmt::format("after reaching, z1' = A_s z1 + A12 sigma with ||A12 sigma|| within the band; {} runs did not reach",
+                           not_reached);
+  return {reach, slide};
+}
+
 MethodCheck check_arbitrary_order(unsigned long long seed, int runs, int r, int l, bool weak_gain,
                                   const ArbitraryOrderFamily& f) {
   core::Rng rng = core::make_rng(seed, 12 + 10 * r + l);
@@ -602,44 +684,75 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
   return out;
 }
 
-MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f) {
-  core::Rng rng = core::make_rng(seed, 7);
-  MethodCheck out{"terminal chain (2.143)-(2.144)", "reaching + convergence time", "(2.142) x2", 0, 0, 0, ""};
+MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f, int r) {
+  core::Rng rng = core::make_rng(seed, r == 3 ? 7 : 70 + r);
+  MethodCheck out{fmt::format("terminal chain (2.143)-(2.144), r = {}", r), "reaching + convergence time",
+                  fmt::format("(2.142) x{}", r - 1), 0, 0, 0, ""};
   const double dt = f.dt;
   double sup_u = 0;
+  int crossed = 0;
+  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, controllers::kMaxChainOrder, 1>;
   for (int run = 0; run < runs; ++run) {
     controllers::TerminalChainParams p;
-    for (int j = 0; j < 2; ++j) {
-      p.alpha[j] = core::uniform(rng, 0.5, 3);
-      p.beta[j] = core::uniform(rng, 0.5, 3);
+    for (int j = 0; j <= r - 2; ++j) {
+      p.alpha.push_back(core::uniform(rng, 0.5, 3));
+      p.beta.push_back(core::uniform(rng, 0.5, 3));
     }
-    p.gamma = {core::uniform(rng, f.chain_gamma0[0], f.chain_gamma0[1]), core::uniform(rng, f.chain_gamma1[0], f.chain_gamma1[1])};
+    for (int j = 0; j <= r - 2; ++j) {   // r = 3: the scenario's ranges; else a fraction of (2.144)'s interval
+      const double lo = static_cast<double>(r - j - 1) / (r - j);
+      const auto& g = j == 0 ? f.chain_gamma0 : f.chain_gamma1;
+      p.gamma.push_back(r == 3 ? core::uniform(rng, g[0], g[1])
+                               : lo + core::uniform(rng, f.chain_gamma_fraction[0], f.chain_gamma_fraction[1]) * (1 - lo));
+    }
     const double psi_M = core::uniform(rng, 0.5, 2), eta = f.eta;
     p.k = psi_M + eta;
     p.floor = 1e-9;
     controllers::TerminalChainParams law = p;
     law.k = gain_scale * p.k;
-    const double e = core::uniform(rng, -1, 1), e1 = core::uniform(rng, -1, 1), e2 = core::uniform(rng, -1, 1);
-    const double bound = controllers::terminal_chain_time_bound(p, e, e1, e2, eta);
+    State x(r);
+    for (int k = 0; k < r; ++k) x(k) = core::uniform(rng, -1, 1);
+    const double bound = controllers::terminal_chain_time_bound(p, {x.data(), static_cast<std::size_t>(r)}, eta);
     double t = 0;
     FinalStay reached;
-    // (e, e', e''): e^(3) = u + d, u cancels the known part of sigma1'; d held over the interval.
-    auto field = [](const Eigen::Vector3d& y, double u_plus_d) -> Eigen::Vector3d { return {y(1), y(2), u_plus_d}; };
-    auto control = [&](long, double time, const Eigen::Vector3d& y) -> Sample<double, Eigen::Vector3d> {
-      const auto s = controllers::terminal_chain(law, y(0), y(1), y(2));
-      const double u = -s.sigma1_rate_known - law.k * core::sgn(s.sigma1);
-      const double d = run % 2 ? psi_M * std::sin(4 * time + run) : psi_M * core::sgn(s.sigma1);
-      sup_u = std::max(sup_u, std::abs(u));
+    // The chain's singularity (the thesis after (2.144)): sigma_{r-2}' is undefined where e or a sigma_j, j <= r - 3,
+    // is zero with a nonzero rate. A sign change of one of them at |rate| > 1e-2 (the band's rate, a priori) means the
+    // run left the theorem's assumptions: it verifies nothing.
+    std::array<double, controllers::kMaxChainOrder> last_sign{};
+    bool singular = false;
+    double run_sup_u = 0;
+    // (e, e', ..., e^(r-1)): e^(r) = u + d, u cancels the known part of sigma_{r-2}'; d held over the interval.
+    auto field = [r](const State& y, double u_plus_d) -> State {
+      State dy(r);
+      dy.head(r - 1) = y.tail(r - 1);
+      dy(r - 1) = u_plus_d;
+      return dy;
+    };
+    auto control = [&](long, double time, const State& y) -> Sample<double, State> {
+      const auto s = controllers::terminal_chain(law, {y.data(), static_cast<std::size_t>(r)});
+      for (int l = 0; l <= r - 2; ++l) {   // l = 0: e; l >= 1: sigma_{l-1}
+        const double v = l == 0 ? y(0) : s.sigma[l - 1], rate = l == 0 ? y(1) : s.rate[l - 1];
+        if (last_sign[l] != 0 && core::sgn(v) != last_sign[l] && std::abs(rate) > 1e-2) singular = true;
+        last_sign[l] = core::sgn(v);
+      }
+      const double u = -s.top_rate_known - law.k * core::sgn(s.top);
+      const double d = run % 2 ? psi_M * std::sin(4 * time + run) : psi_M * core::sgn(s.top);
+      run_sup_u = std::max(run_sup_u, std::abs(u));
       return {u + d, field(y, u + d)};
     };
-    Eigen::Vector3d x{e, e1, e2};
-    run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const Eigen::Vector3d& y) {
+    run_sampled(x, t, {dt}, control, field, no_monitor, [&](long, double time, const State& y) {
       reached.at(time, std::abs(y(0)) <= 1e-3 && std::abs(y(1)) <= 1e-2);   // the band, a priori
-      return time >= 3 * bound + 1;
+      return singular || time >= 3 * bound + 1;
     });
+    if (singular) {
+      ++crossed;
+      continue;
+    }
+    sup_u = std::max(sup_u, run_sup_u);
     count(out, reached.since < 0 ? 1e9 : reached.since, bound, 10 * dt);
   }
-  out.note = fmt::format("sup |u| = {:.3g} (the singular factors of sigma1' near e = 0, floored at 1e-9)", sup_u);
+  out.note = fmt::format("{} runs crossed e = 0 or sigma_j = 0 (j <= {}) at a nonzero rate, where sigma_{}' is undefined "
+                         "(not counted); sup |u| = {:.3g} over the counted runs' samples (singular factors floored at 1e-9)",
+                         crossed, r - 3, r - 2, sup_u);
   return out;
 }
 

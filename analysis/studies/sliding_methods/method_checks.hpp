@@ -48,6 +48,10 @@ MethodCheck check_unit_vector(unsigned long long seed, int runs, double scale, c
 std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int runs, double scale, bool unmatched,
                                                  const LinearFamily& f = {});
 MethodCheck check_boundary_layer(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
+// Output feedback (2.60)-(2.62): the reaching time (2.39) of sigma = F y and the sliding motion of S = F C inside the
+// envelope of (2.10), on random (A, B, C), n = 4, m = 2, p = 3. `undesigned`: the broken variant, the surface without
+// its design step (K = 0) against the designed surface's claim.
+std::vector<MethodCheck> check_output_feedback(unsigned long long seed, int runs, bool undesigned, const LinearFamily& f = {});
 MethodCheck check_integral_smc(unsigned long long seed, int runs, double scale, const LinearFamily& f = {});
 // Unmatched uncertainty (2.63)-(2.67): the unit-vector law with the matched xi and an unmatched f~_u of
 // norm f_M; after reaching, ||z1|| within the envelope of the reduced-order dynamics (2.66) (unmatched.hpp).
@@ -59,6 +63,8 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
 // The relay gain is k = sup |Psi| + eta with the reaching margin `eta` ((2.84) for (2.141)); `dt` the sampling time.
 struct TerminalFamilies {
   std::array<double, 2> ftsm_gamma{0.5, 0.9}, chain_gamma0{0.7, 0.95}, chain_gamma1{0.55, 0.95};
+  std::array<double, 2> chain_gamma_fraction{0.1, 0.85};   // r > 3: gamma_j = lo_j + f (1 - lo_j), lo_j of (2.144)
+  int chain_max_order = 5;                                 // the chain is checked for r = 3 .. chain_max_order
   double eta = 1;
   double dt = 1e-5;
 };
@@ -72,8 +78,9 @@ struct RobotFastTerminal {
 };
 MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool flip_terminal_term,
                                       const RobotFastTerminal& f = {});
-// `gain_scale` multiplies the relay gain on sigma1 (1: k = Psi_M + eta; below Psi_M / (Psi_M + eta) it is undersized).
-MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f = {});
+// The chain of relative degree r on e^(r) = u + d. `gain_scale` multiplies the relay gain on sigma_{r-2} (1: k = Psi_M +
+// eta; below Psi_M / (Psi_M + eta) it is undersized).
+MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f = {}, int r = 3);
 
 // Edwards-Shtessel's design on its test family: rho = rho_factor ||Psi'||_M / alpha.
 struct EdwardsShtesselFamily {

@@ -40,6 +40,7 @@ nlohmann::json sliding_methods_json(const SlidingMethodsScenario& s, unsigned lo
   nlohmann::json checks = nlohmann::json::array();
   std::vector<MethodCheck> all{check_unit_vector(seed, runs, 1.0, s.linear)};
   for (auto& c : check_integral_tracking(seed, runs, 1.0, false, s.linear)) all.push_back(std::move(c));
+  for (auto& c : check_output_feedback(seed, runs, false, s.linear)) all.push_back(std::move(c));
   for (int l = 0; l <= 1; ++l)   // (2.128) for r = 1 ... 4, (2.131) with l = 1 for r = 2 ... 4
     for (int r = 1 + l; r <= 4; ++r) all.push_back(check_arbitrary_order(seed, runs, r, l, false, s.arbitrary_order));
   for (const auto& c : {check_boundary_layer(seed, runs, 1.0, s.linear), check_integral_smc(seed, runs, 1.0, s.linear),
@@ -47,9 +48,10 @@ nlohmann::json sliding_methods_json(const SlidingMethodsScenario& s, unsigned lo
                         check_non_affine(seed, runs, 1.0),
                         check_mimo_relay(seed, runs, false, s.relay_dt), check_fast_terminal(seed, runs, false, s.terminal),
                         check_robot_fast_terminal(seed, runs, false, s.robot_fast_terminal),
-                        check_terminal_chain(seed, runs, 1.0, s.terminal), check_edwards_shtessel(seed, runs, 1.0, s.edwards_shtessel),
+                        check_edwards_shtessel(seed, runs, 1.0, s.edwards_shtessel),
                         check_super_twisting(seed, runs, s.super_twisting, 1.0)})
     all.push_back(c);
+  for (int r = 3; r <= s.terminal.chain_max_order; ++r) all.push_back(check_terminal_chain(seed, runs, 1.0, s.terminal, r));
   for (const auto& c : all) checks.push_back(to_json(c));
   bool passed = true;
   for (const auto& c : checks) passed &= c["violations"].get<int>() == 0 && c["runs"].get<int>() > 0;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/common/scenario_file.hpp"
+#include "controllers/terminal_smc/terminal_chain.hpp"
 #include "core/errors.hpp"
 
 namespace smcv::analysis {
@@ -21,6 +22,10 @@ const schema::Section& sliding_methods_schema() {
           .above(2.0 / 3, "2/3").below(1),
       range("chain_gamma1", "", "exponent gamma_1 of the terminal chain, r = 3: inside ((r-2)/(r-1), 1)", "(2.144)")
           .above(0.5, "1/2").below(1),
+      range("chain_gamma_fraction", "", "r > 3: each gamma_j = lo_j + f (1 - lo_j), f drawn in this range, lo_j = (r-j-1)/(r-j)",
+            "(2.144)").above(0).below(1).optional("[0.1, 0.85]"),
+      integer("chain_max_order", 3, controllers::kMaxChainOrder, "the chain is checked for r = 3 ... this order", "(2.143)")
+          .optional(TerminalFamilies{}.chain_max_order),
       number("eta", "", "the reaching margin of both relay gains, k = sup |Psi| + eta", "(2.84), (2.141)").above(0)
           .optional(TerminalFamilies{}.eta),
       number("dt_s", "s", "the sampling time of both families' loops", "sampled-data loop").at_least(1e-7).at_most(1e-3)
@@ -109,6 +114,8 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
   s.terminal.ftsm_gamma = tm.range("ftsm_gamma");
   s.terminal.chain_gamma0 = tm.range("chain_gamma0");
   s.terminal.chain_gamma1 = tm.range("chain_gamma1");
+  if (tm.has("chain_gamma_fraction")) s.terminal.chain_gamma_fraction = tm.range("chain_gamma_fraction");
+  s.terminal.chain_max_order = static_cast<int>(tm.integer("chain_max_order"));
   s.terminal.eta = tm.number("eta");
   s.terminal.dt = tm.number("dt_s");
   tm.done();
