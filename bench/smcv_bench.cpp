@@ -603,6 +603,20 @@ static void BM_FastTerminalStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FastTerminalStep);
 
+// Section 4.2: Algorithm 1 with m = 3 inputs (4.59)-(4.64), one channel per sliding variable.
+static void BM_MultiInputCmSmcStep(benchmark::State& state) {
+  controllers::MultiInputCmSmc c(std::vector<controllers::CmSmcParams>(3, {0.1, 1, 10, 20, 1, 8}));
+  Eigen::VectorXd sigma(3), u_star(3), sign(3);
+  sigma << 0.05, -0.3, 0.2;
+  u_star << 0.1, -0.2, 0.3;
+  sign << 1, -1, 1;
+  for (auto _ : state) {
+    sigma = -sigma;
+    benchmark::DoNotOptimize(c.step(sigma, u_star, sign, 1e-3)(0));
+  }
+}
+BENCHMARK(BM_MultiInputCmSmcStep);
+
 // Section 2.1.1: output feedback (2.60)-(2.62), n = 3, m = 1, p = 2: sigma = F y and the unit vector on it.
 static void BM_OutputFeedbackStep(benchmark::State& state) {
   Eigen::MatrixXd A(3, 3);

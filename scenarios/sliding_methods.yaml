@@ -1,7 +1,7 @@
 kind: sliding_methods
 format_version: 1
 name: sliding_methods
-description: Chapter 2, the textbook sliding-mode methods (unit vector, boundary layer, integral SMC, MIMO relay, fast terminal SM, terminal chain, super-twisting), each with the bound its section promises checked on seeded random test systems
+description: Chapter 2, the textbook sliding-mode methods (unit vector, output feedback, boundary layer, integral SMC, MIMO relay, fast terminal SM, terminal chain, super-twisting), and Section 4.2's Algorithm 1 with m inputs, each with the bound its section promises checked on seeded random test systems
 campaign:
   seed: 2114
   runs: 20                      # per method; smcverify report uses min(--runs, this)
@@ -44,3 +44,9 @@ arbitrary_order:                # Levant (2003)'s r-sliding controllers (2.128),
   taus: [0.008, 0.004, 0.002, 0.001, 0.0005]
   t_end_s: 20
   tolerance: 0.2                # |fitted - r| <= 0.2 r
+multi_input_cm_smc:             # Section 4.2's Algorithm 1 with m inputs (4.59)-(4.64), Theorem 6 per channel
+  channels: 3
+  psi: 0.1
+  kappa: 20                     # (4.66), per s
+  u_max: 8                      # above v_M,i / m_m,i on the family (<= 1.5 / 0.35)
+  Ts_s: 0.05                    # u* held over Ts (4.62)-(4.63)

@@ -42,6 +42,7 @@ smcv_test(test_cstr_cm_smc regression LINKS smcv::study_cm_smc)
 smcv_test(test_adaptive_smc property LINKS smcv::controllers_adaptive_smc smcv::proofs_check_model_free)
 smcv_test(test_slicot unit LINKS smcv::numerics_slicot)
 smcv_test(test_output_feedback property LINKS smcv::study_sliding_methods)
+smcv_test(test_multi_input_cm_smc property LINKS smcv::study_sliding_methods)
 smcv_test(test_linear_smc property LINKS smcv::study_sliding_methods TIMEOUT 900)   # integral tracking: 23 s in Release, 316 s under ASan
 smcv_test(test_fast_terminal property LINKS smcv::study_sliding_methods)
 smcv_test(test_mimo_relay property LINKS smcv::study_sliding_methods)

@@ -43,4 +43,19 @@ double CmSmc::step(double sigma, double u_star, double sign_m, double dt) {
   return std::clamp(u, -p_.u_max, p_.u_max);
 }
 
+MultiInputCmSmc::MultiInputCmSmc(const std::vector<CmSmcParams>& channels) {
+  if (channels.empty()) throw core::InvalidParameter("(4.60): Algorithm 1 needs at least one channel (m >= 1)");
+  for (const auto& p : channels) c_.emplace_back(p);
+  u_ = Eigen::VectorXd::Zero(static_cast<long>(channels.size()));
+}
+
+const Eigen::VectorXd& MultiInputCmSmc::step(const Eigen::VectorXd& sigma, const Eigen::VectorXd& u_star,
+                                             const Eigen::VectorXd& sign_m, double dt) {
+  for (std::size_t i = 0; i < c_.size(); ++i) {
+    const long j = static_cast<long>(i);
+    u_(j) = c_[i].step(sigma(j), u_star(j), sign_m(j), dt);   // (4.64), 1 <= i <= m
+  }
+  return u_;
+}
+
 }  // namespace smcv::controllers

@@ -1,7 +1,7 @@
 #pragma once
 // The chattering-mitigated sliding mode controller of Section 4.2.2, Algorithm 1, for one sliding
 // variable (the CSTR of Section 4.2.3 has one; a MIMO system of the form (4.59)-(4.60) uses one per
-// input, each with its own parameters):
+// input, each with its own parameters: MultiInputCmSmc below):
 //
 //   |sigma| <= psi:  k <- mu~(psi),  eta = eta~(sigma),  mu = mu~(sigma)          (boundary layer: reset)
 //   |sigma| >  psi:  k' = kappa |sigma| (4.66),  eta = 0,  mu = k                  (outside: adapt)
@@ -13,6 +13,8 @@
 // is limited to |u| <= u_max after (4.64) (the actuator's limit, |Delta Tc| <= 50 K in Section 4.2.3).
 // Time is in the plant's unit (minutes for the CSTR): kappa is per that unit.
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/records.hpp"
 
@@ -49,6 +51,23 @@ class CmSmc {
   CmSmcParams p_;
   double k_, eta_ = 0, mu_ = 0;
   bool outside_ = false;
+};
+
+// Algorithm 1 for m inputs (4.59)-(4.60): sigma' = v + M u with M diagonal, one CmSmc per sliding variable, each
+// with its own parameters, u_i of (4.64) from sigma_i, u*_i and sgn(m_i) alone.
+class MultiInputCmSmc {
+ public:
+  explicit MultiInputCmSmc(const std::vector<CmSmcParams>& channels);   // at least one; throws core::InvalidParameter
+  // u of (4.64) for every i (sigma, u_star and sign_m hold one entry per channel), each gain advanced by dt. No
+  // allocation, no exceptions.
+  const Eigen::VectorXd& step(const Eigen::VectorXd& sigma, const Eigen::VectorXd& u_star, const Eigen::VectorXd& sign_m,
+                              double dt);
+  int channels() const { return static_cast<int>(c_.size()); }
+  const CmSmc& channel(int i) const { return c_[static_cast<std::size_t>(i)]; }
+
+ private:
+  std::vector<CmSmc> c_;
+  Eigen::VectorXd u_;
 };
 
 }  // namespace smcv::controllers

@@ -82,6 +82,19 @@ MethodCheck check_robot_fast_terminal(unsigned long long seed, int runs, bool fl
 // eta; below Psi_M / (Psi_M + eta) it is undersized).
 MethodCheck check_terminal_chain(unsigned long long seed, int runs, double gain_scale, const TerminalFamilies& f = {}, int r = 3);
 
+// Algorithm 1 with m inputs (4.59)-(4.64) on seeded random systems sigma' = v + M u, M diagonal with known signs:
+// every excursion of every channel returns within Theorem 6's bound and its gain stays below the gain peak
+// (proofs_check/model_free/cm_smc_bounds.hpp, the sampled loop's lag included). `permuted_signs`: the broken variant,
+// channel i told sgn(m_{i+1}).
+struct MultiInputCmSmcFamily {
+  int channels = 3;                 // m (4.60)
+  double psi = 0.1, p = 1, xi = 10, kappa = 20, u_max = 8;   // Algorithm 1, (4.66), (4.69)-(4.70), k(t0) = xi psi
+  double Ts = 0.05;                 // u* held over Ts (4.62)-(4.63) [s]
+  double dt = 1e-3, t_end = 20;     // the law's step and the horizon [s]
+};
+std::vector<MethodCheck> check_multi_input_cm_smc(unsigned long long seed, int runs, bool permuted_signs,
+                                                  const MultiInputCmSmcFamily& f = {});
+
 // Edwards-Shtessel's design on its test family: rho = rho_factor ||Psi'||_M / alpha.
 struct EdwardsShtesselFamily {
   double eta = 0.2;          // (2.152)

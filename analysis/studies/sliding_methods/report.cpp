@@ -52,6 +52,7 @@ nlohmann::json sliding_methods_json(const SlidingMethodsScenario& s, unsigned lo
                         check_super_twisting(seed, runs, s.super_twisting, 1.0)})
     all.push_back(c);
   for (int r = 3; r <= s.terminal.chain_max_order; ++r) all.push_back(check_terminal_chain(seed, runs, 1.0, s.terminal, r));
+  for (auto& c : check_multi_input_cm_smc(seed, runs, false, s.multi_input_cm_smc)) all.push_back(std::move(c));
   for (const auto& c : all) checks.push_back(to_json(c));
   bool passed = true;
   for (const auto& c : checks) passed &= c["violations"].get<int>() == 0 && c["runs"].get<int>() > 0;

@@ -87,6 +87,18 @@ const schema::Section& sliding_methods_schema() {
       number("t_end_s", "s", "each run's horizon; sup |sigma| is taken over its second half", "(2.128)").above(0)
           .rule("t_end_s / min(taus) <= 1e7 steps").optional(ao.t_end),
       number("tolerance", "", "|fitted order - r| <= tolerance r", "(2.128)").above(0).below(1).optional(ao.tolerance)}};
+  static const MultiInputCmSmcFamily mi;
+  static const Section multi_input_cm_smc{"Algorithm 1 with m inputs (4.59)-(4.64) on seeded random systems, Theorem 6 per channel", {
+      integer("channels", 1, 8, "m, the inputs and sliding variables", "(4.60)").optional(mi.channels),
+      number("psi", "", "the boundary layer of every channel", "Algorithm 1").above(0).optional(mi.psi),
+      number("p", "", "the exponent of eta~", "(4.69)").above(0).optional(mi.p),
+      number("xi", "", "the slope of mu~; k(t0) = xi psi", "(4.70)").above(0).optional(mi.xi),
+      number("kappa", "1/s", "the gain rate", "(4.66)").above(0).optional(mi.kappa),
+      number("u_max", "", "|u_i| <= u_max (above v_M,i / m_m,i on the family: the return bound exists)", "(4.73)")
+          .at_least(5).optional(mi.u_max),
+      number("Ts_s", "s", "u* held over Ts", "(4.62)-(4.63)").above(0).optional(mi.Ts),
+      number("dt_s", "s", "the law's step", "sampled-data loop").at_least(1e-6).at_most(1e-2).optional(mi.dt),
+      number("t_end_s", "s", "each run's horizon", "Theorem 6").above(0).rule("t_end_s / dt_s <= 1e7 steps").optional(mi.t_end)}};
   static const Section top = top_level("sliding_methods", "Chapter 2's sliding mode methods, each with its section's "
                                        "bound checked on seeded random test systems", {
       section("campaign", campaign, "the seeded runs"),
@@ -96,7 +108,8 @@ const schema::Section& sliding_methods_schema() {
       section("relay", relay, "the MIMO relay's loop").optional("as below"),
       section("edwards_shtessel", edwards_shtessel, "Edwards-Shtessel's design").optional("as below"),
       section("robot_fast_terminal", robot_fast_terminal, "the robot's fast terminal SM").optional("as below"),
-      section("arbitrary_order", arbitrary_order, "the r-sliding controllers' order-of-accuracy family").optional("as below")});
+      section("arbitrary_order", arbitrary_order, "the r-sliding controllers' order-of-accuracy family").optional("as below"),
+      section("multi_input_cm_smc", multi_input_cm_smc, "Algorithm 1 with m inputs").optional("as below")});
   return top;
 }
 
@@ -145,6 +158,16 @@ SlidingMethodsScenario load_sliding_methods_scenario(const std::string& path) {
     const auto r = top.child("robot_fast_terminal");
     s.robot_fast_terminal = {r.number("alpha"), r.number("beta"), r.number("gamma"), r.number("eta"), r.number("dt_s")};
     r.done();
+  }
+  if (top.has("multi_input_cm_smc")) {
+    const auto c = top.child("multi_input_cm_smc");
+    auto& mi = s.multi_input_cm_smc;
+    mi.channels = static_cast<int>(c.integer("channels"));
+    mi.psi = c.number("psi"), mi.p = c.number("p"), mi.xi = c.number("xi"), mi.kappa = c.number("kappa");
+    mi.u_max = c.number("u_max"), mi.Ts = c.number("Ts_s"), mi.dt = c.number("dt_s"), mi.t_end = c.number("t_end_s");
+    if (!(mi.t_end / mi.dt <= 1e7))
+      c.fail("t_end_s", mi.t_end, fmt::format("be <= 1e7 dt_s (dt_s = {} s): at most 1e7 steps", mi.dt), "absurd work");
+    c.done();
   }
   if (top.has("arbitrary_order")) {
     const auto a = top.child("arbitrary_order");

@@ -20,6 +20,7 @@ struct SlidingMethodsScenario {
   EdwardsShtesselFamily edwards_shtessel;
   RobotFastTerminal robot_fast_terminal;
   ArbitraryOrderFamily arbitrary_order;
+  MultiInputCmSmcFamily multi_input_cm_smc;
 };
 
 // The declaration of every key (docs/scenarios/sliding_methods.md is generated from it).
