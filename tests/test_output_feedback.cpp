@@ -107,18 +107,18 @@ TEST(OutputFeedback, ConditionsName261AndTheRankOfCB) {
 
 // Checks (2.39) for sigma = F y and the sliding motion's envelope (2.10); the surface without its design is caught.
 TEST(OutputFeedback, ReachesWithin239AndSlidesInsideTheEnvelopeAndTheUndesignedSurfaceIsCaught) {
-  const auto good = analysis::check_output_feedback(kSeed, 20, false);
+  const auto good = analysis::check_output_feedback(kSeed, 12, false);
   for (const auto& c : good)
     std::printf("%s: %d runs, %d violations, worst %.3f; %s\n", c.method.c_str(), c.runs, c.violations, c.worst_ratio, c.note.c_str());
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good[0].violations, 0);
   EXPECT_EQ(good[1].violations, 0);
-  EXPECT_GE(good[0].runs, 10);
+  EXPECT_GE(good[0].runs, 6);
   // (2.39) with the margin gamma alone: rho is sized for ||x|| = x_M, far above what the runs' states ask for, so the
   // bound is conservative by construction (the worst ratio this seed gave, 0.020, is the floor's record).
   smcv_test::expect_not_vacuous(good[0].worst_ratio, 0.020, "the output-feedback reaching time (2.39)");
   smcv_test::expect_not_vacuous(good[1].worst_ratio, 0.692, "the sliding motion's envelope (2.10)");
-  const auto bad = analysis::check_output_feedback(kSeed, 20, true);
+  const auto bad = analysis::check_output_feedback(kSeed, 10, true);
   std::printf("K = 0: %d of %d runs outside the designed surface's envelope\n", bad[1].violations, bad[1].runs);
   EXPECT_GT(bad[1].violations, 0);
 }

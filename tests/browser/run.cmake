@@ -1,5 +1,6 @@
 # cmake -DSMCVERIFY=<smcverify> -DNODE=<node> -DSCRIPT_DIR=<tests/browser> -DOUT=<report dir> -P run.cmake
-# Writes the default report (every built-in scenario) into OUT and opens it in Chromium.
+# Writes the report of every built-in scenario at 3 runs per campaign (every section, table and figure of the
+# default report; the campaigns' own claims are the verify tests') into OUT and opens it in Chromium.
 foreach(var SMCVERIFY NODE SCRIPT_DIR OUT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${var} is required")
@@ -12,7 +13,7 @@ if(NOT EXISTS /usr/bin/chromium AND NOT DEFINED ENV{CHROMIUM})
   message(FATAL_ERROR "no /usr/bin/chromium: run `bash scripts/deps.sh` (Debian's chromium package)")
 endif()
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SMCVERIFY} report --out ${OUT} --quiet RESULT_VARIABLE code)
+execute_process(COMMAND ${SMCVERIFY} report --runs 3 --out ${OUT} --quiet RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "smcverify report exited ${code}")
 endif()
