@@ -3,7 +3,7 @@
 
 Measures, on scenarios/siso_constrained.yaml (8000 steps per run, dt = 1 ms):
   campaign  `verify --runs N` for N = 1e2 ... max_runs, on 1 and 2 threads (runs.jsonl written: the store included)
-  ranks     the same campaign over 1 and 2 MPI ranks of one thread each (mpirun, when present)
+  ranks     the same campaign over 2 and 3 MPI ranks of one thread each (rank 0 coordinates: 1 and 2 workers)
   reach     `reach --steps S` against the horizon, and against the grid (the scenario's cell sizes divided by g)
   report    `report --runs N` of the same scenario
 Each series is fitted by t = a + b x (least squares on the measured points); the constant b, the intercept a and
@@ -17,6 +17,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -25,6 +26,7 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios" / "siso_constrained.yaml"
+STEPS = int(re.search(r"steps:\s*(\d+)", SCENARIO.read_text().split("simulation:", 1)[1]).group(1))   # per run
 
 
 def timed(argv, env=None):
@@ -59,7 +61,7 @@ def series(name, unit, xs, measure):
     for x in xs:
         t = measure(x)
         points.append({"x": x, "seconds": t})
-        print(f"  {name:<28} {unit} = {x:<9g} {t:9.3f} s", flush=True)
+        print(f"  {name:<44} {unit} = {x:<9g} {t:9.3f} s", flush=True)
     out = {"name": name, "unit": unit, "points": points}
     out["fit"] = fit([p["x"] for p in points], [p["seconds"] for p in points])
     return out
@@ -125,7 +127,7 @@ def main():
             def run(n):
                 d = pathlib.Path(tmp) / f"c{threads}_{len(launcher)}_{n}"
                 t = timed([*launcher, str(exe), "verify", str(SCENARIO), "--runs", str(n), "--threads", str(threads),
-                           "--out", str(d), "--quiet"], env)
+                           "--out", str(d), "--quiet", "--max-steps", str(STEPS * n)], env)
                 shutil.rmtree(d, ignore_errors=True)
                 return t
             return run
@@ -137,8 +139,8 @@ def main():
         mpirun = shutil.which("mpirun")
         if mpirun:
             env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-            for ranks in (1, 2):
-                s = series(f"verify, {ranks} MPI rank(s) x 1 thread", "runs", [r for r in runs if r <= 100000],
+            for ranks in (2, 3):   # rank 0 hands out chunks and writes the store: N ranks are N - 1 workers
+                s = series(f"verify, {ranks} MPI ranks ({ranks - 1} worker(s) x 1 thread)", "runs", runs,
                            campaign(1, (mpirun, "--oversubscribe", "-n", str(ranks)), env))
                 s["panel"] = "campaign"
                 results["series"].append(s)
@@ -154,9 +156,9 @@ def main():
         s["panel"] = "reach"
         results["series"].append(s)
         print("report", flush=True)
-        s = series("report", "runs", [10, 100, 1000, 4000],   # 2 N + 9 runs of 8000 steps: below --max-steps' 1e8
+        s = series("report", "runs", [10, 100, 1000, 10000],   # 2 N + 9 runs of STEPS each
                    lambda n: timed([str(exe), "report", str(SCENARIO), "--runs", str(n), "--quiet", "--out",
-                                    str(pathlib.Path(tmp) / f"report_{n}")]))
+                                    str(pathlib.Path(tmp) / f"report_{n}"), "--max-steps", str(STEPS * (2 * n + 9))]))
         s["panel"] = "report"
         results["series"].append(s)
     (out / "scaling.json").write_text(json.dumps(results, indent=2) + "\n")
