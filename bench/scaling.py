@@ -39,18 +39,16 @@ def timed(argv, env=None):
     return seconds
 
 
-def line(xs, ys):
-    n = len(xs)
-    mx, my = sum(xs) / n, sum(ys) / n
-    sxx = sum((x - mx) ** 2 for x in xs)
-    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else 0.0
-    return my - b * mx, b
-
-
 def fit(xs, ts):
-    """t = a + b x by least squares, the largest |residual| / t over the points, and the growth exponent: the slope
-    of log t against log x over the two largest points (1: linear once the fixed cost a is small against b x)."""
-    a, b = line(xs, ts)
+    """t = a + b x by least squares on the relative residuals (weights 1 / t^2: the small campaigns count as much as
+    the large), the largest |residual| / t over the points, and the growth exponent: the slope of log t against log x
+    over the two largest points (1: linear once the fixed cost a is small against b x)."""
+    w = [1 / (t * t) for t in ts]
+    sw, sx, st = sum(w), sum(wi * x for wi, x in zip(w, xs)), sum(wi * t for wi, t in zip(w, ts))
+    sxx, sxt = sum(wi * x * x for wi, x in zip(w, xs)), sum(wi * x * t for wi, x, t in zip(w, xs, ts))
+    det = sw * sxx - sx * sx
+    b = (sw * sxt - sx * st) / det if det > 0 else 0.0
+    a = (st - b * sx) / sw
     worst = max(abs(a + b * x - t) / t for x, t in zip(xs, ts))
     exponent = math.log(ts[-1] / ts[-2]) / math.log(xs[-1] / xs[-2])
     return {"intercept_s": a, "per_unit_s": b, "max_relative_residual": worst, "exponent_last_two": exponent}
@@ -105,6 +103,8 @@ def draw(results, out):
         script += [f"set title '{title}'", f"set xlabel '{xlabel}'", "plot " + ", ".join(panels[panel])]
     script.append("unset multiplot")
     subprocess.run([gnuplot], input="\n".join(script).encode(), cwd=out, check=True)
+    for _, data in blocks:
+        data.unlink()
 
 
 def main():
@@ -112,7 +112,13 @@ def main():
     ap.add_argument("--max-runs", type=int, default=100000, help="largest campaign, a power of ten in [1e3, 1e6]")
     ap.add_argument("--out", default=str(ROOT / "build" / "scaling"), help="directory for scaling.json and scaling.svg")
     ap.add_argument("--smcverify", default=str(ROOT / "build" / "release" / "smcverify"))
+    ap.add_argument("--refit", metavar="JSON", help="no measurement: fit and draw the series of an earlier scaling.json")
     args = ap.parse_args()
+    if args.refit:
+        results = json.loads(pathlib.Path(args.refit).read_text())
+        for s in results["series"]:
+            s["fit"] = fit([p["x"] for p in s["points"]], [p["seconds"] for p in s["points"]])
+        return finish(results, pathlib.Path(args.out))
     if args.max_runs not in (1000, 10000, 100000, 1000000):
         sys.exit(f"scaling: --max-runs = {args.max_runs}, must be one of 1000, 10000, 100000, 1000000 (at most 1e6 runs)")
     exe = pathlib.Path(args.smcverify)
@@ -161,6 +167,11 @@ def main():
                                     str(pathlib.Path(tmp) / f"report_{n}"), "--max-steps", str(STEPS * (2 * n + 9))]))
         s["panel"] = "report"
         results["series"].append(s)
+    finish(results, out)
+
+
+def finish(results, out):
+    out.mkdir(parents=True, exist_ok=True)
     (out / "scaling.json").write_text(json.dumps(results, indent=2) + "\n")
     draw(results, out)
     print("\nfits t = a + b x:")

@@ -71,7 +71,7 @@ TEST(LevantDifferentiator, BadParametersAreRefused) {
   EXPECT_THROW(estimators::LevantDifferentiator({2, 1, lambda, DifferentiatorForm::non_recursive, im, true}), core::InvalidParameter);
 }
 
-// Checks the sampling exponent's fit (2.189).
+// Checks the sampling exponent's fit of (2.185)-(2.188) (Levant 2003's accuracy, unnumbered in the thesis).
 TEST(LevantDifferentiator, ExponentsMatchTheTheoryAndAnUndersizedLastGainIsCaught) {
   std::printf("seed %llu\n", kSeed);
   analysis::DifferentiatorSetting s{1, 20, {0.02, 0.01, 0.005, 0.0025}, {1e-7, 1e-6, 1e-5, 1e-4}, 1e-4, {1, 2, 3, 4, 5}};

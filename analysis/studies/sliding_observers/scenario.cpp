@@ -69,13 +69,13 @@ const schema::Section& sliding_observers_schema() {
       numbers("lambda", 6, 6, "", "lambda_0 ... lambda_5", "(2.185)-(2.188)").above(0)
           .optional("Levant (2003): 1.1, 1.5, 2, 3, 5, 8"),
       number("t_end_s", "s", "length of each run", "simulation").above(0),
-      numbers("taus", 2, 12, "s", "sampling steps of the tau exponent's fit (no noise)", "(2.189)").above(0)
+      numbers("taus", 2, 12, "s", "sampling steps of the tau exponent's fit (no noise)", "(2.185)-(2.188), Levant (2003)'s accuracy").above(0)
           .rule("distinct"),
-      numbers("noises", 2, 12, "", "noise bounds of the eps exponent's fit, sampled at noise_tau", "(2.189)").above(0)
+      numbers("noises", 2, 12, "", "noise bounds of the eps exponent's fit, sampled at noise_tau", "(2.185)-(2.188), Levant (2003)'s accuracy").above(0)
           .rule("distinct"),
-      number("noise_tau", "s", "sampling step of the noise runs", "(2.189)").above(0),
+      number("noise_tau", "s", "sampling step of the noise runs", "(2.185)-(2.188), Levant (2003)'s accuracy").above(0),
       number("exponent_tolerance", "", "|fitted - theory| allowed per exponent, relative below 1: tolerance x min(1, exponent)",
-             "(2.189)").above(0)},
+             "(2.185)-(2.188), Levant (2003)'s accuracy").above(0)},
       "", {"t_end_s / min(taus, noise_tau) <= --max-steps"}};
   static const ObserverDesigns shipped;
   static const Section designs{"the observer designs: the named system's (simulate, the report's figure) and, for xi_M and "
@@ -97,7 +97,7 @@ const schema::Section& sliding_observers_schema() {
       choice_list("observers", {"utkin", "walcott_zak", "edwards_spurgeon"}, 1, 3, "the linear observers checked",
                   "Section 2.2"),
       section("designs", designs, "the named system's observer designs").optional("as below"),
-      section("differentiator", differentiator, "the differentiator (2.184)-(2.189)")});
+      section("differentiator", differentiator, "the differentiator (2.184)-(2.188)")});
   return top;
 }
 
