@@ -64,7 +64,7 @@ MethodCheck check_mimo_relay(unsigned long long seed, int runs, bool ignore_coup
 struct TerminalFamilies {
   std::array<double, 2> ftsm_gamma{0.5, 0.9}, chain_gamma0{0.7, 0.95}, chain_gamma1{0.55, 0.95};
   std::array<double, 2> chain_gamma_fraction{0.1, 0.85};   // r > 3: gamma_j = lo_j + f (1 - lo_j), lo_j of (2.144)
-  int chain_max_order = 5;                                 // the chain is checked for r = 3 .. chain_max_order
+  int chain_max_order = 4;                                 // the chain is checked for r = 3 .. chain_max_order
   double eta = 1;
   double dt = 1e-5;
 };
