@@ -13,6 +13,7 @@
 #include "analysis/studies/siso_csmc/reach.hpp"
 #include "analysis/studies/constrained_smc/robot_bounds.hpp"
 #include "analysis/studies/constrained_smc/simulation.hpp"
+#include "analysis/studies/sliding_observers/input_affine_check.hpp"
 #include "controllers/constrained_smc/csmc.hpp"
 #include "controllers/constrained_smc/incremona.hpp"
 #include "controllers/constrained_smc/robot_csmc.hpp"
@@ -42,6 +43,7 @@
 #include "estimators/narx/narx_identifier.hpp"
 #include "estimators/sliding_observers/barbot_observer.hpp"
 #include "estimators/sliding_observers/edwards_spurgeon.hpp"
+#include "estimators/sliding_observers/input_affine_observer.hpp"
 #include "estimators/sliding_observers/levant_differentiator.hpp"
 #include "estimators/sliding_observers/utkin_observer.hpp"
 #include "estimators/sliding_observers/walcott_zak.hpp"
@@ -769,5 +771,27 @@ static void BM_BarbotStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BarbotStep);
+
+// The differentiator as the observer of an input-affine plant (2.189)-(2.193), n = range(0) = 2 or 3: the
+// differentiator's step and Newton's inverse of Phi from the previous estimate (one or two iterations).
+template <int n>
+static void input_affine_observer_loop(benchmark::State& state) {
+  const analysis::OutputChain<n> plant;
+  std::array<double, n + 3> p{};
+  if constexpr (n == 3) p = {6, 11, 6, 0.1, 0.3, 0.4};
+  else p = {2, 3, 0.2, 0.4, 0.5};
+  estimators::InputAffineObserver<n, analysis::OutputChain<n>, std::array<double, n + 3>> obs(plant, p, 50);
+  obs.reset(0, {});
+  double t = 0;
+  for (auto _ : state) {
+    t += 1e-3;
+    benchmark::DoNotOptimize(obs.step(0.5 * std::sin(t) + 0.25 * std::sin(0.5 * t), 1e-3)[0]);
+  }
+}
+static void BM_InputAffineObserverStep(benchmark::State& state) {
+  if (state.range(0) == 2) input_affine_observer_loop<2>(state);
+  else input_affine_observer_loop<3>(state);
+}
+BENCHMARK(BM_InputAffineObserverStep)->Arg(2)->Arg(3);
 
 BENCHMARK_MAIN();

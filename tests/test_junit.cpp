@@ -136,7 +136,7 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   EXPECT_NE(x.find("2 of 2 runs had their assumptions violated (they verify nothing); 2 runs, campaign seed"), std::string::npos) << x;
   ASSERT_EQ(run({"verify", scen + "sliding_observers.yaml", "--runs", "2", "--junit", checks}), 0);
   c = check_structure(read(checks));
-  EXPECT_EQ(c.cases, 9);   // the observers' eight and the differentiator as a companion-form observer
+  EXPECT_EQ(c.cases, 10);   // the observers' eight, the differentiator as a companion-form and an input-affine observer
   EXPECT_EQ(c.failures, 0);
   // report --junit: one suite per section, named kind.scenario.
   const std::string rep = dir + "junit_report.xml";

@@ -12,6 +12,7 @@
 #include "analysis/common/section_claims.hpp"
 #include "analysis/common/output_files.hpp"
 #include "analysis/report/report_parts.hpp"
+#include "analysis/studies/sliding_observers/input_affine_check.hpp"
 #include "analysis/studies/sliding_observers/named_examples.hpp"
 #include "analysis/studies/sliding_observers/observer_checks.hpp"
 #include "analysis/studies/sliding_observers/scenario.hpp"
@@ -77,6 +78,7 @@ nlohmann::json sliding_observers_json(const SlidingObserversScenario& s, unsigne
   }
   all.push_back(check_barbot(seed, runs, 1.0));
   all.push_back(check_companion_observer(seed, runs, 1.0));   // (2.181)-(2.188)
+  all.push_back(check_input_affine_observer(seed, runs, InputAffineVariant::faithful));   // (2.189)-(2.193)
   if (progress) std::cerr << "sliding_observers: Barbot done\n";
   const auto rows = measure_exponents(s.differentiator, seed);
   for (auto& c : check_exponents(rows, s.exponent_tolerance)) all.push_back(std::move(c));
