@@ -147,7 +147,7 @@ TEST(Junit, VerifyWritesOneCasePerPropertyAndFailuresCarryTheSeed) {
   c = check_structure(r);
   EXPECT_EQ(c.suites, 2);
   EXPECT_NE(r.find("name=\"sliding_observers.sliding_observers\""), std::string::npos) << r;
-  EXPECT_EQ(c.cases, 9 + 3 + 2);   // incremona's domain of attraction: its three claims; the relative-degree-one case's two
+  EXPECT_EQ(c.cases, 10 + 3 + 2);   // the observers' ten; incremona's domain of attraction: its three claims; the relative-degree-one case's two
   EXPECT_NE(r.find("name=\"from S_I the trajectory keeps S_b (5.3)\""), std::string::npos) << r;
   // The claims a section states outside campaigns are cases too, as in the report's overview: the CSTR
   // section's Theorem 6 (return time and gain peak of CM-SMC), which held.

@@ -105,7 +105,9 @@ void sliding_observers_document(const nlohmann::json& sec, Document& doc) {
                 "Lyapunov arguments need A^T P + P A = -Q (solved; for the diagonal A_s22 both agree). (2.179)'s rho >= xi_M + eta "
                 "omits the A_bar21 e1 term of the reaching condition: the note shows how much larger the sufficient rho is. "
                 "(2.203)-(2.205) omit Barbot's equivalent-value operator, without which every stage switches with the first; it is "
-                "a first-order filter here. The differentiator's parameters are Levant (2003)'s 1.1, 1.5, 2, 3, 5, 8.");
+                "a first-order filter here. The differentiator's parameters are Levant (2003)'s 1.1, 1.5, 2, 3, 5, 8. (2.189)-(2.193) end at "
+                "\"all transformed states can be estimated\": the suite gives the plant's own states back as Phi^-1(z) (Newton with the "
+                "Jacobian (2.197)), and the differentiator's L (2.184) is certified over the box, so it is larger than any run needs.");
   doc.heading(3, "Levant's differentiator: accuracy exponents");
   doc.paragraph("Recursive form (2.185)-(2.188); fitted slopes of log sup|z_i - f^(i)| (second half of each run) against log tau "
                 "without noise and against log eps at the noise runs' tau. Levant (2003)'s exponents hold for the explicit step "
