@@ -405,24 +405,25 @@ struct PredictiveSetup {
   Eigen::VectorXd z_ref = Eigen::VectorXd::Constant(2, 0.2);
 };
 
-controllers::PredictiveParams three_tank_pc(int np, controllers::QpAlgorithm algorithm) {
+// u_max = 1e-4: every input at a bound at the optimum; 1: none (an interior optimum, one factorization).
+controllers::PredictiveParams three_tank_pc(int np, controllers::QpAlgorithm algorithm, double u_max = 1e-4) {
   controllers::PredictiveParams pc;
   pc.np = np;
   pc.nc = np - 1;
   pc.L = (Eigen::MatrixXd(2, 3) << 1, 0, 0, 0, 1, 0).finished();
   pc.Q_cont = pc.R_cont = Eigen::MatrixXd::Identity(2, 2);
   pc.u_min = Eigen::VectorXd::Zero(2);
-  pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
+  pc.u_max = Eigen::VectorXd::Constant(2, u_max);
   pc.fallback_u = Eigen::VectorXd::Zero(2);
   pc.algorithm = algorithm;
   pc.tolerance = 1e-12;
   return pc;
 }
 
-PredictiveSetup predictive_setup(int np, controllers::QpAlgorithm algorithm) {
+PredictiveSetup predictive_setup(int np, controllers::QpAlgorithm algorithm, double u_max = 1e-4) {
   const plants::NarxShape shape{3, 2, 2, 2};
   PredictiveSetup s{shape, Eigen::MatrixXd(3, shape.n()), plants::NarxRegressor(shape),
-                    controllers::PredictiveController(shape, three_tank_pc(np, algorithm))};
+                    controllers::PredictiveController(shape, three_tank_pc(np, algorithm, u_max))};
   core::Rng rng = core::make_rng(6, 0);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < shape.n(); ++j) s.Z(i, j) = 0.2 * core::uniform(rng, -1, 1);
@@ -432,13 +433,21 @@ PredictiveSetup predictive_setup(int np, controllers::QpAlgorithm algorithm) {
 
 }  // namespace
 
-// (4.36)-(4.42) rebuilt from Z, then the box QP (4.40)-(4.41) by ALGLIB; args: np (nc = np - 1), algorithm.
+// (4.36)-(4.42) rebuilt from Z, then the box QP (4.40)-(4.41) by ALGLIB or the active set (4); args: np (nc = np - 1), algorithm.
 static void BM_PredictiveStep(benchmark::State& state) {
   auto s = predictive_setup(static_cast<int>(state.range(0)), static_cast<controllers::QpAlgorithm>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(s.ctrl.step(s.Z, s.h, s.z_ref).data());
   state.SetLabel(controllers::to_string(static_cast<controllers::QpAlgorithm>(state.range(1))));
 }
-BENCHMARK(BM_PredictiveStep)->ArgsProduct({{20, 60}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PredictiveStep)->ArgsProduct({{20, 60}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMicrosecond);
+
+// The same with limits that no input reaches: the solvers' work on an interior optimum (BLEIC, active set).
+static void BM_PredictiveStepInterior(benchmark::State& state) {
+  auto s = predictive_setup(static_cast<int>(state.range(0)), static_cast<controllers::QpAlgorithm>(state.range(1)), 1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(s.ctrl.step(s.Z, s.h, s.z_ref).data());
+  state.SetLabel(controllers::to_string(static_cast<controllers::QpAlgorithm>(state.range(1))));
+}
+BENCHMARK(BM_PredictiveStepInterior)->ArgsProduct({{20, 60}, {1, 4}})->Unit(benchmark::kMicrosecond);
 
 // The same QP (4.40)-(4.41) solved by Ipopt (the cross-check's solver, not the loop's), for comparison.
 static void BM_PredictiveStepIpopt(benchmark::State& state) {

@@ -4,9 +4,9 @@ smcv_library(controllers_constrained_smc SOURCES constrained_smc/csmc.cpp constr
   DEPS smcv::core smcv::plants fmt::fmt)
 smcv_library(controllers_safety DEPS smcv::controllers_constrained_smc)
 # Section 4.1.2: model-free control on the identified local model: min-norm least squares and the
-# predictive controller (ALGLIB minqp, private to predictive.cpp).
+# predictive controller (ALGLIB minqp, private to predictive.cpp, or numerics/box_qp).
 smcv_library(controllers_model_free SOURCES model_free/min_ls.cpp model_free/predictive.cpp
-  DEPS smcv::plants fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)
+  DEPS smcv::plants smcv::numerics fmt::fmt PRIVATE_DEPS ALGLIB::ALGLIB)
 # Section 4.2: the chattering-mitigated SMC (Algorithm 1) and the adaptive SMC baselines of Table 4.3;
 # Section 2.1.7: Edwards-Shtessel.
 smcv_library(controllers_adaptive_smc

@@ -608,10 +608,81 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
   EXPECT_LT(worst_kkt_ipopt, 1e-6);
 }
 
+// Checks G of (4.40), built from the block-Toeplitz structure of T M, against the direct product
+// M^T T^T Q~ T M + R~ of the controller's own T M (a second formulation), for horizons with nc = np - 1, nc < np - 1
+// and nc = 1, and a Q that is not diagonal: equal to 1e-13 relative; d against M^T T^T Q~ Q x~ likewise.
+TEST(Predictive, HessianFromTheToeplitzStructureEqualsTheDirectProduct) {
+  core::Rng rng = core::make_rng(kSeed, 13);
+  double worst = 0;
+  for (const auto& [np, nc] : std::vector<std::pair<int, int>>{{20, 19}, {12, 5}, {6, 1}, {30, 2}}) {
+    auto pc = small_pc(np, nc, controllers::QpAlgorithm::kActiveSet, 1);
+    pc.Q_cont = (MatrixXd(2, 2) << 2, 0.5, 0.5, 1).finished();
+    pc.R_cont = (MatrixXd(2, 2) << 0.3, 0.1, 0.1, 0.2).finished();
+    controllers::PredictiveController ctrl(kThreeTank, pc);
+    plants::NarxRegressor h(kThreeTank);
+    h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+    ctrl.step(random_matrix(rng, 3, kThreeTank.n(), 0.3), h, random_vector(rng, 2, 1));
+    const MatrixXd& TM = ctrl.prediction_forced();
+    MatrixXd Qb = MatrixXd::Zero(TM.rows(), TM.rows()), Rb = MatrixXd::Zero(TM.cols(), TM.cols());
+    for (int i = 0; i < np; ++i) Qb.block(2 * i, 2 * i, 2, 2) = pc.Q_cont;
+    for (int c = 0; c < nc; ++c) Rb.block(2 * c, 2 * c, 2, 2) = pc.R_cont;
+    const MatrixXd G = TM.transpose() * Qb * TM + Rb;
+    const VectorXd d = TM.transpose() * Qb * (ctrl.prediction_free() * ctrl.augmented_state());
+    worst = std::max(worst, (ctrl.G() - G).cwiseAbs().maxCoeff() / G.cwiseAbs().maxCoeff());
+    worst = std::max(worst, (ctrl.d() - d).cwiseAbs().maxCoeff() / std::max(1e-300, d.cwiseAbs().maxCoeff()));
+    EXPECT_EQ(ctrl.G(), ctrl.G().transpose());
+  }
+  std::printf("seed %llu: G and d against the direct products, worst relative %.3g\n", kSeed, worst);
+  EXPECT_LT(worst, 1e-13);
+}
+
+// Checks the suite's active-set solver (numerics/box_qp.hpp) as the predictive controller's: on 20 randomized
+// three-tank problems (np = 20, nc = 19) its solution has a KKT residual below 1e-12, an objective no higher than
+// ALGLIB BLEIC's (to 1e-12 relative) and the same bound set as BLEIC's where BLEIC is 1e-9 of the width from a bound.
+TEST(Predictive, ActiveSetAgreesWithAlglib) {
+  core::Rng rng = core::make_rng(kSeed, 14);
+  double worst_kkt = 0, worst_gap = 0;
+  int bound = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.3);
+    plants::NarxRegressor h(kThreeTank);
+    h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+    const VectorXd z_ref = random_vector(rng, 2, 2);
+    const double limit = core::uniform(rng, 0.05, 2);
+    controllers::PredictiveController mine(kThreeTank, small_pc(20, 19, controllers::QpAlgorithm::kActiveSet, limit));
+    controllers::PredictiveController bleic(kThreeTank, small_pc(20, 19, controllers::QpAlgorithm::kBleic, limit));
+    mine.step(Z, h, z_ref);
+    bleic.step(Z, h, z_ref);
+    ASSERT_TRUE(mine.status().ok) << mine.status().what;
+    ASSERT_TRUE(bleic.status().ok) << bleic.status().what;
+    const MatrixXd& G = mine.G();
+    const VectorXd& d = mine.d();
+    auto f = [&](const VectorXd& u) { return 0.5 * u.dot(G * u) + d.dot(u); };
+    const VectorXd& u = mine.solution();
+    const VectorXd g = G * u + d;
+    worst_kkt = std::max(worst_kkt, (u - (u - g).cwiseMax(-limit).cwiseMin(limit)).cwiseAbs().maxCoeff());
+    const double scale = std::max(1.0, std::abs(f(bleic.solution())));
+    worst_gap = std::max(worst_gap, (f(u) - f(bleic.solution())) / scale);
+    for (int i = 0; i < u.size(); ++i) {
+      const double b = bleic.solution()(i);
+      const bool bleic_at = std::min(b + limit, limit - b) <= 1e-9 * 2 * limit;
+      const bool mine_at = std::abs(u(i)) == limit;
+      bound += mine_at;
+      EXPECT_EQ(mine_at, bleic_at) << "trial " << trial << ", variable " << i;
+    }
+  }
+  std::printf("seed %llu, 20 QPs: KKT residual %.3g, f - f_bleic <= %.3g relative, %d variables at a bound\n", kSeed,
+              worst_kkt, worst_gap, bound);
+  EXPECT_LT(worst_kkt, 1e-12);
+  EXPECT_LT(worst_gap, 1e-12);
+  EXPECT_GT(bound, 20);
+}
+
 // The soft-constrained QP (B.5)-(B.7) against Ipopt on the same problem: variables [u; nu], the input
 // box, nu >= 0 and the rows TMf u - nu <= f_max - Qf x~ (10 randomized problems, np = 10, nc = 9,
 // h3 bounded 0.05 below its unconstrained prediction): objectives agree to 1e-6 relative (BLEIC ends up
-// to 1.4e-7 above Ipopt's optimum on these problems, whatever its tolerance below 1e-10; it is never below).
+// to 1.4e-7 above Ipopt's optimum on these problems, whatever its tolerance below 1e-10; below it by at most
+// Ipopt's own accuracy, 1e-7 relative: 2.7e-8 on one of them).
 TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
   core::Rng rng = core::make_rng(kSeed, 11);
   double worst = 0;
@@ -669,7 +740,7 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
     x_al << ctrl.solution(), ctrl.slacks();
     const double f_ip = objective(Eigen::Map<const VectorXd>(ip.x.data(), n)), f_al = objective(x_al);
     worst = std::max(worst, std::abs(f_al - f_ip) / std::max(1.0, std::abs(f_ip)));
-    EXPECT_GE(f_al, f_ip - 1e-9 * std::max(1.0, std::abs(f_ip))) << "Ipopt's optimum is not below ALGLIB's";
+    EXPECT_GE(f_al, f_ip - 1e-7 * std::max(1.0, std::abs(f_ip))) << "Ipopt's optimum is not below ALGLIB's: " << (f_al - f_ip);
   }
   std::printf("seed %llu, 10 soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g\n", kSeed,
               worst);

@@ -10,6 +10,7 @@
 #include <libalglib/optimization.h>
 
 #include "core/errors.hpp"
+#include "numerics/box_qp.hpp"
 
 namespace smcv::controllers {
 
@@ -19,12 +20,13 @@ const char* to_string(QpAlgorithm a) {
     case QpAlgorithm::kBleic: return "bleic";
     case QpAlgorithm::kDenseAul: return "denseaul";
     case QpAlgorithm::kDenseIpm: return "denseipm";
+    case QpAlgorithm::kActiveSet: return "active_set";
   }
   return "?";
 }
 
 std::optional<QpAlgorithm> qp_algorithm_named(const std::string& name) {
-  for (auto a : {QpAlgorithm::kQuickQp, QpAlgorithm::kBleic, QpAlgorithm::kDenseAul, QpAlgorithm::kDenseIpm})
+  for (auto a : {QpAlgorithm::kQuickQp, QpAlgorithm::kBleic, QpAlgorithm::kDenseAul, QpAlgorithm::kDenseIpm, QpAlgorithm::kActiveSet})
     if (name == to_string(a)) return a;
   return std::nullopt;
 }
@@ -40,6 +42,7 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::Nar
   };
   const long q = p.F.rows();
   const bool soft = q > 0 && p.slack_weight > 0;
+  const bool box_only = p.algorithm == QpAlgorithm::kQuickQp || p.algorithm == QpAlgorithm::kActiveSet;
   const bool limits_sized = p.u_min.size() == s.m && p.u_max.size() == s.m && p.fallback_u.size() == s.m;
   const bool limits_ok = limits_sized && p.u_min.allFinite() && p.u_max.allFinite() &&
                          (p.u_min.array() <= p.u_max.array()).all();
@@ -63,17 +66,15 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::Nar
            fmt::format("F is {}x{}, f_max has {} entries, the model has r = {}", q, p.F.cols(), p.f_max.size(), s.r)},
           {"slack_weight >= 0", "(B.4)", std::isfinite(p.slack_weight) && p.slack_weight >= 0,
            fmt::format("slack_weight = {}", p.slack_weight)},
-          {"output constraints need a solver of general linear constraints", "(B.6)",
-           !(soft && p.algorithm == QpAlgorithm::kQuickQp),
-           "ALGLIB QuickQP takes box constraints only: use bleic, denseaul or denseipm"},
+          {"output constraints need a solver of general linear constraints", "(B.6)", !(soft && box_only),
+           fmt::format("solver {} takes box constraints only: use bleic, denseaul or denseipm", to_string(p.algorithm))},
           {"A_c is n_const x nc m, b_c has n_const finite entries", "(4.35)",
            p.A_c.rows() == 0 || (p.A_c.cols() == static_cast<long>(p.nc) * s.m && p.A_c.allFinite() && p.b_c.size() == p.A_c.rows() &&
                                  p.b_c.allFinite()),
            fmt::format("A_c is {}x{}, b_c has {} entries, nc m = {}", p.A_c.rows(), p.A_c.cols(), p.b_c.size(),
                        static_cast<long>(p.nc) * s.m)},
-          {"a polytope (4.35) needs a solver of general linear constraints", "(4.35)",
-           !(p.A_c.rows() > 0 && p.algorithm == QpAlgorithm::kQuickQp),
-           "ALGLIB QuickQP takes box constraints only: use bleic, denseaul or denseipm"},
+          {"a polytope (4.35) needs a solver of general linear constraints", "(4.35)", !(p.A_c.rows() > 0 && box_only),
+           fmt::format("solver {} takes box constraints only: use bleic, denseaul or denseipm", to_string(p.algorithm))},
           {"np (m + q) <= 10000", "(B.5)", p.np >= 1 && static_cast<long>(p.np) * (s.m + (soft ? q : 0)) <= 10000,
            fmt::format("np = {} with m = {} inputs and q = {} soft constraints", p.np, s.m, q)}};
 }
@@ -106,7 +107,11 @@ PredictiveController::PredictiveController(const plants::NarxShape& shape, const
   Qm_.resize(np * l, nt);
   CAB_.resize(std::max(l, q), m * std::max(1, np - 1));
   TM_.resize(np * l, nv);
-  QTM_.resize(np * l, nv);
+  QCAB_.resize(l, m * std::max(1, np - 1));
+  QTM_last_.resize(np * l, m);
+  block_.resize(m, m);
+  e_free_.resize(np * l);
+  Qe_.resize(np * l);
   G_.resize(nv, nv);
   Cf_ = Eigen::MatrixXd::Zero(q, nt);
   Qf_.resize(ns, nt);
@@ -118,6 +123,13 @@ PredictiveController::PredictiveController(const plants::NarxShape& shape, const
   u_all_ = Eigen::VectorXd::Zero(nv);
   for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = params.fallback_u;
   u_ = params.fallback_u;
+  if (params.algorithm == QpAlgorithm::kActiveSet) {
+    box_ = std::make_unique<numerics::BoxQp>(nv);
+    lo_ = params.u_min.replicate(nc, 1);
+    hi_ = params.u_max.replicate(nc, 1);
+    x_ = u_all_;
+    return;
+  }
   Solver& s = *solver_;
   s.a.setlength(n, n);
   for (int i = 0; i < n; ++i)
@@ -149,6 +161,7 @@ PredictiveController::PredictiveController(const plants::NarxShape& shape, const
     case QpAlgorithm::kBleic: alglib::minqpsetalgobleic(s.state, eps, 0.0, 0.0, 0); break;
     case QpAlgorithm::kDenseAul: alglib::minqpsetalgodenseaul(s.state, eps, 1e4, 0); break;
     case QpAlgorithm::kDenseIpm: alglib::minqpsetalgodenseipm(s.state, eps); break;
+    case QpAlgorithm::kActiveSet: break;
   }
 }
 
@@ -156,10 +169,17 @@ void PredictiveController::fill_prediction(const Eigen::MatrixXd& C_out, Eigen::
                                            Eigen::MatrixXd& TM_out) {
   const int rows = static_cast<int>(C_out.rows()), m = shape_.m, np = p_.np, nc = p_.nc;
   Q_out.topRows(rows) = C_out;
-  for (int i = 1; i < np; ++i)
-    Q_out.middleRows(i * rows, rows).noalias() = Q_out.middleRows((i - 1) * rows, rows) * At_;
+  // A~ = diag(A, I) and B~ = [B; 0] (4.36)-(4.37): only the model's columns of C A~^i move. Products of a
+  // few rows: coefficient-based (lazyProduct), as a blocked GEMM's packing costs more here.
+  const int nx = shape_.state(), l = static_cast<int>(At_.rows()) - nx;
+  const auto A = At_.topLeftCorner(nx, nx);
+  const auto B = Bt_.topRows(nx);
+  for (int i = 1; i < np; ++i) {
+    Q_out.block(i * rows, 0, rows, nx).noalias() = Q_out.block((i - 1) * rows, 0, rows, nx).lazyProduct(A);
+    Q_out.block(i * rows, nx, rows, l) = Q_out.block((i - 1) * rows, nx, rows, l);
+  }
   for (int k = 0; k + 1 < np; ++k)
-    CAB_.block(0, k * m, rows, m).noalias() = Q_out.middleRows(k * rows, rows) * Bt_;
+    CAB_.block(0, k * m, rows, m).noalias() = Q_out.block(k * rows, 0, rows, nx).lazyProduct(B);
   // T M: block (i, c) = C A^(i-1-c) B for c < nc - 1; the last block sums the held input (4.42).
   TM_out.setZero();
   for (int i = 1; i < np; ++i)
@@ -167,6 +187,41 @@ void PredictiveController::fill_prediction(const Eigen::MatrixXd& C_out, Eigen::
       const int c = std::min(j, nc - 1);
       TM_out.block(i * rows, c * m, rows, m) += CAB_.block(0, (i - 1 - j) * m, rows, m);
     }
+}
+
+// G = M^T T^T Q~ T M + R~ (4.40) from the block-Toeplitz structure of T M (4.39), (4.42): its block (i, c)
+// is CAB_(i-1-c) = C A^(i-1-c) B for c < nc - 1 (0 above the diagonal), so for nc - 1 > c1 >= c2, with
+// delta = c1 - c2,
+//   G(c1, c2) = sum_(j=0)^(np-2-c1) CAB_j^T Q CAB_(j+delta) = G(c1 + 1, c2 + 1) + CAB_J^T Q CAB_(J+delta),  J = np - 2 - c1:
+// one m x m product per block instead of a column of T M per block. The last block column (the input
+// held from nc - 1 on, a sum of CAB_j) is T M's own product.
+void PredictiveController::fill_hessian() {
+  const int l = static_cast<int>(p_.L.rows()), m = shape_.m, np = p_.np, nc = p_.nc, nv = m * nc;
+  for (int k = 0; k + 1 < np; ++k) QCAB_.middleCols(k * m, m).noalias() = p_.Q_cont * CAB_.block(0, k * m, l, m);
+  auto add_term = [&](int j, int k) {   // block_ += CAB_j^T Q CAB_k, m x m from l rows
+    for (int b = 0; b < m; ++b)
+      for (int a = 0; a < m; ++a) {
+        double s = 0;
+        for (int r = 0; r < l; ++r) s += CAB_(r, j * m + a) * QCAB_(r, k * m + b);
+        block_(a, b) += s;
+      }
+  };
+  for (int delta = 0; delta + 1 < nc; ++delta) {
+    block_.setZero();
+    for (int j = 0; j <= np - nc; ++j) add_term(j, j + delta);
+    for (int c1 = nc - 2;; --c1) {
+      G_.block(c1 * m, (c1 - delta) * m, m, m) = block_;
+      if (c1 == delta) break;
+      const int J = np - 1 - c1;   // the term of row block c1 - 1
+      add_term(J, J + delta);
+    }
+  }
+  for (int i = 0; i < np; ++i) QTM_last_.middleRows(i * l, l).noalias() = p_.Q_cont * TM_.block(i * l, nv - m, l, m);
+  G_.rightCols(m).noalias() = TM_.transpose() * QTM_last_;
+  G_.bottomLeftCorner(m, nv - m) = G_.topRightCorner(nv - m, m).transpose();
+  for (int c = 0; c < nc; ++c) G_.block(c * m, c * m, m, m) += p_.R_cont;
+  // Exactly symmetric: (a, b) and (b, a) of a diagonal block round apart; the lower triangle is kept.
+  G_.triangularView<Eigen::StrictlyUpper>() = G_.transpose();
 }
 
 const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::MatrixXd>& Z,
@@ -184,11 +239,22 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
   // Q = [C~; C~ A~; ...; C~ A~^(np-1)] and T M (4.38)-(4.39), (4.42).
   fill_prediction(Ct_, Qm_, TM_);
   // G = M^T T^T Q~ T M + R~, d = M^T T^T Q~ Q x~ (4.40).
-  for (int i = 0; i < np; ++i) QTM_.middleRows(i * l, l).noalias() = p_.Q_cont * TM_.middleRows(i * l, l);
-  G_.noalias() = TM_.transpose() * QTM_;
-  for (int c = 0; c < nc; ++c) G_.block(c * m, c * m, m, m) += p_.R_cont;
-  d_.noalias() = QTM_.transpose() * (Qm_ * xt_);
+  fill_hessian();
+  e_free_.noalias() = Qm_ * xt_;
+  for (int i = 0; i < np; ++i) Qe_.segment(i * l, l).noalias() = p_.Q_cont * e_free_.segment(i * l, l);
+  d_.noalias() = TM_.transpose() * Qe_;
   // Warm start: the previous solution shifted by one step, the last block repeated.
+  if (box_) {
+    for (int i = 0; i < nv; ++i) x_(i) = u_all_(std::min(i + m, nv - m + i % m));
+    const numerics::BoxQpStatus b = box_->solve(G_, d_, lo_, hi_, x_);
+    status_ = {b.ok, b.ok ? 1 : -1, b.iterations, b.ok ? "" : "active-set QP: not converged"};
+    if (status_.ok) u_all_ = x_;
+    if (status_.ok && !u_all_.allFinite()) status_ = {false, -1, b.iterations, "non-finite QP solution"};
+    if (!status_.ok)
+      for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = p_.fallback_u;
+    u_ = u_all_.head(m);
+    return u_;
+  }
   Solver& s = *solver_;
   for (int i = 0; i < nv; ++i) {
     const int from = std::min(i + m, nv - m + i % m);

@@ -3,7 +3,7 @@
 // state space (4.19)-(4.21) rebuilt from Z every step, augmented with the reference (4.36)-(4.37),
 // the error prediction e = Q x~ + T u~ (4.38)-(4.39) with move blocking u~ = M u (4.42), and the QP
 //   min 1/2 u^T G u + d^T u,  G = M^T T^T Q~ T M + R~,  d = M^T T^T Q~ Q x~,  u_min <= u_i <= u_max   (4.40)-(4.41)
-// solved by ALGLIB minqp (the algorithm is a parameter; bench/ compares them), warm-started from the
+// solved by ALGLIB minqp or the suite's active-set method (the algorithm is a parameter; bench/ compares them), warm-started from the
 // previous solution shifted by one step. The reference is held over the horizon at the value the
 // loop passes (z_ref,k+1, as for min-LS). A failed solve keeps the stated fallback input and says why
 // in status(); the output is never NaN.
@@ -15,7 +15,8 @@
 // bounded. With w = 0, (B.4) does not depend on the constraint at all: the controller then solves the
 // unconstrained QP (4.40) and says so in soft_constraints_active().
 //
-// Allocation: the controller's own matrices are sized once; ALGLIB allocates inside minqpoptimize.
+// Allocation: the controller's own matrices are sized once; ALGLIB allocates inside minqpoptimize, the
+// active-set method does not.
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,11 +25,13 @@
 #include <Eigen/Core>
 
 #include "core/records.hpp"
+#include "numerics/box_qp.hpp"
 #include "plants/narx_model.hpp"
 
 namespace smcv::controllers {
 
-enum class QpAlgorithm { kQuickQp, kBleic, kDenseAul, kDenseIpm };
+// ALGLIB minqp's four, or the suite's primal active-set method for box constraints (numerics/box_qp.hpp).
+enum class QpAlgorithm { kQuickQp, kBleic, kDenseAul, kDenseIpm, kActiveSet };
 const char* to_string(QpAlgorithm a);
 // The algorithm whose to_string() is `name`, if any.
 std::optional<QpAlgorithm> qp_algorithm_named(const std::string& name);
@@ -55,7 +58,7 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::Nar
 
 struct QpStatus {
   bool ok = true;
-  int termination = 0;            // ALGLIB's terminationtype (> 0 converged)
+  int termination = 0;            // ALGLIB's terminationtype (> 0 converged); active_set: 1 or -1
   int iterations = 0;
   std::string what;               // why the fallback was used
 };
@@ -92,11 +95,16 @@ class PredictiveController {
   plants::NarxShape shape_;
   PredictiveParams p_;
   plants::NarxStateSpace ss_;
-  Eigen::MatrixXd At_, Bt_, Ct_, Qm_, TM_, CAB_, QTM_, G_;
+  // G = M^T T^T Q~ T M + R~ (4.40) from CAB_ and TM_'s last block column.
+  void fill_hessian();
+  Eigen::MatrixXd At_, Bt_, Ct_, Qm_, TM_, CAB_, QCAB_, QTM_last_, block_, G_;
+  Eigen::VectorXd e_free_, Qe_;       // Q x~ and Q~ Q x~ of d (4.40)
   Eigen::MatrixXd Cf_, Qf_, TMf_;     // output constraints (empty when none is active)
   Eigen::VectorXd xt_, d_, u_all_, u_, nu_, bf_;
   QpStatus status_;
   std::unique_ptr<Solver> solver_;
+  std::unique_ptr<numerics::BoxQp> box_;   // active_set only
+  Eigen::VectorXd lo_, hi_, x_;            // its bounds and iterate
 };
 
 }  // namespace smcv::controllers

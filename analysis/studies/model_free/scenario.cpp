@@ -25,7 +25,7 @@ std::vector<Field> identifier_fields() {
 std::vector<Field> qp_fields() {
   return {number("Q_cont", "", "the tracking weight Q = Q_cont I (positive semi-definite)", "(4.29)").at_least(0),
           number("R_cont", "", "the input weight R = R_cont I (positive definite)", "(4.29)").above(0),
-          choice("solver", {"quickqp", "bleic", "denseaul", "denseipm"}, "ALGLIB minqp's algorithm for the QP", "(4.40)"),
+          choice("solver", {"quickqp", "bleic", "denseaul", "denseipm", "active_set"}, "ALGLIB minqp's algorithm for the QP, or active_set: the suite's primal active-set method (box constraints only)", "(4.40)"),
           number("tolerance", "", "the QP solver's stopping tolerance", "(4.40)").above(0)};
 }
 
