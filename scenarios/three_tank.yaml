@@ -32,7 +32,7 @@ experiment:
 predictive:                     # (4.29)-(4.42)
   Q_cont: 1                     # Q = I
   R_cont: 1                     # R = I
-  solver: bleic                 # ALGLIB minqp; bench/: the fastest of its algorithms on these QPs
+  solver: active_set            # the box QP solved exactly (numerics/box_qp.hpp); the constrained rows below take bleic
   tolerance: 1.0e-12
 controllers:
   - {type: min-LS}
@@ -45,21 +45,21 @@ controllers:
   - {type: PC, np: 70, nc: 69}
   - {type: PC, np: 80, nc: 79}
   - {type: PC, np: 90, nc: 89}
-  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 0}}     # Fig. 4.5a
-  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}}     # Fig. 4.5b
-  - {type: PC, np: 20, nc: 19, input_polytope: {a: [1, 1], b_m3_s: 1.5e-4}}   # (4.35): q1 + q2 <= 1.5e-4 (each pump <= 1e-4)
-  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}}   # Fig. 4.5c
+  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 0}}     # Fig. 4.5a (w = 0: no rows, the box QP)
+  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}, solver: bleic}     # Fig. 4.5b
+  - {type: PC, np: 20, nc: 19, input_polytope: {a: [1, 1], b_m3_s: 1.5e-4}, solver: bleic}   # (4.35): q1 + q2 <= 1.5e-4 (each pump <= 1e-4)
+  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}, solver: bleic}   # Fig. 4.5c
 thesis:
   # Each row names the parameters its values belong to: the hash of what that row depends on
   # (smcverify compare --json: controllers[].parameters_fnv1a); a row whose parameters differ is not compared.
   table_4_2:                    # mean u^2 [m^6/s^2], mean e^2 [m^2]
     min-LS: {mean_u2_m6_s2: 2.7332569e-9, mean_e2_m2: 0.0032333, parameters_fnv1a: "d19777241877a334"}
-    PC np=10: {mean_u2_m6_s2: 2.7643026e-9, mean_e2_m2: 0.0032186, parameters_fnv1a: "0ffe6380cd56bdc8"}
-    PC np=20: {mean_u2_m6_s2: 2.7650868e-9, mean_e2_m2: 0.0032099, parameters_fnv1a: "5b8923d3c4d38f0e"}
-    PC np=30: {mean_u2_m6_s2: 2.7655725e-9, mean_e2_m2: 0.0032064, parameters_fnv1a: "d7d2800e6c20bf80"}
-    PC np=40: {mean_u2_m6_s2: 2.7665269e-9, mean_e2_m2: 0.0032047, parameters_fnv1a: "639ae11a48535ec6"}
-    PC np=50: {mean_u2_m6_s2: 2.7666369e-9, mean_e2_m2: 0.0032041, parameters_fnv1a: "f04c7c7937ce6654"}
-    PC np=60: {mean_u2_m6_s2: 2.7669043e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "b124f103d4eef9ce"}
-    PC np=70: {mean_u2_m6_s2: 2.7672953e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "1ded180d9153b240"}
-    PC np=80: {mean_u2_m6_s2: 2.7743995e-9, mean_e2_m2: 0.0032062, parameters_fnv1a: "58f2e300ed59f806"}
-    PC np=90: {mean_u2_m6_s2: 2.7746371e-9, mean_e2_m2: 0.0032063, parameters_fnv1a: "fb6bde48c409946c"}
+    PC np=10: {mean_u2_m6_s2: 2.7643026e-9, mean_e2_m2: 0.0032186, parameters_fnv1a: "fc30bbf4ad5ea7a4"}
+    PC np=20: {mean_u2_m6_s2: 2.7650868e-9, mean_e2_m2: 0.0032099, parameters_fnv1a: "837e9a50e50efeae"}
+    PC np=30: {mean_u2_m6_s2: 2.7655725e-9, mean_e2_m2: 0.0032064, parameters_fnv1a: "884c803436b14d6c"}
+    PC np=40: {mean_u2_m6_s2: 2.7665269e-9, mean_e2_m2: 0.0032047, parameters_fnv1a: "46b0d78848cf7676"}
+    PC np=50: {mean_u2_m6_s2: 2.7666369e-9, mean_e2_m2: 0.0032041, parameters_fnv1a: "fddbfb82d6fa0ba8"}
+    PC np=60: {mean_u2_m6_s2: 2.7669043e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "4447e31c63e3e76e"}
+    PC np=70: {mean_u2_m6_s2: 2.7672953e-9, mean_e2_m2: 0.0032039, parameters_fnv1a: "1dcd30fc07aca42c"}
+    PC np=80: {mean_u2_m6_s2: 2.7743995e-9, mean_e2_m2: 0.0032062, parameters_fnv1a: "158da3842bd2d8b6"}
+    PC np=90: {mean_u2_m6_s2: 2.7746371e-9, mean_e2_m2: 0.0032063, parameters_fnv1a: "5d70e8ba809688b0"}

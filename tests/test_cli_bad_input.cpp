@@ -524,7 +524,7 @@ TEST(CliBadInput, ModelFreeParametersOutsideTheirDomains) {
   rejected("Q_max_m3_s: 1.0e-4", "Q_max_m3_s: -1.0e-4", "mf_qmax", {"plant.Q_max_m3_s = -0.0001 m^3/s", "> 0", "Table 4.1"});
   rejected("{type: PC, np: 20, nc: 19}", "{type: PC, np: 10, nc: 9}", "mf_dup", {"controllers[2]", "PC np=10", "twice"});
   rejected("{type: min-LS}", "{type: LQR}", "mf_type", {"controllers[0].type", "LQR", "min-LS or PC"});
-  rejected("solver: bleic", "solver: simplex", "mf_solver", {"predictive.solver", "simplex", "bleic"});
+  rejected("solver: active_set ", "solver: simplex ", "mf_solver", {"predictive.solver", "simplex", "bleic"});
   rejected("{start_s: 600, span_s: 900}", "{start_s: 600, span_s: 1000}", "mf_free", {"free_run.start_s", "run_s = 1500", "Fig. 4.4a"});
   rejected("Ts_s: 1\n", "Ts_s: 1.0e-9\n", "mf_work", {"experiment.training_s", "exceed the limit", "--max-steps"});
   rejected("solver: bleic", "solver: quickqp", "mf_quick", {"controllers[11]", "solver quickqp takes box constraints only", "(B.6)"});

@@ -63,7 +63,7 @@ TEST(ThreeTankExperiment, MinLsAgainstTable42) {
 namespace {
 
 // Table 4.2, PC np = 10 ... 90 (rows 0 ... 8), nc = np - 1. Q_cont = R_cont = I, the limits (4.50) as hard input
-// constraints, ALGLIB BLEIC (bench/: the fastest of minqp's algorithms on these box QPs).
+// constraints, the box QP solved exactly by the active set (the shipped scenario's solver).
 controllers::PredictiveParams table42_pc(int row) {
   controllers::PredictiveParams pc;
   pc.np = 10 * (row + 1);
@@ -74,7 +74,7 @@ controllers::PredictiveParams table42_pc(int row) {
   pc.u_min = Eigen::VectorXd::Zero(2);
   pc.u_max = Eigen::VectorXd::Constant(2, 1e-4);
   pc.fallback_u = Eigen::VectorXd::Zero(2);
-  pc.algorithm = controllers::QpAlgorithm::kBleic;
+  pc.algorithm = controllers::QpAlgorithm::kActiveSet;
   pc.tolerance = 1e-12;
   return pc;
 }
@@ -90,7 +90,7 @@ constexpr double kTable42RoundingSensitivity = 1e-3;
 }  // namespace
 
 // Every PC row of Table 4.2 within 0.5 % (u^2 and e^2) under the printed readings (measured: e^2 within
-// 0.12 %, u^2 within 0.34 %, the largest at np = 80-90, where the thesis's figures rise and these do not),
+// 0.07 %, u^2 within 0.13 %, the largest at np = 80-90, where the thesis's e^2 rises and these do not),
 // and e^2 non-increasing in np up to 70 as in the table, within the rows' rounding sensitivity: a change
 // of P_0 by 1e-12 relative moves np = 50 by 0.08 % (e^2) and 0.2 % (u^2), the other rows by at most
 // 0.004 % and 0.03 % (docs/thesis-values.md), and the thesis's step from np = 40 to 50 is 0.019 %. The
@@ -122,6 +122,7 @@ TEST(ThreeTankExperiment, SoftConstraintOnH3Fig45) {
   double max_h3[2] = {0, 0};
   for (int i = 0; i < 2; ++i) {
     controllers::PredictiveParams pc = table42_pc(5);   // np = 60, nc = 59
+    pc.algorithm = controllers::QpAlgorithm::kBleic;    // the soft rows (B.6) need general linear constraints
     pc.F = (Eigen::MatrixXd(1, 3) << 0, 0, 1).finished();
     pc.f_max = Eigen::VectorXd::Constant(1, 0.3);
     pc.slack_weight = i == 0 ? 0.0 : 100.0;
@@ -144,6 +145,7 @@ TEST(ThreeTankExperiment, InputPolytopeIsKeptAndWithoutItExceeded) {
   for (int i = 0; i < 2; ++i) {
     controllers::PredictiveParams pc = table42_pc(1);   // np = 20, nc = 19
     if (i == 1) {
+      pc.algorithm = controllers::QpAlgorithm::kBleic;   // the polytope's rows need general linear constraints
       pc.A_c = Eigen::MatrixXd::Zero(pc.nc, 2 * pc.nc);
       for (int c = 0; c < pc.nc; ++c) pc.A_c(c, 2 * c) = pc.A_c(c, 2 * c + 1) = 1;
       pc.b_c = Eigen::VectorXd::Constant(pc.nc, 1.5e-4);

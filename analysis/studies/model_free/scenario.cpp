@@ -57,7 +57,11 @@ const Section& controller_section() {
       horizon_field("np", "prediction horizon").when({"PC"}),
       horizon_field("nc", "control horizon").when({"PC"}),
       section("constraint", constraint_section(), "a soft output constraint").optional("none").when({"PC"}),
-      section("input_polytope", polytope_section(), "a hard input polytope").optional("none").when({"PC"})},
+      section("input_polytope", polytope_section(), "a hard input polytope").optional("none").when({"PC"}),
+      choice("solver", {"quickqp", "bleic", "denseaul", "denseipm", "active_set"},
+             "this controller's QP solver (a constraint or polytope needs bleic, denseaul or denseipm)", "(4.40)")
+          .optional("predictive.solver")
+          .when({"PC"})},
       "type", {"each controller at most once"}};
   return s;
 }
@@ -75,6 +79,7 @@ ControllerSpec read_controller(const Reader& n, const controllers::PredictivePar
   c.pc = shared;
   c.pc.np = static_cast<int>(n.integer("np"));
   c.pc.nc = static_cast<int>(n.integer("nc"));
+  if (n.has("solver")) c.pc.algorithm = *controllers::qp_algorithm_named(n.text("solver"));
   c.name = fmt::format("PC np={}", c.pc.np);
   if (n.has("constraint")) {
     const Reader k = n.child("constraint");
