@@ -449,6 +449,29 @@ static void BM_PredictiveStepInterior(benchmark::State& state) {
 }
 BENCHMARK(BM_PredictiveStepInterior)->ArgsProduct({{20, 60}, {1, 4}})->Unit(benchmark::kMicrosecond);
 
+// np = 60 with h3 <= f_max soft (B.4)-(B.7), w = 100, f_max 0.05 below the unconstrained prediction's largest h3
+// (rows bind): BLEIC on [u; nu] with the rows, or the active set with the slacks eliminated.
+static void BM_PredictiveStepSoft(benchmark::State& state) {
+  const auto algorithm = static_cast<controllers::QpAlgorithm>(state.range(0));
+  const auto probe = predictive_setup(60, controllers::QpAlgorithm::kActiveSet, 1e-4);
+  auto pc = three_tank_pc(60, algorithm, 1e-4);
+  pc.F = (Eigen::MatrixXd(1, 3) << 0, 0, 1).finished();
+  pc.f_max = Eigen::VectorXd::Constant(1, 1e6);
+  pc.slack_weight = 100;
+  PredictiveSetup loose{probe.shape, probe.Z, probe.h, controllers::PredictiveController(probe.shape, pc)};
+  loose.ctrl.step(loose.Z, loose.h, loose.z_ref);
+  const Eigen::VectorXd f = loose.ctrl.constraint_free() * loose.ctrl.augmented_state() +
+                            loose.ctrl.constraint_forced() * loose.ctrl.solution();
+  pc.f_max(0) = f.maxCoeff() - 0.05;
+  PredictiveSetup s{probe.shape, probe.Z, probe.h, controllers::PredictiveController(probe.shape, pc)};
+  for (auto _ : state) benchmark::DoNotOptimize(s.ctrl.step(s.Z, s.h, s.z_ref).data());
+  int violated = 0;
+  for (int i = 0; i < s.ctrl.slacks().size(); ++i) violated += s.ctrl.slacks()(i) > 0;
+  state.SetLabel(std::string(controllers::to_string(algorithm)) + ", " + std::to_string(violated) + " of " +
+                 std::to_string(s.ctrl.slacks().size()) + " rows violated");
+}
+BENCHMARK(BM_PredictiveStepSoft)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
+
 // The same QP (4.40)-(4.41) solved by Ipopt (the cross-check's solver, not the loop's), for comparison.
 static void BM_PredictiveStepIpopt(benchmark::State& state) {
   auto s = predictive_setup(static_cast<int>(state.range(0)), controllers::QpAlgorithm::kBleic);

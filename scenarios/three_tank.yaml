@@ -32,7 +32,7 @@ experiment:
 predictive:                     # (4.29)-(4.42)
   Q_cont: 1                     # Q = I
   R_cont: 1                     # R = I
-  solver: active_set            # the box QP solved exactly (numerics/box_qp.hpp); the constrained rows below take bleic
+  solver: active_set            # the QP solved exactly (numerics/box_qp.hpp, soft_row_qp.hpp); the polytope row takes bleic
   tolerance: 1.0e-12
 controllers:
   - {type: min-LS}
@@ -46,9 +46,9 @@ controllers:
   - {type: PC, np: 80, nc: 79}
   - {type: PC, np: 90, nc: 89}
   - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 0}}     # Fig. 4.5a (w = 0: no rows, the box QP)
-  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}, solver: bleic}     # Fig. 4.5b
+  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 5}}     # Fig. 4.5b
   - {type: PC, np: 20, nc: 19, input_polytope: {a: [1, 1], b_m3_s: 1.5e-4}, solver: bleic}   # (4.35): q1 + q2 <= 1.5e-4 (each pump <= 1e-4)
-  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}, solver: bleic}   # Fig. 4.5c
+  - {type: PC, np: 60, nc: 59, constraint: {output: 3, max_m: 0.3, slack_weight: 100}}   # Fig. 4.5c
 thesis:
   # Each row names the parameters its values belong to: the hash of what that row depends on
   # (smcverify compare --json: controllers[].parameters_fnv1a); a row whose parameters differ is not compared.

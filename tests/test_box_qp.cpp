@@ -9,6 +9,7 @@
 #include "allocation_counter.hpp"
 #include "core/random.hpp"
 #include "numerics/box_qp.hpp"
+#include "numerics/soft_row_qp.hpp"
 #include "numerics/ipopt_problem.hpp"
 
 using namespace smcv;
@@ -140,4 +141,80 @@ TEST(BoxQp, IndefiniteRefusedAndNoAllocation) {
   const auto st = big.solve(S, dd, l, h, y);
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(st.ok);
+}
+
+// Checks the soft-row QP (numerics/soft_row_qp.hpp) against Ipopt on its slack form (B.4)-(B.7): 30 randomized
+// problems (30 variables, 12 rows of which part bind, w from 0.5 to 50): min 1/2 x^T G x + d^T x + w/2 ||nu||^2 over
+// A x - nu <= b, nu >= 0 and the box. The objectives agree to 1e-7 relative with this solver's never above Ipopt's
+// (to 1e-12), its solution satisfies the KKT conditions of the eliminated form to 1e-9, and a row set that
+// changes on the way is exercised (more than one Newton step on some problem).
+TEST(SoftRowQp, AgreesWithIpoptOnTheSlackForm) {
+  core::Rng rng = core::make_rng(kSeed, 3);
+  const int n = 30, rows = 12;
+  numerics::SoftRowQp qp(n, rows);
+  double worst_gap = 0, worst_kkt = 0;
+  int most_steps = 0, violated = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    MatrixXd M(n + 3, n), A(rows, n);
+    for (int i = 0; i < M.rows(); ++i)
+      for (int j = 0; j < n; ++j) M(i, j) = core::uniform(rng, -1, 1);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < n; ++j) A(i, j) = core::uniform(rng, -1, 1);
+    const MatrixXd G = M.transpose() * M + 0.1 * MatrixXd::Identity(n, n);
+    VectorXd d(n), lo(n), hi(n), b(rows);
+    for (int i = 0; i < n; ++i) d(i) = core::uniform(rng, -5, 5), lo(i) = -1, hi(i) = 1;
+    for (int i = 0; i < rows; ++i) b(i) = core::uniform(rng, -1, 1);
+    const double w = core::uniform(rng, 0.5, 50);
+    VectorXd x = VectorXd::Zero(n);
+    const auto st = qp.solve(G, d, A, b, w, lo, hi, x);
+    ASSERT_TRUE(st.ok) << trial;
+    most_steps = std::max(most_steps, st.newton_steps);
+    violated += st.violated;
+    auto f = [&](const VectorXd& u) {
+      return 0.5 * u.dot(G * u) + d.dot(u) + 0.5 * w * (A * u - b).cwiseMax(0.0).squaredNorm();
+    };
+    // KKT of the eliminated form: the projected gradient of f vanishes.
+    const VectorXd g = G * x + d + w * A.transpose() * (A * x - b).cwiseMax(0.0);
+    worst_kkt = std::max(worst_kkt, (x - (x - g).cwiseMax(lo).cwiseMin(hi)).cwiseAbs().maxCoeff());
+    numerics::DenseNlp nlp;   // the slack form, variables [x; nu]
+    const int N = n + rows;
+    nlp.x_lower.assign(N, 0.0);
+    nlp.x_upper.assign(N, 1e20);
+    for (int i = 0; i < n; ++i) nlp.x_lower[i] = lo(i), nlp.x_upper[i] = hi(i);
+    nlp.x_start.assign(N, 0.0);
+    for (int i = n; i < N; ++i) nlp.x_start[i] = 10;
+    nlp.g_lower.assign(rows, -1e20);
+    nlp.g_upper.assign(b.data(), b.data() + rows);
+    nlp.objective = [&](const double* v) {
+      const Eigen::Map<const VectorXd> z(v, N);
+      return 0.5 * z.head(n).dot(G * z.head(n)) + d.dot(z.head(n)) + 0.5 * w * z.tail(rows).squaredNorm();
+    };
+    nlp.gradient = [&](const double* v, double* out) {
+      const Eigen::Map<const VectorXd> z(v, N);
+      Eigen::Map<VectorXd> o(out, N);
+      o.head(n) = G * z.head(n) + d;
+      o.tail(rows) = w * z.tail(rows);
+    };
+    nlp.constraints = [&](const double* v, double* out) {
+      const Eigen::Map<const VectorXd> z(v, N);
+      Eigen::Map<VectorXd>(out, rows) = A * z.head(n) - z.tail(rows);
+    };
+    nlp.jacobian = [&](const double*, double* jac) {
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < N; ++c) jac[r * N + c] = c < n ? A(r, c) : (c - n == r ? -1.0 : 0.0);
+    };
+    const auto ip = numerics::solve_with_ipopt(nlp, 1e-12);
+    ASSERT_TRUE(ip.converged) << ip.message;
+    const VectorXd xi = Eigen::Map<const VectorXd>(ip.x.data(), n);
+    const double f_ip = f(xi), f_mine = f(x), scale = std::max(1.0, std::abs(f_ip));
+    worst_gap = std::max(worst_gap, std::abs(f_mine - f_ip) / scale);
+    EXPECT_LE(f_mine, f_ip + 1e-12 * scale) << "Ipopt's optimum below the Newton one, trial " << trial;
+  }
+  std::printf("seed %llu, 30 soft-row QPs (30 variables, 12 rows): |f - f_ipopt| / |f| <= %.3g, KKT %.3g, at most %d "
+              "Newton steps, %d rows violated at the optima\n",
+              kSeed, worst_gap, worst_kkt, most_steps, violated);
+  EXPECT_LT(worst_gap, 1e-7);
+  EXPECT_LT(worst_kkt, 1e-9);
+  EXPECT_GT(most_steps, 1);
+  EXPECT_GT(violated, 30);
 }

@@ -527,8 +527,9 @@ TEST(CliBadInput, ModelFreeParametersOutsideTheirDomains) {
   rejected("solver: active_set ", "solver: simplex ", "mf_solver", {"predictive.solver", "simplex", "bleic"});
   rejected("{start_s: 600, span_s: 900}", "{start_s: 600, span_s: 1000}", "mf_free", {"free_run.start_s", "run_s = 1500", "Fig. 4.4a"});
   rejected("Ts_s: 1\n", "Ts_s: 1.0e-9\n", "mf_work", {"experiment.training_s", "exceed the limit", "--max-steps"});
-  rejected("solver: bleic", "solver: quickqp", "mf_quick", {"controllers[11]", "solver quickqp takes box constraints only", "(B.6)"});
-  rejected("solver: bleic", "solver: active_set", "mf_active", {"controllers[11]", "solver active_set takes box constraints only", "(B.6)"});
+  rejected("solver: active_set ", "solver: quickqp ", "mf_quick", {"controllers[11]", "solver quickqp takes box constraints only", "(B.6)"});
+  rejected("b_m3_s: 1.5e-4}, solver: bleic", "b_m3_s: 1.5e-4}, solver: active_set", "mf_active",
+           {"controllers[12]", "solver active_set takes box constraints only", "(4.35)"});
 }
 
 // A short run of the compare command: every listed controller appears with its figures of merit,

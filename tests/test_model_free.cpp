@@ -682,10 +682,12 @@ TEST(Predictive, ActiveSetAgreesWithAlglib) {
 // box, nu >= 0 and the rows TMf u - nu <= f_max - Qf x~ (10 randomized problems, np = 10, nc = 9,
 // h3 bounded 0.05 below its unconstrained prediction): objectives agree to 1e-6 relative (BLEIC ends up
 // to 1.4e-7 above Ipopt's optimum on these problems, whatever its tolerance below 1e-10; below it by at most
-// Ipopt's own accuracy, 1e-7 relative: 2.7e-8 on one of them).
+// Ipopt's own accuracy, 1e-7 relative: 2.7e-8 on one of them). Ipopt's lower f is its rows' violation: with its
+// slacks made feasible its point is no better than the active set's (numerics/soft_row_qp.hpp), which is never
+// above BLEIC's or that point's and agrees with BLEIC to 1e-6.
 TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
   core::Rng rng = core::make_rng(kSeed, 11);
-  double worst = 0;
+  double worst = 0, worst_active = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
     plants::NarxRegressor h(kThreeTank);
@@ -741,10 +743,29 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
     const double f_ip = objective(Eigen::Map<const VectorXd>(ip.x.data(), n)), f_al = objective(x_al);
     worst = std::max(worst, std::abs(f_al - f_ip) / std::max(1.0, std::abs(f_ip)));
     EXPECT_GE(f_al, f_ip - 1e-7 * std::max(1.0, std::abs(f_ip))) << "Ipopt's optimum is not below ALGLIB's: " << (f_al - f_ip);
+    // The active set with the slacks eliminated (numerics/soft_row_qp.hpp): the exact optimum, never above either.
+    auto pa = pc;
+    pa.algorithm = controllers::QpAlgorithm::kActiveSet;
+    controllers::PredictiveController act(kThreeTank, pa);
+    act.step(Z, h, z_ref);
+    ASSERT_TRUE(act.status().ok) << act.status().what;
+    VectorXd x_act(n);
+    x_act << act.solution(), act.slacks();
+    const double f_act = objective(x_act);
+    // Ipopt's point with its slacks made feasible, nu = max(0, A u - b): its objective is then no optimum's lower
+    // bound by the rows' violation tolerance (Ipopt's own f is up to 1.4e-7 lower by violating the rows that much).
+    VectorXd x_ip_feasible = Eigen::Map<const VectorXd>(ip.x.data(), n);
+    x_ip_feasible.tail(ns) = (A * x_ip_feasible.head(nu) - b).cwiseMax(0.0);
+    const double f_ip_feasible = objective(x_ip_feasible);
+    EXPECT_LE(f_act, std::min(f_ip_feasible, f_al) + 1e-12 * std::max(1.0, std::abs(f_ip)))
+        << (f_act - f_ip_feasible) << ", " << (f_act - f_al);
+    worst_active = std::max(worst_active, std::abs(f_act - f_al) / std::max(1.0, std::abs(f_al)));
   }
-  std::printf("seed %llu, 10 soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g\n", kSeed,
-              worst);
+  std::printf("seed %llu, 10 soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g, "
+              "|f_active_set - f_alglib| / |f| <= %.3g\n",
+              kSeed, worst, worst_active);
   EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst_active, 1e-6);
 }
 
 // Checks the polytope constraint A_c u_vec <= b_c (4.35) against Ipopt on the same problem: one row per control

@@ -121,8 +121,7 @@ TEST(ThreeTankExperiment, PredictiveAgainstTable42) {
 TEST(ThreeTankExperiment, SoftConstraintOnH3Fig45) {
   double max_h3[2] = {0, 0};
   for (int i = 0; i < 2; ++i) {
-    controllers::PredictiveParams pc = table42_pc(5);   // np = 60, nc = 59
-    pc.algorithm = controllers::QpAlgorithm::kBleic;    // the soft rows (B.6) need general linear constraints
+    controllers::PredictiveParams pc = table42_pc(5);   // np = 60, nc = 59, the soft rows' slacks eliminated
     pc.F = (Eigen::MatrixXd(1, 3) << 0, 0, 1).finished();
     pc.f_max = Eigen::VectorXd::Constant(1, 0.3);
     pc.slack_weight = i == 0 ? 0.0 : 100.0;

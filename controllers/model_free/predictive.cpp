@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "numerics/box_qp.hpp"
+#include "numerics/soft_row_qp.hpp"
 
 namespace smcv::controllers {
 
@@ -66,8 +67,8 @@ std::vector<core::Hypothesis> check(const PredictiveParams& p, const plants::Nar
            fmt::format("F is {}x{}, f_max has {} entries, the model has r = {}", q, p.F.cols(), p.f_max.size(), s.r)},
           {"slack_weight >= 0", "(B.4)", std::isfinite(p.slack_weight) && p.slack_weight >= 0,
            fmt::format("slack_weight = {}", p.slack_weight)},
-          {"output constraints need a solver of general linear constraints", "(B.6)", !(soft && box_only),
-           fmt::format("solver {} takes box constraints only: use bleic, denseaul or denseipm", to_string(p.algorithm))},
+          {"output constraints need a solver of general linear constraints", "(B.6)", !(soft && p.algorithm == QpAlgorithm::kQuickQp),
+           "solver quickqp takes box constraints only: use bleic, denseaul, denseipm or active_set"},
           {"A_c is n_const x nc m, b_c has n_const finite entries", "(4.35)",
            p.A_c.rows() == 0 || (p.A_c.cols() == static_cast<long>(p.nc) * s.m && p.A_c.allFinite() && p.b_c.size() == p.A_c.rows() &&
                                  p.b_c.allFinite()),
@@ -124,7 +125,8 @@ PredictiveController::PredictiveController(const plants::NarxShape& shape, const
   for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = params.fallback_u;
   u_ = params.fallback_u;
   if (params.algorithm == QpAlgorithm::kActiveSet) {
-    box_ = std::make_unique<numerics::BoxQp>(nv);
+    if (ns > 0) soft_ = std::make_unique<numerics::SoftRowQp>(nv, ns);
+    else box_ = std::make_unique<numerics::BoxQp>(nv);
     lo_ = params.u_min.replicate(nc, 1);
     hi_ = params.u_max.replicate(nc, 1);
     x_ = u_all_;
@@ -243,15 +245,35 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
   e_free_.noalias() = Qm_ * xt_;
   for (int i = 0; i < np; ++i) Qe_.segment(i * l, l).noalias() = p_.Q_cont * e_free_.segment(i * l, l);
   d_.noalias() = TM_.transpose() * Qe_;
+  // The predicted constrained outputs F y = Qf x~ + TMf u (4.55): the rows TMf u - nu <= f_max - Qf x~ (B.6).
+  const int ns = static_cast<int>(nu_.size());
+  if (ns > 0) {
+    Cf_.leftCols(nx).noalias() = p_.F * ss_.C;
+    fill_prediction(Cf_, Qf_, TMf_);
+    const int q = static_cast<int>(p_.F.rows());
+    for (int i = 0; i < ns; ++i) bf_(i) = p_.f_max(i % q);
+    bf_.noalias() -= Qf_ * xt_;
+  }
   // Warm start: the previous solution shifted by one step, the last block repeated.
-  if (box_) {
+  if (box_ || soft_) {
     for (int i = 0; i < nv; ++i) x_(i) = u_all_(std::min(i + m, nv - m + i % m));
-    const numerics::BoxQpStatus b = box_->solve(G_, d_, lo_, hi_, x_);
-    status_ = {b.ok, b.ok ? 1 : -1, b.iterations, b.ok ? "" : "active-set QP: not converged"};
+    if (soft_) {   // the slacks eliminated, nu = max(0, TMf u - b) (numerics/soft_row_qp.hpp)
+      const numerics::SoftRowQpStatus b = soft_->solve(G_, d_, TMf_, bf_, p_.slack_weight, lo_, hi_, x_);
+      status_ = {b.ok, b.ok ? 1 : -1, b.factorizations, b.ok ? "" : "active-set QP with soft rows: not converged"};
+    } else {
+      const numerics::BoxQpStatus b = box_->solve(G_, d_, lo_, hi_, x_);
+      status_ = {b.ok, b.ok ? 1 : -1, b.iterations, b.ok ? "" : "active-set QP: not converged"};
+    }
     if (status_.ok) u_all_ = x_;
-    if (status_.ok && !u_all_.allFinite()) status_ = {false, -1, b.iterations, "non-finite QP solution"};
-    if (!status_.ok)
+    if (status_.ok && !u_all_.allFinite()) status_ = {false, -1, status_.iterations, "non-finite QP solution"};
+    if (status_.ok && ns > 0) {
+      nu_.noalias() = TMf_ * u_all_;
+      nu_ = (nu_ - bf_).cwiseMax(0.0);
+    }
+    if (!status_.ok) {
       for (int c = 0; c < nc; ++c) u_all_.segment(c * m, m) = p_.fallback_u;
+      nu_.setZero();
+    }
     u_ = u_all_.head(m);
     return u_;
   }
@@ -263,13 +285,7 @@ const Eigen::VectorXd& PredictiveController::step(const Eigen::Ref<const Eigen::
     for (int j = 0; j < nv; ++j) s.a[i][j] = G_(i, j);
   }
   // Soft output constraints (B.5)-(B.7): TMf u - nu <= f_max - Qf x~, the slacks started feasible.
-  const int ns = static_cast<int>(nu_.size());
   if (ns > 0) {
-    Cf_.leftCols(nx).noalias() = p_.F * ss_.C;
-    fill_prediction(Cf_, Qf_, TMf_);
-    const int q = static_cast<int>(p_.F.rows());
-    for (int i = 0; i < ns; ++i) bf_(i) = p_.f_max(i % q);
-    bf_.noalias() -= Qf_ * xt_;
     for (int i = 0; i < ns; ++i) {
       double start = -bf_(i);
       for (int j = 0; j < nv; ++j) {

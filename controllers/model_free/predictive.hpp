@@ -26,11 +26,13 @@
 
 #include "core/records.hpp"
 #include "numerics/box_qp.hpp"
+#include "numerics/soft_row_qp.hpp"
 #include "plants/narx_model.hpp"
 
 namespace smcv::controllers {
 
-// ALGLIB minqp's four, or the suite's primal active-set method for box constraints (numerics/box_qp.hpp).
+// ALGLIB minqp's four, or the suite's active-set method: box constraints (numerics/box_qp.hpp) and soft
+// output constraints with their slacks eliminated (numerics/soft_row_qp.hpp); no polytope (4.35).
 enum class QpAlgorithm { kQuickQp, kBleic, kDenseAul, kDenseIpm, kActiveSet };
 const char* to_string(QpAlgorithm a);
 // The algorithm whose to_string() is `name`, if any.
@@ -103,8 +105,9 @@ class PredictiveController {
   Eigen::VectorXd xt_, d_, u_all_, u_, nu_, bf_;
   QpStatus status_;
   std::unique_ptr<Solver> solver_;
-  std::unique_ptr<numerics::BoxQp> box_;   // active_set only
-  Eigen::VectorXd lo_, hi_, x_;            // its bounds and iterate
+  std::unique_ptr<numerics::BoxQp> box_;        // active_set without soft rows
+  std::unique_ptr<numerics::SoftRowQp> soft_;   // active_set with soft rows (B.4)-(B.7)
+  Eigen::VectorXd lo_, hi_, x_;                 // their bounds and iterate
 };
 
 }  // namespace smcv::controllers
