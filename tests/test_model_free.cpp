@@ -636,6 +636,36 @@ TEST(Predictive, HessianFromTheToeplitzStructureEqualsTheDirectProduct) {
   EXPECT_LT(worst, 1e-13);
 }
 
+// Checks that the predictive step with the active set allocates nothing: box constraints only, and with soft rows
+// (B.4)-(B.7) whose slacks are eliminated (np = 20, nc = 19, 10 steps on changing weights).
+TEST(Predictive, ActiveSetStepDoesNotAllocate) {
+  core::Rng rng = core::make_rng(kSeed, 15);
+  for (int soft = 0; soft < 2; ++soft) {
+    auto pc = small_pc(20, 19, controllers::QpAlgorithm::kActiveSet, 0.5);
+    if (soft) {
+      pc.F = (MatrixXd(1, 3) << 0, 0, 1).finished();
+      pc.f_max = VectorXd::Constant(1, 0.0);
+      pc.slack_weight = 10;
+    }
+    controllers::PredictiveController ctrl(kThreeTank, pc);
+    plants::NarxRegressor h(kThreeTank);
+    h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
+    std::vector<MatrixXd> Zs;
+    for (int k = 0; k < 10; ++k) Zs.push_back(random_matrix(rng, 3, kThreeTank.n(), 0.3));
+    const VectorXd z_ref = random_vector(rng, 2, 1);
+    ctrl.step(Zs[0], h, z_ref);
+    const smcv_test::AllocationCounter news;
+    int violated = 0;
+    for (int k = 0; k < 10; ++k) {
+      ctrl.step(Zs[static_cast<std::size_t>(k)], h, z_ref);
+      EXPECT_TRUE(ctrl.status().ok) << ctrl.status().what;
+      for (int i = 0; i < ctrl.slacks().size(); ++i) violated += ctrl.slacks()(i) > 0;
+    }
+    EXPECT_EQ(news.count(), 0) << (soft ? "with soft rows" : "box only");
+    if (soft) EXPECT_GT(violated, 0);   // the rows bind: the soft-row path ran
+  }
+}
+
 // Checks the suite's active-set solver (numerics/box_qp.hpp) as the predictive controller's: on 20 randomized
 // three-tank problems (np = 20, nc = 19) its solution has a KKT residual below 1e-12, an objective no higher than
 // ALGLIB BLEIC's (to 1e-12 relative) and the same bound set as BLEIC's where BLEIC is 1e-9 of the width from a bound.
