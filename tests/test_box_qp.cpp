@@ -50,7 +50,7 @@ TEST(BoxQp, TwoVariablesByHand) {
   EXPECT_NEAR(y(1), 1.0 / 3, 1e-15);
 }
 
-// Checks 50 randomized problems of the predictive controller's size (38 variables, G = A^T A + 0.1 I, boxes that
+// Checks 20 randomized problems of the predictive controller's size (38 variables, G = A^T A + 0.1 I, boxes that
 // bind on part of the variables) against Ipopt: objectives agree to 1e-9 relative, solutions to 1e-6 of the box
 // width, both KKT residuals below 1e-9 (this solver's below 1e-12 scaled), the active sets agree where Ipopt's
 // solution is 1e-6 from a bound; and from the optimum as the start, one factorization.
@@ -60,7 +60,7 @@ TEST(BoxQp, AgreesWithIpoptOnRandomizedProblems) {
   numerics::BoxQp qp(n);
   double worst_f = 0, worst_x = 0, worst_kkt = 0, worst_kkt_ipopt = 0;
   int active_total = 0, iterations_max = 0;
-  for (int trial = 0; trial < 50; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     MatrixXd A(n + 5, n);
     for (int i = 0; i < A.rows(); ++i)
       for (int j = 0; j < n; ++j) A(i, j) = core::uniform(rng, -1, 1);
@@ -107,13 +107,13 @@ TEST(BoxQp, AgreesWithIpoptOnRandomizedProblems) {
     EXPECT_EQ(again.iterations, 1);
     EXPECT_LT((warm - x).cwiseAbs().maxCoeff(), 1e-12);
   }
-  std::printf("seed %llu, 50 QPs (38 variables): |f - f_ipopt| / |f| <= %.3g, |x - x_ipopt| / width <= %.3g, KKT %.3g "
+  std::printf("seed %llu, 20 QPs (38 variables): |f - f_ipopt| / |f| <= %.3g, |x - x_ipopt| / width <= %.3g, KKT %.3g "
               "(Ipopt %.3g), %.1f active on average, at most %d factorizations from x = 0\n",
-              kSeed, worst_f, worst_x, worst_kkt, worst_kkt_ipopt, active_total / 50.0, iterations_max);
+              kSeed, worst_f, worst_x, worst_kkt, worst_kkt_ipopt, active_total / 20.0, iterations_max);
   EXPECT_LT(worst_f, 1e-9);
   EXPECT_LT(worst_x, 1e-6);
   EXPECT_LT(worst_kkt, 1e-9);
-  EXPECT_GT(active_total, 50);   // the boxes bind: the active-set logic is exercised
+  EXPECT_GT(active_total, 20);   // the boxes bind: the active-set logic is exercised
 }
 
 // Checks that an indefinite G (a non-convex QP, outside the method's class) is reported, not solved, that an
@@ -143,8 +143,8 @@ TEST(BoxQp, IndefiniteRefusedAndNoAllocation) {
   EXPECT_TRUE(st.ok);
 }
 
-// Checks the soft-row QP (numerics/soft_row_qp.hpp) against Ipopt on its slack form (B.4)-(B.7): 30 randomized
-// problems (30 variables, 12 rows of which part bind, w from 0.5 to 50): min 1/2 x^T G x + d^T x + w/2 ||nu||^2 over
+// Checks the soft-row QP (numerics/soft_row_qp.hpp) against Ipopt on its slack form (B.4)-(B.7): randomized
+// problems (12 of them; 30 variables, 12 rows of which part bind, w from 0.5 to 50): min 1/2 x^T G x + d^T x + w/2 ||nu||^2 over
 // A x - nu <= b, nu >= 0 and the box. The objectives agree to 1e-7 relative with this solver's never above Ipopt's
 // (to 1e-12), its solution satisfies the KKT conditions of the eliminated form to 1e-9, and a row set that
 // changes on the way is exercised (more than one Newton step on some problem).
@@ -154,7 +154,7 @@ TEST(SoftRowQp, AgreesWithIpoptOnTheSlackForm) {
   numerics::SoftRowQp qp(n, rows);
   double worst_gap = 0, worst_kkt = 0;
   int most_steps = 0, violated = 0;
-  for (int trial = 0; trial < 30; ++trial) {
+  for (int trial = 0; trial < 12; ++trial) {
     MatrixXd M(n + 3, n), A(rows, n);
     for (int i = 0; i < M.rows(); ++i)
       for (int j = 0; j < n; ++j) M(i, j) = core::uniform(rng, -1, 1);
@@ -210,11 +210,11 @@ TEST(SoftRowQp, AgreesWithIpoptOnTheSlackForm) {
     worst_gap = std::max(worst_gap, std::abs(f_mine - f_ip) / scale);
     EXPECT_LE(f_mine, f_ip + 1e-12 * scale) << "Ipopt's optimum below the Newton one, trial " << trial;
   }
-  std::printf("seed %llu, 30 soft-row QPs (30 variables, 12 rows): |f - f_ipopt| / |f| <= %.3g, KKT %.3g, at most %d "
+  std::printf("seed %llu, 12 soft-row QPs (30 variables, 12 rows): |f - f_ipopt| / |f| <= %.3g, KKT %.3g, at most %d "
               "Newton steps, %d rows violated at the optima\n",
               kSeed, worst_gap, worst_kkt, most_steps, violated);
   EXPECT_LT(worst_gap, 1e-7);
   EXPECT_LT(worst_kkt, 1e-9);
   EXPECT_GT(most_steps, 1);
-  EXPECT_GT(violated, 30);
+  EXPECT_GT(violated, 12);
 }

@@ -126,11 +126,18 @@ void UnitVectorSmc::implicit_unit_vector() {
   }
   Psigma_.noalias() = V_.transpose() * w_;   // w~
   // phi(r) = g(r)^(-1/2) - 1 is increasing with phi(0) < 0 <= phi(||P2 w||) (g(r) <= ||P2 w||^2 / r^2) and
-  // nearly linear for r >> dt k_s l_i: Newton on phi, kept inside the bracket by bisection.
-  double lo = 0, hi = 0;
-  for (long i = 0; i < l_.size(); ++i) hi += l_(i) * l_(i) * Psigma_(i) * Psigma_(i);
+  // nearly linear for r >> dt k_s l_i: Newton on phi, kept inside the bracket by bisection. Its start,
+  // r0 = ||a||  - c sum a_i^2 l_i / ||a||^2 (a_i = l_i w~_i), is g = 1 to first order in c l_i / r, and the
+  // root itself when the l_i are equal.
+  double lo = 0, hi = 0, weighted = 0;
+  for (long i = 0; i < l_.size(); ++i) {
+    const double a2 = l_(i) * l_(i) * Psigma_(i) * Psigma_(i);
+    hi += a2;
+    weighted += a2 * l_(i);
+  }
+  const double start = std::sqrt(hi) - c * weighted / hi;
   hi = std::sqrt(hi);
-  double r = hi;
+  double r = start > 0 && start < hi ? start : hi;
   for (int it = 0; it < 100; ++it) {
     double g = 0, dg = 0;
     for (long i = 0; i < l_.size(); ++i) {
@@ -138,7 +145,7 @@ void UnitVectorSmc::implicit_unit_vector() {
       g += a * a / (d * d);
       dg -= 2 * a * a / (d * d * d);
     }
-    const double phi = 1 / std::sqrt(g) - 1, dphi = -0.5 * dg / (g * std::sqrt(g));
+    const double root_g = std::sqrt(g), phi = 1 / root_g - 1, dphi = -0.5 * dg / (g * root_g);
     (phi < 0 ? lo : hi) = r;
     if (std::abs(phi) <= 1e-15 || hi - lo <= 1e-15 * hi) break;
     const double newton = r - phi / dphi;
