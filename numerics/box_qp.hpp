@@ -11,10 +11,10 @@
 // it ends after one or two factorizations.
 //
 // Why here and not a packaged solver: Debian 12 packages ALGLIB's minqp (four algorithms, measured in
-// docs/benchmarks.md: the fastest, BLEIC, spends a quarter of its time checking and copying its input),
-// dlib's solve_qp_box_constrained (a projected method iterating to a tolerance) and Clp (sparse, LP-first);
-// none solves a 38-variable dense box QP to machine precision in a few microseconds without allocating.
-// tests/test_box_qp.cpp checks it against ALGLIB and Ipopt on randomized problems.
+// docs/benchmarks.md: the fastest here, BLEIC, makes the predictive step 24 us where this one makes it 9 us)
+// and dlib's solve_qp_box_constrained (iterating to a tolerance: 21-31 iterations from a cold start on an
+// interior optimum, 17-23 us, where this one takes one factorization, 6 us); Clp (sparse, LP-first) was not
+// measured. tests/test_box_qp.cpp checks it against Ipopt, tests/test_model_free.cpp against ALGLIB.
 //
 // solve() allocates nothing (the workspace is sized by the constructor) and throws nothing.
 #include <Eigen/Core>
