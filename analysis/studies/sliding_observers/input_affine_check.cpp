@@ -110,7 +110,7 @@ struct RunOutcome {
   double worst = 0;       // worst |fitted - order| / tolerance
   double lo = HUGE_VAL, hi = -HUGE_VAL;   // fitted - order, over the estimates
   bool inverse_failed = false;
-  double L = 0, L_over_attained = 0;
+  double L_over_attained = 0;   // the certified L over the attained sup (Ipopt)
   double L_over_run = 0;   // the certified L over the largest |y^(n+1)| the run reached
 };
 
@@ -118,7 +118,7 @@ template <int n>
 RunOutcome observe_run(const ChainRun<n>& run, InputAffineVariant variant) {
   RunOutcome out;
   const Certificates cert = certify<n>(run);
-  out.L = cert.L, out.L_over_attained = cert.L / cert.attained;
+  out.L_over_attained = cert.L / cert.attained;
   if (!cert.relative_degree) return out;
   const OutputChain<n> plant;
   const double L = variant == InputAffineVariant::small_L ? 1e-3 * cert.L : cert.L;
