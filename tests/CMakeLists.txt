@@ -127,13 +127,6 @@ add_test(NAME scenarios_json_schema
                  ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(scenarios_json_schema PROPERTIES LABELS unit)
 
-# The default report opened in Debian's Chromium through playwright-core (tests/browser/README.md).
-find_program(SMCV_NODE node REQUIRED)
-add_test(NAME report_in_browser
-         COMMAND ${CMAKE_COMMAND} -DSMCVERIFY=$<TARGET_FILE:smcverify> -DNODE=${SMCV_NODE}
-                 -DSCRIPT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/browser -DOUT=${PROJECT_BINARY_DIR}/report_browser
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.cmake)
-set_tests_properties(report_in_browser PROPERTIES LABELS regression TIMEOUT 900)
 
 # MPI: the campaign across 3 ranks equals the threaded one, also resumed; so does tune.
 if(SMCV_WITH_MPI AND MPIEXEC_EXECUTABLE)
@@ -155,7 +148,16 @@ endif()
 add_test(NAME install_moved_tree_and_downstream_project
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
-set_tests_properties(install_moved_tree_and_downstream_project PROPERTIES LABELS regression TIMEOUT 600)
+set_tests_properties(install_moved_tree_and_downstream_project PROPERTIES LABELS regression TIMEOUT 600
+                     FIXTURES_SETUP installed_report)
+
+# The default report the moved tree wrote above, opened in Debian's Chromium through playwright-core
+# (tests/browser/README.md); `ctest -R report_in_browser` runs the install test first.
+find_program(SMCV_NODE node REQUIRED)
+add_test(NAME report_in_browser
+         COMMAND ${CMAKE_COMMAND} -DNODE=${SMCV_NODE} -DSCRIPT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/browser
+                 -DREPORT=${PROJECT_BINARY_DIR}/downstream_check/report -P ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.cmake)
+set_tests_properties(report_in_browser PROPERTIES LABELS regression TIMEOUT 900 FIXTURES_REQUIRED installed_report)
 
 option(SMCV_FUZZ "build the libFuzzer target over the scenario readers (clang, `fuzz` preset)" OFF)
 if(SMCV_FUZZ)

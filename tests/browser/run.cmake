@@ -1,7 +1,8 @@
-# cmake -DSMCVERIFY=<smcverify> -DNODE=<node> -DSCRIPT_DIR=<tests/browser> -DOUT=<report dir> -P run.cmake
-# Writes the report of every built-in scenario at 3 runs per campaign (every section, table and figure of the
-# default report; the campaigns' own claims are the verify tests') into OUT and opens it in Chromium.
-foreach(var SMCVERIFY NODE SCRIPT_DIR OUT)
+# cmake -DNODE=<node> -DSCRIPT_DIR=<tests/browser> -DREPORT=<report dir> -P run.cmake
+# Opens in Chromium the report of every built-in scenario at 3 runs per campaign that the installed and
+# moved tree wrote (tests/downstream/check.cmake: every section, table and figure of the default report;
+# the campaigns' own claims are the verify tests').
+foreach(var NODE SCRIPT_DIR REPORT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${var} is required")
   endif()
@@ -12,12 +13,10 @@ endif()
 if(NOT EXISTS /usr/bin/chromium AND NOT DEFINED ENV{CHROMIUM})
   message(FATAL_ERROR "no /usr/bin/chromium: run `bash scripts/deps.sh` (Debian's chromium package)")
 endif()
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SMCVERIFY} report --runs 3 --out ${OUT} --quiet RESULT_VARIABLE code)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "smcverify report exited ${code}")
+if(NOT EXISTS ${REPORT}/index.html)
+  message(FATAL_ERROR "no report at ${REPORT}: the install test (install_moved_tree_and_downstream_project) writes it")
 endif()
-execute_process(COMMAND ${NODE} ${SCRIPT_DIR}/report_in_browser.mjs ${OUT} RESULT_VARIABLE code)
+execute_process(COMMAND ${NODE} ${SCRIPT_DIR}/report_in_browser.mjs ${REPORT} RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "the report failed in the browser (exit ${code})")
 endif()

@@ -1,7 +1,8 @@
 # cmake -DBUILD_DIR=<build tree> -DWORK_DIR=<scratch> -P check.cmake
 # Installs the build tree, moves the installed tree, builds tests/downstream against it with
 # find_package(smcverify COMPONENTS study_constrained_smc) (and checks that nothing else was searched), runs it, and runs the moved tree's `smcverify report` (which must find
-# its built-in scenarios beside itself, not at a build-time path), and builds and runs examples/gantry_crane against it.
+# its built-in scenarios beside itself, not at a build-time path: the report the browser test opens), and builds
+# and runs examples/gantry_crane against it.
 foreach(var BUILD_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${var} is required")
@@ -48,7 +49,8 @@ execute_process(COMMAND ${WORK_DIR}/crane/crane_smcverify bounds ${WORK_DIR}/cra
 if(NOT code EQUAL 2 OR NOT err MATCHES "mu_rr")
   message(FATAL_ERROR "crane_smcverify on an unknown key: exit ${code}, ${err} (expected 2 naming mu_rr)")
 endif()
-run(${WORK_DIR}/moved/bin/smcverify report --runs 2 --quiet --out ${WORK_DIR}/report)
+# At 3 runs per campaign: the report the browser test (tests/browser/) opens.
+run(${WORK_DIR}/moved/bin/smcverify report --runs 3 --quiet --out ${WORK_DIR}/report)
 foreach(file report.json report.md index.html)
   if(NOT EXISTS ${WORK_DIR}/report/${file})
     message(FATAL_ERROR "the moved tree's report wrote no ${file}")
