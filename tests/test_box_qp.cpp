@@ -11,6 +11,7 @@
 #include "numerics/box_qp.hpp"
 #include "numerics/soft_row_qp.hpp"
 #include "numerics/ipopt_problem.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 using Eigen::MatrixXd;
@@ -60,7 +61,8 @@ TEST(BoxQp, AgreesWithIpoptOnRandomizedProblems) {
   numerics::BoxQp qp(n);
   double worst_f = 0, worst_x = 0, worst_kkt = 0, worst_kkt_ipopt = 0;
   int active_total = 0, iterations_max = 0;
-  for (int trial = 0; trial < 20; ++trial) {
+  const int trials = smcv_test::sample(20);
+  for (int trial = 0; trial < trials; ++trial) {
     MatrixXd A(n + 5, n);
     for (int i = 0; i < A.rows(); ++i)
       for (int j = 0; j < n; ++j) A(i, j) = core::uniform(rng, -1, 1);
@@ -107,13 +109,13 @@ TEST(BoxQp, AgreesWithIpoptOnRandomizedProblems) {
     EXPECT_EQ(again.iterations, 1);
     EXPECT_LT((warm - x).cwiseAbs().maxCoeff(), 1e-12);
   }
-  std::printf("seed %llu, 20 QPs (38 variables): |f - f_ipopt| / |f| <= %.3g, |x - x_ipopt| / width <= %.3g, KKT %.3g "
+  std::printf("seed %llu, %d QPs (38 variables): |f - f_ipopt| / |f| <= %.3g, |x - x_ipopt| / width <= %.3g, KKT %.3g "
               "(Ipopt %.3g), %.1f active on average, at most %d factorizations from x = 0\n",
-              kSeed, worst_f, worst_x, worst_kkt, worst_kkt_ipopt, active_total / 20.0, iterations_max);
+              kSeed, trials, worst_f, worst_x, worst_kkt, worst_kkt_ipopt, active_total / static_cast<double>(trials), iterations_max);
   EXPECT_LT(worst_f, 1e-9);
   EXPECT_LT(worst_x, 1e-6);
   EXPECT_LT(worst_kkt, 1e-9);
-  EXPECT_GT(active_total, 20);   // the boxes bind: the active-set logic is exercised
+  EXPECT_GT(active_total, trials);   // the boxes bind: the active-set logic is exercised
 }
 
 // Checks that an indefinite G (a non-convex QP, outside the method's class) is reported, not solved, that an
@@ -154,7 +156,8 @@ TEST(SoftRowQp, AgreesWithIpoptOnTheSlackForm) {
   numerics::SoftRowQp qp(n, rows);
   double worst_gap = 0, worst_kkt = 0;
   int most_steps = 0, violated = 0;
-  for (int trial = 0; trial < 12; ++trial) {
+  const int trials = smcv_test::sample(12);
+  for (int trial = 0; trial < trials; ++trial) {
     MatrixXd M(n + 3, n), A(rows, n);
     for (int i = 0; i < M.rows(); ++i)
       for (int j = 0; j < n; ++j) M(i, j) = core::uniform(rng, -1, 1);
@@ -210,11 +213,11 @@ TEST(SoftRowQp, AgreesWithIpoptOnTheSlackForm) {
     worst_gap = std::max(worst_gap, std::abs(f_mine - f_ip) / scale);
     EXPECT_LE(f_mine, f_ip + 1e-12 * scale) << "Ipopt's optimum below the Newton one, trial " << trial;
   }
-  std::printf("seed %llu, 12 soft-row QPs (30 variables, 12 rows): |f - f_ipopt| / |f| <= %.3g, KKT %.3g, at most %d "
+  std::printf("seed %llu, %d soft-row QPs (30 variables, 12 rows): |f - f_ipopt| / |f| <= %.3g, KKT %.3g, at most %d "
               "Newton steps, %d rows violated at the optima\n",
-              kSeed, worst_gap, worst_kkt, most_steps, violated);
+              kSeed, trials, worst_gap, worst_kkt, most_steps, violated);
   EXPECT_LT(worst_gap, 1e-7);
   EXPECT_LT(worst_kkt, 1e-9);
   EXPECT_GT(most_steps, 1);
-  EXPECT_GT(violated, 12);
+  EXPECT_GT(violated, trials);
 }

@@ -13,6 +13,7 @@
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "non_vacuity.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 
@@ -53,20 +54,23 @@ TEST(FastTerminal, ConvergenceTimeIsTheSolutionOfTheSlidingDynamics) {
 
 // Checks the chain's sigma1 (2.143).
 TEST(TerminalChain, ConvergesWithinReachingPlusTwice2142AndAnUndersizedRelayIsCaught) {
-  const auto good = analysis::check_terminal_chain(kSeed, 20, 1.0);
+  const int runs = smcv_test::sample(20);
+  const auto good = analysis::check_terminal_chain(kSeed, runs, 1.0);
   std::printf("terminal chain r = 3: %d runs, %d late, worst time / bound %.3f; %s\n", good.runs, good.violations,
               good.worst_ratio, good.note.c_str());
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.800, "the chain's reaching time + twice (2.142)");
-  const auto weak = analysis::check_terminal_chain(kSeed, 20, 0.3);   // k = 0.3 (Psi_M + eta) < Psi_M for Psi_M >= 0.43
+  const auto weak = analysis::check_terminal_chain(kSeed, runs, 0.3);   // k = 0.3 (Psi_M + eta) < Psi_M for Psi_M >= 0.43
   std::printf("relay gain 0.3 k: %d of %d late\n", weak.violations, weak.runs);
-  EXPECT_GT(weak.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.800, "the chain's reaching time + twice (2.142)");
+    EXPECT_GT(weak.violations, 0);
+  }
 }
 
 // Checks the chain (2.143) for r = 4 and 5: sigma_{r-2} reached and r - 1 successive (2.142), the error kept in the band
 // (few runs: a run of r = 5 simulates up to 100 s at dt = 1e-5; the report runs the scenario's count).
 TEST(TerminalChain, HigherOrdersConvergeWithinTheirBoundsAndAnUndersizedRelayIsCaught) {
-  const int runs[] = {0, 0, 0, 0, 8, 5};
+  const int runs[] = {0, 0, 0, 0, smcv_test::sample(8), smcv_test::sample(5)};
   const double recorded[] = {0, 0, 0, 0, 0.842, 0.844};   // the worst ratios this seed gave
   for (int r = 4; r <= 5; ++r) {
     const auto good = analysis::check_terminal_chain(kSeed, runs[r], 1.0, {}, r);
@@ -74,11 +78,15 @@ TEST(TerminalChain, HigherOrdersConvergeWithinTheirBoundsAndAnUndersizedRelayIsC
                 good.worst_ratio, good.note.c_str());
     EXPECT_EQ(good.violations, 0) << "r = " << r;
     EXPECT_GE(good.runs, runs[r] / 2) << "r = " << r << ": too many runs met the singularity to verify anything";
-    smcv_test::expect_not_vacuous(good.worst_ratio, recorded[r], "the chain's reaching time + (r - 1) x (2.142)");
+    if constexpr (smcv_test::kWholeSample) {
+      smcv_test::expect_not_vacuous(good.worst_ratio, recorded[r], "the chain's reaching time + (r - 1) x (2.142)");
+    }
   }
-  const auto weak = analysis::check_terminal_chain(kSeed, 4, 0.3, {}, 4);
+  const auto weak = analysis::check_terminal_chain(kSeed, smcv_test::sample(4), 0.3, {}, 4);
   std::printf("r = 4, relay gain 0.3 k: %d of %d late\n", weak.violations, weak.runs);
-  EXPECT_GT(weak.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    EXPECT_GT(weak.violations, 0);
+  }
 }
 
 TEST(TerminalChain, Check2144RejectsExponentsOutsideTheirIntervals) {

@@ -12,6 +12,7 @@
 #include "core/random.hpp"
 #include "estimators/sliding_observers/input_affine_observer.hpp"
 #include "non_vacuity.hpp"
+#include "sample_size.hpp"
 #include "numerics/interval.hpp"
 #include "plants/lie_coordinates.hpp"
 
@@ -140,15 +141,18 @@ TEST(InputAffineObserver, NewtonInvertsPhiAndTheStepDoesNotAllocate) {
 // reading (2.183)), are both caught.
 TEST(InputAffineObserver, TheCampaignHoldsAndAnUndersizedLOrAMissingInverseIsCaught) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_input_affine_observer(kSeed, 4, analysis::InputAffineVariant::faithful);
+  const int runs = smcv_test::sample(4);   // n = 2 and 3 alternate: both under the sanitizers too
+  const auto good = analysis::check_input_affine_observer(kSeed, runs, analysis::InputAffineVariant::faithful);
   std::printf("%d of %d off, worst %.3f; %s\n", good.violations, good.runs, good.worst_ratio, good.note.c_str());
-  EXPECT_EQ(good.runs, 4);
+  EXPECT_EQ(good.runs, runs);
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.165, "the fitted orders of x^ and z");
-  const auto small = analysis::check_input_affine_observer(kSeed, 4, analysis::InputAffineVariant::small_L);
+  const auto small = analysis::check_input_affine_observer(kSeed, runs, analysis::InputAffineVariant::small_L);
   std::printf("L x 0.001: %d of %d off; %s\n", small.violations, small.runs, small.note.c_str());
-  EXPECT_GT(small.violations, 0);
-  const auto plain = analysis::check_input_affine_observer(kSeed, 4, analysis::InputAffineVariant::without_inverse);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.165, "the fitted orders of x^ and z");
+    EXPECT_GT(small.violations, 0);
+  }
+  const auto plain = analysis::check_input_affine_observer(kSeed, runs, analysis::InputAffineVariant::without_inverse);
   std::printf("no inverse: %d of %d off; %s\n", plain.violations, plain.runs, plain.note.c_str());
   EXPECT_EQ(plain.violations, plain.runs);
 }

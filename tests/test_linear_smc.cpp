@@ -21,6 +21,7 @@
 #include "core/errors.hpp"
 #include "core/random.hpp"
 #include "non_vacuity.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 using Eigen::MatrixXd;
@@ -105,16 +106,19 @@ TEST(LinearSmc, RegularFormAndSurfaces) {
 // Checks the unit-vector law (2.17)-(2.24) under ||xi|| <= xi_M (2.26), its Lyapunov function (2.28) and k_s with the Frobenius norm (2.34).
 TEST(LinearSmc, UnitVectorReachesWithinTheBoundAndAnUndersizedGainIsCaught) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_unit_vector(kSeed, 20, 1.0);
+  const int runs = smcv_test::sample(20);
+  const auto good = analysis::check_unit_vector(kSeed, runs, 1.0);
   std::printf("unit vector, ||xi|| <= xi_M: %d runs, %d exceed (2.39), worst t_r / bound %.3f\n", good.runs,
               good.violations, good.worst_ratio);
-  EXPECT_EQ(good.runs, 20);
+  EXPECT_EQ(good.runs, runs);
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.226, "(2.39) reaching time");
   // The controller sized for xi_M against 4 xi_M: k_s < ||SB|| ||xi|| + gamma, (2.25) fails.
-  const auto broken = analysis::check_unit_vector(kSeed, 20, 4.0);
+  const auto broken = analysis::check_unit_vector(kSeed, runs, 4.0);
   std::printf("against 4 xi_M: %d of %d exceed (2.39)\n", broken.violations, broken.runs);
-  EXPECT_GT(broken.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.226, "(2.39) reaching time");
+    EXPECT_GT(broken.violations, 0);
+  }
 }
 
 TEST(LinearSmc, StepDoesNotAllocate) {
@@ -136,45 +140,54 @@ TEST(LinearSmc, StepDoesNotAllocate) {
 
 // Checks the layer as the thesis writes it, (2.118).
 TEST(LinearSmc, BoundaryLayerUltimateBoundHoldsAndTheLayerRemovesTheChattering) {
-  const auto good = analysis::check_boundary_layer(kSeed, 20, 1.0);
+  const int runs = smcv_test::sample(20);
+  const auto good = analysis::check_boundary_layer(kSeed, runs, 1.0);
   std::printf("boundary layer delta = 0.05: %d runs, %d above the ultimate bound, worst ||sigma|| / bound %.3f; %s\n",
               good.runs, good.violations, good.worst_ratio, good.note.c_str());
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.805, "(2.119)-(2.120) ultimate bound");
   long with_layer = 0, without = 0;
   ASSERT_EQ(std::sscanf(good.note.c_str(), "sign changes of u1: %ld with the layer, %ld without", &with_layer, &without), 2);
   EXPECT_LT(with_layer * 10, without);
-  const auto broken = analysis::check_boundary_layer(kSeed, 20, 8.0);   // the bound assumes xi_M; the plant sees 8 xi_M
+  const auto broken = analysis::check_boundary_layer(kSeed, runs, 8.0);   // the bound assumes xi_M; the plant sees 8 xi_M
   std::printf("against 8 xi_M: %d of %d above the bound\n", broken.violations, broken.runs);
-  EXPECT_GT(broken.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.805, "(2.119)-(2.120) ultimate bound");
+    EXPECT_GT(broken.violations, 0);
+  }
 }
 
 // Checks integral SMC on a linear plant (2.105), (2.108)-(2.114), sigma = 0 from t0 (2.115).
 TEST(LinearSmc, IntegralSmcStaysOnItsSurfaceFromTheStartAndAnUndersizedGainLeavesIt) {
-  const auto good = analysis::check_integral_smc(kSeed, 20, 1.0);
+  const int runs = smcv_test::sample(20);
+  const auto good = analysis::check_integral_smc(kSeed, runs, 1.0);
   std::printf("integral SMC: %d runs, %d leave the a priori band, worst sup ||sigma|| / band %.3f\n", good.runs,
               good.violations, good.worst_ratio);
-  EXPECT_GE(good.runs, 15);
+  EXPECT_GE(good.runs, runs * 3 / 4);
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.498, "the integral surface's a priori band");
-  const auto broken = analysis::check_integral_smc(kSeed, 20, 6.0);   // k_s sized for xi_M, the plant sees 6 xi_M
+  const auto broken = analysis::check_integral_smc(kSeed, runs, 6.0);   // k_s sized for xi_M, the plant sees 6 xi_M
   std::printf("against 6 xi_M: %d of %d leave it\n", broken.violations, broken.runs);
-  EXPECT_GT(broken.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.498, "the integral surface's a priori band");
+    EXPECT_GT(broken.violations, 0);
+  }
 }
 
 // Checks the unmatched uncertainty's reduced-order dynamics (2.63)-(2.67): after reaching, ||z1|| stays within
 // the envelope of (2.66) for ||f~_u|| <= f_M; the envelope without f~_u (the matched-only claim) is exceeded.
 TEST(LinearSmc, UnmatchedUncertaintyStaysWithinTheReducedOrderEnvelopeAndTheMatchedOnlyClaimFails) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_unmatched(kSeed, 6, false);
+  const int runs = smcv_test::sample(6);
+  const auto good = analysis::check_unmatched(kSeed, runs, false);
   std::printf("unmatched: %d runs, %d outside, worst ||z1|| / envelope %.3f; %s\n", good.runs, good.violations,
               good.worst_ratio, good.note.c_str());
-  EXPECT_EQ(good.runs, 6);
+  EXPECT_EQ(good.runs, runs);
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.904, "the envelope of (2.66)");
-  const auto broken = analysis::check_unmatched(kSeed, 6, true);
+  const auto broken = analysis::check_unmatched(kSeed, runs, true);
   std::printf("without f~_u: %d of %d outside\n", broken.violations, broken.runs);
-  EXPECT_GT(broken.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.904, "the envelope of (2.66)");
+    EXPECT_GT(broken.violations, 0);
+  }
 }
 
 // The envelope by hand: A_s = -I (2 x 2) gives P = I / 2 (A_s^T P + P A_s = -I), lambda_min = lambda_max = 1/2,
@@ -228,21 +241,24 @@ TEST(LinearSmc, ImplicitUnitVectorSolvesItsOneStepInclusion) {
 
 // Checks integral tracking (2.40)-(2.58), its reaching phase in the form of (2.30).
 TEST(LinearSmc, IntegralTrackingReachesFollows255AndItsBrokenVariantsAreCaught) {
-  const auto good = analysis::check_integral_tracking(kSeed, 16, 1.0, false);
+  const int runs = smcv_test::sample(16);
+  const auto good = analysis::check_integral_tracking(kSeed, runs, 1.0, false);
   ASSERT_EQ(good.size(), 2u);
   std::printf("integral tracking: %d runs, %d exceed (2.39), worst %.3f; invariance %d violated, worst %.3g; %s\n",
               good[0].runs, good[0].violations, good[0].worst_ratio, good[1].violations, good[1].worst_ratio,
               good[1].note.c_str());
-  EXPECT_GE(good[0].runs, 12);
+  EXPECT_GE(good[0].runs, runs * 3 / 4);
   EXPECT_EQ(good[0].violations, 0);
   EXPECT_EQ(good[1].violations, 0);
-  smcv_test::expect_not_vacuous(good[0].worst_ratio, 0.158, "integral tracking's (2.39)");
-  const auto weak = analysis::check_integral_tracking(kSeed, 16, 4.0, false);   // k_s sized for xi_M, the plant sees 4 xi_M
+  const auto weak = analysis::check_integral_tracking(kSeed, runs, 4.0, false);   // k_s sized for xi_M, the plant sees 4 xi_M
   std::printf("against 4 xi_M: %d of %d exceed (2.39)\n", weak[0].violations, weak[0].runs);
-  EXPECT_GT(weak[0].violations, 0);
-  const auto unmatched = analysis::check_integral_tracking(kSeed, 16, 1.0, true);
+  const auto unmatched = analysis::check_integral_tracking(kSeed, runs, 1.0, true);
   std::printf("unmatched disturbance: zeta1 leaves (2.55)'s bound in %d of %d runs\n", unmatched[1].violations, unmatched[1].runs);
-  EXPECT_GT(unmatched[1].violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good[0].worst_ratio, 0.158, "integral tracking's (2.39)");
+    EXPECT_GT(weak[0].violations, 0);
+    EXPECT_GT(unmatched[1].violations, 0);
+  }
   // An invariant zero at the origin (C_r x picks a state the input cannot move in steady state) is refused.
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3), B(3, 1), C(1, 3);
   A(0, 1) = 1, A(1, 2) = 1;

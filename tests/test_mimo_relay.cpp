@@ -16,6 +16,7 @@
 #include "core/math.hpp"
 #include "core/random.hpp"
 #include "non_vacuity.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 using Eigen::MatrixXd;
@@ -31,15 +32,18 @@ constexpr unsigned long long kSeed = 2113;
 // Checks the MIMO relay (2.79), (2.90)-(2.91) under (2.85)-(2.87) and its reachability condition (2.82).
 TEST(MimoRelay, EveryChannelReachesWithin284AndGainsIgnoringTheCouplingAreCaught) {
   std::printf("seed %llu\n", kSeed);
-  const auto good = analysis::check_mimo_relay(kSeed, 20, false);
+  const int runs = smcv_test::sample(20);
+  const auto good = analysis::check_mimo_relay(kSeed, runs, false);
   std::printf("MIMO relay: %d channels, %d late, worst t_r / (2.84) %.3f; %s\n", good.runs, good.violations,
               good.worst_ratio, good.note.c_str());
   EXPECT_EQ(good.violations, 0);
-  smcv_test::expect_not_vacuous(good.worst_ratio, 0.591, "(2.84) reaching time");
   EXPECT_EQ(good.note, "gains non-negative in every step (Frobenius-Perron)");
-  const auto broken = analysis::check_mimo_relay(kSeed, 20, true);   // the controller's D without its off-diagonal
+  const auto broken = analysis::check_mimo_relay(kSeed, runs, true);   // the controller's D without its off-diagonal
   std::printf("gains from D's diagonal only: %d of %d channels late\n", broken.violations, broken.runs);
-  EXPECT_GT(broken.violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    smcv_test::expect_not_vacuous(good.worst_ratio, 0.591, "(2.84) reaching time");
+    EXPECT_GT(broken.violations, 0);
+  }
 }
 
 TEST(MimoRelay, RejectsADWithoutANonNegativeSolutionAndStepsDoNotAllocate) {

@@ -17,6 +17,7 @@
 #include "plants/three_tank.hpp"
 #include "numerics/ipopt_problem.hpp"
 #include "tests/allocation_counter.hpp"
+#include "tests/sample_size.hpp"
 
 using namespace smcv;
 using Eigen::MatrixXd;
@@ -662,7 +663,9 @@ TEST(Predictive, ActiveSetStepDoesNotAllocate) {
       for (int i = 0; i < ctrl.slacks().size(); ++i) violated += ctrl.slacks()(i) > 0;
     }
     EXPECT_EQ(news.count(), 0) << (soft ? "with soft rows" : "box only");
-    if (soft) EXPECT_GT(violated, 0);   // the rows bind: the soft-row path ran
+    if (soft) {
+      EXPECT_GT(violated, 0);   // the rows bind: the soft-row path ran
+    }
   }
 }
 
@@ -718,7 +721,8 @@ TEST(Predictive, ActiveSetAgreesWithAlglib) {
 TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
   core::Rng rng = core::make_rng(kSeed, 11);
   double worst = 0, worst_active = 0;
-  for (int trial = 0; trial < 10; ++trial) {
+  const int trials = smcv_test::sample(10);
+  for (int trial = 0; trial < trials; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
     plants::NarxRegressor h(kThreeTank);
     h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
@@ -791,9 +795,9 @@ TEST(Predictive, SoftConstrainedQpAgreesWithIpopt) {
         << (f_act - f_ip_feasible) << ", " << (f_act - f_al);
     worst_active = std::max(worst_active, std::abs(f_act - f_al) / std::max(1.0, std::abs(f_al)));
   }
-  std::printf("seed %llu, 10 soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g, "
+  std::printf("seed %llu, %d soft-constrained QPs (28 variables, 10 rows): |f_alglib - f_ipopt| / |f| <= %.3g, "
               "|f_active_set - f_alglib| / |f| <= %.3g\n",
-              kSeed, worst, worst_active);
+              kSeed, trials, worst, worst_active);
   EXPECT_LT(worst, 1e-6);
   EXPECT_LT(worst_active, 1e-6);
 }

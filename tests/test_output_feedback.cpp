@@ -17,6 +17,7 @@
 #include "core/errors.hpp"
 #include "core/random.hpp"
 #include "non_vacuity.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 using Eigen::MatrixXd;
@@ -107,20 +108,23 @@ TEST(OutputFeedback, ConditionsName261AndTheRankOfCB) {
 
 // Checks (2.39) for sigma = F y and the sliding motion's envelope (2.10); the surface without its design is caught.
 TEST(OutputFeedback, ReachesWithin239AndSlidesInsideTheEnvelopeAndTheUndesignedSurfaceIsCaught) {
-  const auto good = analysis::check_output_feedback(kSeed, 12, false);
+  const int runs = smcv_test::sample(12);
+  const auto good = analysis::check_output_feedback(kSeed, runs, false);
   for (const auto& c : good)
     std::printf("%s: %d runs, %d violations, worst %.3f; %s\n", c.method.c_str(), c.runs, c.violations, c.worst_ratio, c.note.c_str());
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good[0].violations, 0);
   EXPECT_EQ(good[1].violations, 0);
-  EXPECT_GE(good[0].runs, 6);
-  // (2.39) with the margin gamma alone: rho is sized for ||x|| = x_M, far above what the runs' states ask for, so the
-  // bound is conservative by construction (the worst ratio this seed gave, 0.020, is the floor's record).
-  smcv_test::expect_not_vacuous(good[0].worst_ratio, 0.020, "the output-feedback reaching time (2.39)");
-  smcv_test::expect_not_vacuous(good[1].worst_ratio, 0.692, "the sliding motion's envelope (2.10)");
-  const auto bad = analysis::check_output_feedback(kSeed, 10, true);
+  EXPECT_GE(good[0].runs, runs / 2);
+  const auto bad = analysis::check_output_feedback(kSeed, smcv_test::sample(10), true);
   std::printf("K = 0: %d of %d runs outside the designed surface's envelope\n", bad[1].violations, bad[1].runs);
-  EXPECT_GT(bad[1].violations, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    // (2.39) with the margin gamma alone: rho is sized for ||x|| = x_M, far above what the runs' states ask for, so
+    // the bound is conservative by construction (the worst ratio this seed gave, 0.020, is the floor's record).
+    smcv_test::expect_not_vacuous(good[0].worst_ratio, 0.020, "the output-feedback reaching time (2.39)");
+    smcv_test::expect_not_vacuous(good[1].worst_ratio, 0.692, "the sliding motion's envelope (2.10)");
+    EXPECT_GT(bad[1].violations, 0);
+  }
 }
 
 TEST(OutputFeedback, StepUsesTheOutputsOnlyAndDoesNotAllocate) {

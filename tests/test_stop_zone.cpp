@@ -8,6 +8,7 @@
 #include "controllers/safety/safety_geometry.hpp"
 #include "core/random.hpp"
 #include "proofs_check/safety/stop_zone_exact.hpp"
+#include "sample_size.hpp"
 
 using namespace smcv;
 using controllers::RobotLinks;
@@ -19,12 +20,13 @@ constexpr unsigned long long kSeed = 20261213;
 }  // namespace
 
 TEST(StopZone, ExactAndFastAgreeOnRandomConfigurationsAndPoints) {
-  // 200 configurations x 60 points (12 000): uniform points in the safety disk's bounding box and
+  // 200 configurations x 60 points (12 000; under the sanitizers the first 50, sample_size.hpp): uniform points in the safety disk's bounding box and
   // points placed at distance b (1 +- 1e-9) from R along the normal of a random robot point, where
   // a wrong construction (a missing figure, a rectangle of width b instead of 2b) would disagree.
   std::printf("seed %llu\n", kSeed);
   int compared = 0, near_boundary = 0;
-  for (int c = 0; c < 200; ++c) {
+  const int configurations = smcv_test::sample(200);
+  for (int c = 0; c < configurations; ++c) {
     core::Rng rng = core::make_rng(kSeed, c);
     const double b = core::uniform(rng, 0.05, 2.0);
     const Vec2 q(core::uniform(rng, -std::numbers::pi, std::numbers::pi),
@@ -60,8 +62,8 @@ TEST(StopZone, ExactAndFastAgreeOnRandomConfigurationsAndPoints) {
       ++compared;
     }
   }
-  EXPECT_EQ(compared, 12000);
-  EXPECT_EQ(near_boundary, 6000);
+  EXPECT_EQ(compared, 60 * configurations);
+  EXPECT_EQ(near_boundary, 30 * configurations);
 }
 
 TEST(StopZone, ExactBoundaryPointsAreInside) {
@@ -82,12 +84,12 @@ TEST(StopZone, ExactBoundaryPointsAreInside) {
 
 TEST(StopZone, BoundaryIsAtDistanceBFromTheRobot) {
   // Fig. 5.10: every point of the boundary of S is at distance >= b from R; and since S is the
-  // Minkowski sum of R with the disk of radius b, at distance exactly b. 100 random configurations,
-  // the stretched arm, and the folded arm (q2 = +-pi) where the links overlap.
+  // Minkowski sum of R with the disk of radius b, at distance exactly b. 100 random configurations (25
+  // under the sanitizers), the stretched arm, and the folded arm (q2 = +-pi) where the links overlap.
   std::printf("seed %llu\n", kSeed);
   std::vector<Vec2> configs = {Vec2(0, 0), Vec2(0.3, std::numbers::pi), Vec2(-1, -std::numbers::pi)};
   core::Rng rng = core::make_rng(kSeed, 999);
-  for (int k = 0; k < 100; ++k)
+  for (int k = 0; k < smcv_test::sample(100); ++k)
     configs.emplace_back(core::uniform(rng, -4, 4), core::uniform(rng, -4, 4));
   double worst = 0;
   for (const Vec2& q : configs) {
