@@ -157,8 +157,6 @@ void UnitVectorSmc::implicit_unit_vector() {
 
 const Eigen::VectorXd& UnitVectorSmc::step(const Eigen::VectorXd& x) {
   sigma_.noalias() = p_.S * x;
-  Psigma_.noalias() = P2_ * sigma_;
-  const double norm = Psigma_.norm();
   u_.noalias() = -Kl_ * x;
   if (p_.discretization == numerics::Discretization::implicit) {
     w_ = sigma_;
@@ -166,7 +164,11 @@ const Eigen::VectorXd& UnitVectorSmc::step(const Eigen::VectorXd& x) {
     implicit_unit_vector();
     unit_.noalias() = SB_inv_ * nu_;
     u_ -= ks_ * unit_;
-  } else if (norm > 0) {   // (2.23)-(2.24); inside a boundary layer (2.119) the unit vector is scaled down
+    return u_;
+  }
+  Psigma_.noalias() = P2_ * sigma_;
+  const double norm = Psigma_.norm();
+  if (norm > 0) {   // (2.23)-(2.24); inside a boundary layer (2.119) the unit vector is scaled down
     unit_.noalias() = SB_inv_ * Psigma_;
     u_ -= (ks_ / std::max(norm, p_.delta)) * unit_;
   }
@@ -211,7 +213,7 @@ IntegralSmc::IntegralSmc(const IntegralSmcParams& p, const Eigen::VectorXd& x0) 
   ks_ = GB.norm() * p.xi_M + p.gamma;   // (2.113)
   z_ = Eigen::VectorXd::Zero(n);
   f_ = Eigen::VectorXd::Zero(n);
-  sigma_ = Psigma_ = u_smc_ = u_ = Eigen::VectorXd::Zero(m);
+  sigma_ = u_smc_ = u_ = Eigen::VectorXd::Zero(m);
   stacked_.resize(4 * m, n);
   stacked_ << p.G, P2_ * p.G, GB_inv_ * p.Upsilon * p.G, GB_inv_ * P2_ * p.G;
   parts_ = Eigen::VectorXd::Zero(4 * m);
@@ -225,8 +227,7 @@ const Eigen::VectorXd& IntegralSmc::step(const Eigen::VectorXd& x, const Eigen::
   f_ = x - x0_ + z_;
   parts_.noalias() = stacked_ * f_;
   sigma_ = parts_.head(m);                                   // (2.108)
-  Psigma_ = parts_.segment(m, m);
-  const double norm = Psigma_.norm();
+  const double norm = parts_.segment(m, m).norm();           // ||P2 sigma||
   // (2.110)-(2.111): (GB)^-1 (Upsilon sigma - k_s P2 sigma / ||P2 sigma||)
   u_smc_ = parts_.segment(2 * m, m);
   if (norm > 0) u_smc_ -= (ks_ / norm) * parts_.tail(m);

@@ -109,7 +109,7 @@ class IntegralSmc {
   // product with f (2.108), (2.110)-(2.111).
   Eigen::MatrixXd stacked_;
   Eigen::MatrixXd AB_;          // [A B]: the nominal rate A x + B u0 of (2.109) from one product
-  Eigen::VectorXd x0_, z_, sigma_, Psigma_, u_smc_, u_, f_, parts_, xu_;
+  Eigen::VectorXd x0_, z_, sigma_, u_smc_, u_, f_, parts_, xu_;
   double ks_ = 0;
 };
 
