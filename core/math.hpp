@@ -38,6 +38,8 @@ constexpr double sat(double a) { return a >= 1.0 ? 1.0 : (a <= -1.0 ? -1.0 : a);
 inline double abs(double a) { return std::abs(a); }
 inline double square(double a) { return a * a; }
 inline double pow(double a, double p) { return std::pow(a, p); }
+// a^p where the caller guarantees a > 0 (a floor taken before it): a type may skip pow's cases for a <= 0.
+inline double pow_positive(double a, double p) { return std::pow(a, p); }
 inline double max(double a, double b) { return std::max(a, b); }
 inline double min(double a, double b) { return std::min(a, b); }
 inline double copysign(double a, double s) { return std::copysign(a, s); }
@@ -56,6 +58,11 @@ template <Lanes T>
 T square(const T& a) { return ScalarOps<T>::square(a); }
 template <Lanes T>
 T pow(const T& a, const T& p) { return ScalarOps<T>::pow(a, p); }
+template <Lanes T>
+T pow_positive(const T& a, const T& p) {
+  if constexpr (requires { ScalarOps<T>::pow_positive(a, p); }) return ScalarOps<T>::pow_positive(a, p);
+  else return ScalarOps<T>::pow(a, p);
+}
 template <Lanes T>
 T max(const T& a, const T& b) { return ScalarOps<T>::max(a, b); }
 template <Lanes T>

@@ -20,6 +20,8 @@ struct ScalarOps<xsimd::batch<double, Arch>> {
   static B abs(const B& a) { return xsimd::abs(a); }
   static B square(const B& a) { return a * a; }
   static B pow(const B& a, const B& p) { return xsimd::pow(a, p); }
+  // xsimd::pow's own value for a > 0, exp(p log a), without its selects for a = 0, a < 0 and odd or integral p.
+  static B pow_positive(const B& a, const B& p) { return xsimd::exp(p * xsimd::log(a)); }
   static B max(const B& a, const B& b) { return xsimd::max(a, b); }
   static B min(const B& a, const B& b) { return xsimd::min(a, b); }
   static B copysign(const B& a, const B& s) { return xsimd::copysign(a, s); }

@@ -27,6 +27,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # (file, original, mutated, what it breaks, the tests expected to kill it: a ctest -R regex)
 MUTATIONS = [
+    ("core/simd_math.hpp",
+     "return xsimd::exp(p * xsimd::log(a));",
+     "return xsimd::exp(p * xsimd::log(a + a * 1e-14));",
+     "the lanes' pow for a > 0 off xsimd's pow by a few ulp", r"ScalarOps\."),
     ("controllers/constrained_smc/constraint_bounds.hpp",
      "T(-2.0 * a_c) * e * qdot",
      "T(-1.0 * a_c) * e * qdot",

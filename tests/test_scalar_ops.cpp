@@ -50,6 +50,9 @@ TEST(ScalarOps, EveryLaneIsTheDoubleOperation) {
     const auto mn = lanes(core::min(x, y)), mx = lanes(core::max(x, y)), cs = lanes(core::copysign(x, y));
     const auto sel = lanes(core::select(x < y, x, y));
     const auto pw = lanes(core::pow(core::abs(x), B(0.8)));
+    // The terminal gain's power (csmc_laws.hpp): a floored base and gamma - 1 < 0; xsimd's pow to the bit.
+    const B floored = core::max(core::abs(x), B(1e-12));
+    const auto pp = lanes(core::pow_positive(floored, B(-0.4))), pf = lanes(core::pow(floored, B(-0.4)));
     const auto [s, c] = core::sincos(x);
     const auto sl = lanes(s), cl = lanes(c);
     for (std::size_t i = 0; i < N; ++i) {
@@ -61,6 +64,8 @@ TEST(ScalarOps, EveryLaneIsTheDoubleOperation) {
       EXPECT_EQ(cs[i], core::copysign(a[i], b[i]));
       EXPECT_EQ(sel[i], core::select(a[i] < b[i], a[i], b[i]));
       EXPECT_NEAR(pw[i], core::pow(core::abs(a[i]), 0.8), 4e-16 * (1 + pw[i]));
+      EXPECT_EQ(pp[i], pf[i]) << a[i];
+      EXPECT_NEAR(pp[i], core::pow_positive(std::max(std::abs(a[i]), 1e-12), -0.4), 4e-15 * pp[i]) << a[i];
       EXPECT_NEAR(sl[i], std::sin(a[i]), 4e-16);
       EXPECT_NEAR(cl[i], std::cos(a[i]), 4e-16);
     }

@@ -22,7 +22,7 @@ struct TerminalPowers {
 template <class T>
 TerminalPowers<T> terminal_powers(const T& er, double gamma, double er_floor) {
   const T a = core::abs(er);
-  const T g = core::pow(core::max(a, T(er_floor)), T(gamma - 1.0));
+  const T g = core::pow_positive(core::max(a, T(er_floor)), T(gamma - 1.0));   // er_floor > 0 (check)
   if constexpr (core::SetValued<T>) {
     return {core::signed_pow(er, gamma), g};
   } else {
