@@ -562,7 +562,8 @@ TEST(Predictive, BadParametersAndAFailedSolve) {
 TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
   core::Rng rng = core::make_rng(kSeed, 9);
   double worst_objective = 0, worst_x = 0, worst_kkt_alglib = 0, worst_kkt_ipopt = 0;
-  for (int trial = 0; trial < 20; ++trial) {
+  const int trials = smcv_test::sample(20);
+  for (int trial = 0; trial < trials; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.3);
     plants::NarxRegressor h(kThreeTank);
     h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
@@ -600,9 +601,9 @@ TEST(Predictive, AlglibAgreesWithIpoptOnRandomizedQps) {
     worst_kkt_alglib = std::max(worst_kkt_alglib, kkt(u_al));
     worst_kkt_ipopt = std::max(worst_kkt_ipopt, kkt(u_ip));
   }
-  std::printf("seed %llu, 20 QPs (38 variables): |f_alglib - f_ipopt| / |f| <= %.3g, |x_alglib - x_ipopt| / width <= %.3g, "
+  std::printf("seed %llu, %d QPs (38 variables): |f_alglib - f_ipopt| / |f| <= %.3g, |x_alglib - x_ipopt| / width <= %.3g, "
               "KKT residual alglib %.3g, ipopt %.3g\n",
-              kSeed, worst_objective, worst_x, worst_kkt_alglib, worst_kkt_ipopt);
+              kSeed, trials, worst_objective, worst_x, worst_kkt_alglib, worst_kkt_ipopt);
   EXPECT_LT(worst_objective, 1e-7);
   EXPECT_LT(worst_x, 1e-4);
   EXPECT_LT(worst_kkt_alglib, 1e-6);
@@ -810,7 +811,8 @@ TEST(Predictive, PolytopeConstrainedQpAgreesWithIpopt) {
   core::Rng rng = core::make_rng(kSeed, 13);
   double worst = 0;
   int binding = 0;
-  for (int trial = 0; trial < 10; ++trial) {
+  const int trials = smcv_test::sample(10);
+  for (int trial = 0; trial < trials; ++trial) {
     const MatrixXd Z = random_matrix(rng, 3, kThreeTank.n(), 0.25);
     plants::NarxRegressor h(kThreeTank);
     h.reset(random_vector(rng, 3, 1), random_vector(rng, 2, 1));
@@ -859,10 +861,10 @@ TEST(Predictive, PolytopeConstrainedQpAgreesWithIpopt) {
       binding += al_active;
     }
   }
-  std::printf("seed %llu, 10 polytope QPs (18 variables, 9 rows): |f_alglib - f_ipopt| / |f| <= %.3g, %d rows binding\n", kSeed,
+  std::printf("seed %llu, %d polytope QPs (18 variables, 9 rows): |f_alglib - f_ipopt| / |f| <= %.3g, %d rows binding\n", kSeed, trials,
               worst, binding);
   EXPECT_LT(worst, 1e-6);
-  EXPECT_GT(binding, 10) << "the polytope must bind for the comparison to mean something";
+  EXPECT_GT(binding, trials) << "the polytope must bind for the comparison to mean something";
   auto bad = small_pc(10, 9, controllers::QpAlgorithm::kQuickQp, 3);
   bad.A_c = MatrixXd::Ones(1, 18);
   bad.b_c = VectorXd::Ones(1);

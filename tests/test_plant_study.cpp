@@ -22,6 +22,7 @@
 #include "core/errors.hpp"
 #include "core/random.hpp"
 #include "examples/gantry_crane/gantry_crane.hpp"
+#include "tests/sample_size.hpp"
 
 namespace {
 
@@ -399,7 +400,7 @@ TEST(PlantReach, ThePavingsContainThePlantsRunsAndProveTheConstraint) {
   runs.loop.steps = kSteps;
   auto outside = [&](const std::map<long long, analysis::Paving>& pavings, int& checked) {
     int n = 0;
-    for (int i = 0; i < 16; ++i) {
+    for (int i = 0; i < smcv_test::sample(16); ++i) {
       analysis::PlantTrace t;
       analysis::simulate_plant(m, runs, c, analysis::draw_plant_run(runs, s.loop.seed, i), &t);
       for (const auto& [k, p] : pavings) {
@@ -425,7 +426,9 @@ TEST(PlantReach, ThePavingsContainThePlantsRunsAndProveTheConstraint) {
   const int missed = outside(pavings_of(dropped, rd), checked_dropped);
   std::printf("the bracket dropped (Psi = 0, Gamma = %.6g): %d of %d run states outside its pavings\n", s.loop.plant.Gamma_m, missed,
               checked_dropped);
-  EXPECT_GT(missed, 0);
+  if constexpr (smcv_test::kWholeSample) {
+    EXPECT_GT(missed, 0);
+  }
 }
 
 }  // namespace
