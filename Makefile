@@ -38,12 +38,12 @@ sanitize: deps
 	UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|property' -E bench_dry_run
 
+# The seed corpus once (every input found so far, within the time and memory limits), then fork mode: one
+# fuzzing process per core, timeouts and OOMs kept as findings (fork mode ignores them by default).
 fuzz: deps
 	@test -f build/fuzz/build.ninja || cmake --preset fuzz
 	cmake --build build/fuzz --target scenario_reader_fuzzer -j $(JOBS)
 	mkdir -p build/fuzz/corpus
-	# The seed corpus once (every input found so far, within the time and memory limits), then fork mode: one
-	# fuzzing process per core, timeouts and OOMs kept as findings (fork mode ignores them by default).
 	build/fuzz/tests/fuzz/scenario_reader_fuzzer -runs=0 -timeout=10 -rss_limit_mb=2048 tests/fuzz/corpus
 	build/fuzz/tests/fuzz/scenario_reader_fuzzer -fork=$(JOBS) -ignore_timeouts=0 -ignore_ooms=0 \
 	  -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 build/fuzz/corpus tests/fuzz/corpus
