@@ -98,11 +98,12 @@ struct CsmcStep {
   T u, sigma_r;
   std::array<T, 2> sigma_c;
 };
+// `pw` = terminal_powers(er, p.gamma, p.er_floor), given by a caller that has it already (the batched
+// kernels compute it a step ahead, from the positions alone).
 template <class T>
 CsmcStep<T> constrained_law(const CsmcParams& p, double alpha, bool ideal, const T& er, const T& ydot,
-                            const std::array<T, 2>& eta, const std::array<T, 2>& eta_dot) {
+                            const std::array<T, 2>& eta, const std::array<T, 2>& eta_dot, const TerminalPowers<T>& pw) {
   constexpr double s_c[2] = {+1.0, -1.0};
-  const TerminalPowers<T> pw = terminal_powers(er, p.gamma, p.er_floor);
   CsmcStep<T> out{T(0.0), sigma_r(er, ydot, alpha, p.beta, pw), {sigma_c(s_c[0], ydot, eta[0]), sigma_c(s_c[1], ydot, eta[1])}};
   const T gain = terminal_gain(p, alpha, pw);
   const T switching = ideal ? core::sgn(out.sigma_r) : core::sat(out.sigma_r / T(p.eps_r));
@@ -117,6 +118,11 @@ CsmcStep<T> constrained_law(const CsmcParams& p, double alpha, bool ideal, const
                          out.u);
   }
   return out;
+}
+template <class T>
+CsmcStep<T> constrained_law(const CsmcParams& p, double alpha, bool ideal, const T& er, const T& ydot,
+                            const std::array<T, 2>& eta, const std::array<T, 2>& eta_dot) {
+  return constrained_law(p, alpha, ideal, er, ydot, eta, eta_dot, terminal_powers(er, p.gamma, p.er_floor));
 }
 
 }  // namespace smcv::controllers

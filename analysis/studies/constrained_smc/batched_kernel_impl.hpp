@@ -108,14 +108,27 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   scheduler.fill(start_run, idle);
 
   const std::array<double, 2> alpha{controllers::alpha(s.joints[0]), controllers::alpha(s.joints[1])};
+  // What depends on the positions alone, the links' trigonometry (shared by (5.152) and (5.147)) and the
+  // terminal powers, is computed a step ahead: the Euler step advances q by dt q' before q'' is known, so
+  // the next step's terms are evaluated while this step's law and dynamics run. The same operations on
+  // the same values; where a move ends or a run starts, they are evaluated again.
+  struct PositionTerms {
+    plants::LinkTrig<B> trig;
+    std::array<controllers::TerminalPowers<B>, 2> pw;
+  };
+  auto position_terms = [&](const B& q0, const B& q1) {
+    return PositionTerms{plants::link_trig(q0, q1), joint_powers<B>(s.joints, {jl[0].w - q0, jl[1].w - q1})};
+  };
+  PositionTerms now = position_terms(x.q0, x.q1);
   while (xsimd::any(live != B(0.0))) {
     const M on = live != B(0.0);
-    const plants::LinkTrig<B> trig = plants::link_trig(x.q0, x.q1);   // shared by (5.152) and (5.147)
     const B e0 = jl[0].w - x.q0, e1 = jl[1].w - x.q1;
     // The bound (5.151) and its rate (5.166) of each joint.
     const B l0 = s.bound.value(e0), l1 = s.bound.value(e1);
-    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, trig, {e0, e1}, {x.v0, x.v1}, {l0, l1},
+    const LoopStep<B> step = closed_loop_step<B>(s.joints, alpha, p, now.trig, now.pw, {e0, e1}, {x.v0, x.v1}, {l0, l1},
                                                  {s.bound.rate(e0, x.v0), s.bound.rate(e1, x.v1)}, fv, fs, force_y);
+    // The Euler step's positions (below) and their terms.
+    PositionTerms next = position_terms(xsimd::select(on, x.q0 + dt * x.v0, x.q0), xsimd::select(on, x.q1 + dt * x.v1, x.q1));
     const B nu0 = step.nu[0], nu1 = step.nu[1], sig0 = step.sigma_r[0], sig1 = step.sigma_r[1];
     const B a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
@@ -155,6 +168,8 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
       finish(i);
       scheduler.refill(i, start_run, idle);
     });
+    if (xsimd::any(ends)) next = position_terms(x.q0, x.q1);   // new waypoints, new runs
+    now = next;
   }
 }
 

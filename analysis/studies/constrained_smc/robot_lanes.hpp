@@ -44,11 +44,20 @@ RobotLanes<B> select(const M& m, const RobotLanes<B>& a, const RobotLanes<B>& b)
           xsimd::select(m, a.v1, b.v1)};
 }
 
+// Each joint's terminal powers of er_j (csmc_laws.hpp), what the law takes beside the velocities.
+template <class B>
+std::array<controllers::TerminalPowers<B>, 2> joint_powers(const std::array<controllers::CsmcParams, 2>& joints,
+                                                           const std::array<B, 2>& e) {
+  return {controllers::terminal_powers(e[0], joints[0].gamma, joints[0].er_floor),
+          controllers::terminal_powers(e[1], joints[1].gamma, joints[1].er_floor)};
+}
+
 // One step of the robot's closed loop over lanes, as RobotCsmc::step, SafeRobotCsmc::step and the
 // plant do it for one run: Algorithm 3 per joint (constrained_law) on eta_ci = l_j - eps_ci, (5.165),
 // (5.216), with the bound's rate l_dot_j; the computed torque (5.152) on the nominal model and the true
 // robot's accelerations (5.147) under it, with the lanes' friction and payload force (the links,
-// inertias and gravity of `p`: nominal = truth).
+// inertias and gravity of `p`: nominal = truth). `trig` and `pw` are those of the positions, `pw` =
+// joint_powers(joints, e).
 template <class B>
 struct LoopStep {
   std::array<B, 2> nu, sigma_r, tau, qdd;
@@ -56,16 +65,17 @@ struct LoopStep {
 template <class B>
 [[gnu::always_inline]] inline LoopStep<B> closed_loop_step(const std::array<controllers::CsmcParams, 2>& joints,
                                                            const std::array<double, 2>& alpha, const plants::TwoLinkParams& p,
-                                                           const plants::LinkTrig<B>& trig, const std::array<B, 2>& e,
-                                                           const std::array<B, 2>& qd, const std::array<B, 2>& l,
-                                                           const std::array<B, 2>& l_dot, const B& fv, const B& fs,
-                                                           const B& force_y) {
+                                                           const plants::LinkTrig<B>& trig,
+                                                           const std::array<controllers::TerminalPowers<B>, 2>& pw,
+                                                           const std::array<B, 2>& e, const std::array<B, 2>& qd,
+                                                           const std::array<B, 2>& l, const std::array<B, 2>& l_dot,
+                                                           const B& fv, const B& fs, const B& force_y) {
   LoopStep<B> out;
   for (int j = 0; j < 2; ++j) {
     const auto& c = joints[j];
     const auto step = controllers::constrained_law<B>(
         c, alpha[j], false, e[j], qd[j], {controllers::eta_from_bound(l[j], c.eps_c[0]), controllers::eta_from_bound(l[j], c.eps_c[1])},
-        {l_dot[j], l_dot[j]});
+        {l_dot[j], l_dot[j]}, pw[j]);
     out.nu[j] = step.u, out.sigma_r[j] = step.sigma_r;
   }
   const plants::Trig<B> t = trig.joints();

@@ -142,8 +142,9 @@ void run_safety(const SafetyScenario& s, const SafetyScenarioBounds& bounds, std
     const M in_s = distance <= B(f.b);
     controllers::stop_zone_switch(in_s, outside, star, act, plants::Joints<B>{x.q0, x.q1});   // Algorithm 4
     const B l = graph.value(px, py), l_dot = graph.rate(px, py, vx, vy);   // (5.198), (5.217)-(5.218)
-    const LoopStep<B> step = closed_loop_step<B>(s.task.joints, alpha, p, trig, {act[0] - x.q0, act[1] - x.q1}, {x.v0, x.v1}, {l, l},
-                                                 {l_dot, l_dot}, fv, fs, force_y);
+    const std::array<B, 2> e{act[0] - x.q0, act[1] - x.q1};
+    const LoopStep<B> step = closed_loop_step<B>(s.task.joints, alpha, p, trig, joint_powers(s.task.joints, e), e, {x.v0, x.v1},
+                                                 {l, l}, {l_dot, l_dot}, fv, fs, force_y);
     const B nu0 = step.nu[0], nu1 = step.nu[1], a0 = step.qdd[0], a1 = step.qdd[1];
     psi0 = xsimd::select(on, xsimd::max(psi0, xsimd::abs(a0 - nu0)), psi0);   // Gamma_j = 1 (5.154)-(5.155)
     psi1 = xsimd::select(on, xsimd::max(psi1, xsimd::abs(a1 - nu1)), psi1);
