@@ -181,7 +181,7 @@ nlohmann::json summarize_campaign(const std::string& name, const std::map<int, n
     const bool assumptions_hold = j["assumptions_hold"].get<bool>();
     assumption_violations += !assumptions_hold;
     bool violated = false;
-    for (const auto& v : j["verdicts"]) violated |= v["outcome"] == "violated";
+    for (const auto& v : j.at("verdicts")) violated |= string_is(v.at("outcome"), "violated");
     nlohmann::json r = worst_robustness(j["verdicts"], assumptions_hold);
     if (!r.is_null() && (robust.is_null() || r["value"].get<double>() < robust["value"].get<double>())) {
       r["run"] = index;

@@ -40,7 +40,7 @@ struct Worst {
     ++runs;
     const json& r = v.at("worst_ratio");
     if (r.is_number() && (std::isnan(ratio) || r.get<double>() > ratio)) ratio = r.get<double>();
-    const std::string o = v.at("outcome").get<std::string>();
+    const std::string& o = v.at("outcome").get_ref<const std::string&>();
     if (o == "violated") outcome = ClaimOutcome::kExceeded;
     else if (o == "holds within tolerance" && outcome == ClaimOutcome::kHolds) outcome = ClaimOutcome::kHoldsWithinTolerance;
   }
@@ -55,7 +55,7 @@ std::vector<Claim> campaign_claims(const std::map<int, json>& lines) {
   for (const auto& [index, line] : lines) {
     const bool assumptions = line.at("assumptions_hold").get<bool>();
     for (const auto& v : line.at("verdicts")) {
-      const std::string property = v.at("property").get<std::string>();
+      const std::string& property = v.at("property").get_ref<const std::string&>();
       auto [it, fresh] = at.try_emplace(property, claims.size());
       if (fresh) {
         Claim c;
@@ -66,7 +66,7 @@ std::vector<Claim> campaign_claims(const std::map<int, json>& lines) {
         worst.emplace_back();
       }
       Claim& c = claims[it->second];
-      if (v.at("outcome") == "not applicable") ++c.runs_unreached;
+      if (string_is(v.at("outcome"), "not applicable")) ++c.runs_unreached;
       else if (!assumptions) ++c.runs_assumption_failed, worst[it->second].second.add(v, index);
       else ++c.runs_checked, worst[it->second].first.add(v, index);
     }

@@ -13,6 +13,10 @@ std::string fnv1a64(const std::string& bytes) {
   return fmt::format("{:016x}", h);
 }
 
+bool string_is(const nlohmann::json& j, std::string_view s) {
+  return j.is_string() && j.get_ref<const std::string&>() == s;
+}
+
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& h : hs)
@@ -43,14 +47,16 @@ double robustness(const nlohmann::json& verdict) {
 }
 
 nlohmann::json worst_robustness(const nlohmann::json& verdicts, bool assumptions_hold) {
-  nlohmann::json worst = nullptr;
-  if (!assumptions_hold) return worst;
+  if (!assumptions_hold) return nullptr;
+  const nlohmann::json* worst = nullptr;
+  double value = 0;
   for (const auto& v : verdicts) {
-    if (v.at("outcome") == "not applicable" || v.at("tolerance_bound").get<double>() <= 0) continue;
+    if (string_is(v.at("outcome"), "not applicable") || v.at("tolerance_bound").get<double>() <= 0) continue;
     const double r = robustness(v);
-    if (worst.is_null() || r < worst["value"].get<double>()) worst = {{"value", r}, {"property", v["property"]}};
+    if (worst == nullptr || r < value) worst = &v, value = r;
   }
-  return worst;
+  if (worst == nullptr) return nullptr;
+  return {{"value", value}, {"property", worst->at("property")}};
 }
 
 }  // namespace smcv::analysis

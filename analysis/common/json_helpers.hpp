@@ -1,6 +1,7 @@
 #pragma once
 // JSON forms of the records every study reports: hypotheses, certified values, verdicts.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,10 @@ namespace smcv::analysis {
 // FNV-1a, 64 bits, as 16 hex digits: an integrity check against mixing up campaigns or parameter
 // sets, not a defence against forgery.
 std::string fnv1a64(const std::string& bytes);
+
+// Whether `j` is the string `s` (false for any other type), without building a JSON value of `s` as
+// comparing with == does.
+bool string_is(const nlohmann::json& j, std::string_view s);
 
 nlohmann::json hypotheses_json(const std::vector<core::Hypothesis>& hs);
 nlohmann::json certified_json(const core::Certified& c);
