@@ -73,10 +73,12 @@ endfunction()
 # int64 in one instruction (2^n in pow's exp), which an avx512f kernel does lane by lane
 # (BM_SimulateBatch 19.5 against 20.7 ns per run-step). Eigen requires -mfma beside -mavx512f; GCC 12
 # (bug 105593) warns inside avx512fintrin.h. xsimd is header-only; Debian's xsimd target also links
-# "xtl", which Debian 12 does not package, so the kernels take its headers only.
+# "xtl", which Debian 12 does not package, so the kernels take its headers only. GCC's scheduling
+# before register allocation (off by default on x86) interleaves a step's long, independent chains (the
+# next step's pow and sincos) with the rest of the step (BM_SimulateBatch 14.9 -> 14.4 ns per run-step).
 function(smcv_batch_kernels target avx2_source avx512_source)
   set_source_files_properties(${avx2_source} ${avx512_source}
-    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>")
   set_property(SOURCE ${avx2_source} APPEND PROPERTY COMPILE_OPTIONS "-mavx2")
   set_property(SOURCE ${avx512_source} APPEND PROPERTY COMPILE_OPTIONS
     "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")

@@ -111,12 +111,13 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   // What depends on the positions alone, the links' trigonometry (shared by (5.152) and (5.147)) and the
   // terminal powers, is computed a step ahead: the Euler step advances q by dt q' before q'' is known, so
   // the next step's terms are evaluated while this step's law and dynamics run. The same operations on
-  // the same values; where a move ends or a run starts, they are evaluated again.
+  // the same values; where a move ends or a run starts, they are evaluated again. Flattened, so that the
+  // compiler can interleave them with the step (5 % of BM_SimulateBatch).
   struct PositionTerms {
     plants::LinkTrig<B> trig;
     std::array<controllers::TerminalPowers<B>, 2> pw;
   };
-  auto position_terms = [&](const B& q0, const B& q1) {
+  auto position_terms = [&](const B& q0, const B& q1) __attribute__((flatten)) {
     return PositionTerms{plants::link_trig(q0, q1), joint_powers<B>(s.joints, {jl[0].w - q0, jl[1].w - q1})};
   };
   PositionTerms now = position_terms(x.q0, x.q1);
