@@ -568,6 +568,15 @@ MUTATIONS = [
      "      u = g >= 0 ? u_prev_ : u_prev_ - g / dg;",
      "      u = u_prev_;",
      "the implicit step's warm start taken below the root", r"LevantDifferentiator\."),
+    ("analysis/studies/constrained_smc/batched_kernel_impl.hpp",
+     "if (xsimd::any(ends)) next = position_terms(x.q0, x.q1);",
+     "if (false) next = position_terms(x.q0, x.q1);",
+     "the step-ahead trigonometry and powers kept for a lane whose move ended or run started",
+     r"BatchedEngine\.AgreesWith"),
+    ("analysis/studies/constrained_smc/batched_kernel_impl.hpp",
+     "position_terms(xsimd::select(on, x.q0 + dt * x.v0, x.q0), xsimd::select(on, x.q1 + dt * x.v1, x.q1))",
+     "position_terms(x.q0, x.q1)",
+     "the step-ahead terms of the positions before the Euler step (a step late)", r"BatchedEngine\.AgreesWith"),
 ]
 
 
