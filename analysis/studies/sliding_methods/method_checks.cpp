@@ -140,7 +140,9 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
     const double slowest = -es.eigenvalues().real().maxCoeff();
     const double inv_bound = 2 * kappa * c.A12_star().norm() * (band / std::sqrt(lmin)) / slowest;
     double t = 0, reached = -1, dev = 0;
-    VectorXd nominal(n);
+    VectorXd nominal(n), nominal_rate(n);
+    // The broken variant's disturbance lies in the complement of B's range: its orthogonal projector.
+    const MatrixXd off_range = MatrixXd::Identity(n, n) - B * (B.transpose() * B).inverse() * B.transpose();
     struct Held {
       VectorXd v, unmatched;   // the input plus the matched disturbance; the unmatched disturbance
     };
@@ -158,9 +160,7 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
         xi *= scale * p.xi_M / std::sqrt(2.0);
       }
       // The broken variant: the same disturbance outside the range of B, which (2.10) does not cover.
-      const Held h = unmatched ? Held{u, (MatrixXd::Identity(n, n) - B * (B.transpose() * B).inverse() * B.transpose()) *
-                                             random_direction(n, run, time) * xi.norm()}
-                               : Held{u + xi, VectorXd()};
+      const Held h = unmatched ? Held{u, off_range * random_direction(n, run, time) * xi.norm()} : Held{u + xi, VectorXd()};
       return {h, field(y, h)};
     };
     auto observe = [&](long, double time, const VectorXd&, const Sample<Held, VectorXd>&) {
@@ -170,7 +170,9 @@ std::vector<MethodCheck> check_integral_tracking(unsigned long long seed, int ru
       }
       if (reached >= 0) {
         dev = std::max(dev, (c.zeta().head(n) - nominal).norm());
-        nominal += dt * (c.sliding_matrix() * nominal + c.N1() * w);   // (2.55)
+        nominal_rate.noalias() = c.sliding_matrix() * nominal;   // (2.55)
+        nominal_rate.noalias() += c.N1() * w;
+        nominal += dt * nominal_rate;
       }
     };
     auto event = [&](long, double time, const VectorXd&) {
