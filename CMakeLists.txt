@@ -75,7 +75,7 @@ endfunction()
 # (bug 105593) warns inside avx512fintrin.h. xsimd is header-only; Debian's xsimd target also links
 # "xtl", which Debian 12 does not package, so the kernels take its headers only. GCC's scheduling
 # before register allocation (off by default on x86) interleaves a step's long, independent chains (the
-# next step's pow and sincos) with the rest of the step (BM_SimulateBatch 14.9 -> 14.4 ns per run-step).
+# next step's pow and sincos) with the rest of the step (BM_SimulateBatch 14.5 -> 14.1 ns per run-step).
 function(smcv_batch_kernels target avx2_source avx512_source)
   set_source_files_properties(${avx2_source} ${avx512_source}
     PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>")

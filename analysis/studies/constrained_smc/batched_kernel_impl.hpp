@@ -112,7 +112,8 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   // terminal powers, is computed a step ahead: the Euler step advances q by dt q' before q'' is known, so
   // the next step's terms are evaluated while this step's law and dynamics run. The same operations on
   // the same values; where a move ends or a run starts, they are evaluated again. Flattened, so that the
-  // compiler can interleave them with the step (5 % of BM_SimulateBatch).
+  // compiler can interleave them with the step (BM_SimulateBatch 14.6 -> 14.5 ns, and the scheduling
+  // of CMakeLists.txt's smcv_batch_kernels 14.5 -> 14.1 ns).
   struct PositionTerms {
     plants::LinkTrig<B> trig;
     std::array<controllers::TerminalPowers<B>, 2> pw;
