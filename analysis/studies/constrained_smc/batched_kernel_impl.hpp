@@ -11,6 +11,15 @@
 #include "analysis/studies/constrained_smc/batched_kernel.hpp"
 #include "analysis/studies/constrained_smc/robot_lanes.hpp"
 
+// Flattening inlines xsimd's sin, cos, log and exp into one function; under ASan (-O1) that one frame with
+// its red zones made the batched campaigns three times slower (A -> B, 8 runs: 7.9 -> 21.6 s), so the
+// sanitizer build keeps the calls (the same operations).
+#if defined(__SANITIZE_ADDRESS__)
+#define SMCV_FLATTEN_UNLESS_SANITIZED
+#else
+#define SMCV_FLATTEN_UNLESS_SANITIZED __attribute__((flatten))
+#endif
+
 namespace smcv::analysis::batched {
 
 // One joint's per-move constants of simulate()'s monitors, per lane (each lane is on its own move).
@@ -111,14 +120,14 @@ void run(const Scenario& s, const ScenarioBounds& bounds, std::span<const RunSet
   // What depends on the positions alone, the links' trigonometry (shared by (5.152) and (5.147)) and the
   // terminal powers, is computed a step ahead: the Euler step advances q by dt q' before q'' is known, so
   // the next step's terms are evaluated while this step's law and dynamics run. The same operations on
-  // the same values; where a move ends or a run starts, they are evaluated again. Flattened, so that the
-  // compiler can interleave them with the step (BM_SimulateBatch 14.6 -> 14.5 ns, and the scheduling
-  // of CMakeLists.txt's smcv_batch_kernels 14.5 -> 14.1 ns).
+  // the same values; where a move ends or a run starts, they are evaluated again. Flattened (with the
+  // scheduling of CMakeLists.txt's smcv_batch_kernels: BM_SimulateBatch 14.6 -> 14.1 ns), so that the
+  // compiler can interleave them with the step.
   struct PositionTerms {
     plants::LinkTrig<B> trig;
     std::array<controllers::TerminalPowers<B>, 2> pw;
   };
-  auto position_terms = [&](const B& q0, const B& q1) __attribute__((flatten)) {
+  auto position_terms = [&](const B& q0, const B& q1) SMCV_FLATTEN_UNLESS_SANITIZED {
     return PositionTerms{plants::link_trig(q0, q1), joint_powers<B>(s.joints, {jl[0].w - q0, jl[1].w - q1})};
   };
   PositionTerms now = position_terms(x.q0, x.q1);
